@@ -1,0 +1,76 @@
+cmake_minimum_required(VERSION 3.16)
+project(ToonHighlights VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif ()
+
+option(TOONHIGHLIGHTS_BUILD_TESTING "Build the tests" ON)
+# The VTK modules are shared libraries, as the Python wrapping and the plugin need.
+set(BUILD_SHARED_LIBS ON)
+
+# ParaView's VTK links MPI; its config expects MPI to be found first.
+find_package(MPI REQUIRED COMPONENTS C)
+# One VTK for everything: the VTK 9.2 inside ParaView 5.11 (see ../shared/DESIGN.md).
+# The code itself uses no ParaView-only API, so a plain VTK >= 9.1 works too.
+find_package(VTK 9.1 REQUIRED
+  COMPONENTS
+    CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
+    FiltersCore FiltersSources FiltersGeneral FiltersModeling
+    IOCore IOGeometry IOPLY IOLegacy IOXML
+    RenderingCore
+    WrappingPythonCore Python
+  PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
+
+# Plain C++ algorithms (no VTK types), testable with GoogleTest alone.
+add_subdirectory(Filters/Core)
+
+# The VTK modules.
+vtk_module_find_modules(toon_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_scan(
+  MODULE_FILES ${toon_module_files}
+  REQUEST_MODULES ToonHighlights::Filters
+  PROVIDES_MODULES toon_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${toon_modules}
+  INSTALL_HEADERS OFF
+  LIBRARY_DESTINATION lib
+  ARCHIVE_DESTINATION lib
+  RUNTIME_DESTINATION bin
+  CMAKE_DESTINATION lib/cmake/ToonHighlights
+  HEADERS_DESTINATION include/ToonHighlights
+  LICENSE_DESTINATION share/licenses/ToonHighlights
+  HIERARCHY_DESTINATION lib/vtk/hierarchy/ToonHighlights)
+
+# Python wrapping: `from toonhighlights import vtkHighlightClusterFilter`.
+set(TOONHIGHLIGHTS_PYTHON_DIR "lib/python3/dist-packages")
+vtk_module_wrap_python(
+  MODULES ${toon_modules}
+  PYTHON_PACKAGE toonhighlights
+  MODULE_DESTINATION "${TOONHIGHLIGHTS_PYTHON_DIR}"
+  LIBRARY_DESTINATION lib
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF
+  CMAKE_DESTINATION lib/cmake/ToonHighlights
+  TARGET ToonHighlights::Python)
+configure_file(Wrapping/Python/__init__.py
+  "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/__init__.py" COPYONLY)
+
+add_subdirectory(Data)
+add_subdirectory(Examples)
+
+if (TOONHIGHLIGHTS_BUILD_TESTING)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  add_subdirectory(Testing)
+endif ()

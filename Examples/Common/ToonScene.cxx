@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ToonScene.h"
+
+#include "vtkToonMeshReader.h"
+
+#include "vtkCamera.h"
+#include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkLoopSubdivisionFilter.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlatonicSolidSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkTriangleFilter.h"
+#include "vtkXMLPolyDataWriter.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace toonscene
+{
+
+vtkSmartPointer<vtkPolyData> MakeSphere(int levels)
+{
+  vtkNew<vtkPlatonicSolidSource> icosahedron;
+  icosahedron->SetSolidTypeToIcosahedron();
+  vtkNew<vtkLoopSubdivisionFilter> subdivide;
+  subdivide->SetInputConnection(icosahedron->GetOutputPort());
+  subdivide->SetNumberOfSubdivisions(levels);
+  subdivide->Update();
+  auto sphere = vtkSmartPointer<vtkPolyData>::New();
+  sphere->CopyStructure(subdivide->GetOutput());
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetName("Normals");
+  normals->SetNumberOfComponents(3);
+  const vtkIdType n = sphere->GetNumberOfPoints();
+  points->SetNumberOfPoints(n);
+  normals->SetNumberOfTuples(n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    double x[3];
+    sphere->GetPoint(p, x);
+    vtkMath::Normalize(x);
+    points->SetPoint(p, x);
+    normals->SetTuple(p, x);
+  }
+  sphere->SetPoints(points);
+  sphere->GetPointData()->SetNormals(normals);
+  return sphere;
+}
+
+vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& fileName, std::string* error)
+{
+  vtkNew<vtkToonMeshReader> reader;
+  reader->SetFileName(fileName.c_str());
+  reader->Update();
+  if (*reader->GetErrorMessage())
+  {
+    if (error)
+    {
+      *error = reader->GetErrorMessage();
+    }
+    return nullptr;
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->ShallowCopy(reader->GetOutput());
+  return mesh;
+}
+
+vtkSmartPointer<vtkCamera> MakeCamera(
+  vtkPolyData* mesh, double azimuth, double elevation, double zoom)
+{
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double radius = 0.5 *
+    std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+      (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+      (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetFocalPoint(center);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  // Frames the bounding sphere in the 30-degree view angle, as vtkRenderer::ResetCamera.
+  const double distance = (radius > 0.0 ? radius : 1.0) / std::sin(vtkMath::RadiansFromDegrees(15.0));
+  camera->SetPosition(center[0], center[1], center[2] + distance);
+  camera->Azimuth(azimuth);
+  camera->Elevation(elevation);
+  camera->OrthogonalizeViewUp();
+  camera->Zoom(zoom);
+  return camera;
+}
+
+vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera)
+{
+  auto light = vtkSmartPointer<vtkLight>::New();
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  // From the upper left, in front: (-1, 1, 2) in the camera's frame, turned into world.
+  double position[3];
+  double focus[3];
+  double up[3];
+  double right[3];
+  double back[3];
+  camera->GetPosition(position);
+  camera->GetFocalPoint(focus);
+  camera->GetViewUp(up);
+  vtkMath::Subtract(position, focus, back);
+  vtkMath::Normalize(back);
+  vtkMath::Cross(up, back, right);
+  vtkMath::Normalize(right);
+  double direction[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    direction[k] = -right[k] + up[k] + 2.0 * back[k];
+  }
+  light->SetFocalPoint(focus);
+  light->SetPosition(focus[0] + direction[0], focus[1] + direction[1], focus[2] + direction[2]);
+  return light;
+}
+
+bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error)
+{
+  const std::string temporary = fileName + ".part";
+  vtkNew<vtkXMLPolyDataWriter> writer;
+  writer->SetInputData(mesh);
+  writer->SetFileName(temporary.c_str());
+  writer->SetDataModeToBinary();
+  if (!writer->Write() || writer->GetErrorCode() != 0)
+  {
+    std::remove(temporary.c_str());
+    if (error)
+    {
+      *error = fileName + ": cannot write the file";
+    }
+    return false;
+  }
+  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    if (error)
+    {
+      *error = fileName + ": cannot rename the temporary file into place";
+    }
+    return false;
+  }
+  return true;
+}
+
+}

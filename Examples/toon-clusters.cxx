@@ -1,0 +1,192 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// toon-clusters: reads a mesh (or uses the built-in sphere), finds its highlight clusters for
+// the default camera and light, prints the cluster table and writes the labelled mesh.
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <string>
+
+namespace
+{
+constexpr int UsageError = 2;
+
+const char* const Usage = R"(usage: toon-clusters [MESH] [options]
+
+Finds the highlight clusters of MESH (OFF, PLY, OBJ, STL, VTP or VTK; default: the
+built-in subdivided sphere) for the default camera (looking down -z at the mesh) and key
+light (directional, from the upper left), prints the cluster table and writes the mesh
+with its ToonIntensity, ToonLabel and HighlightClusterId arrays.
+
+options:
+  --out FILE.vtp            output mesh (default: toon-clusters.vtp)
+  --search MODE             exhaustive or randomized (default: exhaustive)
+  --sample-fraction F       randomized: share of vertices sampled, in (0, 1] (default: 0.05)
+  --thresholds B,S          bright and specular thresholds, B < S (default: 0.5,1.0)
+  --headlight               light from the camera instead of the key light
+  --help                    this text
+)";
+
+int Fail(const std::string& message)
+{
+  std::cerr << "toon-clusters: " << message << "\n";
+  return UsageError;
+}
+
+bool ParseDouble(const std::string& text, double& value)
+{
+  char* end = nullptr;
+  value = std::strtod(text.c_str(), &end);
+  return !text.empty() && end == text.c_str() + text.size();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkObject::GlobalWarningDisplayOff(); // errors are reported here, one line each
+  std::string meshFile;
+  std::string outFile = "toon-clusters.vtp";
+  vtkNew<vtkHighlightClusterFilter> filter;
+  bool headlight = false;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    auto value = [&](std::string& out) {
+      if (i + 1 >= argc)
+      {
+        return false;
+      }
+      out = argv[++i];
+      return true;
+    };
+    std::string text;
+    if (arg == "--help" || arg == "-h")
+    {
+      std::cout << Usage;
+      return 0;
+    }
+    if (arg == "--out")
+    {
+      if (!value(outFile) || outFile.empty())
+      {
+        return Fail("--out needs a file name");
+      }
+    }
+    else if (arg == "--search")
+    {
+      if (!value(text) || (text != "exhaustive" && text != "randomized"))
+      {
+        return Fail("--search must be exhaustive or randomized");
+      }
+      filter->SetSearchMode(text == "exhaustive" ? vtkHighlightClusterFilter::Exhaustive
+                                                 : vtkHighlightClusterFilter::Randomized);
+    }
+    else if (arg == "--sample-fraction")
+    {
+      double fraction = 0.0;
+      if (!value(text) || !ParseDouble(text, fraction) || !(fraction > 0.0 && fraction <= 1.0))
+      {
+        return Fail("--sample-fraction must be a number in (0, 1]");
+      }
+      filter->SetSampleFraction(fraction);
+    }
+    else if (arg == "--thresholds")
+    {
+      double bright = 0.0;
+      double specular = 0.0;
+      const auto comma = text.find(',');
+      if (!value(text) || text.find(',') == std::string::npos ||
+        !ParseDouble(text.substr(0, text.find(',')), bright) ||
+        !ParseDouble(text.substr(text.find(',') + 1), specular) || !(bright < specular))
+      {
+        return Fail("--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR");
+      }
+      (void)comma;
+      filter->SetBrightThreshold(bright);
+      filter->SetSpecularThreshold(specular);
+    }
+    else if (arg == "--headlight")
+    {
+      headlight = true;
+    }
+    else if (arg.rfind("--", 0) == 0 || !meshFile.empty())
+    {
+      return Fail("unknown option or extra argument '" + arg + "' (see --help)");
+    }
+    else
+    {
+      meshFile = arg;
+    }
+  }
+
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (meshFile.empty())
+  {
+    mesh = toonscene::MakeSphere();
+  }
+  else
+  {
+    std::string error;
+    mesh = toonscene::ReadMesh(meshFile, &error);
+    if (!mesh)
+    {
+      return Fail(error);
+    }
+    if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+    {
+      return Fail(meshFile + ": the mesh has no faces");
+    }
+  }
+
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  filter->SetInputData(mesh);
+  filter->SetCamera(camera);
+  if (!headlight)
+  {
+    filter->SetLight(light);
+  }
+  filter->Update();
+  vtkPolyData* output = filter->GetOutput();
+  if (output->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+  {
+    return Fail("the cluster filter failed on " + (meshFile.empty() ? "the sphere" : meshFile));
+  }
+
+  vtkFieldData* clusters = output->GetFieldData();
+  vtkDataArray* count = clusters->GetArray("HighlightVertexCount");
+  vtkDataArray* center = clusters->GetArray("HighlightCenter");
+  vtkDataArray* normal = clusters->GetArray("HighlightMeanNormal");
+  vtkDataArray* peak = clusters->GetArray("HighlightPeakIntensity");
+  std::printf("%s: %lld points, %lld shaded, %lld clusters\n",
+    meshFile.empty() ? "sphere" : meshFile.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()),
+    static_cast<long long>(filter->GetNumberOfShadedPoints()),
+    static_cast<long long>(filter->GetNumberOfClusters()));
+  std::printf("%7s %9s %33s %27s %9s\n", "cluster", "vertices", "center", "mean normal", "peak");
+  for (vtkIdType c = 0; c < filter->GetNumberOfClusters(); ++c)
+  {
+    const double* p = center->GetTuple3(c);
+    const double px = p[0], py = p[1], pz = p[2];
+    const double* n = normal->GetTuple3(c);
+    std::printf("%7lld %9d %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f %9.4f\n",
+      static_cast<long long>(c), static_cast<int>(count->GetTuple1(c)), px, py, pz, n[0], n[1],
+      n[2], peak->GetTuple1(c));
+  }
+  std::string error;
+  if (!toonscene::WriteMeshAtomically(output, outFile, &error))
+  {
+    return Fail(error);
+  }
+  std::printf("wrote %s\n", outFile.c_str());
+  return 0;
+}

@@ -1,0 +1,316 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HighlightClusterSearch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+
+namespace toon
+{
+namespace
+{
+constexpr auto SpecularLabel = static_cast<std::uint8_t>(ToonLabel::Specular);
+
+bool IsFinite3(const double* v)
+{
+  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
+}
+
+/// SplitMix64: a counter-based generator, so sample i depends only on (seed, i).
+std::uint64_t Mix(std::uint64_t x)
+{
+  x += 0x9e3779b97f4a7c15ULL;
+  x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
+  return x ^ (x >> 31);
+}
+}
+
+VertexShading::VertexShading(const double* points, const double* normals,
+  const Material& material, const ViewSetup& view, const double* modelMatrix,
+  const double* normalMatrix)
+  : Points(points)
+  , Normals(normals)
+  , Coefficients(material)
+  , View(view)
+  , Transformed(modelMatrix != nullptr && normalMatrix != nullptr)
+{
+  std::fill(this->Model, this->Model + 16, 0.0);
+  std::fill(this->NormalModel, this->NormalModel + 9, 0.0);
+  if (this->Transformed)
+  {
+    std::copy(modelMatrix, modelMatrix + 16, this->Model);
+    std::copy(normalMatrix, normalMatrix + 9, this->NormalModel);
+  }
+}
+
+bool VertexShading::Shade(VertexId p, double& intensity) const
+{
+  intensity = 0.0;
+  const double* point = this->Point(p);
+  const double* normal = this->Normal(p);
+  if (!IsFinite3(point) || !IsFinite3(normal))
+  {
+    return false;
+  }
+  double x[3] = { point[0], point[1], point[2] };
+  double n[3] = { normal[0], normal[1], normal[2] };
+  if (this->Transformed)
+  {
+    const double* m = this->Model;
+    const double* g = this->NormalModel;
+    for (int r = 0; r < 3; ++r)
+    {
+      x[r] = m[4 * r] * point[0] + m[4 * r + 1] * point[1] + m[4 * r + 2] * point[2] +
+        m[4 * r + 3];
+      n[r] = g[3 * r] * normal[0] + g[3 * r + 1] * normal[1] + g[3 * r + 2] * normal[2];
+    }
+  }
+  // Input normals need not be unit length; a zero one has no direction to shade.
+  const double length = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+  if (!(length > 0.0) || !std::isfinite(length) || !IsFinite3(x))
+  {
+    return false;
+  }
+  n[0] /= length;
+  n[1] /= length;
+  n[2] /= length;
+  intensity = EvaluateIntensity(this->Coefficients, this->View, x, n);
+  if (!std::isfinite(intensity))
+  {
+    intensity = 0.0;
+    return false;
+  }
+  return true;
+}
+
+void ShadeRange(const VertexShading& shading, double brightThreshold, double specularThreshold,
+  VertexId begin, VertexId end, const PointFields& fields)
+{
+  for (VertexId p = begin; p < end; ++p)
+  {
+    double intensity = 0.0;
+    const bool shaded = shading.Shade(p, intensity);
+    fields.Intensity[p] = static_cast<float>(intensity);
+    fields.Label[p] = shaded
+      ? static_cast<std::uint8_t>(ClassifyIntensity(intensity, brightThreshold, specularThreshold))
+      : static_cast<std::uint8_t>(ToonLabel::Dark);
+    fields.ClusterId[p] = -1;
+  }
+}
+
+template <typename Admit>
+void HighlightClusterSearch::Grow(const MeshGraph& graph, VertexId seed, std::int32_t cluster,
+  const PointFields& fields, Admit&& admit)
+{
+  this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
+  fields.ClusterId[seed] = cluster;
+  this->Queue.clear();
+  this->Queue.push_back(seed);
+  for (std::size_t head = 0; head < this->Queue.size(); ++head)
+  {
+    const VertexId p = this->Queue[head];
+    this->Members.push_back(p);
+    graph.ForEachLinkedPoint(p, [&](VertexId q) {
+      if (fields.ClusterId[q] < 0 && admit(q))
+      {
+        fields.ClusterId[q] = cluster;
+        this->Queue.push_back(q);
+      }
+    });
+  }
+}
+
+void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph,
+  const VertexShading& shading, const PointFields& fields,
+  std::vector<HighlightCluster>& clusters)
+{
+  this->Members.clear();
+  this->MemberOffsets.clear();
+  const VertexId n = graph.NumberOfPoints();
+  auto isSpecular = [&fields](VertexId q) { return fields.Label[q] == SpecularLabel; };
+  std::int32_t cluster = 0;
+  for (VertexId p = 0; p < n; ++p)
+  {
+    if (fields.Label[p] == SpecularLabel && fields.ClusterId[p] < 0)
+    {
+      this->Grow(graph, p, cluster++, fields, isSpecular);
+    }
+  }
+  this->LastShadedCount = n;
+  this->Finish(shading, fields, clusters);
+}
+
+std::vector<VertexId> HighlightClusterSearch::SampleVertices(
+  VertexId n, double fraction, std::uint64_t seed)
+{
+  std::vector<VertexId> samples;
+  if (n <= 0)
+  {
+    return samples;
+  }
+  const auto wanted = static_cast<std::int64_t>(std::ceil(fraction * static_cast<double>(n)));
+  const std::int64_t k = std::clamp<std::int64_t>(wanted, 1, n);
+  samples.reserve(static_cast<std::size_t>(k));
+  // Stratum i is [i*n/k, (i+1)*n/k): a jittered grid over the vertex order, which in
+  // meshes is usually spatially coherent, so the samples spread over the surface.
+  for (std::int64_t i = 0; i < k; ++i)
+  {
+    const std::int64_t lo = i * n / k;
+    const std::int64_t hi = (i + 1) * n / k;
+    const std::uint64_t r = Mix(seed ^ Mix(static_cast<std::uint64_t>(i)));
+    samples.push_back(static_cast<VertexId>(lo + static_cast<std::int64_t>(r % static_cast<std::uint64_t>(hi - lo))));
+  }
+  return samples;
+}
+
+void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph,
+  const VertexShading& shading, const ClusterSearchParameters& parameters,
+  const PointFields& fields, bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters)
+{
+  const VertexId n = graph.NumberOfPoints();
+  if (fieldsHoldPreviousRun && this->ShadedStamp.size() == static_cast<std::size_t>(n))
+  {
+    for (VertexId p : this->Shaded)
+    {
+      fields.Intensity[p] = 0.0F;
+      fields.Label[p] = static_cast<std::uint8_t>(ToonLabel::Dark);
+      fields.ClusterId[p] = -1;
+    }
+  }
+  else
+  {
+    std::fill(fields.Intensity, fields.Intensity + n, 0.0F);
+    std::fill(fields.Label, fields.Label + n, static_cast<std::uint8_t>(ToonLabel::Dark));
+    std::fill(fields.ClusterId, fields.ClusterId + n, -1);
+  }
+  if (this->ShadedStamp.size() != static_cast<std::size_t>(n))
+  {
+    this->ShadedStamp.assign(static_cast<std::size_t>(n), 0);
+    this->Epoch = 0;
+    this->PreviousSpecular.clear();
+  }
+  if (++this->Epoch == 0)
+  {
+    // The stamp wrapped around: clear it once every 2^32 runs.
+    std::fill(this->ShadedStamp.begin(), this->ShadedStamp.end(), 0);
+    this->Epoch = 1;
+  }
+  this->Shaded.clear();
+  this->Members.clear();
+  this->MemberOffsets.clear();
+
+  auto shade = [&](VertexId p) {
+    if (this->ShadedStamp[p] != this->Epoch)
+    {
+      this->ShadedStamp[p] = this->Epoch;
+      this->Shaded.push_back(p);
+      ShadeRange(shading, parameters.BrightThreshold, parameters.SpecularThreshold, p, p + 1,
+        fields);
+    }
+    return fields.Label[p] == SpecularLabel;
+  };
+  std::int32_t cluster = 0;
+  auto trySeed = [&](VertexId p) {
+    if (shade(p) && fields.ClusterId[p] < 0)
+    {
+      this->Grow(graph, p, cluster++, fields, shade);
+    }
+  };
+  if (parameters.FrameCoherence)
+  {
+    for (VertexId p : this->PreviousSpecular)
+    {
+      trySeed(p);
+    }
+  }
+  for (VertexId p : SampleVertices(n, parameters.SampleFraction, parameters.Seed))
+  {
+    trySeed(p);
+  }
+  this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
+  this->Finish(shading, fields, clusters);
+  // Finish sorted Members by cluster and id, so the coherent seeds are deterministic.
+  this->PreviousSpecular = this->Members;
+}
+
+void HighlightClusterSearch::ResetCoherence()
+{
+  this->PreviousSpecular.clear();
+  this->Shaded.clear();
+  this->ShadedStamp.clear();
+  this->Epoch = 0;
+}
+
+void HighlightClusterSearch::Finish(
+  const VertexShading& shading, const PointFields& fields, std::vector<HighlightCluster>& clusters)
+{
+  const auto found = static_cast<std::int32_t>(this->MemberOffsets.size());
+  this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
+  // Sort each cluster's points, then order the clusters by their smallest point.
+  for (std::int32_t c = 0; c < found; ++c)
+  {
+    std::sort(this->Members.begin() + this->MemberOffsets[c],
+      this->Members.begin() + this->MemberOffsets[c + 1]);
+  }
+  std::vector<std::int32_t> order(static_cast<std::size_t>(found));
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
+    return this->Members[this->MemberOffsets[a]] < this->Members[this->MemberOffsets[b]];
+  });
+
+  clusters.assign(static_cast<std::size_t>(found), HighlightCluster());
+  std::vector<VertexId> sorted;
+  sorted.reserve(this->Members.size());
+  for (std::int32_t id = 0; id < found; ++id)
+  {
+    const std::int32_t c = order[id];
+    HighlightCluster& out = clusters[id];
+    const std::int64_t begin = this->MemberOffsets[c];
+    const std::int64_t end = this->MemberOffsets[c + 1];
+    out.VertexCount = static_cast<std::int32_t>(end - begin);
+    // Sums relative to the first point keep precision for meshes far from the origin.
+    const double* origin = shading.Point(this->Members[begin]);
+    double offset[3] = { 0.0, 0.0, 0.0 };
+    double normal[3] = { 0.0, 0.0, 0.0 };
+    for (std::int64_t k = begin; k < end; ++k)
+    {
+      const VertexId p = this->Members[k];
+      sorted.push_back(p);
+      fields.ClusterId[p] = id;
+      const double* x = shading.Point(p);
+      const double* nrm = shading.Normal(p);
+      const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
+      for (int j = 0; j < 3; ++j)
+      {
+        offset[j] += x[j] - origin[j];
+        normal[j] += nrm[j] / length; // specular points have a finite non-zero normal
+      }
+      if (fields.Intensity[p] > out.PeakIntensity || out.PeakVertex < 0)
+      {
+        out.PeakIntensity = fields.Intensity[p];
+        out.PeakVertex = p;
+      }
+    }
+    const double count = static_cast<double>(out.VertexCount);
+    for (int j = 0; j < 3; ++j)
+    {
+      out.Center[j] = origin[j] + offset[j] / count;
+    }
+    // Normals that cancel (a thin fold) leave no mean direction: use the peak's normal.
+    double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    if (!(length > 1e-9 * count))
+    {
+      const double* peak = shading.Normal(out.PeakVertex);
+      std::copy(peak, peak + 3, normal);
+      length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      out.MeanNormal[j] = normal[j] / length;
+    }
+  }
+  this->Members.swap(sorted);
+}
+
+}

@@ -1,0 +1,153 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file HighlightClusterSearch.h
+ * @brief Shading of the vertices and grouping of the specular ones into highlight clusters.
+ *
+ * Two strategies:
+ * - Exhaustive: every vertex is shaded (in parallel by the caller, see ShadeRange) and the
+ *   specular ones are grouped by a breadth-first search over the MeshGraph.
+ * - Randomized (the paper): only a stratified random sample of the vertices is shaded; each
+ *   specular sample seeds a region growth that shades the neighbours it reaches and keeps
+ *   going while they are specular. With frame coherence the previous run's specular
+ *   vertices are tried first. A cluster no seed reaches is missed: that is the trade.
+ *
+ * Clusters are numbered 0..K-1 in increasing order of their smallest point id, whatever the
+ * strategy, so Randomized with every vertex sampled gives exactly the Exhaustive result.
+ */
+#ifndef ToonHighlights_HighlightClusterSearch_h
+#define ToonHighlights_HighlightClusterSearch_h
+
+#include "MeshGraph.h"
+#include "ReflectionModel.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace toon
+{
+
+/**
+ * Eq. (1) for the points of one mesh. Points and normals are in the mesh's own (model)
+ * frame; an optional model matrix (row-major 4x4) takes them to the frame of the
+ * ViewSetup, normals by the inverse transpose of its 3x3 part (given by the caller).
+ * A point with a non-finite coordinate, or a normal that is zero or not finite, is Dark
+ * with intensity 0 and never specular.
+ */
+class VertexShading
+{
+public:
+  VertexShading(const double* points, const double* normals, const Material& material,
+    const ViewSetup& view, const double* modelMatrix = nullptr,
+    const double* normalMatrix = nullptr);
+
+  /// Intensity and label of point `p`; false (and 0, Dark) for an unshadeable point.
+  bool Shade(VertexId p, double& intensity) const;
+
+  const double* Point(VertexId p) const { return this->Points + 3 * static_cast<std::int64_t>(p); }
+  const double* Normal(VertexId p) const
+  {
+    return this->Normals + 3 * static_cast<std::int64_t>(p);
+  }
+
+private:
+  const double* Points;
+  const double* Normals;
+  Material Coefficients;
+  ViewSetup View;
+  bool Transformed = false;
+  double Model[16];
+  double NormalModel[9];
+};
+
+enum class SearchMode : std::uint8_t
+{
+  Exhaustive = 0,
+  Randomized = 1
+};
+
+struct ClusterSearchParameters
+{
+  SearchMode Mode = SearchMode::Exhaustive;
+  double BrightThreshold = 0.5;
+  double SpecularThreshold = 1.0;
+  double SampleFraction = 0.05; ///< Randomized: share of the vertices sampled, in (0, 1]
+  std::uint64_t Seed = 0;       ///< Randomized: the sample set is a pure function of it
+  bool FrameCoherence = true;   ///< Randomized: start from the previous run's clusters
+};
+
+/// Per-point output arrays, each NumberOfPoints() long, owned by the caller.
+struct PointFields
+{
+  float* Intensity = nullptr;
+  std::uint8_t* Label = nullptr;
+  std::int32_t* ClusterId = nullptr;
+};
+
+struct HighlightCluster
+{
+  std::int32_t VertexCount = 0;
+  double Center[3] = { 0.0, 0.0, 0.0 };     ///< P_m, model frame
+  double MeanNormal[3] = { 0.0, 0.0, 0.0 }; ///< N_m, unit, model frame
+  double PeakIntensity = 0.0;
+  VertexId PeakVertex = -1; ///< smallest id among the points of peak intensity
+};
+
+/**
+ * Shades points [begin, end) into `fields` (cluster ids set to -1). Thread safe for
+ * disjoint ranges: the Exhaustive strategy calls it from a parallel loop.
+ */
+void ShadeRange(const VertexShading& shading, double brightThreshold,
+  double specularThreshold, VertexId begin, VertexId end, const PointFields& fields);
+
+class HighlightClusterSearch
+{
+public:
+  /**
+   * Exhaustive grouping: `fields` holds every point shaded by ShadeRange. Writes cluster
+   * ids and the cluster table.
+   */
+  void GroupExhaustive(const MeshGraph& graph, const VertexShading& shading,
+    const PointFields& fields, std::vector<HighlightCluster>& clusters);
+
+  /**
+   * Randomized search. Only the points it shaded (samples, coherent seeds, region growth
+   * and its one-ring border) get their intensity and label; the others read intensity 0,
+   * Dark, cluster -1. `fieldsHoldPreviousRun` says whether `fields` still hold this
+   * object's previous output (then only the points it wrote are reset, and the run costs
+   * time proportional to what it shades, not to the mesh); otherwise every entry is reset.
+   */
+  void SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
+    const ClusterSearchParameters& parameters, const PointFields& fields,
+    bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
+
+  /// Number of points shaded by the last run (all of them for Exhaustive).
+  std::int64_t ShadedCount() const { return this->LastShadedCount; }
+
+  /// Forgets the previous run (call when the mesh changes).
+  void ResetCoherence();
+
+  /// The stratified sample of a Randomized run: ceil(fraction * n) points, one per stratum.
+  static std::vector<VertexId> SampleVertices(VertexId n, double fraction, std::uint64_t seed);
+
+private:
+  /// Breadth-first growth from `seed` over specular points; appends them to Members.
+  template <typename Admit>
+  void Grow(const MeshGraph& graph, VertexId seed, std::int32_t cluster,
+    const PointFields& fields, Admit&& admit);
+  /// Renumbers the clusters found in discovery order and computes the cluster table.
+  void Finish(const VertexShading& shading, const PointFields& fields,
+    std::vector<HighlightCluster>& clusters);
+
+  std::vector<VertexId> Members;            ///< cluster points, cluster after cluster
+  std::vector<std::int64_t> MemberOffsets;  ///< start of each cluster in Members
+  std::vector<VertexId> Queue;
+  std::vector<std::uint32_t> ShadedStamp;   ///< Randomized: == Epoch when shaded this run
+  std::uint32_t Epoch = 0;
+  std::vector<VertexId> Shaded;             ///< Randomized: points written this run
+  std::vector<VertexId> PreviousSpecular;   ///< clustered points of the previous run
+  std::int64_t LastShadedCount = 0;
+};
+
+}
+
+#endif

@@ -1,0 +1,230 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "MeshGraph.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+
+namespace toon
+{
+namespace
+{
+bool IsFinitePoint(const double* p)
+{
+  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
+}
+}
+
+bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
+  const PolygonList& polygons, std::string* error)
+{
+  if (numberOfPoints < 0 || numberOfPoints >= std::numeric_limits<VertexId>::max())
+  {
+    if (error)
+    {
+      *error = "mesh has " + std::to_string(numberOfPoints) +
+        " points; at most 2147483646 are supported";
+    }
+    return false;
+  }
+  const auto n = static_cast<VertexId>(numberOfPoints);
+  this->PointCount = n;
+
+  // Which polygons are usable: at least 3 points, every index in range.
+  this->Skipped = 0;
+  this->PolygonUsable.assign(static_cast<std::size_t>(polygons.NumberOfCells), 0);
+  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  {
+    const std::int64_t begin = polygons.Offsets[c];
+    const std::int64_t end = polygons.Offsets[c + 1];
+    bool usable = end - begin >= 3;
+    for (std::int64_t k = begin; usable && k < end; ++k)
+    {
+      usable = polygons.Connectivity[k] >= 0 && polygons.Connectivity[k] < numberOfPoints;
+    }
+    this->PolygonUsable[c] = usable ? 1 : 0;
+    this->Skipped += usable ? 0 : 1;
+  }
+
+  // Edge adjacency: count both directions of every polygon edge, fill, then sort and
+  // deduplicate each point's list in place.
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(n) + 1, 0);
+  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  {
+    if (!this->PolygonUsable[c])
+    {
+      continue;
+    }
+    const std::int64_t begin = polygons.Offsets[c];
+    const std::int64_t size = polygons.Offsets[c + 1] - begin;
+    for (std::int64_t k = 0; k < size; ++k)
+    {
+      const std::int64_t a = polygons.Connectivity[begin + k];
+      const std::int64_t b = polygons.Connectivity[begin + (k + 1) % size];
+      if (a != b)
+      {
+        ++counts[a + 1];
+        ++counts[b + 1];
+      }
+    }
+  }
+  std::partial_sum(counts.begin(), counts.end(), counts.begin());
+  std::vector<VertexId> directed(static_cast<std::size_t>(counts[n]));
+  std::vector<std::int64_t> cursor(counts.begin(), counts.end() - 1);
+  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  {
+    if (!this->PolygonUsable[c])
+    {
+      continue;
+    }
+    const std::int64_t begin = polygons.Offsets[c];
+    const std::int64_t size = polygons.Offsets[c + 1] - begin;
+    for (std::int64_t k = 0; k < size; ++k)
+    {
+      const auto a = static_cast<VertexId>(polygons.Connectivity[begin + k]);
+      const auto b = static_cast<VertexId>(polygons.Connectivity[begin + (k + 1) % size]);
+      if (a != b)
+      {
+        directed[cursor[a]++] = b;
+        directed[cursor[b]++] = a;
+      }
+    }
+  }
+  this->NeighborOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::int64_t written = 0;
+  for (VertexId p = 0; p < n; ++p)
+  {
+    auto first = directed.begin() + counts[p];
+    auto last = directed.begin() + counts[p + 1];
+    std::sort(first, last);
+    last = std::unique(first, last);
+    this->NeighborOffsets[p] = written;
+    for (auto it = first; it != last; ++it)
+    {
+      directed[written++] = *it;
+    }
+  }
+  this->NeighborOffsets[n] = written;
+  directed.resize(static_cast<std::size_t>(written));
+  directed.shrink_to_fit();
+  this->Neighbors = std::move(directed);
+
+  // Weld groups: sort the finite points lexicographically, equal runs form a group.
+  // Non-finite points stay alone (NaN would also break the sort's ordering).
+  std::vector<VertexId> order;
+  order.reserve(static_cast<std::size_t>(n));
+  for (VertexId p = 0; p < n; ++p)
+  {
+    if (IsFinitePoint(points + 3 * static_cast<std::int64_t>(p)))
+    {
+      order.push_back(p);
+    }
+  }
+  auto lessPoint = [points](VertexId a, VertexId b) {
+    const double* pa = points + 3 * static_cast<std::int64_t>(a);
+    const double* pb = points + 3 * static_cast<std::int64_t>(b);
+    if (pa[0] != pb[0])
+    {
+      return pa[0] < pb[0];
+    }
+    if (pa[1] != pb[1])
+    {
+      return pa[1] < pb[1];
+    }
+    if (pa[2] != pb[2])
+    {
+      return pa[2] < pb[2];
+    }
+    return a < b;
+  };
+  std::sort(order.begin(), order.end(), lessPoint);
+  // Representative of each point: the smallest id with the same coordinates.
+  std::vector<VertexId> representative(static_cast<std::size_t>(n));
+  std::iota(representative.begin(), representative.end(), 0);
+  for (std::size_t k = 1; k < order.size(); ++k)
+  {
+    const double* prev = points + 3 * static_cast<std::int64_t>(order[k - 1]);
+    const double* cur = points + 3 * static_cast<std::int64_t>(order[k]);
+    if (prev[0] == cur[0] && prev[1] == cur[1] && prev[2] == cur[2])
+    {
+      representative[order[k]] = representative[order[k - 1]];
+    }
+  }
+  // Group ids in order of each group's smallest point id, so they do not depend on the sort.
+  this->WeldGroupOf.assign(static_cast<std::size_t>(n), 0);
+  VertexId groups = 0;
+  for (VertexId p = 0; p < n; ++p)
+  {
+    this->WeldGroupOf[p] =
+      representative[p] == p ? groups++ : this->WeldGroupOf[representative[p]];
+  }
+  this->WeldCount = groups;
+  this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
+  for (VertexId p = 0; p < n; ++p)
+  {
+    ++this->WeldOffsets[this->WeldGroupOf[p] + 1];
+  }
+  std::partial_sum(this->WeldOffsets.begin(), this->WeldOffsets.end(), this->WeldOffsets.begin());
+  this->WeldMembers.resize(static_cast<std::size_t>(n));
+  std::vector<VertexId> fill(this->WeldOffsets.begin(), this->WeldOffsets.end() - 1);
+  for (VertexId p = 0; p < n; ++p)
+  {
+    this->WeldMembers[fill[this->WeldGroupOf[p]]++] = p;
+  }
+  return true;
+}
+
+void MeshGraph::ComputeWeldedNormals(
+  const double* points, const PolygonList& polygons, double* normals) const
+{
+  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
+  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  {
+    if (!this->PolygonUsable[c])
+    {
+      continue;
+    }
+    const std::int64_t begin = polygons.Offsets[c];
+    const std::int64_t size = polygons.Offsets[c + 1] - begin;
+    // Newell's method, relative to the first point for precision far from the origin:
+    // twice the area times the unit normal, robust for non-planar polygons.
+    const double* origin = points + 3 * polygons.Connectivity[begin];
+    double area[3] = { 0.0, 0.0, 0.0 };
+    bool finite = true;
+    for (std::int64_t k = 0; k < size; ++k)
+    {
+      const double* a = points + 3 * polygons.Connectivity[begin + k];
+      const double* b = points + 3 * polygons.Connectivity[begin + (k + 1) % size];
+      const double ax = a[0] - origin[0], ay = a[1] - origin[1], az = a[2] - origin[2];
+      const double bx = b[0] - origin[0], by = b[1] - origin[1], bz = b[2] - origin[2];
+      area[0] += (ay - by) * (az + bz);
+      area[1] += (az - bz) * (ax + bx);
+      area[2] += (ax - bx) * (ay + by);
+      finite = finite && IsFinitePoint(a);
+    }
+    if (!finite || !IsFinitePoint(area))
+    {
+      continue;
+    }
+    for (std::int64_t k = begin; k < begin + size; ++k)
+    {
+      double* sum = sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[polygons.Connectivity[k]]);
+      sum[0] += area[0];
+      sum[1] += area[1];
+      sum[2] += area[2];
+    }
+  }
+  for (VertexId p = 0; p < this->PointCount; ++p)
+  {
+    const double* sum = sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[p]);
+    const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+    double* out = normals + 3 * static_cast<std::int64_t>(p);
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = length > 0.0 && std::isfinite(length) ? sum[k] / length : 0.0;
+    }
+  }
+}
+
+}

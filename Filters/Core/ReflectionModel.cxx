@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ReflectionModel.h"
+
+#include <cmath>
+
+namespace toon
+{
+namespace
+{
+double Dot(const double a[3], const double b[3])
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+/// Unit vector to `target` (directional: already unit), false where it is undefined.
+bool UnitVectorTo(bool positional, const double vector[3], const double p[3], double out[3])
+{
+  if (positional)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = vector[k] - p[k];
+    }
+  }
+  else
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      out[k] = vector[k];
+    }
+  }
+  const double length = std::sqrt(Dot(out, out));
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] /= length;
+  }
+  return true;
+}
+}
+
+double EvaluateIntensity(
+  const Material& material, const ViewSetup& view, const double p[3], const double n[3])
+{
+  double intensity = material.AmbientIntensity * material.Ambient;
+  double l[3];
+  if (!UnitVectorTo(view.LightPositional, view.LightVector, p, l))
+  {
+    return intensity;
+  }
+  const double ln = Dot(l, n);
+  if (ln <= 0.0)
+  {
+    return intensity;
+  }
+  double lit = material.Diffuse * ln;
+  double v[3];
+  if (UnitVectorTo(!view.ViewParallel, view.EyeVector, p, v))
+  {
+    double h[3] = { l[0] + v[0], l[1] + v[1], l[2] + v[2] };
+    const double hLength = std::sqrt(Dot(h, h));
+    // L = -V leaves H undefined; that point faces away from the eye or the light anyway.
+    if (hLength > 0.0)
+    {
+      const double nh = Dot(n, h) / hLength;
+      if (nh > 0.0)
+      {
+        lit += material.Specular * std::pow(nh, material.SpecularPower);
+      }
+    }
+  }
+  return intensity + material.LightIntensity * lit;
+}
+
+}

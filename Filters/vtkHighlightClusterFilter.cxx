@@ -1,0 +1,513 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHighlightClusterFilter.h"
+
+#include "HighlightClusterSearch.h"
+#include "MeshGraph.h"
+#include "ReflectionModel.h"
+
+#include "vtkArrayDispatch.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkDataArrayRange.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkMatrix3x3.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProp3D.h"
+#include "vtkProperty.h"
+#include "vtkSMPTools.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkHighlightClusterFilter);
+vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Light, vtkLight);
+vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Prop3D, vtkProp3D);
+
+namespace
+{
+/// Copies any 3-component array into interleaved doubles.
+struct CopyTuplesToDouble
+{
+  template <typename ArrayT>
+  void operator()(ArrayT* array, std::vector<double>& out) const
+  {
+    const auto values = vtk::DataArrayValueRange<3>(array);
+    out.assign(values.begin(), values.end());
+  }
+};
+
+void CopyToDouble(vtkDataArray* array, std::vector<double>& out)
+{
+  if (!vtkArrayDispatch::Dispatch::Execute(array, CopyTuplesToDouble{}, out))
+  {
+    CopyTuplesToDouble{}(array, out); // vtkDataArray fallback
+  }
+}
+
+/// Polygons and the triangles of strips as one compressed list.
+void CollectPolygons(vtkPolyData* mesh, std::vector<std::int64_t>& offsets,
+  std::vector<std::int64_t>& connectivity)
+{
+  offsets.assign(1, 0);
+  connectivity.clear();
+  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polys->GetCurrentCell(size, ids);
+    connectivity.insert(connectivity.end(), ids, ids + size);
+    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+  }
+  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
+  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    strips->GetCurrentCell(size, ids);
+    for (vtkIdType k = 0; k + 2 < size; ++k)
+    {
+      // Every other triangle of a strip is reversed to keep one orientation.
+      const bool odd = (k % 2) != 0;
+      connectivity.push_back(ids[k]);
+      connectivity.push_back(ids[odd ? k + 2 : k + 1]);
+      connectivity.push_back(ids[odd ? k + 1 : k + 2]);
+      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
+    }
+  }
+}
+
+/// Shades every point in parallel (Exhaustive mode).
+struct ShadeFunctor
+{
+  const toon::VertexShading& Shading;
+  double BrightThreshold;
+  double SpecularThreshold;
+  toon::PointFields Fields;
+
+  void operator()(vtkIdType begin, vtkIdType end) const
+  {
+    toon::ShadeRange(this->Shading, this->BrightThreshold, this->SpecularThreshold,
+      static_cast<toon::VertexId>(begin), static_cast<toon::VertexId>(end), this->Fields);
+  }
+};
+
+bool Normalize3(double v[3])
+{
+  const double length = vtkMath::Norm(v);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  v[0] /= length;
+  v[1] /= length;
+  v[2] /= length;
+  return true;
+}
+}
+
+struct vtkHighlightClusterFilter::Internals
+{
+  // What the cached mesh data below was built from.
+  vtkPolyData* MeshSource = nullptr;
+  vtkMTimeType MeshTime = 0;
+  toon::MeshGraph Graph;
+  std::vector<double> Points;
+  std::vector<double> Normals;
+  vtkSmartPointer<vtkFloatArray> ComputedNormals; ///< set when the input had no normals
+  toon::HighlightClusterSearch Search;
+
+  // Output point arrays, reused across executions of the same mesh so that a moving
+  // camera costs no allocation proportional to the mesh.
+  vtkSmartPointer<vtkFloatArray> Intensity;
+  vtkSmartPointer<vtkUnsignedCharArray> Label;
+  vtkSmartPointer<vtkIntArray> ClusterId;
+  bool ArraysHoldLastRun = false;
+
+  bool UpdateMesh(vtkPolyData* input, std::string* error)
+  {
+    const vtkMTimeType time = input->GetMTime();
+    if (input == this->MeshSource && time == this->MeshTime)
+    {
+      return true;
+    }
+    this->MeshSource = nullptr;
+    this->ArraysHoldLastRun = false;
+    this->Search.ResetCoherence();
+    CopyToDouble(input->GetPoints()->GetData(), this->Points);
+    std::vector<std::int64_t> offsets;
+    std::vector<std::int64_t> connectivity;
+    CollectPolygons(input, offsets, connectivity);
+    const toon::PolygonList polygons{ offsets.data(), connectivity.data(),
+      static_cast<std::int64_t>(offsets.size()) - 1 };
+    if (!this->Graph.Build(this->Points.data(), input->GetNumberOfPoints(), polygons, error))
+    {
+      return false;
+    }
+    vtkDataArray* normals = input->GetPointData()->GetNormals();
+    if (normals && normals->GetNumberOfComponents() == 3 &&
+      normals->GetNumberOfTuples() == input->GetNumberOfPoints())
+    {
+      CopyToDouble(normals, this->Normals);
+      this->ComputedNormals = nullptr;
+    }
+    else
+    {
+      this->Normals.assign(this->Points.size(), 0.0);
+      this->Graph.ComputeWeldedNormals(this->Points.data(), polygons, this->Normals.data());
+      this->ComputedNormals = vtkSmartPointer<vtkFloatArray>::New();
+      this->ComputedNormals->SetName("Normals");
+      this->ComputedNormals->SetNumberOfComponents(3);
+      this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
+      std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
+    }
+    this->MeshSource = input;
+    this->MeshTime = time;
+    return true;
+  }
+
+  toon::PointFields PrepareArrays(vtkIdType numberOfPoints)
+  {
+    if (!this->Intensity || this->Intensity->GetNumberOfTuples() != numberOfPoints)
+    {
+      this->Intensity = vtkSmartPointer<vtkFloatArray>::New();
+      this->Intensity->SetName("ToonIntensity");
+      this->Intensity->SetNumberOfTuples(numberOfPoints);
+      this->Label = vtkSmartPointer<vtkUnsignedCharArray>::New();
+      this->Label->SetName("ToonLabel");
+      this->Label->SetNumberOfTuples(numberOfPoints);
+      this->ClusterId = vtkSmartPointer<vtkIntArray>::New();
+      this->ClusterId->SetName("HighlightClusterId");
+      this->ClusterId->SetNumberOfTuples(numberOfPoints);
+      this->ArraysHoldLastRun = false;
+    }
+    this->Intensity->Modified();
+    this->Label->Modified();
+    this->ClusterId->Modified();
+    return toon::PointFields{ this->Intensity->GetPointer(0), this->Label->GetPointer(0),
+      this->ClusterId->GetPointer(0) };
+  }
+};
+
+vtkHighlightClusterFilter::vtkHighlightClusterFilter()
+  : Internal(new Internals)
+{
+}
+
+vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
+{
+  this->SetCamera(nullptr);
+  this->SetLight(nullptr);
+  this->SetProp3D(nullptr);
+}
+
+void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
+{
+  if (!property)
+  {
+    vtkErrorMacro("SetMaterialFromProperty: property is null");
+    return;
+  }
+  this->SetAmbient(property->GetAmbient());
+  this->SetDiffuse(property->GetDiffuse());
+  this->SetSpecular(property->GetSpecular());
+  this->SetSpecularPower(property->GetSpecularPower());
+}
+
+void vtkHighlightClusterFilter::ResetCoherence()
+{
+  this->Internal->Search.ResetCoherence();
+}
+
+vtkMTimeType vtkHighlightClusterFilter::GetMTime()
+{
+  vtkMTimeType time = this->Superclass::GetMTime();
+  for (vtkObject* dependency : { static_cast<vtkObject*>(this->Camera),
+         static_cast<vtkObject*>(this->Light), static_cast<vtkObject*>(this->Prop3D) })
+  {
+    if (dependency)
+    {
+      time = std::max(time, dependency->GetMTime());
+    }
+  }
+  return time;
+}
+
+bool vtkHighlightClusterFilter::CheckParameters()
+{
+  const std::pair<const char*, double> coefficients[] = { { "Ambient", this->Ambient },
+    { "Diffuse", this->Diffuse }, { "Specular", this->Specular },
+    { "SpecularPower", this->SpecularPower }, { "AmbientIntensity", this->AmbientIntensity },
+    { "LightIntensity", this->LightIntensity } };
+  for (const auto& coefficient : coefficients)
+  {
+    if (!(coefficient.second >= 0.0) || !std::isfinite(coefficient.second))
+    {
+      vtkErrorMacro(<< coefficient.first << " must be a finite value >= 0, got "
+                    << coefficient.second);
+      return false;
+    }
+  }
+  if (!std::isfinite(this->BrightThreshold) || !std::isfinite(this->SpecularThreshold) ||
+    !(this->BrightThreshold < this->SpecularThreshold))
+  {
+    vtkErrorMacro("BrightThreshold (" << this->BrightThreshold
+                                      << ") must be below SpecularThreshold ("
+                                      << this->SpecularThreshold << ")");
+    return false;
+  }
+  if (this->SearchMode == Randomized && !(this->SampleFraction > 0.0 && this->SampleFraction <= 1.0))
+  {
+    vtkErrorMacro("SampleFraction must be in (0, 1], got " << this->SampleFraction);
+    return false;
+  }
+  if (!this->Camera)
+  {
+    vtkErrorMacro("no camera: call SetCamera() before updating");
+    return false;
+  }
+  return true;
+}
+
+int vtkHighlightClusterFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  this->NumberOfClusters = 0;
+  this->NumberOfShadedPoints = 0;
+  if (!input || !this->CheckParameters())
+  {
+    return input ? 0 : 1;
+  }
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (numberOfPoints == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+
+  // The view in world coordinates.
+  toon::ViewSetup view;
+  double cameraPosition[3];
+  double cameraFocus[3];
+  this->Camera->GetPosition(cameraPosition);
+  this->Camera->GetFocalPoint(cameraFocus);
+  double toCamera[3];
+  vtkMath::Subtract(cameraPosition, cameraFocus, toCamera);
+  if (!Normalize3(toCamera))
+  {
+    vtkErrorMacro("camera position and focal point coincide");
+    return 0;
+  }
+  view.ViewParallel = this->Camera->GetParallelProjection() != 0;
+  std::copy(view.ViewParallel ? toCamera : cameraPosition,
+    (view.ViewParallel ? toCamera : cameraPosition) + 3, view.EyeVector);
+
+  double lightScale = 1.0;
+  if (!this->Light || this->Light->LightTypeIsHeadlight())
+  {
+    view.LightPositional = false;
+    std::copy(toCamera, toCamera + 3, view.LightVector);
+  }
+  else
+  {
+    double position[3];
+    double focus[3];
+    if (this->Light->LightTypeIsCameraLight())
+    {
+      // Camera lights are given in the camera's frame.
+      vtkMatrix4x4* toWorld = this->Camera->GetCameraLightTransformMatrix();
+      double p[4] = { 0, 0, 0, 1 };
+      double f[4] = { 0, 0, 0, 1 };
+      this->Light->GetPosition(p);
+      this->Light->GetFocalPoint(f);
+      toWorld->MultiplyPoint(p, p);
+      toWorld->MultiplyPoint(f, f);
+      for (int k = 0; k < 3; ++k)
+      {
+        position[k] = p[k] / p[3];
+        focus[k] = f[k] / f[3];
+      }
+    }
+    else
+    {
+      this->Light->GetTransformedPosition(position);
+      this->Light->GetTransformedFocalPoint(focus);
+    }
+    view.LightPositional = this->Light->GetPositional() != 0;
+    if (view.LightPositional)
+    {
+      std::copy(position, position + 3, view.LightVector);
+    }
+    else
+    {
+      vtkMath::Subtract(position, focus, view.LightVector);
+      if (!Normalize3(view.LightVector))
+      {
+        vtkErrorMacro("directional light: position and focal point coincide");
+        return 0;
+      }
+    }
+    lightScale = this->Light->GetSwitch() ? this->Light->GetIntensity() : 0.0;
+  }
+  toon::Material material;
+  material.Ambient = this->Ambient;
+  material.Diffuse = this->Diffuse;
+  material.Specular = this->Specular;
+  material.SpecularPower = this->SpecularPower;
+  material.AmbientIntensity = this->AmbientIntensity;
+  material.LightIntensity = this->LightIntensity * lightScale;
+
+  // The actor's matrix, and the inverse transpose of its 3x3 part for normals.
+  double model[16];
+  double normalModel[9];
+  bool transformed = false;
+  if (this->Prop3D && !this->Prop3D->GetMatrix()->IsIdentity())
+  {
+    vtkMatrix4x4::DeepCopy(model, this->Prop3D->GetMatrix());
+    double linear[3][3];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        linear[r][c] = model[4 * r + c];
+      }
+    }
+    const double determinant = vtkMath::Determinant3x3(linear);
+    if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant))
+    {
+      vtkErrorMacro("the Prop3D's matrix is singular");
+      return 0;
+    }
+    double inverse[3][3];
+    vtkMath::Invert3x3(linear, inverse);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        normalModel[3 * r + c] = inverse[c][r];
+      }
+    }
+    transformed = true;
+  }
+
+  std::string error;
+  if (!this->Internal->UpdateMesh(input, &error))
+  {
+    vtkErrorMacro(<< error);
+    return 0;
+  }
+  Internals& cache = *this->Internal;
+  const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), material, view,
+    transformed ? model : nullptr, transformed ? normalModel : nullptr);
+  const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
+  std::vector<toon::HighlightCluster> clusters;
+  if (this->SearchMode == Exhaustive)
+  {
+    vtkSMPTools::For(0, numberOfPoints,
+      ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, fields });
+    cache.Search.GroupExhaustive(cache.Graph, shading, fields, clusters);
+  }
+  else
+  {
+    toon::ClusterSearchParameters parameters;
+    parameters.Mode = toon::SearchMode::Randomized;
+    parameters.BrightThreshold = this->BrightThreshold;
+    parameters.SpecularThreshold = this->SpecularThreshold;
+    parameters.SampleFraction = this->SampleFraction;
+    parameters.Seed = this->RandomSeed;
+    parameters.FrameCoherence = this->FrameCoherence;
+    cache.Search.SearchRandomized(
+      cache.Graph, shading, parameters, fields, cache.ArraysHoldLastRun, clusters);
+  }
+  cache.ArraysHoldLastRun = true;
+  this->NumberOfClusters = static_cast<vtkIdType>(clusters.size());
+  this->NumberOfShadedPoints = cache.Search.ShadedCount();
+
+  output->ShallowCopy(input);
+  vtkPointData* pointData = output->GetPointData();
+  pointData->AddArray(cache.Intensity);
+  pointData->AddArray(cache.Label);
+  pointData->AddArray(cache.ClusterId);
+  if (cache.ComputedNormals)
+  {
+    // The normals the labels were computed from, so a renderer shades the same surface.
+    pointData->SetNormals(cache.ComputedNormals);
+  }
+
+  const auto k = static_cast<vtkIdType>(clusters.size());
+  vtkNew<vtkIntArray> vertexCount;
+  vertexCount->SetName("HighlightVertexCount");
+  vertexCount->SetNumberOfTuples(k);
+  vtkNew<vtkDoubleArray> center;
+  center->SetName("HighlightCenter");
+  center->SetNumberOfComponents(3);
+  center->SetNumberOfTuples(k);
+  vtkNew<vtkDoubleArray> meanNormal;
+  meanNormal->SetName("HighlightMeanNormal");
+  meanNormal->SetNumberOfComponents(3);
+  meanNormal->SetNumberOfTuples(k);
+  vtkNew<vtkDoubleArray> peakIntensity;
+  peakIntensity->SetName("HighlightPeakIntensity");
+  peakIntensity->SetNumberOfTuples(k);
+  vtkNew<vtkIdTypeArray> peakPoint;
+  peakPoint->SetName("HighlightPeakPointId");
+  peakPoint->SetNumberOfTuples(k);
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    const toon::HighlightCluster& cluster = clusters[c];
+    vertexCount->SetValue(c, cluster.VertexCount);
+    center->SetTypedTuple(c, cluster.Center);
+    meanNormal->SetTypedTuple(c, cluster.MeanNormal);
+    peakIntensity->SetValue(c, cluster.PeakIntensity);
+    peakPoint->SetValue(c, cluster.PeakVertex);
+  }
+  vtkFieldData* fieldData = output->GetFieldData();
+  fieldData->AddArray(vertexCount);
+  fieldData->AddArray(center);
+  fieldData->AddArray(meanNormal);
+  fieldData->AddArray(peakIntensity);
+  fieldData->AddArray(peakPoint);
+  return 1;
+}
+
+void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "Light: " << this->Light << "\n";
+  os << indent << "Prop3D: " << this->Prop3D << "\n";
+  os << indent << "Ambient: " << this->Ambient << "\n";
+  os << indent << "Diffuse: " << this->Diffuse << "\n";
+  os << indent << "Specular: " << this->Specular << "\n";
+  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
+  os << indent << "AmbientIntensity: " << this->AmbientIntensity << "\n";
+  os << indent << "LightIntensity: " << this->LightIntensity << "\n";
+  os << indent << "BrightThreshold: " << this->BrightThreshold << "\n";
+  os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
+  os << indent << "SearchMode: " << (this->SearchMode == Exhaustive ? "Exhaustive" : "Randomized")
+     << "\n";
+  os << indent << "SampleFraction: " << this->SampleFraction << "\n";
+  os << indent << "RandomSeed: " << this->RandomSeed << "\n";
+  os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";
+  os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
+  os << indent << "NumberOfShadedPoints: " << this->NumberOfShadedPoints << "\n";
+}

@@ -1,0 +1,199 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHighlightClusterFilter
+ * @brief   Labels each vertex dark / bright / specular and groups the specular ones into
+ *          highlight clusters.
+ *
+ * Evaluates Eq. (1) of Hwang, Choi and Lee (Blinn-Phong) per vertex for a camera, a light
+ * and a material, labels every vertex with two thresholds and groups the specular vertices
+ * into clusters connected along the edges of the welded mesh (points with identical
+ * coordinates count as one vertex, so STL soups and split-normal meshes stay whole).
+ *
+ * Inputs besides the mesh:
+ * - the camera (SetCamera, required): its position, or for a parallel projection its view
+ *   direction, gives V;
+ * - the light (SetLight, optional): a positional or directional vtkLight; scene lights are
+ *   used in world coordinates, camera lights through the camera's light transform. Without
+ *   one, a headlight at the camera. Cones and attenuation are ignored;
+ * - the actor (SetProp3D, optional): its matrix takes the mesh into world coordinates;
+ * - the material: setters, or SetMaterialFromProperty to copy a vtkProperty's
+ *   ambient, diffuse, specular and specular power.
+ * The light intensity Il is LightIntensity times the vtkLight's intensity (0 when the light
+ * is switched off). The filter's modification time includes the camera, light and prop, so
+ * it re-executes only when the view, the light, the actor, the input or a parameter changed.
+ *
+ * Normals: the input's point normals when present (normalized here; zero or non-finite
+ * ones make the vertex dark), otherwise area-weighted normals computed on the welded mesh
+ * (the input's polygon orientation is trusted).
+ *
+ * Output: the input shallow-copied plus point data
+ * - `ToonIntensity` (float), `ToonLabel` (uint8: 0 dark, 1 bright, 2 specular),
+ *   `HighlightClusterId` (int, -1 outside every cluster);
+ * and field data with one tuple per cluster (index = cluster id):
+ * - `HighlightVertexCount` (int), `HighlightCenter` (P_m), `HighlightMeanNormal` (N_m,
+ *   unit), `HighlightPeakIntensity` (double), `HighlightPeakPointId` (vtkIdType).
+ * Positions and normals in the field data are in the input's coordinates. Cluster ids are
+ * 0..K-1 in increasing order of each cluster's smallest point id. A cluster whose normals
+ * cancel takes the normal of its peak vertex as N_m.
+ *
+ * Search modes:
+ * - Exhaustive: every vertex is shaded (in parallel); all three point arrays are complete.
+ * - Randomized (the paper): a stratified random sample of SampleFraction of the vertices
+ *   (a pure function of RandomSeed) seeds region growth; with FrameCoherence the previous
+ *   execution's specular vertices are tried first. Only the vertices it shaded carry their
+ *   intensity and label; all others read intensity 0, dark, cluster -1. With coherence off,
+ *   the result is a function of the input, the parameters and the seed; with it on, also of
+ *   the previous execution (ResetCoherence forgets it).
+ *
+ * Points with non-finite coordinates or normals are dark and in no cluster. Polygons,
+ * quads and triangle strips are used; lines and vertex cells are ignored.
+ */
+#ifndef vtkHighlightClusterFilter_h
+#define vtkHighlightClusterFilter_h
+
+#include "ToonHighlightsFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkSmartPointer.h" // for members
+
+#include <memory> // for std::unique_ptr
+
+class vtkCamera;
+class vtkFloatArray;
+class vtkIntArray;
+class vtkLight;
+class vtkProp3D;
+class vtkProperty;
+class vtkUnsignedCharArray;
+
+class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightClusterFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHighlightClusterFilter* New();
+  vtkTypeMacro(vtkHighlightClusterFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum SearchModes
+  {
+    Exhaustive = 0,
+    Randomized = 1
+  };
+
+  ///@{
+  /// The camera that sees the mesh (required).
+  virtual void SetCamera(vtkCamera*);
+  vtkGetObjectMacro(Camera, vtkCamera);
+  ///@}
+
+  ///@{
+  /// The light; nullptr (the default) means a headlight at the camera.
+  virtual void SetLight(vtkLight*);
+  vtkGetObjectMacro(Light, vtkLight);
+  ///@}
+
+  ///@{
+  /// The actor whose matrix places the mesh in the world; nullptr means identity.
+  virtual void SetProp3D(vtkProp3D*);
+  vtkGetObjectMacro(Prop3D, vtkProp3D);
+  ///@}
+
+  ///@{
+  /// Eq. (1) coefficients ka, kd, ks, n and intensities Ia, Il (all >= 0).
+  vtkSetMacro(Ambient, double);
+  vtkGetMacro(Ambient, double);
+  vtkSetMacro(Diffuse, double);
+  vtkGetMacro(Diffuse, double);
+  vtkSetMacro(Specular, double);
+  vtkGetMacro(Specular, double);
+  vtkSetMacro(SpecularPower, double);
+  vtkGetMacro(SpecularPower, double);
+  vtkSetMacro(AmbientIntensity, double);
+  vtkGetMacro(AmbientIntensity, double);
+  vtkSetMacro(LightIntensity, double);
+  vtkGetMacro(LightIntensity, double);
+  ///@}
+
+  /// Copies ambient, diffuse, specular and specular power from a vtkProperty.
+  void SetMaterialFromProperty(vtkProperty* property);
+
+  ///@{
+  /// Intensity at or above BrightThreshold is bright, at or above SpecularThreshold
+  /// specular. BrightThreshold must be below SpecularThreshold.
+  vtkSetMacro(BrightThreshold, double);
+  vtkGetMacro(BrightThreshold, double);
+  vtkSetMacro(SpecularThreshold, double);
+  vtkGetMacro(SpecularThreshold, double);
+  ///@}
+
+  ///@{
+  /// Exhaustive (default) or Randomized.
+  vtkSetClampMacro(SearchMode, int, Exhaustive, Randomized);
+  vtkGetMacro(SearchMode, int);
+  void SetSearchModeToExhaustive() { this->SetSearchMode(Exhaustive); }
+  void SetSearchModeToRandomized() { this->SetSearchMode(Randomized); }
+  ///@}
+
+  ///@{
+  /// Randomized: the share of vertices sampled, in (0, 1] (default 0.05).
+  vtkSetMacro(SampleFraction, double);
+  vtkGetMacro(SampleFraction, double);
+  ///@}
+
+  ///@{
+  /// Randomized: the seed of the sample set (default 0).
+  vtkSetMacro(RandomSeed, vtkTypeUInt64);
+  vtkGetMacro(RandomSeed, vtkTypeUInt64);
+  ///@}
+
+  ///@{
+  /// Randomized: start from the previous execution's specular vertices (default on).
+  vtkSetMacro(FrameCoherence, bool);
+  vtkGetMacro(FrameCoherence, bool);
+  vtkBooleanMacro(FrameCoherence, bool);
+  ///@}
+
+  /// Forgets the previous execution, so the next Randomized one starts cold.
+  void ResetCoherence();
+
+  /// Clusters found by the last execution.
+  vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
+
+  /// Vertices shaded by the last execution (all of them in Exhaustive mode).
+  vtkIdType GetNumberOfShadedPoints() const { return this->NumberOfShadedPoints; }
+
+  /// Includes the camera, light and prop.
+  vtkMTimeType GetMTime() override;
+
+protected:
+  vtkHighlightClusterFilter();
+  ~vtkHighlightClusterFilter() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkCamera* Camera = nullptr;
+  vtkLight* Light = nullptr;
+  vtkProp3D* Prop3D = nullptr;
+  double Ambient = 0.1;
+  double Diffuse = 0.7;
+  double Specular = 0.5;
+  double SpecularPower = 40.0;
+  double AmbientIntensity = 1.0;
+  double LightIntensity = 1.0;
+  double BrightThreshold = 0.5;
+  double SpecularThreshold = 1.0;
+  int SearchMode = Exhaustive;
+  double SampleFraction = 0.05;
+  vtkTypeUInt64 RandomSeed = 0;
+  bool FrameCoherence = true;
+  vtkIdType NumberOfClusters = 0;
+  vtkIdType NumberOfShadedPoints = 0;
+
+private:
+  vtkHighlightClusterFilter(const vtkHighlightClusterFilter&) = delete;
+  void operator=(const vtkHighlightClusterFilter&) = delete;
+
+  bool CheckParameters();
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

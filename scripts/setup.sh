@@ -1,0 +1,49 @@
+#!/usr/bin/env bash
+# Installs the Debian packages ToonHighlights needs (only the missing ones), then
+# configures and builds incrementally into build/. Sourced by scripts/demo and scripts/test.
+set -euo pipefail
+
+TH_ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+TH_BUILD="${TH_BUILD:-$TH_ROOT/build}"
+
+# ParaView 5.11 (and its VTK 9.2) is the one VTK we build against; the -dev packages after
+# the first line are what ParaView's CMake config requires without depending on them.
+TH_PACKAGES=(
+  paraview-dev python3-paraview libcgal-dev libglm-dev libeigen3-dev libcgal-demo
+  xvfb xauth cmake g++ libgtest-dev libbenchmark-dev
+  qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev
+  libxml2-dev libopenmpi-dev libhdf5-dev libnetcdf-dev libutfcpp-dev libtheora-dev
+  libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
+  libgl2ps-dev libpng-dev libgdal-dev libglew-dev liblzma-dev liblz4-dev
+  libdouble-conversion-dev libjpeg-dev libtiff-dev libfreetype-dev
+)
+
+th_install_packages() {
+  local missing=()
+  local pkg
+  for pkg in "${TH_PACKAGES[@]}"; do
+    if ! dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q "install ok installed"; then
+      missing+=("$pkg")
+    fi
+  done
+  if [ "${#missing[@]}" -eq 0 ]; then
+    return 0
+  fi
+  echo "toonhighlights: installing missing packages: ${missing[*]}"
+  local sudo=""
+  if [ "$(id -u)" -ne 0 ]; then
+    sudo="sudo"
+  fi
+  $sudo apt-get update -q
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+}
+
+th_build() {
+  cmake -S "$TH_ROOT" -B "$TH_BUILD" -DCMAKE_BUILD_TYPE="${TH_BUILD_TYPE:-Release}" "$@"
+  cmake --build "$TH_BUILD" --parallel "$(nproc)"
+}
+
+if [ "${BASH_SOURCE[0]}" = "$0" ]; then
+  th_install_packages
+  th_build "$@"
+fi
