@@ -1,1 +1,46 @@
+include(GoogleTest)
 
+# Filters/Core alone: no VTK.
+add_executable(TestCore
+  Core/TestReflectionModel.cxx
+  Core/TestClusterSearch.cxx
+  Core/TestOffFormat.cxx)
+target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
+gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
+
+# The VTK filters, against VTK's own filters as oracles and on the real meshes.
+add_executable(TestFilters
+  Filters/TestClusterFilter.cxx
+  Filters/TestClusterOracle.cxx
+  Filters/TestRandomizedSearch.cxx
+  Filters/FilterTestUtilities.cxx)
+target_link_libraries(TestFilters PRIVATE
+  ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main
+  VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::RenderingCore VTK::IOGeometry
+  VTK::CommonTransforms)
+target_compile_definitions(TestFilters PRIVATE
+  "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
+add_dependencies(TestFilters ToonHighlightsMeshes)
+vtk_module_autoinit(TARGETS TestFilters MODULES VTK::RenderingCore)
+gtest_discover_tests(TestFilters DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+
+# The command-line tool.
+add_test(NAME CLI COMMAND "${CMAKE_COMMAND}"
+  -DTOOL=$<TARGET_FILE:toon-clusters>
+  -DMESH_DIR=${TOONHIGHLIGHTS_MESH_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestToonClusters.cmake")
+
+# Python: /usr/bin/python3 (ParaView's vtkmodules) and pvpython.
+set(python_env
+  "PYTHONPATH=${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}"
+  "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
+  "TOONHIGHLIGHTS_MESH_DIR=${TOONHIGHLIGHTS_MESH_DIR}")
+add_test(NAME Python.ClusterPipeline
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
+find_program(TOONHIGHLIGHTS_PVPYTHON pvpython REQUIRED)
+add_test(NAME Python.ClusterPipeline.pvpython
+  COMMAND "${TOONHIGHLIGHTS_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
+set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
+  PROPERTIES ENVIRONMENT "${python_env}")

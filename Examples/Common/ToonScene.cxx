@@ -13,7 +13,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkTriangleFilter.h"
+#include "vtkReverseSense.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <cmath>
@@ -26,8 +26,12 @@ vtkSmartPointer<vtkPolyData> MakeSphere(int levels)
 {
   vtkNew<vtkPlatonicSolidSource> icosahedron;
   icosahedron->SetSolidTypeToIcosahedron();
+  // VTK's icosahedron winds its faces inward; turn them outward to match the normals.
+  vtkNew<vtkReverseSense> outward;
+  outward->SetInputConnection(icosahedron->GetOutputPort());
+  outward->ReverseCellsOn();
   vtkNew<vtkLoopSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(icosahedron->GetOutputPort());
+  subdivide->SetInputConnection(outward->GetOutputPort());
   subdivide->SetNumberOfSubdivisions(levels);
   subdivide->Update();
   auto sphere = vtkSmartPointer<vtkPolyData>::New();

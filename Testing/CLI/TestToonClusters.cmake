@@ -1,0 +1,58 @@
+# toon-clusters from the outside: exit codes, one-line messages, nothing half-written.
+# Run with -DTOOL=... -DMESH_DIR=... -DWORK_DIR=...
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(expect_run name expected_rc expected_text)
+  execute_process(COMMAND "${TOOL}" ${ARGN}
+    WORKING_DIRECTORY "${WORK_DIR}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc STREQUAL "${expected_rc}")
+    message(FATAL_ERROR "${name}: exit code ${rc}, expected ${expected_rc}\n${out}\n${err}")
+  endif ()
+  string(FIND "${out}${err}" "${expected_text}" found)
+  if (found EQUAL -1)
+    message(FATAL_ERROR "${name}: output lacks '${expected_text}'\n${out}\n${err}")
+  endif ()
+  if (NOT expected_rc EQUAL 0)
+    string(STRIP "${err}" stripped)
+    string(FIND "${stripped}" "\n" newline)
+    if (NOT newline EQUAL -1 OR NOT out STREQUAL "")
+      message(FATAL_ERROR "${name}: the error is not one line on stderr:\n${out}\n${err}")
+    endif ()
+  endif ()
+  message(STATUS "${name}: ok")
+endfunction()
+
+# The built-in default.
+expect_run(default 0 "sphere: 2562 points, 2562 shaded, 1 clusters")
+if (NOT EXISTS "${WORK_DIR}/toon-clusters.vtp")
+  message(FATAL_ERROR "default: toon-clusters.vtp was not written")
+endif ()
+expect_run(help 0 "--sample-fraction F" --help)
+expect_run(real-mesh 0 "clusters" "${MESH_DIR}/elephant.off" --out elephant.vtp)
+expect_run(randomized 0 "shaded" "${MESH_DIR}/cow.off" --search randomized
+  --sample-fraction 0.1 --out cow.vtp)
+file(READ "${WORK_DIR}/elephant.vtp" vtp LIMIT 200)
+string(FIND "${vtp}" "VTKFile" is_vtp)
+if (is_vtp EQUAL -1)
+  message(FATAL_ERROR "elephant.vtp is not a VTK XML file")
+endif ()
+
+# Errors: one line naming the problem, exit code 2.
+expect_run(missing 2 "no-such-mesh.off: cannot open" "${WORK_DIR}/no-such-mesh.off")
+file(WRITE "${WORK_DIR}/noface.off" "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+expect_run(no-faces 2 "the mesh has no faces" "${WORK_DIR}/noface.off")
+file(WRITE "${WORK_DIR}/broken.off" "OFF\n3 1 0\n0 0 0\n1 0 0\n")
+expect_run(broken 2 "broken.off: the header promises" "${WORK_DIR}/broken.off")
+file(WRITE "${WORK_DIR}/mesh.xyz" "0 0 0\n")
+expect_run(unknown-format 2 "unknown mesh format '.xyz'" "${WORK_DIR}/mesh.xyz")
+expect_run(unknown-option 2 "unknown option or extra argument '--frobnicate'" --frobnicate)
+expect_run(bad-thresholds 2 "--thresholds must be" --thresholds 1.0,0.5)
+expect_run(bad-fraction 2 "--sample-fraction must be" --sample-fraction 0)
+expect_run(bad-search 2 "--search must be" --search fast)
+expect_run(unwritable 2 "cannot write" --out "${WORK_DIR}/no/such/dir/out.vtp")
+file(GLOB leftovers "${WORK_DIR}/no/such/dir/*" "${WORK_DIR}/*.part")
+if (leftovers)
+  message(FATAL_ERROR "half-written files left: ${leftovers}")
+endif ()

@@ -1,0 +1,384 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Cluster search on small constructed meshes whose clusters are known by construction.
+#include "HighlightClusterSearch.h"
+#include "MeshGraph.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <vector>
+
+namespace
+{
+constexpr std::uint8_t Specular = static_cast<std::uint8_t>(toon::ToonLabel::Specular);
+
+/// An n x n grid of points on z = 0, as quads or as triangles (diagonal i,j -> i+1,j+1).
+struct Grid
+{
+  int N;
+  std::vector<double> Points;
+  std::vector<double> Normals;
+  std::vector<std::int64_t> Offsets{ 0 };
+  std::vector<std::int64_t> Connectivity;
+
+  Grid(int n, bool triangles)
+    : N(n)
+  {
+    for (int j = 0; j < n; ++j)
+    {
+      for (int i = 0; i < n; ++i)
+      {
+        Points.insert(Points.end(), { double(i), double(j), 0.0 });
+        Normals.insert(Normals.end(), { 0.0, 0.0, 1.0 });
+      }
+    }
+    for (int j = 0; j + 1 < n; ++j)
+    {
+      for (int i = 0; i + 1 < n; ++i)
+      {
+        const std::int64_t a = Id(i, j), b = Id(i + 1, j), c = Id(i + 1, j + 1), d = Id(i, j + 1);
+        if (triangles)
+        {
+          AddCell({ a, b, c });
+          AddCell({ a, c, d });
+        }
+        else
+        {
+          AddCell({ a, b, c, d });
+        }
+      }
+    }
+  }
+
+  std::int64_t Id(int i, int j) const { return std::int64_t(j) * N + i; }
+
+  void AddCell(std::initializer_list<std::int64_t> ids)
+  {
+    Connectivity.insert(Connectivity.end(), ids);
+    Offsets.push_back(static_cast<std::int64_t>(Connectivity.size()));
+  }
+
+  toon::PolygonList Polygons() const
+  {
+    return { Offsets.data(), Connectivity.data(), static_cast<std::int64_t>(Offsets.size()) - 1 };
+  }
+};
+
+/// Fields with the given specular points (everything else dark), ready for GroupExhaustive.
+struct Fields
+{
+  std::vector<float> Intensity;
+  std::vector<std::uint8_t> Label;
+  std::vector<std::int32_t> ClusterId;
+
+  Fields(std::size_t n, const std::vector<std::int64_t>& specular)
+    : Intensity(n, 0.0F)
+    , Label(n, 0)
+    , ClusterId(n, -1)
+  {
+    for (std::int64_t p : specular)
+    {
+      Label[p] = Specular;
+      Intensity[p] = 1.0F + 0.001F * static_cast<float>(p);
+    }
+  }
+
+  toon::PointFields View() { return { Intensity.data(), Label.data(), ClusterId.data() }; }
+};
+
+std::set<std::set<std::int64_t>> Partition(const std::vector<std::int32_t>& clusterIds)
+{
+  std::vector<std::set<std::int64_t>> clusters;
+  for (std::size_t p = 0; p < clusterIds.size(); ++p)
+  {
+    if (clusterIds[p] >= 0)
+    {
+      clusters.resize(std::max<std::size_t>(clusters.size(), clusterIds[p] + 1));
+      clusters[clusterIds[p]].insert(static_cast<std::int64_t>(p));
+    }
+  }
+  return { clusters.begin(), clusters.end() };
+}
+
+struct Grouping
+{
+  std::vector<toon::HighlightCluster> Clusters;
+  std::vector<std::int32_t> Ids;
+};
+
+Grouping GroupGrid(const Grid& grid, const std::vector<std::int64_t>& specular)
+{
+  toon::MeshGraph graph;
+  std::string error;
+  EXPECT_TRUE(graph.Build(grid.Points.data(), grid.N * grid.N, grid.Polygons(), &error)) << error;
+  Fields fields(grid.Points.size() / 3, specular);
+  const toon::VertexShading shading(
+    grid.Points.data(), grid.Normals.data(), toon::Material(), toon::ViewSetup());
+  toon::HighlightClusterSearch search;
+  Grouping run;
+  search.GroupExhaustive(graph, shading, fields.View(), run.Clusters);
+  run.Ids = fields.ClusterId;
+  return run;
+}
+}
+
+TEST(ClusterSearch, TwoSeparateCaps)
+{
+  const Grid grid(10, true);
+  // Cap A: 2x2 block at (6..7, 6..7); cap B: 3x1 row at (1..3, 1). Listed out of order.
+  const std::vector<std::int64_t> specular = { grid.Id(6, 6), grid.Id(7, 6), grid.Id(6, 7),
+    grid.Id(7, 7), grid.Id(1, 1), grid.Id(2, 1), grid.Id(3, 1) };
+  const Grouping run = GroupGrid(grid, specular);
+  ASSERT_EQ(run.Clusters.size(), 2U);
+  // Ordered by smallest point id: the row (id 11) comes first.
+  EXPECT_EQ(run.Clusters[0].VertexCount, 3);
+  EXPECT_EQ(run.Clusters[1].VertexCount, 4);
+  EXPECT_EQ(run.Ids[grid.Id(2, 1)], 0);
+  EXPECT_EQ(run.Ids[grid.Id(7, 7)], 1);
+  // P_m by hand: row (2, 1, 0); block (6.5, 6.5, 0). Peak: the highest intensity.
+  EXPECT_DOUBLE_EQ(run.Clusters[0].Center[0], 2.0);
+  EXPECT_DOUBLE_EQ(run.Clusters[0].Center[1], 1.0);
+  EXPECT_DOUBLE_EQ(run.Clusters[1].Center[0], 6.5);
+  EXPECT_DOUBLE_EQ(run.Clusters[1].Center[1], 6.5);
+  EXPECT_DOUBLE_EQ(run.Clusters[1].MeanNormal[2], 1.0);
+  EXPECT_EQ(run.Clusters[1].PeakVertex, grid.Id(7, 7));
+  EXPECT_EQ(run.Ids[grid.Id(0, 0)], -1);
+}
+
+TEST(ClusterSearch, RingIsOneCluster)
+{
+  const Grid grid(9, false);
+  std::vector<std::int64_t> ring;
+  for (int j = 2; j <= 6; ++j)
+  {
+    for (int i = 2; i <= 6; ++i)
+    {
+      if (i == 2 || i == 6 || j == 2 || j == 6)
+      {
+        ring.push_back(grid.Id(i, j));
+      }
+    }
+  }
+  const Grouping run = GroupGrid(grid, ring);
+  ASSERT_EQ(run.Clusters.size(), 1U);
+  EXPECT_EQ(run.Clusters[0].VertexCount, 16);
+  EXPECT_EQ(run.Ids[grid.Id(4, 4)], -1); // the hole stays outside
+  EXPECT_DOUBLE_EQ(run.Clusters[0].Center[0], 4.0);
+  EXPECT_DOUBLE_EQ(run.Clusters[0].Center[1], 4.0);
+}
+
+TEST(ClusterSearch, ClusterTouchingTheMeshBorder)
+{
+  const Grid grid(6, true);
+  const std::vector<std::int64_t> corner = { grid.Id(0, 0), grid.Id(1, 0), grid.Id(0, 1),
+    grid.Id(5, 5) };
+  const Grouping run = GroupGrid(grid, corner);
+  ASSERT_EQ(run.Clusters.size(), 2U);
+  EXPECT_EQ(run.Clusters[0].VertexCount, 3);
+  EXPECT_EQ(run.Clusters[1].VertexCount, 1);
+}
+
+TEST(ClusterSearch, ConnectedOnlyAlongEdges)
+{
+  // Diagonal points of a quad share no edge; in the triangulated grid they do.
+  const std::vector<std::int64_t> quadDiagonal = { 0, 10 + 1 };
+  EXPECT_EQ(GroupGrid(Grid(10, false), quadDiagonal).Clusters.size(), 2U);
+  EXPECT_EQ(GroupGrid(Grid(10, true), quadDiagonal).Clusters.size(), 1U);
+}
+
+TEST(ClusterSearch, TriangleSoupIsWelded)
+{
+  // Every triangle with its own three points: without welding each would be a cluster.
+  const Grid grid(8, true);
+  Grid soup(0, true);
+  soup.N = grid.N;
+  std::vector<std::int64_t> specularSoup;
+  auto isSpecular = [&](std::int64_t p) {
+    const double x = grid.Points[3 * p], y = grid.Points[3 * p + 1];
+    return (x - 3) * (x - 3) + (y - 3) * (y - 3) <= 4.0;
+  };
+  for (std::size_t c = 0; c + 1 < grid.Offsets.size(); ++c)
+  {
+    std::vector<std::int64_t> ids;
+    for (std::int64_t k = grid.Offsets[c]; k < grid.Offsets[c + 1]; ++k)
+    {
+      const std::int64_t p = grid.Connectivity[k];
+      const auto id = static_cast<std::int64_t>(soup.Points.size() / 3);
+      soup.Points.insert(soup.Points.end(), grid.Points.begin() + 3 * p, grid.Points.begin() + 3 * p + 3);
+      soup.Normals.insert(soup.Normals.end(), { 0.0, 0.0, 1.0 });
+      if (isSpecular(p))
+      {
+        specularSoup.push_back(id);
+      }
+      ids.push_back(id);
+    }
+    soup.Connectivity.insert(soup.Connectivity.end(), ids.begin(), ids.end());
+    soup.Offsets.push_back(static_cast<std::int64_t>(soup.Connectivity.size()));
+  }
+  toon::MeshGraph graph;
+  const auto n = static_cast<std::int64_t>(soup.Points.size() / 3);
+  ASSERT_TRUE(graph.Build(soup.Points.data(), n, soup.Polygons(), nullptr));
+  EXPECT_EQ(graph.NumberOfWeldedVertices(), 64);
+  Fields fields(static_cast<std::size_t>(n), specularSoup);
+  const toon::VertexShading shading(
+    soup.Points.data(), soup.Normals.data(), toon::Material(), toon::ViewSetup());
+  toon::HighlightClusterSearch search;
+  std::vector<toon::HighlightCluster> clusters;
+  search.GroupExhaustive(graph, shading, fields.View(), clusters);
+  ASSERT_EQ(clusters.size(), 1U);
+  EXPECT_EQ(clusters[0].VertexCount, static_cast<std::int32_t>(specularSoup.size()));
+}
+
+TEST(ClusterSearch, WeldedNormalsOfAPlaneAndOfATent)
+{
+  const Grid grid(4, true);
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(grid.Points.data(), 16, grid.Polygons(), nullptr));
+  std::vector<double> normals(48, -1.0);
+  graph.ComputeWeldedNormals(grid.Points.data(), grid.Polygons(), normals.data());
+  for (int p = 0; p < 16; ++p)
+  {
+    EXPECT_NEAR(normals[3 * p + 2], 1.0, 1e-15);
+  }
+  // Two triangles folded along x = 0 at 90 degrees, equal areas: the ridge normal is the
+  // normalized sum (-1,0,1)/sqrt2 + (1,0,1)/sqrt2 -> (0, 0, 1).
+  const std::vector<double> tent = { 0, 0, 0, 0, 1, 0, -1, 0, -1, 1, 0, -1 };
+  const std::vector<std::int64_t> offsets = { 0, 3, 6 };
+  const std::vector<std::int64_t> cells = { 0, 1, 2, 0, 3, 1 };
+  const toon::PolygonList polygons{ offsets.data(), cells.data(), 2 };
+  toon::MeshGraph tentGraph;
+  ASSERT_TRUE(tentGraph.Build(tent.data(), 4, polygons, nullptr));
+  std::vector<double> tentNormals(12);
+  tentGraph.ComputeWeldedNormals(tent.data(), polygons, tentNormals.data());
+  EXPECT_NEAR(tentNormals[0], 0.0, 1e-15);
+  EXPECT_NEAR(tentNormals[2], 1.0, 1e-15);
+  EXPECT_NEAR(tentNormals[6], -1.0 / std::sqrt(2.0), 1e-15);
+  EXPECT_NEAR(tentNormals[8], 1.0 / std::sqrt(2.0), 1e-15);
+}
+
+TEST(ClusterSearch, BadPolygonsAreSkippedAndNonFinitePointsAreDark)
+{
+  Grid grid(5, true);
+  grid.AddCell({ 0, 1, 99 }); // out of range
+  grid.AddCell({ 0, -1, 2 }); // negative
+  grid.AddCell({ 3, 4 });     // not a polygon
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  grid.Points[3 * grid.Id(2, 2)] = nan;
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(grid.Points.data(), 25, grid.Polygons(), nullptr));
+  EXPECT_EQ(graph.SkippedPolygons(), 3);
+  // Light and eye head on: every finite point is specular, the NaN one is dark.
+  toon::ViewSetup view;
+  view.ViewParallel = true;
+  const toon::VertexShading shading(grid.Points.data(), grid.Normals.data(), toon::Material(), view);
+  Fields fields(25, {});
+  toon::ShadeRange(shading, 0.5, 1.0, 0, 25, fields.View());
+  EXPECT_EQ(fields.Label[grid.Id(2, 2)], 0);
+  EXPECT_EQ(fields.Intensity[grid.Id(2, 2)], 0.0F);
+  EXPECT_EQ(fields.Label[grid.Id(1, 1)], Specular);
+  toon::HighlightClusterSearch search;
+  std::vector<toon::HighlightCluster> clusters;
+  search.GroupExhaustive(graph, shading, fields.View(), clusters);
+  ASSERT_EQ(clusters.size(), 1U);
+  EXPECT_EQ(clusters[0].VertexCount, 24);
+  EXPECT_TRUE(std::isfinite(clusters[0].Center[0]));
+}
+
+TEST(ClusterSearch, ZeroNormalIsDark)
+{
+  const Grid grid(3, true);
+  std::vector<double> normals = grid.Normals;
+  normals[3 * 4 + 2] = 0.0;
+  normals[3 * 5 + 2] = 7.0; // not unit: normalized
+  toon::ViewSetup view;
+  view.ViewParallel = true;
+  const toon::VertexShading shading(grid.Points.data(), normals.data(), toon::Material(), view);
+  double intensity = -1.0;
+  EXPECT_FALSE(shading.Shade(4, intensity));
+  EXPECT_EQ(intensity, 0.0);
+  EXPECT_TRUE(shading.Shade(5, intensity));
+  EXPECT_DOUBLE_EQ(intensity, 1.3);
+}
+
+TEST(ClusterSearch, SamplesAreStratifiedAndDeterministic)
+{
+  const auto a = toon::HighlightClusterSearch::SampleVertices(1000, 0.01, 7);
+  const auto b = toon::HighlightClusterSearch::SampleVertices(1000, 0.01, 7);
+  const auto c = toon::HighlightClusterSearch::SampleVertices(1000, 0.01, 8);
+  ASSERT_EQ(a.size(), 10U);
+  EXPECT_EQ(a, b);
+  EXPECT_NE(a, c);
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    EXPECT_GE(a[i], static_cast<toon::VertexId>(100 * i));
+    EXPECT_LT(a[i], static_cast<toon::VertexId>(100 * (i + 1)));
+  }
+  const auto all = toon::HighlightClusterSearch::SampleVertices(50, 1.0, 3);
+  ASSERT_EQ(all.size(), 50U);
+  for (int i = 0; i < 50; ++i)
+  {
+    EXPECT_EQ(all[i], i);
+  }
+  EXPECT_EQ(toon::HighlightClusterSearch::SampleVertices(50, 1e-9, 3).size(), 1U);
+}
+
+TEST(ClusterSearch, RandomizedGrowsFromOneSampleAndSkipsTheRest)
+{
+  // A 30x30 plane lit so that only a disc is specular (positional light close above it).
+  const Grid grid(30, true);
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(grid.Points.data(), 900, grid.Polygons(), nullptr));
+  toon::ViewSetup view;
+  view.LightPositional = true;
+  view.ViewParallel = true;
+  view.LightVector[0] = 10.0;
+  view.LightVector[1] = 10.0;
+  view.LightVector[2] = 3.0;
+  const toon::VertexShading shading(grid.Points.data(), grid.Normals.data(), toon::Material(), view);
+
+  Fields exhaustiveFields(900, {});
+  toon::ShadeRange(shading, 0.5, 1.0, 0, 900, exhaustiveFields.View());
+  toon::HighlightClusterSearch exhaustive;
+  std::vector<toon::HighlightCluster> truth;
+  exhaustive.GroupExhaustive(graph, shading, exhaustiveFields.View(), truth);
+  ASSERT_EQ(truth.size(), 1U);
+  ASSERT_GT(truth[0].VertexCount, 4);
+
+  // Fraction 1: the same partition, the same table, bit for bit.
+  toon::ClusterSearchParameters parameters;
+  parameters.Mode = toon::SearchMode::Randomized;
+  parameters.SampleFraction = 1.0;
+  Fields full(900, {});
+  toon::HighlightClusterSearch randomized;
+  std::vector<toon::HighlightCluster> found;
+  randomized.SearchRandomized(graph, shading, parameters, full.View(), false, found);
+  EXPECT_EQ(full.ClusterId, exhaustiveFields.ClusterId);
+  EXPECT_EQ(full.Intensity, exhaustiveFields.Intensity);
+  ASSERT_EQ(found.size(), 1U);
+  EXPECT_EQ(found[0].Center[0], truth[0].Center[0]);
+  EXPECT_EQ(found[0].MeanNormal[2], truth[0].MeanNormal[2]);
+
+  // Coherence alone (a tiny fraction whose one sample misses the disc) keeps the cluster,
+  // and shades only the cluster and its border, not the mesh.
+  parameters.SampleFraction = 1e-6;
+  parameters.Seed = 1;
+  const auto samples = toon::HighlightClusterSearch::SampleVertices(900, 1e-6, 1);
+  ASSERT_EQ(samples.size(), 1U);
+  ASSERT_EQ(exhaustiveFields.ClusterId[samples[0]], -1) << "pick a seed whose sample misses";
+  std::vector<toon::HighlightCluster> coherent;
+  randomized.SearchRandomized(graph, shading, parameters, full.View(), true, coherent);
+  ASSERT_EQ(coherent.size(), 1U);
+  EXPECT_EQ(full.ClusterId, exhaustiveFields.ClusterId);
+  EXPECT_LT(randomized.ShadedCount(), 200);
+  // Points it did not shade read as dark, intensity 0.
+  EXPECT_EQ(full.Intensity[grid.Id(29, 0)], 0.0F);
+
+  // Without coherence and a sample that misses, nothing is found.
+  parameters.FrameCoherence = false;
+  randomized.SearchRandomized(graph, shading, parameters, full.View(), true, coherent);
+  EXPECT_TRUE(coherent.empty());
+  EXPECT_EQ(std::count(full.ClusterId.begin(), full.ClusterId.end(), -1), 900);
+}

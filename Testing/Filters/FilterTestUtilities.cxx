@@ -1,0 +1,132 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FilterTestUtilities.h"
+
+#include "ToonScene.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkExtractEdges.h"
+#include "vtkIdTypeArray.h"
+#include "vtkLogger.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataConnectivityFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+
+namespace toontest
+{
+const std::vector<std::string>& RealMeshNames()
+{
+  static const std::vector<std::string> names = { "elephant", "cow", "bunny00", "fandisk",
+    "knot1", "mushroom" };
+  return names;
+}
+
+vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name)
+{
+  std::string error;
+  auto mesh = toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
+  EXPECT_TRUE(mesh) << error;
+  return mesh;
+}
+
+Partition ClusterPartition(vtkPolyData* output)
+{
+  vtkDataArray* ids = output->GetPointData()->GetArray("HighlightClusterId");
+  EXPECT_NE(ids, nullptr);
+  std::map<long long, std::set<long long>> clusters;
+  for (vtkIdType p = 0; ids && p < ids->GetNumberOfTuples(); ++p)
+  {
+    const auto c = static_cast<long long>(ids->GetTuple1(p));
+    if (c >= 0)
+    {
+      clusters[c].insert(p);
+    }
+  }
+  Partition partition;
+  for (auto& entry : clusters)
+  {
+    partition.insert(entry.second);
+  }
+  return partition;
+}
+
+Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput)
+{
+  // vtkExtractEdges logs every execution at INFO level.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING);
+  // Carry the original point ids through VTK's filters, which may renumber points.
+  vtkNew<vtkPolyData> mesh;
+  mesh->CopyStructure(labelledOutput);
+  vtkNew<vtkIdTypeArray> originalIds;
+  originalIds->SetName("OriginalPointId");
+  originalIds->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    originalIds->SetValue(p, p);
+  }
+  mesh->GetPointData()->AddArray(originalIds);
+  vtkDataArray* labels = labelledOutput->GetPointData()->GetArray("ToonLabel");
+  auto isSpecular = [labels](vtkIdType original) { return labels->GetTuple1(original) == 2.0; };
+
+  vtkNew<vtkExtractEdges> extractEdges;
+  extractEdges->SetInputData(mesh);
+  extractEdges->Update();
+  vtkPolyData* edges = extractEdges->GetOutput();
+  vtkDataArray* edgeIds = edges->GetPointData()->GetArray("OriginalPointId");
+
+  vtkNew<vtkPolyData> mask;
+  mask->SetPoints(edges->GetPoints());
+  mask->GetPointData()->AddArray(edgeIds);
+  vtkNew<vtkCellArray> lines;
+  vtkNew<vtkCellArray> verts;
+  for (vtkIdType p = 0; p < edges->GetNumberOfPoints(); ++p)
+  {
+    if (isSpecular(static_cast<vtkIdType>(edgeIds->GetTuple1(p))))
+    {
+      verts->InsertNextCell(1, &p);
+    }
+  }
+  vtkCellArray* edgeCells = edges->GetLines();
+  vtkIdType size;
+  const vtkIdType* ends;
+  for (edgeCells->InitTraversal(); edgeCells->GetNextCell(size, ends);)
+  {
+    if (size == 2 && isSpecular(static_cast<vtkIdType>(edgeIds->GetTuple1(ends[0]))) &&
+      isSpecular(static_cast<vtkIdType>(edgeIds->GetTuple1(ends[1]))))
+    {
+      lines->InsertNextCell(2, ends);
+    }
+  }
+  mask->SetVerts(verts);
+  mask->SetLines(lines);
+
+  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
+  connectivity->SetInputData(mask);
+  connectivity->SetExtractionModeToAllRegions();
+  connectivity->ColorRegionsOn();
+  connectivity->Update();
+  vtkPolyData* regions = connectivity->GetOutput();
+  vtkDataArray* regionIds = regions->GetPointData()->GetArray("RegionId");
+  vtkDataArray* ids = regions->GetPointData()->GetArray("OriginalPointId");
+  std::map<long long, std::set<long long>> clusters;
+  for (vtkIdType p = 0; regionIds && p < regions->GetNumberOfPoints(); ++p)
+  {
+    const auto original = static_cast<vtkIdType>(ids->GetTuple1(p));
+    if (isSpecular(original))
+    {
+      clusters[static_cast<long long>(regionIds->GetTuple1(p))].insert(original);
+    }
+  }
+  Partition partition;
+  for (auto& entry : clusters)
+  {
+    partition.insert(entry.second);
+  }
+  return partition;
+}
+}

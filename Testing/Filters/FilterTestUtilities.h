@@ -1,0 +1,56 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Helpers shared by the filter tests: meshes, views, partitions and the VTK oracle.
+#ifndef ToonHighlights_FilterTestUtilities_h
+#define ToonHighlights_FilterTestUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkSmartPointer.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+class vtkCamera;
+class vtkHighlightClusterFilter;
+class vtkLight;
+class vtkPolyData;
+
+namespace toontest
+{
+/// The six libcgal-demo meshes the tests use, extracted into the build tree.
+const std::vector<std::string>& RealMeshNames();
+
+/// Reads `name`.off from the build tree's mesh directory; fails the test when missing.
+vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name);
+
+using Partition = std::set<std::set<long long>>;
+
+/// The partition in the filter's HighlightClusterId array, as sets of point ids.
+Partition ClusterPartition(vtkPolyData* output);
+
+/**
+ * The oracle: VTK's own edge extraction and connectivity. Builds the mesh's edges with
+ * vtkExtractEdges, keeps those whose two ends are labelled specular (plus a vertex cell
+ * for each specular point) and lets vtkPolyDataConnectivityFilter colour the regions.
+ */
+Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
+
+/// Counts the executions of an algorithm (its StartEvent) or the errors it raised.
+class EventCounter : public vtkCommand
+{
+public:
+  static EventCounter* New() { return new EventCounter; }
+  void Execute(vtkObject*, unsigned long, void* callData) override
+  {
+    ++this->Count;
+    if (callData)
+    {
+      this->LastMessage = static_cast<const char*>(callData);
+    }
+  }
+  int Count = 0;
+  std::string LastMessage;
+};
+}
+
+#endif

@@ -1,0 +1,537 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkHighlightClusterFilter as a VTK filter: view inputs, pipeline behaviour, bad input.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkSphereSource.h"
+#include "vtkStripper.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkTriangleFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace
+{
+vtkSmartPointer<vtkCamera> FrontCamera()
+{
+  auto camera = vtkSmartPointer<vtkCamera>::New();
+  camera->SetPosition(0.0, 0.0, 5.0);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetViewUp(0.0, 1.0, 0.0);
+  return camera;
+}
+
+/// Runs a filter on `mesh` with a headlight and returns errors raised.
+struct FilterRun
+{
+  vtkNew<vtkHighlightClusterFilter> Filter;
+  vtkNew<toontest::EventCounter> Errors;
+  vtkSmartPointer<vtkCamera> Camera = FrontCamera();
+
+  explicit FilterRun(vtkPolyData* mesh)
+  {
+    this->Filter->SetInputData(mesh);
+    this->Filter->SetCamera(this->Camera);
+    this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+  vtkPolyData* Output()
+  {
+    this->Filter->Update();
+    return this->Filter->GetOutput();
+  }
+};
+
+vtkDataArray* PointArray(vtkPolyData* data, const char* name)
+{
+  return data->GetPointData()->GetArray(name);
+}
+
+/// The sphere with its first few points or normals replaced by NaN / Inf.
+vtkSmartPointer<vtkPolyData> Poisoned(bool points)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(sphere);
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const double inf = std::numeric_limits<double>::infinity();
+  for (vtkIdType p = 0; p < copy->GetNumberOfPoints(); p += 7)
+  {
+    const double bad[3] = { (p % 2) ? nan : inf, 0.0, 0.0 };
+    if (points)
+    {
+      copy->GetPoints()->SetPoint(p, bad);
+    }
+    else
+    {
+      copy->GetPointData()->GetNormals()->SetTuple(p, bad);
+    }
+  }
+  return copy;
+}
+}
+
+TEST(ClusterFilter, OutputArraysAndFieldData)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun run(sphere);
+  vtkPolyData* out = run.Output();
+  EXPECT_EQ(run.Errors->Count, 0);
+  ASSERT_EQ(out->GetNumberOfPoints(), sphere->GetNumberOfPoints());
+  ASSERT_NE(PointArray(out, "ToonIntensity"), nullptr);
+  EXPECT_EQ(PointArray(out, "ToonIntensity")->GetDataType(), VTK_FLOAT);
+  EXPECT_EQ(PointArray(out, "ToonLabel")->GetDataType(), VTK_UNSIGNED_CHAR);
+  EXPECT_EQ(PointArray(out, "HighlightClusterId")->GetDataType(), VTK_INT);
+  // A headlight on the unit sphere: one highlight facing the camera.
+  ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  vtkFieldData* fd = out->GetFieldData();
+  for (const char* name : { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal",
+         "HighlightPeakIntensity", "HighlightPeakPointId" })
+  {
+    ASSERT_NE(fd->GetArray(name), nullptr) << name;
+    EXPECT_EQ(fd->GetArray(name)->GetNumberOfTuples(), 1) << name;
+  }
+  const double* normal = fd->GetArray("HighlightMeanNormal")->GetTuple3(0);
+  EXPECT_NEAR(normal[2], 1.0, 1e-3);
+  EXPECT_NEAR(vtkMath::Norm(normal), 1.0, 1e-12);
+  // Peak by hand: the vertex facing the camera gets 0.1 + 0.7 + 0.5 up to the mesh's
+  // sampling and the perspective eye.
+  EXPECT_NEAR(fd->GetArray("HighlightPeakIntensity")->GetTuple1(0), 1.3, 5e-3);
+  // The vertex count equals the number of points labelled specular.
+  int specular = 0;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    specular += PointArray(out, "ToonLabel")->GetTuple1(p) == 2.0 ? 1 : 0;
+  }
+  EXPECT_EQ(fd->GetArray("HighlightVertexCount")->GetTuple1(0), specular);
+  std::ostringstream printed;
+  run.Filter->Print(printed);
+  for (const char* property : { "Camera", "Light", "Prop3D", "Ambient", "Diffuse", "Specular:",
+         "SpecularPower", "AmbientIntensity", "LightIntensity", "BrightThreshold",
+         "SpecularThreshold", "SearchMode", "SampleFraction", "RandomSeed", "FrameCoherence" })
+  {
+    EXPECT_NE(printed.str().find(property), std::string::npos) << property;
+  }
+}
+
+TEST(ClusterFilter, PipelineExecutesOnlyWhenSomethingChanged)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  FilterRun run(sphere);
+  vtkNew<vtkLight> light;
+  light->SetPosition(1.0, 1.0, 5.0);
+  run.Filter->SetLight(light);
+  vtkNew<vtkActor> actor;
+  run.Filter->SetProp3D(actor);
+  vtkNew<toontest::EventCounter> executions;
+  run.Filter->AddObserver(vtkCommand::StartEvent, executions);
+  run.Output();
+  run.Output();
+  EXPECT_EQ(executions->Count, 1);
+  vtkDataArray* intensity = PointArray(run.Filter->GetOutput(), "ToonIntensity");
+  run.Camera->Azimuth(10.0);
+  run.Output();
+  EXPECT_EQ(executions->Count, 2);
+  // A camera move reuses the output arrays (no allocation proportional to the mesh).
+  EXPECT_EQ(PointArray(run.Filter->GetOutput(), "ToonIntensity"), intensity);
+  light->SetIntensity(0.9);
+  run.Output();
+  EXPECT_EQ(executions->Count, 3);
+  actor->RotateX(5.0);
+  run.Output();
+  EXPECT_EQ(executions->Count, 4);
+  run.Filter->SetSpecularThreshold(run.Filter->GetSpecularThreshold()); // same value
+  run.Output();
+  EXPECT_EQ(executions->Count, 4);
+  run.Filter->SetSpecularThreshold(0.95);
+  run.Output();
+  EXPECT_EQ(executions->Count, 5);
+}
+
+TEST(ClusterFilter, RerenderingWithNothingChangedExecutesNothing)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(64, 64);
+  window->AddRenderer(renderer);
+  vtkNew<vtkHighlightClusterFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetCamera(renderer->GetActiveCamera());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(filter->GetOutputPort());
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("ToonLabel");
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  filter->SetProp3D(actor);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  vtkNew<toontest::EventCounter> executions;
+  filter->AddObserver(vtkCommand::StartEvent, executions);
+  window->Render();
+  window->Render();
+  window->Render();
+  EXPECT_EQ(executions->Count, 1);
+  for (int step = 1; step <= 4; ++step)
+  {
+    renderer->GetActiveCamera()->Azimuth(15.0);
+    window->Render();
+    window->Render();
+    EXPECT_EQ(executions->Count, 1 + step);
+  }
+  EXPECT_GT(filter->GetNumberOfClusters(), 0);
+}
+
+TEST(ClusterFilter, ParallelProjectionHasOneViewDirection)
+{
+  // A flat plane under a directional light: with a parallel camera every vertex sees the
+  // same L, V and N, so every vertex has the same intensity; with a perspective one not.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(20, 20);
+  plane->Update();
+  vtkNew<vtkLight> light;
+  light->SetPosition(0.3, 0.2, 1.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  for (int parallel = 0; parallel < 2; ++parallel)
+  {
+    FilterRun run(plane->GetOutput());
+    run.Camera->SetPosition(0.0, 0.0, 1.5);
+    run.Camera->SetParallelProjection(parallel);
+    run.Filter->SetLight(light);
+    vtkDataArray* intensity = PointArray(run.Output(), "ToonIntensity");
+    double range[2];
+    intensity->GetRange(range);
+    if (parallel)
+    {
+      EXPECT_NEAR(range[1] - range[0], 0.0, 1e-6);
+    }
+    else
+    {
+      EXPECT_GT(range[1] - range[0], 0.05);
+    }
+  }
+}
+
+TEST(ClusterFilter, LightsAndHeadlight)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun headlight(sphere);
+  headlight.Output();
+  // A camera light at the camera's origin looking down its axis is the headlight.
+  FilterRun cameraLight(sphere);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToCameraLight();
+  light->SetPosition(0.0, 0.0, 1.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  cameraLight.Filter->SetLight(light);
+  cameraLight.Output();
+  EXPECT_EQ(toontest::ClusterPartition(headlight.Filter->GetOutput()),
+    toontest::ClusterPartition(cameraLight.Filter->GetOutput()));
+  // A scene light from +x moves the highlight to the +x side (between L and V).
+  FilterRun side(sphere);
+  vtkNew<vtkLight> sceneLight;
+  sceneLight->SetPosition(10.0, 0.0, 0.0);
+  sceneLight->SetFocalPoint(0.0, 0.0, 0.0);
+  side.Filter->SetLight(sceneLight);
+  vtkPolyData* out = side.Output();
+  ASSERT_EQ(side.Filter->GetNumberOfClusters(), 1);
+  const double* center = out->GetFieldData()->GetArray("HighlightCenter")->GetTuple3(0);
+  EXPECT_NEAR(center[0] / center[2], 1.0, 0.15); // H is halfway: 45 degrees
+  // Switched off: no light, no highlight.
+  sceneLight->SwitchOff();
+  side.Output();
+  EXPECT_EQ(side.Filter->GetNumberOfClusters(), 0);
+}
+
+TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
+{
+  // Oracle: vtkTransformPolyDataFilter moves points and normals; the filter with the same
+  // matrix on the actor must give the same intensities.
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  vtkNew<vtkTransform> transform;
+  transform->Translate(0.2, -0.1, 0.3);
+  transform->RotateY(35.0);
+  transform->RotateX(-20.0);
+  transform->Scale(1.5, 0.7, 1.0); // non-uniform: normals need the inverse transpose
+  vtkNew<vtkActor> actor;
+  actor->SetUserTransform(transform);
+
+  FilterRun moved(mesh);
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 20.0, 10.0);
+  moved.Filter->SetCamera(camera);
+  moved.Filter->SetLight(toonscene::MakeKeyLight(camera));
+  moved.Filter->SetProp3D(actor);
+  vtkPolyData* viaActor = moved.Output();
+
+  // The bunny has no normals: give both runs the normals the filter computes.
+  vtkNew<vtkPolyData> withNormals;
+  withNormals->ShallowCopy(mesh);
+  withNormals->GetPointData()->SetNormals(viaActor->GetPointData()->GetNormals());
+  vtkNew<vtkTransformPolyDataFilter> transformed;
+  transformed->SetInputData(withNormals);
+  transformed->SetTransform(transform);
+  transformed->Update();
+  FilterRun direct(transformed->GetOutput());
+  direct.Filter->SetCamera(camera);
+  direct.Filter->SetLight(toonscene::MakeKeyLight(camera));
+  vtkPolyData* viaGeometry = direct.Output();
+
+  vtkDataArray* a = PointArray(viaActor, "ToonIntensity");
+  vtkDataArray* b = PointArray(viaGeometry, "ToonIntensity");
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
+  {
+    worst = std::max(worst, std::abs(a->GetTuple1(p) - b->GetTuple1(p)));
+  }
+  EXPECT_LT(worst, 1e-4);
+  EXPECT_GT(moved.Filter->GetNumberOfClusters(), 0);
+}
+
+TEST(ClusterFilter, MaterialFromProperty)
+{
+  vtkNew<vtkProperty> property;
+  property->SetAmbient(0.2);
+  property->SetDiffuse(0.3);
+  property->SetSpecular(0.4);
+  property->SetSpecularPower(12.0);
+  vtkNew<vtkHighlightClusterFilter> filter;
+  filter->SetMaterialFromProperty(property);
+  EXPECT_EQ(filter->GetAmbient(), 0.2);
+  EXPECT_EQ(filter->GetDiffuse(), 0.3);
+  EXPECT_EQ(filter->GetSpecular(), 0.4);
+  EXPECT_EQ(filter->GetSpecularPower(), 12.0);
+}
+
+TEST(ClusterFilter, EmptyInputGivesEmptyOutputWithoutError)
+{
+  vtkNew<vtkPolyData> empty;
+  FilterRun run(empty);
+  EXPECT_EQ(run.Output()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(run.Errors->Count, 0);
+  EXPECT_EQ(run.Filter->GetNumberOfClusters(), 0);
+}
+
+TEST(ClusterFilter, BadParametersAreNamedAndGiveNoOutput)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(2);
+  struct Case
+  {
+    const char* Parameter;
+    void (*Apply)(vtkHighlightClusterFilter*);
+  };
+  const Case cases[] = {
+    { "BrightThreshold", [](vtkHighlightClusterFilter* f) { f->SetBrightThreshold(1.0); } },
+    { "BrightThreshold", [](vtkHighlightClusterFilter* f) { f->SetBrightThreshold(2.0); } },
+    { "Diffuse", [](vtkHighlightClusterFilter* f) { f->SetDiffuse(-0.1); } },
+    { "Ambient", [](vtkHighlightClusterFilter* f) { f->SetAmbient(-1.0); } },
+    { "Specular", [](vtkHighlightClusterFilter* f) { f->SetSpecular(-0.5); } },
+    { "SpecularPower", [](vtkHighlightClusterFilter* f) { f->SetSpecularPower(-2.0); } },
+    { "LightIntensity", [](vtkHighlightClusterFilter* f) { f->SetLightIntensity(-1.0); } },
+    { "SampleFraction",
+      [](vtkHighlightClusterFilter* f) {
+        f->SetSearchModeToRandomized();
+        f->SetSampleFraction(0.0);
+      } },
+    { "SampleFraction",
+      [](vtkHighlightClusterFilter* f) {
+        f->SetSearchModeToRandomized();
+        f->SetSampleFraction(1.5);
+      } },
+    { "camera", [](vtkHighlightClusterFilter* f) { f->SetCamera(nullptr); } },
+  };
+  for (const Case& c : cases)
+  {
+    FilterRun run(sphere);
+    c.Apply(run.Filter);
+    vtkPolyData* out = run.Output();
+    EXPECT_GE(run.Errors->Count, 1) << c.Parameter;
+    EXPECT_NE(run.Errors->LastMessage.find(c.Parameter), std::string::npos)
+      << "message: " << run.Errors->LastMessage;
+    EXPECT_EQ(out->GetNumberOfPoints(), 0) << c.Parameter;
+  }
+}
+
+TEST(ClusterFilter, NonFinitePointsAndNormalsAreDarkAndTheRestIsCorrect)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun clean(sphere);
+  vtkPolyData* reference = clean.Output();
+  for (bool points : { true, false })
+  {
+    vtkSmartPointer<vtkPolyData> poisoned = Poisoned(points);
+    FilterRun run(poisoned);
+    vtkPolyData* out = run.Output();
+    EXPECT_EQ(run.Errors->Count, 0);
+    vtkDataArray* intensity = PointArray(out, "ToonIntensity");
+    vtkDataArray* label = PointArray(out, "ToonLabel");
+    vtkDataArray* cluster = PointArray(out, "HighlightClusterId");
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      ASSERT_TRUE(std::isfinite(intensity->GetTuple1(p)));
+      if (p % 7 == 0)
+      {
+        EXPECT_EQ(label->GetTuple1(p), 0.0);
+        EXPECT_EQ(cluster->GetTuple1(p), -1.0);
+      }
+      else
+      {
+        EXPECT_EQ(intensity->GetTuple1(p), PointArray(reference, "ToonIntensity")->GetTuple1(p));
+      }
+    }
+    vtkDataArray* centers = out->GetFieldData()->GetArray("HighlightCenter");
+    for (vtkIdType c = 0; c < centers->GetNumberOfTuples(); ++c)
+    {
+      EXPECT_TRUE(std::isfinite(centers->GetComponent(c, 0)));
+    }
+  }
+}
+
+TEST(ClusterFilter, StripsEqualTrianglesAndLinesAreIgnored)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetThetaResolution(40);
+  source->SetPhiResolution(40);
+  vtkNew<vtkTriangleFilter> triangles;
+  triangles->SetInputConnection(source->GetOutputPort());
+  triangles->Update();
+  vtkNew<vtkStripper> stripper;
+  stripper->SetInputConnection(triangles->GetOutputPort());
+  stripper->Update();
+  ASSERT_GT(stripper->GetOutput()->GetNumberOfStrips(), 0);
+  FilterRun fromTriangles(triangles->GetOutput());
+  FilterRun fromStrips(stripper->GetOutput());
+  EXPECT_EQ(toontest::ClusterPartition(fromTriangles.Output()),
+    toontest::ClusterPartition(fromStrips.Output()));
+  EXPECT_EQ(fromStrips.Filter->GetNumberOfClusters(), 1);
+
+  // Two lit spots on a quad plane joined by a line cell and with vertex cells: still two.
+  vtkNew<vtkPlaneSource> plane;
+  plane->SetResolution(30, 30);
+  plane->Update();
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(plane->GetOutput());
+  const vtkIdType a = 5 * 31 + 5;
+  const vtkIdType b = 25 * 31 + 25;
+  vtkNew<vtkCellArray> lines;
+  const vtkIdType line[2] = { a, b };
+  lines->InsertNextCell(2, line);
+  mesh->SetLines(lines);
+  vtkNew<vtkCellArray> verts;
+  verts->InsertNextCell(1, &a);
+  mesh->SetVerts(verts);
+  // Per-vertex normals: up, except two bumps that face the camera head on.
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    const bool bump = p == a || p == a + 1 || p == b || p == b + 1;
+    const float tilted[3] = { 0.6F, 0.0F, 0.8F };
+    const float up[3] = { 0.0F, 0.0F, 1.0F };
+    normals->SetTypedTuple(p, bump ? up : tilted);
+  }
+  mesh->GetPointData()->SetNormals(normals);
+  FilterRun spots(mesh);
+  spots.Camera->SetParallelProjection(1);
+  spots.Output();
+  EXPECT_EQ(spots.Filter->GetNumberOfClusters(), 2);
+}
+
+TEST(ClusterFilter, SplitVerticesAreWelded)
+{
+  // The sphere as a triangle soup (every triangle its own points, as STL stores it) has
+  // the same clusters as the welded sphere, point for point by position.
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  vtkNew<vtkPolyData> soup;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkCellArray> cells;
+  std::vector<vtkIdType> sourceOf;
+  vtkIdType size;
+  const vtkIdType* ids;
+  vtkCellArray* polys = sphere->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+  {
+    vtkIdType triangle[3];
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      triangle[k] = points->InsertNextPoint(sphere->GetPoint(ids[k]));
+      normals->InsertNextTuple(sphere->GetPointData()->GetNormals()->GetTuple(ids[k]));
+      sourceOf.push_back(ids[k]);
+    }
+    cells->InsertNextCell(3, triangle);
+  }
+  soup->SetPoints(points);
+  soup->SetPolys(cells);
+  soup->GetPointData()->SetNormals(normals);
+
+  FilterRun welded(sphere);
+  FilterRun split(soup);
+  vtkSmartPointer<vtkLight> light = vtkSmartPointer<vtkLight>::New();
+  light->SetPosition(-2.0, 3.0, 4.0);
+  welded.Filter->SetLight(light);
+  split.Filter->SetLight(light);
+  toontest::Partition expected = toontest::ClusterPartition(welded.Output());
+  toontest::Partition mapped;
+  for (const auto& cluster : toontest::ClusterPartition(split.Output()))
+  {
+    std::set<long long> sources;
+    for (long long p : cluster)
+    {
+      sources.insert(sourceOf[p]);
+    }
+    mapped.insert(sources);
+  }
+  ASSERT_GE(expected.size(), 1U);
+  EXPECT_EQ(mapped, expected);
+  EXPECT_EQ(split.Filter->GetNumberOfClusters(), welded.Filter->GetNumberOfClusters());
+}
+
+TEST(ClusterFilter, MissingNormalsAreComputedOnTheWeldedMesh)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  vtkNew<vtkPolyData> bare;
+  bare->CopyStructure(sphere);
+  FilterRun run(bare);
+  vtkPolyData* out = run.Output();
+  vtkDataArray* normals = out->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  double worst = 0.0;
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    double exact[3];
+    out->GetPoint(p, exact); // on the unit sphere the normal is the position
+    double n[3];
+    normals->GetTuple(p, n);
+    worst = std::max(worst, std::acos(std::min(1.0, vtkMath::Dot(exact, n))));
+  }
+  EXPECT_LT(vtkMath::DegreesFromRadians(worst), 3.0);
+  EXPECT_EQ(run.Filter->GetNumberOfClusters(), 1);
+}
