@@ -61,7 +61,8 @@ int main(int argc, char* argv[])
   for (int i = 1; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    auto value = [&](std::string& out) {
+    auto value = [&](std::string& out)
+    {
       if (i + 1 >= argc)
       {
         return false;
@@ -104,14 +105,12 @@ int main(int argc, char* argv[])
     {
       double bright = 0.0;
       double specular = 0.0;
-      const auto comma = text.find(',');
       if (!value(text) || text.find(',') == std::string::npos ||
         !ParseDouble(text.substr(0, text.find(',')), bright) ||
         !ParseDouble(text.substr(text.find(',') + 1), specular) || !(bright < specular))
       {
         return Fail("--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR");
       }
-      (void)comma;
       filter->SetBrightThreshold(bright);
       filter->SetSpecularThreshold(specular);
     }
@@ -163,29 +162,32 @@ int main(int argc, char* argv[])
     return Fail("the cluster filter failed on " + (meshFile.empty() ? "the sphere" : meshFile));
   }
 
+  std::string error;
+  if (!toonscene::WriteMeshAtomically(output, outFile, &error))
+  {
+    return Fail(error);
+  }
+
   vtkFieldData* clusters = output->GetFieldData();
   vtkDataArray* count = clusters->GetArray("HighlightVertexCount");
   vtkDataArray* center = clusters->GetArray("HighlightCenter");
   vtkDataArray* normal = clusters->GetArray("HighlightMeanNormal");
   vtkDataArray* peak = clusters->GetArray("HighlightPeakIntensity");
   std::printf("%s: %lld points, %lld shaded, %lld clusters\n",
-    meshFile.empty() ? "sphere" : meshFile.c_str(), static_cast<long long>(mesh->GetNumberOfPoints()),
+    meshFile.empty() ? "sphere" : meshFile.c_str(),
+    static_cast<long long>(mesh->GetNumberOfPoints()),
     static_cast<long long>(filter->GetNumberOfShadedPoints()),
     static_cast<long long>(filter->GetNumberOfClusters()));
   std::printf("%7s %9s %33s %27s %9s\n", "cluster", "vertices", "center", "mean normal", "peak");
   for (vtkIdType c = 0; c < filter->GetNumberOfClusters(); ++c)
   {
-    const double* p = center->GetTuple3(c);
-    const double px = p[0], py = p[1], pz = p[2];
-    const double* n = normal->GetTuple3(c);
+    double p[3];
+    double n[3];
+    center->GetTuple(c, p);
+    normal->GetTuple(c, n);
     std::printf("%7lld %9d %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f %9.4f\n",
-      static_cast<long long>(c), static_cast<int>(count->GetTuple1(c)), px, py, pz, n[0], n[1],
-      n[2], peak->GetTuple1(c));
-  }
-  std::string error;
-  if (!toonscene::WriteMeshAtomically(output, outFile, &error))
-  {
-    return Fail(error);
+      static_cast<long long>(c), static_cast<int>(count->GetTuple1(c)), p[0], p[1], p[2], n[0],
+      n[1], n[2], peak->GetTuple1(c));
   }
   std::printf("wrote %s\n", outFile.c_str());
   return 0;

@@ -61,8 +61,8 @@ void CopyToDouble(vtkDataArray* array, std::vector<double>& out)
 }
 
 /// Polygons and the triangles of strips as one compressed list.
-void CollectPolygons(vtkPolyData* mesh, std::vector<std::int64_t>& offsets,
-  std::vector<std::int64_t>& connectivity)
+void CollectPolygons(
+  vtkPolyData* mesh, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& connectivity)
 {
   offsets.assign(1, 0);
   connectivity.clear();
@@ -212,9 +212,9 @@ vtkHighlightClusterFilter::vtkHighlightClusterFilter()
 
 vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
 {
-  this->SetCamera(nullptr);
-  this->SetLight(nullptr);
-  this->SetProp3D(nullptr);
+  vtkHighlightClusterFilter::SetCamera(nullptr);
+  vtkHighlightClusterFilter::SetLight(nullptr);
+  vtkHighlightClusterFilter::SetProp3D(nullptr);
 }
 
 void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
@@ -267,12 +267,13 @@ bool vtkHighlightClusterFilter::CheckParameters()
   if (!std::isfinite(this->BrightThreshold) || !std::isfinite(this->SpecularThreshold) ||
     !(this->BrightThreshold < this->SpecularThreshold))
   {
-    vtkErrorMacro("BrightThreshold (" << this->BrightThreshold
-                                      << ") must be below SpecularThreshold ("
-                                      << this->SpecularThreshold << ")");
+    vtkErrorMacro("BrightThreshold ("
+      << this->BrightThreshold << ") must be below SpecularThreshold (" << this->SpecularThreshold
+      << ")");
     return false;
   }
-  if (this->SearchMode == Randomized && !(this->SampleFraction > 0.0 && this->SampleFraction <= 1.0))
+  if (this->SearchMode == Randomized &&
+    !(this->SampleFraction > 0.0 && this->SampleFraction <= 1.0))
   {
     vtkErrorMacro("SampleFraction must be in (0, 1], got " << this->SampleFraction);
     return false;

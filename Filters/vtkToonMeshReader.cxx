@@ -114,13 +114,19 @@ int vtkToonMeshReader::RequestData(
     vtkErrorMacro(<< this->ErrorMessage);
     return 0;
   }
+  const std::string extension = LowerExtension(this->FileName);
+  if (!CanReadFileExtension(this->FileName.c_str()))
+  {
+    this->Fail(
+      "unknown mesh format '." + extension + "' (expected off, ply, obj, stl, vtp or vtk)");
+    return 0;
+  }
   std::ifstream file(this->FileName, std::ios::binary);
   if (!file)
   {
     this->Fail("cannot open the file (missing or unreadable)");
     return 0;
   }
-  const std::string extension = LowerExtension(this->FileName);
   std::string error;
   vtkNew<vtkPolyData> mesh;
   bool read = false;
@@ -167,13 +173,9 @@ int vtkToonMeshReader::RequestData(
   {
     read = ReadWithVTK<vtkXMLPolyDataReader>(this->FileName, mesh, error);
   }
-  else if (extension == "vtk")
-  {
-    read = ReadWithVTK<vtkPolyDataReader>(this->FileName, mesh, error);
-  }
   else
   {
-    error = "unknown mesh format '." + extension + "' (expected off, ply, obj, stl, vtp or vtk)";
+    read = ReadWithVTK<vtkPolyDataReader>(this->FileName, mesh, error);
   }
   if (!read)
   {

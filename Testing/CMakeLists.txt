@@ -13,10 +13,11 @@ add_executable(TestFilters
   Filters/TestClusterFilter.cxx
   Filters/TestClusterOracle.cxx
   Filters/TestRandomizedSearch.cxx
+  Filters/TestMeshReader.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main
-  VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::RenderingCore VTK::IOGeometry
+  VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::RenderingCore VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::IOXML
   VTK::CommonTransforms)
 target_compile_definitions(TestFilters PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")

@@ -90,7 +90,8 @@ vtkSmartPointer<vtkCamera> MakeCamera(
   camera->SetFocalPoint(center);
   camera->SetViewUp(0.0, 1.0, 0.0);
   // Frames the bounding sphere in the 30-degree view angle, as vtkRenderer::ResetCamera.
-  const double distance = (radius > 0.0 ? radius : 1.0) / std::sin(vtkMath::RadiansFromDegrees(15.0));
+  const double distance =
+    (radius > 0.0 ? radius : 1.0) / std::sin(vtkMath::RadiansFromDegrees(15.0));
   camera->SetPosition(center[0], center[1], center[2] + distance);
   camera->Azimuth(azimuth);
   camera->Elevation(elevation);

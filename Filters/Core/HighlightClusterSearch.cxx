@@ -26,9 +26,8 @@ std::uint64_t Mix(std::uint64_t x)
 }
 }
 
-VertexShading::VertexShading(const double* points, const double* normals,
-  const Material& material, const ViewSetup& view, const double* modelMatrix,
-  const double* normalMatrix)
+VertexShading::VertexShading(const double* points, const double* normals, const Material& material,
+  const ViewSetup& view, const double* modelMatrix, const double* normalMatrix)
   : Points(points)
   , Normals(normals)
   , Coefficients(material)
@@ -59,10 +58,9 @@ bool VertexShading::Shade(VertexId p, double& intensity) const
   {
     const double* m = this->Model;
     const double* g = this->NormalModel;
-    for (int r = 0; r < 3; ++r)
+    for (std::size_t r = 0; r < 3; ++r)
     {
-      x[r] = m[4 * r] * point[0] + m[4 * r + 1] * point[1] + m[4 * r + 2] * point[2] +
-        m[4 * r + 3];
+      x[r] = m[4 * r] * point[0] + m[4 * r + 1] * point[1] + m[4 * r + 2] * point[2] + m[4 * r + 3];
       n[r] = g[3 * r] * normal[0] + g[3 * r + 1] * normal[1] + g[3 * r + 2] * normal[2];
     }
   }
@@ -111,19 +109,20 @@ void HighlightClusterSearch::Grow(const MeshGraph& graph, VertexId seed, std::in
   {
     const VertexId p = this->Queue[head];
     this->Members.push_back(p);
-    graph.ForEachLinkedPoint(p, [&](VertexId q) {
-      if (fields.ClusterId[q] < 0 && admit(q))
+    graph.ForEachLinkedPoint(p,
+      [&](VertexId q)
       {
-        fields.ClusterId[q] = cluster;
-        this->Queue.push_back(q);
-      }
-    });
+        if (fields.ClusterId[q] < 0 && admit(q))
+        {
+          fields.ClusterId[q] = cluster;
+          this->Queue.push_back(q);
+        }
+      });
   }
 }
 
-void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph,
-  const VertexShading& shading, const PointFields& fields,
-  std::vector<HighlightCluster>& clusters)
+void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph, const VertexShading& shading,
+  const PointFields& fields, std::vector<HighlightCluster>& clusters)
 {
   this->Members.clear();
   this->MemberOffsets.clear();
@@ -159,14 +158,15 @@ std::vector<VertexId> HighlightClusterSearch::SampleVertices(
     const std::int64_t lo = i * n / k;
     const std::int64_t hi = (i + 1) * n / k;
     const std::uint64_t r = Mix(seed ^ Mix(static_cast<std::uint64_t>(i)));
-    samples.push_back(static_cast<VertexId>(lo + static_cast<std::int64_t>(r % static_cast<std::uint64_t>(hi - lo))));
+    samples.push_back(static_cast<VertexId>(
+      lo + static_cast<std::int64_t>(r % static_cast<std::uint64_t>(hi - lo))));
   }
   return samples;
 }
 
-void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph,
-  const VertexShading& shading, const ClusterSearchParameters& parameters,
-  const PointFields& fields, bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters)
+void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
+  const ClusterSearchParameters& parameters, const PointFields& fields, bool fieldsHoldPreviousRun,
+  std::vector<HighlightCluster>& clusters)
 {
   const VertexId n = graph.NumberOfPoints();
   if (fieldsHoldPreviousRun && this->ShadedStamp.size() == static_cast<std::size_t>(n))
@@ -200,18 +200,20 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph,
   this->Members.clear();
   this->MemberOffsets.clear();
 
-  auto shade = [&](VertexId p) {
+  auto shade = [&](VertexId p)
+  {
     if (this->ShadedStamp[p] != this->Epoch)
     {
       this->ShadedStamp[p] = this->Epoch;
       this->Shaded.push_back(p);
-      ShadeRange(shading, parameters.BrightThreshold, parameters.SpecularThreshold, p, p + 1,
-        fields);
+      ShadeRange(
+        shading, parameters.BrightThreshold, parameters.SpecularThreshold, p, p + 1, fields);
     }
     return fields.Label[p] == SpecularLabel;
   };
   std::int32_t cluster = 0;
-  auto trySeed = [&](VertexId p) {
+  auto trySeed = [&](VertexId p)
+  {
     if (shade(p) && fields.ClusterId[p] < 0)
     {
       this->Grow(graph, p, cluster++, fields, shade);
@@ -255,9 +257,9 @@ void HighlightClusterSearch::Finish(
   }
   std::vector<std::int32_t> order(static_cast<std::size_t>(found));
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [this](std::int32_t a, std::int32_t b) {
-    return this->Members[this->MemberOffsets[a]] < this->Members[this->MemberOffsets[b]];
-  });
+  std::sort(order.begin(), order.end(),
+    [this](std::int32_t a, std::int32_t b)
+    { return this->Members[this->MemberOffsets[a]] < this->Members[this->MemberOffsets[b]]; });
 
   clusters.assign(static_cast<std::size_t>(found), HighlightCluster());
   std::vector<VertexId> sorted;
@@ -298,7 +300,8 @@ void HighlightClusterSearch::Finish(
       out.Center[j] = origin[j] + offset[j] / count;
     }
     // Normals that cancel (a thin fold) leave no mean direction: use the peak's normal.
-    double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+    double length =
+      std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     if (!(length > 1e-9 * count))
     {
       const double* peak = shading.Normal(out.PeakVertex);

@@ -96,8 +96,8 @@ struct HighlightCluster
  * Shades points [begin, end) into `fields` (cluster ids set to -1). Thread safe for
  * disjoint ranges: the Exhaustive strategy calls it from a parallel loop.
  */
-void ShadeRange(const VertexShading& shading, double brightThreshold,
-  double specularThreshold, VertexId begin, VertexId end, const PointFields& fields);
+void ShadeRange(const VertexShading& shading, double brightThreshold, double specularThreshold,
+  VertexId begin, VertexId end, const PointFields& fields);
 
 class HighlightClusterSearch
 {
@@ -132,19 +132,19 @@ public:
 private:
   /// Breadth-first growth from `seed` over specular points; appends them to Members.
   template <typename Admit>
-  void Grow(const MeshGraph& graph, VertexId seed, std::int32_t cluster,
-    const PointFields& fields, Admit&& admit);
+  void Grow(const MeshGraph& graph, VertexId seed, std::int32_t cluster, const PointFields& fields,
+    Admit&& admit);
   /// Renumbers the clusters found in discovery order and computes the cluster table.
   void Finish(const VertexShading& shading, const PointFields& fields,
     std::vector<HighlightCluster>& clusters);
 
-  std::vector<VertexId> Members;            ///< cluster points, cluster after cluster
-  std::vector<std::int64_t> MemberOffsets;  ///< start of each cluster in Members
+  std::vector<VertexId> Members;           ///< cluster points, cluster after cluster
+  std::vector<std::int64_t> MemberOffsets; ///< start of each cluster in Members
   std::vector<VertexId> Queue;
-  std::vector<std::uint32_t> ShadedStamp;   ///< Randomized: == Epoch when shaded this run
+  std::vector<std::uint32_t> ShadedStamp; ///< Randomized: == Epoch when shaded this run
   std::uint32_t Epoch = 0;
-  std::vector<VertexId> Shaded;             ///< Randomized: points written this run
-  std::vector<VertexId> PreviousSpecular;   ///< clustered points of the previous run
+  std::vector<VertexId> Shaded;           ///< Randomized: points written this run
+  std::vector<VertexId> PreviousSpecular; ///< clustered points of the previous run
   std::int64_t LastShadedCount = 0;
 };
 

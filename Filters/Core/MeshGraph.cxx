@@ -23,8 +23,8 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   {
     if (error)
     {
-      *error = "mesh has " + std::to_string(numberOfPoints) +
-        " points; at most 2147483646 are supported";
+      *error =
+        "mesh has " + std::to_string(numberOfPoints) + " points; at most 2147483646 are supported";
     }
     return false;
   }
@@ -121,7 +121,8 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
       order.push_back(p);
     }
   }
-  auto lessPoint = [points](VertexId a, VertexId b) {
+  auto lessPoint = [points](VertexId a, VertexId b)
+  {
     const double* pa = points + 3 * static_cast<std::int64_t>(a);
     const double* pb = points + 3 * static_cast<std::int64_t>(b);
     if (pa[0] != pb[0])
@@ -156,8 +157,7 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   VertexId groups = 0;
   for (VertexId p = 0; p < n; ++p)
   {
-    this->WeldGroupOf[p] =
-      representative[p] == p ? groups++ : this->WeldGroupOf[representative[p]];
+    this->WeldGroupOf[p] = representative[p] == p ? groups++ : this->WeldGroupOf[representative[p]];
   }
   this->WeldCount = groups;
   this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
@@ -209,7 +209,8 @@ void MeshGraph::ComputeWeldedNormals(
     }
     for (std::int64_t k = begin; k < begin + size; ++k)
     {
-      double* sum = sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[polygons.Connectivity[k]]);
+      double* sum =
+        sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[polygons.Connectivity[k]]);
       sum[0] += area[0];
       sum[1] += area[1];
       sum[2] += area[2];

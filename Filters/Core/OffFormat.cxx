@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "OffFormat.h"
 
-#include <cerrno>
 #include <cctype>
+#include <cerrno>
 #include <cstdlib>
 
 namespace toon
@@ -145,8 +145,10 @@ bool ParseOff(const std::string& text, OffMesh& mesh, std::string* error)
   std::int64_t edges = 0;
   if (!tokens.Integer(vertices) || !tokens.Integer(faces) || !tokens.Integer(edges))
   {
-    return Fail(error, "line " + std::to_string(tokens.LineNumber()) +
-        ": expected the counts 'vertices faces edges'", mesh);
+    return Fail(error,
+      "line " + std::to_string(tokens.LineNumber()) +
+        ": expected the counts 'vertices faces edges'",
+      mesh);
   }
   if (vertices < 0 || faces < 0)
   {
@@ -155,8 +157,10 @@ bool ParseOff(const std::string& text, OffMesh& mesh, std::string* error)
   // Each vertex needs at least 6 bytes ("0 0 0\n"), each face at least 2 ("0\n").
   if (vertices > tokens.Remaining() / 6 || faces > tokens.Remaining() / 2)
   {
-    return Fail(error, "the header promises " + std::to_string(vertices) + " vertices and " +
-        std::to_string(faces) + " faces, more than the file can hold", mesh);
+    return Fail(error,
+      "the header promises " + std::to_string(vertices) + " vertices and " + std::to_string(faces) +
+        " faces, more than the file can hold",
+      mesh);
   }
   mesh.Points.resize(static_cast<std::size_t>(3 * vertices));
   for (std::int64_t v = 0; v < vertices; ++v)
@@ -165,8 +169,10 @@ bool ParseOff(const std::string& text, OffMesh& mesh, std::string* error)
     {
       if (!tokens.Real(mesh.Points[3 * v + k]))
       {
-        return Fail(error, "line " + std::to_string(tokens.LineNumber()) + ": vertex " +
-            std::to_string(v) + " needs three coordinates", mesh);
+        return Fail(error,
+          "line " + std::to_string(tokens.LineNumber()) + ": vertex " + std::to_string(v) +
+            " needs three coordinates",
+          mesh);
       }
     }
     tokens.SkipLine();
@@ -178,22 +184,28 @@ bool ParseOff(const std::string& text, OffMesh& mesh, std::string* error)
     std::int64_t size = 0;
     if (!tokens.Integer(size) || size < 0 || size > tokens.Remaining())
     {
-      return Fail(error, "line " + std::to_string(tokens.LineNumber()) + ": face " +
-          std::to_string(f) + " has no valid vertex count", mesh);
+      return Fail(error,
+        "line " + std::to_string(tokens.LineNumber()) + ": face " + std::to_string(f) +
+          " has no valid vertex count",
+        mesh);
     }
     for (std::int64_t k = 0; k < size; ++k)
     {
       std::int64_t index = 0;
       if (!tokens.Integer(index))
       {
-        return Fail(error, "line " + std::to_string(tokens.LineNumber()) + ": face " +
-            std::to_string(f) + " is missing vertex indices", mesh);
+        return Fail(error,
+          "line " + std::to_string(tokens.LineNumber()) + ": face " + std::to_string(f) +
+            " is missing vertex indices",
+          mesh);
       }
       if (index < 0 || index >= vertices)
       {
-        return Fail(error, "line " + std::to_string(tokens.LineNumber()) + ": face " +
-            std::to_string(f) + " uses vertex " + std::to_string(index) + ", outside 0.." +
-            std::to_string(vertices - 1), mesh);
+        return Fail(error,
+          "line " + std::to_string(tokens.LineNumber()) + ": face " + std::to_string(f) +
+            " uses vertex " + std::to_string(index) + ", outside 0.." +
+            std::to_string(vertices - 1),
+          mesh);
       }
       mesh.FaceIndices.push_back(index);
     }

@@ -20,8 +20,8 @@ namespace toon
 
 struct OffMesh
 {
-  std::vector<double> Points;             ///< xyz interleaved
-  std::vector<std::int64_t> FaceOffsets;  ///< NumberOfFaces + 1 entries
+  std::vector<double> Points;            ///< xyz interleaved
+  std::vector<std::int64_t> FaceOffsets; ///< NumberOfFaces + 1 entries
   std::vector<std::int64_t> FaceIndices;
 };
 

@@ -51,8 +51,8 @@ enum class ToonLabel : std::uint8_t
  * Eq. (1) at point `p` with unit normal `n`. Returns 0 contributions for the direction
  * terms where L or V is undefined (the point coincides with a positional light or the eye).
  */
-double EvaluateIntensity(const Material& material, const ViewSetup& view, const double p[3],
-  const double n[3]);
+double EvaluateIntensity(
+  const Material& material, const ViewSetup& view, const double p[3], const double n[3]);
 
 /**
  * The label of an intensity: Specular at or above `specularThreshold`, Bright at or above

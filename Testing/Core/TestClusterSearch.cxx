@@ -113,7 +113,9 @@ Grouping GroupGrid(const Grid& grid, const std::vector<std::int64_t>& specular)
 {
   toon::MeshGraph graph;
   std::string error;
-  EXPECT_TRUE(graph.Build(grid.Points.data(), grid.N * grid.N, grid.Polygons(), &error)) << error;
+  EXPECT_TRUE(
+    graph.Build(grid.Points.data(), std::int64_t(grid.N) * grid.N, grid.Polygons(), &error))
+    << error;
   Fields fields(grid.Points.size() / 3, specular);
   const toon::VertexShading shading(
     grid.Points.data(), grid.Normals.data(), toon::Material(), toon::ViewSetup());
@@ -196,7 +198,8 @@ TEST(ClusterSearch, TriangleSoupIsWelded)
   Grid soup(0, true);
   soup.N = grid.N;
   std::vector<std::int64_t> specularSoup;
-  auto isSpecular = [&](std::int64_t p) {
+  auto isSpecular = [&](std::int64_t p)
+  {
     const double x = grid.Points[3 * p], y = grid.Points[3 * p + 1];
     return (x - 3) * (x - 3) + (y - 3) * (y - 3) <= 4.0;
   };
@@ -207,7 +210,8 @@ TEST(ClusterSearch, TriangleSoupIsWelded)
     {
       const std::int64_t p = grid.Connectivity[k];
       const auto id = static_cast<std::int64_t>(soup.Points.size() / 3);
-      soup.Points.insert(soup.Points.end(), grid.Points.begin() + 3 * p, grid.Points.begin() + 3 * p + 3);
+      soup.Points.insert(
+        soup.Points.end(), grid.Points.begin() + 3 * p, grid.Points.begin() + 3 * p + 3);
       soup.Normals.insert(soup.Normals.end(), { 0.0, 0.0, 1.0 });
       if (isSpecular(p))
       {
@@ -273,7 +277,8 @@ TEST(ClusterSearch, BadPolygonsAreSkippedAndNonFinitePointsAreDark)
   // Light and eye head on: every finite point is specular, the NaN one is dark.
   toon::ViewSetup view;
   view.ViewParallel = true;
-  const toon::VertexShading shading(grid.Points.data(), grid.Normals.data(), toon::Material(), view);
+  const toon::VertexShading shading(
+    grid.Points.data(), grid.Normals.data(), toon::Material(), view);
   Fields fields(25, {});
   toon::ShadeRange(shading, 0.5, 1.0, 0, 25, fields.View());
   EXPECT_EQ(fields.Label[grid.Id(2, 2)], 0);
@@ -337,7 +342,8 @@ TEST(ClusterSearch, RandomizedGrowsFromOneSampleAndSkipsTheRest)
   view.LightVector[0] = 10.0;
   view.LightVector[1] = 10.0;
   view.LightVector[2] = 3.0;
-  const toon::VertexShading shading(grid.Points.data(), grid.Normals.data(), toon::Material(), view);
+  const toon::VertexShading shading(
+    grid.Points.data(), grid.Normals.data(), toon::Material(), view);
 
   Fields exhaustiveFields(900, {});
   toon::ShadeRange(shading, 0.5, 1.0, 0, 900, exhaustiveFields.View());

@@ -29,8 +29,7 @@ TEST(ReflectionModel, HeadOnIsAmbientPlusDiffusePlusSpecular)
 {
   // ka Ia + Il (kd + ks) = 0.1 + 0.7 + 0.5
   const toon::Material material;
-  EXPECT_DOUBLE_EQ(
-    toon::EvaluateIntensity(material, DirectionalView(Z, Z), Origin, Z), 1.3);
+  EXPECT_DOUBLE_EQ(toon::EvaluateIntensity(material, DirectionalView(Z, Z), Origin, Z), 1.3);
 }
 
 TEST(ReflectionModel, DirectionalLightAtSixtyDegrees)

@@ -21,15 +21,16 @@ namespace toontest
 {
 const std::vector<std::string>& RealMeshNames()
 {
-  static const std::vector<std::string> names = { "elephant", "cow", "bunny00", "fandisk",
-    "knot1", "mushroom" };
+  static const std::vector<std::string> names = { "elephant", "cow", "bunny00", "fandisk", "knot1",
+    "mushroom" };
   return names;
 }
 
 vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name)
 {
   std::string error;
-  auto mesh = toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
+  auto mesh =
+    toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
   EXPECT_TRUE(mesh) << error;
   return mesh;
 }

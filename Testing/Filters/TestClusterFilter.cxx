@@ -128,8 +128,8 @@ TEST(ClusterFilter, OutputArraysAndFieldData)
   EXPECT_EQ(fd->GetArray("HighlightVertexCount")->GetTuple1(0), specular);
   std::ostringstream printed;
   run.Filter->Print(printed);
-  for (const char* property : { "Camera", "Light", "Prop3D", "Ambient", "Diffuse", "Specular:",
-         "SpecularPower", "AmbientIntensity", "LightIntensity", "BrightThreshold",
+  for (const char* property : { "Camera", "Light", "Prop3D", "Ambient", "Diffuse",
+         "Specular:", "SpecularPower", "AmbientIntensity", "LightIntensity", "BrightThreshold",
          "SpecularThreshold", "SearchMode", "SampleFraction", "RandomSeed", "FrameCoherence" })
   {
     EXPECT_NE(printed.str().find(property), std::string::npos) << property;
@@ -353,12 +353,14 @@ TEST(ClusterFilter, BadParametersAreNamedAndGiveNoOutput)
     { "SpecularPower", [](vtkHighlightClusterFilter* f) { f->SetSpecularPower(-2.0); } },
     { "LightIntensity", [](vtkHighlightClusterFilter* f) { f->SetLightIntensity(-1.0); } },
     { "SampleFraction",
-      [](vtkHighlightClusterFilter* f) {
+      [](vtkHighlightClusterFilter* f)
+      {
         f->SetSearchModeToRandomized();
         f->SetSampleFraction(0.0);
       } },
     { "SampleFraction",
-      [](vtkHighlightClusterFilter* f) {
+      [](vtkHighlightClusterFilter* f)
+      {
         f->SetSearchModeToRandomized();
         f->SetSampleFraction(1.5);
       } },

@@ -40,8 +40,7 @@ void CheckAgainstOracle(const std::string& label, vtkPolyData* mesh)
   long long totalClusters = 0;
   for (const ViewCase& view : ViewCases)
   {
-    vtkSmartPointer<vtkCamera> camera =
-      toonscene::MakeCamera(mesh, view.Azimuth, view.Elevation);
+    vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, view.Azimuth, view.Elevation);
     camera->SetParallelProjection(view.Parallel);
     vtkNew<vtkHighlightClusterFilter> filter;
     filter->SetInputData(mesh);

@@ -136,8 +136,8 @@ TEST(RandomizedSearch, FractionOneEqualsExhaustiveBitForBit)
         0)
         << array;
     }
-    for (const char* array :
-      { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal", "HighlightPeakIntensity" })
+    for (const char* array : { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal",
+           "HighlightPeakIntensity" })
     {
       vtkDataArray* x = a->GetFieldData()->GetArray(array);
       vtkDataArray* y = b->GetFieldData()->GetArray(array);
@@ -180,7 +180,8 @@ TEST(RandomizedSearch, SameSeedSameResult)
       vtkDataArray* z = otherSeed->GetOutput()->GetPointData()->GetArray(array);
       const auto bytes = static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize());
       EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0), bytes), 0) << array;
-      seedsDiffer = seedsDiffer || std::memcmp(x->GetVoidPointer(0), z->GetVoidPointer(0), bytes) != 0;
+      seedsDiffer =
+        seedsDiffer || std::memcmp(x->GetVoidPointer(0), z->GetVoidPointer(0), bytes) != 0;
     }
   }
   EXPECT_TRUE(seedsDiffer) << "the seed has no effect on the samples";
