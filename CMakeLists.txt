@@ -26,6 +26,7 @@ find_package(VTK 9.1 REQUIRED
   PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(CGAL REQUIRED)
+include(CGAL_Eigen3_support)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")

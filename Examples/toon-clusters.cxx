@@ -1,8 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// toon-clusters: reads a mesh (or uses the built-in sphere), finds its highlight clusters for
-// the default camera and light, prints the cluster table and writes the labelled mesh.
+// toon-clusters: reads a mesh (or uses the built-in sphere), finds its highlight clusters and
+// their projectors for the default camera and light, prints both tables and writes the
+// labelled mesh.
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -12,7 +14,9 @@
 #include "vtkNew.h"
 #include "vtkPolyData.h"
 
+#include <algorithm>
 #include <cstdio>
+#include <iterator>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -25,8 +29,9 @@ const char* const Usage = R"(usage: toon-clusters [MESH] [options]
 
 Finds the highlight clusters of MESH (OFF, PLY, OBJ, STL, VTP or VTK; default: the
 built-in subdivided sphere) for the default camera (looking down -z at the mesh) and key
-light (directional, from the upper left), prints the cluster table and writes the mesh
-with its ToonIntensity, ToonLabel and HighlightClusterId arrays.
+light (directional, from the upper left) and places a texture projector on each; prints
+the cluster and projector tables and writes the mesh with its ToonIntensity, ToonLabel and
+HighlightClusterId arrays and the cluster and projector field data.
 
 options:
   --out FILE.vtp            output mesh (default: toon-clusters.vtp)
@@ -34,6 +39,8 @@ options:
   --sample-fraction F       randomized: share of vertices sampled, in (0, 1] (default: 0.05)
   --thresholds B,S          bright and specular thresholds, B < S (default: 0.5,1.0)
   --headlight               light from the camera instead of the key light
+  --up MODE                 projector up vector: obb, pca, minrect or curvature (default: obb)
+  --projection MODE         projector frustum: orthographic or perspective (default: orthographic)
   --help                    this text
 )";
 
@@ -57,6 +64,7 @@ int main(int argc, char* argv[])
   std::string meshFile;
   std::string outFile = "toon-clusters.vtp";
   vtkNew<vtkHighlightClusterFilter> filter;
+  vtkNew<vtkHighlightProjectorFilter> projectors;
   bool headlight = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -114,6 +122,25 @@ int main(int argc, char* argv[])
       filter->SetBrightThreshold(bright);
       filter->SetSpecularThreshold(specular);
     }
+    else if (arg == "--up")
+    {
+      const char* const modes[] = { "obb", "pca", "minrect", "curvature" };
+      const auto* mode = value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
+      if (mode == std::end(modes))
+      {
+        return Fail("--up must be obb, pca, minrect or curvature");
+      }
+      projectors->SetUpVectorMode(static_cast<int>(mode - std::begin(modes)));
+    }
+    else if (arg == "--projection")
+    {
+      if (!value(text) || (text != "orthographic" && text != "perspective"))
+      {
+        return Fail("--projection must be orthographic or perspective");
+      }
+      projectors->SetProjectionMode(text == "orthographic" ? vtkHighlightProjectorFilter::Orthographic
+                                                           : vtkHighlightProjectorFilter::Perspective);
+    }
     else if (arg == "--headlight")
     {
       headlight = true;
@@ -155,11 +182,13 @@ int main(int argc, char* argv[])
   {
     filter->SetLight(light);
   }
-  filter->Update();
-  vtkPolyData* output = filter->GetOutput();
+  projectors->SetInputConnection(filter->GetOutputPort());
+  projectors->Update();
+  vtkPolyData* output = projectors->GetOutput();
   if (output->GetNumberOfPoints() != mesh->GetNumberOfPoints())
   {
-    return Fail("the cluster filter failed on " + (meshFile.empty() ? "the sphere" : meshFile));
+    return Fail("the cluster or projector filter failed on " +
+      (meshFile.empty() ? "the sphere" : meshFile));
   }
 
   std::string error;
@@ -188,6 +217,26 @@ int main(int argc, char* argv[])
     std::printf("%7lld %9d %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f %9.4f\n",
       static_cast<long long>(c), static_cast<int>(count->GetTuple1(c)), p[0], p[1], p[2], n[0],
       n[1], n[2], peak->GetTuple1(c));
+  }
+  vtkDataArray* position = clusters->GetArray("HighlightProjectorPosition");
+  vtkDataArray* up = clusters->GetArray("HighlightProjectorUp");
+  vtkDataArray* extent = clusters->GetArray("HighlightProjectorExtent");
+  vtkDataArray* depth = clusters->GetArray("HighlightDepthRange");
+  vtkDataArray* source = clusters->GetArray("HighlightUpVectorSource");
+  static const char* const sources[] = { "mode", "pca-fallback", "reference", "reused" };
+  std::printf("\n%9s %33s %27s %9s %19s %s\n", "projector", "position", "up", "extent",
+    "depth range", "up from");
+  for (vtkIdType c = 0; c < filter->GetNumberOfClusters(); ++c)
+  {
+    double p[3];
+    double u[3];
+    double range[2];
+    position->GetTuple(c, p);
+    up->GetTuple(c, u);
+    depth->GetTuple(c, range);
+    std::printf("%9lld %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f %9.3g %9.3g %9.3g %s\n",
+      static_cast<long long>(c), p[0], p[1], p[2], u[0], u[1], u[2], extent->GetTuple1(c),
+      range[0], range[1], sources[static_cast<int>(source->GetTuple1(c)) & 3]);
   }
   std::printf("wrote %s\n", outFile.c_str());
   return 0;

@@ -1,5 +1,6 @@
 vtk_module_add_module(ToonHighlights::Filters
   CLASSES
     vtkHighlightClusterFilter
+    vtkHighlightProjectorFilter
     vtkToonMeshReader)
 vtk_module_link(ToonHighlights::Filters PRIVATE ToonHighlights::Core)

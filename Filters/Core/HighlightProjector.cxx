@@ -1,0 +1,312 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "HighlightProjector.h"
+
+#include <Eigen/Eigenvalues>
+
+#define GLM_FORCE_CTOR_INIT
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/mat4x4.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace toon
+{
+namespace
+{
+double Dot(const Vector3& a, const Vector3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+Vector3 Cross(const Vector3& a, const Vector3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+Vector3 Scaled(const Vector3& a, double s)
+{
+  return { a[0] * s, a[1] * s, a[2] * s };
+}
+
+Vector3 Sub(const Vector3& a, const Vector3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+
+double Length(const Vector3& a)
+{
+  return std::sqrt(Dot(a, a));
+}
+
+bool IsFinite(const Vector3& a)
+{
+  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+Vector3 Normalized(const Vector3& a)
+{
+  return Scaled(a, 1.0 / Length(a));
+}
+
+/// `v` without its component along the unit vector `look`.
+Vector3 InPlane(const Vector3& v, const Vector3& look)
+{
+  return Sub(v, Scaled(look, Dot(v, look)));
+}
+
+/// +y, or +z when the look direction is within acos(0.9) = 25.8 degrees of +-y.
+Vector3 ReferenceAxis(const Vector3& look)
+{
+  return std::abs(look[1]) > 0.9 ? Vector3{ 0.0, 0.0, 1.0 } : Vector3{ 0.0, 1.0, 0.0 };
+}
+
+/// (lambda1 - lambda2) / (lambda1 + lambda2) of the in-plane covariance; 0 without spread.
+double InPlaneAnisotropy(const std::vector<Vector3>& relative, const Vector3& look, double size)
+{
+  const Vector3 e1 = Normalized(InPlane(ReferenceAxis(look), look));
+  const Vector3 e2 = Cross(look, e1);
+  double ma = 0.0, mb = 0.0;
+  for (const Vector3& q : relative)
+  {
+    ma += Dot(q, e1);
+    mb += Dot(q, e2);
+  }
+  const auto n = static_cast<double>(relative.size());
+  ma /= n;
+  mb /= n;
+  double caa = 0.0, cab = 0.0, cbb = 0.0;
+  for (const Vector3& q : relative)
+  {
+    const double a = Dot(q, e1) - ma;
+    const double b = Dot(q, e2) - mb;
+    caa += a * a;
+    cab += a * b;
+    cbb += b * b;
+  }
+  const double trace = caa + cbb;
+  if (!(trace > n * (1e-12 * size) * (1e-12 * size)))
+  {
+    return 0.0;
+  }
+  return std::sqrt((caa - cbb) * (caa - cbb) + 4.0 * cab * cab) / trace;
+}
+
+glm::dmat4 ToGlm(const std::array<double, 16>& rowMajor)
+{
+  glm::dmat4 m;
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      m[c][r] = rowMajor[4 * r + c];
+    }
+  }
+  return m;
+}
+
+std::array<double, 16> ToRowMajor(const glm::dmat4& m)
+{
+  std::array<double, 16> out{};
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      out[4 * r + c] = m[c][r];
+    }
+  }
+  return out;
+}
+}
+
+Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
+{
+  if (relativePoints.size() < 2)
+  {
+    return { 0.0, 0.0, 0.0 };
+  }
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (const Vector3& q : relativePoints)
+  {
+    mean += Eigen::Vector3d(q[0], q[1], q[2]);
+  }
+  mean /= static_cast<double>(relativePoints.size());
+  Eigen::Matrix3d covariance = Eigen::Matrix3d::Zero();
+  for (const Vector3& q : relativePoints)
+  {
+    const Eigen::Vector3d d = Eigen::Vector3d(q[0], q[1], q[2]) - mean;
+    covariance += d * d.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
+  if (solver.info() != Eigen::Success || !(solver.eigenvalues()[2] > 0.0))
+  {
+    return { 0.0, 0.0, 0.0 };
+  }
+  const Eigen::Vector3d axis = solver.eigenvectors().col(2); // eigenvalues ascend
+  return { axis[0], axis[1], axis[2] };
+}
+
+Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
+  const Vector3* cachedAxis, Vector3* computedAxis)
+{
+  Projector projector;
+  const Vector3& center = cluster.Center;
+  std::vector<Vector3> relative;
+  relative.reserve(cluster.Points.size());
+  double radius = 0.0;
+  for (const Vector3& p : cluster.Points)
+  {
+    relative.push_back(Sub(p, center));
+    radius = std::max(radius, Length(relative.back()));
+  }
+
+  // N_m; a zero or non-finite one has no direction: look down -z.
+  Vector3 normal = cluster.MeanNormal;
+  const double normalLength = Length(normal);
+  normal = normalLength > 0.0 && std::isfinite(normalLength) ? Scaled(normal, 1.0 / normalLength)
+                                                             : Vector3{ 0.0, 0.0, 1.0 };
+  const Vector3 look = Scaled(normal, -1.0);
+  // The cluster's size, for tolerances and for clusters of a single point.
+  double size = std::max(radius, cluster.Spacing);
+  if (!(size > 0.0) || !std::isfinite(size))
+  {
+    size = 1.0;
+  }
+
+  // V_p from the requested construction, or a documented fallback.
+  const Vector3 reference = ReferenceAxis(look);
+  const bool isotropic = InPlaneAnisotropy(relative.empty() ? std::vector<Vector3>{ { 0, 0, 0 } } : relative,
+                           look, size) < parameters.IsotropyTolerance;
+  Vector3 axis{ 0.0, 0.0, 0.0 };
+  UpSource source = UpSource::Mode;
+  bool found = false;
+  switch (parameters.UpMode)
+  {
+    case UpVectorMode::OBB:
+      if (cachedAxis)
+      {
+        axis = *cachedAxis;
+        source = UpSource::Cached;
+        found = true;
+      }
+      else
+      {
+        found = !isotropic && ObbLongestAxis(relative, parameters.ObbPointCap, parameters.ObbSeed, axis);
+      }
+      break;
+    case UpVectorMode::PCA:
+      axis = PrincipalAxis(relative);
+      found = !isotropic && Length(axis) > 0.0;
+      break;
+    case UpVectorMode::MinRectangle:
+      found = !isotropic && MinRectangleAxis(relative, look, axis);
+      break;
+    case UpVectorMode::Curvature:
+    {
+      std::vector<Vector3> neighborhood;
+      neighborhood.reserve(cluster.Neighborhood.size());
+      for (const Vector3& p : cluster.Neighborhood)
+      {
+        neighborhood.push_back(Sub(p, center));
+      }
+      found = MinimalCurvatureDirection(neighborhood, parameters.IsotropyTolerance, axis);
+      break;
+    }
+  }
+  if (!found && !isotropic)
+  {
+    axis = PrincipalAxis(relative);
+    source = UpSource::PrincipalAxis;
+    found = Length(axis) > 0.0;
+  }
+  // Eq. (4): V_up = V_p - (V_p . V_look) V_look, unless V_p is (nearly) along V_look.
+  Vector3 up = InPlane(axis, look);
+  if (!found || !IsFinite(up) || !(Length(up) > 1e-6 * Length(axis)))
+  {
+    up = InPlane(reference, look);
+    source = UpSource::Reference;
+  }
+  up = Normalized(up);
+  // An axis has two signs: take the one along the reference axis, then along the second.
+  double side = Dot(up, reference);
+  if (std::abs(side) < 1e-9)
+  {
+    side = Dot(up, Cross(look, reference));
+  }
+  if (side < 0.0)
+  {
+    up = Scaled(up, -1.0);
+  }
+  if (computedAxis)
+  {
+    *computedAxis = axis;
+  }
+  // Re-orthonormalize so the frame is orthonormal to double precision.
+  const Vector3 right = Normalized(Cross(look, up));
+  up = Normalized(Cross(right, look));
+
+  // The frustum: square, fitting the cluster's in-plane extent, at least the vertex spacing.
+  double halfSize = 0.0;
+  for (const Vector3& q : relative)
+  {
+    halfSize = std::max({ halfSize, std::abs(Dot(q, right)), std::abs(Dot(q, up)) });
+  }
+  halfSize = std::max(halfSize, cluster.Spacing);
+  if (!(halfSize > 0.0))
+  {
+    halfSize = size;
+  }
+  const double extent = halfSize * (1.0 + parameters.Margin) * parameters.PatternScale;
+  const double distance =
+    parameters.AbsoluteDistance ? parameters.Distance : parameters.Distance * std::max(radius, extent);
+
+  // Depth along V_look from P_proj: d - (q . N_m); the range covers the cluster plus a margin.
+  double nearest = distance;
+  double farthest = distance;
+  for (const Vector3& q : relative)
+  {
+    const double depth = distance - Dot(q, normal);
+    nearest = std::min(nearest, depth);
+    farthest = std::max(farthest, depth);
+  }
+  const double depthMargin = parameters.Margin * extent;
+  nearest -= depthMargin;
+  farthest += depthMargin;
+  if (parameters.Projection == ProjectionMode::Perspective)
+  {
+    nearest = std::max(nearest, 1e-3 * distance); // a perspective frustum needs near > 0
+  }
+
+  // View and projection with GLM, relative to P_m, then the translation by -P_m.
+  const glm::dvec3 eye(normal[0] * distance, normal[1] * distance, normal[2] * distance);
+  const glm::dmat4 view =
+    glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(up[0], up[1], up[2]));
+  const glm::dmat4 projection = parameters.Projection == ProjectionMode::Orthographic
+    ? glm::ortho(-extent, extent, -extent, extent, nearest, farthest)
+    : glm::perspective(2.0 * std::atan(extent / distance), 1.0, nearest, farthest);
+  const glm::dmat4 relativeMatrix = projection * view;
+  const glm::dmat4 matrix =
+    relativeMatrix * glm::translate(glm::dmat4(1.0), glm::dvec3(-center[0], -center[1], -center[2]));
+
+  projector.Position = { center[0] + eye.x, center[1] + eye.y, center[2] + eye.z };
+  projector.Center = center;
+  projector.Look = look;
+  projector.Up = up;
+  projector.Right = right;
+  projector.Matrix = ToRowMajor(matrix);
+  projector.RelativeMatrix = ToRowMajor(relativeMatrix);
+  projector.DepthRange = { nearest, farthest };
+  projector.Extent = extent;
+  projector.Source = source;
+  return projector;
+}
+
+std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point)
+{
+  const glm::dmat4 m = ToGlm(projector.RelativeMatrix);
+  const Vector3 q = Sub(point, projector.Center);
+  const glm::dvec4 clip = m * glm::dvec4(q[0], q[1], q[2], 1.0);
+  return { 0.5 * (clip.x / clip.w + 1.0), 0.5 * (clip.y / clip.w + 1.0) };
+}
+
+}

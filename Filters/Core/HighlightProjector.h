@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file HighlightProjector.h
+ * @brief One texture projector per highlight cluster (Eqs. 2-4 of the paper).
+ *
+ *   P_proj = P_m + d N_m,   V_look = normalize(P_m - P_proj) = -N_m,
+ *   V_up = normalize(V_p - (V_p . V_look) V_look),   V_right = V_look x V_up
+ *
+ * V_p, the axis the pattern is aligned with, comes from one of four constructions:
+ * - OBB: the longest axis of CGAL's optimal oriented bounding box of the cluster (the
+ *   paper), fed with the convex hull's vertices, at most ObbPointCap of them;
+ * - PCA: the principal axis of the cluster's points (Eigen);
+ * - MinRectangle: the longer side of CGAL's minimum-area rectangle of the cluster
+ *   projected on the plane normal to V_look (the axis the paper needs, exactly in 2D);
+ * - Curvature: the minimal principal curvature direction at the cluster's peak vertex,
+ *   from CGAL's jet fitting over its nearest mesh points (the paper's future work): the
+ *   direction in which the surface bends least, along which a highlight stretches.
+ *
+ * Everything is computed in double relative to P_m, with tolerances relative to the
+ * cluster's size, so the result does not depend on where the mesh is or on its scale.
+ *
+ * Degenerate cases, each handled on purpose (the source is reported in UpSource):
+ * - a mean normal that is zero, non-finite: V_look = -z (ReferenceNormal);
+ * - fewer than two distinct points, a near-isotropic cluster (in-plane anisotropy of its
+ *   covariance below IsotropyTolerance, where "longest axis" is ill-defined), an axis
+ *   parallel to V_look, or an umbilic point in Curvature mode: V_p is the reference axis
+ *   +y (+z when V_look is within 25.8 degrees of +-y), which depends on V_look alone and so
+ *   does not jump between almost identical inputs;
+ * - collinear or too few points for a construction (OBB needs 4 points off a line,
+ *   MinRectangle 3, jet fitting 6): the PCA axis, which is exact for a segment or a line.
+ * The sign of V_up is chosen so that it points along the reference axis (then along the
+ * second one), so that a symmetric axis does not flip between frames.
+ */
+#ifndef ToonHighlights_HighlightProjector_h
+#define ToonHighlights_HighlightProjector_h
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace toon
+{
+
+using Vector3 = std::array<double, 3>;
+
+enum class UpVectorMode : std::uint8_t
+{
+  OBB = 0,
+  PCA = 1,
+  MinRectangle = 2,
+  Curvature = 3
+};
+
+enum class ProjectionMode : std::uint8_t
+{
+  Orthographic = 0,
+  Perspective = 1
+};
+
+/// Which construction gave V_up.
+enum class UpSource : std::uint8_t
+{
+  Mode = 0,          ///< the requested mode's own construction
+  PrincipalAxis = 1, ///< fell back to the PCA axis (collinear / too few points)
+  Reference = 2,     ///< fell back to the reference axis (isotropic / parallel / single)
+  Cached = 3         ///< OBB reused from the previous execution (same vertex set)
+};
+
+struct ProjectorParameters
+{
+  UpVectorMode UpMode = UpVectorMode::OBB;
+  ProjectionMode Projection = ProjectionMode::Orthographic;
+  bool AbsoluteDistance = false;
+  double Distance = 2.0;          ///< d: times the cluster radius, or absolute
+  double Margin = 0.25;           ///< frustum and depth margin, relative to the extent (> 0)
+  double PatternScale = 1.0;      ///< the pattern's size relative to the cluster (> 0)
+  double IsotropyTolerance = 0.1; ///< below this anisotropy the axis is ill-defined
+  std::size_t ObbPointCap = 64;   ///< hull vertices handed to CGAL's OBB optimizer
+  unsigned int ObbSeed = 0;       ///< seed of CGAL's OBB optimizer (reproducible results)
+};
+
+/// What one cluster provides.
+struct ClusterGeometry
+{
+  Vector3 Center{ 0, 0, 0 };     ///< P_m
+  Vector3 MeanNormal{ 0, 0, 1 }; ///< N_m (normalized here)
+  std::vector<Vector3> Points;   ///< the cluster's vertices (absolute coordinates)
+  /// Curvature mode: mesh points around the peak vertex (absolute), peak first.
+  std::vector<Vector3> Neighborhood;
+  /// The mesh's local vertex spacing: the smallest extent a projector gets.
+  double Spacing = 0.0;
+};
+
+struct Projector
+{
+  Vector3 Position{ 0, 0, 0 };
+  Vector3 Look{ 0, 0, -1 };
+  Vector3 Up{ 0, 1, 0 };
+  Vector3 Right{ 1, 0, 0 };
+  Vector3 Center{ 0, 0, 0 }; ///< P_m
+  std::array<double, 16> Matrix{}; ///< row-major, input coordinates -> projector clip space
+  /// The same relative to P_m (clip = RelativeMatrix * (p - P_m)): precise far from the origin.
+  std::array<double, 16> RelativeMatrix{};
+  std::array<double, 2> DepthRange{ 0, 0 }; ///< distance along Look from Position
+  double Extent = 0.0;                      ///< half-size of the frustum at P_m
+  UpSource Source = UpSource::Mode;
+};
+
+/**
+ * Axis V_p of a cluster for `mode`, before projection on the plane (not normalized; zero
+ * when the construction cannot give one). Exposed for tests and benchmarks.
+ */
+Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints);
+bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
+  unsigned int seed, Vector3& axis);
+bool MinRectangleAxis(const std::vector<Vector3>& relativePoints, const Vector3& look,
+  Vector3& axis);
+/// Minimal principal direction at the first point; false near an umbilic or if fitting fails.
+bool MinimalCurvatureDirection(const std::vector<Vector3>& relativeNeighborhood,
+  double isotropyTolerance, Vector3& direction);
+
+/**
+ * Computes the projector of one cluster. `cachedAxis`, when not null, is a V_p computed
+ * earlier for the same vertex set (OBB reuse); `computedAxis` receives the V_p used.
+ */
+Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
+  const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr);
+
+/// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
+std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);
+
+}
+
+#endif

@@ -1,0 +1,341 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkHighlightProjectorFilter.h"
+
+#include "HighlightProjector.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkStaticPointLocator.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkHighlightProjectorFilter);
+
+namespace
+{
+/// A field array with `components` components named `name`, `tuples` long.
+vtkSmartPointer<vtkDoubleArray> NewClusterArray(const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDoubleArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(tuples);
+  return array;
+}
+
+toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
+{
+  toon::Vector3 p;
+  points->GetPoint(id, p.data());
+  return p;
+}
+}
+
+struct vtkHighlightProjectorFilter::Internals
+{
+  // Nearest-point queries on the mesh, rebuilt only when its points change.
+  vtkNew<vtkStaticPointLocator> Locator;
+  vtkPoints* LocatorPoints = nullptr;
+  vtkMTimeType LocatorTime = 0;
+
+  // OBB axes of the previous execution, by exact vertex set, valid for one geometry and
+  // one set of OBB parameters.
+  std::map<std::vector<vtkIdType>, toon::Vector3> Boxes;
+  vtkPoints* BoxPoints = nullptr;
+  vtkMTimeType BoxTime = 0;
+  int BoxCap = -1;
+  int BoxSeed = -1;
+  double BoxTolerance = -1.0;
+  double BoxNormal[3] = { 0, 0, 0 };
+
+  void UpdateLocator(vtkPolyData* mesh)
+  {
+    vtkPoints* points = mesh->GetPoints();
+    if (points != this->LocatorPoints || points->GetMTime() != this->LocatorTime)
+    {
+      this->Locator->SetDataSet(mesh);
+      this->Locator->BuildLocator();
+      this->LocatorPoints = points;
+      this->LocatorTime = points->GetMTime();
+    }
+  }
+};
+
+vtkHighlightProjectorFilter::vtkHighlightProjectorFilter()
+  : Internal(new Internals)
+{
+}
+
+vtkHighlightProjectorFilter::~vtkHighlightProjectorFilter() = default;
+
+bool vtkHighlightProjectorFilter::CheckParameters()
+{
+  if (this->UpVectorMode < OBB || this->UpVectorMode > Curvature)
+  {
+    vtkErrorMacro("UpVectorMode must be OBB (0), PCA (1), MinRectangle (2) or Curvature (3), got "
+      << this->UpVectorMode);
+    return false;
+  }
+  if (this->ProjectionMode != Orthographic && this->ProjectionMode != Perspective)
+  {
+    vtkErrorMacro("ProjectionMode must be Orthographic (0) or Perspective (1), got "
+      << this->ProjectionMode);
+    return false;
+  }
+  if (this->DistanceMode != Relative && this->DistanceMode != Absolute)
+  {
+    vtkErrorMacro("DistanceMode must be Relative (0) or Absolute (1), got " << this->DistanceMode);
+    return false;
+  }
+  const std::pair<const char*, double> positive[] = { { "Distance", this->Distance },
+    { "Margin", this->Margin }, { "PatternScale", this->PatternScale } };
+  for (const auto& parameter : positive)
+  {
+    if (!(parameter.second > 0.0) || !std::isfinite(parameter.second))
+    {
+      vtkErrorMacro(<< parameter.first << " must be a finite value > 0, got " << parameter.second);
+      return false;
+    }
+  }
+  if (!(this->IsotropyTolerance >= 0.0 && this->IsotropyTolerance < 1.0))
+  {
+    vtkErrorMacro("IsotropyTolerance must be in [0, 1), got " << this->IsotropyTolerance);
+    return false;
+  }
+  if (this->ObbPointCap < 4)
+  {
+    vtkErrorMacro("ObbPointCap must be at least 4, got " << this->ObbPointCap);
+    return false;
+  }
+  if (this->CurvatureNeighbors < 6)
+  {
+    vtkErrorMacro("CurvatureNeighbors must be at least 6, got " << this->CurvatureNeighbors);
+    return false;
+  }
+  return true;
+}
+
+int vtkHighlightProjectorFilter::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  output->Initialize();
+  this->NumberOfReusedBoxes = 0;
+  if (!input || !this->CheckParameters())
+  {
+    return input ? 0 : 1;
+  }
+  if (input->GetNumberOfPoints() == 0)
+  {
+    output->ShallowCopy(input);
+    return 1;
+  }
+
+  vtkDataArray* clusterIds = input->GetPointData()->GetArray("HighlightClusterId");
+  vtkFieldData* fieldData = input->GetFieldData();
+  vtkDataArray* centers = fieldData->GetArray("HighlightCenter");
+  vtkDataArray* normals = fieldData->GetArray("HighlightMeanNormal");
+  vtkDataArray* peaks = fieldData->GetArray("HighlightPeakPointId");
+  const std::pair<const char*, vtkDataArray*> required[] = { { "HighlightClusterId", clusterIds },
+    { "HighlightCenter", centers }, { "HighlightMeanNormal", normals },
+    { "HighlightPeakPointId", peaks } };
+  for (const auto& array : required)
+  {
+    if (!array.second)
+    {
+      vtkErrorMacro("the input has no " << array.first
+                                        << " array: run vtkHighlightClusterFilter first");
+      return 0;
+    }
+  }
+  const vtkIdType k = centers->GetNumberOfTuples();
+  if (normals->GetNumberOfTuples() != k || peaks->GetNumberOfTuples() != k ||
+    centers->GetNumberOfComponents() != 3 || normals->GetNumberOfComponents() != 3)
+  {
+    vtkErrorMacro("the cluster field arrays disagree on the number of clusters");
+    return 0;
+  }
+
+  // The points of each cluster, in increasing id order.
+  const vtkIdType n = input->GetNumberOfPoints();
+  std::vector<std::vector<vtkIdType>> members(static_cast<std::size_t>(k));
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    const double c = clusterIds->GetTuple1(p);
+    if (c >= 0.0)
+    {
+      if (!(c < static_cast<double>(k)))
+      {
+        vtkErrorMacro("HighlightClusterId " << c << " at point " << p << " but only " << k
+                                            << " clusters in the field data");
+        return 0;
+      }
+      members[static_cast<std::size_t>(c)].push_back(p);
+    }
+  }
+
+  Internals& cache = *this->Internal;
+  vtkPoints* points = input->GetPoints();
+  cache.UpdateLocator(input);
+  if (points != cache.BoxPoints || points->GetMTime() != cache.BoxTime ||
+    cache.BoxCap != this->ObbPointCap || cache.BoxSeed != this->ObbSeed ||
+    cache.BoxTolerance != this->IsotropyTolerance)
+  {
+    cache.Boxes.clear();
+    cache.BoxPoints = points;
+    cache.BoxTime = points->GetMTime();
+    cache.BoxCap = this->ObbPointCap;
+    cache.BoxSeed = this->ObbSeed;
+    cache.BoxTolerance = this->IsotropyTolerance;
+  }
+  std::map<std::vector<vtkIdType>, toon::Vector3> boxes;
+
+  toon::ProjectorParameters parameters;
+  parameters.UpMode = static_cast<toon::UpVectorMode>(this->UpVectorMode);
+  parameters.Projection = static_cast<toon::ProjectionMode>(this->ProjectionMode);
+  parameters.AbsoluteDistance = this->DistanceMode == Absolute;
+  parameters.Distance = this->Distance;
+  parameters.Margin = this->Margin;
+  parameters.PatternScale = this->PatternScale;
+  parameters.IsotropyTolerance = this->IsotropyTolerance;
+  parameters.ObbPointCap = static_cast<std::size_t>(this->ObbPointCap);
+  parameters.ObbSeed = static_cast<unsigned int>(this->ObbSeed);
+
+  auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
+  auto look = NewClusterArray("HighlightProjectorLook", 3, k);
+  auto up = NewClusterArray("HighlightProjectorUp", 3, k);
+  auto right = NewClusterArray("HighlightProjectorRight", 3, k);
+  auto matrix = NewClusterArray("HighlightProjectorMatrix", 16, k);
+  auto depth = NewClusterArray("HighlightDepthRange", 2, k);
+  auto extent = NewClusterArray("HighlightProjectorExtent", 1, k);
+  vtkNew<vtkUnsignedCharArray> source;
+  source->SetName("HighlightUpVectorSource");
+  source->SetNumberOfTuples(k);
+
+  vtkNew<vtkIdList> nearest;
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    const std::vector<vtkIdType>& ids = members[static_cast<std::size_t>(c)];
+    toon::ClusterGeometry cluster;
+    centers->GetTuple(c, cluster.Center.data());
+    normals->GetTuple(c, cluster.MeanNormal.data());
+    cluster.Points.reserve(ids.size());
+    for (vtkIdType p : ids)
+    {
+      cluster.Points.push_back(PointOf(points, p));
+    }
+    if (cluster.Points.empty())
+    {
+      cluster.Points.push_back(cluster.Center);
+    }
+    // The mesh's spacing at the peak: mean distance to its six nearest distinct points.
+    auto peak = static_cast<vtkIdType>(peaks->GetTuple1(c));
+    if (peak < 0 || peak >= n)
+    {
+      peak = ids.empty() ? 0 : ids.front();
+    }
+    const toon::Vector3 peakPoint = PointOf(points, peak);
+    const int wanted = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 7;
+    cache.Locator->FindClosestNPoints(wanted, peakPoint.data(), nearest);
+    double spacing = 0.0;
+    int counted = 0;
+    for (vtkIdType j = 0; j < nearest->GetNumberOfIds() && j < 7; ++j)
+    {
+      const toon::Vector3 q = PointOf(points, nearest->GetId(j));
+      const double d = std::sqrt((q[0] - peakPoint[0]) * (q[0] - peakPoint[0]) +
+        (q[1] - peakPoint[1]) * (q[1] - peakPoint[1]) + (q[2] - peakPoint[2]) * (q[2] - peakPoint[2]));
+      if (d > 0.0 && std::isfinite(d))
+      {
+        spacing += d;
+        ++counted;
+      }
+    }
+    cluster.Spacing = counted ? spacing / counted : 0.0;
+    if (this->UpVectorMode == Curvature)
+    {
+      for (vtkIdType j = 0; j < nearest->GetNumberOfIds(); ++j)
+      {
+        cluster.Neighborhood.push_back(PointOf(points, nearest->GetId(j)));
+      }
+    }
+
+    const toon::Vector3* reused = nullptr;
+    if (this->UpVectorMode == OBB)
+    {
+      const auto hit = cache.Boxes.find(ids);
+      if (hit != cache.Boxes.end())
+      {
+        reused = &hit->second;
+        ++this->NumberOfReusedBoxes;
+      }
+    }
+    toon::Vector3 axis{ 0, 0, 0 };
+    const toon::Projector projector = toon::ComputeProjector(cluster, parameters, reused, &axis);
+    if (this->UpVectorMode == OBB)
+    {
+      boxes.emplace(ids, axis);
+    }
+    position->SetTypedTuple(c, projector.Position.data());
+    look->SetTypedTuple(c, projector.Look.data());
+    up->SetTypedTuple(c, projector.Up.data());
+    right->SetTypedTuple(c, projector.Right.data());
+    matrix->SetTypedTuple(c, projector.Matrix.data());
+    depth->SetTypedTuple(c, projector.DepthRange.data());
+    extent->SetValue(c, projector.Extent);
+    source->SetValue(c, static_cast<unsigned char>(projector.Source));
+    if (c % 64 == 0)
+    {
+      this->UpdateProgress(static_cast<double>(c) / static_cast<double>(k));
+    }
+  }
+  cache.Boxes.swap(boxes);
+
+  output->ShallowCopy(input);
+  vtkFieldData* outField = output->GetFieldData();
+  for (vtkDataArray* array : { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
+         static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
+         static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
+         static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source) })
+  {
+    outField->AddArray(array);
+  }
+  return 1;
+}
+
+void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  static const char* const upModes[] = { "OBB", "PCA", "MinRectangle", "Curvature" };
+  os << indent << "UpVectorMode: "
+     << (this->UpVectorMode >= OBB && this->UpVectorMode <= Curvature ? upModes[this->UpVectorMode]
+                                                                      : "invalid")
+     << "\n";
+  os << indent << "ProjectionMode: "
+     << (this->ProjectionMode == Perspective ? "Perspective" : "Orthographic") << "\n";
+  os << indent << "DistanceMode: " << (this->DistanceMode == Absolute ? "Absolute" : "Relative")
+     << "\n";
+  os << indent << "Distance: " << this->Distance << "\n";
+  os << indent << "Margin: " << this->Margin << "\n";
+  os << indent << "PatternScale: " << this->PatternScale << "\n";
+  os << indent << "IsotropyTolerance: " << this->IsotropyTolerance << "\n";
+  os << indent << "ObbPointCap: " << this->ObbPointCap << "\n";
+  os << indent << "ObbSeed: " << this->ObbSeed << "\n";
+  os << indent << "CurvatureNeighbors: " << this->CurvatureNeighbors << "\n";
+  os << indent << "NumberOfReusedBoxes: " << this->NumberOfReusedBoxes << "\n";
+}

@@ -1,0 +1,160 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkHighlightProjectorFilter
+ * @brief   Places one texture projector on each highlight cluster.
+ *
+ * Runs after vtkHighlightClusterFilter and reads its `HighlightClusterId` point array and
+ * its `HighlightCenter`, `HighlightMeanNormal` and `HighlightPeakPointId` field arrays.
+ * For each cluster it builds the paper's projector (Eqs. 2-4): P_proj = P_m + d N_m,
+ * V_look = -N_m, V_up from the cluster's axis V_p projected on the plane normal to V_look,
+ * V_right = V_look x V_up, and a frustum (orthographic by default, or perspective, built
+ * with GLM) that fits the cluster's extent with a margin, times a pattern scale. The depth
+ * range covers the cluster's depth extent plus the margin, so a renderer can reject
+ * surfaces behind the highlight. Everything is computed in double relative to P_m.
+ *
+ * Output: the input shallow-copied plus field data, one tuple per cluster:
+ * `HighlightProjectorPosition`, `HighlightProjectorLook`, `HighlightProjectorUp`,
+ * `HighlightProjectorRight` (3 components, unit, orthonormal), `HighlightProjectorMatrix`
+ * (16, row-major like vtkMatrix4x4: input coordinates -> projector clip space),
+ * `HighlightDepthRange` (2: near and far distance along Look from Position),
+ * `HighlightProjectorExtent` (half-size of the frustum at P_m) and
+ * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
+ * axis fallback, 3 an OBB reused from the previous execution).
+ *
+ * Up-vector modes (see Filters/Core/HighlightProjector.h for each degenerate case):
+ * - OBB: CGAL's optimal oriented bounding box, longest axis (the paper). The optimizer is
+ *   seeded (ObbSeed), handed at most ObbPointCap vertices of the cluster's convex hull, and
+ *   its result is reused for a cluster whose vertex set did not change since the last
+ *   execution (the common case while the camera moves a little);
+ * - PCA: principal axis of the cluster's points;
+ * - MinRectangle: CGAL's minimum-area rectangle of the cluster projected on the plane
+ *   normal to V_look, longer side;
+ * - Curvature: minimal principal curvature direction at the peak vertex, by CGAL jet
+ *   fitting over its CurvatureNeighbors nearest mesh points.
+ *
+ * The distance d is Distance times the cluster's size (the larger of its radius and its
+ * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.
+ */
+#ifndef vtkHighlightProjectorFilter_h
+#define vtkHighlightProjectorFilter_h
+
+#include "ToonHighlightsFiltersModule.h" // for export macro
+#include "vtkPolyDataAlgorithm.h"
+
+#include <memory> // for std::unique_ptr
+
+class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkHighlightProjectorFilter* New();
+  vtkTypeMacro(vtkHighlightProjectorFilter, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum UpVectorModes
+  {
+    OBB = 0,
+    PCA = 1,
+    MinRectangle = 2,
+    Curvature = 3
+  };
+  enum ProjectionModes
+  {
+    Orthographic = 0,
+    Perspective = 1
+  };
+  enum DistanceModes
+  {
+    Relative = 0,
+    Absolute = 1
+  };
+
+  ///@{
+  /// How V_p is found (default OBB). A value outside the enum is an error at update.
+  vtkSetMacro(UpVectorMode, int);
+  vtkGetMacro(UpVectorMode, int);
+  void SetUpVectorModeToOBB() { this->SetUpVectorMode(OBB); }
+  void SetUpVectorModeToPCA() { this->SetUpVectorMode(PCA); }
+  void SetUpVectorModeToMinRectangle() { this->SetUpVectorMode(MinRectangle); }
+  void SetUpVectorModeToCurvature() { this->SetUpVectorMode(Curvature); }
+  ///@}
+
+  ///@{
+  /// Orthographic (default) or perspective projector frustum.
+  vtkSetMacro(ProjectionMode, int);
+  vtkGetMacro(ProjectionMode, int);
+  void SetProjectionModeToOrthographic() { this->SetProjectionMode(Orthographic); }
+  void SetProjectionModeToPerspective() { this->SetProjectionMode(Perspective); }
+  ///@}
+
+  ///@{
+  /// d relative to the cluster's size (default, Distance = 2) or absolute. Distance > 0.
+  vtkSetMacro(DistanceMode, int);
+  vtkGetMacro(DistanceMode, int);
+  void SetDistanceModeToRelative() { this->SetDistanceMode(Relative); }
+  void SetDistanceModeToAbsolute() { this->SetDistanceMode(Absolute); }
+  vtkSetMacro(Distance, double);
+  vtkGetMacro(Distance, double);
+  ///@}
+
+  ///@{
+  /// Margin around the cluster in the frustum and in depth, relative to its extent (> 0,
+  /// default 0.25); PatternScale scales the frustum (> 0, default 1).
+  vtkSetMacro(Margin, double);
+  vtkGetMacro(Margin, double);
+  vtkSetMacro(PatternScale, double);
+  vtkGetMacro(PatternScale, double);
+  ///@}
+
+  ///@{
+  /// Below this in-plane anisotropy (0 round .. 1 a line) a cluster's axis is ill-defined
+  /// and the reference axis is used (default 0.1, in [0, 1)).
+  vtkSetMacro(IsotropyTolerance, double);
+  vtkGetMacro(IsotropyTolerance, double);
+  ///@}
+
+  ///@{
+  /// OBB mode: at most this many convex-hull vertices go to CGAL's optimizer (>= 4,
+  /// default 64), and the optimizer's seed (default 0).
+  vtkSetMacro(ObbPointCap, int);
+  vtkGetMacro(ObbPointCap, int);
+  vtkSetMacro(ObbSeed, int);
+  vtkGetMacro(ObbSeed, int);
+  ///@}
+
+  ///@{
+  /// Curvature mode: mesh points around the peak used by the jet fitting (>= 6, default 24).
+  vtkSetMacro(CurvatureNeighbors, int);
+  vtkGetMacro(CurvatureNeighbors, int);
+  ///@}
+
+  /// Clusters of the last execution whose OBB was reused from the one before.
+  vtkIdType GetNumberOfReusedBoxes() const { return this->NumberOfReusedBoxes; }
+
+protected:
+  vtkHighlightProjectorFilter();
+  ~vtkHighlightProjectorFilter() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  int UpVectorMode = OBB;
+  int ProjectionMode = Orthographic;
+  int DistanceMode = Relative;
+  double Distance = 2.0;
+  double Margin = 0.25;
+  double PatternScale = 1.0;
+  double IsotropyTolerance = 0.1;
+  int ObbPointCap = 64;
+  int ObbSeed = 0;
+  int CurvatureNeighbors = 24;
+  vtkIdType NumberOfReusedBoxes = 0;
+
+private:
+  vtkHighlightProjectorFilter(const vtkHighlightProjectorFilter&) = delete;
+  void operator=(const vtkHighlightProjectorFilter&) = delete;
+
+  bool CheckParameters();
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif
