@@ -16,9 +16,9 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <iterator>
 #include <cstdlib>
 #include <iostream>
+#include <iterator>
 #include <string>
 
 namespace
@@ -125,7 +125,8 @@ int main(int argc, char* argv[])
     else if (arg == "--up")
     {
       const char* const modes[] = { "obb", "pca", "minrect", "curvature" };
-      const auto* mode = value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
+      const auto* mode =
+        value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
       if (mode == std::end(modes))
       {
         return Fail("--up must be obb, pca, minrect or curvature");
@@ -138,8 +139,9 @@ int main(int argc, char* argv[])
       {
         return Fail("--projection must be orthographic or perspective");
       }
-      projectors->SetProjectionMode(text == "orthographic" ? vtkHighlightProjectorFilter::Orthographic
-                                                           : vtkHighlightProjectorFilter::Perspective);
+      projectors->SetProjectionMode(text == "orthographic"
+          ? vtkHighlightProjectorFilter::Orthographic
+          : vtkHighlightProjectorFilter::Perspective);
     }
     else if (arg == "--headlight")
     {
@@ -187,8 +189,8 @@ int main(int argc, char* argv[])
   vtkPolyData* output = projectors->GetOutput();
   if (output->GetNumberOfPoints() != mesh->GetNumberOfPoints())
   {
-    return Fail("the cluster or projector filter failed on " +
-      (meshFile.empty() ? "the sphere" : meshFile));
+    return Fail(
+      "the cluster or projector filter failed on " + (meshFile.empty() ? "the sphere" : meshFile));
   }
 
   std::string error;
@@ -235,8 +237,8 @@ int main(int argc, char* argv[])
     up->GetTuple(c, u);
     depth->GetTuple(c, range);
     std::printf("%9lld %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f %9.3g %9.3g %9.3g %s\n",
-      static_cast<long long>(c), p[0], p[1], p[2], u[0], u[1], u[2], extent->GetTuple1(c),
-      range[0], range[1], sources[static_cast<int>(source->GetTuple1(c)) & 3]);
+      static_cast<long long>(c), p[0], p[1], p[2], u[0], u[1], u[2], extent->GetTuple1(c), range[0],
+      range[1], sources[static_cast<int>(source->GetTuple1(c)) & 3]);
   }
   std::printf("wrote %s\n", outFile.c_str());
   return 0;

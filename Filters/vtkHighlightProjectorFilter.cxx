@@ -93,8 +93,8 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   }
   if (this->ProjectionMode != Orthographic && this->ProjectionMode != Perspective)
   {
-    vtkErrorMacro("ProjectionMode must be Orthographic (0) or Perspective (1), got "
-      << this->ProjectionMode);
+    vtkErrorMacro(
+      "ProjectionMode must be Orthographic (0) or Perspective (1), got " << this->ProjectionMode);
     return false;
   }
   if (this->DistanceMode != Relative && this->DistanceMode != Absolute)
@@ -159,8 +159,8 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     if (!array.second)
     {
-      vtkErrorMacro("the input has no " << array.first
-                                        << " array: run vtkHighlightClusterFilter first");
+      vtkErrorMacro(
+        "the input has no " << array.first << " array: run vtkHighlightClusterFilter first");
       return 0;
     }
   }
@@ -259,7 +259,8 @@ int vtkHighlightProjectorFilter::RequestData(
     {
       const toon::Vector3 q = PointOf(points, nearest->GetId(j));
       const double d = std::sqrt((q[0] - peakPoint[0]) * (q[0] - peakPoint[0]) +
-        (q[1] - peakPoint[1]) * (q[1] - peakPoint[1]) + (q[2] - peakPoint[2]) * (q[2] - peakPoint[2]));
+        (q[1] - peakPoint[1]) * (q[1] - peakPoint[1]) +
+        (q[2] - peakPoint[2]) * (q[2] - peakPoint[2]));
       if (d > 0.0 && std::isfinite(d))
       {
         spacing += d;
@@ -308,10 +309,11 @@ int vtkHighlightProjectorFilter::RequestData(
 
   output->ShallowCopy(input);
   vtkFieldData* outField = output->GetFieldData();
-  for (vtkDataArray* array : { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
-         static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
-         static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
-         static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source) })
+  for (vtkDataArray* array :
+    { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
+      static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
+      static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
+      static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source) })
   {
     outField->AddArray(array);
   }
@@ -326,8 +328,9 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
      << (this->UpVectorMode >= OBB && this->UpVectorMode <= Curvature ? upModes[this->UpVectorMode]
                                                                       : "invalid")
      << "\n";
-  os << indent << "ProjectionMode: "
-     << (this->ProjectionMode == Perspective ? "Perspective" : "Orthographic") << "\n";
+  os << indent
+     << "ProjectionMode: " << (this->ProjectionMode == Perspective ? "Perspective" : "Orthographic")
+     << "\n";
   os << indent << "DistanceMode: " << (this->DistanceMode == Absolute ? "Absolute" : "Relative")
      << "\n";
   os << indent << "Distance: " << this->Distance << "\n";

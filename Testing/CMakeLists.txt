@@ -4,7 +4,8 @@ include(GoogleTest)
 add_executable(TestCore
   Core/TestReflectionModel.cxx
   Core/TestClusterSearch.cxx
-  Core/TestOffFormat.cxx)
+  Core/TestOffFormat.cxx
+  Core/TestProjector.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 
@@ -14,11 +15,12 @@ add_executable(TestFilters
   Filters/TestClusterOracle.cxx
   Filters/TestRandomizedSearch.cxx
   Filters/TestMeshReader.cxx
+  Filters/TestProjectorFilter.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main
   VTK::FiltersCore VTK::FiltersSources VTK::FiltersGeneral VTK::RenderingCore VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::IOXML
-  VTK::CommonTransforms)
+  VTK::CommonTransforms VTK::FiltersModeling)
 target_compile_definitions(TestFilters PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
 add_dependencies(TestFilters ToonHighlightsMeshes)

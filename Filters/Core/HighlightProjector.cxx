@@ -119,11 +119,12 @@ std::array<double, 16> ToRowMajor(const glm::dmat4& m)
 }
 }
 
-Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
+bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector3, 3>& axes,
+  std::array<double, 3>& variances)
 {
   if (relativePoints.size() < 2)
   {
-    return { 0.0, 0.0, 0.0 };
+    return false;
   }
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Vector3& q : relativePoints)
@@ -137,13 +138,30 @@ Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
     const Eigen::Vector3d d = Eigen::Vector3d(q[0], q[1], q[2]) - mean;
     covariance += d * d.transpose();
   }
+  covariance /= static_cast<double>(relativePoints.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
-  if (solver.info() != Eigen::Success || !(solver.eigenvalues()[2] > 0.0))
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k) // Eigen sorts the eigenvalues in increasing order
+  {
+    const Eigen::Vector3d axis = solver.eigenvectors().col(2 - k);
+    axes[k] = { axis[0], axis[1], axis[2] };
+    variances[k] = solver.eigenvalues()[2 - k];
+  }
+  return true;
+}
+
+Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
+{
+  std::array<Vector3, 3> axes{};
+  std::array<double, 3> variances{};
+  if (!PrincipalAxes(relativePoints, axes, variances) || !(variances[0] > 0.0))
   {
     return { 0.0, 0.0, 0.0 };
   }
-  const Eigen::Vector3d axis = solver.eigenvectors().col(2); // eigenvalues ascend
-  return { axis[0], axis[1], axis[2] };
+  return axes[0];
 }
 
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
@@ -175,8 +193,9 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
 
   // V_p from the requested construction, or a documented fallback.
   const Vector3 reference = ReferenceAxis(look);
-  const bool isotropic = InPlaneAnisotropy(relative.empty() ? std::vector<Vector3>{ { 0, 0, 0 } } : relative,
-                           look, size) < parameters.IsotropyTolerance;
+  const bool isotropic =
+    InPlaneAnisotropy(relative.empty() ? std::vector<Vector3>{ { 0, 0, 0 } } : relative, look,
+      size) < parameters.IsotropyTolerance;
   Vector3 axis{ 0.0, 0.0, 0.0 };
   UpSource source = UpSource::Mode;
   bool found = false;
@@ -191,7 +210,8 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
       }
       else
       {
-        found = !isotropic && ObbLongestAxis(relative, parameters.ObbPointCap, parameters.ObbSeed, axis);
+        found =
+          !isotropic && ObbLongestAxis(relative, parameters.ObbPointCap, parameters.ObbSeed, axis);
       }
       break;
     case UpVectorMode::PCA:
@@ -257,8 +277,9 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
     halfSize = size;
   }
   const double extent = halfSize * (1.0 + parameters.Margin) * parameters.PatternScale;
-  const double distance =
-    parameters.AbsoluteDistance ? parameters.Distance : parameters.Distance * std::max(radius, extent);
+  const double distance = parameters.AbsoluteDistance
+    ? parameters.Distance
+    : parameters.Distance * std::max(radius, extent);
 
   // Depth along V_look from P_proj: d - (q . N_m); the range covers the cluster plus a margin.
   double nearest = distance;
@@ -279,14 +300,13 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
 
   // View and projection with GLM, relative to P_m, then the translation by -P_m.
   const glm::dvec3 eye(normal[0] * distance, normal[1] * distance, normal[2] * distance);
-  const glm::dmat4 view =
-    glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(up[0], up[1], up[2]));
+  const glm::dmat4 view = glm::lookAt(eye, glm::dvec3(0.0), glm::dvec3(up[0], up[1], up[2]));
   const glm::dmat4 projection = parameters.Projection == ProjectionMode::Orthographic
     ? glm::ortho(-extent, extent, -extent, extent, nearest, farthest)
     : glm::perspective(2.0 * std::atan(extent / distance), 1.0, nearest, farthest);
   const glm::dmat4 relativeMatrix = projection * view;
-  const glm::dmat4 matrix =
-    relativeMatrix * glm::translate(glm::dmat4(1.0), glm::dvec3(-center[0], -center[1], -center[2]));
+  const glm::dmat4 matrix = relativeMatrix *
+    glm::translate(glm::dmat4(1.0), glm::dvec3(-center[0], -center[1], -center[2]));
 
   projector.Position = { center[0] + eye.x, center[1] + eye.y, center[2] + eye.z };
   projector.Center = center;

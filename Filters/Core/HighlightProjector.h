@@ -8,7 +8,10 @@
  *
  * V_p, the axis the pattern is aligned with, comes from one of four constructions:
  * - OBB: the longest axis of CGAL's optimal oriented bounding box of the cluster (the
- *   paper), fed with the convex hull's vertices, at most ObbPointCap of them;
+ *   paper), fed with the convex hull's vertices, at most ObbPointCap of them. A planar
+ *   cluster has zero-volume boxes in every in-plane orientation, so there the box is the
+ *   minimum-area rectangle in the cluster's plane (what CGAL's own source suggests for
+ *   inputs its optimizer cannot take);
  * - PCA: the principal axis of the cluster's points (Eigen);
  * - MinRectangle: the longer side of CGAL's minimum-area rectangle of the cluster
  *   projected on the plane normal to V_look (the axis the paper needs, exactly in 2D);
@@ -97,7 +100,7 @@ struct Projector
   Vector3 Look{ 0, 0, -1 };
   Vector3 Up{ 0, 1, 0 };
   Vector3 Right{ 1, 0, 0 };
-  Vector3 Center{ 0, 0, 0 }; ///< P_m
+  Vector3 Center{ 0, 0, 0 };       ///< P_m
   std::array<double, 16> Matrix{}; ///< row-major, input coordinates -> projector clip space
   /// The same relative to P_m (clip = RelativeMatrix * (p - P_m)): precise far from the origin.
   std::array<double, 16> RelativeMatrix{};
@@ -111,13 +114,17 @@ struct Projector
  * when the construction cannot give one). Exposed for tests and benchmarks.
  */
 Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints);
+/// Eigenvectors of the points' covariance with its eigenvalues, largest first; false for
+/// fewer than two points.
+bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector3, 3>& axes,
+  std::array<double, 3>& variances);
 bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
   unsigned int seed, Vector3& axis);
-bool MinRectangleAxis(const std::vector<Vector3>& relativePoints, const Vector3& look,
-  Vector3& axis);
+bool MinRectangleAxis(
+  const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis);
 /// Minimal principal direction at the first point; false near an umbilic or if fitting fails.
-bool MinimalCurvatureDirection(const std::vector<Vector3>& relativeNeighborhood,
-  double isotropyTolerance, Vector3& direction);
+bool MinimalCurvatureDirection(
+  const std::vector<Vector3>& relativeNeighborhood, double isotropyTolerance, Vector3& direction);
 
 /**
  * Computes the projector of one cluster. `cachedAxis`, when not null, is a V_p computed

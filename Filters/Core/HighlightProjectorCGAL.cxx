@@ -22,30 +22,24 @@ namespace
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Cartesian = CGAL::Simple_cartesian<double>;
 
-/// True when the points are (nearly) on a line: the second principal spread vanishes.
-bool NearlyCollinear(const std::vector<Vector3>& relative)
-{
-  const Vector3 axis = PrincipalAxis(relative);
-  double along = 0.0;
-  double across = 0.0;
-  for (const Vector3& q : relative)
-  {
-    const double t = q[0] * axis[0] + q[1] * axis[1] + q[2] * axis[2];
-    const double d2 = q[0] * q[0] + q[1] * q[1] + q[2] * q[2] - t * t;
-    along = std::max(along, std::abs(t));
-    across = std::max(across, std::sqrt(std::max(0.0, d2)));
-  }
-  return !(across > 1e-9 * along);
-}
 }
 
-bool ObbLongestAxis(
-  const std::vector<Vector3>& relativePoints, std::size_t pointCap, unsigned int seed, Vector3& axis)
+bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
+  unsigned int seed, Vector3& axis)
 {
-  // CGAL's optimizer needs four points that span more than a line.
-  if (relativePoints.size() < 4 || NearlyCollinear(relativePoints))
+  // CGAL's optimizer needs four points that span a volume: on a line there is no box
+  // axis to choose (the caller falls back to the line), and in a plane every in-plane
+  // orientation gives a zero-volume box, so there the box is the plane's minimum rectangle.
+  std::array<Vector3, 3> axes{};
+  std::array<double, 3> variances{};
+  if (relativePoints.size() < 4 || !PrincipalAxes(relativePoints, axes, variances) ||
+    !(variances[1] > 1e-18 * variances[0]))
   {
     return false;
+  }
+  if (!(variances[2] > 1e-18 * variances[0]))
+  {
+    return MinRectangleAxis(relativePoints, axes[2], axis);
   }
   std::vector<Epick::Point_3> points;
   points.reserve(relativePoints.size());
@@ -94,7 +88,8 @@ bool ObbLongestAxis(
   return std::isfinite(axis[0]) && (axis[0] != 0.0 || axis[1] != 0.0 || axis[2] != 0.0);
 }
 
-bool MinRectangleAxis(const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis)
+bool MinRectangleAxis(
+  const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis)
 {
   if (relativePoints.size() < 3)
   {
@@ -112,8 +107,8 @@ bool MinRectangleAxis(const std::vector<Vector3>& relativePoints, const Vector3&
   projected.reserve(relativePoints.size());
   for (const Vector3& q : relativePoints)
   {
-    projected.emplace_back(q[0] * e1[0] + q[1] * e1[1] + q[2] * e1[2],
-      q[0] * e2[0] + q[1] * e2[1] + q[2] * e2[2]);
+    projected.emplace_back(
+      q[0] * e1[0] + q[1] * e1[1] + q[2] * e1[2], q[0] * e2[0] + q[1] * e2[1] + q[2] * e2[2]);
   }
   try
   {

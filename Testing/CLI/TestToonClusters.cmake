@@ -30,6 +30,8 @@ if (NOT EXISTS "${WORK_DIR}/toon-clusters.vtp")
   message(FATAL_ERROR "default: toon-clusters.vtp was not written")
 endif ()
 expect_run(help 0 "--sample-fraction F" --help)
+expect_run(projectors 0 "projector" --up minrect --projection perspective)
+expect_run(bad-up 2 "--up must be" --up sideways)
 expect_run(real-mesh 0 "clusters" "${MESH_DIR}/elephant.off" --out elephant.vtp)
 expect_run(randomized 0 "shaded" "${MESH_DIR}/cow.off" --search randomized
   --sample-fraction 0.1 --out cow.vtp)

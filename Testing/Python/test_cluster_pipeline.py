@@ -12,7 +12,8 @@ from vtkmodules.vtkCommonCore import vtkIdTypeArray
 from vtkmodules.vtkFiltersCore import vtkPolyDataConnectivityFilter, vtkThreshold
 from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight
 
-from toonhighlights import vtkHighlightClusterFilter, vtkToonMeshReader
+from toonhighlights import (vtkHighlightClusterFilter, vtkHighlightProjectorFilter,
+                            vtkToonMeshReader)
 
 
 def check(condition, message):
@@ -82,6 +83,22 @@ check(counts.GetNumberOfTuples() == k, "one HighlightVertexCount per cluster")
 check(sum(int(counts.GetValue(c)) for c in range(k)) ==
       sum(1 for p in range(labels.GetNumberOfTuples()) if labels.GetValue(p) == 2),
       "every specular vertex is in a cluster")
+
+# One projector per cluster, with a unit, orthonormal frame.
+projectors = vtkHighlightProjectorFilter()
+projectors.SetInputConnection(clusters.GetOutputPort())
+projectors.SetUpVectorModeToMinRectangle()
+projectors.Update()
+fd = projectors.GetOutput().GetFieldData()
+for name in ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
+             "HighlightProjectorRight", "HighlightProjectorMatrix", "HighlightDepthRange"):
+    check(fd.GetArray(name) is not None and fd.GetArray(name).GetNumberOfTuples() == k,
+          "one %s per cluster" % name)
+for c in range(k):
+    look = fd.GetArray("HighlightProjectorLook").GetTuple3(c)
+    up = fd.GetArray("HighlightProjectorUp").GetTuple3(c)
+    check(abs(sum(a * b for a, b in zip(look, up))) < 1e-9, "look and up are orthogonal")
+    check(abs(math.sqrt(sum(a * a for a in up)) - 1.0) < 1e-9, "up is unit")
 
 # Changing the camera re-executes the pipeline and moves the highlights.
 before = [int(ids.GetValue(p)) for p in range(ids.GetNumberOfTuples())]

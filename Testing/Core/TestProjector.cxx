@@ -1,0 +1,430 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Projectors on hard cases, each in every up-vector mode and both projections: every output
+// finite, the frame orthonormal to 1e-9, identical bits over two runs, and the documented
+// fallback where the construction degenerates.
+#include "HighlightProjector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <random>
+
+namespace
+{
+using toon::ClusterGeometry;
+using toon::Projector;
+using toon::UpSource;
+using toon::UpVectorMode;
+using toon::Vector3;
+
+const UpVectorMode Modes[] = { UpVectorMode::OBB, UpVectorMode::PCA, UpVectorMode::MinRectangle,
+  UpVectorMode::Curvature };
+const toon::ProjectionMode Projections[] = { toon::ProjectionMode::Orthographic,
+  toon::ProjectionMode::Perspective };
+
+double Dot(const Vector3& a, const Vector3& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+bool Finite(const double* v, std::size_t n)
+{
+  for (std::size_t i = 0; i < n; ++i)
+  {
+    if (!std::isfinite(v[i]))
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The guarantees every projector must meet.
+void ExpectValid(const Projector& p, const std::string& label)
+{
+  EXPECT_TRUE(Finite(p.Position.data(), 3)) << label;
+  EXPECT_TRUE(Finite(p.Look.data(), 3) && Finite(p.Up.data(), 3) && Finite(p.Right.data(), 3))
+    << label;
+  EXPECT_TRUE(Finite(p.Matrix.data(), 16) && Finite(p.RelativeMatrix.data(), 16)) << label;
+  EXPECT_TRUE(Finite(p.DepthRange.data(), 2) && std::isfinite(p.Extent)) << label;
+  EXPECT_LT(std::abs(std::sqrt(Dot(p.Look, p.Look)) - 1.0), 1e-9) << label;
+  EXPECT_LT(std::abs(std::sqrt(Dot(p.Up, p.Up)) - 1.0), 1e-9) << label;
+  EXPECT_LT(std::abs(std::sqrt(Dot(p.Right, p.Right)) - 1.0), 1e-9) << label;
+  EXPECT_LT(std::abs(Dot(p.Look, p.Up)), 1e-9) << label;
+  EXPECT_LT(std::abs(Dot(p.Look, p.Right)), 1e-9) << label;
+  EXPECT_LT(std::abs(Dot(p.Up, p.Right)), 1e-9) << label;
+  EXPECT_GT(p.Extent, 0.0) << label;
+  EXPECT_LT(p.DepthRange[0], p.DepthRange[1]) << label;
+}
+
+bool SameBits(const Projector& a, const Projector& b)
+{
+  return std::memcmp(a.Position.data(), b.Position.data(), sizeof(a.Position)) == 0 &&
+    std::memcmp(a.Up.data(), b.Up.data(), sizeof(a.Up)) == 0 &&
+    std::memcmp(a.Right.data(), b.Right.data(), sizeof(a.Right)) == 0 &&
+    std::memcmp(a.Matrix.data(), b.Matrix.data(), sizeof(a.Matrix)) == 0 &&
+    std::memcmp(a.DepthRange.data(), b.DepthRange.data(), sizeof(a.DepthRange)) == 0 &&
+    a.Extent == b.Extent && a.Source == b.Source;
+}
+
+/// Runs `check` on the projector of `cluster` in every mode and projection, after checking
+/// validity and bit-for-bit determinism.
+void ForEveryMode(const ClusterGeometry& cluster, const std::string& name,
+  const std::function<void(UpVectorMode, const Projector&)>& check = nullptr)
+{
+  for (UpVectorMode mode : Modes)
+  {
+    for (toon::ProjectionMode projection : Projections)
+    {
+      toon::ProjectorParameters parameters;
+      parameters.UpMode = mode;
+      parameters.Projection = projection;
+      const std::string label = name + " mode " + std::to_string(int(mode)) + " projection " +
+        std::to_string(int(projection));
+      const Projector first = toon::ComputeProjector(cluster, parameters);
+      const Projector second = toon::ComputeProjector(cluster, parameters);
+      ExpectValid(first, label);
+      EXPECT_TRUE(SameBits(first, second)) << label;
+      // The cluster's own points land inside the pattern's frustum.
+      for (const Vector3& p : cluster.Points)
+      {
+        const auto st = toon::ProjectTextureCoordinates(first, p);
+        EXPECT_TRUE(st[0] >= 0.0 && st[0] <= 1.0 && st[1] >= 0.0 && st[1] <= 1.0)
+          << label << ": (" << st[0] << ", " << st[1] << ")";
+      }
+      if (check)
+      {
+        check(mode, first);
+      }
+    }
+  }
+}
+
+/// A point cloud on the plane z = 0 around the origin, in a rectangle a x b turned by angle.
+std::vector<Vector3> Rectangle(double a, double b, double angle, int na, int nb)
+{
+  std::vector<Vector3> points;
+  const double c = std::cos(angle), s = std::sin(angle);
+  for (int i = 0; i < na; ++i)
+  {
+    for (int j = 0; j < nb; ++j)
+    {
+      const double x = a * (double(i) / (na - 1) - 0.5);
+      const double y = b * (double(j) / (nb - 1) - 0.5);
+      points.push_back({ c * x - s * y, s * x + c * y, 0.0 });
+    }
+  }
+  return points;
+}
+
+/// A round cap of the unit sphere around +z: rings of regular polygons.
+std::vector<Vector3> RoundCap(double jitter = 0.0)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> noise(-jitter, jitter);
+  std::vector<Vector3> points = { { 0, 0, 1 } };
+  for (int ring = 1; ring <= 4; ++ring)
+  {
+    const double polar = 0.05 * ring;
+    for (int k = 0; k < 6 * ring; ++k)
+    {
+      const double azimuth = 2.0 * M_PI * k / (6 * ring);
+      points.push_back({ std::sin(polar) * std::cos(azimuth) + noise(random),
+        std::sin(polar) * std::sin(azimuth) + noise(random), std::cos(polar) });
+    }
+  }
+  return points;
+}
+
+ClusterGeometry Make(const std::vector<Vector3>& points, Vector3 normal = { 0, 0, 1 })
+{
+  ClusterGeometry cluster;
+  cluster.Points = points;
+  for (const Vector3& p : points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      cluster.Center[k] += p[k] / double(points.size());
+    }
+  }
+  cluster.MeanNormal = normal;
+  cluster.Spacing = 0.05;
+  return cluster;
+}
+
+double Parallelism(const Vector3& a, const Vector3& b)
+{
+  return std::abs(Dot(a, b)) / std::sqrt(Dot(a, a) * Dot(b, b));
+}
+}
+
+TEST(Projector, SingleVertex)
+{
+  ForEveryMode(Make({ { 0.3, -0.2, 0.9 } }), "single",
+    [](UpVectorMode, const Projector& p)
+    {
+      EXPECT_EQ(p.Source, UpSource::Reference);
+      EXPECT_NEAR(p.Up[1], 1.0, 1e-12);          // +y projected on the plane normal to z
+      EXPECT_NEAR(p.Extent, 0.05 * 1.25, 1e-12); // the vertex spacing plus the margin
+    });
+}
+
+TEST(Projector, TwoVertices)
+{
+  ForEveryMode(Make({ { 0, 0, 0 }, { 1, 0.5, 0 } }), "two",
+    [](UpVectorMode mode, const Projector& p)
+    {
+      if (mode != UpVectorMode::Curvature)
+      {
+        EXPECT_GT(Parallelism(p.Up, { 1, 0.5, 0 }), 1.0 - 1e-12);
+        EXPECT_EQ(p.Source, mode == UpVectorMode::PCA ? UpSource::Mode : UpSource::PrincipalAxis);
+      }
+    });
+}
+
+TEST(Projector, CollinearVertices)
+{
+  std::vector<Vector3> line;
+  for (int i = 0; i < 12; ++i)
+  {
+    line.push_back({ 0.1 * i, 0.1 * i, 0.0 });
+  }
+  ForEveryMode(Make(line), "collinear",
+    [](UpVectorMode mode, const Projector& p)
+    {
+      if (mode != UpVectorMode::Curvature)
+      {
+        EXPECT_GT(Parallelism(p.Up, { 1, 1, 0 }), 1.0 - 1e-12);
+      }
+    });
+}
+
+TEST(Projector, PlanarCluster)
+{
+  const double angle = 30.0 * M_PI / 180.0;
+  const Vector3 longAxis{ std::cos(angle), std::sin(angle), 0.0 };
+  ForEveryMode(Make(Rectangle(3.0, 1.0, angle, 16, 6)), "planar",
+    [&](UpVectorMode mode, const Projector& p)
+    {
+      if (mode != UpVectorMode::Curvature)
+      {
+        EXPECT_GT(Parallelism(p.Up, longAxis), 1.0 - 1e-9) << int(mode);
+        EXPECT_EQ(p.Source,
+          mode == UpVectorMode::OBB || mode == UpVectorMode::PCA ||
+              mode == UpVectorMode::MinRectangle
+            ? UpSource::Mode
+            : UpSource::PrincipalAxis);
+      }
+      // Frustum fits the half-diagonal of the turned rectangle, plus the 25% margin.
+      EXPECT_GT(p.Extent, 1.5 * 1.25 * 0.99);
+    });
+}
+
+TEST(Projector, NearIsotropicCapUsesTheReferenceAxisAndDoesNotFlip)
+{
+  const ClusterGeometry cap = Make(RoundCap());
+  // Perturbations of 1e-4 of the cap's radius (0.2): the anisotropy stays far below 0.1.
+  const ClusterGeometry perturbed = Make(RoundCap(2e-5));
+  ForEveryMode(cap, "cap",
+    [&](UpVectorMode mode, const Projector& p)
+    {
+      if (mode == UpVectorMode::Curvature)
+      {
+        return;
+      }
+      EXPECT_EQ(p.Source, UpSource::Reference);
+      toon::ProjectorParameters parameters;
+      parameters.UpMode = mode;
+      const Projector q = toon::ComputeProjector(perturbed, parameters);
+      // The guarantee: the up vector moves no more than the mean normal does (here both
+      // normals are +z, so it does not move at all).
+      EXPECT_GT(Dot(p.Up, q.Up), 1.0 - 1e-12);
+    });
+}
+
+TEST(Projector, AxisParallelToLook)
+{
+  std::vector<Vector3> alongNormal;
+  for (int i = 0; i < 9; ++i)
+  {
+    alongNormal.push_back({ 0.0, 0.0, 0.1 * i });
+  }
+  ForEveryMode(Make(alongNormal), "parallel",
+    [](UpVectorMode mode, const Projector& p)
+    {
+      if (mode != UpVectorMode::Curvature)
+      {
+        EXPECT_EQ(p.Source, UpSource::Reference);
+      }
+    });
+}
+
+TEST(Projector, MeanNormalNearZeroOrNotFinite)
+{
+  const std::vector<Vector3> points = Rectangle(2.0, 1.0, 0.3, 8, 4);
+  for (const Vector3 normal : { Vector3{ 0, 0, 0 }, Vector3{ std::nan(""), 0, 0 },
+         Vector3{ 0, std::numeric_limits<double>::infinity(), 0 }, Vector3{ 1e-300, 0, 1e-300 } })
+  {
+    ForEveryMode(Make(points, normal), "normal",
+      [&](UpVectorMode, const Projector& p)
+      {
+        if (!(std::abs(normal[0]) > 0.0))
+        {
+          EXPECT_EQ(p.Look[2], -1.0); // the documented fallback: look down -z
+        }
+      });
+  }
+}
+
+TEST(Projector, NonUnitNormalEqualsUnitNormal)
+{
+  const std::vector<Vector3> points = Rectangle(2.0, 1.0, 0.3, 8, 4);
+  toon::ProjectorParameters parameters;
+  for (UpVectorMode mode : Modes)
+  {
+    parameters.UpMode = mode;
+    const Projector unit = toon::ComputeProjector(Make(points, { 0, 0.6, 0.8 }), parameters);
+    const Projector scaled = toon::ComputeProjector(Make(points, { 0, 6, 8 }), parameters);
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(unit.Up[k], scaled.Up[k], 1e-12);
+      EXPECT_NEAR(unit.Position[k], scaled.Position[k], 1e-12);
+    }
+  }
+}
+
+TEST(Projector, ScaledAndMovedClustersGiveTheSameFrame)
+{
+  // Tolerances: directions 1e-9 for pure scaling; 1e-7 after moving by 1e7, where a double
+  // holds the coordinates to about 2e-9 absolute (cluster size 3: relative 1e-9, and the
+  // OBB optimizer sees that noise).
+  std::vector<Vector3> base = Rectangle(3.0, 1.0, 0.4, 12, 5);
+  for (Vector3& p : base)
+  {
+    p[2] = 0.05 * (p[0] * p[0] - p[1] * p[1]); // a saddle, so every mode has work to do
+  }
+  struct Transform
+  {
+    double Scale;
+    double Shift;
+    double Tolerance;
+  };
+  for (const Transform t :
+    { Transform{ 1e-6, 0.0, 1e-9 }, Transform{ 1e6, 0.0, 1e-9 }, Transform{ 1.0, 1e7, 1e-7 } })
+  {
+    std::vector<Vector3> moved;
+    for (const Vector3& p : base)
+    {
+      moved.push_back(
+        { p[0] * t.Scale + t.Shift, p[1] * t.Scale + t.Shift, p[2] * t.Scale + t.Shift });
+    }
+    ClusterGeometry reference = Make(base, { 0.1, 0.2, 1.0 });
+    ClusterGeometry transformed = Make(moved, { 0.1, 0.2, 1.0 });
+    transformed.Spacing = reference.Spacing * t.Scale;
+    for (const Vector3& p : base)
+    {
+      reference.Neighborhood.push_back(p);
+    }
+    transformed.Neighborhood = moved;
+    for (UpVectorMode mode : Modes)
+    {
+      for (toon::ProjectionMode projection : Projections)
+      {
+        toon::ProjectorParameters parameters;
+        parameters.UpMode = mode;
+        parameters.Projection = projection;
+        const Projector a = toon::ComputeProjector(reference, parameters);
+        const Projector b = toon::ComputeProjector(transformed, parameters);
+        ExpectValid(b, "transformed");
+        for (int k = 0; k < 3; ++k)
+        {
+          EXPECT_NEAR(a.Up[k], b.Up[k], t.Tolerance)
+            << "scale " << t.Scale << " mode " << int(mode);
+          EXPECT_NEAR(a.Right[k], b.Right[k], t.Tolerance);
+          EXPECT_NEAR((b.Position[k] - t.Shift) / t.Scale, a.Position[k], t.Tolerance * 10);
+        }
+        EXPECT_NEAR(b.Extent / t.Scale, a.Extent, a.Extent * t.Tolerance);
+        // The texture coordinates of corresponding points agree.
+        for (std::size_t i = 0; i < base.size(); ++i)
+        {
+          const auto sa = toon::ProjectTextureCoordinates(a, base[i]);
+          const auto sb = toon::ProjectTextureCoordinates(b, moved[i]);
+          EXPECT_NEAR(sa[0], sb[0], t.Tolerance * 10);
+          EXPECT_NEAR(sa[1], sb[1], t.Tolerance * 10);
+        }
+      }
+    }
+  }
+}
+
+TEST(Projector, CurvatureFollowsTheLeastBendingDirection)
+{
+  // A paraboloid z = (2 x^2 + 0.5 y^2) / 2: curvatures 2 along x and 0.5 along y at the
+  // origin, so the minimal principal direction is y.
+  ClusterGeometry cluster = Make({ { 0, 0, 0 }, { 0.02, 0, 0.0004 }, { -0.02, 0, 0.0004 } });
+  cluster.Center = { 0, 0, 0 };
+  const double angle = 0.5; // turn the x/y labels so the answer is not an axis
+  const Vector3 minimal{ -std::sin(angle), std::cos(angle), 0.0 };
+  cluster.Neighborhood.push_back({ 0, 0, 0 });
+  for (int i = -3; i <= 3; ++i)
+  {
+    for (int j = -3; j <= 3; ++j)
+    {
+      if (i == 0 && j == 0)
+      {
+        continue;
+      }
+      const double x = 0.05 * i, y = 0.05 * j;
+      const double z = 0.5 * (2.0 * x * x + 0.5 * y * y);
+      cluster.Neighborhood.push_back({ std::cos(angle) * x - std::sin(angle) * y,
+        std::sin(angle) * x + std::cos(angle) * y, z });
+    }
+  }
+  toon::ProjectorParameters parameters;
+  parameters.UpMode = UpVectorMode::Curvature;
+  const Projector p = toon::ComputeProjector(cluster, parameters);
+  ExpectValid(p, "paraboloid");
+  EXPECT_EQ(p.Source, UpSource::Mode);
+  EXPECT_GT(Parallelism(p.Up, minimal), 1.0 - 1e-6);
+
+  // On a sphere every direction is principal: the reference axis.
+  ClusterGeometry sphere = Make(RoundCap());
+  sphere.Neighborhood = RoundCap();
+  const Projector q = toon::ComputeProjector(sphere, parameters);
+  ExpectValid(q, "umbilic");
+  EXPECT_EQ(q.Source, UpSource::Reference);
+}
+
+TEST(Projector, ObbPointCapChangesLittle)
+{
+  // 2,000 points of an elongated blob: the capped OBB axis stays close to the full one.
+  std::mt19937 random(3);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::vector<Vector3> blob;
+  for (int i = 0; i < 2000; ++i)
+  {
+    blob.push_back({ 3.0 * gauss(random), 1.0 * gauss(random), 0.3 * gauss(random) });
+  }
+  Vector3 capped{};
+  Vector3 full{};
+  ASSERT_TRUE(toon::ObbLongestAxis(blob, 64, 0, capped));
+  ASSERT_TRUE(toon::ObbLongestAxis(blob, 100000, 0, full));
+  const double degrees = std::acos(std::min(1.0, Parallelism(capped, full))) * 180.0 / M_PI;
+  std::printf("OBB axis with 64 hull points vs all: %.3f degrees apart\n", degrees);
+  EXPECT_LT(degrees, 10.0);
+  EXPECT_GT(Parallelism(full, { 1, 0, 0 }), 0.95);
+}
+
+TEST(Projector, ReusedAxisGivesTheSameProjector)
+{
+  const ClusterGeometry cluster = Make(Rectangle(3.0, 1.0, 0.2, 10, 4));
+  toon::ProjectorParameters parameters;
+  Vector3 axis{};
+  const Projector fresh = toon::ComputeProjector(cluster, parameters, nullptr, &axis);
+  const Projector reused = toon::ComputeProjector(cluster, parameters, &axis);
+  EXPECT_EQ(reused.Source, UpSource::Cached);
+  EXPECT_EQ(std::memcmp(fresh.Matrix.data(), reused.Matrix.data(), sizeof(fresh.Matrix)), 0);
+}

@@ -1,0 +1,403 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkHighlightProjectorFilter on real meshes: VTK's vtkProjectedTexture as the oracle of the
+// texture coordinates, invariance under scaling and moving, the pipeline's hard cases, and
+// bad input.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProjectedTexture.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <cstring>
+
+namespace
+{
+const char* const ProjectorArrays[] = { "HighlightProjectorPosition", "HighlightProjectorLook",
+  "HighlightProjectorUp", "HighlightProjectorRight", "HighlightProjectorMatrix",
+  "HighlightDepthRange", "HighlightProjectorExtent" };
+
+/// Cluster filter + projector filter on one mesh and view.
+struct Pipeline
+{
+  vtkNew<vtkHighlightClusterFilter> Clusters;
+  vtkNew<vtkHighlightProjectorFilter> Projectors;
+  vtkNew<toontest::EventCounter> Errors;
+  vtkSmartPointer<vtkCamera> Camera;
+
+  Pipeline(vtkPolyData* mesh, double azimuth = 0.0, double elevation = 0.0)
+  {
+    this->Camera = toonscene::MakeCamera(mesh, azimuth, elevation);
+    this->Clusters->SetInputData(mesh);
+    this->Clusters->SetCamera(this->Camera);
+    this->Clusters->SetLight(toonscene::MakeKeyLight(this->Camera));
+    this->Clusters->SetSpecularPower(15.0);
+    this->Clusters->SetSpecularThreshold(0.85);
+    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
+    this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+
+  vtkPolyData* Run()
+  {
+    this->Projectors->Update();
+    return this->Projectors->GetOutput();
+  }
+};
+
+/// Every projector of `output` is finite and orthonormal to 1e-9.
+void ExpectValidProjectors(vtkPolyData* output, const std::string& label)
+{
+  vtkFieldData* fd = output->GetFieldData();
+  for (const char* name : ProjectorArrays)
+  {
+    vtkDataArray* array = fd->GetArray(name);
+    ASSERT_NE(array, nullptr) << label << ": " << name;
+    for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+    {
+      ASSERT_TRUE(std::isfinite(array->GetComponent(
+        i / array->GetNumberOfComponents(), static_cast<int>(i % array->GetNumberOfComponents()))))
+        << label << ": " << name;
+    }
+  }
+  vtkDataArray* look = fd->GetArray("HighlightProjectorLook");
+  vtkDataArray* up = fd->GetArray("HighlightProjectorUp");
+  vtkDataArray* right = fd->GetArray("HighlightProjectorRight");
+  for (vtkIdType c = 0; c < look->GetNumberOfTuples(); ++c)
+  {
+    double l[3], u[3], r[3];
+    look->GetTuple(c, l);
+    up->GetTuple(c, u);
+    right->GetTuple(c, r);
+    EXPECT_LT(std::abs(vtkMath::Norm(l) - 1.0), 1e-9) << label;
+    EXPECT_LT(std::abs(vtkMath::Norm(u) - 1.0), 1e-9) << label;
+    EXPECT_LT(std::abs(vtkMath::Norm(r) - 1.0), 1e-9) << label;
+    EXPECT_LT(std::abs(vtkMath::Dot(l, u)), 1e-9) << label;
+    EXPECT_LT(std::abs(vtkMath::Dot(l, r)), 1e-9) << label;
+    EXPECT_LT(std::abs(vtkMath::Dot(u, r)), 1e-9) << label;
+  }
+}
+
+/// (s, t) of `p` through the row-major world -> clip matrix in the field data.
+std::array<double, 2> TextureCoordinates(const double m[16], const double p[3])
+{
+  double clip[4];
+  for (int r = 0; r < 4; ++r)
+  {
+    clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+  }
+  return { 0.5 * (clip[0] / clip[3] + 1.0), 0.5 * (clip[1] / clip[3] + 1.0) };
+}
+}
+
+TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
+{
+  for (const char* name : { "elephant", "cow", "bunny00" })
+  {
+    vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh(name);
+    ASSERT_TRUE(mesh);
+    Pipeline pipeline(mesh, 30.0, 15.0);
+    pipeline.Projectors->SetProjectionModeToPerspective();
+    vtkPolyData* out = pipeline.Run();
+    vtkFieldData* fd = out->GetFieldData();
+    const vtkIdType k = fd->GetArray("HighlightProjectorMatrix")->GetNumberOfTuples();
+    ASSERT_GT(k, 0) << name;
+    vtkIdType compared = 0;
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      double position[3], center[3], up[3], matrix[16], depth[2];
+      fd->GetArray("HighlightProjectorPosition")->GetTuple(c, position);
+      fd->GetArray("HighlightCenter")->GetTuple(c, center);
+      fd->GetArray("HighlightProjectorUp")->GetTuple(c, up);
+      fd->GetArray("HighlightProjectorMatrix")->GetTuple(c, matrix);
+      fd->GetArray("HighlightDepthRange")->GetTuple(c, depth);
+      const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+      const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(position, center));
+      // The same pinhole in VTK's terms: width and height of the frustum at distance 1.
+      vtkNew<vtkProjectedTexture> oracle;
+      oracle->SetInputData(mesh);
+      oracle->SetPosition(position);
+      oracle->SetFocalPoint(center);
+      oracle->SetUp(up);
+      oracle->SetAspectRatio(2.0 * extent / distance, 2.0 * extent / distance, 1.0);
+      oracle->Update();
+      vtkDataArray* tcoords = oracle->GetOutput()->GetPointData()->GetTCoords();
+      double look[3];
+      vtkMath::Subtract(center, position, look);
+      vtkMath::Normalize(look);
+      for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+      {
+        const double* x = mesh->GetPoint(p);
+        double diff[3];
+        vtkMath::Subtract(x, position, diff);
+        const double along = vtkMath::Dot(diff, look);
+        const auto st = TextureCoordinates(matrix, x);
+        // Where the pattern can land: inside the depth range and near the frustum.
+        if (along < depth[0] || along > depth[1] || std::abs(st[0] - 0.5) > 1.0 ||
+          std::abs(st[1] - 0.5) > 1.0)
+        {
+          continue;
+        }
+        EXPECT_NEAR(st[0], tcoords->GetComponent(p, 0), 1e-5) << name << " cluster " << c;
+        EXPECT_NEAR(st[1], tcoords->GetComponent(p, 1), 1e-5) << name << " cluster " << c;
+        ++compared;
+      }
+      // Each cluster's own vertices fall inside the pattern.
+      vtkDataArray* ids = out->GetPointData()->GetArray("HighlightClusterId");
+      for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+      {
+        if (ids->GetTuple1(p) == static_cast<double>(c))
+        {
+          const auto st = TextureCoordinates(matrix, out->GetPoint(p));
+          EXPECT_TRUE(st[0] > 0.0 && st[0] < 1.0 && st[1] > 0.0 && st[1] < 1.0) << name;
+        }
+      }
+    }
+    EXPECT_GT(compared, k) << name;
+  }
+}
+
+TEST(ProjectorFilter, EveryModeOnRealMeshesIsValidAndDeterministic)
+{
+  for (const std::string& name : toontest::RealMeshNames())
+  {
+    vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh(name);
+    ASSERT_TRUE(mesh);
+    for (int mode = 0; mode < 4; ++mode)
+    {
+      Pipeline first(mesh, 50.0, 20.0);
+      Pipeline second(mesh, 50.0, 20.0);
+      first.Projectors->SetUpVectorMode(mode);
+      second.Projectors->SetUpVectorMode(mode);
+      vtkPolyData* a = first.Run();
+      vtkPolyData* b = second.Run();
+      const std::string label = name + " mode " + std::to_string(mode);
+      ExpectValidProjectors(a, label);
+      EXPECT_EQ(first.Errors->Count, 0) << label;
+      for (const char* array : ProjectorArrays)
+      {
+        vtkDataArray* x = a->GetFieldData()->GetArray(array);
+        vtkDataArray* y = b->GetFieldData()->GetArray(array);
+        ASSERT_EQ(x->GetDataSize(), y->GetDataSize());
+        EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
+                    static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
+          0)
+          << label << " " << array;
+      }
+    }
+  }
+}
+
+TEST(ProjectorFilter, ScaledAndMovedMeshesGiveTheSameProjectors)
+{
+  // The bunny scaled by 1e-6 and 1e6 and moved by 1e7, camera and light moved with it:
+  // after undoing the transform, positions agree to 1e-6 of the mesh size and directions
+  // to 1e-6 (1e7 leaves a double about 9 significant digits for a mesh of size 0.2).
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  Pipeline reference(mesh, 20.0, 10.0);
+  vtkPolyData* expected = reference.Run();
+  const vtkIdType k = reference.Clusters->GetNumberOfClusters();
+  ASSERT_GT(k, 0);
+  const double size = mesh->GetLength();
+  struct Similarity
+  {
+    double Scale;
+    double Shift;
+  };
+  for (const Similarity s :
+    { Similarity{ 1e-6, 0.0 }, Similarity{ 1e6, 0.0 }, Similarity{ 1.0, 1e7 } })
+  {
+    vtkNew<vtkTransform> transform;
+    transform->Translate(s.Shift, s.Shift, s.Shift);
+    transform->Scale(s.Scale, s.Scale, s.Scale);
+    vtkNew<vtkPolyData> withNormals;
+    withNormals->ShallowCopy(mesh);
+    withNormals->GetPointData()->SetNormals(expected->GetPointData()->GetNormals());
+    vtkNew<vtkTransformPolyDataFilter> moved;
+    moved->SetInputData(withNormals);
+    moved->SetTransform(transform);
+    moved->SetOutputPointsPrecision(vtkAlgorithm::DOUBLE_PRECISION);
+    moved->Update();
+    vtkNew<vtkCamera> camera;
+    double p[3], f[3];
+    transform->TransformPoint(reference.Camera->GetPosition(), p);
+    transform->TransformPoint(reference.Camera->GetFocalPoint(), f);
+    camera->SetPosition(p);
+    camera->SetFocalPoint(f);
+    Pipeline transformed(moved->GetOutput());
+    transformed.Clusters->SetCamera(camera);
+    transformed.Clusters->SetLight(toonscene::MakeKeyLight(reference.Camera));
+    vtkPolyData* actual = transformed.Run();
+    ASSERT_EQ(transformed.Clusters->GetNumberOfClusters(), k) << s.Scale << " " << s.Shift;
+    ExpectValidProjectors(actual, "similarity");
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      double a[3], b[3];
+      expected->GetFieldData()->GetArray("HighlightProjectorPosition")->GetTuple(c, a);
+      actual->GetFieldData()->GetArray("HighlightProjectorPosition")->GetTuple(c, b);
+      for (int j = 0; j < 3; ++j)
+      {
+        EXPECT_NEAR((b[j] - s.Shift) / s.Scale, a[j], 1e-6 * size) << s.Scale << " " << s.Shift;
+      }
+      for (const char* direction : { "HighlightProjectorUp", "HighlightProjectorRight" })
+      {
+        expected->GetFieldData()->GetArray(direction)->GetTuple(c, a);
+        actual->GetFieldData()->GetArray(direction)->GetTuple(c, b);
+        for (int j = 0; j < 3; ++j)
+        {
+          EXPECT_NEAR(a[j], b[j], 1e-6) << direction << " " << s.Scale << " " << s.Shift;
+        }
+      }
+    }
+  }
+}
+
+TEST(ProjectorFilter, ExtremeShininessAndViewsOnTheSurface)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  for (int mode = 0; mode < 4; ++mode)
+  {
+    for (double power : { 0.0, 1e4 })
+    {
+      Pipeline pipeline(mesh);
+      pipeline.Projectors->SetUpVectorMode(mode);
+      pipeline.Clusters->SetSpecularPower(power);
+      // n = 0 makes every lit vertex specular (huge clusters); with n = 1e4 a threshold
+      // just under the brightest vertex leaves clusters of one or a few vertices.
+      pipeline.Clusters->SetSpecularThreshold(0.95);
+      if (power > 0.0)
+      {
+        pipeline.Clusters->Update();
+        double range[2];
+        pipeline.Clusters->GetOutput()->GetPointData()->GetArray("ToonIntensity")->GetRange(range);
+        pipeline.Clusters->SetSpecularThreshold(range[1] - 1e-6);
+      }
+      ExpectValidProjectors(pipeline.Run(), "n=" + std::to_string(power));
+      EXPECT_GT(pipeline.Clusters->GetNumberOfClusters(), 0) << power;
+    }
+    // The camera and a positional light sitting on a vertex of the mesh.
+    Pipeline onSurface(mesh);
+    onSurface.Projectors->SetUpVectorMode(mode);
+    onSurface.Camera->SetPosition(mesh->GetPoint(10));
+    onSurface.Camera->SetFocalPoint(0.0, 0.0, 0.0);
+    vtkNew<vtkLight> light;
+    light->SetPositional(true);
+    light->SetPosition(mesh->GetPoint(20));
+    onSurface.Clusters->SetLight(light);
+    ExpectValidProjectors(onSurface.Run(), "on the surface");
+    EXPECT_EQ(onSurface.Errors->Count, 0);
+  }
+}
+
+TEST(ProjectorFilter, ZeroAndNonUnitInputNormals)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(sphere);
+  vtkDataArray* normals = mesh->GetPointData()->GetNormals();
+  for (vtkIdType p = 0; p < normals->GetNumberOfTuples(); ++p)
+  {
+    double n[3];
+    normals->GetTuple(p, n);
+    const double scale = p % 5 == 0 ? 0.0 : 3.0 + p % 7;
+    normals->SetTuple3(p, n[0] * scale, n[1] * scale, n[2] * scale);
+  }
+  for (int mode = 0; mode < 4; ++mode)
+  {
+    Pipeline pipeline(mesh);
+    pipeline.Projectors->SetUpVectorMode(mode);
+    ExpectValidProjectors(pipeline.Run(), "normals");
+    EXPECT_GT(pipeline.Clusters->GetNumberOfClusters(), 0);
+  }
+}
+
+TEST(ProjectorFilter, ObbIsReusedForAnUnchangedVertexSet)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Pipeline moving(mesh);
+  moving.Run();
+  const vtkIdType k = moving.Clusters->GetNumberOfClusters();
+  ASSERT_GT(k, 0);
+  EXPECT_EQ(moving.Projectors->GetNumberOfReusedBoxes(), 0);
+  moving.Camera->Azimuth(0.05); // a tiny move: most clusters keep their vertex sets
+  vtkPolyData* reused = moving.Run();
+  EXPECT_GT(moving.Projectors->GetNumberOfReusedBoxes(), 0);
+  // Reuse changes nothing: a fresh filter on the same view gives the same bits.
+  Pipeline fresh(mesh);
+  fresh.Camera->Azimuth(0.05);
+  vtkPolyData* computed = fresh.Run();
+  for (const char* array : ProjectorArrays)
+  {
+    vtkDataArray* x = reused->GetFieldData()->GetArray(array);
+    vtkDataArray* y = computed->GetFieldData()->GetArray(array);
+    ASSERT_EQ(x->GetDataSize(), y->GetDataSize());
+    EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
+                static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
+      0)
+      << array;
+  }
+}
+
+TEST(ProjectorFilter, BadParametersAndMissingArrays)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  struct Case
+  {
+    const char* Parameter;
+    void (*Apply)(vtkHighlightProjectorFilter*);
+  };
+  const Case cases[] = {
+    { "Distance", [](vtkHighlightProjectorFilter* f) { f->SetDistance(-1.0); } },
+    { "Margin", [](vtkHighlightProjectorFilter* f) { f->SetMargin(0.0); } },
+    { "PatternScale", [](vtkHighlightProjectorFilter* f) { f->SetPatternScale(0.0); } },
+    { "UpVectorMode", [](vtkHighlightProjectorFilter* f) { f->SetUpVectorMode(7); } },
+    { "ProjectionMode", [](vtkHighlightProjectorFilter* f) { f->SetProjectionMode(-1); } },
+    { "DistanceMode", [](vtkHighlightProjectorFilter* f) { f->SetDistanceMode(3); } },
+    { "ObbPointCap", [](vtkHighlightProjectorFilter* f) { f->SetObbPointCap(2); } },
+    { "CurvatureNeighbors", [](vtkHighlightProjectorFilter* f) { f->SetCurvatureNeighbors(3); } },
+    { "IsotropyTolerance", [](vtkHighlightProjectorFilter* f) { f->SetIsotropyTolerance(1.0); } },
+  };
+  for (const Case& c : cases)
+  {
+    Pipeline pipeline(sphere);
+    c.Apply(pipeline.Projectors);
+    vtkPolyData* out = pipeline.Run();
+    EXPECT_GE(pipeline.Errors->Count, 1) << c.Parameter;
+    EXPECT_NE(pipeline.Errors->LastMessage.find(c.Parameter), std::string::npos)
+      << pipeline.Errors->LastMessage;
+    EXPECT_EQ(out->GetNumberOfPoints(), 0) << c.Parameter;
+  }
+  // A mesh that did not go through the cluster filter.
+  vtkNew<vtkHighlightProjectorFilter> alone;
+  vtkNew<toontest::EventCounter> errors;
+  alone->AddObserver(vtkCommand::ErrorEvent, errors);
+  alone->SetInputData(sphere);
+  alone->Update();
+  EXPECT_NE(errors->LastMessage.find("HighlightClusterId"), std::string::npos)
+    << errors->LastMessage;
+  EXPECT_NE(errors->LastMessage.find("vtkHighlightClusterFilter"), std::string::npos);
+  EXPECT_EQ(alone->GetOutput()->GetNumberOfPoints(), 0);
+  // Empty input: empty output, no error.
+  vtkNew<vtkPolyData> empty;
+  alone->SetInputData(empty);
+  errors->Count = 0;
+  alone->Update();
+  EXPECT_EQ(errors->Count, 0);
+}
