@@ -47,3 +47,4 @@ add_test(NAME Python.ClusterPipeline.pvpython
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
 set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
   PROPERTIES ENVIRONMENT "${python_env}")
+add_subdirectory(Benchmarks)

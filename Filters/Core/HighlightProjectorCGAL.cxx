@@ -75,6 +75,7 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
     // The box's longest axis is the principal axis of its eight corners, whatever order
     // CGAL lists them in.
     std::vector<Vector3> box;
+    box.reserve(corners.size());
     for (const Epick::Point_3& c : corners)
     {
       box.push_back({ c.x(), c.y(), c.z() });

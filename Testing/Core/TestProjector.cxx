@@ -60,14 +60,29 @@ void ExpectValid(const Projector& p, const std::string& label)
   EXPECT_LT(p.DepthRange[0], p.DepthRange[1]) << label;
 }
 
+/// Bit-for-bit equality (NaN payloads and the sign of zero included).
+template <std::size_t N>
+bool BitsEqual(const std::array<double, N>& a, const std::array<double, N>& b)
+{
+  for (std::size_t i = 0; i < N; ++i)
+  {
+    std::uint64_t x = 0;
+    std::uint64_t y = 0;
+    std::memcpy(&x, &a[i], sizeof(x));
+    std::memcpy(&y, &b[i], sizeof(y));
+    if (x != y)
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
 bool SameBits(const Projector& a, const Projector& b)
 {
-  return std::memcmp(a.Position.data(), b.Position.data(), sizeof(a.Position)) == 0 &&
-    std::memcmp(a.Up.data(), b.Up.data(), sizeof(a.Up)) == 0 &&
-    std::memcmp(a.Right.data(), b.Right.data(), sizeof(a.Right)) == 0 &&
-    std::memcmp(a.Matrix.data(), b.Matrix.data(), sizeof(a.Matrix)) == 0 &&
-    std::memcmp(a.DepthRange.data(), b.DepthRange.data(), sizeof(a.DepthRange)) == 0 &&
-    a.Extent == b.Extent && a.Source == b.Source;
+  return BitsEqual(a.Position, b.Position) && BitsEqual(a.Up, b.Up) &&
+    BitsEqual(a.Right, b.Right) && BitsEqual(a.Matrix, b.Matrix) &&
+    BitsEqual(a.DepthRange, b.DepthRange) && a.Extent == b.Extent && a.Source == b.Source;
 }
 
 /// Runs `check` on the projector of `cluster` in every mode and projection, after checking
@@ -107,6 +122,7 @@ void ForEveryMode(const ClusterGeometry& cluster, const std::string& name,
 std::vector<Vector3> Rectangle(double a, double b, double angle, int na, int nb)
 {
   std::vector<Vector3> points;
+  points.reserve(static_cast<std::size_t>(na) * nb);
   const double c = std::cos(angle), s = std::sin(angle);
   for (int i = 0; i < na; ++i)
   {
@@ -188,6 +204,7 @@ TEST(Projector, TwoVertices)
 TEST(Projector, CollinearVertices)
 {
   std::vector<Vector3> line;
+  line.reserve(12);
   for (int i = 0; i < 12; ++i)
   {
     line.push_back({ 0.1 * i, 0.1 * i, 0.0 });
@@ -248,6 +265,7 @@ TEST(Projector, NearIsotropicCapUsesTheReferenceAxisAndDoesNotFlip)
 TEST(Projector, AxisParallelToLook)
 {
   std::vector<Vector3> alongNormal;
+  alongNormal.reserve(9);
   for (int i = 0; i < 9; ++i)
   {
     alongNormal.push_back({ 0.0, 0.0, 0.1 * i });
@@ -316,6 +334,7 @@ TEST(Projector, ScaledAndMovedClustersGiveTheSameFrame)
     { Transform{ 1e-6, 0.0, 1e-9 }, Transform{ 1e6, 0.0, 1e-9 }, Transform{ 1.0, 1e7, 1e-7 } })
   {
     std::vector<Vector3> moved;
+    moved.reserve(base.size());
     for (const Vector3& p : base)
     {
       moved.push_back(
@@ -324,10 +343,7 @@ TEST(Projector, ScaledAndMovedClustersGiveTheSameFrame)
     ClusterGeometry reference = Make(base, { 0.1, 0.2, 1.0 });
     ClusterGeometry transformed = Make(moved, { 0.1, 0.2, 1.0 });
     transformed.Spacing = reference.Spacing * t.Scale;
-    for (const Vector3& p : base)
-    {
-      reference.Neighborhood.push_back(p);
-    }
+    reference.Neighborhood = base;
     transformed.Neighborhood = moved;
     for (UpVectorMode mode : Modes)
     {
@@ -404,6 +420,7 @@ TEST(Projector, ObbPointCapChangesLittle)
   std::mt19937 random(3);
   std::normal_distribution<double> gauss(0.0, 1.0);
   std::vector<Vector3> blob;
+  blob.reserve(2000);
   for (int i = 0; i < 2000; ++i)
   {
     blob.push_back({ 3.0 * gauss(random), 1.0 * gauss(random), 0.3 * gauss(random) });
@@ -426,5 +443,5 @@ TEST(Projector, ReusedAxisGivesTheSameProjector)
   const Projector fresh = toon::ComputeProjector(cluster, parameters, nullptr, &axis);
   const Projector reused = toon::ComputeProjector(cluster, parameters, &axis);
   EXPECT_EQ(reused.Source, UpSource::Cached);
-  EXPECT_EQ(std::memcmp(fresh.Matrix.data(), reused.Matrix.data(), sizeof(fresh.Matrix)), 0);
+  EXPECT_TRUE(BitsEqual(fresh.Matrix, reused.Matrix));
 }

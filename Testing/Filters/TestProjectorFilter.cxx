@@ -96,7 +96,7 @@ void ExpectValidProjectors(vtkPolyData* output, const std::string& label)
 std::array<double, 2> TextureCoordinates(const double m[16], const double p[3])
 {
   double clip[4];
-  for (int r = 0; r < 4; ++r)
+  for (std::size_t r = 0; r < 4; ++r)
   {
     clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
   }
