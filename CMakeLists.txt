@@ -21,7 +21,7 @@ find_package(VTK 9.1 REQUIRED
     CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
     FiltersCore FiltersSources FiltersGeneral FiltersModeling
     IOCore IOGeometry IOPLY IOLegacy IOXML
-    RenderingCore
+    RenderingCore RenderingOpenGL2 IOImage glew
     WrappingPythonCore Python
   PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 find_package(Eigen3 REQUIRED NO_MODULE)
@@ -34,12 +34,15 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
 # Plain C++ algorithms (no VTK types), testable with GoogleTest alone.
 add_subdirectory(Filters/Core)
+# Meshes and pattern textures (the patterns' folder is compiled into the mapper).
+add_subdirectory(Data)
 
 # The VTK modules.
-vtk_module_find_modules(toon_module_files "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
+vtk_module_find_modules(toon_module_files
+  "${CMAKE_CURRENT_SOURCE_DIR}/Filters" "${CMAKE_CURRENT_SOURCE_DIR}/Rendering")
 vtk_module_scan(
   MODULE_FILES ${toon_module_files}
-  REQUEST_MODULES ToonHighlights::Filters
+  REQUEST_MODULES ToonHighlights::Filters ToonHighlights::Rendering
   PROVIDES_MODULES toon_modules
   ENABLE_TESTS OFF)
 vtk_module_build(
@@ -67,7 +70,6 @@ vtk_module_wrap_python(
 configure_file(Wrapping/Python/__init__.py
   "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/__init__.py" COPYONLY)
 
-add_subdirectory(Data)
 add_subdirectory(Examples)
 
 if (TOONHIGHLIGHTS_BUILD_TESTING)

@@ -25,3 +25,4 @@ add_custom_command(
   DEPENDS "${TOONHIGHLIGHTS_CGAL_DATA}"
   COMMENT "Extracting test meshes from libcgal-demo")
 add_custom_target(ToonHighlightsMeshes ALL DEPENDS ${outputs})
+add_subdirectory(Textures)

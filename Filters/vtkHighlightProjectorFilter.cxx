@@ -3,9 +3,12 @@
 
 #include "HighlightProjector.h"
 
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -308,6 +311,7 @@ int vtkHighlightProjectorFilter::RequestData(
   cache.Boxes.swap(boxes);
 
   output->ShallowCopy(input);
+  output->GetPointData()->AddArray(this->DilatedProjectorIds(input, clusterIds));
   vtkFieldData* outField = output->GetFieldData();
   for (vtkDataArray* array :
     { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
@@ -318,6 +322,45 @@ int vtkHighlightProjectorFilter::RequestData(
     outField->AddArray(array);
   }
   return 1;
+}
+
+vtkSmartPointer<vtkFloatArray> vtkHighlightProjectorFilter::DilatedProjectorIds(
+  vtkPolyData* mesh, vtkDataArray* clusterIds)
+{
+  // Each point's own cluster, then, for points outside every cluster, the cluster of a
+  // polygon they share with one: every vertex of a border triangle names the same
+  // projector, so a flat per-vertex attribute picks it for the whole triangle.
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  auto ids = vtkSmartPointer<vtkFloatArray>::New();
+  ids->SetName("HighlightProjectorId");
+  ids->SetNumberOfTuples(n);
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    ids->SetValue(p, static_cast<float>(clusterIds->GetTuple1(p)));
+  }
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    auto it = vtk::TakeSmartPointer(cells->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      vtkIdType size;
+      const vtkIdType* cell;
+      it->GetCurrentCell(size, cell);
+      double cluster = -1.0;
+      for (vtkIdType k = 0; k < size && cluster < 0.0; ++k)
+      {
+        cluster = clusterIds->GetTuple1(cell[k]);
+      }
+      for (vtkIdType k = 0; cluster >= 0.0 && k < size; ++k)
+      {
+        if (ids->GetValue(cell[k]) < 0.0F)
+        {
+          ids->SetValue(cell[k], static_cast<float>(cluster));
+        }
+      }
+    }
+  }
+  return ids;
 }
 
 void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)

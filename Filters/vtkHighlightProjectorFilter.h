@@ -19,7 +19,10 @@
  * `HighlightDepthRange` (2: near and far distance along Look from Position),
  * `HighlightProjectorExtent` (half-size of the frustum at P_m) and
  * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
- * axis fallback, 3 an OBB reused from the previous execution).
+ * axis fallback, 3 an OBB reused from the previous execution), and the point array
+ * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
+ * cluster the cluster of a polygon it shares with one (-1 elsewhere), so that the renderer
+ * picks one projector for every vertex of a highlight's border triangles.
  *
  * Up-vector modes (see Filters/Core/HighlightProjector.h for each degenerate case):
  * - OBB: CGAL's optimal oriented bounding box, longest axis (the paper). The optimizer is
@@ -41,7 +44,12 @@
 #include "ToonHighlightsFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
+#include "vtkSmartPointer.h" // for DilatedProjectorIds
+
 #include <memory> // for std::unique_ptr
+
+class vtkDataArray;
+class vtkFloatArray;
 
 class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
 {
@@ -153,6 +161,7 @@ private:
   void operator=(const vtkHighlightProjectorFilter&) = delete;
 
   bool CheckParameters();
+  static vtkSmartPointer<vtkFloatArray> DilatedProjectorIds(vtkPolyData* mesh, vtkDataArray* clusterIds);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -5,3 +5,4 @@ The VTK it is built against (ParaView 5.11's) must be importable as ``vtkmodules
 """
 
 from .ToonHighlightsFilters import *  # noqa: F401,F403
+from .ToonHighlightsRendering import *  # noqa: F401,F403

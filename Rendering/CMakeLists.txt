@@ -1,0 +1,22 @@
+# Each effect's GLSL is its own file, embedded at build time.
+set(toon_shaders
+  ToonDiffuse ToonFragmentDec ToonHighlightPlain ToonMaskFragment ToonMaskVertex
+  ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonVertexDec ToonVertexImpl)
+set(shader_sources)
+set(shader_headers)
+foreach (shader IN LISTS toon_shaders)
+  vtk_encode_string(
+    INPUT "${shader}.glsl"
+    HEADER_OUTPUT header
+    SOURCE_OUTPUT source)
+  list(APPEND shader_sources "${source}")
+  list(APPEND shader_headers "${header}")
+endforeach ()
+
+vtk_module_add_module(ToonHighlights::Rendering
+  CLASSES
+    vtkToonPolyDataMapper
+  SOURCES ${shader_sources}
+  PRIVATE_HEADERS ${shader_headers})
+vtk_module_definitions(ToonHighlights::Rendering
+  PRIVATE "TOONHIGHLIGHTS_TEXTURE_DIR=\"${TOONHIGHLIGHTS_TEXTURE_DIR}\"")

@@ -1,0 +1,2 @@
+uniform float toonOutlineWidth;
+uniform vec3 toonOutlineColor;
