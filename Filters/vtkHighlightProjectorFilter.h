@@ -161,7 +161,8 @@ private:
   void operator=(const vtkHighlightProjectorFilter&) = delete;
 
   bool CheckParameters();
-  static vtkSmartPointer<vtkFloatArray> DilatedProjectorIds(vtkPolyData* mesh, vtkDataArray* clusterIds);
+  static vtkSmartPointer<vtkFloatArray> DilatedProjectorIds(
+    vtkPolyData* mesh, vtkDataArray* clusterIds);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -24,9 +24,8 @@
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
-#include "vtkOpenGLHelper.h"
 #include "vtkOpenGLError.h"
-#include "vtk_glew.h"
+#include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkPNGReader.h"
@@ -38,6 +37,7 @@
 #include "vtkSmartPointer.h"
 #include "vtkTextureObject.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtk_glew.h"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -233,8 +233,8 @@ void vtkToonPolyDataMapper::SetPattern(const std::string& nameOrFile)
       if (!scalars || scalars->GetNumberOfComponents() != 4 ||
         scalars->GetDataType() != VTK_UNSIGNED_CHAR)
       {
-        vtkErrorMacro("pattern '" << file
-                                  << "': needs 8-bit RGBA (rendering plain highlights instead)");
+        vtkErrorMacro(
+          "pattern '" << file << "': needs 8-bit RGBA (rendering plain highlights instead)");
       }
       else
       {
@@ -315,8 +315,8 @@ void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
       matrices->GetTuple(c, m);
       std::copy(m, m + 16, texels.begin() + 16 * static_cast<std::ptrdiff_t>(c));
     }
-    UploadFloatTexture(internal.ProjectorTexture, window, 4,
-      static_cast<unsigned int>(std::max(count, 1)), texels);
+    UploadFloatTexture(
+      internal.ProjectorTexture, window, 4, static_cast<unsigned int>(std::max(count, 1)), texels);
     internal.ProjectorCount = count;
     internal.UploadedInput = input;
     internal.UploadedTime = input->GetMTime();
@@ -388,8 +388,8 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
     double vector[3];
     for (int k = 0; k < 3; ++k)
     {
-      vector[k] = positional ? position[k] / position[3]
-                             : position[k] / position[3] - focus[k] / focus[3];
+      vector[k] =
+        positional ? position[k] / position[3] : position[k] / position[3] - focus[k] / focus[3];
     }
     if (!positional)
     {
@@ -411,8 +411,8 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
       this->NumberOfTones > 1 ? 0.35 + 0.65 * t / (this->NumberOfTones - 1.0) : 1.0;
     for (int k = 0; k < 3; ++k)
     {
-      tones[3 * t + k] = static_cast<float>(
-        internal.ToneColorSet[t] ? internal.ToneColors[t][k] : base[k] * level);
+      tones[3 * t + k] =
+        static_cast<float>(internal.ToneColorSet[t] ? internal.ToneColors[t][k] : base[k] * level);
     }
   }
   program->SetUniform3fv("toonTones", this->NumberOfTones, tones);

@@ -48,3 +48,19 @@ add_test(NAME Python.ClusterPipeline.pvpython
 set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
   PROPERTIES ENVIRONMENT "${python_env}")
 add_subdirectory(Benchmarks)
+
+# Rendering: regression images and quantitative checks, headless under Xvfb.
+find_package(OpenGL REQUIRED)
+add_executable(TestRendering Rendering/TestToonRendering.cxx)
+target_link_libraries(TestRendering PRIVATE
+  ToonHighlights::Filters ToonHighlights::Rendering ToonHighlightsScene GTest::gtest_main
+  VTK::RenderingOpenGL2 VTK::TestingRendering VTK::FiltersCore VTK::FiltersSources VTK::IOImage
+  VTK::glew OpenGL::GL)
+file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/rendering")
+target_compile_definitions(TestRendering PRIVATE
+  "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\""
+  "TOONHIGHLIGHTS_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Baseline\""
+  "TOONHIGHLIGHTS_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/rendering\"")
+add_dependencies(TestRendering ToonHighlightsMeshes ToonHighlightsPatterns)
+vtk_module_autoinit(TARGETS TestRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
+gtest_discover_tests(TestRendering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)

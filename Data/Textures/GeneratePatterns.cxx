@@ -73,37 +73,46 @@ int main(int argc, char* argv[])
   }
   const std::string folder = argv[1];
   bool ok = true;
-  ok &= Write(folder, "star", [](double x, double y) {
-    // Five arms: the radius peaks every 72 degrees, the first one pointing up (+t).
-    return Radial(x, y, [](double theta) {
-      return 0.17 + 0.30 * std::pow(std::abs(std::cos(2.5 * (theta - Pi / 2))), 6.0);
+  ok &= Write(folder, "star",
+    [](double x, double y)
+    {
+      // Five arms: the radius peaks every 72 degrees, the first one pointing up (+t).
+      return Radial(x, y,
+        [](double theta)
+        { return 0.17 + 0.30 * std::pow(std::abs(std::cos(2.5 * (theta - Pi / 2))), 6.0); });
     });
-  });
-  ok &= Write(folder, "sparkle", [](double x, double y) {
-    // Four long thin arms and a round core.
-    const double arms =
-      Radial(x, y, [](double theta) { return 0.04 + 0.44 * std::pow(std::abs(std::cos(2.0 * theta)), 40.0); });
-    return std::max(arms, Coverage(std::hypot(x, y) - 0.09));
-  });
-  ok &= Write(folder, "cross", [](double x, double y) {
-    const double bar = std::min(std::abs(x), std::abs(y)) - 0.07;
-    return Coverage(std::max(bar, std::hypot(x, y) - 0.45));
-  });
-  ok &= Write(folder, "streak", [](double x, double y) {
-    // A long ellipse along t: it shows which way the up vector points.
-    const double e = std::hypot(x / 0.09, y / 0.46);
-    return Coverage((e - 1.0) * 0.09);
-  });
-  ok &= Write(folder, "ring", [](double x, double y) {
-    return Coverage(std::abs(std::hypot(x, y) - 0.32) - 0.06);
-  });
-  ok &= Write(folder, "dots", [](double x, double y) {
-    // Halftone: a grid of dots shrinking away from the centre.
-    const double cell = 1.0 / 8.0;
-    const double cx = (std::floor(x / cell) + 0.5) * cell;
-    const double cy = (std::floor(y / cell) + 0.5) * cell;
-    const double radius = 0.45 * cell * std::clamp(1.0 - std::hypot(cx, cy) / 0.5, 0.0, 1.0);
-    return Coverage(std::hypot(x - cx, y - cy) - radius);
-  });
+  ok &= Write(folder, "sparkle",
+    [](double x, double y)
+    {
+      // Four long thin arms and a round core.
+      const double arms = Radial(x, y,
+        [](double theta) { return 0.04 + 0.44 * std::pow(std::abs(std::cos(2.0 * theta)), 40.0); });
+      return std::max(arms, Coverage(std::hypot(x, y) - 0.09));
+    });
+  ok &= Write(folder, "cross",
+    [](double x, double y)
+    {
+      const double bar = std::min(std::abs(x), std::abs(y)) - 0.07;
+      return Coverage(std::max(bar, std::hypot(x, y) - 0.45));
+    });
+  ok &= Write(folder, "streak",
+    [](double x, double y)
+    {
+      // A long ellipse along t: it shows which way the up vector points.
+      const double e = std::hypot(x / 0.09, y / 0.46);
+      return Coverage((e - 1.0) * 0.09);
+    });
+  ok &= Write(folder, "ring",
+    [](double x, double y) { return Coverage(std::abs(std::hypot(x, y) - 0.32) - 0.06); });
+  ok &= Write(folder, "dots",
+    [](double x, double y)
+    {
+      // Halftone: a grid of dots shrinking away from the centre.
+      const double cell = 1.0 / 8.0;
+      const double cx = (std::floor(x / cell) + 0.5) * cell;
+      const double cy = (std::floor(y / cell) + 0.5) * cell;
+      const double radius = 0.45 * cell * std::clamp(1.0 - std::hypot(cx, cy) / 0.5, 0.0, 1.0);
+      return Coverage(std::hypot(x - cx, y - cy) - radius);
+    });
   return ok ? 0 : 1;
 }

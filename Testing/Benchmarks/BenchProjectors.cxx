@@ -38,7 +38,8 @@ std::vector<Vector3> Cluster(std::size_t n)
 double AngleDegrees(const Vector3& a, const Vector3& b)
 {
   const double dot = std::abs(a[0] * b[0] + a[1] * b[1] + a[2] * b[2]) /
-    std::sqrt((a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
+    std::sqrt(
+      (a[0] * a[0] + a[1] * a[1] + a[2] * a[2]) * (b[0] * b[0] + b[1] * b[1] + b[2] * b[2]));
   return std::acos(std::min(1.0, dot)) * 180.0 / M_PI;
 }
 
@@ -121,7 +122,12 @@ void Projector(benchmark::State& state)
 }
 }
 
-BENCHMARK(CgalObbOnAllPoints)->Arg(10)->Arg(100)->Arg(1000)->Arg(13000)->Unit(benchmark::kMillisecond);
+BENCHMARK(CgalObbOnAllPoints)
+  ->Arg(10)
+  ->Arg(100)
+  ->Arg(1000)
+  ->Arg(13000)
+  ->Unit(benchmark::kMillisecond);
 BENCHMARK(ObbHullCapped)
   ->Args({ 10, 64 })
   ->Args({ 100, 64 })
