@@ -45,7 +45,13 @@ find_program(TOONHIGHLIGHTS_PVPYTHON pvpython REQUIRED)
 add_test(NAME Python.ClusterPipeline.pvpython
   COMMAND "${TOONHIGHLIGHTS_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
+add_test(NAME Python.RenderPipeline
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_render_pipeline.py")
+add_test(NAME Python.RenderPipeline.pvpython
+  COMMAND "${TOONHIGHLIGHTS_PVPYTHON}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_render_pipeline.py")
 set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
+  Python.RenderPipeline Python.RenderPipeline.pvpython
   PROPERTIES ENVIRONMENT "${python_env}")
 add_subdirectory(Benchmarks)
 

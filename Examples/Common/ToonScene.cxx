@@ -1,7 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ToonScene.h"
 
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
 #include "vtkToonMeshReader.h"
+#include "vtkToonPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkPNGWriter.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkWindowToImageFilter.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -126,6 +136,60 @@ vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera)
   light->SetFocalPoint(focus);
   light->SetPosition(focus[0] + direction[0], focus[1] + direction[1], focus[2] + direction[2]);
   return light;
+}
+
+void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilter* clusters)
+{
+  mapper->SetMaterial(clusters->GetAmbient(), clusters->GetDiffuse(), clusters->GetSpecular(),
+    clusters->GetSpecularPower());
+  mapper->SetIntensities(clusters->GetAmbientIntensity(), clusters->GetLightIntensity());
+  mapper->SetSpecularThreshold(clusters->GetSpecularThreshold());
+  mapper->SetLight(clusters->GetLight());
+}
+
+bool RenderToPNG(vtkHighlightClusterFilter* clusters, vtkHighlightProjectorFilter* projectors,
+  vtkToonPolyDataMapper* mapper, vtkCamera* camera, vtkLight* light, int width, int height,
+  const std::string& fileName, std::string* error)
+{
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(0.16, 0.18, 0.25);
+  renderer->SetActiveCamera(camera);
+  if (light)
+  {
+    renderer->AddLight(light);
+  }
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(width, height);
+  window->AddRenderer(renderer);
+  vtkNew<vtkActor> actor;
+  actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+  mapper->SetInputConnection(projectors->GetOutputPort());
+  MatchMapperToFilter(mapper, clusters);
+  actor->SetMapper(mapper);
+  clusters->SetProp3D(actor);
+  renderer->AddActor(actor);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  const std::string temporary = fileName + ".part.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputConnection(grab->GetOutputPort());
+  writer->SetFileName(temporary.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    if (error)
+    {
+      *error = fileName + ": cannot write the image";
+    }
+    return false;
+  }
+  return true;
 }
 
 bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error)
