@@ -30,13 +30,13 @@
 #include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <array>
 #include <cmath>
 #include <string>
 #include <vector>
 
 vtkStandardNewMacro(vtkHighlightClusterFilter);
 vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Camera, vtkCamera);
-vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Light, vtkLight);
 vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Prop3D, vtkProp3D);
 
 namespace
@@ -108,6 +108,22 @@ struct ShadeFunctor
   }
 };
 
+/// Adds a further light's result to the output: the larger intensity and label, and the
+/// cluster (renumbered after the previous lights') where the point has none yet.
+void MergeLight(const toon::PointFields& light, const toon::PointFields& output,
+  std::int32_t clusterOffset, vtkIdType numberOfPoints)
+{
+  for (vtkIdType p = 0; p < numberOfPoints; ++p)
+  {
+    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
+    output.Label[p] = std::max(output.Label[p], light.Label[p]);
+    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
+    {
+      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
+    }
+  }
+}
+
 bool Normalize3(double v[3])
 {
   const double length = vtkMath::Norm(v);
@@ -131,7 +147,30 @@ struct vtkHighlightClusterFilter::Internals
   std::vector<double> Points;
   std::vector<double> Normals;
   vtkSmartPointer<vtkFloatArray> ComputedNormals; ///< set when the input had no normals
-  toon::HighlightClusterSearch Search;
+  std::vector<vtkSmartPointer<vtkLight>> Lights;
+  // What the view looked like at the last GetMTime(), and when it last changed.
+  std::array<double, 26> ViewSignature{};
+  bool HadCamera = false;
+  vtkTimeStamp ViewTime;
+  std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
+  // Buffers of the lights after the first.
+  std::vector<std::vector<float>> ExtraIntensity;
+  std::vector<std::vector<std::uint8_t>> ExtraLabel;
+  std::vector<std::vector<std::int32_t>> ExtraClusterId;
+
+  toon::PointFields LightFields(std::size_t light, vtkIdType numberOfPoints)
+  {
+    const std::size_t slot = light - 1;
+    const auto n = static_cast<std::size_t>(numberOfPoints);
+    this->ExtraIntensity.resize(std::max(this->ExtraIntensity.size(), slot + 1));
+    this->ExtraLabel.resize(this->ExtraIntensity.size());
+    this->ExtraClusterId.resize(this->ExtraIntensity.size());
+    this->ExtraIntensity[slot].resize(n);
+    this->ExtraLabel[slot].resize(n);
+    this->ExtraClusterId[slot].resize(n);
+    return toon::PointFields{ this->ExtraIntensity[slot].data(), this->ExtraLabel[slot].data(),
+      this->ExtraClusterId[slot].data() };
+  }
 
   // Output point arrays, reused across executions of the same mesh so that a moving
   // camera costs no allocation proportional to the mesh.
@@ -149,7 +188,10 @@ struct vtkHighlightClusterFilter::Internals
     }
     this->MeshSource = nullptr;
     this->ArraysHoldLastRun = false;
-    this->Search.ResetCoherence();
+    for (toon::HighlightClusterSearch& search : this->Searches)
+    {
+      search.ResetCoherence();
+    }
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
     std::vector<std::int64_t> offsets;
     std::vector<std::int64_t> connectivity;
@@ -213,7 +255,6 @@ vtkHighlightClusterFilter::vtkHighlightClusterFilter()
 vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
 {
   vtkHighlightClusterFilter::SetCamera(nullptr);
-  vtkHighlightClusterFilter::SetLight(nullptr);
   vtkHighlightClusterFilter::SetProp3D(nullptr);
 }
 
@@ -232,19 +273,134 @@ void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
 
 void vtkHighlightClusterFilter::ResetCoherence()
 {
-  this->Internal->Search.ResetCoherence();
+  for (toon::HighlightClusterSearch& search : this->Internal->Searches)
+  {
+    search.ResetCoherence();
+  }
+}
+
+void vtkHighlightClusterFilter::SetLight(vtkLight* light)
+{
+  if (this->Internal->Lights.size() == 1 && this->Internal->Lights[0] == light)
+  {
+    return;
+  }
+  this->Internal->Lights.clear();
+  if (light)
+  {
+    this->Internal->Lights.emplace_back(light);
+  }
+  this->Modified();
+}
+
+void vtkHighlightClusterFilter::AddLight(vtkLight* light)
+{
+  if (light)
+  {
+    this->Internal->Lights.emplace_back(light);
+    this->Modified();
+  }
+}
+
+void vtkHighlightClusterFilter::RemoveAllLights()
+{
+  if (!this->Internal->Lights.empty())
+  {
+    this->Internal->Lights.clear();
+    this->Modified();
+  }
+}
+
+int vtkHighlightClusterFilter::GetNumberOfLights()
+{
+  return static_cast<int>(this->Internal->Lights.size());
+}
+
+vtkLight* vtkHighlightClusterFilter::GetLight(int index)
+{
+  return index >= 0 && index < this->GetNumberOfLights() ? this->Internal->Lights[index].Get()
+                                                         : nullptr;
+}
+
+bool vtkHighlightClusterFilter::LightInWorld(
+  vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale)
+{
+  scale = 1.0;
+  if (!light || light->LightTypeIsHeadlight())
+  {
+    view.LightPositional = false;
+    std::copy(toCamera, toCamera + 3, view.LightVector);
+    return true;
+  }
+  double position[3];
+  double focus[3];
+  if (light->LightTypeIsCameraLight())
+  {
+    // Camera lights are given in the camera's frame.
+    vtkMatrix4x4* toWorld = this->Camera->GetCameraLightTransformMatrix();
+    double p[4] = { 0, 0, 0, 1 };
+    double f[4] = { 0, 0, 0, 1 };
+    light->GetPosition(p);
+    light->GetFocalPoint(f);
+    toWorld->MultiplyPoint(p, p);
+    toWorld->MultiplyPoint(f, f);
+    for (int k = 0; k < 3; ++k)
+    {
+      position[k] = p[k] / p[3];
+      focus[k] = f[k] / f[3];
+    }
+  }
+  else
+  {
+    light->GetTransformedPosition(position);
+    light->GetTransformedFocalPoint(focus);
+  }
+  view.LightPositional = light->GetPositional() != 0;
+  if (view.LightPositional)
+  {
+    std::copy(position, position + 3, view.LightVector);
+  }
+  else
+  {
+    vtkMath::Subtract(position, focus, view.LightVector);
+    if (!Normalize3(view.LightVector))
+    {
+      vtkErrorMacro("directional light: position and focal point coincide");
+      return false;
+    }
+  }
+  scale = light->GetSwitch() ? light->GetIntensity() : 0.0;
+  return true;
 }
 
 vtkMTimeType vtkHighlightClusterFilter::GetMTime()
 {
-  vtkMTimeType time = this->Superclass::GetMTime();
-  for (vtkObject* dependency : { static_cast<vtkObject*>(this->Camera),
-         static_cast<vtkObject*>(this->Light), static_cast<vtkObject*>(this->Prop3D) })
+  // Only what Eq. (1) depends on counts: the camera's position, focal point, view up (for
+  // camera lights) and projection, and the actor's matrix; not, say, the camera's clipping
+  // range or the actor's colour, which a renderer changes on every frame.
+  std::array<double, 26> view{};
+  if (this->Camera)
   {
-    if (dependency)
-    {
-      time = std::max(time, dependency->GetMTime());
-    }
+    this->Camera->GetPosition(view.data());
+    this->Camera->GetFocalPoint(view.data() + 3);
+    this->Camera->GetViewUp(view.data() + 6);
+    view[9] = this->Camera->GetParallelProjection();
+  }
+  if (this->Prop3D)
+  {
+    vtkMatrix4x4::DeepCopy(view.data() + 10, this->Prop3D->GetMatrix());
+  }
+  Internals& internal = *this->Internal;
+  if (view != internal.ViewSignature || (this->Camera != nullptr) != internal.HadCamera)
+  {
+    internal.ViewSignature = view;
+    internal.HadCamera = this->Camera != nullptr;
+    internal.ViewTime.Modified();
+  }
+  vtkMTimeType time = std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
+  for (const auto& light : internal.Lights)
+  {
+    time = std::max(time, light->GetMTime());
   }
   return time;
 }
@@ -322,52 +478,24 @@ int vtkHighlightClusterFilter::RequestData(
   std::copy(view.ViewParallel ? toCamera : cameraPosition,
     (view.ViewParallel ? toCamera : cameraPosition) + 3, view.EyeVector);
 
-  double lightScale = 1.0;
-  if (!this->Light || this->Light->LightTypeIsHeadlight())
+  // One view per light (the headlight when there is none).
+  std::vector<vtkLight*> lights;
+  for (const auto& light : this->Internal->Lights)
   {
-    view.LightPositional = false;
-    std::copy(toCamera, toCamera + 3, view.LightVector);
+    lights.push_back(light);
   }
-  else
+  if (lights.empty())
   {
-    double position[3];
-    double focus[3];
-    if (this->Light->LightTypeIsCameraLight())
+    lights.push_back(nullptr);
+  }
+  std::vector<toon::ViewSetup> views(lights.size(), view);
+  std::vector<double> lightScales(lights.size(), 1.0);
+  for (std::size_t l = 0; l < lights.size(); ++l)
+  {
+    if (!this->LightInWorld(lights[l], toCamera, views[l], lightScales[l]))
     {
-      // Camera lights are given in the camera's frame.
-      vtkMatrix4x4* toWorld = this->Camera->GetCameraLightTransformMatrix();
-      double p[4] = { 0, 0, 0, 1 };
-      double f[4] = { 0, 0, 0, 1 };
-      this->Light->GetPosition(p);
-      this->Light->GetFocalPoint(f);
-      toWorld->MultiplyPoint(p, p);
-      toWorld->MultiplyPoint(f, f);
-      for (int k = 0; k < 3; ++k)
-      {
-        position[k] = p[k] / p[3];
-        focus[k] = f[k] / f[3];
-      }
+      return 0;
     }
-    else
-    {
-      this->Light->GetTransformedPosition(position);
-      this->Light->GetTransformedFocalPoint(focus);
-    }
-    view.LightPositional = this->Light->GetPositional() != 0;
-    if (view.LightPositional)
-    {
-      std::copy(position, position + 3, view.LightVector);
-    }
-    else
-    {
-      vtkMath::Subtract(position, focus, view.LightVector);
-      if (!Normalize3(view.LightVector))
-      {
-        vtkErrorMacro("directional light: position and focal point coincide");
-        return 0;
-      }
-    }
-    lightScale = this->Light->GetSwitch() ? this->Light->GetIntensity() : 0.0;
   }
   toon::Material material;
   material.Ambient = this->Ambient;
@@ -375,7 +503,6 @@ int vtkHighlightClusterFilter::RequestData(
   material.Specular = this->Specular;
   material.SpecularPower = this->SpecularPower;
   material.AmbientIntensity = this->AmbientIntensity;
-  material.LightIntensity = this->LightIntensity * lightScale;
 
   // The actor's matrix, and the inverse transpose of its 3x3 part for normals.
   double model[16];
@@ -417,31 +544,54 @@ int vtkHighlightClusterFilter::RequestData(
     return 0;
   }
   Internals& cache = *this->Internal;
-  const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), material, view,
-    transformed ? model : nullptr, transformed ? normalModel : nullptr);
   const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
+  cache.Searches.resize(lights.size());
   std::vector<toon::HighlightCluster> clusters;
-  if (this->SearchMode == Exhaustive)
+  std::vector<int> clusterLights;
+  this->NumberOfShadedPoints = 0;
+  for (std::size_t l = 0; l < lights.size(); ++l)
   {
-    vtkSMPTools::For(0, numberOfPoints,
-      ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, fields });
-    cache.Search.GroupExhaustive(cache.Graph, shading, fields, clusters);
+    // Light 0 writes straight into the output arrays; the others into their own buffers,
+    // merged below (each light's highlights are its own clusters).
+    toon::PointFields target = fields;
+    if (l > 0)
+    {
+      target = cache.LightFields(l, numberOfPoints);
+    }
+    toon::Material lit = material;
+    lit.LightIntensity = this->LightIntensity * lightScales[l];
+    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, views[l],
+      transformed ? model : nullptr, transformed ? normalModel : nullptr);
+    std::vector<toon::HighlightCluster> found;
+    toon::HighlightClusterSearch& search = cache.Searches[l];
+    if (this->SearchMode == Exhaustive)
+    {
+      vtkSMPTools::For(0, numberOfPoints,
+        ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, target });
+      search.GroupExhaustive(cache.Graph, shading, target, found);
+    }
+    else
+    {
+      toon::ClusterSearchParameters parameters;
+      parameters.Mode = toon::SearchMode::Randomized;
+      parameters.BrightThreshold = this->BrightThreshold;
+      parameters.SpecularThreshold = this->SpecularThreshold;
+      parameters.SampleFraction = this->SampleFraction;
+      parameters.Seed = this->RandomSeed;
+      parameters.FrameCoherence = this->FrameCoherence;
+      search.SearchRandomized(cache.Graph, shading, parameters, target,
+        l == 0 ? cache.ArraysHoldLastRun : false, found);
+    }
+    this->NumberOfShadedPoints += search.ShadedCount();
+    if (l > 0)
+    {
+      MergeLight(target, fields, static_cast<std::int32_t>(clusters.size()), numberOfPoints);
+    }
+    clusters.insert(clusters.end(), found.begin(), found.end());
+    clusterLights.insert(clusterLights.end(), found.size(), static_cast<int>(l));
   }
-  else
-  {
-    toon::ClusterSearchParameters parameters;
-    parameters.Mode = toon::SearchMode::Randomized;
-    parameters.BrightThreshold = this->BrightThreshold;
-    parameters.SpecularThreshold = this->SpecularThreshold;
-    parameters.SampleFraction = this->SampleFraction;
-    parameters.Seed = this->RandomSeed;
-    parameters.FrameCoherence = this->FrameCoherence;
-    cache.Search.SearchRandomized(
-      cache.Graph, shading, parameters, fields, cache.ArraysHoldLastRun, clusters);
-  }
-  cache.ArraysHoldLastRun = true;
+  cache.ArraysHoldLastRun = lights.size() == 1;
   this->NumberOfClusters = static_cast<vtkIdType>(clusters.size());
-  this->NumberOfShadedPoints = cache.Search.ShadedCount();
 
   output->ShallowCopy(input);
   vtkPointData* pointData = output->GetPointData();
@@ -472,6 +622,9 @@ int vtkHighlightClusterFilter::RequestData(
   vtkNew<vtkIdTypeArray> peakPoint;
   peakPoint->SetName("HighlightPeakPointId");
   peakPoint->SetNumberOfTuples(k);
+  vtkNew<vtkIntArray> lightIndex;
+  lightIndex->SetName("HighlightLightIndex");
+  lightIndex->SetNumberOfTuples(k);
   for (vtkIdType c = 0; c < k; ++c)
   {
     const toon::HighlightCluster& cluster = clusters[c];
@@ -480,6 +633,7 @@ int vtkHighlightClusterFilter::RequestData(
     meanNormal->SetTypedTuple(c, cluster.MeanNormal);
     peakIntensity->SetValue(c, cluster.PeakIntensity);
     peakPoint->SetValue(c, cluster.PeakVertex);
+    lightIndex->SetValue(c, clusterLights[c]);
   }
   vtkFieldData* fieldData = output->GetFieldData();
   fieldData->AddArray(vertexCount);
@@ -487,6 +641,7 @@ int vtkHighlightClusterFilter::RequestData(
   fieldData->AddArray(meanNormal);
   fieldData->AddArray(peakIntensity);
   fieldData->AddArray(peakPoint);
+  fieldData->AddArray(lightIndex);
   return 1;
 }
 
@@ -494,7 +649,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "Light: " << this->Light << "\n";
+  os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
   os << indent << "Prop3D: " << this->Prop3D << "\n";
   os << indent << "Ambient: " << this->Ambient << "\n";
   os << indent << "Diffuse: " << this->Diffuse << "\n";

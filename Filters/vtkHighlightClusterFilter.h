@@ -31,7 +31,8 @@
  *   `HighlightClusterId` (int, -1 outside every cluster);
  * and field data with one tuple per cluster (index = cluster id):
  * - `HighlightVertexCount` (int), `HighlightCenter` (P_m), `HighlightMeanNormal` (N_m,
- *   unit), `HighlightPeakIntensity` (double), `HighlightPeakPointId` (vtkIdType).
+ *   unit), `HighlightPeakIntensity` (double), `HighlightPeakPointId` (vtkIdType),
+ *   `HighlightLightIndex` (int: which light the highlight belongs to).
  * Positions and normals in the field data are in the input's coordinates. Cluster ids are
  * 0..K-1 in increasing order of each cluster's smallest point id. A cluster whose normals
  * cancel takes the normal of its peak vertex as N_m.
@@ -57,6 +58,10 @@
 
 #include <memory> // for std::unique_ptr
 
+namespace toon
+{
+struct ViewSetup;
+}
 class vtkCamera;
 class vtkFloatArray;
 class vtkIntArray;
@@ -85,9 +90,16 @@ public:
   ///@}
 
   ///@{
-  /// The light; nullptr (the default) means a headlight at the camera.
-  virtual void SetLight(vtkLight*);
-  vtkGetObjectMacro(Light, vtkLight);
+  /// The light(s). SetLight makes `light` the only one (nullptr: none, which means a
+  /// headlight at the camera, the default); AddLight adds another. Each light's highlights
+  /// are clusters of their own (light by light in the cluster table, see
+  /// `HighlightLightIndex`); a point keeps the larger intensity and label over the lights and
+  /// the first light's cluster.
+  void SetLight(vtkLight* light);
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  int GetNumberOfLights();
+  vtkLight* GetLight(int index = 0);
   ///@}
 
   ///@{
@@ -160,7 +172,8 @@ public:
   /// Vertices shaded by the last execution (all of them in Exhaustive mode).
   vtkIdType GetNumberOfShadedPoints() const { return this->NumberOfShadedPoints; }
 
-  /// Includes the camera, light and prop.
+  /// Includes the lights, and the camera and prop where Eq. (1) depends on them (position,
+  /// focal point, view up, projection; the prop's matrix).
   vtkMTimeType GetMTime() override;
 
 protected:
@@ -170,7 +183,6 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkCamera* Camera = nullptr;
-  vtkLight* Light = nullptr;
   vtkProp3D* Prop3D = nullptr;
   double Ambient = 0.1;
   double Diffuse = 0.7;
@@ -192,6 +204,7 @@ private:
   void operator=(const vtkHighlightClusterFilter&) = delete;
 
   bool CheckParameters();
+  bool LightInWorld(vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };
