@@ -579,8 +579,8 @@ int vtkHighlightClusterFilter::RequestData(
       parameters.SampleFraction = this->SampleFraction;
       parameters.Seed = this->RandomSeed;
       parameters.FrameCoherence = this->FrameCoherence;
-      search.SearchRandomized(cache.Graph, shading, parameters, target,
-        l == 0 ? cache.ArraysHoldLastRun : false, found);
+      search.SearchRandomized(
+        cache.Graph, shading, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false, found);
     }
     this->NumberOfShadedPoints += search.ShadedCount();
     if (l > 0)

@@ -204,7 +204,8 @@ private:
   void operator=(const vtkHighlightClusterFilter&) = delete;
 
   bool CheckParameters();
-  bool LightInWorld(vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale);
+  bool LightInWorld(
+    vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -5,8 +5,11 @@
 in vec4 toonPositionMCVSOutput;
 in float toonSpecularVSOutput;
 flat in float toonProjectorVSOutput;
-uniform vec3 toonLightVC;       // positional: position; directional: unit vector to the light
-uniform int toonLightPositional;
+// Up to 8 lights; positional: position; directional: unit vector to the light.
+uniform vec3 toonLightVC[8];
+uniform int toonLightPositional[8];
+uniform float toonIl[8];
+uniform int toonLightCount;
 uniform int toonViewParallel;
 uniform vec3 toonTones[16];
 uniform int toonToneCount;
@@ -16,5 +19,4 @@ uniform float toonKd;
 uniform float toonKs;
 uniform float toonPower;
 uniform float toonIa;
-uniform float toonIl;
 uniform float toonSpecularThreshold;

@@ -1,14 +1,22 @@
-  // Highlight mask from Eq. (1) per fragment against the specular threshold (crisp edges).
-  float toonIntensity = toonIa * toonKa;
-  if (toonLN > 0.0)
+  // Highlight mask from Eq. (1) per fragment against the specular threshold (crisp edges),
+  // light by light as the cluster filter labels them.
+  bool toonIsSpecular = false;
+  for (int toonLight = 0; toonLight < toonLightCount; ++toonLight)
   {
-    toonIntensity += toonIl * toonKd * toonLN;
-    vec3 toonH = toonL + toonV;
-    float toonHLength = length(toonH);
-    float toonNH = toonHLength > 0.0 ? dot(toonN, toonH) / toonHLength : 0.0;
-    if (toonNH > 0.0)
+    vec3 toonL = toonLightPositional[toonLight] != 0
+      ? normalize(toonLightVC[toonLight] - vertexVC.xyz) : toonLightVC[toonLight];
+    float toonLightN = dot(toonN, toonL);
+    float toonIntensity = toonIa * toonKa;
+    if (toonLightN > 0.0)
     {
-      toonIntensity += toonIl * toonKs * pow(toonNH, toonPower);
+      toonIntensity += toonIl[toonLight] * toonKd * toonLightN;
+      vec3 toonH = toonL + toonV;
+      float toonHLength = length(toonH);
+      float toonNH = toonHLength > 0.0 ? dot(toonN, toonH) / toonHLength : 0.0;
+      if (toonNH > 0.0)
+      {
+        toonIntensity += toonIl[toonLight] * toonKs * pow(toonNH, toonPower);
+      }
     }
+    toonIsSpecular = toonIsSpecular || toonIntensity >= toonSpecularThreshold;
   }
-  bool toonIsSpecular = toonIntensity >= toonSpecularThreshold;

@@ -54,6 +54,7 @@ vtkStandardNewMacro(vtkToonPolyDataMapper);
 namespace
 {
 constexpr int MaximumTones = 16;
+constexpr std::size_t MaximumLights = 8; // the arrays in ToonFragmentDec.glsl
 
 /// Uploads `texels` (RGBA floats, width x height) into `texture`, nearest sampling.
 void UploadFloatTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
@@ -72,7 +73,7 @@ struct vtkToonPolyDataMapper::Internals
 {
   std::array<std::array<double, 3>, MaximumTones> ToneColors{};
   std::array<bool, MaximumTones> ToneColorSet{};
-  vtkSmartPointer<vtkLight> Light;
+  std::vector<vtkSmartPointer<vtkLight>> Lights;
   vtkNew<vtkTextureObject> ProjectorTexture;
   vtkNew<vtkTextureObject> PatternTexture;
   vtkSmartPointer<vtkImageData> PatternImage;
@@ -192,12 +193,38 @@ void vtkToonPolyDataMapper::SetIntensities(double ambient, double light)
 
 void vtkToonPolyDataMapper::SetLight(vtkLight* light)
 {
-  this->Internal->Light = light;
+  this->Internal->Lights.clear();
+  this->AddLight(light);
 }
 
-vtkLight* vtkToonPolyDataMapper::GetLight() const
+void vtkToonPolyDataMapper::AddLight(vtkLight* light)
 {
-  return this->Internal->Light;
+  if (!light)
+  {
+    return;
+  }
+  if (this->Internal->Lights.size() >= MaximumLights)
+  {
+    vtkErrorMacro("AddLight: at most " << MaximumLights << " lights");
+    return;
+  }
+  this->Internal->Lights.emplace_back(light);
+}
+
+void vtkToonPolyDataMapper::RemoveAllLights()
+{
+  this->Internal->Lights.clear();
+}
+
+int vtkToonPolyDataMapper::GetNumberOfLights() const
+{
+  return static_cast<int>(this->Internal->Lights.size());
+}
+
+vtkLight* vtkToonPolyDataMapper::GetLight(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfLights() ? this->Internal->Lights[index].Get()
+                                                         : nullptr;
 }
 
 bool vtkToonPolyDataMapper::GetPatternLoaded() const
@@ -362,44 +389,55 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
   }
   Internals& internal = *this->Internal;
 
-  // The light in view coordinates, as vtkHighlightClusterFilter sees it in world ones.
+  // The lights in view coordinates, as vtkHighlightClusterFilter sees them in world ones.
   vtkCamera* camera = ren->GetActiveCamera();
   vtkMatrix4x4* view = camera->GetViewTransformMatrix();
-  float light[3] = { 0.0F, 0.0F, 1.0F };
-  int positional = 0;
-  double lightScale = 1.0;
-  vtkLight* source = internal.Light;
-  if (source && !source->LightTypeIsHeadlight())
+  float lights[3 * MaximumLights] = {};
+  int positional[MaximumLights] = {};
+  float intensities[MaximumLights] = {};
+  const std::size_t count = std::max<std::size_t>(1, internal.Lights.size());
+  for (std::size_t l = 0; l < count; ++l)
   {
-    double position[4] = { 0, 0, 0, 1 };
-    double focus[4] = { 0, 0, 0, 1 };
-    source->GetTransformedPosition(position);
-    source->GetTransformedFocalPoint(focus);
-    if (source->LightTypeIsCameraLight())
+    vtkLight* source = l < internal.Lights.size() ? internal.Lights[l].Get() : nullptr;
+    double vector[3] = { 0.0, 0.0, 1.0 }; // the headlight, in view coordinates
+    double scale = 1.0;
+    if (source && !source->LightTypeIsHeadlight())
     {
-      source->GetPosition(position);
-      source->GetFocalPoint(focus);
-      camera->GetCameraLightTransformMatrix()->MultiplyPoint(position, position);
-      camera->GetCameraLightTransformMatrix()->MultiplyPoint(focus, focus);
+      double position[4] = { 0, 0, 0, 1 };
+      double focus[4] = { 0, 0, 0, 1 };
+      source->GetTransformedPosition(position);
+      source->GetTransformedFocalPoint(focus);
+      if (source->LightTypeIsCameraLight())
+      {
+        source->GetPosition(position);
+        source->GetFocalPoint(focus);
+        camera->GetCameraLightTransformMatrix()->MultiplyPoint(position, position);
+        camera->GetCameraLightTransformMatrix()->MultiplyPoint(focus, focus);
+      }
+      view->MultiplyPoint(position, position);
+      view->MultiplyPoint(focus, focus);
+      positional[l] = source->GetPositional() ? 1 : 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        vector[k] = positional[l] ? position[k] / position[3]
+                                  : position[k] / position[3] - focus[k] / focus[3];
+      }
+      if (!positional[l])
+      {
+        vtkMath::Normalize(vector);
+      }
+      scale = source->GetSwitch() ? source->GetIntensity() : 0.0;
     }
-    view->MultiplyPoint(position, position);
-    view->MultiplyPoint(focus, focus);
-    positional = source->GetPositional() ? 1 : 0;
-    double vector[3];
     for (int k = 0; k < 3; ++k)
     {
-      vector[k] =
-        positional ? position[k] / position[3] : position[k] / position[3] - focus[k] / focus[3];
+      lights[3 * l + k] = static_cast<float>(vector[k]);
     }
-    if (!positional)
-    {
-      vtkMath::Normalize(vector);
-    }
-    std::copy(vector, vector + 3, light);
-    lightScale = source->GetSwitch() ? source->GetIntensity() : 0.0;
+    intensities[l] = static_cast<float>(this->LightIntensity * scale);
   }
-  program->SetUniform3f("toonLightVC", light);
-  program->SetUniformi("toonLightPositional", positional);
+  program->SetUniform3fv("toonLightVC", static_cast<int>(count), lights);
+  program->SetUniform1iv("toonLightPositional", static_cast<int>(count), positional);
+  program->SetUniform1fv("toonIl", static_cast<int>(count), intensities);
+  program->SetUniformi("toonLightCount", static_cast<int>(count));
   program->SetUniformi("toonViewParallel", camera->GetParallelProjection());
 
   // Tones: explicit colours, or the actor's diffuse colour from 35% to 100%.
@@ -425,7 +463,6 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
   program->SetUniformf("toonKs", static_cast<float>(this->Specular));
   program->SetUniformf("toonPower", static_cast<float>(this->SpecularPower));
   program->SetUniformf("toonIa", static_cast<float>(this->AmbientIntensity));
-  program->SetUniformf("toonIl", static_cast<float>(this->LightIntensity * lightScale));
   program->SetUniformf("toonSpecularThreshold", static_cast<float>(this->SpecularThreshold));
   if (program->IsUniformUsed("toonProjectors"))
   {
@@ -466,6 +503,6 @@ void vtkToonPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Material: " << this->Ambient << " " << this->Diffuse << " " << this->Specular
      << " " << this->SpecularPower << "\n";
   os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
-  os << indent << "Light: " << this->Internal->Light.Get() << "\n";
+  os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
 }

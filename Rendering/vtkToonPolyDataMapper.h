@@ -110,9 +110,14 @@ public:
   ///@}
 
   ///@{
-  /// The light of the tones and the fragment mask; nullptr (default): a headlight.
+  /// The lights of the tones and the fragment mask, as in vtkHighlightClusterFilter: SetLight
+  /// makes `light` the only one, AddLight adds another (at most 8); none (default): a
+  /// headlight. The tone follows the light that lights a fragment most.
   void SetLight(vtkLight* light);
-  vtkLight* GetLight() const;
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  int GetNumberOfLights() const;
+  vtkLight* GetLight(int index = 0) const;
   ///@}
 
   /// Shader programs built so far by this mapper.

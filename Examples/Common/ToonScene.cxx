@@ -144,7 +144,11 @@ void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilte
     clusters->GetSpecularPower());
   mapper->SetIntensities(clusters->GetAmbientIntensity(), clusters->GetLightIntensity());
   mapper->SetSpecularThreshold(clusters->GetSpecularThreshold());
-  mapper->SetLight(clusters->GetLight());
+  mapper->RemoveAllLights();
+  for (int l = 0; l < clusters->GetNumberOfLights(); ++l)
+  {
+    mapper->AddLight(clusters->GetLight(l));
+  }
 }
 
 bool RenderToPNG(vtkHighlightClusterFilter* clusters, vtkHighlightProjectorFilter* projectors,

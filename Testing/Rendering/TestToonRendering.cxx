@@ -15,6 +15,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkPNGWriter.h"
@@ -68,6 +69,7 @@ struct SceneOptions
   double SpecularThreshold = 0.9;
   double SpecularPower = 30.0;
   double PatternScale = 1.0;
+  bool SecondLight = false; // a second directional light from the lower right
 };
 
 /// The whole pipeline of the method in one window.
@@ -108,16 +110,30 @@ struct Scene
     this->Clusters->SetInputData(input);
     this->Clusters->SetCamera(camera);
     this->Clusters->SetLight(this->Light);
+    this->Mapper->SetLight(this->Light);
     this->Clusters->SetProp3D(this->Actor);
     this->Clusters->SetSpecularThreshold(options.SpecularThreshold);
     this->Clusters->SetSpecularPower(options.SpecularPower);
+    if (options.SecondLight)
+    {
+      vtkNew<vtkLight> second;
+      second->SetFocalPoint(camera->GetFocalPoint());
+      const double* p = camera->GetPosition();
+      const double* f = camera->GetFocalPoint();
+      // In this scene's camera frame (looking down -z, up +y): from (1.2, -0.8, 1).
+      const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(p, f));
+      second->SetPosition(f[0] + 1.2 * distance, f[1] - 0.8 * distance, f[2] + distance);
+      this->Renderer->AddLight(second);
+      this->Clusters->AddLight(second);
+      this->Mapper->AddLight(second);
+    }
     this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
     this->Projectors->SetUpVectorMode(options.UpMode);
     this->Projectors->SetPatternScale(options.PatternScale);
     this->Mapper->SetInputConnection(this->Projectors->GetOutputPort());
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Mapper->SetPattern(options.Pattern);
-    this->Mapper->SetLight(this->Light);
+
     this->Mapper->SetMaterial(this->Clusters->GetAmbient(), this->Clusters->GetDiffuse(),
       this->Clusters->GetSpecular(), this->Clusters->GetSpecularPower());
     this->Mapper->SetSpecularThreshold(options.SpecularThreshold);
@@ -320,6 +336,36 @@ TEST(ToonRendering, StreakFollowsEachUpVectorMode)
     CheckPatternInsideFootprints(scene, image, names[mode]);
     scene.CompareWithBaseline(std::string("knot-streak-") + names[mode]);
   }
+}
+
+TEST(ToonRendering, TwoLightsGiveTwoHighlights)
+{
+  SceneOptions options;
+  options.SecondLight = true;
+  Scene scene(options);
+  vtkSmartPointer<vtkImageData> image = scene.Render();
+  ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 2);
+  vtkDataArray* lights =
+    scene.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightLightIndex");
+  ASSERT_NE(lights, nullptr);
+  EXPECT_EQ(lights->GetTuple1(0), 0.0);
+  EXPECT_EQ(lights->GetTuple1(1), 1.0);
+  CheckPatternInsideFootprints(scene, image, "two lights");
+  // Both highlights show their pattern, each inside its own footprint.
+  const auto boxes = ClusterFootprints(scene, 2.0);
+  for (std::size_t c = 0; c < boxes.size(); ++c)
+  {
+    int inside = 0;
+    for (int y = std::max(0, int(boxes[c][1])); y <= std::min(Height - 1, int(boxes[c][3])); ++y)
+    {
+      for (int x = std::max(0, int(boxes[c][0])); x <= std::min(Width - 1, int(boxes[c][2])); ++x)
+      {
+        inside += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
+      }
+    }
+    EXPECT_GT(inside, 10) << "highlight of light " << c;
+  }
+  scene.CompareWithBaseline("sphere-two-lights");
 }
 
 TEST(ToonRendering, ToonOnlyLeavesTheToneColours)
