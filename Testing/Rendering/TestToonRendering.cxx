@@ -18,6 +18,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOutputWindow.h"
 #include "vtkPNGWriter.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
@@ -26,6 +27,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkStringOutputWindow.h"
 #include "vtkTesting.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
@@ -494,6 +496,40 @@ TEST(ToonRendering, ShadersAreNotRebuiltAlongAnOrbit)
   scene.Mapper->SetOutline(true); // a new effect: one rebuild
   scene.Render();
   EXPECT_GT(scene.Mapper->GetShaderBuildCount(), builds);
+}
+
+TEST(ToonRendering, EveryEffectCombinationCompiles)
+{
+  // Shader compile or link errors go through vtkOutputWindow (with the numbered source);
+  // none may appear for any combination of the effects.
+  vtkNew<vtkStringOutputWindow> log;
+  vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+  vtkOutputWindow::SetInstance(log);
+  int combinations = 0;
+  for (bool highlights : { true, false })
+  {
+    for (int mask : { vtkToonPolyDataMapper::VertexMask, vtkToonPolyDataMapper::FragmentMask })
+    {
+      for (const char* pattern : { "", "ring" })
+      {
+        for (bool outline : { false, true })
+        {
+          SceneOptions options;
+          options.Highlights = highlights;
+          options.MaskMode = mask;
+          options.Pattern = pattern;
+          Scene scene(options);
+          scene.Mapper->SetOutline(outline);
+          scene.Render();
+          EXPECT_EQ(scene.Mapper->GetShaderBuildCount(), 1);
+          ++combinations;
+        }
+      }
+    }
+  }
+  vtkOutputWindow::SetInstance(previous);
+  EXPECT_EQ(combinations, 16);
+  EXPECT_EQ(log->GetOutput(), std::string()) << log->GetOutput();
 }
 
 TEST(ToonRendering, MissingPatternIsAnErrorAndStillRenders)
