@@ -21,7 +21,7 @@ find_package(VTK 9.1 REQUIRED
     CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
     FiltersCore FiltersSources FiltersGeneral FiltersModeling
     IOCore IOGeometry IOPLY IOLegacy IOXML
-    RenderingCore RenderingOpenGL2 IOImage glew TestingRendering
+    RenderingCore RenderingOpenGL2 IOImage IOFFMPEG ImagingCore ImagingGeneral glew TestingRendering
     WrappingPythonCore Python
   PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 find_package(Eigen3 REQUIRED NO_MODULE)

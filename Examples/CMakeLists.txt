@@ -9,3 +9,9 @@ target_link_libraries(ToonHighlightsScene
 add_executable(toon-clusters toon-clusters.cxx)
 target_link_libraries(toon-clusters PRIVATE ToonHighlightsScene ToonHighlights::Filters)
 vtk_module_autoinit(TARGETS toon-clusters MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+
+add_executable(toon-render toon-render.cxx)
+target_link_libraries(toon-render PRIVATE ToonHighlightsScene ToonHighlights::Filters
+  ToonHighlights::Rendering VTK::RenderingOpenGL2 VTK::IOImage VTK::IOFFMPEG VTK::ImagingCore
+  VTK::ImagingGeneral VTK::vtksys)
+vtk_module_autoinit(TARGETS toon-render MODULES VTK::RenderingCore VTK::RenderingOpenGL2)

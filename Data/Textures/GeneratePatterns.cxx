@@ -45,7 +45,7 @@ bool Write(const std::string& folder, const std::string& name, const Shape& shap
     {
       const double x = (i + 0.5) / Size - 0.5;
       const double y = (j + 0.5) / Size - 0.5;
-      unsigned char* p = pixels + 4 * (j * Size + i);
+      unsigned char* p = pixels + 4 * (static_cast<std::ptrdiff_t>(j) * Size + i);
       p[0] = p[1] = p[2] = 255;
       p[3] = static_cast<unsigned char>(std::lround(255.0 * std::clamp(shape(x, y), 0.0, 1.0)));
     }

@@ -49,48 +49,43 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
 
   // Edge adjacency: count both directions of every polygon edge, fill, then sort and
   // deduplicate each point's list in place.
-  std::vector<std::int64_t> counts(static_cast<std::size_t>(n) + 1, 0);
-  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  auto forEachEdge = [&](auto&& visit)
   {
-    if (!this->PolygonUsable[c])
+    for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
     {
-      continue;
-    }
-    const std::int64_t begin = polygons.Offsets[c];
-    const std::int64_t size = polygons.Offsets[c + 1] - begin;
-    for (std::int64_t k = 0; k < size; ++k)
-    {
-      const std::int64_t a = polygons.Connectivity[begin + k];
-      const std::int64_t b = polygons.Connectivity[begin + (k + 1) % size];
-      if (a != b)
+      if (!this->PolygonUsable[c])
       {
-        ++counts[a + 1];
-        ++counts[b + 1];
+        continue;
+      }
+      const std::int64_t begin = polygons.Offsets[c];
+      const std::int64_t size = polygons.Offsets[c + 1] - begin;
+      for (std::int64_t k = 0; k < size; ++k)
+      {
+        const auto a = static_cast<VertexId>(polygons.Connectivity[begin + k]);
+        const auto b = static_cast<VertexId>(polygons.Connectivity[begin + (k + 1) % size]);
+        if (a != b)
+        {
+          visit(a, b);
+        }
       }
     }
-  }
+  };
+  std::vector<std::int64_t> counts(static_cast<std::size_t>(n) + 1, 0);
+  forEachEdge(
+    [&counts](VertexId a, VertexId b)
+    {
+      ++counts[a + 1];
+      ++counts[b + 1];
+    });
   std::partial_sum(counts.begin(), counts.end(), counts.begin());
   std::vector<VertexId> directed(static_cast<std::size_t>(counts[n]));
   std::vector<std::int64_t> cursor(counts.begin(), counts.end() - 1);
-  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
-  {
-    if (!this->PolygonUsable[c])
+  forEachEdge(
+    [&](VertexId a, VertexId b)
     {
-      continue;
-    }
-    const std::int64_t begin = polygons.Offsets[c];
-    const std::int64_t size = polygons.Offsets[c + 1] - begin;
-    for (std::int64_t k = 0; k < size; ++k)
-    {
-      const auto a = static_cast<VertexId>(polygons.Connectivity[begin + k]);
-      const auto b = static_cast<VertexId>(polygons.Connectivity[begin + (k + 1) % size]);
-      if (a != b)
-      {
-        directed[cursor[a]++] = b;
-        directed[cursor[b]++] = a;
-      }
-    }
-  }
+      directed[cursor[a]++] = b;
+      directed[cursor[b]++] = a;
+    });
   this->NeighborOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
   std::int64_t written = 0;
   for (VertexId p = 0; p < n; ++p)

@@ -199,7 +199,7 @@ bool IsBackground(const std::array<int, 3>& c)
 {
   for (int k = 0; k < 3; ++k)
   {
-    if (std::abs(c[k] - static_cast<int>(Background[k] * 255.0 + 0.5)) > 1)
+    if (std::abs(c[k] - static_cast<int>(std::lround(Background[k] * 255.0))) > 1)
     {
       return false;
     }
@@ -462,7 +462,7 @@ TEST(ToonRendering, SurfaceBehindTheHighlightKeepsItsToonColours)
   {
     const double* x = out->GetPoint(p);
     double clip[4];
-    for (int r = 0; r < 4; ++r)
+    for (std::size_t r = 0; r < 4; ++r)
     {
       clip[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
     }

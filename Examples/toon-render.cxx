@@ -1,0 +1,630 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// toon-render: a cartoon picture or animation of a mesh in one command.
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+#include "vtkToonPolyDataMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFFMPEGWriter.h"
+#include "vtkFieldData.h"
+#include "vtkImageAppend.h"
+#include "vtkImageData.h"
+#include "vtkImageShrink3D.h"
+#include "vtkLight.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPNGWriter.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTransform.h"
+#include "vtkWindowToImageFilter.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <iterator>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int UsageError = 2;
+
+const char* const Usage = R"(usage: toon-render [MESH] [options]
+
+Renders MESH (OFF, PLY, OBJ, STL, VTP or VTK; default: the built-in subdivided sphere) with
+toon tones and pattern highlights, as a PNG or as the frames of an orbit.
+
+output:
+  --out FILE.png              the picture (default: toon.png)
+  --size WxH                  image size in pixels (default: 600x600)
+  --stats                     print the cluster and projector table and per-stage milliseconds
+look:
+  --pattern NAME|FILE.png     star, sparkle, cross, streak, ring, dots, or a PNG with alpha
+                              (default: star)
+  --tones N                   flat diffuse tones, 1..16 (default: 3)
+  --light X,Y,Z[,1]           a light; repeatable. X,Y,Z: directional, the direction towards
+                              the light in the camera's frame (x right, y up, z towards the
+                              viewer); X,Y,Z,1: positional, at that world point
+                              (default: one directional light from -1,1,2)
+  --camera AZ,EL,ZOOM         camera azimuth and elevation in degrees and zoom around the
+                              mesh (default: 0,0,1)
+  --thresholds B,S            bright and specular thresholds, B < S (default: 0.5,0.9)
+  --material KA,KD,KS,N       Eq. (1) coefficients and shininess (default: 0.1,0.7,0.5,30)
+  --mask vertex|fragment      highlight mask: per-vertex labels (the paper) or Eq. (1) per
+                              fragment (default: vertex)
+  --outline                   draw silhouettes
+method:
+  --search exhaustive|randomized   cluster search (default: exhaustive)
+  --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: 0.05)
+  --up obb|pca|minrect|curvature   projector up vector (default: obb)
+animation (frame coherence stays on from frame to frame):
+  --orbit N                   N frames of a camera orbit
+  --light-orbit N             N frames of the light(s) circling the view axis
+  --out-dir DIR               where frames go (default: toon-frames), with contact-sheet.png
+  --video FILE.mp4            also encode the frames as a video
+  --help                      this text
+)";
+
+int Fail(const std::string& message)
+{
+  std::cerr << "toon-render: " << message << "\n";
+  return UsageError;
+}
+
+/// "a,b,c" into exactly `count` numbers (or, with `optional` > 0, that many more allowed).
+bool ParseNumbers(
+  const std::string& text, std::size_t count, std::vector<double>& out, std::size_t optional = 0)
+{
+  out.clear();
+  std::size_t start = 0;
+  while (start <= text.size())
+  {
+    const std::size_t comma = text.find(',', start);
+    const std::string item =
+      text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    char* end = nullptr;
+    const double value = std::strtod(item.c_str(), &end);
+    if (item.empty() || end != item.c_str() + item.size() || !std::isfinite(value))
+    {
+      return false;
+    }
+    out.push_back(value);
+    if (comma == std::string::npos)
+    {
+      break;
+    }
+    start = comma + 1;
+  }
+  return out.size() >= count && out.size() <= count + optional;
+}
+
+struct Options
+{
+  std::string Mesh;
+  std::string Out = "toon.png";
+  int Width = 600;
+  int Height = 600;
+  bool Stats = false;
+  std::string Pattern = "star";
+  int Tones = 3;
+  std::vector<std::vector<double>> Lights;
+  double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
+  double Bright = 0.5, Specular = 0.9;
+  double Material[4] = { 0.1, 0.7, 0.5, 30.0 };
+  int Mask = vtkToonPolyDataMapper::VertexMask;
+  bool Outline = false;
+  int Search = vtkHighlightClusterFilter::Exhaustive;
+  double SampleFraction = 0.05;
+  int Up = vtkHighlightProjectorFilter::OBB;
+  int Orbit = 0;
+  int LightOrbit = 0;
+  std::string OutDir = "toon-frames";
+  std::string Video;
+};
+
+/// Parses argv into `options`; returns an error message, empty when all is well, or "help".
+std::string Parse(int argc, char* argv[], Options& o)
+{
+  std::vector<double> numbers;
+  for (int i = 1; i < argc; ++i)
+  {
+    const std::string arg = argv[i];
+    std::string text;
+    auto value = [&]()
+    {
+      if (i + 1 >= argc)
+      {
+        return false;
+      }
+      text = argv[++i];
+      return true;
+    };
+    auto pick = [&](std::initializer_list<const char*> names, int& out)
+    {
+      if (!value())
+      {
+        return false;
+      }
+      int index = 0;
+      for (const char* name : names)
+      {
+        if (text == name)
+        {
+          out = index;
+          return true;
+        }
+        ++index;
+      }
+      return false;
+    };
+    if (arg == "--help" || arg == "-h")
+    {
+      return "help";
+    }
+    if (arg == "--out")
+    {
+      if (!value() || text.empty())
+        return "--out needs a file name";
+      o.Out = text;
+    }
+    else if (arg == "--size")
+    {
+      int w = 0, h = 0;
+      char tail = 0;
+      if (!value() || std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
+        h < 16 || w > 8192 || h > 8192)
+        return "--size must be WxH with 16 <= W, H <= 8192";
+      o.Width = w;
+      o.Height = h;
+    }
+    else if (arg == "--stats")
+      o.Stats = true;
+    else if (arg == "--pattern")
+    {
+      if (!value() || text.empty())
+        return "--pattern needs a name or a PNG file";
+      o.Pattern = text;
+    }
+    else if (arg == "--tones")
+    {
+      if (!value() || !ParseNumbers(text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+        numbers[0] < 1 || numbers[0] > 16)
+        return "--tones must be an integer in 1..16";
+      o.Tones = static_cast<int>(numbers[0]);
+    }
+    else if (arg == "--light")
+    {
+      if (!value() || !ParseNumbers(text, 3, numbers, 1) ||
+        (numbers.size() == 4 && numbers[3] != 1.0) ||
+        (numbers.size() == 3 && numbers[0] == 0 && numbers[1] == 0 && numbers[2] == 0))
+        return "--light must be X,Y,Z (a non-zero direction) or X,Y,Z,1 (a position)";
+      if (o.Lights.size() == 8)
+        return "--light: at most 8 lights";
+      o.Lights.push_back(numbers);
+    }
+    else if (arg == "--camera")
+    {
+      if (!value() || !ParseNumbers(text, 3, numbers) || !(numbers[2] > 0.0))
+        return "--camera must be AZIMUTH,ELEVATION,ZOOM with ZOOM > 0";
+      o.Azimuth = numbers[0];
+      o.Elevation = numbers[1];
+      o.Zoom = numbers[2];
+    }
+    else if (arg == "--thresholds")
+    {
+      if (!value() || !ParseNumbers(text, 2, numbers) || !(numbers[0] < numbers[1]))
+        return "--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR";
+      o.Bright = numbers[0];
+      o.Specular = numbers[1];
+    }
+    else if (arg == "--material")
+    {
+      if (!value() || !ParseNumbers(text, 4, numbers) ||
+        std::any_of(numbers.begin(), numbers.end(), [](double v) { return v < 0.0; }))
+        return "--material must be KA,KD,KS,N, all >= 0";
+      std::copy(numbers.begin(), numbers.end(), o.Material);
+    }
+    else if (arg == "--mask")
+    {
+      if (!pick({ "vertex", "fragment" }, o.Mask))
+        return "--mask must be vertex or fragment";
+    }
+    else if (arg == "--outline")
+      o.Outline = true;
+    else if (arg == "--search")
+    {
+      if (!pick({ "exhaustive", "randomized" }, o.Search))
+        return "--search must be exhaustive or randomized";
+    }
+    else if (arg == "--sample-fraction")
+    {
+      if (!value() || !ParseNumbers(text, 1, numbers) || !(numbers[0] > 0.0 && numbers[0] <= 1.0))
+        return "--sample-fraction must be a number in (0, 1]";
+      o.SampleFraction = numbers[0];
+    }
+    else if (arg == "--up")
+    {
+      if (!pick({ "obb", "pca", "minrect", "curvature" }, o.Up))
+        return "--up must be obb, pca, minrect or curvature";
+    }
+    else if (arg == "--orbit" || arg == "--light-orbit")
+    {
+      if (!value() || !ParseNumbers(text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+        numbers[0] < 1 || numbers[0] > 10000)
+        return arg + " must be a frame count in 1..10000";
+      (arg == "--orbit" ? o.Orbit : o.LightOrbit) = static_cast<int>(numbers[0]);
+    }
+    else if (arg == "--out-dir")
+    {
+      if (!value() || text.empty())
+        return "--out-dir needs a folder";
+      o.OutDir = text;
+    }
+    else if (arg == "--video")
+    {
+      if (!value() || text.empty())
+        return "--video needs a file name";
+      o.Video = text;
+    }
+    else if (arg.rfind("--", 0) == 0 || !o.Mesh.empty())
+      return "unknown option or extra argument '" + arg + "' (see --help)";
+    else
+      o.Mesh = arg;
+  }
+  if (o.Orbit && o.LightOrbit)
+    return "--orbit and --light-orbit cannot be combined";
+  if (!o.Video.empty() && !o.Orbit && !o.LightOrbit)
+    return "--video needs --orbit or --light-orbit";
+  return {};
+}
+
+/// The direction of a camera-frame vector in world coordinates.
+void CameraToWorld(vtkCamera* camera, const double in[3], double out[3])
+{
+  double up[3], back[3], right[3];
+  camera->GetViewUp(up);
+  vtkMath::Subtract(camera->GetPosition(), camera->GetFocalPoint(), back);
+  vtkMath::Normalize(back);
+  vtkMath::Cross(up, back, right);
+  vtkMath::Normalize(right);
+  vtkMath::Cross(back, right, up);
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = in[0] * right[k] + in[1] * up[k] + in[2] * back[k];
+  }
+}
+
+/// Writes `image` as PNG through a temporary name.
+bool WritePNG(vtkImageData* image, const std::string& fileName)
+{
+  const std::string temporary = fileName + ".part.png";
+  vtkNew<vtkPNGWriter> writer;
+  writer->SetInputData(image);
+  writer->SetFileName(temporary.c_str());
+  writer->Write();
+  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    std::remove(temporary.c_str());
+    return false;
+  }
+  return true;
+}
+
+void Progress(int done, int total)
+{
+  if (isatty(STDERR_FILENO))
+  {
+    const int width = 30;
+    const int filled = width * done / total;
+    std::fprintf(stderr, "\r[%s%s] %d/%d",
+      std::string(static_cast<std::size_t>(filled), '#').c_str(),
+      std::string(static_cast<std::size_t>(width - filled), ' ').c_str(), done, total);
+    if (done == total)
+    {
+      std::fputc('\n', stderr);
+    }
+  }
+  else
+  {
+    std::fprintf(stderr, "frame %d/%d\n", done, total);
+  }
+}
+
+double Milliseconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
+    .count();
+}
+}
+
+int main(int argc, char* argv[])
+{
+  vtkObject::GlobalWarningDisplayOff(); // errors are reported here, one line each
+  Options o;
+  const std::string problem = Parse(argc, argv, o);
+  if (problem == "help")
+  {
+    std::cout << Usage;
+    return 0;
+  }
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+
+  vtkNew<vtkToonPolyDataMapper> mapper;
+  mapper->SetPattern(o.Pattern);
+  if (!mapper->GetPatternLoaded())
+  {
+    return Fail("--pattern '" + o.Pattern + "': not a built-in pattern or a readable RGBA PNG");
+  }
+  vtkSmartPointer<vtkPolyData> mesh;
+  if (o.Mesh.empty())
+  {
+    mesh = toonscene::MakeSphere();
+  }
+  else
+  {
+    std::string error;
+    mesh = toonscene::ReadMesh(o.Mesh, &error);
+    if (!mesh)
+    {
+      return Fail(error);
+    }
+    if (mesh->GetNumberOfPolys() + mesh->GetNumberOfStrips() == 0)
+    {
+      return Fail(o.Mesh + ": the mesh has no faces");
+    }
+  }
+  const bool animated = o.Orbit > 0 || o.LightOrbit > 0;
+  if (animated && !vtksys::SystemTools::MakeDirectory(o.OutDir))
+  {
+    return Fail(o.OutDir + ": cannot create the folder");
+  }
+
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, o.Azimuth, o.Elevation, o.Zoom);
+  if (o.Lights.empty())
+  {
+    o.Lights.push_back({ -1.0, 1.0, 2.0 });
+  }
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  std::vector<std::array<double, 3>> lightDirections; // camera frame, for directional ones
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  for (const std::vector<double>& spec : o.Lights)
+  {
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToSceneLight();
+    light->SetFocalPoint(camera->GetFocalPoint());
+    if (spec.size() == 4)
+    {
+      light->SetPositional(true);
+      light->SetConeAngle(180.0);
+      light->SetPosition(spec[0], spec[1], spec[2]);
+    }
+    lightDirections.push_back({ spec[0], spec[1], spec[2] });
+    lights.push_back(light);
+    clusters->AddLight(light);
+    renderer->AddLight(light);
+  }
+  auto placeLights = [&](double turn)
+  {
+    // Directional lights keep their direction in the camera's frame, turned by `turn`
+    // degrees about the view axis (the light orbit).
+    for (std::size_t l = 0; l < lights.size(); ++l)
+    {
+      if (lights[l]->GetPositional())
+      {
+        continue;
+      }
+      const double c = std::cos(vtkMath::RadiansFromDegrees(turn));
+      const double s = std::sin(vtkMath::RadiansFromDegrees(turn));
+      const std::array<double, 3>& d = lightDirections[l];
+      const double turned[3] = { c * d[0] - s * d[1], s * d[0] + c * d[1], d[2] };
+      double world[3];
+      CameraToWorld(camera, turned, world);
+      const double* f = camera->GetFocalPoint();
+      lights[l]->SetFocalPoint(f);
+      lights[l]->SetPosition(f[0] + world[0], f[1] + world[1], f[2] + world[2]);
+    }
+  };
+  placeLights(0.0);
+
+  clusters->SetInputData(mesh);
+  clusters->SetCamera(camera);
+  clusters->SetBrightThreshold(o.Bright);
+  clusters->SetSpecularThreshold(o.Specular);
+  clusters->SetAmbient(o.Material[0]);
+  clusters->SetDiffuse(o.Material[1]);
+  clusters->SetSpecular(o.Material[2]);
+  clusters->SetSpecularPower(o.Material[3]);
+  clusters->SetSearchMode(o.Search);
+  clusters->SetSampleFraction(o.SampleFraction);
+  vtkNew<vtkHighlightProjectorFilter> projectors;
+  projectors->SetInputConnection(clusters->GetOutputPort());
+  projectors->SetUpVectorMode(o.Up);
+  mapper->SetInputConnection(projectors->GetOutputPort());
+  toonscene::MatchMapperToFilter(mapper, clusters);
+  mapper->SetNumberOfTones(o.Tones);
+  mapper->SetMaskMode(o.Mask);
+  mapper->SetOutline(o.Outline);
+
+  renderer->SetBackground(0.16, 0.18, 0.25);
+  renderer->SetActiveCamera(camera);
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetMultiSamples(0);
+  window->SetSize(o.Width, o.Height);
+  window->AddRenderer(renderer);
+  vtkNew<vtkActor> actor;
+  actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+  actor->SetMapper(mapper);
+  clusters->SetProp3D(actor);
+  renderer->AddActor(actor);
+
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+
+  double clusterMs = 0.0, projectorMs = 0.0, renderMs = 0.0;
+  auto renderFrame = [&]()
+  {
+    auto start = std::chrono::steady_clock::now();
+    clusters->Update();
+    clusterMs = Milliseconds(start);
+    start = std::chrono::steady_clock::now();
+    projectors->Update();
+    projectorMs = Milliseconds(start);
+    start = std::chrono::steady_clock::now();
+    renderer->ResetCameraClippingRange();
+    window->Render();
+    renderMs = Milliseconds(start);
+    grab->Modified();
+    grab->Update();
+  };
+
+  if (!animated)
+  {
+    renderFrame();
+    if (clusters->GetOutput()->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+    {
+      return Fail("the cluster or projector filter failed");
+    }
+    if (!WritePNG(grab->GetOutput(), o.Out))
+    {
+      return Fail(o.Out + ": cannot write the image");
+    }
+  }
+  else
+  {
+    const int frames = std::max(o.Orbit, o.LightOrbit);
+    vtkNew<vtkFFMPEGWriter> video;
+    const std::string videoTemporary = o.Video + ".part.mp4";
+    if (!o.Video.empty())
+    {
+      video->SetInputConnection(grab->GetOutputPort());
+      video->SetFileName(videoTemporary.c_str());
+      video->SetRate(24);
+      video->SetBitRate(4000000);
+      video->Start();
+    }
+    // The contact sheet: thumbnails a quarter of the size, up to 8 per row.
+    const int columns = std::min(frames, 8);
+    const int shrink = 4;
+    std::vector<vtkSmartPointer<vtkImageData>> thumbnails;
+    for (int f = 0; f < frames; ++f)
+    {
+      if (o.Orbit)
+      {
+        camera->Azimuth(360.0 / frames * (f == 0 ? 0 : 1));
+        camera->OrthogonalizeViewUp();
+        placeLights(0.0);
+      }
+      else
+      {
+        placeLights(360.0 * f / frames);
+      }
+      renderFrame();
+      char name[32];
+      std::snprintf(name, sizeof(name), "frame-%04d.png", f);
+      const std::string file = o.OutDir + "/" + name;
+      if (!WritePNG(grab->GetOutput(), file))
+      {
+        return Fail(file + ": cannot write the frame");
+      }
+      if (!o.Video.empty())
+      {
+        video->Write();
+      }
+      vtkNew<vtkImageShrink3D> small;
+      small->SetInputData(grab->GetOutput());
+      small->SetShrinkFactors(shrink, shrink, 1);
+      small->AveragingOn();
+      small->Update();
+      auto thumbnail = vtkSmartPointer<vtkImageData>::New();
+      thumbnail->DeepCopy(small->GetOutput());
+      thumbnails.push_back(thumbnail);
+      Progress(f + 1, frames);
+    }
+    if (!o.Video.empty())
+    {
+      video->End();
+      if (video->GetError() || std::rename(videoTemporary.c_str(), o.Video.c_str()) != 0)
+      {
+        std::remove(videoTemporary.c_str());
+        return Fail(o.Video + ": cannot write the video");
+      }
+    }
+    // Rows top to bottom: VTK images grow upwards, so the first row is appended last.
+    vtkNew<vtkImageAppend> sheet;
+    sheet->SetAppendAxis(1);
+    const int rows = (frames + columns - 1) / columns;
+    for (int r = rows - 1; r >= 0; --r)
+    {
+      vtkNew<vtkImageAppend> row;
+      row->SetAppendAxis(0);
+      for (int c = 0; c < columns; ++c)
+      {
+        const int f = r * columns + c;
+        row->AddInputData(thumbnails[static_cast<std::size_t>(std::min(f, frames - 1))]);
+      }
+      row->Update();
+      auto copy = vtkSmartPointer<vtkImageData>::New();
+      copy->DeepCopy(row->GetOutput());
+      sheet->AddInputData(copy);
+    }
+    sheet->Update();
+    const std::string sheetFile = o.OutDir + "/contact-sheet.png";
+    if (!WritePNG(sheet->GetOutput(), sheetFile))
+    {
+      return Fail(sheetFile + ": cannot write the contact sheet");
+    }
+    std::printf("%d frames in %s, contact sheet %s\n", frames, o.OutDir.c_str(), sheetFile.c_str());
+    if (!o.Video.empty())
+    {
+      std::printf("video %s\n", o.Video.c_str());
+    }
+  }
+
+  if (o.Stats)
+  {
+    vtkFieldData* fd = projectors->GetOutput()->GetFieldData();
+    vtkDataArray* count = fd->GetArray("HighlightVertexCount");
+    vtkDataArray* center = fd->GetArray("HighlightCenter");
+    vtkDataArray* up = fd->GetArray("HighlightProjectorUp");
+    vtkDataArray* light = fd->GetArray("HighlightLightIndex");
+    std::printf("%lld points, %lld shaded, %lld clusters\n",
+      static_cast<long long>(mesh->GetNumberOfPoints()),
+      static_cast<long long>(clusters->GetNumberOfShadedPoints()),
+      static_cast<long long>(clusters->GetNumberOfClusters()));
+    std::printf("%7s %5s %9s %33s %27s\n", "cluster", "light", "vertices", "center", "up");
+    for (vtkIdType c = 0; c < clusters->GetNumberOfClusters(); ++c)
+    {
+      double p[3], u[3];
+      center->GetTuple(c, p);
+      up->GetTuple(c, u);
+      std::printf("%7lld %5d %9d %10.4g %10.4g %10.4g   %8.4f %8.4f %8.4f\n",
+        static_cast<long long>(c), static_cast<int>(light->GetTuple1(c)),
+        static_cast<int>(count->GetTuple1(c)), p[0], p[1], p[2], u[0], u[1], u[2]);
+    }
+    std::printf("last frame: clusters %.2f ms, projectors %.2f ms, render %.2f ms\n", clusterMs,
+      projectorMs, renderMs);
+  }
+  if (!animated)
+  {
+    std::printf("wrote %s\n", o.Out.c_str());
+  }
+  return 0;
+}
