@@ -34,6 +34,12 @@ add_test(NAME CLI COMMAND "${CMAKE_COMMAND}"
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cli
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestToonClusters.cmake")
 
+add_test(NAME CLI.ToonRender COMMAND "${CMAKE_COMMAND}"
+  -DTOOL=$<TARGET_FILE:toon-render>
+  -DMESH_DIR=${TOONHIGHLIGHTS_MESH_DIR}
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/toon-render
+  -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestToonRender.cmake")
+
 # Python: /usr/bin/python3 (ParaView's vtkmodules) and pvpython.
 set(python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}"
@@ -53,6 +59,31 @@ add_test(NAME Python.RenderPipeline.pvpython
 set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
   Python.RenderPipeline Python.RenderPipeline.pvpython
   PROPERTIES ENVIRONMENT "${python_env}")
+
+# The example scripts of Examples/Python, headless, with both interpreters.
+set(examples "${CMAKE_SOURCE_DIR}/Examples/Python")
+set(check "${CMAKE_CURRENT_SOURCE_DIR}/Python/check_example_png.py")
+set(out "${CMAKE_CURRENT_BINARY_DIR}/examples")
+file(MAKE_DIRECTORY "${out}")
+foreach (interpreter python3 pvpython)
+  if (interpreter STREQUAL "python3")
+    set(exe /usr/bin/python3)
+  else ()
+    set(exe "${TOONHIGHLIGHTS_PVPYTHON}")
+  endif ()
+  add_test(NAME Example.render_mesh.${interpreter} COMMAND sh -c
+    "'${exe}' '${examples}/render_mesh.py' '${TOONHIGHLIGHTS_MESH_DIR}/bunny00.off' '${out}/render-${interpreter}.png' && /usr/bin/python3 '${check}' '${out}/render-${interpreter}.png' 600 600")
+  add_test(NAME Example.orbit.${interpreter} COMMAND sh -c
+    "'${exe}' '${examples}/orbit.py' '${TOONHIGHLIGHTS_MESH_DIR}/elephant.off' 6 '${out}/orbit-${interpreter}' && /usr/bin/python3 '${check}' '${out}/orbit-${interpreter}/frame-0005.png' 320 320")
+  add_test(NAME Example.interactive.${interpreter}
+    COMMAND "${exe}" "${examples}/interactive.py" "${TOONHIGHLIGHTS_MESH_DIR}/cow.off" --frames 4)
+  set_tests_properties(Example.render_mesh.${interpreter} Example.orbit.${interpreter}
+    Example.interactive.${interpreter} PROPERTIES ENVIRONMENT "${python_env}")
+endforeach ()
+add_test(NAME Example.interactive.no-display COMMAND env -u DISPLAY /usr/bin/python3
+  "${examples}/interactive.py")
+set_tests_properties(Example.interactive.no-display PROPERTIES
+  ENVIRONMENT "${python_env}" PASS_REGULAR_EXPRESSION "interactive.py: no display")
 add_subdirectory(Benchmarks)
 
 # Rendering: regression images and quantitative checks, headless under Xvfb.

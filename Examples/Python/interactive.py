@@ -1,0 +1,101 @@
+"""An interactive ToonHighlights window: trackball camera, 'p' cycles the pattern, 'l' moves
+the light, 'q' quits.
+
+usage: interactive.py [MESH] [--frames N]
+With --frames N it plays N scripted interactions (orbit steps, pattern and light changes) and
+exits: what the test does. Without a display it says so and exits with code 2.
+"""
+
+import os
+import sys
+
+if not os.environ.get("DISPLAY"):
+    sys.exit("interactive.py: no display (set DISPLAY, or run under xvfb-run for --frames)")
+
+import vtkmodules.vtkInteractionStyle  # noqa: F401,E402
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401,E402
+from vtkmodules.vtkInteractionStyle import vtkInteractorStyleTrackballCamera  # noqa: E402
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkRenderWindow,  # noqa: E402
+                                         vtkRenderWindowInteractor, vtkRenderer)
+
+from toonhighlights import (vtkHighlightClusterFilter, vtkHighlightProjectorFilter,  # noqa: E402
+                            vtkToonMeshReader, vtkToonPolyDataMapper)
+
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+frames = int(sys.argv[sys.argv.index("--frames") + 1]) if "--frames" in sys.argv else 0
+if frames:
+    args = [a for a in args if a != str(frames)]
+mesh = args[0] if args else os.path.join(
+    os.environ.get("TOONHIGHLIGHTS_MESH_DIR", "build/Data/data/meshes"), "cow.off")
+
+reader = vtkToonMeshReader()
+reader.SetFileName(mesh)
+reader.Update()
+if reader.GetErrorMessage():
+    sys.exit("interactive.py: " + reader.GetErrorMessage())
+
+PATTERNS = ["star", "sparkle", "cross", "streak", "ring", "dots"]
+renderer = vtkRenderer()
+renderer.SetBackground(0.16, 0.18, 0.25)
+light = vtkLight()
+light.SetLightTypeToCameraLight()
+light.SetPosition(-1.0, 1.0, 2.0)
+renderer.AddLight(light)
+clusters = vtkHighlightClusterFilter()
+clusters.SetInputConnection(reader.GetOutputPort())
+clusters.SetCamera(renderer.GetActiveCamera())   # the highlights follow the trackball
+clusters.SetLight(light)
+clusters.SetSpecularPower(15.0)
+clusters.SetSpecularThreshold(0.85)
+projectors = vtkHighlightProjectorFilter()
+projectors.SetInputConnection(clusters.GetOutputPort())
+projectors.SetUpVectorModeToMinRectangle()
+mapper = vtkToonPolyDataMapper()
+mapper.SetInputConnection(projectors.GetOutputPort())
+mapper.SetPattern(PATTERNS[0])
+mapper.SetLight(light)
+mapper.SetMaterial(0.1, 0.7, 0.5, 15.0)
+mapper.SetSpecularThreshold(0.85)
+actor = vtkActor()
+actor.SetMapper(mapper)
+actor.GetProperty().SetDiffuseColor(0.95, 0.45, 0.2)
+clusters.SetProp3D(actor)
+renderer.AddActor(actor)
+renderer.ResetCamera()
+
+window = vtkRenderWindow()
+window.SetSize(640, 640)
+window.SetWindowName("ToonHighlights")
+window.AddRenderer(renderer)
+state = {"pattern": 0, "light": 0}
+LIGHTS = [(-1.0, 1.0, 2.0), (1.0, 1.0, 2.0), (1.0, -1.0, 2.0), (-1.0, -1.0, 2.0)]
+
+
+def key(obj, _event):
+    k = obj.GetKeySym() if obj else _event
+    if k == "p":
+        state["pattern"] = (state["pattern"] + 1) % len(PATTERNS)
+        mapper.SetPattern(PATTERNS[state["pattern"]])
+        print("pattern:", PATTERNS[state["pattern"]])
+    elif k == "l":
+        state["light"] = (state["light"] + 1) % len(LIGHTS)
+        light.SetPosition(*LIGHTS[state["light"]])
+        print("light:", LIGHTS[state["light"]])
+    window.Render()
+
+
+if frames:
+    window.SetOffScreenRendering(1)
+    for frame in range(frames):
+        renderer.GetActiveCamera().Azimuth(15.0)
+        key(None, "p" if frame % 2 == 0 else "l")
+        print("frame %d: %d clusters" % (frame, clusters.GetNumberOfClusters()))
+    print("ok: %d frames, %d shader builds" % (frames, mapper.GetShaderBuildCount()))
+else:
+    interactor = vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    interactor.SetInteractorStyle(vtkInteractorStyleTrackballCamera())
+    interactor.AddObserver("KeyPressEvent", key)
+    print("trackball camera; 'p' next pattern, 'l' move the light, 'q' quit")
+    window.Render()
+    interactor.Start()

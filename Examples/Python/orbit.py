@@ -1,0 +1,101 @@
+"""An orbit animation that prints, frame by frame, the recall of the paper's Randomized search
+against Exhaustive, with and without frame coherence, and renders the coherent one.
+
+usage: orbit.py [MESH] [FRAMES] [OUT_DIR]   (default: the elephant, 36 frames, orbit-frames)
+"""
+
+import os
+import sys
+
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkRenderer, vtkRenderWindow,
+                                         vtkWindowToImageFilter)
+
+from toonhighlights import (vtkHighlightClusterFilter, vtkHighlightProjectorFilter,
+                            vtkToonMeshReader, vtkToonPolyDataMapper)
+
+mesh = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
+    os.environ.get("TOONHIGHLIGHTS_MESH_DIR", "build/Data/data/meshes"), "elephant.off")
+frames = int(sys.argv[2]) if len(sys.argv) > 2 else 36
+out_dir = sys.argv[3] if len(sys.argv) > 3 else "orbit-frames"
+os.makedirs(out_dir, exist_ok=True)
+
+reader = vtkToonMeshReader()
+reader.SetFileName(mesh)
+reader.Update()
+if reader.GetErrorMessage():
+    sys.exit("orbit.py: " + reader.GetErrorMessage())
+
+renderer = vtkRenderer()
+renderer.SetBackground(0.16, 0.18, 0.25)
+camera = renderer.GetActiveCamera()
+light = vtkLight()
+light.SetLightTypeToCameraLight()       # moves with the camera
+light.SetPosition(-1.0, 1.0, 2.0)
+renderer.AddLight(light)
+
+
+def make_filter(mode, coherence):
+    f = vtkHighlightClusterFilter()
+    f.SetInputConnection(reader.GetOutputPort())
+    f.SetCamera(camera)
+    f.SetLight(light)
+    f.SetSpecularPower(15.0)
+    f.SetSpecularThreshold(0.85)
+    f.SetSearchMode(mode)
+    f.SetSampleFraction(0.02)
+    f.SetFrameCoherence(coherence)
+    return f
+
+
+exhaustive = make_filter(vtkHighlightClusterFilter.Exhaustive, False)
+coherent = make_filter(vtkHighlightClusterFilter.Randomized, True)
+cold = make_filter(vtkHighlightClusterFilter.Randomized, False)
+
+
+def specular_ids(f):
+    ids = f.GetOutput().GetPointData().GetArray("HighlightClusterId")
+    return {p for p in range(ids.GetNumberOfTuples()) if ids.GetValue(p) >= 0}
+
+
+projectors = vtkHighlightProjectorFilter()
+projectors.SetInputConnection(coherent.GetOutputPort())
+mapper = vtkToonPolyDataMapper()
+mapper.SetInputConnection(projectors.GetOutputPort())
+mapper.SetPattern("sparkle")
+mapper.SetLight(light)
+mapper.SetMaterial(0.1, 0.7, 0.5, 15.0)
+mapper.SetSpecularThreshold(0.85)
+actor = vtkActor()
+actor.SetMapper(mapper)
+actor.GetProperty().SetDiffuseColor(0.95, 0.45, 0.2)
+renderer.AddActor(actor)
+renderer.ResetCamera()
+window = vtkRenderWindow()
+window.SetOffScreenRendering(1)
+window.SetSize(320, 320)
+window.AddRenderer(renderer)
+grab = vtkWindowToImageFilter()
+grab.SetInput(window)
+writer = vtkPNGWriter()
+writer.SetInputConnection(grab.GetOutputPort())
+
+print("%5s %10s %18s %18s" % ("frame", "clusters", "recall coherent", "recall cold"))
+totals = [0.0, 0.0]
+for frame in range(frames):
+    camera.Azimuth(360.0 / frames)
+    exhaustive.Update()
+    coherent.Update()
+    cold.Update()
+    truth = specular_ids(exhaustive)
+    recalls = [len(specular_ids(f) & truth) / len(truth) if truth else 1.0 for f in (coherent, cold)]
+    totals = [t + r / frames for t, r in zip(totals, recalls)]
+    print("%5d %10d %18.3f %18.3f" % (frame, exhaustive.GetNumberOfClusters(), recalls[0], recalls[1]))
+    renderer.ResetCameraClippingRange()
+    window.Render()
+    grab.Modified()
+    writer.SetFileName(os.path.join(out_dir, "frame-%04d.png" % frame))
+    writer.Write()
+print("mean vertex recall: coherent %.3f, without coherence %.3f (sample fraction 0.02)"
+      % (totals[0], totals[1]))

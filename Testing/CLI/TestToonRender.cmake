@@ -1,0 +1,103 @@
+# toon-render from the outside: every option family, errors (exit code 2, one line, nothing
+# half-written), the orbit's frames and contact sheet, and determinism.
+# Run with -DTOOL=... -DMESH_DIR=... -DWORK_DIR=...
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+
+function(run_tool name expected_rc expected_text)
+  execute_process(COMMAND "${TOOL}" ${ARGN}
+    WORKING_DIRECTORY "${WORK_DIR}"
+    RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if (NOT rc STREQUAL "${expected_rc}")
+    message(FATAL_ERROR "${name}: exit code ${rc}, expected ${expected_rc}\n${out}\n${err}")
+  endif ()
+  string(FIND "${out}${err}" "${expected_text}" found)
+  if (found EQUAL -1)
+    message(FATAL_ERROR "${name}: output lacks '${expected_text}'\n${out}\n${err}")
+  endif ()
+  if (NOT expected_rc EQUAL 0)
+    string(STRIP "${err}" stripped)
+    string(FIND "${stripped}" "\n" newline)
+    if (NOT newline EQUAL -1 OR NOT out STREQUAL "")
+      message(FATAL_ERROR "${name}: the error is not one line on stderr:\n${out}\n${err}")
+    endif ()
+  endif ()
+  message(STATUS "${name}: ok")
+endfunction()
+
+function(expect_png file width height)
+  if (NOT EXISTS "${WORK_DIR}/${file}")
+    message(FATAL_ERROR "${file} was not written")
+  endif ()
+  # PNG signature, then the IHDR chunk: width and height as big-endian 32-bit integers.
+  file(READ "${WORK_DIR}/${file}" header LIMIT 24 HEX)
+  string(SUBSTRING "${header}" 0 16 signature)
+  string(SUBSTRING "${header}" 32 8 w)
+  string(SUBSTRING "${header}" 40 8 h)
+  math(EXPR w "0x${w}")
+  math(EXPR h "0x${h}")
+  if (NOT signature STREQUAL "89504e470d0a1a0a" OR NOT w EQUAL width OR NOT h EQUAL height)
+    message(FATAL_ERROR "${file}: not a ${width}x${height} PNG (${signature} ${w}x${h})")
+  endif ()
+endfunction()
+
+# The default scene and every option family.
+run_tool(default 0 "wrote toon.png")
+expect_png(toon.png 600 600)
+run_tool(help 0 "--light-orbit N" --help)
+run_tool(look 0 "wrote look.png" "${MESH_DIR}/cow.off" --out look.png --size 320x240
+  --pattern ring --tones 4 --light 1,1,1 --light 0,0,5,1 --camera 30,10,1.2
+  --thresholds 0.4,0.85 --material 0.1,0.6,0.6,20 --mask fragment --outline)
+expect_png(look.png 320 240)
+run_tool(method 0 "clusters" "${MESH_DIR}/elephant.off" --out method.png --size 200x200
+  --search randomized --sample-fraction 0.1 --up curvature --stats)
+run_tool(stats 0 "last frame: clusters" --stats --out stats.png --size 100x100)
+
+# Two runs with the same arguments give the same image, byte for byte.
+run_tool(again1 0 "wrote" "${MESH_DIR}/bunny00.off" --out a.png --size 200x200 --pattern dots)
+run_tool(again2 0 "wrote" "${MESH_DIR}/bunny00.off" --out b.png --size 200x200 --pattern dots)
+file(SHA256 "${WORK_DIR}/a.png" hash_a)
+file(SHA256 "${WORK_DIR}/b.png" hash_b)
+if (NOT hash_a STREQUAL hash_b)
+  message(FATAL_ERROR "two identical runs gave different images")
+endif ()
+
+# An orbit: N frames, a contact sheet of 8 x ceil(N/8) thumbnails a quarter of the size.
+run_tool(orbit 0 "10 frames in orbit" --orbit 10 --out-dir orbit --size 160x160)
+file(GLOB frames "${WORK_DIR}/orbit/frame-*.png")
+list(LENGTH frames count)
+if (NOT count EQUAL 10)
+  message(FATAL_ERROR "orbit: ${count} frames instead of 10")
+endif ()
+expect_png(orbit/contact-sheet.png 320 80)
+run_tool(light-orbit 0 "4 frames in lights" --light-orbit 4 --out-dir lights --size 64x64)
+expect_png(lights/contact-sheet.png 64 16)
+
+# Errors: one line naming the problem, exit code 2, nothing written.
+run_tool(missing 2 "no-such.off: cannot open" "${WORK_DIR}/no-such.off" --out missing.png)
+file(WRITE "${WORK_DIR}/noface.off" "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n")
+run_tool(no-faces 2 "the mesh has no faces" "${WORK_DIR}/noface.off" --out noface.png)
+run_tool(unknown 2 "unknown option or extra argument '--sparkle'" --sparkle)
+run_tool(bad-size 2 "--size must be WxH" --size 10)
+run_tool(bad-tones 2 "--tones must be" --tones 40)
+run_tool(bad-light 2 "--light must be" --light 1,2)
+run_tool(bad-camera 2 "--camera must be" --camera 1,2,0)
+run_tool(bad-thresholds 2 "--thresholds must be" --thresholds 0.9,0.5)
+run_tool(bad-material 2 "--material must be" --material 0.1,-0.7,0.5,30)
+run_tool(bad-mask 2 "--mask must be" --mask pixel)
+run_tool(bad-search 2 "--search must be" --search quick)
+run_tool(bad-fraction 2 "--sample-fraction must be" --sample-fraction 2)
+run_tool(bad-up 2 "--up must be" --up down)
+run_tool(bad-orbit 2 "--orbit must be" --orbit 0)
+run_tool(bad-pattern 2 "--pattern 'nope'" --pattern nope --out nope.png)
+run_tool(video-alone 2 "--video needs --orbit" --video v.mp4)
+run_tool(unwritable 2 "cannot write the image" --out "${WORK_DIR}/no/such/dir/x.png")
+foreach (never missing.png noface.png nope.png v.mp4)
+  if (EXISTS "${WORK_DIR}/${never}")
+    message(FATAL_ERROR "${never} was written despite the error")
+  endif ()
+endforeach ()
+file(GLOB_RECURSE leftovers "${WORK_DIR}/*.part*")
+if (leftovers)
+  message(FATAL_ERROR "half-written files left: ${leftovers}")
+endif ()
