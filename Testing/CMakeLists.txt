@@ -75,8 +75,8 @@ foreach (interpreter python3 pvpython)
     "'${exe}' '${examples}/render_mesh.py' '${TOONHIGHLIGHTS_MESH_DIR}/bunny00.off' '${out}/render-${interpreter}.png' && /usr/bin/python3 '${check}' '${out}/render-${interpreter}.png' 600 600")
   add_test(NAME Example.orbit.${interpreter} COMMAND sh -c
     "'${exe}' '${examples}/orbit.py' '${TOONHIGHLIGHTS_MESH_DIR}/elephant.off' 6 '${out}/orbit-${interpreter}' && /usr/bin/python3 '${check}' '${out}/orbit-${interpreter}/frame-0005.png' 320 320")
-  add_test(NAME Example.interactive.${interpreter}
-    COMMAND "${exe}" "${examples}/interactive.py" "${TOONHIGHLIGHTS_MESH_DIR}/cow.off" --frames 4)
+  add_test(NAME Example.interactive.${interpreter} COMMAND sh -c
+    "'${exe}' '${examples}/interactive.py' '${TOONHIGHLIGHTS_MESH_DIR}/cow.off' --frames 4 --screenshot '${out}/interactive-${interpreter}.png' && /usr/bin/python3 '${check}' '${out}/interactive-${interpreter}.png' 640 640")
   set_tests_properties(Example.render_mesh.${interpreter} Example.orbit.${interpreter}
     Example.interactive.${interpreter} PROPERTIES ENVIRONMENT "${python_env}")
 endforeach ()

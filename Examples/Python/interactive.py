@@ -1,9 +1,10 @@
 """An interactive ToonHighlights window: trackball camera, 'p' cycles the pattern, 'l' moves
 the light, 'q' quits.
 
-usage: interactive.py [MESH] [--frames N]
-With --frames N it plays N scripted interactions (orbit steps, pattern and light changes) and
-exits: what the test does. Without a display it says so and exits with code 2.
+usage: interactive.py [MESH] [--frames N [--screenshot FILE.png]]
+With --frames N it plays N scripted interactions (orbit steps, pattern and light changes),
+optionally saves the last frame, and exits: what the test does. Without a display it says so
+and exits with code 1.
 """
 
 import os
@@ -21,10 +22,13 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkRenderWindow,  #
 from toonhighlights import (vtkHighlightClusterFilter, vtkHighlightProjectorFilter,  # noqa: E402
                             vtkToonMeshReader, vtkToonPolyDataMapper)
 
-args = [a for a in sys.argv[1:] if not a.startswith("--")]
-frames = int(sys.argv[sys.argv.index("--frames") + 1]) if "--frames" in sys.argv else 0
-if frames:
-    args = [a for a in args if a != str(frames)]
+def option(name):
+    return sys.argv[sys.argv.index(name) + 1] if name in sys.argv else None
+
+
+frames = int(option("--frames") or 0)
+screenshot = option("--screenshot")
+args = [a for a in sys.argv[1:] if not a.startswith("--") and a not in (str(frames), screenshot)]
 mesh = args[0] if args else os.path.join(
     os.environ.get("TOONHIGHLIGHTS_MESH_DIR", "build/Data/data/meshes"), "cow.off")
 
@@ -90,6 +94,15 @@ if frames:
         renderer.GetActiveCamera().Azimuth(15.0)
         key(None, "p" if frame % 2 == 0 else "l")
         print("frame %d: %d clusters" % (frame, clusters.GetNumberOfClusters()))
+    if screenshot:
+        from vtkmodules.vtkIOImage import vtkPNGWriter
+        from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+        grab = vtkWindowToImageFilter()
+        grab.SetInput(window)
+        writer = vtkPNGWriter()
+        writer.SetInputConnection(grab.GetOutputPort())
+        writer.SetFileName(screenshot)
+        writer.Write()
     print("ok: %d frames, %d shader builds" % (frames, mapper.GetShaderBuildCount()))
 else:
     interactor = vtkRenderWindowInteractor()
