@@ -3,6 +3,7 @@
 
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
+#include "NormalConePatches.h"
 #include "ReflectionModel.h"
 
 #include "vtkArrayDispatch.h"
@@ -144,6 +145,8 @@ struct vtkHighlightClusterFilter::Internals
   vtkPolyData* MeshSource = nullptr;
   vtkMTimeType MeshTime = 0;
   toon::MeshGraph Graph;
+  toon::NormalConePatches Patches; ///< built on the first Exact execution for this mesh
+  bool PatchesBuilt = false;
   std::vector<double> Points;
   std::vector<double> Normals;
   vtkSmartPointer<vtkFloatArray> ComputedNormals; ///< set when the input had no normals
@@ -188,6 +191,7 @@ struct vtkHighlightClusterFilter::Internals
     }
     this->MeshSource = nullptr;
     this->ArraysHoldLastRun = false;
+    this->PatchesBuilt = false;
     for (toon::HighlightClusterSearch& search : this->Searches)
     {
       search.ResetCoherence();
@@ -564,7 +568,25 @@ int vtkHighlightClusterFilter::RequestData(
       transformed ? model : nullptr, transformed ? normalModel : nullptr);
     std::vector<toon::HighlightCluster> found;
     toon::HighlightClusterSearch& search = cache.Searches[l];
-    if (this->SearchMode == Exhaustive)
+    // The exact search bounds patches under a similarity only; other matrices: Exhaustive.
+    const bool exact =
+      this->SearchMode == Exact && (!transformed || toon::NormalConePatches::IsSimilarity(model));
+    if (exact)
+    {
+      if (!cache.PatchesBuilt)
+      {
+        cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data());
+        cache.PatchesBuilt = true;
+      }
+      toon::ClusterSearchParameters parameters;
+      parameters.Mode = toon::SearchMode::Exact;
+      parameters.BrightThreshold = this->BrightThreshold;
+      parameters.SpecularThreshold = this->SpecularThreshold;
+      search.SearchExact(cache.Graph, cache.Patches, shading, lit, views[l],
+        transformed ? model : nullptr, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false,
+        found);
+    }
+    else if (this->SearchMode != Randomized)
     {
       vtkSMPTools::For(0, numberOfPoints,
         ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, target });
@@ -659,8 +681,8 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LightIntensity: " << this->LightIntensity << "\n";
   os << indent << "BrightThreshold: " << this->BrightThreshold << "\n";
   os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
-  os << indent << "SearchMode: " << (this->SearchMode == Exhaustive ? "Exhaustive" : "Randomized")
-     << "\n";
+  static const char* const modes[] = { "Exhaustive", "Randomized", "Exact" };
+  os << indent << "SearchMode: " << modes[this->SearchMode] << "\n";
   os << indent << "SampleFraction: " << this->SampleFraction << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";

@@ -16,6 +16,7 @@ add_executable(TestFilters
   Filters/TestRandomizedSearch.cxx
   Filters/TestMeshReader.cxx
   Filters/TestProjectorFilter.cxx
+  Filters/TestExactSearch.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main

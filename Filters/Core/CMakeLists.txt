@@ -3,6 +3,7 @@ add_library(ToonHighlightsCore STATIC
   HighlightProjector.cxx
   HighlightProjectorCGAL.cxx
   MeshGraph.cxx
+  NormalConePatches.cxx
   OffFormat.cxx
   ReflectionModel.cxx)
 add_library(ToonHighlights::Core ALIAS ToonHighlightsCore)

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HighlightClusterSearch.h"
 
+#include "NormalConePatches.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -164,11 +166,9 @@ std::vector<VertexId> HighlightClusterSearch::SampleVertices(
   return samples;
 }
 
-void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
-  const ClusterSearchParameters& parameters, const PointFields& fields, bool fieldsHoldPreviousRun,
-  std::vector<HighlightCluster>& clusters)
+void HighlightClusterSearch::BeginSparseRun(
+  VertexId n, const PointFields& fields, bool fieldsHoldPreviousRun)
 {
-  const VertexId n = graph.NumberOfPoints();
   if (fieldsHoldPreviousRun && this->ShadedStamp.size() == static_cast<std::size_t>(n))
   {
     for (VertexId p : this->Shaded)
@@ -199,17 +199,30 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
   this->Shaded.clear();
   this->Members.clear();
   this->MemberOffsets.clear();
+}
 
+bool HighlightClusterSearch::ShadeOnce(VertexId p, const VertexShading& shading,
+  double brightThreshold, double specularThreshold, const PointFields& fields)
+{
+  if (this->ShadedStamp[p] != this->Epoch)
+  {
+    this->ShadedStamp[p] = this->Epoch;
+    this->Shaded.push_back(p);
+    ShadeRange(shading, brightThreshold, specularThreshold, p, p + 1, fields);
+  }
+  return fields.Label[p] == SpecularLabel;
+}
+
+void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
+  const ClusterSearchParameters& parameters, const PointFields& fields, bool fieldsHoldPreviousRun,
+  std::vector<HighlightCluster>& clusters)
+{
+  const VertexId n = graph.NumberOfPoints();
+  this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
   auto shade = [&](VertexId p)
   {
-    if (this->ShadedStamp[p] != this->Epoch)
-    {
-      this->ShadedStamp[p] = this->Epoch;
-      this->Shaded.push_back(p);
-      ShadeRange(
-        shading, parameters.BrightThreshold, parameters.SpecularThreshold, p, p + 1, fields);
-    }
-    return fields.Label[p] == SpecularLabel;
+    return this->ShadeOnce(
+      p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields);
   };
   std::int32_t cluster = 0;
   auto trySeed = [&](VertexId p)
@@ -234,6 +247,48 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
   this->Finish(shading, fields, clusters);
   // Finish sorted Members by cluster and id, so the coherent seeds are deterministic.
   this->PreviousSpecular = this->Members;
+}
+
+void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalConePatches& patches,
+  const VertexShading& shading, const Material& material, const ViewSetup& view,
+  const double* modelMatrix, const ClusterSearchParameters& parameters, const PointFields& fields,
+  bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters)
+{
+  const VertexId n = graph.NumberOfPoints();
+  this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
+  // Shade every point of every patch whose bound reaches the threshold; the others cannot
+  // hold a specular point. Candidates are collected in increasing id order per patch.
+  std::vector<VertexId> specular;
+  const std::int32_t count = patches.NumberOfPatches();
+  for (std::int32_t patch = 0; patch < count; ++patch)
+  {
+    if (patches.IntensityBound(patch, material, view, modelMatrix) < parameters.SpecularThreshold)
+    {
+      continue;
+    }
+    for (const VertexId* p = patches.PatchBegin(patch); p != patches.PatchEnd(patch); ++p)
+    {
+      if (this->ShadeOnce(
+            *p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields))
+      {
+        specular.push_back(*p);
+      }
+    }
+  }
+  // Grow in increasing id order so the partition and its order are those of Exhaustive.
+  std::sort(specular.begin(), specular.end());
+  std::int32_t cluster = 0;
+  auto isSpecular = [&](VertexId q)
+  { return this->ShadedStamp[q] == this->Epoch && fields.Label[q] == SpecularLabel; };
+  for (VertexId p : specular)
+  {
+    if (fields.ClusterId[p] < 0)
+    {
+      this->Grow(graph, p, cluster++, fields, isSpecular);
+    }
+  }
+  this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
+  this->Finish(shading, fields, clusters);
 }
 
 void HighlightClusterSearch::ResetCoherence()

@@ -3,13 +3,15 @@
  * @file HighlightClusterSearch.h
  * @brief Shading of the vertices and grouping of the specular ones into highlight clusters.
  *
- * Two strategies:
+ * Three strategies:
  * - Exhaustive: every vertex is shaded (in parallel by the caller, see ShadeRange) and the
  *   specular ones are grouped by a breadth-first search over the MeshGraph.
  * - Randomized (the paper): only a stratified random sample of the vertices is shaded; each
  *   specular sample seeds a region growth that shades the neighbours it reaches and keeps
  *   going while they are specular. With frame coherence the previous run's specular
  *   vertices are tried first. A cluster no seed reaches is missed: that is the trade.
+ * - Exact: only the mesh patches whose bound on Eq. (1) reaches the threshold are shaded
+ *   (NormalConePatches.h): no trade, recall 1, the Exhaustive partition.
  *
  * Clusters are numbered 0..K-1 in increasing order of their smallest point id, whatever the
  * strategy, so Randomized with every vertex sampled gives exactly the Exhaustive result.
@@ -62,8 +64,11 @@ private:
 enum class SearchMode : std::uint8_t
 {
   Exhaustive = 0,
-  Randomized = 1
+  Randomized = 1,
+  Exact = 2
 };
+
+class NormalConePatches;
 
 struct ClusterSearchParameters
 {
@@ -120,6 +125,17 @@ public:
     const ClusterSearchParameters& parameters, const PointFields& fields,
     bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
 
+  /**
+   * Exact search: shades only the patches whose Eq. (1) bound (NormalConePatches) reaches
+   * the specular threshold, so it finds every specular point and gives the Exhaustive
+   * partition, numbered the same way. Unshaded points read as in SearchRandomized.
+   * `modelMatrix` (may be null) must be a similarity, see NormalConePatches::IsSimilarity.
+   */
+  void SearchExact(const MeshGraph& graph, const NormalConePatches& patches,
+    const VertexShading& shading, const Material& material, const ViewSetup& view,
+    const double* modelMatrix, const ClusterSearchParameters& parameters, const PointFields& fields,
+    bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
+
   /// Number of points shaded by the last run (all of them for Exhaustive).
   std::int64_t ShadedCount() const { return this->LastShadedCount; }
 
@@ -134,6 +150,11 @@ private:
   template <typename Admit>
   void Grow(const MeshGraph& graph, VertexId seed, std::int32_t cluster, const PointFields& fields,
     Admit&& admit);
+  /// Resets what the previous sparse run wrote and starts a new shading epoch.
+  void BeginSparseRun(VertexId n, const PointFields& fields, bool fieldsHoldPreviousRun);
+  /// Shades `p` unless this run already did; true when it is specular.
+  bool ShadeOnce(VertexId p, const VertexShading& shading, double brightThreshold,
+    double specularThreshold, const PointFields& fields);
   /// Renumbers the clusters found in discovery order and computes the cluster table.
   void Finish(const VertexShading& shading, const PointFields& fields,
     std::vector<HighlightCluster>& clusters);

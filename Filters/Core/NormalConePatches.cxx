@@ -1,0 +1,241 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "NormalConePatches.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toon
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+double Dot(const double* a, const double* b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+double Length(const double* a)
+{
+  return std::sqrt(Dot(a, a));
+}
+
+bool Finite(const double* a)
+{
+  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+/// Angle between two unit vectors, robust near 0 and pi.
+double Angle(const double* a, const double* b)
+{
+  const double cross[3] = { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2],
+    a[0] * b[1] - a[1] * b[0] };
+  return std::atan2(Length(cross), Dot(a, b));
+}
+
+/// Unit vector towards `target` (positional) or the direction itself, and how far it can
+/// turn over a sphere (centre, radius): asin(radius / distance), pi when inside.
+void DirectionOverSphere(bool positional, const double* vector, const double* center, double radius,
+  double direction[3], double& spread)
+{
+  spread = 0.0;
+  for (int k = 0; k < 3; ++k)
+  {
+    direction[k] = positional ? vector[k] - center[k] : vector[k];
+  }
+  const double distance = Length(direction);
+  if (!(distance > 0.0))
+  {
+    direction[0] = direction[1] = 0.0;
+    direction[2] = 1.0;
+    spread = Pi;
+    return;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    direction[k] /= distance;
+  }
+  if (positional)
+  {
+    spread = radius >= distance ? Pi : std::asin(radius / distance);
+  }
+}
+}
+
+void NormalConePatches::Build(
+  const MeshGraph& graph, const double* points, const double* normals, std::int32_t patchSize)
+{
+  const VertexId n = graph.NumberOfPoints();
+  this->Patch.assign(static_cast<std::size_t>(n), -1);
+  this->Offsets.assign(1, 0);
+  this->Members.clear();
+  this->Members.reserve(static_cast<std::size_t>(n));
+  this->Centers.clear();
+  this->Radii.clear();
+  this->Axes.clear();
+  this->HalfAngles.clear();
+  std::vector<VertexId> queue;
+  for (VertexId seed = 0; seed < n; ++seed)
+  {
+    if (this->Patch[seed] >= 0)
+    {
+      continue;
+    }
+    const auto patch = static_cast<std::int32_t>(this->Offsets.size() - 1);
+    const std::size_t first = this->Members.size();
+    queue.assign(1, seed);
+    this->Patch[seed] = patch;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const VertexId p = queue[head];
+      this->Members.push_back(p);
+      if (static_cast<std::int32_t>(queue.size()) >= patchSize)
+      {
+        continue;
+      }
+      graph.ForEachLinkedPoint(p,
+        [&](VertexId q)
+        {
+          if (this->Patch[q] < 0 && static_cast<std::int32_t>(queue.size()) < patchSize)
+          {
+            this->Patch[q] = patch;
+            queue.push_back(q);
+          }
+        });
+    }
+    this->Offsets.push_back(static_cast<std::int64_t>(this->Members.size()));
+
+    // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
+    double center[3] = { 0.0, 0.0, 0.0 };
+    double axis[3] = { 0.0, 0.0, 0.0 };
+    int valid = 0;
+    for (std::size_t k = first; k < this->Members.size(); ++k)
+    {
+      const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
+      const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
+      const double length = Length(m);
+      if (!Finite(x) || !Finite(m) || !(length > 0.0))
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        center[j] += x[j];
+        axis[j] += m[j] / length;
+      }
+      ++valid;
+    }
+    double radius = 0.0;
+    double halfAngle = 0.0;
+    const double axisLength = Length(axis);
+    if (valid > 0)
+    {
+      for (double& c : center)
+      {
+        c /= valid;
+      }
+      for (double& a : axis)
+      {
+        a = axisLength > 0.0 ? a / axisLength : 0.0;
+      }
+      for (std::size_t k = first; k < this->Members.size(); ++k)
+      {
+        const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
+        const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
+        const double length = Length(m);
+        if (!Finite(x) || !Finite(m) || !(length > 0.0))
+        {
+          continue;
+        }
+        const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
+        radius = std::max(radius, Length(d));
+        const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
+        halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
+      }
+      // Rounding: widen both bounds a little so no vertex escapes them.
+      radius = radius * (1.0 + 1e-9) + 1e-300;
+      halfAngle = std::min(Pi, halfAngle + 1e-9);
+    }
+    else
+    {
+      halfAngle = -1.0; // no valid point: nothing in this patch can be specular
+    }
+    this->Centers.insert(this->Centers.end(), center, center + 3);
+    this->Radii.push_back(radius);
+    this->Axes.insert(this->Axes.end(), axis, axis + 3);
+    this->HalfAngles.push_back(halfAngle);
+  }
+}
+
+bool NormalConePatches::IsSimilarity(const double* m)
+{
+  const double c0[3] = { m[0], m[4], m[8] };
+  const double c1[3] = { m[1], m[5], m[9] };
+  const double c2[3] = { m[2], m[6], m[10] };
+  const double s = Dot(c0, c0);
+  const double tolerance = 1e-12 * s;
+  return s > 0.0 && std::abs(Dot(c1, c1) - s) <= tolerance &&
+    std::abs(Dot(c2, c2) - s) <= tolerance && std::abs(Dot(c0, c1)) <= tolerance &&
+    std::abs(Dot(c0, c2)) <= tolerance && std::abs(Dot(c1, c2)) <= tolerance;
+}
+
+double NormalConePatches::IntensityBound(std::int32_t patch, const Material& material,
+  const ViewSetup& view, const double* modelMatrix) const
+{
+  const double ambient = material.AmbientIntensity * material.Ambient;
+  const double halfAngle = this->HalfAngles[patch];
+  if (halfAngle < 0.0)
+  {
+    return ambient;
+  }
+  double center[3];
+  double axis[3];
+  double radius = this->Radii[patch];
+  const double* c = this->Centers.data() + 3 * static_cast<std::int64_t>(patch);
+  const double* a = this->Axes.data() + 3 * static_cast<std::int64_t>(patch);
+  if (modelMatrix)
+  {
+    const double* m = modelMatrix;
+    const double scale = std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]);
+    for (int r = 0; r < 3; ++r)
+    {
+      center[r] = m[4 * r] * c[0] + m[4 * r + 1] * c[1] + m[4 * r + 2] * c[2] + m[4 * r + 3];
+      axis[r] = (m[4 * r] * a[0] + m[4 * r + 1] * a[1] + m[4 * r + 2] * a[2]) / scale;
+    }
+    radius *= scale;
+  }
+  else
+  {
+    std::copy(c, c + 3, center);
+    std::copy(a, a + 3, axis);
+  }
+  double l0[3];
+  double v0[3];
+  double spreadL = 0.0;
+  double spreadV = 0.0;
+  DirectionOverSphere(view.LightPositional, view.LightVector, center, radius, l0, spreadL);
+  DirectionOverSphere(!view.ViewParallel, view.EyeVector, center, radius, v0, spreadV);
+  const double maxLN = std::cos(std::max(0.0, Angle(axis, l0) - halfAngle - spreadL));
+  if (!(maxLN > 0.0))
+  {
+    return ambient; // unlit everywhere: no diffuse, and no highlight on the unlit side
+  }
+  double bound = ambient + material.LightIntensity * material.Diffuse * maxLN;
+  const double h[3] = { l0[0] + v0[0], l0[1] + v0[1], l0[2] + v0[2] };
+  const double hLength = Length(h);
+  const double chord = 2.0 * std::sin(0.5 * spreadL) + 2.0 * std::sin(0.5 * spreadV);
+  double maxNH = 1.0;
+  if (hLength > 0.0 && chord < hLength && spreadL < Pi && spreadV < Pi)
+  {
+    const double unitH[3] = { h[0] / hLength, h[1] / hLength, h[2] / hLength };
+    const double spreadH = std::asin(chord / hLength);
+    maxNH = std::cos(std::min(Pi, std::max(0.0, Angle(axis, unitH) - halfAngle - spreadH)));
+  }
+  if (maxNH > 0.0)
+  {
+    bound += material.LightIntensity * material.Specular * std::pow(maxNH, material.SpecularPower);
+  }
+  return bound * (1.0 + 1e-12);
+}
+
+}

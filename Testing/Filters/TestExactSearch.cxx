@@ -1,0 +1,134 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// The exact search (normal-cone bounds over mesh patches) gives the Exhaustive partition and
+// cluster table bit for bit, while shading a fraction of the mesh.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+
+namespace
+{
+/// Runs both modes on the same view and compares; returns the share of points shaded.
+double CompareWithExhaustive(
+  vtkPolyData* mesh, vtkCamera* camera, vtkLight* light, vtkActor* actor, const std::string& label)
+{
+  vtkNew<vtkHighlightClusterFilter> exhaustive;
+  vtkNew<vtkHighlightClusterFilter> exact;
+  for (vtkHighlightClusterFilter* f : { exhaustive.Get(), exact.Get() })
+  {
+    f->SetInputData(mesh);
+    f->SetCamera(camera);
+    f->SetLight(light);
+    f->SetProp3D(actor);
+    f->SetSpecularPower(15.0);
+    f->SetSpecularThreshold(0.85);
+  }
+  exact->SetSearchModeToExact();
+  exhaustive->Update();
+  exact->Update();
+  EXPECT_EQ(toontest::ClusterPartition(exact->GetOutput()),
+    toontest::ClusterPartition(exhaustive->GetOutput()))
+    << label;
+  for (const char* name :
+    { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal", "HighlightPeakIntensity" })
+  {
+    vtkDataArray* x = exhaustive->GetOutput()->GetFieldData()->GetArray(name);
+    vtkDataArray* y = exact->GetOutput()->GetFieldData()->GetArray(name);
+    EXPECT_TRUE(x && y && x->GetDataSize() == y->GetDataSize() &&
+      std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
+        static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())) == 0)
+      << label << ": " << name;
+  }
+  // Every shaded point carries the Exhaustive intensity.
+  vtkDataArray* a = exhaustive->GetOutput()->GetPointData()->GetArray("ToonLabel");
+  vtkDataArray* b = exact->GetOutput()->GetPointData()->GetArray("ToonLabel");
+  vtkIdType missed = 0;
+  for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
+  {
+    missed += a->GetTuple1(p) == 2.0 && b->GetTuple1(p) != 2.0 ? 1 : 0;
+  }
+  EXPECT_EQ(missed, 0) << label << ": specular points missed";
+  return double(exact->GetNumberOfShadedPoints()) / double(mesh->GetNumberOfPoints());
+}
+}
+
+TEST(ExactSearch, EqualsExhaustiveOnRealMeshesAndTheSphere)
+{
+  std::vector<std::pair<std::string, vtkSmartPointer<vtkPolyData>>> meshes = { { "sphere",
+    toonscene::MakeSphere(6) } };
+  for (const std::string& name : toontest::RealMeshNames())
+  {
+    meshes.emplace_back(name, toontest::LoadRealMesh(name));
+  }
+  std::printf("%10s %8s %14s\n", "mesh", "view", "shaded share");
+  for (auto& entry : meshes)
+  {
+    ASSERT_TRUE(entry.second);
+    for (int view = 0; view < 4; ++view)
+    {
+      vtkSmartPointer<vtkCamera> camera =
+        toonscene::MakeCamera(entry.second, 70.0 * view, 20.0 * (view - 1));
+      camera->SetParallelProjection(view == 3);
+      vtkNew<vtkLight> light;
+      if (view == 2)
+      {
+        // Positional, close to the surface: the light directions spread over each patch.
+        light->SetPositional(true);
+        const double* b = entry.second->GetBounds();
+        light->SetPosition(b[1] * 1.1, b[3] * 1.1, b[5] * 1.1);
+      }
+      else
+      {
+        light->SetPosition(-1.0, 1.0, 2.0);
+        light->SetFocalPoint(0.0, 0.0, 0.0);
+      }
+      const double share = CompareWithExhaustive(
+        entry.second, camera, light, nullptr, entry.first + " view " + std::to_string(view));
+      std::printf("%10s %8d %14.3f\n", entry.first.c_str(), view, share);
+    }
+  }
+}
+
+TEST(ExactSearch, FollowsTheActorAndFallsBackForNonSimilarities)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 20.0, 10.0);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkNew<vtkActor> actor;
+  actor->RotateY(30.0);
+  actor->SetScale(1.3);
+  actor->SetPosition(0.01, -0.02, 0.0);
+  EXPECT_LT(CompareWithExhaustive(mesh, camera, light, actor, "similarity"), 0.5);
+  actor->SetScale(1.3, 0.8, 1.0); // not a similarity: Exhaustive, still equal
+  CompareWithExhaustive(mesh, camera, light, actor, "non-uniform scale");
+}
+
+TEST(ExactSearch, ShadesLittleOfALargeMeshAlongAnOrbit)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(7); // 163,842 points
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(sphere);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  double largest = 0.0;
+  for (int step = 0; step < 6; ++step)
+  {
+    camera->Azimuth(60.0);
+    largest = std::max(largest,
+      CompareWithExhaustive(sphere, camera, light, nullptr, "orbit step " + std::to_string(step)));
+  }
+  std::printf("largest share of the sphere shaded by the exact search: %.4f\n", largest);
+  EXPECT_LT(largest, 0.1); // a highlight covers a few percent of a sphere
+}
