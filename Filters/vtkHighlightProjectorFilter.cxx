@@ -12,6 +12,7 @@
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkIntArray.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -24,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 #include <string>
 #include <vector>
 
@@ -53,6 +55,7 @@ struct vtkHighlightProjectorFilter::Internals
 {
   // Nearest-point queries on the mesh, rebuilt only when its points change.
   vtkNew<vtkStaticPointLocator> Locator;
+  vtkNew<vtkPolyData> LocatorMesh;
   vtkPoints* LocatorPoints = nullptr;
   vtkMTimeType LocatorTime = 0;
 
@@ -66,12 +69,139 @@ struct vtkHighlightProjectorFilter::Internals
   double BoxTolerance = -1.0;
   double BoxNormal[3] = { 0, 0, 0 };
 
+  // Polygons around each point (polys and strips), rebuilt when the cells change, and the
+  // HighlightProjectorId array, reused while the point count stays.
+  vtkCellArray* LinkedPolys = nullptr;
+  vtkCellArray* LinkedStrips = nullptr;
+  vtkMTimeType LinkedTime = 0;
+  std::vector<std::int64_t> CellOffsets; ///< cell c: CellPoints[CellOffsets[c]..[c+1])
+  std::vector<vtkIdType> CellPoints;
+  std::vector<std::int64_t> PointCellOffsets; ///< point p: PointCells[...[p]..[p+1])
+  std::vector<std::int64_t> PointCells;
+  vtkSmartPointer<vtkFloatArray> ProjectorIds;
+  std::vector<vtkIdType> Assigned; ///< points given an id by the previous execution
+
+  void UpdateLinks(vtkPolyData* mesh)
+  {
+    vtkCellArray* polys = mesh->GetPolys();
+    vtkCellArray* strips = mesh->GetStrips();
+    const vtkMTimeType time = std::max(polys->GetMTime(), strips->GetMTime());
+    if (polys == this->LinkedPolys && strips == this->LinkedStrips && time == this->LinkedTime &&
+      this->PointCellOffsets.size() == static_cast<std::size_t>(mesh->GetNumberOfPoints()) + 1)
+    {
+      return;
+    }
+    this->CellOffsets.assign(1, 0);
+    this->CellPoints.clear();
+    for (vtkCellArray* cells : { polys, strips })
+    {
+      auto it = vtk::TakeSmartPointer(cells->NewIterator());
+      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+      {
+        vtkIdType size;
+        const vtkIdType* ids;
+        it->GetCurrentCell(size, ids);
+        this->CellPoints.insert(this->CellPoints.end(), ids, ids + size);
+        this->CellOffsets.push_back(static_cast<std::int64_t>(this->CellPoints.size()));
+      }
+    }
+    const auto n = static_cast<std::size_t>(mesh->GetNumberOfPoints());
+    this->PointCellOffsets.assign(n + 1, 0);
+    for (vtkIdType p : this->CellPoints)
+    {
+      if (p >= 0 && static_cast<std::size_t>(p) < n)
+      {
+        ++this->PointCellOffsets[static_cast<std::size_t>(p) + 1];
+      }
+    }
+    std::partial_sum(
+      this->PointCellOffsets.begin(), this->PointCellOffsets.end(), this->PointCellOffsets.begin());
+    this->PointCells.assign(static_cast<std::size_t>(this->PointCellOffsets[n]), 0);
+    std::vector<std::int64_t> fill(
+      this->PointCellOffsets.begin(), this->PointCellOffsets.end() - 1);
+    for (std::size_t c = 0; c + 1 < this->CellOffsets.size(); ++c)
+    {
+      for (std::int64_t k = this->CellOffsets[c]; k < this->CellOffsets[c + 1]; ++k)
+      {
+        const vtkIdType p = this->CellPoints[static_cast<std::size_t>(k)];
+        if (p >= 0 && static_cast<std::size_t>(p) < n)
+        {
+          this->PointCells[static_cast<std::size_t>(fill[static_cast<std::size_t>(p)]++)] =
+            static_cast<std::int64_t>(c);
+        }
+      }
+    }
+    this->LinkedPolys = polys;
+    this->LinkedStrips = strips;
+    this->LinkedTime = time;
+  }
+
+  /**
+   * Each point's cluster, then, for points outside every cluster, the lowest-numbered
+   * cluster of a polygon they share with one: every vertex of a border triangle names the
+   * same projector, so a flat per-vertex attribute picks it for the whole triangle. Costs
+   * time proportional to the clusters and their one ring, not to the mesh.
+   */
+  vtkFloatArray* DilatedProjectorIds(
+    vtkPolyData* mesh, const std::vector<std::vector<vtkIdType>>& members)
+  {
+    this->UpdateLinks(mesh);
+    const vtkIdType n = mesh->GetNumberOfPoints();
+    if (!this->ProjectorIds || this->ProjectorIds->GetNumberOfTuples() != n)
+    {
+      this->ProjectorIds = vtkSmartPointer<vtkFloatArray>::New();
+      this->ProjectorIds->SetName("HighlightProjectorId");
+      this->ProjectorIds->SetNumberOfTuples(n);
+      this->ProjectorIds->FillValue(-1.0F);
+      this->Assigned.clear();
+    }
+    float* ids = this->ProjectorIds->GetPointer(0);
+    for (vtkIdType p : this->Assigned)
+    {
+      ids[p] = -1.0F;
+    }
+    this->Assigned.clear();
+    for (std::size_t c = 0; c < members.size(); ++c)
+    {
+      for (vtkIdType p : members[c])
+      {
+        ids[p] = static_cast<float>(c);
+        this->Assigned.push_back(p);
+      }
+    }
+    for (std::size_t c = 0; c < members.size(); ++c)
+    {
+      for (vtkIdType p : members[c])
+      {
+        for (std::int64_t j = this->PointCellOffsets[p]; j < this->PointCellOffsets[p + 1]; ++j)
+        {
+          const auto cell = static_cast<std::size_t>(this->PointCells[static_cast<std::size_t>(j)]);
+          for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
+          {
+            const vtkIdType q = this->CellPoints[static_cast<std::size_t>(k)];
+            if (ids[q] < 0.0F)
+            {
+              ids[q] = static_cast<float>(c);
+              this->Assigned.push_back(q);
+            }
+          }
+        }
+      }
+    }
+    this->ProjectorIds->Modified();
+    return this->ProjectorIds;
+  }
+
   void UpdateLocator(vtkPolyData* mesh)
   {
     vtkPoints* points = mesh->GetPoints();
     if (points != this->LocatorPoints || points->GetMTime() != this->LocatorTime)
     {
-      this->Locator->SetDataSet(mesh);
+      // The locator sees only the points: the input's own modification time changes on
+      // every frame (new arrays), which would make the locator rebuild itself each time.
+      this->LocatorMesh->Initialize();
+      this->LocatorMesh->SetPoints(points);
+      this->Locator->SetDataSet(this->LocatorMesh);
       this->Locator->BuildLocator();
       this->LocatorPoints = points;
       this->LocatorTime = points->GetMTime();
@@ -178,9 +308,11 @@ int vtkHighlightProjectorFilter::RequestData(
   // The points of each cluster, in increasing id order.
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<std::vector<vtkIdType>> members(static_cast<std::size_t>(k));
+  vtkIntArray* typedIds = vtkArrayDownCast<vtkIntArray>(clusterIds);
+  const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
   for (vtkIdType p = 0; p < n; ++p)
   {
-    const double c = clusterIds->GetTuple1(p);
+    const double c = rawIds ? static_cast<double>(rawIds[p]) : clusterIds->GetTuple1(p);
     if (c >= 0.0)
     {
       if (!(c < static_cast<double>(k)))
@@ -311,7 +443,7 @@ int vtkHighlightProjectorFilter::RequestData(
   cache.Boxes.swap(boxes);
 
   output->ShallowCopy(input);
-  output->GetPointData()->AddArray(this->DilatedProjectorIds(input, clusterIds));
+  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members));
   vtkFieldData* outField = output->GetFieldData();
   for (vtkDataArray* array :
     { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
@@ -322,45 +454,6 @@ int vtkHighlightProjectorFilter::RequestData(
     outField->AddArray(array);
   }
   return 1;
-}
-
-vtkSmartPointer<vtkFloatArray> vtkHighlightProjectorFilter::DilatedProjectorIds(
-  vtkPolyData* mesh, vtkDataArray* clusterIds)
-{
-  // Each point's own cluster, then, for points outside every cluster, the cluster of a
-  // polygon they share with one: every vertex of a border triangle names the same
-  // projector, so a flat per-vertex attribute picks it for the whole triangle.
-  const vtkIdType n = mesh->GetNumberOfPoints();
-  auto ids = vtkSmartPointer<vtkFloatArray>::New();
-  ids->SetName("HighlightProjectorId");
-  ids->SetNumberOfTuples(n);
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    ids->SetValue(p, static_cast<float>(clusterIds->GetTuple1(p)));
-  }
-  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
-  {
-    auto it = vtk::TakeSmartPointer(cells->NewIterator());
-    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-    {
-      vtkIdType size;
-      const vtkIdType* cell;
-      it->GetCurrentCell(size, cell);
-      double cluster = -1.0;
-      for (vtkIdType k = 0; k < size && cluster < 0.0; ++k)
-      {
-        cluster = clusterIds->GetTuple1(cell[k]);
-      }
-      for (vtkIdType k = 0; cluster >= 0.0 && k < size; ++k)
-      {
-        if (ids->GetValue(cell[k]) < 0.0F)
-        {
-          ids->SetValue(cell[k], static_cast<float>(cluster));
-        }
-      }
-    }
-  }
-  return ids;
 }
 
 void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -44,12 +44,7 @@
 #include "ToonHighlightsFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 
-#include "vtkSmartPointer.h" // for DilatedProjectorIds
-
 #include <memory> // for std::unique_ptr
-
-class vtkDataArray;
-class vtkFloatArray;
 
 class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
 {
@@ -161,8 +156,6 @@ private:
   void operator=(const vtkHighlightProjectorFilter&) = delete;
 
   bool CheckParameters();
-  static vtkSmartPointer<vtkFloatArray> DilatedProjectorIds(
-    vtkPolyData* mesh, vtkDataArray* clusterIds);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };
