@@ -36,7 +36,7 @@ HighlightClusterId arrays and the cluster and projector field data.
 
 options:
   --out FILE.vtp            output mesh (default: toon-clusters.vtp)
-  --search MODE             exhaustive or randomized (default: exhaustive)
+  --search MODE             exhaustive, randomized or exact (default: exhaustive)
   --sample-fraction F       randomized: share of vertices sampled, in (0, 1] (default: 0.05)
   --thresholds B,S          bright and specular thresholds, B < S (default: 0.5,1.0)
   --headlight               light from the camera instead of the key light
@@ -100,12 +100,14 @@ int main(int argc, char* argv[])
     }
     else if (arg == "--search")
     {
-      if (!value(text) || (text != "exhaustive" && text != "randomized"))
+      const char* const modes[] = { "exhaustive", "randomized", "exact" };
+      const auto* mode =
+        value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
+      if (mode == std::end(modes))
       {
-        return Fail("--search must be exhaustive or randomized");
+        return Fail("--search must be exhaustive, randomized or exact");
       }
-      filter->SetSearchMode(text == "exhaustive" ? vtkHighlightClusterFilter::Exhaustive
-                                                 : vtkHighlightClusterFilter::Randomized);
+      filter->SetSearchMode(static_cast<int>(mode - std::begin(modes)));
     }
     else if (arg == "--sample-fraction")
     {

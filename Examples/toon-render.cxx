@@ -65,7 +65,7 @@ look:
                               fragment (default: vertex)
   --outline                   draw silhouettes
 method:
-  --search exhaustive|randomized   cluster search (default: exhaustive)
+  --search exhaustive|randomized|exact   cluster search (default: exhaustive)
   --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: 0.05)
   --up obb|pca|minrect|curvature   projector up vector (default: obb)
 animation (frame coherence stays on from frame to frame):
@@ -244,8 +244,8 @@ std::string Parse(int argc, char* argv[], Options& o)
       o.Outline = true;
     else if (arg == "--search")
     {
-      if (!pick({ "exhaustive", "randomized" }, o.Search))
-        return "--search must be exhaustive or randomized";
+      if (!pick({ "exhaustive", "randomized", "exact" }, o.Search))
+        return "--search must be exhaustive, randomized or exact";
     }
     else if (arg == "--sample-fraction")
     {

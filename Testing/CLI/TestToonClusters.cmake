@@ -62,6 +62,7 @@ expect_run(unknown-option 2 "unknown option or extra argument '--frobnicate'" --
 expect_run(bad-thresholds 2 "--thresholds must be" --thresholds 1.0,0.5)
 expect_run(bad-fraction 2 "--sample-fraction must be" --sample-fraction 0)
 expect_run(bad-search 2 "--search must be" --search fast)
+expect_run(exact 0 "clusters" "${MESH_DIR}/knot1.off" --search exact --out knot.vtp)
 expect_run(unwritable 2 "cannot write" --out "${WORK_DIR}/no/such/dir/out.vtp")
 file(GLOB leftovers "${WORK_DIR}/no/such/dir/*" "${WORK_DIR}/*.part")
 if (leftovers)

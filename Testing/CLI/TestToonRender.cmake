@@ -52,6 +52,8 @@ expect_png(look.png 320 240)
 run_tool(method 0 "clusters" "${MESH_DIR}/elephant.off" --out method.png --size 200x200
   --search randomized --sample-fraction 0.1 --up curvature --stats)
 run_tool(stats 0 "last frame: clusters" --stats --out stats.png --size 100x100)
+run_tool(exact 0 "wrote exact.png" "${MESH_DIR}/fandisk.off" --search exact --out exact.png
+  --size 100x100)
 
 # Two runs with the same arguments give the same image, byte for byte.
 run_tool(again1 0 "wrote" "${MESH_DIR}/bunny00.off" --out a.png --size 200x200 --pattern dots)
