@@ -7,6 +7,7 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
 #include "vtkFFMPEGWriter.h"
 #include "vtkFieldData.h"
@@ -341,6 +342,24 @@ void Progress(int done, int total)
   }
 }
 
+/// Keeps the first error message a filter raises, for the one-line report.
+class FirstError : public vtkCommand
+{
+public:
+  static FirstError* New() { return new FirstError; }
+  void Execute(vtkObject*, unsigned long, void* data) override
+  {
+    if (this->Message.empty() && data)
+    {
+      this->Message = static_cast<const char*>(data);
+      const auto end = this->Message.find_last_not_of("\n ");
+      this->Message = this->Message.substr(0, end + 1);
+      this->Message = this->Message.substr(this->Message.rfind('\n') + 1);
+    }
+  }
+  std::string Message;
+};
+
 double Milliseconds(std::chrono::steady_clock::time_point since)
 {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - since)
@@ -402,6 +421,8 @@ int main(int argc, char* argv[])
   std::vector<std::array<double, 3>> lightDirections; // camera frame, for directional ones
   vtkNew<vtkRenderer> renderer;
   vtkNew<vtkHighlightClusterFilter> clusters;
+  vtkNew<FirstError> errors;
+  clusters->AddObserver(vtkCommand::ErrorEvent, errors);
   for (const std::vector<double>& spec : o.Lights)
   {
     auto light = vtkSmartPointer<vtkLight>::New();
@@ -435,8 +456,10 @@ int main(int argc, char* argv[])
       double world[3];
       CameraToWorld(camera, turned, world);
       const double* f = camera->GetFocalPoint();
+      const double scale = camera->GetDistance(); // keeps position != focus far from the origin
       lights[l]->SetFocalPoint(f);
-      lights[l]->SetPosition(f[0] + world[0], f[1] + world[1], f[2] + world[2]);
+      lights[l]->SetPosition(
+        f[0] + scale * world[0], f[1] + scale * world[1], f[2] + scale * world[2]);
     }
   };
   placeLights(0.0);
@@ -452,6 +475,7 @@ int main(int argc, char* argv[])
   clusters->SetSearchMode(o.Search);
   clusters->SetSampleFraction(o.SampleFraction);
   vtkNew<vtkHighlightProjectorFilter> projectors;
+  projectors->AddObserver(vtkCommand::ErrorEvent, errors);
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorMode(o.Up);
   mapper->SetInputConnection(projectors->GetOutputPort());
@@ -498,9 +522,10 @@ int main(int argc, char* argv[])
   if (!animated)
   {
     renderFrame();
-    if (clusters->GetOutput()->GetNumberOfPoints() != mesh->GetNumberOfPoints())
+    if (projectors->GetOutput()->GetNumberOfPoints() != mesh->GetNumberOfPoints())
     {
-      return Fail("the cluster or projector filter failed");
+      return Fail("the cluster or projector filter failed" +
+        (errors->Message.empty() ? std::string() : ": " + errors->Message));
     }
     if (!WritePNG(grab->GetOutput(), o.Out))
     {

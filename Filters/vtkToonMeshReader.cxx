@@ -22,6 +22,8 @@
 #include <cctype>
 #include <fstream>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkToonMeshReader);
 
@@ -63,6 +65,169 @@ public:
   }
   std::string Message;
 };
+
+/**
+ * VTK's PLY reader asserts or frees twice on a truncated file, so the header is checked here
+ * first: the element counts must fit in what follows it (ASCII: a line per element;
+ * binary: the fixed-size properties, and at least the count byte of each list).
+ */
+bool CheckPlyFits(const std::string& fileName, std::string& error)
+{
+  std::ifstream file(fileName, std::ios::binary);
+  std::string line;
+  bool ascii = true;
+  std::vector<std::pair<long long, long long>> elements; // count, minimal bytes per element
+  // Per element, its properties: (count size, item size); count size 0 for a scalar.
+  std::vector<std::vector<std::pair<long long, long long>>> layouts;
+  bool bigEndian = false;
+  std::streamoff headerEnd = -1;
+  const auto typeSize = [](const std::string& type) -> long long
+  {
+    if (type == "char" || type == "uchar" || type == "int8" || type == "uint8")
+      return 1;
+    if (type == "short" || type == "ushort" || type == "int16" || type == "uint16")
+      return 2;
+    if (type == "int" || type == "uint" || type == "float" || type == "int32" || type == "uint32" ||
+      type == "float32")
+      return 4;
+    if (type == "double" || type == "float64")
+      return 8;
+    return -1;
+  };
+  while (std::getline(file, line))
+  {
+    std::istringstream words(line);
+    std::string word;
+    words >> word;
+    if (word == "format")
+    {
+      std::string format;
+      words >> format;
+      ascii = format == "ascii";
+      bigEndian = format == "binary_big_endian";
+    }
+    else if (word == "element")
+    {
+      std::string name;
+      long long count = -1;
+      words >> name >> count;
+      if (count < 0)
+      {
+        error = "malformed PLY header: element '" + name + "' has no valid count";
+        return false;
+      }
+      elements.emplace_back(count, 0);
+      layouts.emplace_back();
+    }
+    else if (word == "property" && !elements.empty())
+    {
+      std::string type;
+      words >> type;
+      long long countSize = 0;
+      if (type == "list")
+      {
+        std::string countType;
+        words >> countType >> type;
+        countSize = typeSize(countType);
+      }
+      const long long size = typeSize(type);
+      if (size < 0 || countSize < 0)
+      {
+        error = "malformed PLY header: unknown property type in '" + line + "'";
+        return false;
+      }
+      elements.back().second += countSize > 0 ? countSize : size; // a list: at least its count
+      layouts.back().emplace_back(countSize, size);
+    }
+    else if (word == "end_header")
+    {
+      headerEnd = file.tellg();
+      break;
+    }
+  }
+  if (headerEnd < 0)
+  {
+    error = "not a PLY file (no end_header)";
+    return false;
+  }
+  file.seekg(0, std::ios::end);
+  const long long remaining = static_cast<long long>(file.tellg()) - headerEnd;
+  long long needed = 0;
+  for (const auto& element : elements)
+  {
+    const long long each = ascii ? 2 : std::max(1LL, element.second); // ASCII: "0\n"
+    if (element.first > (remaining - needed) / each)
+    {
+      error = "the PLY header promises more elements than the file holds (truncated?)";
+      return false;
+    }
+    needed += element.first * each;
+  }
+  if (!ascii)
+  {
+    // Walk the binary body with the declared layout: every list's count must leave room
+    // for its items.
+    file.clear();
+    file.seekg(headerEnd);
+    long long left = remaining;
+    unsigned char bytes[8];
+    for (std::size_t e = 0; e < elements.size(); ++e)
+    {
+      for (long long i = 0; i < elements[e].first; ++i)
+      {
+        for (const auto& property : layouts[e])
+        {
+          long long size = property.second;
+          if (property.first > 0)
+          {
+            if (left < property.first || !file.read(reinterpret_cast<char*>(bytes), property.first))
+            {
+              error = "the PLY file ends inside element " + std::to_string(i) + " (truncated?)";
+              return false;
+            }
+            left -= property.first;
+            unsigned long long count = 0;
+            for (long long b = 0; b < property.first; ++b)
+            {
+              const long long index = bigEndian ? b : property.first - 1 - b;
+              count = (count << 8) | bytes[index];
+            }
+            size *= static_cast<long long>(count);
+          }
+          if (size > left)
+          {
+            error = "the PLY file ends inside element " + std::to_string(i) + " (truncated?)";
+            return false;
+          }
+          file.seekg(size, std::ios::cur);
+          left -= size;
+        }
+      }
+    }
+    return true;
+  }
+  {
+    // Each element is a line: count them (the file is known to be small enough to scan).
+    file.seekg(headerEnd);
+    long long total = 0;
+    for (const auto& element : elements)
+    {
+      total += element.first;
+    }
+    long long lines = 0;
+    while (lines < total && std::getline(file, line))
+    {
+      lines += line.find_first_not_of(" \t\r") != std::string::npos ? 1 : 0;
+    }
+    if (lines < total)
+    {
+      error = "the PLY file ends after " + std::to_string(lines) + " of its " +
+        std::to_string(total) + " elements (truncated?)";
+      return false;
+    }
+  }
+  return true;
+}
 
 template <typename ReaderT>
 bool ReadWithVTK(const std::string& fileName, vtkPolyData* output, std::string& error)
@@ -159,7 +324,8 @@ int vtkToonMeshReader::RequestData(
   }
   else if (extension == "ply")
   {
-    read = ReadWithVTK<vtkPLYReader>(this->FileName, mesh, error);
+    read =
+      CheckPlyFits(this->FileName, error) && ReadWithVTK<vtkPLYReader>(this->FileName, mesh, error);
   }
   else if (extension == "obj")
   {

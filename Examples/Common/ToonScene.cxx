@@ -26,6 +26,7 @@
 #include "vtkReverseSense.h"
 #include "vtkXMLPolyDataWriter.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -88,8 +89,29 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& fileName, std::string* 
 vtkSmartPointer<vtkCamera> MakeCamera(
   vtkPolyData* mesh, double azimuth, double elevation, double zoom)
 {
-  double bounds[6];
-  mesh->GetBounds(bounds);
+  // Bounds of the finite points only: one NaN or Inf must not throw the camera away.
+  double bounds[6] = { VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX,
+    VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+  {
+    const double* x = mesh->GetPoint(p);
+    if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        bounds[2 * k] = std::min(bounds[2 * k], x[k]);
+        bounds[2 * k + 1] = std::max(bounds[2 * k + 1], x[k]);
+      }
+    }
+  }
+  if (bounds[0] > bounds[1])
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      bounds[2 * k] = -1.0;
+      bounds[2 * k + 1] = 1.0;
+    }
+  }
   const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
     0.5 * (bounds[4] + bounds[5]) };
   const double radius = 0.5 *
@@ -128,10 +150,13 @@ vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera)
   vtkMath::Normalize(back);
   vtkMath::Cross(up, back, right);
   vtkMath::Normalize(right);
+  // Scaled with the scene, so the position stays distinct from the focus in floating point
+  // for meshes far from the origin or very large.
+  const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(position, focus));
   double direction[3];
   for (int k = 0; k < 3; ++k)
   {
-    direction[k] = -right[k] + up[k] + 2.0 * back[k];
+    direction[k] = distance * (-right[k] + up[k] + 2.0 * back[k]);
   }
   light->SetFocalPoint(focus);
   light->SetPosition(focus[0] + direction[0], focus[1] + direction[1], focus[2] + direction[2]);
