@@ -49,6 +49,16 @@ vtk_module_autoinit(TARGETS TestHostileInput MODULES VTK::RenderingCore)
 add_test(NAME Hostile.Filters COMMAND TestHostileInput)
 set_tests_properties(Hostile.Filters PROPERTIES FIXTURES_REQUIRED hostile)
 
+# Stability under load.
+add_executable(TestSoak Filters/TestSoak.cxx Filters/FilterTestUtilities.cxx)
+target_link_libraries(TestSoak PRIVATE ToonHighlights::Filters ToonHighlightsScene
+  GTest::gtest_main VTK::FiltersCore)
+target_compile_definitions(TestSoak PRIVATE "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
+add_dependencies(TestSoak ToonHighlightsMeshes)
+vtk_module_autoinit(TARGETS TestSoak MODULES VTK::RenderingCore)
+add_test(NAME Soak.TenThousandExecutions COMMAND TestSoak)
+set_tests_properties(Soak.TenThousandExecutions PROPERTIES TIMEOUT 900)
+
 # The command-line tool.
 add_test(NAME CLI COMMAND "${CMAKE_COMMAND}"
   -DTOOL=$<TARGET_FILE:toon-clusters>

@@ -1,0 +1,112 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// 10,000 consecutive executions over a moving camera and light on a real mesh: memory at the
+// start and at the end, and results identical to fresh executions at checkpoints.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+
+namespace
+{
+/// Resident set size in KiB, from /proc/self/statm.
+long ResidentKiB()
+{
+  std::ifstream statm("/proc/self/statm");
+  long size = 0;
+  long resident = 0;
+  statm >> size >> resident;
+  return resident * 4; // 4 KiB pages
+}
+
+bool SameArray(vtkDataArray* a, vtkDataArray* b)
+{
+  return a && b && a->GetDataSize() == b->GetDataSize() &&
+    std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
+      static_cast<std::size_t>(a->GetDataSize() * a->GetDataTypeSize())) == 0;
+}
+
+void Configure(vtkHighlightClusterFilter* clusters, vtkPolyData* mesh, vtkCamera* camera,
+  vtkLight* light, int mode)
+{
+  clusters->SetInputData(mesh);
+  clusters->SetCamera(camera);
+  clusters->SetLight(light);
+  clusters->SetSpecularPower(15.0);
+  clusters->SetSpecularThreshold(0.85);
+  clusters->SetSearchMode(mode);
+}
+}
+
+TEST(Soak, TenThousandExecutions)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh);
+  vtkNew<vtkLight> light;
+  light->SetFocalPoint(camera->GetFocalPoint());
+  // Exhaustive (the result must not depend on history) with the exact search alternating.
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  Configure(clusters, mesh, camera, light, vtkHighlightClusterFilter::Exhaustive);
+  vtkNew<vtkHighlightProjectorFilter> projectors;
+  projectors->SetInputConnection(clusters->GetOutputPort());
+  projectors->SetUpVectorModeToMinRectangle();
+  constexpr int executions = 10000;
+  long startKiB = 0;
+  int checkpoints = 0;
+  for (int i = 0; i < executions; ++i)
+  {
+    camera->Azimuth(0.7);
+    const double angle = 0.013 * i;
+    light->SetPosition(camera->GetFocalPoint()[0] + std::cos(angle),
+      camera->GetFocalPoint()[1] + 1.0, camera->GetFocalPoint()[2] + std::sin(angle) + 1.5);
+    clusters->SetSearchMode(
+      i % 2 == 0 ? vtkHighlightClusterFilter::Exhaustive : vtkHighlightClusterFilter::Exact);
+    projectors->Update();
+    if (i == 100)
+    {
+      startKiB = ResidentKiB(); // after the caches and allocator pools have settled
+    }
+    if (i % 2500 == 0 || i == executions - 1)
+    {
+      vtkNew<vtkHighlightClusterFilter> fresh;
+      Configure(fresh, mesh, camera, light, clusters->GetSearchMode());
+      vtkNew<vtkHighlightProjectorFilter> freshProjectors;
+      freshProjectors->SetInputConnection(fresh->GetOutputPort());
+      freshProjectors->SetUpVectorModeToMinRectangle();
+      freshProjectors->Update();
+      vtkPolyData* a = projectors->GetOutput();
+      vtkPolyData* b = freshProjectors->GetOutput();
+      EXPECT_TRUE(SameArray(a->GetPointData()->GetArray("HighlightClusterId"),
+        b->GetPointData()->GetArray("HighlightClusterId")))
+        << "execution " << i;
+      for (const char* name :
+        { "HighlightCenter", "HighlightProjectorMatrix", "HighlightDepthRange" })
+      {
+        EXPECT_TRUE(SameArray(a->GetFieldData()->GetArray(name), b->GetFieldData()->GetArray(name)))
+          << "execution " << i << ": " << name;
+      }
+      ++checkpoints;
+    }
+  }
+  const long endKiB = ResidentKiB();
+  std::printf("resident memory after 100 executions %ld KiB, after %d: %ld KiB\n", startKiB,
+    executions, endKiB);
+  EXPECT_EQ(checkpoints, 5);
+  // The bound: 2 MiB of growth over 9,900 executions (about 200 bytes per execution would
+  // already exceed it), while one execution on the cow touches about 300 KiB.
+  EXPECT_LT(endKiB - startKiB, 2048) << "memory grew by " << (endKiB - startKiB) << " KiB";
+}
