@@ -9,6 +9,7 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 option(TOONHIGHLIGHTS_BUILD_TESTING "Build the tests" ON)
+option(TOONHIGHLIGHTS_SANITIZE "The build is instrumented with ASan/UBSan (scripts/test --sanitize)" OFF)
 # The VTK modules are shared libraries, as the Python wrapping and the plugin need.
 set(BUILD_SHARED_LIBS ON)
 

@@ -38,7 +38,6 @@
 
 vtkStandardNewMacro(vtkHighlightClusterFilter);
 vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Camera, vtkCamera);
-vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Prop3D, vtkProp3D);
 
 namespace
 {
@@ -259,7 +258,6 @@ vtkHighlightClusterFilter::vtkHighlightClusterFilter()
 vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
 {
   vtkHighlightClusterFilter::SetCamera(nullptr);
-  vtkHighlightClusterFilter::SetProp3D(nullptr);
 }
 
 void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
@@ -273,6 +271,20 @@ void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
   this->SetDiffuse(property->GetDiffuse());
   this->SetSpecular(property->GetSpecular());
   this->SetSpecularPower(property->GetSpecularPower());
+}
+
+void vtkHighlightClusterFilter::SetProp3D(vtkProp3D* prop)
+{
+  if (this->Prop3D != prop)
+  {
+    this->Prop3D = prop;
+    this->Modified();
+  }
+}
+
+vtkProp3D* vtkHighlightClusterFilter::GetProp3D()
+{
+  return this->Prop3D;
 }
 
 void vtkHighlightClusterFilter::ResetCoherence()
@@ -672,7 +684,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Camera: " << this->Camera << "\n";
   os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
-  os << indent << "Prop3D: " << this->Prop3D << "\n";
+  os << indent << "Prop3D: " << this->Prop3D.Get() << "\n";
   os << indent << "Ambient: " << this->Ambient << "\n";
   os << indent << "Diffuse: " << this->Diffuse << "\n";
   os << indent << "Specular: " << this->Specular << "\n";

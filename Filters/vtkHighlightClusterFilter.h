@@ -62,6 +62,7 @@
 #include "ToonHighlightsFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h" // for members
+#include "vtkWeakPointer.h"  // for Prop3D
 
 #include <memory> // for std::unique_ptr
 
@@ -73,7 +74,7 @@ class vtkCamera;
 class vtkFloatArray;
 class vtkIntArray;
 class vtkLight;
-class vtkProp3D;
+#include "vtkProp3D.h" // for vtkWeakPointer<vtkProp3D>
 class vtkProperty;
 class vtkUnsignedCharArray;
 
@@ -112,8 +113,10 @@ public:
 
   ///@{
   /// The actor whose matrix places the mesh in the world; nullptr means identity.
-  virtual void SetProp3D(vtkProp3D*);
-  vtkGetObjectMacro(Prop3D, vtkProp3D);
+  /// Held weakly: the actor usually holds this pipeline through its mapper, and a strong
+  /// reference back would make a cycle that is never freed.
+  void SetProp3D(vtkProp3D* prop);
+  vtkProp3D* GetProp3D();
   ///@}
 
   ///@{
@@ -192,7 +195,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkCamera* Camera = nullptr;
-  vtkProp3D* Prop3D = nullptr;
+  vtkWeakPointer<vtkProp3D> Prop3D;
   double Ambient = 0.1;
   double Diffuse = 0.7;
   double Specular = 0.5;

@@ -1,5 +1,14 @@
 include(GoogleTest)
 
+if (TOONHIGHLIGHTS_SANITIZE)
+  # Mesa's llvmpipe leaks 112 bytes per process from code without symbols (reproduced with
+  # a plain VTK sphere render): whatever renders runs without leak checking under the
+  # sanitizers; ASan and UBSan still check it, and everything else is leak-checked.
+  set(rendering_env "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+else ()
+  set(rendering_env "")
+endif ()
+
 # Filters/Core alone: no VTK.
 add_executable(TestCore
   Core/TestReflectionModel.cxx
@@ -38,7 +47,8 @@ add_test(NAME Hostile.ToonRender COMMAND "${CMAKE_COMMAND}"
   -DCORPUS=${TOONHIGHLIGHTS_HOSTILE_DIR}
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hostile-render
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestHostile.cmake")
-set_tests_properties(Hostile.ToonRender PROPERTIES FIXTURES_REQUIRED hostile TIMEOUT 900)
+set_tests_properties(Hostile.ToonRender PROPERTIES FIXTURES_REQUIRED hostile TIMEOUT 900
+  ENVIRONMENT "${rendering_env}")
 add_executable(TestHostileInput Filters/TestHostileInput.cxx Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestHostileInput PRIVATE ToonHighlights::Filters ToonHighlightsScene
   GTest::gtest_main VTK::FiltersCore VTK::vtksys)
@@ -71,12 +81,21 @@ add_test(NAME CLI.ToonRender COMMAND "${CMAKE_COMMAND}"
   -DMESH_DIR=${TOONHIGHLIGHTS_MESH_DIR}
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/toon-render
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestToonRender.cmake")
+set_tests_properties(CLI CLI.ToonRender PROPERTIES ENVIRONMENT "${rendering_env}")
 
 # Python: /usr/bin/python3 (ParaView's vtkmodules) and pvpython.
 set(python_env
   "PYTHONPATH=${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}"
   "LD_LIBRARY_PATH=${CMAKE_BINARY_DIR}/lib"
   "TOONHIGHLIGHTS_MESH_DIR=${TOONHIGHLIGHTS_MESH_DIR}")
+if (TOONHIGHLIGHTS_SANITIZE)
+  # The interpreters are not instrumented: the ASan runtime has to come first, and leak
+  # checking is off for them (the interpreter keeps its objects alive until exit by design;
+  # our own code is leak-checked through the C++ tests).
+  execute_process(COMMAND "${CMAKE_CXX_COMPILER}" -print-file-name=libasan.so
+    OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+  list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+endif ()
 add_test(NAME Python.ClusterPipeline
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
 find_program(TOONHIGHLIGHTS_PVPYTHON pvpython REQUIRED)
@@ -120,16 +139,18 @@ add_subdirectory(Benchmarks)
 
 # Rendering: regression images and quantitative checks, headless under Xvfb.
 find_package(OpenGL REQUIRED)
-add_executable(TestRendering Rendering/TestToonRendering.cxx)
+add_executable(TestRendering Rendering/TestToonRendering.cxx Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestRendering PRIVATE
   ToonHighlights::Filters ToonHighlights::Rendering ToonHighlightsScene GTest::gtest_main
   VTK::RenderingOpenGL2 VTK::TestingRendering VTK::FiltersCore VTK::FiltersSources VTK::IOImage
   VTK::glew OpenGL::GL)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/rendering")
+target_include_directories(TestRendering PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
 target_compile_definitions(TestRendering PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\""
   "TOONHIGHLIGHTS_BASELINE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/Baseline\""
   "TOONHIGHLIGHTS_TEST_OUTPUT_DIR=\"${CMAKE_CURRENT_BINARY_DIR}/rendering\"")
 add_dependencies(TestRendering ToonHighlightsMeshes ToonHighlightsPatterns)
 vtk_module_autoinit(TARGETS TestRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
-gtest_discover_tests(TestRendering DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+gtest_discover_tests(TestRendering DISCOVERY_TIMEOUT 60
+  PROPERTIES TIMEOUT 600 ENVIRONMENT "${rendering_env}")

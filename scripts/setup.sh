@@ -10,7 +10,7 @@ TH_BUILD="${TH_BUILD:-$TH_ROOT/build}"
 # the first line are what ParaView's CMake config requires without depending on them.
 TH_PACKAGES=(
   paraview-dev python3-paraview libcgal-dev libglm-dev libeigen3-dev libcgal-demo
-  xvfb xauth cmake g++ libgtest-dev libbenchmark-dev
+  xvfb xauth cmake g++ libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev
   libxml2-dev libopenmpi-dev libhdf5-dev libnetcdf-dev libutfcpp-dev libtheora-dev
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
@@ -41,6 +41,16 @@ th_install_packages() {
 th_build() {
   cmake -S "$TH_ROOT" -B "$TH_BUILD" -DCMAKE_BUILD_TYPE="${TH_BUILD_TYPE:-Release}" "$@"
   cmake --build "$TH_BUILD" --parallel "$(nproc)"
+}
+
+# The AddressSanitizer + UndefinedBehaviorSanitizer (+ LeakSanitizer) configuration.
+th_build_sanitized() {
+  local flags="-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined"
+  cmake -S "$TH_ROOT" -B "$TH_ROOT/build-asan" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_FLAGS="$flags" -DCMAKE_C_FLAGS="$flags" \
+    -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
+    -DCMAKE_SHARED_LINKER_FLAGS="-fsanitize=address,undefined" -DTOONHIGHLIGHTS_SANITIZE=ON
+  cmake --build "$TH_ROOT/build-asan" --parallel "$(nproc)"
 }
 
 if [ "${BASH_SOURCE[0]}" = "$0" ]; then

@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <map>
 
 namespace toontest
@@ -33,6 +34,16 @@ vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name)
     toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
   EXPECT_TRUE(mesh) << error;
   return mesh;
+}
+
+bool SameBytes(vtkDataArray* a, vtkDataArray* b)
+{
+  if (!a || !b || a->GetDataType() != b->GetDataType() || a->GetDataSize() != b->GetDataSize())
+  {
+    return false;
+  }
+  const auto bytes = static_cast<std::size_t>(a->GetDataSize() * a->GetDataTypeSize());
+  return bytes == 0 || std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), bytes) == 0;
 }
 
 Partition ClusterPartition(vtkPolyData* output)

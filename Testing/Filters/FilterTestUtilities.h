@@ -11,6 +11,7 @@
 #include <vector>
 
 class vtkCamera;
+class vtkDataArray;
 class vtkHighlightClusterFilter;
 class vtkLight;
 class vtkPolyData;
@@ -34,6 +35,9 @@ Partition ClusterPartition(vtkPolyData* output);
  * for each specular point) and lets vtkPolyDataConnectivityFilter colour the regions.
  */
 Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
+
+/// True when both arrays exist and hold the same bytes (empty arrays included).
+bool SameBytes(vtkDataArray* a, vtkDataArray* b);
 
 /// Counts the executions of an algorithm (its StartEvent) or the errors it raised.
 class EventCounter : public vtkCommand

@@ -17,10 +17,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkStripper.h"
 #include "vtkTransform.h"
@@ -168,42 +165,6 @@ TEST(ClusterFilter, PipelineExecutesOnlyWhenSomethingChanged)
   run.Filter->SetSpecularThreshold(0.95);
   run.Output();
   EXPECT_EQ(executions->Count, 5);
-}
-
-TEST(ClusterFilter, RerenderingWithNothingChangedExecutesNothing)
-{
-  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetSize(64, 64);
-  window->AddRenderer(renderer);
-  vtkNew<vtkHighlightClusterFilter> filter;
-  filter->SetInputData(sphere);
-  filter->SetCamera(renderer->GetActiveCamera());
-  vtkNew<vtkPolyDataMapper> mapper;
-  mapper->SetInputConnection(filter->GetOutputPort());
-  mapper->SetScalarModeToUsePointFieldData();
-  mapper->SelectColorArray("ToonLabel");
-  vtkNew<vtkActor> actor;
-  actor->SetMapper(mapper);
-  filter->SetProp3D(actor);
-  renderer->AddActor(actor);
-  renderer->ResetCamera();
-  vtkNew<toontest::EventCounter> executions;
-  filter->AddObserver(vtkCommand::StartEvent, executions);
-  window->Render();
-  window->Render();
-  window->Render();
-  EXPECT_EQ(executions->Count, 1);
-  for (int step = 1; step <= 4; ++step)
-  {
-    renderer->GetActiveCamera()->Azimuth(15.0);
-    window->Render();
-    window->Render();
-    EXPECT_EQ(executions->Count, 1 + step);
-  }
-  EXPECT_GT(filter->GetNumberOfClusters(), 0);
 }
 
 TEST(ClusterFilter, ParallelProjectionHasOneViewDirection)

@@ -47,10 +47,7 @@ double CompareWithExhaustive(
   {
     vtkDataArray* x = exhaustive->GetOutput()->GetFieldData()->GetArray(name);
     vtkDataArray* y = exact->GetOutput()->GetFieldData()->GetArray(name);
-    EXPECT_TRUE(x && y && x->GetDataSize() == y->GetDataSize() &&
-      std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
-        static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())) == 0)
-      << label << ": " << name;
+    EXPECT_TRUE(toontest::SameBytes(x, y)) << label << ": " << name;
   }
   // Every shaded point carries the Exhaustive intensity.
   vtkDataArray* a = exhaustive->GetOutput()->GetPointData()->GetArray("ToonLabel");

@@ -192,11 +192,7 @@ TEST(ProjectorFilter, EveryModeOnRealMeshesIsValidAndDeterministic)
       {
         vtkDataArray* x = a->GetFieldData()->GetArray(array);
         vtkDataArray* y = b->GetFieldData()->GetArray(array);
-        ASSERT_EQ(x->GetDataSize(), y->GetDataSize());
-        EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
-                    static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
-          0)
-          << label << " " << array;
+        EXPECT_TRUE(toontest::SameBytes(x, y)) << label << " " << array;
       }
     }
   }
@@ -347,11 +343,7 @@ TEST(ProjectorFilter, ObbIsReusedForAnUnchangedVertexSet)
   {
     vtkDataArray* x = reused->GetFieldData()->GetArray(array);
     vtkDataArray* y = computed->GetFieldData()->GetArray(array);
-    ASSERT_EQ(x->GetDataSize(), y->GetDataSize());
-    EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
-                static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
-      0)
-      << array;
+    EXPECT_TRUE(toontest::SameBytes(x, y)) << array;
   }
 }
 

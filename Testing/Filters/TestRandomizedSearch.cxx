@@ -130,23 +130,14 @@ TEST(RandomizedSearch, FractionOneEqualsExhaustiveBitForBit)
     {
       vtkDataArray* x = a->GetPointData()->GetArray(array);
       vtkDataArray* y = b->GetPointData()->GetArray(array);
-      ASSERT_TRUE(x && y) << array;
-      EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
-                  static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
-        0)
-        << array;
+      EXPECT_TRUE(toontest::SameBytes(x, y)) << array;
     }
     for (const char* array : { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal",
            "HighlightPeakIntensity" })
     {
       vtkDataArray* x = a->GetFieldData()->GetArray(array);
       vtkDataArray* y = b->GetFieldData()->GetArray(array);
-      ASSERT_TRUE(x && y) << array;
-      ASSERT_EQ(x->GetDataSize(), y->GetDataSize()) << array;
-      EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0),
-                  static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize())),
-        0)
-        << array;
+      EXPECT_TRUE(toontest::SameBytes(x, y)) << array;
     }
   }
 }
@@ -178,10 +169,8 @@ TEST(RandomizedSearch, SameSeedSameResult)
       vtkDataArray* x = first->GetOutput()->GetPointData()->GetArray(array);
       vtkDataArray* y = second->GetOutput()->GetPointData()->GetArray(array);
       vtkDataArray* z = otherSeed->GetOutput()->GetPointData()->GetArray(array);
-      const auto bytes = static_cast<std::size_t>(x->GetDataSize() * x->GetDataTypeSize());
-      EXPECT_EQ(std::memcmp(x->GetVoidPointer(0), y->GetVoidPointer(0), bytes), 0) << array;
-      seedsDiffer =
-        seedsDiffer || std::memcmp(x->GetVoidPointer(0), z->GetVoidPointer(0), bytes) != 0;
+      EXPECT_TRUE(toontest::SameBytes(x, y)) << array;
+      seedsDiffer = seedsDiffer || !toontest::SameBytes(x, z);
     }
   }
   EXPECT_TRUE(seedsDiffer) << "the seed has no effect on the samples";

@@ -20,23 +20,27 @@
 #include <cstring>
 #include <fstream>
 
+#if defined(__SANITIZE_ADDRESS__)
+// From the AddressSanitizer runtime (sanitizer/allocator_interface.h, not shipped by every
+// compiler package).
+extern "C" std::size_t __sanitizer_get_current_allocated_bytes();
+#endif
+
 namespace
 {
-/// Resident set size in KiB, from /proc/self/statm.
+/// Memory in use, in KiB: the resident set size from /proc/self/statm, or under
+/// AddressSanitizer (whose quarantine keeps freed memory resident) the live heap.
 long ResidentKiB()
 {
+#if defined(__SANITIZE_ADDRESS__)
+  return static_cast<long>(__sanitizer_get_current_allocated_bytes() / 1024);
+#else
   std::ifstream statm("/proc/self/statm");
   long size = 0;
   long resident = 0;
   statm >> size >> resident;
   return resident * 4; // 4 KiB pages
-}
-
-bool SameArray(vtkDataArray* a, vtkDataArray* b)
-{
-  return a && b && a->GetDataSize() == b->GetDataSize() &&
-    std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0),
-      static_cast<std::size_t>(a->GetDataSize() * a->GetDataTypeSize())) == 0;
+#endif
 }
 
 void Configure(vtkHighlightClusterFilter* clusters, vtkPolyData* mesh, vtkCamera* camera,
@@ -90,13 +94,14 @@ TEST(Soak, TenThousandExecutions)
       freshProjectors->Update();
       vtkPolyData* a = projectors->GetOutput();
       vtkPolyData* b = freshProjectors->GetOutput();
-      EXPECT_TRUE(SameArray(a->GetPointData()->GetArray("HighlightClusterId"),
+      EXPECT_TRUE(toontest::SameBytes(a->GetPointData()->GetArray("HighlightClusterId"),
         b->GetPointData()->GetArray("HighlightClusterId")))
         << "execution " << i;
       for (const char* name :
         { "HighlightCenter", "HighlightProjectorMatrix", "HighlightDepthRange" })
       {
-        EXPECT_TRUE(SameArray(a->GetFieldData()->GetArray(name), b->GetFieldData()->GetArray(name)))
+        EXPECT_TRUE(
+          toontest::SameBytes(a->GetFieldData()->GetArray(name), b->GetFieldData()->GetArray(name)))
           << "execution " << i << ": " << name;
       }
       ++checkpoints;

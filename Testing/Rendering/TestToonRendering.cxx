@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Regression images of vtkToonPolyDataMapper (baselines in Testing/Baseline/, compared with
 // vtkTesting), and quantitative checks that fail when the effect is wrong.
+#include "FilterTestUtilities.h"
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
@@ -23,6 +24,7 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -281,6 +283,42 @@ void CheckPatternInsideFootprints(Scene& scene, vtkImageData* image, const std::
   EXPECT_GT(inside[static_cast<std::size_t>(biggest)], 0)
     << label << ": largest cluster has no pattern";
 }
+}
+
+TEST(ClusterFilter, RerenderingWithNothingChangedExecutesNothing)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkRenderWindow> window;
+  window->SetOffScreenRendering(1);
+  window->SetSize(64, 64);
+  window->AddRenderer(renderer);
+  vtkNew<vtkHighlightClusterFilter> filter;
+  filter->SetInputData(sphere);
+  filter->SetCamera(renderer->GetActiveCamera());
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(filter->GetOutputPort());
+  mapper->SetScalarModeToUsePointFieldData();
+  mapper->SelectColorArray("ToonLabel");
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  filter->SetProp3D(actor);
+  renderer->AddActor(actor);
+  renderer->ResetCamera();
+  vtkNew<toontest::EventCounter> executions;
+  filter->AddObserver(vtkCommand::StartEvent, executions);
+  window->Render();
+  window->Render();
+  window->Render();
+  EXPECT_EQ(executions->Count, 1);
+  for (int step = 1; step <= 4; ++step)
+  {
+    renderer->GetActiveCamera()->Azimuth(15.0);
+    window->Render();
+    window->Render();
+    EXPECT_EQ(executions->Count, 1 + step);
+  }
+  EXPECT_GT(filter->GetNumberOfClusters(), 0);
 }
 
 TEST(ToonRendering, SphereWithStar)
