@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdint>
 #include <fstream>
 #include <sstream>
 #include <utility>
@@ -229,6 +230,38 @@ bool CheckPlyFits(const std::string& fileName, std::string& error)
   return true;
 }
 
+/**
+ * A binary STL header gives its triangle count; VTK's reader allocates for it before reading,
+ * so a count the file cannot hold is refused here (ASCII STL, starting with "solid" and
+ * not matching the binary size, is left to VTK).
+ */
+bool CheckStlFits(const std::string& fileName, std::string& error)
+{
+  std::ifstream file(fileName, std::ios::binary);
+  char header[84] = {};
+  file.read(header, sizeof(header));
+  const std::streamsize got = file.gcount();
+  file.seekg(0, std::ios::end);
+  const long long size = static_cast<long long>(file.tellg());
+  if (got < 84)
+  {
+    return true; // too short for binary: VTK's ASCII path reports it
+  }
+  const std::uint32_t count = static_cast<std::uint32_t>(static_cast<unsigned char>(header[80])) |
+    (static_cast<std::uint32_t>(static_cast<unsigned char>(header[81])) << 8) |
+    (static_cast<std::uint32_t>(static_cast<unsigned char>(header[82])) << 16) |
+    (static_cast<std::uint32_t>(static_cast<unsigned char>(header[83])) << 24);
+  const long long binarySize = 84 + 50LL * count;
+  const bool looksAscii = std::string(header, 5) == "solid" && binarySize != size;
+  if (!looksAscii && binarySize > size)
+  {
+    error = "the STL header promises " + std::to_string(count) +
+      " triangles, more than the file holds (truncated?)";
+    return false;
+  }
+  return true;
+}
+
 template <typename ReaderT>
 bool ReadWithVTK(const std::string& fileName, vtkPolyData* output, std::string& error)
 {
@@ -333,7 +366,8 @@ int vtkToonMeshReader::RequestData(
   }
   else if (extension == "stl")
   {
-    read = ReadWithVTK<vtkSTLReader>(this->FileName, mesh, error);
+    read =
+      CheckStlFits(this->FileName, error) && ReadWithVTK<vtkSTLReader>(this->FileName, mesh, error);
   }
   else if (extension == "vtp")
   {

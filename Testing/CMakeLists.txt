@@ -42,8 +42,14 @@ set(TOONHIGHLIGHTS_HOSTILE_DIR "${CMAKE_CURRENT_BINARY_DIR}/hostile")
 add_test(NAME Hostile.Generate COMMAND /usr/bin/python3
   "${CMAKE_CURRENT_SOURCE_DIR}/Data/hostile/generate_hostile.py" "${TOONHIGHLIGHTS_HOSTILE_DIR}")
 set_tests_properties(Hostile.Generate PROPERTIES FIXTURES_SETUP hostile)
+if (TOONHIGHLIGHTS_SANITIZE)
+  set(memory_limit "") # ASan reserves terabytes of address space
+else ()
+  set(memory_limit 3000000) # KiB of address space per run: the tool itself needs about 1 GiB
+endif ()
 add_test(NAME Hostile.ToonRender COMMAND "${CMAKE_COMMAND}"
   -DTOOL=$<TARGET_FILE:toon-render>
+  -DMEMORY_LIMIT_KB=${memory_limit}
   -DCORPUS=${TOONHIGHLIGHTS_HOSTILE_DIR}
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/hostile-render
   -P "${CMAKE_CURRENT_SOURCE_DIR}/CLI/TestHostile.cmake")

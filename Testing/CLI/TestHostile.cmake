@@ -1,6 +1,8 @@
 # Every file of the hostile corpus through toon-render: a picture (exit 0) or one line on
 # stderr naming the problem (exit 2) and no picture; never a crash or a hang.
-# Run with -DTOOL=... -DCORPUS=... -DWORK_DIR=...
+# With -DMEMORY_LIMIT_KB=N each run gets `ulimit -v N`: a file whose header lies about its
+# size must not make the tool allocate what the file cannot hold.
+# Run with -DTOOL=... -DCORPUS=... -DWORK_DIR=... [-DMEMORY_LIMIT_KB=...]
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 file(GLOB inputs "${CORPUS}/*")
@@ -13,7 +15,12 @@ set(refused 0)
 foreach (input IN LISTS inputs)
   get_filename_component(name "${input}" NAME)
   set(png "${WORK_DIR}/${name}.png")
-  execute_process(COMMAND "${TOOL}" "${input}" --size 64x64 --out "${png}"
+  if (MEMORY_LIMIT_KB)
+    set(command sh -c "ulimit -v ${MEMORY_LIMIT_KB} && exec \"$0\" \"$@\"" "${TOOL}")
+  else ()
+    set(command "${TOOL}")
+  endif ()
+  execute_process(COMMAND ${command} "${input}" --size 64x64 --out "${png}"
     RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)
   if (rc STREQUAL "0")
     if (NOT EXISTS "${png}")
