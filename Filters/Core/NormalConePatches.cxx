@@ -106,25 +106,33 @@ void NormalConePatches::Build(
     this->Offsets.push_back(static_cast<std::int64_t>(this->Members.size()));
 
     // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
+    auto forEachValid = [&](auto&& visit)
+    {
+      for (std::size_t k = first; k < this->Members.size(); ++k)
+      {
+        const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
+        const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
+        const double length = Length(m);
+        if (Finite(x) && Finite(m) && length > 0.0)
+        {
+          const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
+          visit(x, unit);
+        }
+      }
+    };
     double center[3] = { 0.0, 0.0, 0.0 };
     double axis[3] = { 0.0, 0.0, 0.0 };
     int valid = 0;
-    for (std::size_t k = first; k < this->Members.size(); ++k)
-    {
-      const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
-      const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
-      const double length = Length(m);
-      if (!Finite(x) || !Finite(m) || !(length > 0.0))
+    forEachValid(
+      [&](const double* x, const double* unit)
       {
-        continue;
-      }
-      for (int j = 0; j < 3; ++j)
-      {
-        center[j] += x[j];
-        axis[j] += m[j] / length;
-      }
-      ++valid;
-    }
+        for (int j = 0; j < 3; ++j)
+        {
+          center[j] += x[j];
+          axis[j] += unit[j];
+        }
+        ++valid;
+      });
     double radius = 0.0;
     double halfAngle = 0.0;
     const double axisLength = Length(axis);
@@ -138,20 +146,13 @@ void NormalConePatches::Build(
       {
         a = axisLength > 0.0 ? a / axisLength : 0.0;
       }
-      for (std::size_t k = first; k < this->Members.size(); ++k)
-      {
-        const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
-        const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
-        const double length = Length(m);
-        if (!Finite(x) || !Finite(m) || !(length > 0.0))
+      forEachValid(
+        [&](const double* x, const double* unit)
         {
-          continue;
-        }
-        const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
-        radius = std::max(radius, Length(d));
-        const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
-        halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
-      }
+          const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
+          radius = std::max(radius, Length(d));
+          halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
+        });
       // Rounding: widen both bounds a little so no vertex escapes them.
       radius = radius * (1.0 + 1e-9) + 1e-300;
       halfAngle = std::min(Pi, halfAngle + 1e-9);
