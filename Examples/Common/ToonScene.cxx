@@ -97,7 +97,7 @@ vtkSmartPointer<vtkCamera> MakeCamera(
     const double* x = mesh->GetPoint(p);
     if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
     {
-      for (int k = 0; k < 3; ++k)
+      for (std::size_t k = 0; k < 3; ++k)
       {
         bounds[2 * k] = std::min(bounds[2 * k], x[k]);
         bounds[2 * k + 1] = std::max(bounds[2 * k + 1], x[k]);
@@ -106,7 +106,7 @@ vtkSmartPointer<vtkCamera> MakeCamera(
   }
   if (bounds[0] > bounds[1])
   {
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < 3; ++k)
     {
       bounds[2 * k] = -1.0;
       bounds[2 * k + 1] = 1.0;

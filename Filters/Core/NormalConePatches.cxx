@@ -198,7 +198,7 @@ double NormalConePatches::IntensityBound(std::int32_t patch, const Material& mat
   {
     const double* m = modelMatrix;
     const double scale = std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]);
-    for (int r = 0; r < 3; ++r)
+    for (std::size_t r = 0; r < 3; ++r)
     {
       center[r] = m[4 * r] * c[0] + m[4 * r + 1] * c[1] + m[4 * r + 2] * c[2] + m[4 * r + 3];
       axis[r] = (m[4 * r] * a[0] + m[4 * r + 1] * a[1] + m[4 * r + 2] * a[2]) / scale;
