@@ -587,7 +587,11 @@ int vtkHighlightClusterFilter::RequestData(
     {
       if (!cache.PatchesBuilt)
       {
-        cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data());
+        // Small patches on coarse meshes (their normals turn fast between neighbours, so
+        // large patches bound poorly), up to 64 points on fine ones.
+        const auto patchSize =
+          static_cast<std::int32_t>(std::clamp<vtkIdType>(numberOfPoints / 2048, 8, 64));
+        cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data(), patchSize);
         cache.PatchesBuilt = true;
       }
       toon::ClusterSearchParameters parameters;

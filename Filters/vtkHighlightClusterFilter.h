@@ -46,12 +46,13 @@
  *   the result is a function of the input, the parameters and the seed; with it on, also of
  *   the previous execution (ResetCoherence forgets it).
  *
- * - Exact: the mesh is split once into patches of 64 connected points bounded by a sphere
- *   and a normal cone; Eq. (1) is bounded over each patch and only the patches whose bound
- *   reaches SpecularThreshold are shaded. Every specular vertex is found: the partition and
- *   the cluster table are those of Exhaustive, bit for bit. Point arrays as in Randomized
- *   (the unshaded patches read 0 / dark / -1). With an actor matrix that is not a
- *   similarity (rotation, uniform scale, translation) it runs as Exhaustive.
+ * - Exact: the mesh is split once into patches of connected points (N/2048, between 8
+ *   and 64), each bounded by a sphere and a normal cone; Eq. (1) is bounded over each
+ *   patch and only the patches whose bound reaches SpecularThreshold are shaded. Every
+ *   specular vertex is found: the partition and the cluster table are those of
+ *   Exhaustive, bit for bit. Point arrays as in Randomized (the unshaded patches read
+ *   0 / dark / -1). With an actor matrix that is not a similarity (rotation, uniform
+ *   scale, translation) it runs as Exhaustive.
  *
  * Points with non-finite coordinates or normals are dark and in no cluster. Polygons,
  * quads and triangle strips are used; lines and vertex cells are ignored.
