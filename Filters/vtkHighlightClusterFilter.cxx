@@ -338,22 +338,22 @@ vtkLight* vtkHighlightClusterFilter::GetLight(int index)
                                                          : nullptr;
 }
 
-bool vtkHighlightClusterFilter::LightInWorld(
-  vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale)
+bool vtkHighlightClusterFilter::GetLightVector(
+  vtkLight* light, vtkCamera* camera, double vector[3], bool& positional, double& scale)
 {
   scale = 1.0;
-  if (!light || light->LightTypeIsHeadlight())
-  {
-    view.LightPositional = false;
-    std::copy(toCamera, toCamera + 3, view.LightVector);
-    return true;
-  }
+  positional = false;
   double position[3];
   double focus[3];
-  if (light->LightTypeIsCameraLight())
+  if (!light || light->LightTypeIsHeadlight())
+  {
+    camera->GetPosition(position);
+    camera->GetFocalPoint(focus);
+  }
+  else if (light->LightTypeIsCameraLight())
   {
     // Camera lights are given in the camera's frame.
-    vtkMatrix4x4* toWorld = this->Camera->GetCameraLightTransformMatrix();
+    vtkMatrix4x4* toWorld = camera->GetCameraLightTransformMatrix();
     double p[4] = { 0, 0, 0, 1 };
     double f[4] = { 0, 0, 0, 1 };
     light->GetPosition(p);
@@ -371,22 +371,18 @@ bool vtkHighlightClusterFilter::LightInWorld(
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focus);
   }
-  view.LightPositional = light->GetPositional() != 0;
-  if (view.LightPositional)
+  if (light && !light->LightTypeIsHeadlight())
   {
-    std::copy(position, position + 3, view.LightVector);
+    positional = light->GetPositional() != 0;
+    scale = light->GetSwitch() ? light->GetIntensity() : 0.0;
   }
-  else
+  if (positional)
   {
-    vtkMath::Subtract(position, focus, view.LightVector);
-    if (!Normalize3(view.LightVector))
-    {
-      vtkErrorMacro("directional light: position and focal point coincide");
-      return false;
-    }
+    std::copy(position, position + 3, vector);
+    return true;
   }
-  scale = light->GetSwitch() ? light->GetIntensity() : 0.0;
-  return true;
+  vtkMath::Subtract(position, focus, vector);
+  return Normalize3(vector);
 }
 
 vtkMTimeType vtkHighlightClusterFilter::GetMTime()
@@ -508,10 +504,13 @@ int vtkHighlightClusterFilter::RequestData(
   std::vector<double> lightScales(lights.size(), 1.0);
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
-    if (!this->LightInWorld(lights[l], toCamera, views[l], lightScales[l]))
+    bool positional = false;
+    if (!GetLightVector(lights[l], this->Camera, views[l].LightVector, positional, lightScales[l]))
     {
+      vtkErrorMacro("directional light: position and focal point coincide");
       return 0;
     }
+    views[l].LightPositional = positional;
   }
   toon::Material material;
   material.Ambient = this->Ambient;

@@ -67,10 +67,6 @@
 
 #include <memory> // for std::unique_ptr
 
-namespace toon
-{
-struct ViewSetup;
-}
 class vtkCamera;
 class vtkFloatArray;
 class vtkIntArray;
@@ -182,8 +178,24 @@ public:
   /// Clusters found by the last execution.
   vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
 
+#ifndef __VTK_WRAP__
+  /**
+   * The light as Eq. (1) sees it, in world coordinates: a positional light's position, or
+   * the unit vector towards a directional one (nullptr or a headlight: towards `camera`);
+   * camera lights go through the camera's light transform. `scale` is the light's
+   * intensity (0 when switched off, 1 for the headlight). False when a directional light's
+   * position and focal point coincide. vtkToonPolyDataMapper uses it too, so the CPU labels
+   * and the GPU tones see the same lights.
+   */
+  static bool GetLightVector(
+    vtkLight* light, vtkCamera* camera, double vector[3], bool& positional, double& scale);
+#endif
+
   /// Vertices shaded by the last execution (all of them in Exhaustive mode).
-  vtkIdType GetNumberOfShadedPoints() const { return this->NumberOfShadedPoints; }
+  vtkIdType GetNumberOfShadedPoints() const
+  {
+    return this->NumberOfShadedPoints;
+  }
 
   /// Includes the lights, and the camera and prop where Eq. (1) depends on them (position,
   /// focal point, view up, projection; the prop's matrix).
@@ -217,8 +229,6 @@ private:
   void operator=(const vtkHighlightClusterFilter&) = delete;
 
   bool CheckParameters();
-  bool LightInWorld(
-    vtkLight* light, const double toCamera[3], toon::ViewSetup& view, double& scale);
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonPolyDataMapper.h"
 
+#include "vtkHighlightClusterFilter.h"
+
 #include "ToonDiffuse.h"
 #include "ToonFragmentDec.h"
 #include "ToonHighlightPlain.h"
@@ -399,35 +401,19 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
   for (std::size_t l = 0; l < count; ++l)
   {
     vtkLight* source = l < internal.Lights.size() ? internal.Lights[l].Get() : nullptr;
-    double vector[3] = { 0.0, 0.0, 1.0 }; // the headlight, in view coordinates
+    double world[3] = { 0.0, 0.0, 1.0 };
+    bool isPositional = false;
     double scale = 1.0;
-    if (source && !source->LightTypeIsHeadlight())
+    if (!vtkHighlightClusterFilter::GetLightVector(source, camera, world, isPositional, scale))
     {
-      double position[4] = { 0, 0, 0, 1 };
-      double focus[4] = { 0, 0, 0, 1 };
-      source->GetTransformedPosition(position);
-      source->GetTransformedFocalPoint(focus);
-      if (source->LightTypeIsCameraLight())
-      {
-        source->GetPosition(position);
-        source->GetFocalPoint(focus);
-        camera->GetCameraLightTransformMatrix()->MultiplyPoint(position, position);
-        camera->GetCameraLightTransformMatrix()->MultiplyPoint(focus, focus);
-      }
-      view->MultiplyPoint(position, position);
-      view->MultiplyPoint(focus, focus);
-      positional[l] = source->GetPositional() ? 1 : 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        vector[k] = positional[l] ? position[k] / position[3]
-                                  : position[k] / position[3] - focus[k] / focus[3];
-      }
-      if (!positional[l])
-      {
-        vtkMath::Normalize(vector);
-      }
-      scale = source->GetSwitch() ? source->GetIntensity() : 0.0;
+      scale = 0.0; // a directional light without a direction lights nothing (the filter errs)
     }
+    // World to view coordinates: a position as a point, a direction as a vector.
+    const double homogeneous[4] = { world[0], world[1], world[2], isPositional ? 1.0 : 0.0 };
+    double transformed[4];
+    view->MultiplyPoint(homogeneous, transformed);
+    double vector[3] = { transformed[0], transformed[1], transformed[2] };
+    positional[l] = isPositional ? 1 : 0;
     for (int k = 0; k < 3; ++k)
     {
       lights[3 * l + k] = static_cast<float>(vector[k]);
