@@ -8,7 +8,7 @@ target_link_libraries(ToonHighlightsScene
 
 add_executable(toon-clusters toon-clusters.cxx)
 target_link_libraries(toon-clusters PRIVATE ToonHighlightsScene ToonHighlights::Filters)
-vtk_module_autoinit(TARGETS toon-clusters MODULES VTK::RenderingCore VTK::RenderingOpenGL2)
+vtk_module_autoinit(TARGETS toon-clusters MODULES VTK::RenderingCore)
 
 add_executable(toon-render toon-render.cxx)
 target_link_libraries(toon-render PRIVATE ToonHighlightsScene ToonHighlights::Filters

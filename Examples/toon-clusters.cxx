@@ -5,7 +5,6 @@
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
-#include "vtkToonPolyDataMapper.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -42,9 +41,6 @@ options:
   --headlight               light from the camera instead of the key light
   --up MODE                 projector up vector: obb, pca, minrect or curvature (default: obb)
   --projection MODE         projector frustum: orthographic or perspective (default: orthographic)
-  --png FILE.png            also render the toon image (offscreen; needs an X display or Xvfb)
-  --pattern NAME|FILE.png   pattern: star, sparkle, cross, streak, ring, dots or a PNG with
-                            alpha (default: star)
   --help                    this text
 )";
 
@@ -69,9 +65,6 @@ int main(int argc, char* argv[])
   std::string outFile = "toon-clusters.vtp";
   vtkNew<vtkHighlightClusterFilter> filter;
   vtkNew<vtkHighlightProjectorFilter> projectors;
-  vtkNew<vtkToonPolyDataMapper> mapper;
-  std::string pngFile;
-  std::string pattern = "star";
   bool headlight = false;
   for (int i = 1; i < argc; ++i)
   {
@@ -152,20 +145,6 @@ int main(int argc, char* argv[])
           ? vtkHighlightProjectorFilter::Orthographic
           : vtkHighlightProjectorFilter::Perspective);
     }
-    else if (arg == "--png")
-    {
-      if (!value(pngFile) || pngFile.empty())
-      {
-        return Fail("--png needs a file name");
-      }
-    }
-    else if (arg == "--pattern")
-    {
-      if (!value(pattern) || pattern.empty())
-      {
-        return Fail("--pattern needs a name or a PNG file");
-      }
-    }
     else if (arg == "--headlight")
     {
       headlight = true;
@@ -177,15 +156,6 @@ int main(int argc, char* argv[])
     else
     {
       meshFile = arg;
-    }
-  }
-
-  if (!pngFile.empty())
-  {
-    mapper->SetPattern(pattern);
-    if (!mapper->GetPatternLoaded())
-    {
-      return Fail("--pattern '" + pattern + "': not a built-in pattern or a readable RGBA PNG");
     }
   }
 
@@ -273,14 +243,5 @@ int main(int argc, char* argv[])
       range[1], sources[static_cast<int>(source->GetTuple1(c)) & 3]);
   }
   std::printf("wrote %s\n", outFile.c_str());
-  if (!pngFile.empty())
-  {
-    if (!toonscene::RenderToPNG(filter, projectors, mapper, camera,
-          headlight ? nullptr : light.Get(), 600, 600, pngFile, &error))
-    {
-      return Fail(error);
-    }
-    std::printf("wrote %s\n", pngFile.c_str());
-  }
   return 0;
 }

@@ -2,16 +2,8 @@
 #include "ToonScene.h"
 
 #include "vtkHighlightClusterFilter.h"
-#include "vtkHighlightProjectorFilter.h"
 #include "vtkToonMeshReader.h"
 #include "vtkToonPolyDataMapper.h"
-
-#include "vtkActor.h"
-#include "vtkPNGWriter.h"
-#include "vtkProperty.h"
-#include "vtkRenderWindow.h"
-#include "vtkRenderer.h"
-#include "vtkWindowToImageFilter.h"
 
 #include "vtkCamera.h"
 #include "vtkFloatArray.h"
@@ -174,51 +166,6 @@ void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilte
   {
     mapper->AddLight(clusters->GetLight(l));
   }
-}
-
-bool RenderToPNG(vtkHighlightClusterFilter* clusters, vtkHighlightProjectorFilter* projectors,
-  vtkToonPolyDataMapper* mapper, vtkCamera* camera, vtkLight* light, int width, int height,
-  const std::string& fileName, std::string* error)
-{
-  vtkNew<vtkRenderer> renderer;
-  renderer->SetBackground(0.16, 0.18, 0.25);
-  renderer->SetActiveCamera(camera);
-  if (light)
-  {
-    renderer->AddLight(light);
-  }
-  vtkNew<vtkRenderWindow> window;
-  window->SetOffScreenRendering(1);
-  window->SetMultiSamples(0);
-  window->SetSize(width, height);
-  window->AddRenderer(renderer);
-  vtkNew<vtkActor> actor;
-  actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
-  mapper->SetInputConnection(projectors->GetOutputPort());
-  MatchMapperToFilter(mapper, clusters);
-  actor->SetMapper(mapper);
-  clusters->SetProp3D(actor);
-  renderer->AddActor(actor);
-  renderer->ResetCameraClippingRange();
-  window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->ReadFrontBufferOff();
-  const std::string temporary = fileName + ".part.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputConnection(grab->GetOutputPort());
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    if (error)
-    {
-      *error = fileName + ": cannot write the image";
-    }
-    return false;
-  }
-  return true;
 }
 
 bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error)

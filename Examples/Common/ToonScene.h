@@ -11,10 +11,8 @@
 
 #include <string>
 
-class vtkActor;
 class vtkCamera;
 class vtkHighlightClusterFilter;
-class vtkHighlightProjectorFilter;
 class vtkLight;
 class vtkPolyData;
 class vtkToonPolyDataMapper;
@@ -40,16 +38,6 @@ vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera);
 /// Copies the cluster filter's material, light and threshold into the mapper, so the
 /// fragment mask and the tones use what the labels were computed with.
 void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilter* clusters);
-
-/**
- * Renders the pipeline ending in `projectors` with a vtkToonPolyDataMapper (configured by the
- * caller through `mapper`) offscreen at width x height and writes a PNG through a temporary
- * file. The cluster filter upstream must use `camera`; the actor is attached to it as its
- * Prop3D. Returns false and sets `error` on failure.
- */
-bool RenderToPNG(vtkHighlightClusterFilter* clusters, vtkHighlightProjectorFilter* projectors,
-  vtkToonPolyDataMapper* mapper, vtkCamera* camera, vtkLight* light, int width, int height,
-  const std::string& fileName, std::string* error);
 
 /// Writes `mesh` as VTP through a temporary file and a rename, so a failure leaves nothing
 /// half-written. Returns false and sets `error` on failure.
