@@ -190,6 +190,9 @@ struct vtkHighlightClusterFilter::Internals
     }
     this->MeshSource = nullptr;
     this->ArraysHoldLastRun = false;
+    // Output arrays are reused only for the same mesh: another mesh (the next block of a
+    // composite data set) must not overwrite the arrays of the previous one's output.
+    this->Intensity = nullptr;
     this->PatchesBuilt = false;
     for (toon::HighlightClusterSearch& search : this->Searches)
     {

@@ -91,6 +91,9 @@ struct vtkHighlightProjectorFilter::Internals
     {
       return;
     }
+    // Another mesh: its projector ids must not overwrite the previous output's.
+    this->ProjectorIds = nullptr;
+    this->Assigned.clear();
     this->CellOffsets.assign(1, 0);
     this->CellPoints.clear();
     for (vtkCellArray* cells : { polys, strips })

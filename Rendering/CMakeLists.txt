@@ -15,7 +15,9 @@ endforeach ()
 
 vtk_module_add_module(ToonHighlights::Rendering
   CLASSES
+    vtkToonCompositePolyDataMapper
     vtkToonPolyDataMapper
+    vtkToonShading
   SOURCES ${shader_sources}
   PRIVATE_HEADERS ${shader_headers})
 vtk_module_definitions(ToonHighlights::Rendering

@@ -1,7 +1,8 @@
   // Projected pattern: the fragment's projector (picked per vertex, so border triangles
   // agree), accepted only inside its frustum and its depth range (clip z in [-1, 1]), so a
   // surface behind the highlight never receives the pattern.
-  int toonProjectorId = int(toonProjectorVSOutput + 0.5);
+  int toonLocalProjector = int(floor(toonProjectorVSOutput + 0.5));
+  int toonProjectorId = toonLocalProjector >= 0 ? toonLocalProjector + toonProjectorOffset : -1;
   if (toonIsSpecular && toonProjectorId >= 0 && toonProjectorId < toonProjectorCount)
   {
     vec4 toonClip = vec4(dot(texelFetch(toonProjectors, ivec2(0, toonProjectorId), 0), toonPositionMCVSOutput),

@@ -145,11 +145,12 @@ add_subdirectory(Benchmarks)
 
 # Rendering: regression images and quantitative checks, headless under Xvfb.
 find_package(OpenGL REQUIRED)
-add_executable(TestRendering Rendering/TestToonRendering.cxx Filters/FilterTestUtilities.cxx)
+add_executable(TestRendering Rendering/TestToonRendering.cxx Rendering/TestToonComposite.cxx
+  Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestRendering PRIVATE
   ToonHighlights::Filters ToonHighlights::Rendering ToonHighlightsScene GTest::gtest_main
   VTK::RenderingOpenGL2 VTK::TestingRendering VTK::FiltersCore VTK::FiltersSources VTK::IOImage
-  VTK::glew OpenGL::GL)
+  VTK::FiltersGeneral VTK::glew OpenGL::GL)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/rendering")
 target_include_directories(TestRendering PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
 target_compile_definitions(TestRendering PRIVATE

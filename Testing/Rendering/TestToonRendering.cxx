@@ -136,6 +136,7 @@ struct Scene
     this->Projectors->SetPatternScale(options.PatternScale);
     this->Mapper->SetInputConnection(this->Projectors->GetOutputPort());
     this->Mapper->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Mapper->GetShading()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Mapper->SetPattern(options.Pattern);
 
     this->Mapper->SetMaterial(this->Clusters->GetAmbient(), this->Clusters->GetDiffuse(),

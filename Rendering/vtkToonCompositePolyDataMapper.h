@@ -1,0 +1,53 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkToonCompositePolyDataMapper
+ * @brief   The toon look of vtkToonPolyDataMapper for composite data.
+ *
+ * A vtkCompositePolyDataMapper2 whose helpers (the mappers that draw batches of blocks)
+ * shade with a vtkToonShading, the same object and code vtkToonPolyDataMapper uses. Each
+ * block carries its own clusters and projectors (run vtkHighlightClusterFilter and
+ * vtkHighlightProjectorFilter on the composite data set: the pipeline runs them block by
+ * block); the helper puts the projectors of all the blocks it draws into one texture, and
+ * each block reads its own through an offset.
+ *
+ * This is the mapper of ParaView's "Toon Highlights" representation; it works as well for a
+ * plain VTK pipeline with a vtkMultiBlockDataSet.
+ */
+#ifndef vtkToonCompositePolyDataMapper_h
+#define vtkToonCompositePolyDataMapper_h
+
+#include "ToonHighlightsRenderingModule.h" // for export macro
+#include "vtkCompositePolyDataMapper2.h"
+#include "vtkSmartPointer.h" // for vtkSmartPointer
+
+class vtkToonShading;
+
+class TOONHIGHLIGHTSRENDERING_EXPORT vtkToonCompositePolyDataMapper
+  : public vtkCompositePolyDataMapper2
+{
+public:
+  static vtkToonCompositePolyDataMapper* New();
+  vtkTypeMacro(vtkToonCompositePolyDataMapper, vtkCompositePolyDataMapper2);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// The toon look (never null); may be shared with other toon mappers.
+  void SetShading(vtkToonShading* shading);
+  vtkToonShading* GetShading() const;
+  ///@}
+
+protected:
+  vtkToonCompositePolyDataMapper();
+  ~vtkToonCompositePolyDataMapper() override;
+
+  vtkCompositeMapperHelper2* CreateHelper() override;
+  void CopyMapperValuesToHelper(vtkCompositeMapperHelper2* helper) override;
+
+private:
+  vtkToonCompositePolyDataMapper(const vtkToonCompositePolyDataMapper&) = delete;
+  void operator=(const vtkToonCompositePolyDataMapper&) = delete;
+
+  vtkSmartPointer<vtkToonShading> Shading;
+};
+
+#endif

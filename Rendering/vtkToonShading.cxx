@@ -1,0 +1,550 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkToonShading.h"
+
+#include "vtkHighlightClusterFilter.h"
+
+#include "ToonDiffuse.h"
+#include "ToonFragmentDec.h"
+#include "ToonHighlightPlain.h"
+#include "ToonMaskFragment.h"
+#include "ToonMaskVertex.h"
+#include "ToonOutline.h"
+#include "ToonOutlineDec.h"
+#include "ToonPattern.h"
+#include "ToonPatternDec.h"
+#include "ToonVertexDec.h"
+#include "ToonVertexImpl.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkPNGReader.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkTextureObject.h"
+#include "vtkTimeStamp.h"
+#include "vtk_glew.h"
+#include "vtksys/SystemTools.hxx"
+
+#include <algorithm>
+#include <array>
+#include <cstdlib>
+#include <utility>
+
+#ifndef TOONHIGHLIGHTS_TEXTURE_DIR
+#define TOONHIGHLIGHTS_TEXTURE_DIR ""
+#endif
+
+vtkStandardNewMacro(vtkToonShading);
+
+/// One mapper's textures: the projectors of the pieces it draws, and the pattern.
+struct vtkToonShadingResources
+{
+  vtkNew<vtkTextureObject> ProjectorTexture;
+  vtkNew<vtkTextureObject> PatternTexture;
+  /// The pieces and modification times the projector texture was made from.
+  std::vector<std::pair<vtkPolyData*, vtkMTimeType>> Uploaded;
+  std::map<vtkPolyData*, int> Offsets;
+  int ProjectorCount = 0;
+  unsigned long PatternGeneration = 0;
+  bool Active = false;
+};
+
+namespace
+{
+/// Uploads `texels` (RGBA floats, width x height) into `texture`, nearest sampling.
+void UploadFloatTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
+  unsigned int width, unsigned int height, std::vector<float>& texels)
+{
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, texels.data());
+}
+
+vtkDataArray* ProjectorMatrices(vtkPolyData* piece)
+{
+  vtkDataArray* matrices =
+    piece ? piece->GetFieldData()->GetArray("HighlightProjectorMatrix") : nullptr;
+  return matrices && matrices->GetNumberOfComponents() == 16 ? matrices : nullptr;
+}
+}
+
+struct vtkToonShading::Internals
+{
+  std::array<std::array<double, 3>, MaximumTones> ToneColors{};
+  std::array<bool, MaximumTones> ToneColorSet{};
+  std::vector<vtkSmartPointer<vtkLight>> Lights;
+  vtkSmartPointer<vtkImageData> PatternImage;
+  /// Counts pattern changes, so each mapper's texture knows when it is stale.
+  unsigned long PatternGeneration = 1;
+  vtkTimeStamp EffectTime;
+
+  bool PatternEffect(const vtkToonShading* self) const
+  {
+    return self->Highlights && this->PatternImage != nullptr;
+  }
+};
+
+vtkToonShading::vtkToonShading()
+  : Internal(new Internals)
+{
+  this->Internal->EffectTime.Modified();
+}
+
+vtkToonShading::~vtkToonShading() = default;
+
+std::string vtkToonShading::GetBuiltInPatternDirectory()
+{
+  const char* overridden = std::getenv("TOONHIGHLIGHTS_TEXTURE_DIR");
+  return overridden && *overridden ? overridden : TOONHIGHLIGHTS_TEXTURE_DIR;
+}
+
+vtkMTimeType vtkToonShading::GetEffectTime() const
+{
+  return this->Internal->EffectTime.GetMTime();
+}
+
+void vtkToonShading::SetNumberOfTones(int tones)
+{
+  tones = std::max(1, std::min<int>(MaximumTones, tones));
+  if (tones != this->NumberOfTones)
+  {
+    this->NumberOfTones = tones; // a uniform: no shader rebuild
+    this->Modified();
+  }
+}
+
+void vtkToonShading::SetToneColor(int index, double r, double g, double b)
+{
+  if (index < 0 || index >= MaximumTones)
+  {
+    vtkErrorMacro("SetToneColor: index " << index << " outside 0.." << MaximumTones - 1);
+    return;
+  }
+  this->Internal->ToneColors[index] = { r, g, b };
+  this->Internal->ToneColorSet[index] = true;
+  this->Modified();
+}
+
+void vtkToonShading::ClearToneColors()
+{
+  this->Internal->ToneColorSet.fill(false);
+  this->Modified();
+}
+
+void vtkToonShading::SetHighlightColor(double r, double g, double b)
+{
+  this->HighlightColor[0] = r;
+  this->HighlightColor[1] = g;
+  this->HighlightColor[2] = b;
+  this->Modified();
+}
+
+void vtkToonShading::SetOutlineColor(double r, double g, double b)
+{
+  this->OutlineColor[0] = r;
+  this->OutlineColor[1] = g;
+  this->OutlineColor[2] = b;
+  this->Modified();
+}
+
+void vtkToonShading::SetOutlineWidth(double width)
+{
+  this->OutlineWidth = width;
+  this->Modified();
+}
+
+void vtkToonShading::SetHighlights(bool enabled)
+{
+  if (enabled != this->Highlights)
+  {
+    this->Highlights = enabled;
+    this->Internal->EffectTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkToonShading::SetMaskMode(int mode)
+{
+  if (mode != VertexMask && mode != FragmentMask)
+  {
+    vtkErrorMacro("MaskMode must be VertexMask (0) or FragmentMask (1), got " << mode);
+    return;
+  }
+  if (mode != this->MaskMode)
+  {
+    this->MaskMode = mode;
+    this->Internal->EffectTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkToonShading::SetOutline(bool enabled)
+{
+  if (enabled != this->Outline)
+  {
+    this->Outline = enabled;
+    this->Internal->EffectTime.Modified();
+    this->Modified();
+  }
+}
+
+void vtkToonShading::SetMaterial(double ka, double kd, double ks, double power)
+{
+  this->Ambient = ka;
+  this->Diffuse = kd;
+  this->Specular = ks;
+  this->SpecularPower = power;
+  this->Modified();
+}
+
+void vtkToonShading::SetIntensities(double ambient, double light)
+{
+  this->AmbientIntensity = ambient;
+  this->LightIntensity = light;
+  this->Modified();
+}
+
+void vtkToonShading::SetSpecularThreshold(double threshold)
+{
+  this->SpecularThreshold = threshold;
+  this->Modified();
+}
+
+void vtkToonShading::SetLight(vtkLight* light)
+{
+  this->Internal->Lights.clear();
+  this->AddLight(light);
+  this->Modified();
+}
+
+void vtkToonShading::AddLight(vtkLight* light)
+{
+  if (!light)
+  {
+    return;
+  }
+  if (this->Internal->Lights.size() >= static_cast<std::size_t>(MaximumLights))
+  {
+    vtkErrorMacro("AddLight: at most " << MaximumLights << " lights");
+    return;
+  }
+  this->Internal->Lights.emplace_back(light);
+  this->Modified();
+}
+
+void vtkToonShading::RemoveAllLights()
+{
+  this->Internal->Lights.clear();
+  this->Modified();
+}
+
+int vtkToonShading::GetNumberOfLights() const
+{
+  return static_cast<int>(this->Internal->Lights.size());
+}
+
+vtkLight* vtkToonShading::GetLight(int index) const
+{
+  return index >= 0 && index < this->GetNumberOfLights() ? this->Internal->Lights[index].Get()
+                                                         : nullptr;
+}
+
+bool vtkToonShading::GetPatternLoaded() const
+{
+  return this->Internal->PatternImage != nullptr;
+}
+
+void vtkToonShading::SetPattern(const std::string& nameOrFile)
+{
+  const bool hadPattern = this->Internal->PatternImage != nullptr;
+  this->Pattern = nameOrFile;
+  this->Internal->PatternImage = nullptr;
+  ++this->Internal->PatternGeneration;
+  if (!nameOrFile.empty())
+  {
+    std::string file = nameOrFile;
+    if (vtksys::SystemTools::GetFilenameLastExtension(file).empty())
+    {
+      file = GetBuiltInPatternDirectory() + "/" + nameOrFile + ".png";
+    }
+    vtkNew<vtkPNGReader> reader;
+    if (!vtksys::SystemTools::FileExists(file, true) || !reader->CanReadFile(file.c_str()))
+    {
+      vtkErrorMacro("pattern '" << nameOrFile << "': cannot read " << file
+                                << " (rendering plain highlights instead)");
+    }
+    else
+    {
+      reader->SetFileName(file.c_str());
+      reader->Update();
+      vtkImageData* image = reader->GetOutput();
+      vtkDataArray* scalars = image->GetPointData()->GetScalars();
+      if (!scalars || scalars->GetNumberOfComponents() != 4 ||
+        scalars->GetDataType() != VTK_UNSIGNED_CHAR)
+      {
+        vtkErrorMacro(
+          "pattern '" << file << "': needs 8-bit RGBA (rendering plain highlights instead)");
+      }
+      else
+      {
+        this->Internal->PatternImage = vtkSmartPointer<vtkImageData>::New();
+        this->Internal->PatternImage->ShallowCopy(image);
+      }
+    }
+  }
+  if (hadPattern != (this->Internal->PatternImage != nullptr))
+  {
+    this->Internal->EffectTime.Modified(); // the pattern effect appeared or went away
+  }
+  this->Modified();
+}
+
+void vtkToonShading::ResourcesDeleter::operator()(vtkToonShadingResources* resources) const
+{
+  delete resources;
+}
+
+vtkToonShading::ResourcesPointer vtkToonShading::NewResources()
+{
+  return ResourcesPointer(new vtkToonShadingResources);
+}
+
+void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders)
+{
+  ++this->ShaderBuildCount;
+  const bool pattern = this->Internal->PatternEffect(this);
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", ToonVertexDec);
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", ToonVertexImpl);
+  shaders[vtkShader::Vertex]->SetSource(vs);
+
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  std::string declarations = ToonFragmentDec;
+  if (pattern)
+  {
+    declarations += ToonPatternDec;
+  }
+  if (this->Outline)
+  {
+    declarations += ToonOutlineDec;
+  }
+  std::string implementation = ToonDiffuse;
+  vtkShaderProgram::Substitute(implementation, "//TOON::Mask",
+    this->Highlights ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "");
+  vtkShaderProgram::Substitute(implementation, "//TOON::Highlight",
+    this->Highlights ? (pattern ? ToonPattern : ToonHighlightPlain) : "");
+  vtkShaderProgram::Substitute(implementation, "//TOON::Outline", this->Outline ? ToonOutline : "");
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", declarations);
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", implementation);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
+  const std::vector<vtkPolyData*>& pieces) const
+{
+  if (!this->Internal->PatternEffect(this) || !window)
+  {
+    return;
+  }
+  // Projector matrices: re-uploaded when a piece changed (a new frame's projectors).
+  std::vector<std::pair<vtkPolyData*, vtkMTimeType>> current;
+  current.reserve(pieces.size());
+  for (vtkPolyData* piece : pieces)
+  {
+    current.emplace_back(piece, piece ? piece->GetMTime() : 0);
+  }
+  if (current != resources.Uploaded || !resources.ProjectorTexture->GetHandle())
+  {
+    int maximum = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &maximum);
+    std::vector<float> texels;
+    resources.Offsets.clear();
+    int count = 0;
+    for (vtkPolyData* piece : pieces)
+    {
+      resources.Offsets[piece] = count;
+      vtkDataArray* matrices = ProjectorMatrices(piece);
+      const int available = matrices ? static_cast<int>(matrices->GetNumberOfTuples()) : 0;
+      const int taken = std::min(available, maximum - count);
+      if (taken < available)
+      {
+        vtkWarningMacro(<< count + available << " projectors but the texture holds " << maximum
+                        << ": the others get plain highlights");
+      }
+      for (int c = 0; c < taken; ++c)
+      {
+        double m[16];
+        matrices->GetTuple(c, m);
+        texels.insert(texels.end(), m, m + 16);
+      }
+      count += taken;
+    }
+    texels.resize(16 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
+    UploadFloatTexture(
+      resources.ProjectorTexture, window, 4, static_cast<unsigned int>(std::max(count, 1)), texels);
+    resources.ProjectorCount = count;
+    resources.Uploaded = std::move(current);
+  }
+  if (resources.PatternGeneration != this->Internal->PatternGeneration ||
+    !resources.PatternTexture->GetHandle())
+  {
+    vtkImageData* image = this->Internal->PatternImage;
+    int dims[3];
+    image->GetDimensions(dims);
+    vtkTextureObject* texture = resources.PatternTexture;
+    texture->SetContext(window);
+    texture->SetMinificationFilter(vtkTextureObject::Linear);
+    texture->SetMagnificationFilter(vtkTextureObject::Linear);
+    texture->SetWrapS(vtkTextureObject::ClampToEdge);
+    texture->SetWrapT(vtkTextureObject::ClampToEdge);
+    texture->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
+      4, VTK_UNSIGNED_CHAR, image->GetScalarPointer());
+    resources.PatternGeneration = this->Internal->PatternGeneration;
+  }
+  resources.ProjectorTexture->Activate();
+  resources.PatternTexture->Activate();
+  resources.Active = true;
+}
+
+int vtkToonShading::GetProjectorOffset(
+  const vtkToonShadingResources& resources, vtkPolyData* piece) const
+{
+  const auto found = resources.Offsets.find(piece);
+  return found != resources.Offsets.end() ? found->second : 0;
+}
+
+void vtkToonShading::FinishRender(vtkToonShadingResources& resources) const
+{
+  if (resources.Active)
+  {
+    resources.ProjectorTexture->Deactivate();
+    resources.PatternTexture->Deactivate();
+    resources.Active = false;
+  }
+}
+
+void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
+  vtkShaderProgram* program, vtkRenderer* ren, vtkActor* actor) const
+{
+  if (!program->IsUniformUsed("toonToneCount"))
+  {
+    return; // lines or points drawn without lighting
+  }
+  const Internals& internal = *this->Internal;
+
+  // The lights in view coordinates, as vtkHighlightClusterFilter sees them in world ones.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetViewTransformMatrix();
+  float lights[3 * MaximumLights] = {};
+  int positional[MaximumLights] = {};
+  float intensities[MaximumLights] = {};
+  const std::size_t count = std::max<std::size_t>(1, internal.Lights.size());
+  for (std::size_t l = 0; l < count; ++l)
+  {
+    vtkLight* source = l < internal.Lights.size() ? internal.Lights[l].Get() : nullptr;
+    double world[3] = { 0.0, 0.0, 1.0 };
+    bool isPositional = false;
+    double scale = 1.0;
+    if (!vtkHighlightClusterFilter::GetLightVector(source, camera, world, isPositional, scale))
+    {
+      scale = 0.0; // a directional light without a direction lights nothing (the filter errs)
+    }
+    // World to view coordinates: a position as a point, a direction as a vector.
+    const double homogeneous[4] = { world[0], world[1], world[2], isPositional ? 1.0 : 0.0 };
+    double transformed[4];
+    view->MultiplyPoint(homogeneous, transformed);
+    positional[l] = isPositional ? 1 : 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      lights[3 * l + k] = static_cast<float>(transformed[k]);
+    }
+    intensities[l] = static_cast<float>(this->LightIntensity * scale);
+  }
+  program->SetUniform3fv("toonLightVC", static_cast<int>(count), lights);
+  program->SetUniform1iv("toonLightPositional", static_cast<int>(count), positional);
+  program->SetUniform1fv("toonIl", static_cast<int>(count), intensities);
+  program->SetUniformi("toonLightCount", static_cast<int>(count));
+  program->SetUniformi("toonViewParallel", camera->GetParallelProjection());
+
+  // Tones: explicit colours, or the actor's diffuse colour from 35% to 100%.
+  const double* base = actor->GetProperty()->GetDiffuseColor();
+  float tones[3 * MaximumTones];
+  for (int t = 0; t < this->NumberOfTones; ++t)
+  {
+    const double level =
+      this->NumberOfTones > 1 ? 0.35 + 0.65 * t / (this->NumberOfTones - 1.0) : 1.0;
+    for (int k = 0; k < 3; ++k)
+    {
+      tones[3 * t + k] =
+        static_cast<float>(internal.ToneColorSet[t] ? internal.ToneColors[t][k] : base[k] * level);
+    }
+  }
+  program->SetUniform3fv("toonTones", this->NumberOfTones, tones);
+  program->SetUniformi("toonToneCount", this->NumberOfTones);
+  const float highlight[3] = { static_cast<float>(this->HighlightColor[0]),
+    static_cast<float>(this->HighlightColor[1]), static_cast<float>(this->HighlightColor[2]) };
+  program->SetUniform3f("toonHighlightColor", highlight);
+  program->SetUniformf("toonKa", static_cast<float>(this->Ambient));
+  program->SetUniformf("toonKd", static_cast<float>(this->Diffuse));
+  program->SetUniformf("toonKs", static_cast<float>(this->Specular));
+  program->SetUniformf("toonPower", static_cast<float>(this->SpecularPower));
+  program->SetUniformf("toonIa", static_cast<float>(this->AmbientIntensity));
+  program->SetUniformf("toonSpecularThreshold", static_cast<float>(this->SpecularThreshold));
+  if (program->IsUniformUsed("toonProjectors"))
+  {
+    program->SetUniformi("toonProjectors", resources.ProjectorTexture->GetTextureUnit());
+    program->SetUniformi("toonPattern", resources.PatternTexture->GetTextureUnit());
+    program->SetUniformi("toonProjectorCount", resources.ProjectorCount);
+    program->SetUniformi("toonProjectorOffset", 0);
+  }
+  if (program->IsUniformUsed("toonOutlineWidth"))
+  {
+    program->SetUniformf("toonOutlineWidth", static_cast<float>(this->OutlineWidth));
+    const float outline[3] = { static_cast<float>(this->OutlineColor[0]),
+      static_cast<float>(this->OutlineColor[1]), static_cast<float>(this->OutlineColor[2]) };
+    program->SetUniform3f("toonOutlineColor", outline);
+  }
+}
+
+void vtkToonShading::ReleaseGraphicsResources(
+  vtkToonShadingResources& resources, vtkWindow* window) const
+{
+  resources.ProjectorTexture->ReleaseGraphicsResources(window);
+  resources.PatternTexture->ReleaseGraphicsResources(window);
+  resources.PatternGeneration = 0;
+  resources.Uploaded.clear();
+}
+
+void vtkToonShading::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfTones: " << this->NumberOfTones << "\n";
+  os << indent << "HighlightColor: " << this->HighlightColor[0] << " " << this->HighlightColor[1]
+     << " " << this->HighlightColor[2] << "\n";
+  os << indent << "Highlights: " << (this->Highlights ? "On" : "Off") << "\n";
+  os << indent << "MaskMode: " << (this->MaskMode == FragmentMask ? "Fragment" : "Vertex") << "\n";
+  os << indent << "Outline: " << (this->Outline ? "On" : "Off") << " width " << this->OutlineWidth
+     << "\n";
+  os << indent << "Pattern: " << this->Pattern << (this->GetPatternLoaded() ? "" : " (not loaded)")
+     << "\n";
+  os << indent << "Material: " << this->Ambient << " " << this->Diffuse << " " << this->Specular
+     << " " << this->SpecularPower << "\n";
+  os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
+  os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
+  os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
+}

@@ -1,0 +1,202 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkToonShading
+ * @brief   The toon look shared by vtkToonPolyDataMapper and vtkToonCompositePolyDataMapper.
+ *
+ * Holds the parameters of the toon shading and does the work every toon mapper needs, so
+ * the single-block mapper and the composite mapper (ParaView's representations render
+ * through a vtkCompositePolyDataMapper2) draw the same pixels from the same code:
+ * - toon diffuse after Lake et al.: NumberOfTones flat tones from L.N (colours set with
+ *   SetToneColor, or by default shades of the actor's diffuse colour from 35% to 100%);
+ * - highlights: the highlight region (from the per-vertex `ToonLabel` interpolated, the
+ *   paper, or Eq. (1) per fragment against SpecularThreshold) drawn in HighlightColor, or,
+ *   with a pattern, the pattern texture projected by each cluster's projector (the field
+ *   arrays of vtkHighlightProjectorFilter) and drawn with its alpha on the highlight region
+ *   only, and only inside the projector's frustum and depth range;
+ * - an optional outline where N.V is below OutlineWidth (off by default).
+ *
+ * Eq. (1) uses these coefficients and lights, which should be the cluster filter's so CPU
+ * labels and GPU pixels agree.
+ *
+ * Only enabled effects are compiled into the shader: GetEffectTime() changes only when the
+ * set of effects changes (highlights on/off, pattern on/off, mask mode, outline on/off), and
+ * the mappers rebuild their shaders only then. Tones, colours, coefficients, lights and the
+ * projectors are uniforms and textures, so a camera orbit never rebuilds a shader.
+ * Several mappers may share one vtkToonShading (vtkToonPolyDataMapper::SetShading).
+ */
+#ifndef vtkToonShading_h
+#define vtkToonShading_h
+
+#include "ToonHighlightsRenderingModule.h" // for export macro
+#include "vtkObject.h"
+#include "vtkShader.h" // for vtkShader::Type
+
+#include <map>    // for std::map
+#include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
+
+class vtkActor;
+class vtkLight;
+class vtkOpenGLRenderWindow;
+class vtkPolyData;
+class vtkRenderer;
+class vtkShaderProgram;
+class vtkWindow;
+struct vtkToonShadingResources;
+
+class TOONHIGHLIGHTSRENDERING_EXPORT vtkToonShading : public vtkObject
+{
+public:
+  static vtkToonShading* New();
+  vtkTypeMacro(vtkToonShading, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum MaskModes
+  {
+    VertexMask = 0,
+    FragmentMask = 1
+  };
+
+  /// Largest NumberOfTones and number of lights (the arrays in ToonFragmentDec.glsl).
+  enum Limits
+  {
+    MaximumTones = 16,
+    MaximumLights = 8
+  };
+
+  ///@{
+  /// Number of flat diffuse tones, 1..16 (default 3).
+  void SetNumberOfTones(int tones);
+  int GetNumberOfTones() const { return this->NumberOfTones; }
+  ///@}
+
+  ///@{
+  /// Explicit colour of tone `index` (0 the darkest). Tones never set follow the actor's
+  /// diffuse colour.
+  void SetToneColor(int index, double r, double g, double b);
+  void ClearToneColors();
+  ///@}
+
+  ///@{
+  /// Colour of the highlight and of the pattern (default white).
+  void SetHighlightColor(double r, double g, double b);
+  const double* GetHighlightColor() const { return this->HighlightColor; }
+  ///@}
+
+  ///@{
+  /// Draw highlights at all (default on). Off: toon tones only.
+  void SetHighlights(bool enabled);
+  bool GetHighlights() const { return this->Highlights; }
+  ///@}
+
+  ///@{
+  /// VertexMask (the paper, default) or FragmentMask.
+  void SetMaskMode(int mode);
+  int GetMaskMode() const { return this->MaskMode; }
+  ///@}
+
+  ///@{
+  /// Optional outline (default off), its width in |N.V| and its colour.
+  void SetOutline(bool enabled);
+  bool GetOutline() const { return this->Outline; }
+  void SetOutlineWidth(double width);
+  double GetOutlineWidth() const { return this->OutlineWidth; }
+  void SetOutlineColor(double r, double g, double b);
+  ///@}
+
+  ///@{
+  /// The pattern: a built-in name (star, sparkle, cross, streak, ring, dots) or a PNG file
+  /// with alpha. Empty (default): plain highlights. A missing or unreadable file is an error
+  /// and the object renders with plain highlights.
+  void SetPattern(const std::string& nameOrFile);
+  const char* GetPattern() const { return this->Pattern.c_str(); }
+  /// True when a pattern is set and its texture could be read.
+  bool GetPatternLoaded() const;
+  /// Where the built-in patterns are (set at build time; TOONHIGHLIGHTS_TEXTURE_DIR overrides).
+  static std::string GetBuiltInPatternDirectory();
+  ///@}
+
+  ///@{
+  /// Eq. (1) coefficients and threshold for the fragment mask; keep them equal to the
+  /// cluster filter's.
+  void SetMaterial(double ka, double kd, double ks, double power);
+  void SetIntensities(double ambient, double light);
+  void SetSpecularThreshold(double threshold);
+  double GetSpecularThreshold() const { return this->SpecularThreshold; }
+  ///@}
+
+  ///@{
+  /// The lights of the tones and the fragment mask, as in vtkHighlightClusterFilter: SetLight
+  /// makes `light` the only one, AddLight adds another (at most 8); none (default): a
+  /// headlight. The tone follows the light that lights a fragment most.
+  void SetLight(vtkLight* light);
+  void AddLight(vtkLight* light);
+  void RemoveAllLights();
+  int GetNumberOfLights() const;
+  vtkLight* GetLight(int index = 0) const;
+  ///@}
+
+  /// Changes only when the effects compiled into the shader change.
+  vtkMTimeType GetEffectTime() const;
+
+  /// Shader programs built so far with this shading (all mappers that share it).
+  int GetShaderBuildCount() const { return this->ShaderBuildCount; }
+
+#ifndef __VTK_WRAP__
+  ///@{
+  /// For the toon mappers. Each mapper (or composite helper) owns a resource object (its
+  /// projector and pattern textures); NewResources makes one.
+  struct ResourcesDeleter
+  {
+    void operator()(vtkToonShadingResources* resources) const;
+  };
+  using ResourcesPointer = std::unique_ptr<vtkToonShadingResources, ResourcesDeleter>;
+  static ResourcesPointer NewResources();
+  /// Replaces VTK's lighting in the vertex and fragment shaders by the enabled effects.
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders);
+  /// Before drawing: uploads the projectors of `pieces` (one texture, the pieces' projectors
+  /// one after another, re-uploaded only when a piece changed) and the pattern, and
+  /// activates both textures.
+  void StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
+    const std::vector<vtkPolyData*>& pieces) const;
+  /// Where the projectors of `piece` start in the texture of the last StartRender.
+  int GetProjectorOffset(const vtkToonShadingResources& resources, vtkPolyData* piece) const;
+  void FinishRender(vtkToonShadingResources& resources) const;
+  /// Sets the uniforms of a program built by ReplaceShaderValues.
+  void SetUniforms(const vtkToonShadingResources& resources, vtkShaderProgram* program,
+    vtkRenderer* ren, vtkActor* actor) const;
+  void ReleaseGraphicsResources(vtkToonShadingResources& resources, vtkWindow* window) const;
+  ///@}
+#endif
+
+protected:
+  vtkToonShading();
+  ~vtkToonShading() override;
+
+  int NumberOfTones = 3;
+  double HighlightColor[3] = { 1.0, 1.0, 1.0 };
+  bool Highlights = true;
+  int MaskMode = VertexMask;
+  bool Outline = false;
+  double OutlineWidth = 0.2;
+  double OutlineColor[3] = { 0.05, 0.05, 0.05 };
+  std::string Pattern;
+  double Ambient = 0.1;
+  double Diffuse = 0.7;
+  double Specular = 0.5;
+  double SpecularPower = 40.0;
+  double AmbientIntensity = 1.0;
+  double LightIntensity = 1.0;
+  double SpecularThreshold = 1.0;
+  int ShaderBuildCount = 0;
+
+private:
+  vtkToonShading(const vtkToonShading&) = delete;
+  void operator=(const vtkToonShading&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,208 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkToonCompositePolyDataMapper against its oracle: the same blocks drawn by one
+// vtkToonPolyDataMapper each must give the same picture. Two spheres of the same size in one
+// vtkMultiBlockDataSet: one helper draws both, so the second block's projectors are found
+// only through the per-block offset into the shared projector texture.
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+#include "vtkToonCompositePolyDataMapper.h"
+#include "vtkToonPolyDataMapper.h"
+#include "vtkToonShading.h"
+
+#include "vtkActor.h"
+#include "vtkAppendPolyData.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkLight.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdlib>
+
+namespace
+{
+constexpr int Size = 360;
+
+struct TwoSpheres
+{
+  vtkSmartPointer<vtkPolyData> Left = toonscene::MakeSphere(4);
+  vtkSmartPointer<vtkPolyData> Right;
+  vtkSmartPointer<vtkCamera> Camera;
+  vtkSmartPointer<vtkLight> Light;
+
+  TwoSpheres()
+  {
+    vtkNew<vtkTransform> shift;
+    shift->Translate(2.6, 0.4, 0.0);
+    vtkNew<vtkTransformPolyDataFilter> move;
+    move->SetTransform(shift);
+    move->SetInputData(this->Left);
+    move->Update();
+    this->Right = move->GetOutput();
+    vtkNew<vtkAppendPolyData> both;
+    both->AddInputData(this->Left);
+    both->AddInputData(this->Right);
+    both->Update();
+    this->Camera = toonscene::MakeCamera(both->GetOutput(), 20.0, 10.0, 1.0);
+    this->Light = toonscene::MakeKeyLight(this->Camera);
+  }
+
+  void Configure(vtkHighlightClusterFilter* clusters, vtkActor* actor) const
+  {
+    clusters->SetCamera(this->Camera);
+    clusters->SetLight(this->Light);
+    clusters->SetProp3D(actor);
+    clusters->SetSpecularThreshold(0.9);
+    clusters->SetSpecularPower(30.0);
+  }
+
+  void Configure(vtkToonShading* shading) const
+  {
+    shading->SetPattern("star");
+    shading->SetLight(this->Light);
+    shading->SetMaterial(0.1, 0.7, 0.5, 30.0);
+    shading->SetSpecularThreshold(0.9);
+  }
+};
+
+vtkSmartPointer<vtkImageData> Render(vtkRenderer* renderer, const TwoSpheres& scene)
+{
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(Size, Size);
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+  renderer->SetBackground(0.16, 0.18, 0.25);
+  renderer->SetActiveCamera(scene.Camera);
+  renderer->AddLight(scene.Light);
+  renderer->ResetCameraClippingRange();
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  renderer->ReleaseGraphicsResources(window);
+  return image;
+}
+
+/// Near-white pattern pixels in columns [x0, x1).
+int PatternPixels(vtkImageData* image, int x0, int x1)
+{
+  int count = 0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = x0; x < x1; ++x)
+    {
+      const auto* p = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+      count += (p[0] > 230 && p[1] > 230 && p[2] > 230) ? 1 : 0;
+    }
+  }
+  return count;
+}
+}
+
+TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
+{
+  const TwoSpheres scene;
+
+  // Composite: the filters run block by block, one actor, one composite mapper.
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(2);
+  blocks->SetBlock(0, scene.Left);
+  blocks->SetBlock(1, scene.Right);
+  vtkNew<vtkActor> compositeActor;
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  clusters->SetInputData(blocks);
+  scene.Configure(clusters, compositeActor);
+  vtkNew<vtkHighlightProjectorFilter> projectors;
+  projectors->SetInputConnection(clusters->GetOutputPort());
+  vtkNew<vtkToonCompositePolyDataMapper> composite;
+  composite->SetInputConnection(projectors->GetOutputPort());
+  scene.Configure(composite->GetShading());
+  compositeActor->SetMapper(composite);
+  compositeActor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+  vtkNew<vtkRenderer> compositeRenderer;
+  compositeRenderer->AddActor(compositeActor);
+  vtkSmartPointer<vtkImageData> image = Render(compositeRenderer, scene);
+
+  // Each block has its own clusters and projectors, numbered from 0.
+  auto* output = vtkMultiBlockDataSet::SafeDownCast(projectors->GetOutputDataObject(0));
+  ASSERT_NE(output, nullptr);
+  ASSERT_EQ(output->GetNumberOfBlocks(), 2U);
+  for (unsigned int b = 0; b < 2; ++b)
+  {
+    auto* block = vtkPolyData::SafeDownCast(output->GetBlock(b));
+    ASSERT_NE(block, nullptr);
+    vtkDataArray* matrices = block->GetFieldData()->GetArray("HighlightProjectorMatrix");
+    ASSERT_NE(matrices, nullptr) << "block " << b;
+    EXPECT_GE(matrices->GetNumberOfTuples(), 1) << "block " << b;
+  }
+  // The blocks' outputs do not share arrays (the filters reuse arrays only for one mesh).
+  EXPECT_NE(vtkPolyData::SafeDownCast(output->GetBlock(0))->GetPointData()->GetArray("ToonLabel"),
+    vtkPolyData::SafeDownCast(output->GetBlock(1))->GetPointData()->GetArray("ToonLabel"));
+
+  // The oracle: one pipeline and one vtkToonPolyDataMapper per sphere.
+  vtkNew<vtkRenderer> referenceRenderer;
+  vtkNew<vtkToonShading> shared;
+  scene.Configure(shared);
+  std::vector<vtkSmartPointer<vtkHighlightClusterFilter>> keep;
+  for (vtkPolyData* sphere : { scene.Left.Get(), scene.Right.Get() })
+  {
+    vtkNew<vtkActor> actor;
+    auto one = vtkSmartPointer<vtkHighlightClusterFilter>::New();
+    one->SetInputData(sphere);
+    scene.Configure(one, actor);
+    vtkNew<vtkHighlightProjectorFilter> oneProjectors;
+    oneProjectors->SetInputConnection(one->GetOutputPort());
+    vtkNew<vtkToonPolyDataMapper> mapper;
+    mapper->SetShading(shared);
+    mapper->SetInputConnection(oneProjectors->GetOutputPort());
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+    referenceRenderer->AddActor(actor);
+    keep.push_back(one);
+  }
+  vtkSmartPointer<vtkImageData> reference = Render(referenceRenderer, scene);
+
+  int differing = 0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size; ++x)
+    {
+      const auto* a = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
+      const auto* r = static_cast<unsigned char*>(reference->GetScalarPointer(x, y, 0));
+      int worst = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        worst = std::max(worst, std::abs(a[k] - r[k]));
+      }
+      differing += worst > 24 ? 1 : 0;
+    }
+  }
+  EXPECT_LE(differing, Size * Size / 500) << "composite and per-block pictures differ";
+
+  // Both spheres show their pattern (the left one is in the left half of the picture).
+  const int left = PatternPixels(image, 0, Size / 2);
+  const int right = PatternPixels(image, Size / 2, Size);
+  EXPECT_GT(left, 20);
+  EXPECT_GT(right, 20);
+  EXPECT_GT(PatternPixels(reference, Size / 2, Size), 20);
+  EXPECT_EQ(composite->GetShading()->GetShaderBuildCount(), 1);
+}
