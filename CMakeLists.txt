@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.16)
 project(ToonHighlights VERSION 0.1.0 LANGUAGES C CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -9,6 +10,8 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif ()
 
 option(TOONHIGHLIGHTS_BUILD_TESTING "Build the tests" ON)
+option(TOONHIGHLIGHTS_BUILD_PARAVIEW
+  "Build the ParaView plugin and ToonStudio (needs ParaView 5.11's development files)" ON)
 option(TOONHIGHLIGHTS_SANITIZE "The build is instrumented with ASan/UBSan (scripts/test --sanitize)" OFF)
 # The VTK modules are shared libraries, as the Python wrapping and the plugin need.
 set(BUILD_SHARED_LIBS ON)
@@ -72,6 +75,29 @@ configure_file(Wrapping/Python/__init__.py
   "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/__init__.py" COPYONLY)
 
 add_subdirectory(Examples)
+
+if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
+  find_package(ParaView 5.11)
+  if (NOT ParaView_FOUND)
+    message(FATAL_ERROR "ToonHighlights: the ParaView plugin needs ParaView 5.11's "
+      "development files (Debian: paraview-dev and the packages in scripts/setup.sh), "
+      "which were not found. Install them (./scripts/setup.sh does) or configure with "
+      "-DTOONHIGHLIGHTS_BUILD_PARAVIEW=OFF for the VTK modules alone.")
+  endif ()
+  paraview_plugin_scan(
+    PLUGIN_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/paraview.plugin"
+    PROVIDES_PLUGINS toon_plugins
+    ENABLE_BY_DEFAULT ON
+    HIDE_PLUGINS_FROM_CACHE ON)
+  paraview_plugin_build(
+    PLUGINS ${toon_plugins}
+    RUNTIME_DESTINATION bin
+    LIBRARY_DESTINATION lib
+    LIBRARY_SUBDIRECTORY paraview-plugins
+    PLUGINS_FILE_NAME toonhighlights.plugins.xml
+    TARGET ToonHighlights::plugins)
+  set(TOONHIGHLIGHTS_PLUGIN_DIR "${CMAKE_BINARY_DIR}/lib/paraview-plugins/ToonHighlights")
+endif ()
 
 if (TOONHIGHLIGHTS_BUILD_TESTING)
   enable_testing()

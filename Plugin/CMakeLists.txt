@@ -1,0 +1,62 @@
+# The ParaView plugin: the VTK modules (client-server wrapped by paraview_add_plugin), the
+# ParaView-side module (representation, filter proxy class) and the server-manager XML.
+
+# ToonHighlights::ParaView needs ParaView's RemotingViews, so it is scanned and built here,
+# apart from the modules that build against plain VTK.
+vtk_module_scan(
+  MODULE_FILES "${CMAKE_CURRENT_SOURCE_DIR}/Representation/vtk.module"
+  REQUEST_MODULES ToonHighlights::ParaView
+  PROVIDES_MODULES toon_paraview_modules
+  ENABLE_TESTS OFF)
+vtk_module_build(
+  MODULES ${toon_paraview_modules}
+  PACKAGE ToonHighlightsParaView
+  INSTALL_HEADERS OFF
+  LIBRARY_DESTINATION lib
+  ARCHIVE_DESTINATION lib
+  RUNTIME_DESTINATION bin
+  CMAKE_DESTINATION lib/cmake/ToonHighlights
+  HEADERS_DESTINATION include/ToonHighlights
+  LICENSE_DESTINATION share/licenses/ToonHighlights
+  HIERARCHY_DESTINATION lib/vtk/hierarchy/ToonHighlights)
+
+# The "Toon Highlights" representation type is added to every representation that shows a
+# surface; the exposed properties are listed once.
+set(toon_exposed_properties
+  ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
+  ToonHighlightColor ToonMaskMode ToonPatternScale ToonOutline ToonOutlineWidth
+  ToonOutlineColor ToonAmbient ToonDiffuse ToonSpecular ToonSpecularPower
+  ToonBrightThreshold ToonSpecularThreshold ToonLightMode ToonSearchMode
+  ToonSampleFraction ToonFrameCoherence ToonUpVectorMode ToonProjectionMode)
+set(TOON_EXPOSED "")
+foreach (property IN LISTS toon_exposed_properties)
+  string(APPEND TOON_EXPOSED "            <Property name=\"${property}\"/>\n")
+endforeach ()
+file(READ "${CMAKE_CURRENT_SOURCE_DIR}/ToonHighlightsExtension.xml.in" toon_extension)
+set(TOON_EXTENSIONS "")
+foreach (TOON_BASE IN ITEMS GeometryRepresentation UnstructuredGridRepresentation
+    StructuredGridRepresentation UniformGridRepresentation)
+  string(CONFIGURE "${toon_extension}" extension @ONLY)
+  string(APPEND TOON_EXTENSIONS "${extension}")
+endforeach ()
+configure_file(ToonHighlights.xml.in "${CMAKE_CURRENT_BINARY_DIR}/ToonHighlights.xml" @ONLY)
+
+paraview_add_plugin(ToonHighlights
+  VERSION "${PROJECT_VERSION}"
+  # The in-app help pages need Qt's xmlpatterns, which Debian ships apart; the
+  # properties' tooltips carry the documentation.
+  XML_DOCUMENTATION OFF
+  MODULES ToonHighlights::Filters ToonHighlights::Rendering ToonHighlights::ParaView
+  SERVER_MANAGER_XML "${CMAKE_CURRENT_BINARY_DIR}/ToonHighlights.xml")
+
+# Python: `from toonhighlights.ToonHighlightsParaView import vtkToonHighlightsRepresentation`
+# in pvpython / pvbatch, e.g. to reach a representation's filters from its client-side object.
+vtk_module_wrap_python(
+  MODULES ToonHighlights::ParaView
+  PYTHON_PACKAGE toonhighlights
+  MODULE_DESTINATION "${TOONHIGHLIGHTS_PYTHON_DIR}"
+  LIBRARY_DESTINATION lib
+  BUILD_STATIC OFF
+  INSTALL_HEADERS OFF
+  CMAKE_DESTINATION lib/cmake/ToonHighlights
+  TARGET ToonHighlights::PythonParaView)

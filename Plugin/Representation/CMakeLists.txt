@@ -1,0 +1,4 @@
+vtk_module_add_module(ToonHighlights::ParaView
+  CLASSES
+    vtkPVHighlightClusterFilter
+    vtkToonHighlightsRepresentation)
