@@ -161,3 +161,17 @@ add_dependencies(TestRendering ToonHighlightsMeshes ToonHighlightsPatterns)
 vtk_module_autoinit(TARGETS TestRendering MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
 gtest_discover_tests(TestRendering DISCOVERY_TIMEOUT 60
   PROPERTIES TIMEOUT 600 ENVIRONMENT "${rendering_env}")
+
+# ParaView: the plugin in pvbatch (baseline picture, highlights following the camera) and
+# ToonStudio's screenshot. Labelled so a ParaView-side failure is named as such.
+if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
+  find_program(TOONHIGHLIGHTS_PVBATCH pvbatch REQUIRED)
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  add_test(NAME ParaView.Plugin
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py"
+            "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}/elephant.off"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/paraview-elephant.png"
+            "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  set_tests_properties(ParaView.Plugin PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+endif ()

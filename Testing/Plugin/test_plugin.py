@@ -1,0 +1,159 @@
+"""The ToonHighlights ParaView plugin in pvbatch: the "Toon Highlights" representation on a
+real mesh against a baseline picture, and its highlights following the view's camera.
+
+usage: pvbatch test_plugin.py PLUGIN MESH BASELINE OUTPUT_DIR
+
+The labels the representation computed are checked against Eq. (1) evaluated here with
+numpy from the view's camera and key light, before and after the camera turns; the picture
+is compared with BASELINE (TOONHIGHLIGHTS_WRITE_BASELINES=1 rewrites it instead).
+"""
+
+import math
+import os
+import sys
+
+import numpy as np
+from paraview.simple import (CreateView, GetActiveCamera, LoadPlugin, OpenDataFile,
+                             Render, SaveScreenshot, Show)
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+SIZE = 400
+FAILURES = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        FAILURES.append(message)
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def key_light_direction(camera):
+    """The representation's key light, (-1, 1, 2) in the camera's frame, in world."""
+    position = np.array(camera.GetPosition())
+    focus = np.array(camera.GetFocalPoint())
+    back = position - focus
+    back /= np.linalg.norm(back)
+    up = np.array(camera.GetViewUp())
+    up -= back * up.dot(back)
+    up /= np.linalg.norm(up)
+    right = np.cross(up, back)
+    light = -right + up + 2.0 * back
+    return light / np.linalg.norm(light)
+
+
+def oracle_specular(mesh, camera, ka=0.1, kd=0.7, ks=0.5, power=30.0, threshold=0.9):
+    """Eq. (1) per vertex from the camera (perspective) and the key light; returns the
+    intensities and which vertices are specular."""
+    points = np.asarray(mesh.Points, dtype=float)
+    normals = np.asarray(mesh.PointData["Normals"], dtype=float)
+    normals /= np.linalg.norm(normals, axis=1)[:, None]
+    light = key_light_direction(camera)
+    view = np.array(camera.GetPosition())[None, :] - points
+    view /= np.linalg.norm(view, axis=1)[:, None]
+    ln = normals @ light
+    half = view + light[None, :]
+    half /= np.linalg.norm(half, axis=1)[:, None]
+    nh = np.maximum(np.einsum("ij,ij->i", normals, half), 0.0)
+    intensity = ka + np.where(ln > 0.0, kd * ln + ks * nh ** power, 0.0)
+    return intensity, intensity >= threshold
+
+
+def first_block(data):
+    return dsa.WrapDataObject(data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data)
+
+
+def check_follows_view(representation, camera, label):
+    """The representation's specular labels are Eq. (1) at this view (up to rounding at the
+    threshold); returns the set of specular vertices."""
+    mesh = first_block(representation.GetClusterFilter().GetOutputDataObject(0))
+    labels = np.asarray(mesh.PointData["ToonLabel"])
+    intensity, expected = oracle_specular(mesh, camera)
+    found = labels == 2
+    decided = np.abs(intensity - 0.9) > 1e-4
+    wrong = int(np.count_nonzero((found != expected) & decided))
+    check(expected.sum() > 0, f"{label}: the view has highlights ({int(expected.sum())} vertices)")
+    check(wrong == 0, f"{label}: specular labels match Eq. (1) at the view's camera "
+          f"({wrong} of {len(labels)} differ)")
+    return set(np.flatnonzero(found).tolist()), mesh
+
+
+def pattern_pixels(path):
+    image = dsa.WrapDataObject(read_png(path))
+    rgb = np.asarray(image.PointData[0])[:, :3].astype(int)
+    return int(np.count_nonzero(np.all(rgb > 230, axis=1)))
+
+
+def main():
+    plugin, mesh_file, baseline, output_dir = sys.argv[1:5]
+    LoadPlugin(plugin, remote=False, ns=globals())
+    import toonhighlights.ToonHighlightsParaView  # noqa: F401  (wraps the representation)
+
+    reader = OpenDataFile(mesh_file)
+    check(reader is not None and reader.GetXMLName() == "ToonOFFReader",
+          "the plugin's reader opens the .off mesh")
+    view = CreateView("RenderView")
+    view.ViewSize = [SIZE, SIZE]
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.16, 0.18, 0.25]
+    display = Show(reader, view)
+    display.SetRepresentationType("Toon Highlights")
+    display.DiffuseColor = [0.95, 0.45, 0.2]
+    display.ToonPattern = "Star"
+    view.ResetCamera()
+    Render(view)
+
+    representation = display.GetClientSideObject().GetActiveRepresentation()
+    check(representation.GetClassName() == "vtkToonHighlightsRepresentation",
+          "the display's active representation is vtkToonHighlightsRepresentation")
+    camera = GetActiveCamera()
+    before, _ = check_follows_view(representation, camera, "initial view")
+
+    picture = os.path.join(output_dir, "paraview-elephant.png")
+    SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
+    check(pattern_pixels(picture) > 40, "the picture shows the pattern highlights")
+    if os.environ.get("TOONHIGHLIGHTS_WRITE_BASELINES"):
+        os.replace(picture, baseline)
+        print("wrote " + baseline)
+    else:
+        difference = vtkImageDifference()
+        difference.SetInputData(read_png(picture))
+        difference.SetImageData(read_png(baseline))
+        difference.Update()
+        error = difference.GetThresholdedError()
+        check(error < 10.0, f"the picture matches {baseline} (thresholded error {error:.2f})")
+
+    # Nothing changed: rendering again recomputes nothing.
+    clusters = representation.GetClusterFilter()
+    stamp = clusters.GetOutputDataObject(0).GetMTime()
+    Render(view)
+    check(clusters.GetOutputDataObject(0).GetMTime() == stamp,
+          "a render with the same view does not recompute the clusters")
+
+    # Turn the camera: the highlights move with the view.
+    camera.Azimuth(40.0)
+    camera.Elevation(15.0)
+    Render(view)
+    after, _ = check_follows_view(representation, camera, "turned view")
+    overlap = len(before & after) / max(1, len(before | after))
+    check(overlap < 0.5, f"the specular vertices moved with the camera (overlap {overlap:.2f})")
+    turned = os.path.join(output_dir, "paraview-elephant-turned.png")
+    SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
+    check(pattern_pixels(turned) > 40, "the turned picture shows the pattern highlights")
+
+    if FAILURES:
+        print(f"{len(FAILURES)} check(s) failed")
+        sys.exit(1)
+    print("all checks passed")
+
+
+if __name__ == "__main__":
+    main()
