@@ -174,4 +174,14 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
             "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   set_tests_properties(ParaView.Plugin PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
+  # ToonStudio starts, opens the default scene, runs a --script that records what it shows,
+  # saves its window and quits; the pictures are then judged.
+  set(studio "${CMAKE_CURRENT_BINARY_DIR}/toonstudio")
+  file(MAKE_DIRECTORY "${studio}")
+  add_test(NAME ParaView.ToonStudio COMMAND sh -c
+    "rm -f '${studio}'/*; '$<TARGET_FILE:toonstudio>' '--script=${CMAKE_CURRENT_SOURCE_DIR}/Plugin/toonstudio_script.py' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_toonstudio.py' '${studio}'")
+  set_tests_properties(ParaView.ToonStudio PROPERTIES
+    ENVIRONMENT "${python_env};TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
+    LABELS ParaView TIMEOUT 300)
 endif ()

@@ -4,18 +4,13 @@
 #include "vtkHighlightClusterFilter.h"
 #include "vtkToonMeshReader.h"
 #include "vtkToonPolyDataMapper.h"
+#include "vtkToonSphereSource.h"
 
 #include "vtkCamera.h"
-#include "vtkFloatArray.h"
 #include "vtkLight.h"
-#include "vtkLoopSubdivisionFilter.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkPlatonicSolidSource.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
-#include "vtkReverseSense.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -27,37 +22,10 @@ namespace toonscene
 
 vtkSmartPointer<vtkPolyData> MakeSphere(int levels)
 {
-  vtkNew<vtkPlatonicSolidSource> icosahedron;
-  icosahedron->SetSolidTypeToIcosahedron();
-  // VTK's icosahedron winds its faces inward; turn them outward to match the normals.
-  vtkNew<vtkReverseSense> outward;
-  outward->SetInputConnection(icosahedron->GetOutputPort());
-  outward->ReverseCellsOn();
-  vtkNew<vtkLoopSubdivisionFilter> subdivide;
-  subdivide->SetInputConnection(outward->GetOutputPort());
-  subdivide->SetNumberOfSubdivisions(levels);
-  subdivide->Update();
-  auto sphere = vtkSmartPointer<vtkPolyData>::New();
-  sphere->CopyStructure(subdivide->GetOutput());
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  const vtkIdType n = sphere->GetNumberOfPoints();
-  points->SetNumberOfPoints(n);
-  normals->SetNumberOfTuples(n);
-  for (vtkIdType p = 0; p < n; ++p)
-  {
-    double x[3];
-    sphere->GetPoint(p, x);
-    vtkMath::Normalize(x);
-    points->SetPoint(p, x);
-    normals->SetTuple(p, x);
-  }
-  sphere->SetPoints(points);
-  sphere->GetPointData()->SetNormals(normals);
-  return sphere;
+  vtkNew<vtkToonSphereSource> source;
+  source->SetSubdivisionLevels(levels);
+  source->Update();
+  return source->GetOutput();
 }
 
 vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& fileName, std::string* error)

@@ -1,0 +1,162 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ToonStudioWindow.h"
+
+#include <pqActiveObjects.h>
+#include <pqApplicationCore.h>
+#include <pqCoreConfiguration.h>
+#include <pqDataRepresentation.h>
+#include <pqLoadDataReaction.h>
+#include <pqObjectBuilder.h>
+#include <pqOutputPort.h>
+#include <pqParaViewBehaviors.h>
+#include <pqParaViewMenuBuilders.h>
+#include <pqPipelineBrowserWidget.h>
+#include <pqPipelineSource.h>
+#include <pqPropertiesPanel.h>
+#include <pqServer.h>
+#include <pqTabbedMultiViewWidget.h>
+#include <pqView.h>
+#include <vtkSMPVRepresentationProxy.h>
+#include <vtkSMPropertyHelper.h>
+#include <vtkSMProxy.h>
+
+#include <vtkNew.h>
+#include <vtkPVPluginLoader.h>
+
+#include <QCoreApplication>
+#include <QDir>
+#include <QDockWidget>
+#include <QMenuBar>
+#include <QPixmap>
+#include <QTimer>
+
+#include <cstdlib>
+#include <iostream>
+
+namespace
+{
+constexpr int MaximumAttempts = 200; // of 50 ms: the server and first view come up in ~1 s
+
+/// Loads the ToonHighlights plugin: TOONSTUDIO_PLUGIN if set, else the one beside the
+/// executable (<prefix>/lib/paraview-plugins/ToonHighlights/, the build tree's layout too).
+bool LoadToonHighlightsPlugin()
+{
+  const char* overridden = std::getenv("TOONSTUDIO_PLUGIN");
+  const QString path = overridden && *overridden
+    ? QString::fromLocal8Bit(overridden)
+    : QDir(QCoreApplication::applicationDirPath())
+        .filePath("../lib/paraview-plugins/ToonHighlights/ToonHighlights.so");
+  vtkNew<vtkPVPluginLoader> loader;
+  if (!loader->LoadPlugin(QDir::cleanPath(path).toLocal8Bit().data()))
+  {
+    std::cerr << "toonstudio: cannot load the ToonHighlights plugin from "
+              << QDir::cleanPath(path).toLocal8Bit().data() << ": "
+              << (loader->GetErrorString() ? loader->GetErrorString() : "unknown error")
+              << " (set TOONSTUDIO_PLUGIN to its path)\n";
+    return false;
+  }
+  return true;
+}
+}
+
+ToonStudioWindow::ToonStudioWindow(QWidget* parent, Qt::WindowFlags flags)
+  : Superclass(parent, flags)
+{
+  this->setWindowTitle("ToonStudio");
+  LoadToonHighlightsPlugin();
+  this->resize(1280, 860);
+  this->setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+
+  // The render views in the middle, ParaView's pipeline browser and properties on the left.
+  auto* views = new pqTabbedMultiViewWidget(this);
+  this->setCentralWidget(views);
+  auto* pipelineDock = new QDockWidget("Pipeline Browser", this);
+  pipelineDock->setObjectName("pipelineBrowserDock");
+  auto* pipelineBrowser = new pqPipelineBrowserWidget(pipelineDock);
+  pipelineDock->setWidget(pipelineBrowser);
+  this->addDockWidget(Qt::LeftDockWidgetArea, pipelineDock);
+  auto* propertiesDock = new QDockWidget("Properties", this);
+  propertiesDock->setObjectName("propertiesDock");
+  auto* properties = new pqPropertiesPanel(propertiesDock);
+  propertiesDock->setWidget(properties);
+  this->addDockWidget(Qt::LeftDockWidgetArea, propertiesDock);
+  this->PipelineDock = pipelineDock;
+  this->PropertiesDock = propertiesDock;
+
+  // ParaView's menus, toolbars and behaviours.
+  pqParaViewMenuBuilders::buildFileMenu(*this->menuBar()->addMenu("&File"));
+  pqParaViewMenuBuilders::buildEditMenu(*this->menuBar()->addMenu("&Edit"), properties);
+  pqParaViewMenuBuilders::buildViewMenu(*this->menuBar()->addMenu("&View"), *this);
+  pqParaViewMenuBuilders::buildSourcesMenu(*this->menuBar()->addMenu("&Sources"), this);
+  pqParaViewMenuBuilders::buildFiltersMenu(*this->menuBar()->addMenu("Fi&lters"), this);
+  pqParaViewMenuBuilders::buildToolsMenu(*this->menuBar()->addMenu("&Tools"));
+  pqParaViewMenuBuilders::buildHelpMenu(*this->menuBar()->addMenu("&Help"));
+  pqParaViewMenuBuilders::buildPipelineBrowserContextMenu(*pipelineBrowser->contextMenu(), this);
+  pqParaViewMenuBuilders::buildToolbars(*this);
+  new pqParaViewBehaviors(this, this);
+
+  if (pqCoreConfiguration::instance()->dataFileNames().empty())
+  {
+    QTimer::singleShot(0, this, &ToonStudioWindow::openDefaultScene);
+  }
+}
+
+void ToonStudioWindow::openDefaultScene()
+{
+  pqServer* server = pqActiveObjects::instance().activeServer();
+  pqView* view = pqActiveObjects::instance().activeView();
+  if (!server || !view)
+  {
+    if (++this->Attempts < MaximumAttempts)
+    {
+      QTimer::singleShot(50, this, &ToonStudioWindow::openDefaultScene);
+    }
+    else
+    {
+      std::cerr << "toonstudio: no render view came up; the default scene is not shown\n";
+    }
+    return;
+  }
+  pqObjectBuilder* builder = pqApplicationCore::instance()->getObjectBuilder();
+  pqPipelineSource* sphere = builder->createSource("sources", "ToonSphere", server);
+  if (!sphere)
+  {
+    std::cerr << "toonstudio: the ToonHighlights plugin is not loaded (no Toon Sphere source)\n";
+    return;
+  }
+  pqDataRepresentation* display = builder->createDataRepresentation(sphere->getOutputPort(0), view);
+  auto* proxy = display ? vtkSMPVRepresentationProxy::SafeDownCast(display->getProxy()) : nullptr;
+  if (!proxy || !proxy->SetRepresentationType("Toon Highlights"))
+  {
+    std::cerr << "toonstudio: the Toon Highlights representation is not available\n";
+    return;
+  }
+  const double orange[3] = { 0.95, 0.45, 0.2 };
+  vtkSMPropertyHelper(proxy, "DiffuseColor").Set(orange, 3);
+  proxy->UpdateVTKObjects();
+  sphere->setModifiedState(pqProxy::UNMODIFIED); // shown as applied, like a loaded state
+  pqActiveObjects::instance().setActiveSource(sphere);
+  view->resetDisplay();
+  view->render();
+  if (std::getenv("TOONSTUDIO_WINDOW_SCREENSHOT"))
+  {
+    // A fixed layout, then the picture once every panel has been laid out and painted.
+    this->resize(1280, 860);
+    this->resizeDocks({ this->PipelineDock, this->PropertiesDock }, { 170, 590 }, Qt::Vertical);
+    this->PropertiesDock->setMinimumWidth(380);
+    QTimer::singleShot(2000, this, &ToonStudioWindow::saveWindowScreenshot);
+  }
+}
+
+void ToonStudioWindow::saveWindowScreenshot()
+{
+  const char* path = std::getenv("TOONSTUDIO_WINDOW_SCREENSHOT");
+  if (!this->grab().save(QString::fromLocal8Bit(path), "PNG"))
+  {
+    std::cerr << "toonstudio: cannot write the window screenshot to " << path << "\n";
+    QCoreApplication::exit(1);
+    return;
+  }
+  std::cout << "toonstudio: saved the window to " << path << std::endl;
+  QCoreApplication::exit(0); // screenshot mode ends here
+}

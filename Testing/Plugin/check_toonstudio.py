@@ -1,0 +1,84 @@
+"""Judges a ToonStudio start: what its --script recorded, its render view and the whole
+window's screenshot. usage: check_toonstudio.py OUTPUT_DIR"""
+
+import json
+import os
+import sys
+
+import numpy as np
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+FAILURES = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        FAILURES.append(message)
+
+
+def pixels(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    width, height, _ = image.GetDimensions()
+    rgb = np.asarray(dsa.WrapDataObject(image).PointData[0])[:, :3].astype(int)
+    return rgb.reshape(height, width, 3)[::-1]  # VTK images start at the bottom row
+
+
+def toon_highlights(rgb, label):
+    """The orange toon sphere, in at least two flat tones, with a white pattern inside it."""
+    r, g, b = rgb[..., 0], rgb[..., 1], rgb[..., 2]
+    orange = (r > 80) & (r > g + 40) & (g > b + 10)
+    check(orange.sum() > 2000, f"{label}: the toon-shaded sphere is there ({orange.sum()} px)")
+    if not orange.any():
+        return
+    rows, cols = np.nonzero(orange)
+    box = rgb[rows.min():rows.max() + 1, cols.min():cols.max() + 1]
+    white = np.all(box > 230, axis=-1)
+    check(white.sum() > 100, f"{label}: a white pattern highlight on the sphere ({white.sum()} px)")
+    # Flat tones: a few colours cover nearly all of the sphere (smooth shading would not).
+    _, counts = np.unique(rgb[orange] // 8, axis=0, return_counts=True)
+    counts = np.sort(counts)[::-1]
+    share = counts[:3].sum() / counts.sum()
+    check(len(counts) >= 2 and counts[1] > 0.05 * counts.sum() and share > 0.85,
+          f"{label}: flat toon tones (the 3 commonest colours cover {share:.0%})")
+
+
+def main():
+    out = sys.argv[1]
+    record_file = os.path.join(out, "toonstudio-script.json")
+    check(os.path.exists(record_file), "ToonStudio ran the --script")
+    record = json.load(open(record_file)) if os.path.exists(record_file) else {}
+    check(record.get("source") == "ToonSphere",
+          f"the default scene (Toon Sphere) is the active source: {record.get('source')}")
+    check(record.get("representation") == "Toon Highlights",
+          f"it is shown with the Toon Highlights representation: {record.get('representation')}")
+    check(record.get("pattern") == 1, f"with the star pattern (1): {record.get('pattern')}")
+    view = os.path.join(out, "toonstudio-view.png")
+    if os.path.exists(view):
+        toon_highlights(pixels(view), "render view")
+    else:
+        check(False, "the render view was saved")
+    window_file = os.path.join(out, "toonstudio-window.png")
+    check(os.path.exists(window_file), "ToonStudio saved its window")
+    if os.path.exists(window_file):
+        window = pixels(window_file)
+        height, width, _ = window.shape
+        check(width >= 1000 and height >= 700, f"the window is {width}x{height}")
+        # The render view: right of the panels, below the menus and toolbars.
+        toon_highlights(window[height // 5 :, width // 3 :], "window's render view")
+        # The left third is ParaView's panels (light widgets), not the view.
+        left = window[:, : width // 4]
+        light = np.all(left > 200, axis=-1).mean()
+        check(light > 0.4, f"the panels are on the left ({light:.0%} light pixels)")
+    if FAILURES:
+        print(f"{len(FAILURES)} check(s) failed")
+        sys.exit(1)
+    print("all checks passed")
+
+
+if __name__ == "__main__":
+    main()
