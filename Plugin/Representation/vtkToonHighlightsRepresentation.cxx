@@ -311,6 +311,11 @@ vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetClusterFilter() c
   return this->Internal->Full.Clusters;
 }
 
+vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetLevelOfDetailClusterFilter() const
+{
+  return this->Internal->LevelOfDetail.Clusters;
+}
+
 vtkHighlightProjectorFilter* vtkToonHighlightsRepresentation::GetProjectorFilter() const
 {
   return this->Internal->Full.Projectors;

@@ -92,8 +92,10 @@ public:
   ///@}
 
   ///@{
-  /// The filters and the shading, for tests and for inspection.
+  /// The filters and the shading, for tests and for inspection (the level-of-detail
+  /// geometry has its own cluster filter).
   vtkHighlightClusterFilter* GetClusterFilter() const;
+  vtkHighlightClusterFilter* GetLevelOfDetailClusterFilter() const;
   vtkHighlightProjectorFilter* GetProjectorFilter() const;
   vtkToonShading* GetShading() const;
   ///@}

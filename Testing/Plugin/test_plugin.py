@@ -13,6 +13,7 @@ import os
 import sys
 
 import numpy as np
+from paraview import servermanager
 from paraview.simple import (CreateView, GetActiveCamera, LoadPlugin, OpenDataFile,
                              Render, SaveScreenshot, Show)
 from vtkmodules.numpy_interface import dataset_adapter as dsa
@@ -50,15 +51,14 @@ def key_light_direction(camera):
     return light / np.linalg.norm(light)
 
 
-def oracle_specular(mesh, camera, ka=0.1, kd=0.7, ks=0.5, power=30.0, threshold=0.9):
-    """Eq. (1) per vertex from the camera (perspective) and the key light; returns the
-    intensities and which vertices are specular."""
+def eq1_specular(mesh, view_of, light, ka=0.1, kd=0.7, ks=0.5, power=30.0, threshold=0.9):
+    """Eq. (1) per vertex: `view_of(points)` gives the unit vectors towards the viewer,
+    `light` the unit vector towards a directional light. Returns the intensities and which
+    vertices are specular."""
     points = np.asarray(mesh.Points, dtype=float)
     normals = np.asarray(mesh.PointData["Normals"], dtype=float)
     normals /= np.linalg.norm(normals, axis=1)[:, None]
-    light = key_light_direction(camera)
-    view = np.array(camera.GetPosition())[None, :] - points
-    view /= np.linalg.norm(view, axis=1)[:, None]
+    view = view_of(points)
     ln = normals @ light
     half = view + light[None, :]
     half /= np.linalg.norm(half, axis=1)[:, None]
@@ -67,29 +67,65 @@ def oracle_specular(mesh, camera, ka=0.1, kd=0.7, ks=0.5, power=30.0, threshold=
     return intensity, intensity >= threshold
 
 
+def perspective_view(camera):
+    def view_of(points):
+        view = np.array(camera.GetPosition())[None, :] - points
+        return view / np.linalg.norm(view, axis=1)[:, None]
+    return view_of
+
+
+def check_labels(mesh, intensity, expected, threshold, label):
+    labels = np.asarray(mesh.PointData["ToonLabel"])
+    found = labels == 2
+    decided = np.abs(intensity - threshold) > 1e-4
+    wrong = int(np.count_nonzero((found != expected) & decided))
+    check(expected.sum() > 0, f"{label}: the view has highlights ({int(expected.sum())} vertices)")
+    check(wrong == 0, f"{label}: specular labels match Eq. (1) ({wrong} of {len(labels)} differ)")
+    return set(np.flatnonzero(found).tolist())
+
+
 def first_block(data):
     return dsa.WrapDataObject(data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data)
 
 
-def check_follows_view(representation, camera, label):
+def check_follows_view(cluster_filter, camera, label, threshold=0.9):
     """The representation's specular labels are Eq. (1) at this view (up to rounding at the
-    threshold); returns the set of specular vertices."""
-    mesh = first_block(representation.GetClusterFilter().GetOutputDataObject(0))
-    labels = np.asarray(mesh.PointData["ToonLabel"])
-    intensity, expected = oracle_specular(mesh, camera)
-    found = labels == 2
-    decided = np.abs(intensity - 0.9) > 1e-4
-    wrong = int(np.count_nonzero((found != expected) & decided))
-    check(expected.sum() > 0, f"{label}: the view has highlights ({int(expected.sum())} vertices)")
-    check(wrong == 0, f"{label}: specular labels match Eq. (1) at the view's camera "
-          f"({wrong} of {len(labels)} differ)")
-    return set(np.flatnonzero(found).tolist()), mesh
+    threshold); returns the set of specular vertices and the mesh."""
+    mesh = first_block(cluster_filter.GetOutputDataObject(0))
+    intensity, expected = eq1_specular(mesh, perspective_view(camera),
+                                       key_light_direction(camera), threshold=threshold)
+    return check_labels(mesh, intensity, expected, threshold, label), mesh
 
 
 def pattern_pixels(path):
     image = dsa.WrapDataObject(read_png(path))
     rgb = np.asarray(image.PointData[0])[:, :3].astype(int)
     return int(np.count_nonzero(np.all(rgb > 230, axis=1)))
+
+
+def check_filters(reader):
+    """The filter proxies: Highlight Clusters looking down -Z with a headlight (parallel
+    projection: the view and light vectors are both +Z), then Highlight Projectors."""
+    # LoadPlugin(ns=globals()) defined the plugin's proxies in this module.
+    clusters = globals()["HighlightClusters"](Input=reader)
+    clusters.ViewDirection = [0.0, 0.0, -1.0]
+    projectors = globals()["HighlightProjectors"](Input=clusters)
+    projectors.UpVectorMode = "Min Rectangle"
+    mesh = dsa.WrapDataObject(servermanager.Fetch(clusters))
+    towards = np.array([0.0, 0.0, 1.0])
+    intensity, expected = eq1_specular(
+        mesh, lambda points: np.tile(towards, (len(points), 1)), towards)
+    check_labels(mesh, intensity, expected, 0.9, "Highlight Clusters filter, view -Z")
+    table = mesh.GetFieldData().GetArray("HighlightVertexCount")
+    check(table is not None and table.GetNumberOfTuples() >= 1,
+          "Highlight Clusters: the cluster table is field data")
+    projected = servermanager.Fetch(projectors)
+    matrices = projected.GetFieldData().GetArray("HighlightProjectorMatrix")
+    check(matrices is not None and table is not None and
+          matrices.GetNumberOfTuples() == table.GetNumberOfTuples(),
+          "Highlight Projectors: one projector matrix per cluster")
+    ids = projected.GetPointData().GetArray("HighlightProjectorId")
+    check(ids is not None, "Highlight Projectors: each point's projector id")
 
 
 def main():
@@ -115,7 +151,7 @@ def main():
     check(representation.GetClassName() == "vtkToonHighlightsRepresentation",
           "the display's active representation is vtkToonHighlightsRepresentation")
     camera = GetActiveCamera()
-    before, _ = check_follows_view(representation, camera, "initial view")
+    before, full = check_follows_view(representation.GetClusterFilter(), camera, "initial view")
 
     picture = os.path.join(output_dir, "paraview-elephant.png")
     SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
@@ -142,12 +178,34 @@ def main():
     camera.Azimuth(40.0)
     camera.Elevation(15.0)
     Render(view)
-    after, _ = check_follows_view(representation, camera, "turned view")
+    after, _ = check_follows_view(representation.GetClusterFilter(), camera, "turned view")
     overlap = len(before & after) / max(1, len(before | after))
     check(overlap < 0.5, f"the specular vertices moved with the camera (overlap {overlap:.2f})")
     turned = os.path.join(output_dir, "paraview-elephant-turned.png")
     SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
     check(pattern_pixels(turned) > 40, "the turned picture shows the pattern highlights")
+
+    # A representation property reaches the filters: a lower threshold, larger highlights.
+    display.ToonSpecularThreshold = 0.8
+    Render(view)
+    lower, _ = check_follows_view(representation.GetClusterFilter(), camera,
+                                  "specular threshold 0.8", threshold=0.8)
+    check(len(lower) > len(after), f"a lower threshold gives more specular vertices "
+          f"({len(lower)} > {len(after)})")
+    display.ToonSpecularThreshold = 0.9
+
+    # While the view turns ParaView may draw decimated geometry: it has its own highlights.
+    view.LODThreshold = 0.0
+    view.LODResolution = 0.3
+    camera.Azimuth(-25.0)
+    view.SMProxy.InteractiveRender()
+    _, coarse = check_follows_view(representation.GetLevelOfDetailClusterFilter(), camera,
+                                   "level-of-detail geometry")
+    check(coarse.GetNumberOfPoints() < full.GetNumberOfPoints(),
+          f"the level-of-detail geometry is coarser ({coarse.GetNumberOfPoints()} < "
+          f"{full.GetNumberOfPoints()} points)")
+
+    check_filters(reader)
 
     if FAILURES:
         print(f"{len(FAILURES)} check(s) failed")
