@@ -95,9 +95,15 @@ ToonStudioWindow::ToonStudioWindow(QWidget* parent, Qt::WindowFlags flags)
   pqParaViewMenuBuilders::buildToolbars(*this);
   new pqParaViewBehaviors(this, this);
 
+  this->SceneTimer.setSingleShot(true);
+  QObject::connect(&this->SceneTimer, &QTimer::timeout, this, &ToonStudioWindow::openDefaultScene);
+  this->ScreenshotTimer.setSingleShot(true);
+  QObject::connect(
+    &this->ScreenshotTimer, &QTimer::timeout, this, &ToonStudioWindow::saveWindowScreenshot);
+
   if (pqCoreConfiguration::instance()->dataFileNames().empty())
   {
-    QTimer::singleShot(0, this, &ToonStudioWindow::openDefaultScene);
+    this->SceneTimer.start(0);
   }
 }
 
@@ -109,7 +115,7 @@ void ToonStudioWindow::openDefaultScene()
   {
     if (++this->Attempts < MaximumAttempts)
     {
-      QTimer::singleShot(50, this, &ToonStudioWindow::openDefaultScene);
+      this->SceneTimer.start(50);
     }
     else
     {
@@ -144,7 +150,7 @@ void ToonStudioWindow::openDefaultScene()
     this->resize(1280, 860);
     this->resizeDocks({ this->PipelineDock, this->PropertiesDock }, { 170, 590 }, Qt::Vertical);
     this->PropertiesDock->setMinimumWidth(380);
-    QTimer::singleShot(2000, this, &ToonStudioWindow::saveWindowScreenshot);
+    this->ScreenshotTimer.start(2000);
   }
 }
 

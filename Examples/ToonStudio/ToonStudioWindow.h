@@ -15,6 +15,7 @@
 #define ToonStudioWindow_h
 
 #include <QMainWindow>
+#include <QTimer>
 
 class QDockWidget;
 
@@ -33,6 +34,8 @@ private:
   void saveWindowScreenshot();
 
   int Attempts = 0;
+  QTimer SceneTimer;
+  QTimer ScreenshotTimer;
   QDockWidget* PipelineDock = nullptr;
   QDockWidget* PropertiesDock = nullptr;
 
