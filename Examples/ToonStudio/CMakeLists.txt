@@ -1,13 +1,21 @@
-#ToonStudio : a branded ParaView client that loads the ToonHighlights plugin at start(from
-#beside its executable, see ToonStudioWindow.cxx).
-find_package(Qt5 REQUIRED COMPONENTS Widgets) set(CMAKE_AUTOMOC ON) paraview_client_add(
-  NAME toonstudio VERSION "${PROJECT_VERSION}" SOURCES ToonStudioWindow.cxx ToonStudioWindow
-    .h MAIN_WINDOW_CLASS ToonStudioWindow MAIN_WINDOW_INCLUDE ToonStudioWindow.h APPLICATION_NAME
-      ToonStudio ORGANIZATION ToonHighlights TITLE
-  "ToonStudio" RUNTIME_DESTINATION bin LIBRARY_DESTINATION lib)
-#Every library whose classes the window uses, named(the sanitized build needs their
-#typeinfo at link time).
-  target_link_libraries(
-    toonstudio PRIVATE ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
-      ParaView::RemotingViews ParaView::RemotingServerManager ParaView::RemotingCore Qt5::Widgets)
-    add_dependencies(toonstudio ToonHighlights)
+# ToonStudio: a branded ParaView client that loads the ToonHighlights plugin at start (from
+# beside its executable, see ToonStudioWindow.cxx).
+find_package(Qt5 REQUIRED COMPONENTS Widgets)
+set(CMAKE_AUTOMOC ON)
+paraview_client_add(
+  NAME toonstudio
+  VERSION "${PROJECT_VERSION}"
+  SOURCES ToonStudioWindow.cxx ToonStudioWindow.h
+  MAIN_WINDOW_CLASS ToonStudioWindow
+  MAIN_WINDOW_INCLUDE ToonStudioWindow.h
+  APPLICATION_NAME ToonStudio
+  ORGANIZATION ToonHighlights
+  TITLE "ToonStudio"
+  RUNTIME_DESTINATION bin
+  LIBRARY_DESTINATION lib)
+# Every library whose classes the window uses, named (the sanitized build needs their
+# typeinfo at link time).
+target_link_libraries(toonstudio PRIVATE
+  ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
+  ParaView::RemotingViews ParaView::RemotingServerManager ParaView::RemotingCore Qt5::Widgets)
+add_dependencies(toonstudio ToonHighlights)
