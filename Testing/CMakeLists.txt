@@ -182,6 +182,6 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   add_test(NAME ParaView.ToonStudio COMMAND sh -c
     "rm -f '${studio}'/*; '$<TARGET_FILE:toonstudio>' '--script=${CMAKE_CURRENT_SOURCE_DIR}/Plugin/toonstudio_script.py' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_toonstudio.py' '${studio}'")
   set_tests_properties(ParaView.ToonStudio PROPERTIES
-    ENVIRONMENT "${python_env};TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
+    ENVIRONMENT "${python_env};TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_TEST_MESH=${TOONHIGHLIGHTS_MESH_DIR}/elephant.off;TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
     LABELS ParaView TIMEOUT 300)
 endif ()

@@ -57,6 +57,8 @@ def main():
     check(record.get("representation") == "Toon Highlights",
           f"it is shown with the Toon Highlights representation: {record.get('representation')}")
     check(record.get("pattern") == 1, f"with the star pattern (1): {record.get('pattern')}")
+    check(record.get("opened") == "ToonOFFReader" and record.get("opened_points", 0) > 1000,
+          f"a mesh file opens: {record.get('opened')}, {record.get('opened_points')} points")
     view = os.path.join(out, "toonstudio-view.png")
     if os.path.exists(view):
         toon_highlights(pixels(view), "render view")

@@ -1,11 +1,12 @@
 """Run inside ToonStudio with --script: records what the application opened at start and
-saves the render view, for check_toonstudio.py to judge. usage: the output folder in the
-TOONSTUDIO_TEST_DIR environment variable."""
+saves the render view, then opens TOONSTUDIO_TEST_MESH, for check_toonstudio.py to judge.
+The output folder is the TOONSTUDIO_TEST_DIR environment variable."""
 
 import json
 import os
 
-from paraview.simple import GetActiveSource, GetActiveView, GetDisplayProperties, SaveScreenshot
+from paraview.simple import (GetActiveSource, GetActiveView, GetDisplayProperties,
+                             SaveScreenshot, SetActiveSource)
 
 out = os.environ["TOONSTUDIO_TEST_DIR"]
 source = GetActiveSource()
@@ -16,5 +17,15 @@ if source and view:
     record["representation"] = display.SMProxy.GetProperty("Representation").GetElement(0)
     record["pattern"] = display.SMProxy.GetProperty("ToonPattern").GetElement(0)
     SaveScreenshot(os.path.join(out, "toonstudio-view.png"), view, ImageResolution=[400, 400])
+# Opening a mesh file works as in ParaView (the .off goes to the plugin's reader).
+mesh = os.environ.get("TOONSTUDIO_TEST_MESH")
+if mesh:
+    from paraview.simple import OpenDataFile
+    from paraview import servermanager
+
+    reader = OpenDataFile(mesh)
+    record["opened"] = reader.GetXMLName() if reader else None
+    record["opened_points"] = servermanager.Fetch(reader).GetNumberOfPoints() if reader else 0
+    SetActiveSource(source)  # the window's picture shows the default scene's properties
 with open(os.path.join(out, "toonstudio-script.json"), "w") as f:
     json.dump(record, f)
