@@ -9,7 +9,7 @@ TH_BUILD="${TH_BUILD:-$TH_ROOT/build}"
 # ParaView 5.11 (and its VTK 9.2) is the one VTK we build against; the -dev packages after
 # the first line are what ParaView's CMake config requires without depending on them.
 TH_PACKAGES=(
-  paraview-dev python3-paraview libcgal-dev libglm-dev libeigen3-dev libcgal-demo
+  paraview-dev python3-paraview python3-numpy libcgal-dev libglm-dev libeigen3-dev libcgal-demo
   xvfb xauth cmake g++ libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev
   libxml2-dev libopenmpi-dev libhdf5-dev libnetcdf-dev libutfcpp-dev libtheora-dev
