@@ -175,6 +175,17 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.Plugin PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
+  # The same with a separate pvserver (client and server both load the plugin), rendered
+  # on the client and on the server.
+  add_test(NAME ParaView.ClientServer
+    COMMAND "${TOONHIGHLIGHTS_PVPYTHON}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_client_server.py"
+            "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}/elephant.off"
+            "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/paraview-elephant.png"
+            "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  set_tests_properties(ParaView.ClientServer PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
   # ToonStudio starts, opens the default scene, runs a --script that records what it shows,
   # saves its window and quits; the pictures are then judged.
   set(studio "${CMAKE_CURRENT_BINARY_DIR}/toonstudio")
