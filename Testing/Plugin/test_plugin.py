@@ -205,6 +205,20 @@ def main():
           f"the level-of-detail geometry is coarser ({coarse.GetNumberOfPoints()} < "
           f"{full.GetNumberOfPoints()} points)")
 
+    # Explicit tone colours (a repeatable property) replace the solid colour's shades.
+    view.LODThreshold = 1e9
+    tones = [[20, 30, 110], [50, 80, 190], [120, 160, 250]]
+    display.ToonToneColors = [c / 255.0 for tone in tones for c in tone]
+    Render(view)
+    toned = os.path.join(output_dir, "paraview-elephant-tones.png")
+    SaveScreenshot(toned, view, ImageResolution=[SIZE, SIZE])
+    rgb = np.asarray(dsa.WrapDataObject(read_png(toned)).PointData[0])[:, :3].astype(int)
+    near = [np.all(np.abs(rgb - np.array(t)) <= 3, axis=1) for t in tones]
+    counts = [int(n.sum()) for n in near]
+    check(all(c > 200 for c in counts), f"the three tone colours are drawn ({counts} px)")
+    orange = (rgb[:, 0] > rgb[:, 1] + 40) & (rgb[:, 1] > rgb[:, 2] + 10)
+    check(int(orange.sum()) == 0, f"no shade of the solid colour is left ({int(orange.sum())} px)")
+
     check_filters(reader)
 
     if FAILURES:
