@@ -49,8 +49,8 @@ vtk_module_scan(
   REQUEST_MODULES ToonHighlights::Filters ToonHighlights::Rendering
   PROVIDES_MODULES toon_modules
   ENABLE_TESTS OFF)
-vtk_module_build(
-  MODULES ${toon_modules}
+# Where module artifacts go (also for the ParaView module in Plugin/).
+set(toon_module_build_arguments
   INSTALL_HEADERS OFF
   LIBRARY_DESTINATION lib
   ARCHIVE_DESTINATION lib
@@ -59,6 +59,7 @@ vtk_module_build(
   HEADERS_DESTINATION include/ToonHighlights
   LICENSE_DESTINATION share/licenses/ToonHighlights
   HIERARCHY_DESTINATION lib/vtk/hierarchy/ToonHighlights)
+vtk_module_build(MODULES ${toon_modules} ${toon_module_build_arguments})
 
 # Python wrapping: `from toonhighlights import vtkHighlightClusterFilter`.
 set(TOONHIGHLIGHTS_PYTHON_DIR "lib/python3/dist-packages")

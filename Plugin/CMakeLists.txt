@@ -11,14 +11,7 @@ vtk_module_scan(
 vtk_module_build(
   MODULES ${toon_paraview_modules}
   PACKAGE ToonHighlightsParaView
-  INSTALL_HEADERS OFF
-  LIBRARY_DESTINATION lib
-  ARCHIVE_DESTINATION lib
-  RUNTIME_DESTINATION bin
-  CMAKE_DESTINATION lib/cmake/ToonHighlights
-  HEADERS_DESTINATION include/ToonHighlights
-  LICENSE_DESTINATION share/licenses/ToonHighlights
-  HIERARCHY_DESTINATION lib/vtk/hierarchy/ToonHighlights)
+  ${toon_module_build_arguments})
 
 # The "Toon Highlights" representation type is added to every representation that shows a
 # surface; the exposed properties are listed once.

@@ -6,26 +6,9 @@ import os
 import sys
 
 import numpy as np
-from vtkmodules.numpy_interface import dataset_adapter as dsa
-from vtkmodules.vtkIOImage import vtkPNGReader
 
-FAILURES = []
-
-
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        FAILURES.append(message)
-
-
-def pixels(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    width, height, _ = image.GetDimensions()
-    rgb = np.asarray(dsa.WrapDataObject(image).PointData[0])[:, :3].astype(int)
-    return rgb.reshape(height, width, 3)[::-1]  # VTK images start at the bottom row
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish, pixels  # noqa: E402
 
 
 def toon_highlights(rgb, label):
@@ -76,10 +59,7 @@ def main():
         left = window[:, : width // 4]
         light = np.all(left > 200, axis=-1).mean()
         check(light > 0.4, f"the panels are on the left ({light:.0%} light pixels)")
-    if FAILURES:
-        print(f"{len(FAILURES)} check(s) failed")
-        sys.exit(1)
-    print("all checks passed")
+    finish()
 
 
 if __name__ == "__main__":

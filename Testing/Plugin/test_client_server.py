@@ -13,26 +13,18 @@ import sys
 import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from test_plugin import FAILURES, SIZE, check, pattern_pixels, read_png  # noqa: E402
+from checks import check, finish, image_error, pattern_pixels  # noqa: E402
+from test_plugin import SIZE, show_toon  # noqa: E402
 
-from paraview.simple import (Connect, CreateView, Disconnect, GetActiveCamera,  # noqa: E402
+from paraview.simple import (Connect, Disconnect, GetActiveCamera,  # noqa: E402
                              GetSettingsProxy, LoadPlugin, OpenDataFile, Render,
-                             SaveScreenshot, Show)
-from vtkmodules.vtkImagingCore import vtkImageDifference  # noqa: E402
+                             SaveScreenshot)
 
 
 def free_port():
     with socket.socket() as s:
         s.bind(("localhost", 0))
         return s.getsockname()[1]
-
-
-def difference(picture, baseline):
-    diff = vtkImageDifference()
-    diff.SetInputData(read_png(picture))
-    diff.SetImageData(read_png(baseline))
-    diff.Update()
-    return diff.GetThresholdedError()
 
 
 def main():
@@ -55,22 +47,14 @@ def main():
         LoadPlugin(plugin, remote=False, ns=globals())
         reader = OpenDataFile(mesh_file)
         check(reader is not None, "the server opens the .off mesh with the plugin's reader")
-        view = CreateView("RenderView")
-        view.ViewSize = [SIZE, SIZE]
-        view.OrientationAxesVisibility = 0
-        view.Background = [0.16, 0.18, 0.25]
-        display = Show(reader, view)
-        display.SetRepresentationType("Toon Highlights")
-        display.DiffuseColor = [0.95, 0.45, 0.2]
-        display.ToonPattern = "Star"
-        view.ResetCamera()
+        view, _ = show_toon(reader)
         settings = GetSettingsProxy("RenderViewSettings")
         for where, threshold in (("client", 1e9), ("server", 0.0)):
             settings.RemoteRenderThreshold = threshold
             Render(view)
             picture = os.path.join(output_dir, f"client-server-{where}.png")
             SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
-            error = difference(picture, baseline)
+            error = image_error(picture, baseline)
             check(error < 10.0, f"rendered on the {where}: matches the builtin baseline "
                   f"(thresholded error {error:.2f})")
         GetActiveCamera().Azimuth(40.0)
@@ -78,16 +62,13 @@ def main():
         turned = os.path.join(output_dir, "client-server-turned.png")
         SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
         check(pattern_pixels(turned) > 40, "turned on the server: the pattern highlights are there")
-        check(difference(turned, baseline) > 10.0, "turned on the server: the picture changed")
+        check(image_error(turned, baseline) > 10.0, "turned on the server: the picture changed")
         Disconnect()
     finally:
         if server.poll() is None:
             server.terminate()
             server.wait(timeout=30)
-    if FAILURES:
-        print(f"{len(FAILURES)} check(s) failed")
-        sys.exit(1)
-    print("all checks passed")
+    finish()
 
 
 if __name__ == "__main__":

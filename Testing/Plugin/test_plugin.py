@@ -8,7 +8,6 @@ numpy from the view's camera and key light, before and after the camera turns; t
 is compared with BASELINE (TOONHIGHLIGHTS_WRITE_BASELINES=1 rewrites it instead).
 """
 
-import math
 import os
 import sys
 
@@ -17,24 +16,25 @@ from paraview import servermanager
 from paraview.simple import (CreateView, GetActiveCamera, LoadPlugin, OpenDataFile,
                              Render, SaveScreenshot, Show)
 from vtkmodules.numpy_interface import dataset_adapter as dsa
-from vtkmodules.vtkImagingCore import vtkImageDifference
-from vtkmodules.vtkIOImage import vtkPNGReader
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from checks import check, finish, image_error, pattern_pixels, pixels  # noqa: E402
 
 SIZE = 400
-FAILURES = []
 
 
-def check(condition, message):
-    print(("ok   " if condition else "FAIL ") + message)
-    if not condition:
-        FAILURES.append(message)
-
-
-def read_png(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
+def show_toon(source):
+    """A 400 x 400 view of `source` with the Toon Highlights representation, the star."""
+    view = CreateView("RenderView")
+    view.ViewSize = [SIZE, SIZE]
+    view.OrientationAxesVisibility = 0
+    view.Background = [0.16, 0.18, 0.25]
+    display = Show(source, view)
+    display.SetRepresentationType("Toon Highlights")
+    display.DiffuseColor = [0.95, 0.45, 0.2]
+    display.ToonPattern = "Star"
+    view.ResetCamera()
+    return view, display
 
 
 def key_light_direction(camera):
@@ -97,12 +97,6 @@ def check_follows_view(cluster_filter, camera, label, threshold=0.9):
     return check_labels(mesh, intensity, expected, threshold, label), mesh
 
 
-def pattern_pixels(path):
-    image = dsa.WrapDataObject(read_png(path))
-    rgb = np.asarray(image.PointData[0])[:, :3].astype(int)
-    return int(np.count_nonzero(np.all(rgb > 230, axis=1)))
-
-
 def check_filters(reader):
     """The filter proxies: Highlight Clusters looking down -Z with a headlight (parallel
     projection: the view and light vectors are both +Z), then Highlight Projectors."""
@@ -136,15 +130,7 @@ def main():
     reader = OpenDataFile(mesh_file)
     check(reader is not None and reader.GetXMLName() == "ToonOFFReader",
           "the plugin's reader opens the .off mesh")
-    view = CreateView("RenderView")
-    view.ViewSize = [SIZE, SIZE]
-    view.OrientationAxesVisibility = 0
-    view.Background = [0.16, 0.18, 0.25]
-    display = Show(reader, view)
-    display.SetRepresentationType("Toon Highlights")
-    display.DiffuseColor = [0.95, 0.45, 0.2]
-    display.ToonPattern = "Star"
-    view.ResetCamera()
+    view, display = show_toon(reader)
     Render(view)
 
     representation = display.GetClientSideObject().GetActiveRepresentation()
@@ -160,11 +146,7 @@ def main():
         os.replace(picture, baseline)
         print("wrote " + baseline)
     else:
-        difference = vtkImageDifference()
-        difference.SetInputData(read_png(picture))
-        difference.SetImageData(read_png(baseline))
-        difference.Update()
-        error = difference.GetThresholdedError()
+        error = image_error(picture, baseline)
         check(error < 10.0, f"the picture matches {baseline} (thresholded error {error:.2f})")
 
     # Nothing changed: rendering again recomputes nothing.
@@ -212,7 +194,7 @@ def main():
     Render(view)
     toned = os.path.join(output_dir, "paraview-elephant-tones.png")
     SaveScreenshot(toned, view, ImageResolution=[SIZE, SIZE])
-    rgb = np.asarray(dsa.WrapDataObject(read_png(toned)).PointData[0])[:, :3].astype(int)
+    rgb = pixels(toned).reshape(-1, 3)
     near = [np.all(np.abs(rgb - np.array(t)) <= 3, axis=1) for t in tones]
     counts = [int(n.sum()) for n in near]
     check(all(c > 200 for c in counts), f"the three tone colours are drawn ({counts} px)")
@@ -220,11 +202,7 @@ def main():
     check(int(orange.sum()) == 0, f"no shade of the solid colour is left ({int(orange.sum())} px)")
 
     check_filters(reader)
-
-    if FAILURES:
-        print(f"{len(FAILURES)} check(s) failed")
-        sys.exit(1)
-    print("all checks passed")
+    finish()
 
 
 if __name__ == "__main__":

@@ -1,0 +1,55 @@
+"""What the ParaView-side test scripts share: named checks that are all reported before
+the script fails, and PNG pixels as numpy arrays (no ParaView import: the ToonStudio
+checker runs in /usr/bin/python3)."""
+
+import sys
+
+import numpy as np
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.vtkImagingCore import vtkImageDifference
+from vtkmodules.vtkIOImage import vtkPNGReader
+
+FAILURES = []
+
+
+def check(condition, message):
+    print(("ok   " if condition else "FAIL ") + message)
+    if not condition:
+        FAILURES.append(message)
+
+
+def finish():
+    """Exits 1 when a check failed."""
+    if FAILURES:
+        print(f"{len(FAILURES)} check(s) failed")
+        sys.exit(1)
+    print("all checks passed")
+
+
+def read_png(path):
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def pixels(path):
+    """RGB as an array of rows, top row first (VTK images start at the bottom row)."""
+    image = read_png(path)
+    width, height, _ = image.GetDimensions()
+    rgb = np.asarray(dsa.WrapDataObject(image).PointData[0])[:, :3].astype(int)
+    return rgb.reshape(height, width, 3)[::-1]
+
+
+def pattern_pixels(path):
+    """Near-white pixels: the pattern highlights."""
+    return int(np.count_nonzero(np.all(pixels(path) > 230, axis=-1)))
+
+
+def image_error(picture, baseline):
+    """vtkTesting's measure: the thresholded error between two PNGs."""
+    difference = vtkImageDifference()
+    difference.SetInputData(read_png(picture))
+    difference.SetImageData(read_png(baseline))
+    difference.Update()
+    return difference.GetThresholdedError()
