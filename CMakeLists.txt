@@ -63,15 +63,16 @@ vtk_module_build(MODULES ${toon_modules} ${toon_module_build_arguments})
 
 # Python wrapping: `from toonhighlights import vtkHighlightClusterFilter`.
 set(TOONHIGHLIGHTS_PYTHON_DIR "lib/python3/dist-packages")
-vtk_module_wrap_python(
-  MODULES ${toon_modules}
+# (Plugin/ wraps the ParaView module into the same package.)
+set(toon_python_wrap_arguments
   PYTHON_PACKAGE toonhighlights
   MODULE_DESTINATION "${TOONHIGHLIGHTS_PYTHON_DIR}"
   LIBRARY_DESTINATION lib
   BUILD_STATIC OFF
   INSTALL_HEADERS OFF
-  CMAKE_DESTINATION lib/cmake/ToonHighlights
-  TARGET ToonHighlights::Python)
+  CMAKE_DESTINATION lib/cmake/ToonHighlights)
+vtk_module_wrap_python(
+  MODULES ${toon_modules} ${toon_python_wrap_arguments} TARGET ToonHighlights::Python)
 configure_file(Wrapping/Python/__init__.py
   "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/__init__.py" COPYONLY)
 

@@ -45,11 +45,5 @@ paraview_add_plugin(ToonHighlights
 # Python: `from toonhighlights.ToonHighlightsParaView import vtkToonHighlightsRepresentation`
 # in pvpython / pvbatch, e.g. to reach a representation's filters from its client-side object.
 vtk_module_wrap_python(
-  MODULES ToonHighlights::ParaView
-  PYTHON_PACKAGE toonhighlights
-  MODULE_DESTINATION "${TOONHIGHLIGHTS_PYTHON_DIR}"
-  LIBRARY_DESTINATION lib
-  BUILD_STATIC OFF
-  INSTALL_HEADERS OFF
-  CMAKE_DESTINATION lib/cmake/ToonHighlights
+  MODULES ToonHighlights::ParaView ${toon_python_wrap_arguments}
   TARGET ToonHighlights::PythonParaView)
