@@ -563,6 +563,10 @@ int vtkHighlightClusterFilter::RequestData(
   cache.Searches.resize(lights.size());
   std::vector<toon::HighlightCluster> clusters;
   std::vector<int> clusterLights;
+  vtkNew<vtkIdTypeArray> memberIds;
+  memberIds->SetName("HighlightMemberIds");
+  vtkNew<vtkIdTypeArray> memberOffsets;
+  memberOffsets->SetName("HighlightMemberOffset");
   this->NumberOfShadedPoints = 0;
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
@@ -620,9 +624,22 @@ int vtkHighlightClusterFilter::RequestData(
         cache.Graph, shading, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false, found);
     }
     this->NumberOfShadedPoints += search.ShadedCount();
+    const auto clusterOffset = static_cast<std::int32_t>(clusters.size());
     if (l > 0)
     {
-      MergeLight(target, fields, static_cast<std::int32_t>(clusters.size()), numberOfPoints);
+      MergeLight(target, fields, clusterOffset, numberOfPoints);
+    }
+    // A point in the highlights of two lights belongs to the first light's cluster only.
+    for (std::int32_t c = 0; c < static_cast<std::int32_t>(found.size()); ++c)
+    {
+      memberOffsets->InsertNextValue(memberIds->GetNumberOfTuples());
+      for (const toon::VertexId* p = search.ClusterBegin(c); p != search.ClusterEnd(c); ++p)
+      {
+        if (fields.ClusterId[*p] == clusterOffset + c)
+        {
+          memberIds->InsertNextValue(*p);
+        }
+      }
     }
     clusters.insert(clusters.end(), found.begin(), found.end());
     clusterLights.insert(clusterLights.end(), found.size(), static_cast<int>(l));
@@ -679,6 +696,8 @@ int vtkHighlightClusterFilter::RequestData(
   fieldData->AddArray(peakIntensity);
   fieldData->AddArray(peakPoint);
   fieldData->AddArray(lightIndex);
+  fieldData->AddArray(memberOffsets);
+  fieldData->AddArray(memberIds);
   return 1;
 }
 

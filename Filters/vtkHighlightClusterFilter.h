@@ -32,7 +32,12 @@
  * and field data with one tuple per cluster (index = cluster id):
  * - `HighlightVertexCount` (int), `HighlightCenter` (P_m), `HighlightMeanNormal` (N_m,
  *   unit), `HighlightPeakIntensity` (double), `HighlightPeakPointId` (vtkIdType),
- *   `HighlightLightIndex` (int: which light the highlight belongs to).
+ *   `HighlightLightIndex` (int: which light the highlight belongs to),
+ *   `HighlightMemberOffset` (vtkIdType: where the cluster's points start in
+ *   `HighlightMemberIds`);
+ * - and `HighlightMemberIds` (vtkIdType, one tuple per clustered point): the points whose
+ *   HighlightClusterId is c, cluster after cluster, each in increasing id order, so that
+ *   downstream filters (vtkHighlightProjectorFilter) need not scan every point per frame.
  * Positions and normals in the field data are in the input's coordinates. Cluster ids are
  * 0..K-1 in increasing order of each cluster's smallest point id. A cluster whose normals
  * cancel takes the normal of its peak vertex as N_m.

@@ -10,6 +10,7 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
@@ -41,6 +42,47 @@ vtkSmartPointer<vtkDoubleArray> NewClusterArray(const char* name, int components
   array->SetNumberOfComponents(components);
   array->SetNumberOfTuples(tuples);
   return array;
+}
+
+/**
+ * The clusters' points from the cluster filter's HighlightMemberIds / HighlightMemberOffset,
+ * checked against HighlightClusterId for every listed point (time proportional to the
+ * clusters, not to the mesh). False when the lists are missing or disagree.
+ */
+bool ListedMembers(vtkPolyData* input, vtkDataArray* clusterIds, vtkIdType k,
+  std::vector<std::vector<vtkIdType>>& members)
+{
+  vtkFieldData* fieldData = input->GetFieldData();
+  auto* ids = vtkArrayDownCast<vtkIdTypeArray>(fieldData->GetArray("HighlightMemberIds"));
+  auto* offsets = vtkArrayDownCast<vtkIdTypeArray>(fieldData->GetArray("HighlightMemberOffset"));
+  if (!ids || !offsets || offsets->GetNumberOfTuples() != k || ids->GetNumberOfComponents() != 1 ||
+    offsets->GetNumberOfComponents() != 1)
+  {
+    return false;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  const vtkIdType listed = ids->GetNumberOfTuples();
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    const vtkIdType begin = offsets->GetValue(c);
+    const vtkIdType end = c + 1 < k ? offsets->GetValue(c + 1) : listed;
+    if (begin < 0 || begin > end || end > listed)
+    {
+      return false;
+    }
+    std::vector<vtkIdType>& cluster = members[static_cast<std::size_t>(c)];
+    for (vtkIdType j = begin; j < end; ++j)
+    {
+      const vtkIdType p = ids->GetValue(j);
+      if (p < 0 || p >= n || clusterIds->GetTuple1(p) != static_cast<double>(c) ||
+        (!cluster.empty() && p <= cluster.back()))
+      {
+        return false;
+      }
+      cluster.push_back(p);
+    }
+  }
+  return true;
 }
 
 toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
@@ -305,23 +347,28 @@ int vtkHighlightProjectorFilter::RequestData(
     return 0;
   }
 
-  // The points of each cluster, in increasing id order.
+  // The points of each cluster, in increasing id order: from the cluster filter's member
+  // list when it is there and agrees with HighlightClusterId, else by a scan of every point.
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<std::vector<vtkIdType>> members(static_cast<std::size_t>(k));
-  vtkIntArray* typedIds = vtkArrayDownCast<vtkIntArray>(clusterIds);
-  const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
-  for (vtkIdType p = 0; p < n; ++p)
+  if (!ListedMembers(input, clusterIds, k, members))
   {
-    const double c = rawIds ? static_cast<double>(rawIds[p]) : clusterIds->GetTuple1(p);
-    if (c >= 0.0)
+    members.assign(static_cast<std::size_t>(k), {});
+    vtkIntArray* typedIds = vtkArrayDownCast<vtkIntArray>(clusterIds);
+    const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
+    for (vtkIdType p = 0; p < n; ++p)
     {
-      if (!(c < static_cast<double>(k)))
+      const double c = rawIds ? static_cast<double>(rawIds[p]) : clusterIds->GetTuple1(p);
+      if (c >= 0.0)
       {
-        vtkErrorMacro("HighlightClusterId " << c << " at point " << p << " but only " << k
-                                            << " clusters in the field data");
-        return 0;
+        if (!(c < static_cast<double>(k)))
+        {
+          vtkErrorMacro("HighlightClusterId " << c << " at point " << p << " but only " << k
+                                              << " clusters in the field data");
+          return 0;
+        }
+        members[static_cast<std::size_t>(c)].push_back(p);
       }
-      members[static_cast<std::size_t>(c)].push_back(p);
     }
   }
 

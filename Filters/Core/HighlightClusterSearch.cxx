@@ -257,26 +257,38 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   const VertexId n = graph.NumberOfPoints();
   this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
   // Shade every point of every patch whose bound reaches the threshold; the others cannot
-  // hold a specular point. Candidates are collected in increasing id order per patch.
-  std::vector<VertexId> specular;
-  const std::int32_t count = patches.NumberOfPatches();
-  for (std::int32_t patch = 0; patch < count; ++patch)
+  // hold a specular point.
+  // Groups of patches first: one bound below the threshold skips all their patches.
+  std::vector<VertexId>& specular = this->Candidates;
+  specular.clear();
+  const std::int32_t groups = patches.NumberOfGroups();
+  for (std::int32_t group = 0; group < groups; ++group)
   {
-    if (patches.IntensityBound(patch, material, view, modelMatrix) < parameters.SpecularThreshold)
+    if (patches.GroupIntensityBound(group, material, view, modelMatrix) <
+      parameters.SpecularThreshold)
     {
       continue;
     }
-    for (const VertexId* p = patches.PatchBegin(patch); p != patches.PatchEnd(patch); ++p)
+    for (const std::int32_t* patch = patches.GroupBegin(group); patch != patches.GroupEnd(group);
+         ++patch)
     {
-      if (this->ShadeOnce(
-            *p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields))
+      if (patches.IntensityBound(*patch, material, view, modelMatrix) <
+        parameters.SpecularThreshold)
       {
-        specular.push_back(*p);
+        continue;
+      }
+      for (const VertexId* p = patches.PatchBegin(*patch); p != patches.PatchEnd(*patch); ++p)
+      {
+        if (this->ShadeOnce(
+              *p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields))
+        {
+          specular.push_back(*p);
+        }
       }
     }
   }
-  // Grow in increasing id order so the partition and its order are those of Exhaustive.
-  std::sort(specular.begin(), specular.end());
+  // Connected components do not depend on the seeds' order, and Finish numbers them by
+  // their smallest point: the partition and its order are those of Exhaustive.
   std::int32_t cluster = 0;
   auto isSpecular = [&](VertexId q)
   { return this->ShadedStamp[q] == this->Epoch && fields.Label[q] == SpecularLabel; };
@@ -319,12 +331,15 @@ void HighlightClusterSearch::Finish(
   clusters.assign(static_cast<std::size_t>(found), HighlightCluster());
   std::vector<VertexId> sorted;
   sorted.reserve(this->Members.size());
+  std::vector<std::int64_t> sortedOffsets(1, 0);
+  sortedOffsets.reserve(this->MemberOffsets.size());
   for (std::int32_t id = 0; id < found; ++id)
   {
     const std::int32_t c = order[id];
     HighlightCluster& out = clusters[id];
     const std::int64_t begin = this->MemberOffsets[c];
     const std::int64_t end = this->MemberOffsets[c + 1];
+    sortedOffsets.push_back(sortedOffsets.back() + (end - begin));
     out.VertexCount = static_cast<std::int32_t>(end - begin);
     // Sums relative to the first point keep precision for meshes far from the origin.
     const double* origin = shading.Point(this->Members[begin]);
@@ -369,6 +384,7 @@ void HighlightClusterSearch::Finish(
     }
   }
   this->Members.swap(sorted);
+  this->MemberOffsets.swap(sortedOffsets);
 }
 
 }

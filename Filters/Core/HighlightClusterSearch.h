@@ -139,6 +139,16 @@ public:
   /// Number of points shaded by the last run (all of them for Exhaustive).
   std::int64_t ShadedCount() const { return this->LastShadedCount; }
 
+  /// The points of cluster `c` of the last run, in increasing id order.
+  const VertexId* ClusterBegin(std::int32_t c) const
+  {
+    return this->Members.data() + this->MemberOffsets[c];
+  }
+  const VertexId* ClusterEnd(std::int32_t c) const
+  {
+    return this->Members.data() + this->MemberOffsets[c + 1];
+  }
+
   /// Forgets the previous run (call when the mesh changes).
   void ResetCoherence();
 
@@ -160,8 +170,9 @@ private:
     std::vector<HighlightCluster>& clusters);
 
   std::vector<VertexId> Members;           ///< cluster points, cluster after cluster
-  std::vector<std::int64_t> MemberOffsets; ///< start of each cluster in Members
+  std::vector<std::int64_t> MemberOffsets; ///< start of each cluster in Members (and the end)
   std::vector<VertexId> Queue;
+  std::vector<VertexId> Candidates;       ///< Exact: specular points found, kept to reuse memory
   std::vector<std::uint32_t> ShadedStamp; ///< Randomized: == Epoch when shaded this run
   std::uint32_t Epoch = 0;
   std::vector<VertexId> Shaded;           ///< Randomized: points written this run

@@ -70,10 +70,7 @@ void NormalConePatches::Build(
   this->Offsets.assign(1, 0);
   this->Members.clear();
   this->Members.reserve(static_cast<std::size_t>(n));
-  this->Centers.clear();
-  this->Radii.clear();
-  this->Axes.clear();
-  this->HalfAngles.clear();
+  this->Bounds.clear();
   std::vector<VertexId> queue;
   for (VertexId seed = 0; seed < n; ++seed)
   {
@@ -161,10 +158,96 @@ void NormalConePatches::Build(
     {
       halfAngle = -1.0; // no valid point: nothing in this patch can be specular
     }
-    this->Centers.insert(this->Centers.end(), center, center + 3);
-    this->Radii.push_back(radius);
-    this->Axes.insert(this->Axes.end(), axis, axis + 3);
-    this->HalfAngles.push_back(halfAngle);
+    this->Bounds.push_back(Bound{
+      { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle });
+  }
+  this->BuildGroups(graph, 16);
+}
+
+void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSize)
+{
+  const std::int32_t count = this->NumberOfPatches();
+  std::vector<std::int32_t> groupOf(static_cast<std::size_t>(count), -1);
+  this->GroupOffsets.assign(1, 0);
+  this->GroupPatches.clear();
+  this->GroupPatches.reserve(static_cast<std::size_t>(count));
+  this->GroupBounds.clear();
+  std::vector<std::int32_t> queue;
+  for (std::int32_t seed = 0; seed < count; ++seed)
+  {
+    if (groupOf[seed] >= 0)
+    {
+      continue;
+    }
+    // Breadth-first over patches that share a mesh edge or a weld.
+    const auto group = static_cast<std::int32_t>(this->GroupOffsets.size() - 1);
+    queue.assign(1, seed);
+    groupOf[seed] = group;
+    for (std::size_t head = 0; head < queue.size(); ++head)
+    {
+      const std::int32_t patch = queue[head];
+      for (const VertexId* p = this->PatchBegin(patch);
+           p != this->PatchEnd(patch) && static_cast<std::int32_t>(queue.size()) < groupSize; ++p)
+      {
+        graph.ForEachLinkedPoint(*p,
+          [&](VertexId q)
+          {
+            const std::int32_t other = this->Patch[q];
+            if (groupOf[other] < 0 && static_cast<std::int32_t>(queue.size()) < groupSize)
+            {
+              groupOf[other] = group;
+              queue.push_back(other);
+            }
+          });
+      }
+    }
+    this->GroupPatches.insert(this->GroupPatches.end(), queue.begin(), queue.end());
+    this->GroupOffsets.push_back(static_cast<std::int32_t>(this->GroupPatches.size()));
+
+    // A sphere around the patches' spheres, a cone around their cones (lit patches only).
+    Bound bound{ { 0.0, 0.0, 0.0 }, 0.0, { 0.0, 0.0, 0.0 }, -1.0 };
+    int valid = 0;
+    for (std::int32_t patch : queue)
+    {
+      const Bound& b = this->Bounds[patch];
+      if (b.HalfAngle < 0.0)
+      {
+        continue;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        bound.Center[j] += b.Center[j];
+        bound.Axis[j] += b.Axis[j];
+      }
+      ++valid;
+    }
+    if (valid > 0)
+    {
+      const double axisLength = Length(bound.Axis);
+      for (int j = 0; j < 3; ++j)
+      {
+        bound.Center[j] /= valid;
+        bound.Axis[j] = axisLength > 1e-12 ? bound.Axis[j] / axisLength : 0.0;
+      }
+      bound.HalfAngle = 0.0;
+      for (std::int32_t patch : queue)
+      {
+        const Bound& b = this->Bounds[patch];
+        if (b.HalfAngle < 0.0)
+        {
+          continue;
+        }
+        const double d[3] = { b.Center[0] - bound.Center[0], b.Center[1] - bound.Center[1],
+          b.Center[2] - bound.Center[2] };
+        bound.Radius = std::max(bound.Radius, Length(d) + b.Radius);
+        const bool axesKnown = axisLength > 1e-12 && Length(b.Axis) > 0.0;
+        bound.HalfAngle =
+          axesKnown ? std::max(bound.HalfAngle, Angle(bound.Axis, b.Axis) + b.HalfAngle) : Pi;
+      }
+      bound.Radius = bound.Radius * (1.0 + 1e-9) + 1e-300;
+      bound.HalfAngle = std::min(Pi, bound.HalfAngle + 1e-9);
+    }
+    this->GroupBounds.push_back(bound);
   }
 }
 
@@ -183,17 +266,29 @@ bool NormalConePatches::IsSimilarity(const double* m)
 double NormalConePatches::IntensityBound(std::int32_t patch, const Material& material,
   const ViewSetup& view, const double* modelMatrix) const
 {
+  return BoundIntensity(this->Bounds[patch], material, view, modelMatrix);
+}
+
+double NormalConePatches::GroupIntensityBound(std::int32_t group, const Material& material,
+  const ViewSetup& view, const double* modelMatrix) const
+{
+  return BoundIntensity(this->GroupBounds[group], material, view, modelMatrix);
+}
+
+double NormalConePatches::BoundIntensity(
+  const Bound& bound, const Material& material, const ViewSetup& view, const double* modelMatrix)
+{
   const double ambient = material.AmbientIntensity * material.Ambient;
-  const double halfAngle = this->HalfAngles[patch];
+  const double halfAngle = bound.HalfAngle;
   if (halfAngle < 0.0)
   {
     return ambient;
   }
   double center[3];
   double axis[3];
-  double radius = this->Radii[patch];
-  const double* c = this->Centers.data() + 3 * static_cast<std::int64_t>(patch);
-  const double* a = this->Axes.data() + 3 * static_cast<std::int64_t>(patch);
+  double radius = bound.Radius;
+  const double* c = bound.Center;
+  const double* a = bound.Axis;
   if (modelMatrix)
   {
     const double* m = modelMatrix;
@@ -221,7 +316,7 @@ double NormalConePatches::IntensityBound(std::int32_t patch, const Material& mat
   {
     return ambient; // unlit everywhere: no diffuse, and no highlight on the unlit side
   }
-  double bound = ambient + material.LightIntensity * material.Diffuse * maxLN;
+  double intensity = ambient + material.LightIntensity * material.Diffuse * maxLN;
   const double h[3] = { l0[0] + v0[0], l0[1] + v0[1], l0[2] + v0[2] };
   const double hLength = Length(h);
   const double chord = 2.0 * std::sin(0.5 * spreadL) + 2.0 * std::sin(0.5 * spreadV);
@@ -234,9 +329,10 @@ double NormalConePatches::IntensityBound(std::int32_t patch, const Material& mat
   }
   if (maxNH > 0.0)
   {
-    bound += material.LightIntensity * material.Specular * std::pow(maxNH, material.SpecularPower);
+    intensity +=
+      material.LightIntensity * material.Specular * std::pow(maxNH, material.SpecularPower);
   }
-  return bound * (1.0 + 1e-12);
+  return intensity * (1.0 + 1e-12);
 }
 
 }

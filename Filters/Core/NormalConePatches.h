@@ -16,6 +16,11 @@
  * bounding sphere (asin(r / distance); pi when the light or the eye is inside it), and
  * dH <= asin((dL' + dV') / |L0 + V0|) with dL' = 2 sin(dL / 2) the chord (pi when that is not
  * below |L0 + V0|).
+ *
+ * Patches are themselves grouped (about 16 neighbouring patches a group, grown over patch
+ * adjacency), each group bounded by a sphere around its patches' spheres and a cone around
+ * their cones: a group whose bound stays below the threshold skips all its patches, so a
+ * frame costs about (groups + patches of the lit groups) bounds instead of one per patch.
  */
 #ifndef ToonHighlights_NormalConePatches_h
 #define ToonHighlights_NormalConePatches_h
@@ -40,10 +45,7 @@ public:
   void Build(const MeshGraph& graph, const double* points, const double* normals,
     std::int32_t patchSize = 64);
 
-  std::int32_t NumberOfPatches() const
-  {
-    return static_cast<std::int32_t>(this->Centers.size() / 3);
-  }
+  std::int32_t NumberOfPatches() const { return static_cast<std::int32_t>(this->Bounds.size()); }
   const VertexId* PatchBegin(std::int32_t patch) const
   {
     return this->Members.data() + this->Offsets[patch];
@@ -54,6 +56,20 @@ public:
   }
   std::int32_t PatchOf(VertexId p) const { return this->Patch[p]; }
 
+  /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
+  std::int32_t NumberOfGroups() const
+  {
+    return static_cast<std::int32_t>(this->GroupOffsets.size()) - 1;
+  }
+  const std::int32_t* GroupBegin(std::int32_t group) const
+  {
+    return this->GroupPatches.data() + this->GroupOffsets[group];
+  }
+  const std::int32_t* GroupEnd(std::int32_t group) const
+  {
+    return this->GroupPatches.data() + this->GroupOffsets[group + 1];
+  }
+
   /**
    * The largest intensity Eq. (1) can reach in `patch` for `view`, in the frame of `view`.
    * `modelMatrix` (row-major 4x4, may be null) takes the patch into that frame; it must be a
@@ -61,18 +77,34 @@ public:
    */
   double IntensityBound(std::int32_t patch, const Material& material, const ViewSetup& view,
     const double* modelMatrix) const;
+  /// The same bound over every patch of `group` (at least the largest of theirs).
+  double GroupIntensityBound(std::int32_t group, const Material& material, const ViewSetup& view,
+    const double* modelMatrix) const;
 
   /// True when the 3x3 part of a row-major 4x4 matrix is a rotation times a uniform scale.
   static bool IsSimilarity(const double* modelMatrix);
 
+  /// A bounding sphere and a normal cone (HalfAngle < 0: nothing inside can be lit).
+  struct Bound
+  {
+    double Center[3];
+    double Radius;
+    double Axis[3]; ///< unit; zero when the cone is the whole sphere of directions
+    double HalfAngle;
+  };
+
 private:
+  static double BoundIntensity(
+    const Bound& bound, const Material& material, const ViewSetup& view, const double* modelMatrix);
+  void BuildGroups(const MeshGraph& graph, std::int32_t groupSize);
+
   std::vector<std::int64_t> Offsets;
   std::vector<VertexId> Members;
   std::vector<std::int32_t> Patch;
-  std::vector<double> Centers; ///< 3 per patch
-  std::vector<double> Radii;   ///< 1 per patch
-  std::vector<double> Axes;    ///< 3 per patch (unit; zero when the patch has no valid normal)
-  std::vector<double> HalfAngles;
+  std::vector<Bound> Bounds; ///< one per patch
+  std::vector<std::int32_t> GroupOffsets;
+  std::vector<std::int32_t> GroupPatches;
+  std::vector<Bound> GroupBounds; ///< one per group
 };
 
 }
