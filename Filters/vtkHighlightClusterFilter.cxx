@@ -563,6 +563,7 @@ int vtkHighlightClusterFilter::RequestData(
   cache.Searches.resize(lights.size());
   std::vector<toon::HighlightCluster> clusters;
   std::vector<int> clusterLights;
+  bool sparse = true; // every light's search wrote only the points it shaded
   vtkNew<vtkIdTypeArray> memberIds;
   memberIds->SetName("HighlightMemberIds");
   vtkNew<vtkIdTypeArray> memberOffsets;
@@ -609,6 +610,7 @@ int vtkHighlightClusterFilter::RequestData(
     {
       vtkSMPTools::For(0, numberOfPoints,
         ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, target });
+      sparse = false;
       search.GroupExhaustive(cache.Graph, shading, target, found);
     }
     else
@@ -644,7 +646,8 @@ int vtkHighlightClusterFilter::RequestData(
     clusters.insert(clusters.end(), found.begin(), found.end());
     clusterLights.insert(clusterLights.end(), found.size(), static_cast<int>(l));
   }
-  cache.ArraysHoldLastRun = lights.size() == 1;
+  // After an Exhaustive run every entry is written: a later sparse run must reset them all.
+  cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
   this->NumberOfClusters = static_cast<vtkIdType>(clusters.size());
 
   output->ShallowCopy(input);

@@ -129,3 +129,38 @@ TEST(ExactSearch, ShadesLittleOfALargeMeshAlongAnOrbit)
   std::printf("largest share of the sphere shaded by the exact search: %.4f\n", largest);
   EXPECT_LT(largest, 0.1); // a highlight covers a few percent of a sphere
 }
+
+TEST(ExactSearch, SwitchingModesLeavesNoStaleLabels)
+{
+  // Exact, then Exhaustive (which writes every point), then Exact again: the last output must
+  // be that of a fresh Exact filter, not carry the Exhaustive labels on unshaded points.
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 30.0, 10.0);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkNew<vtkHighlightClusterFilter> switching;
+  vtkNew<vtkHighlightClusterFilter> fresh;
+  for (vtkHighlightClusterFilter* f : { switching.Get(), fresh.Get() })
+  {
+    f->SetInputData(mesh);
+    f->SetCamera(camera);
+    f->SetLight(light);
+    f->SetSpecularThreshold(0.85);
+    f->SetSearchModeToExact();
+  }
+  for (int mode : { vtkHighlightClusterFilter::Exact, vtkHighlightClusterFilter::Exhaustive,
+         vtkHighlightClusterFilter::Randomized, vtkHighlightClusterFilter::Exhaustive,
+         vtkHighlightClusterFilter::Exact })
+  {
+    switching->SetSearchMode(mode);
+    switching->Update();
+  }
+  fresh->Update();
+  ASSERT_LT(switching->GetNumberOfShadedPoints(), mesh->GetNumberOfPoints());
+  for (const char* name : { "ToonIntensity", "ToonLabel", "HighlightClusterId" })
+  {
+    EXPECT_TRUE(toontest::SameBytes(switching->GetOutput()->GetPointData()->GetArray(name),
+      fresh->GetOutput()->GetPointData()->GetArray(name)))
+      << name;
+  }
+}
