@@ -1,105 +1,207 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Per-frame cost of the cluster search modes against mesh size, with the camera moving one
-// degree per frame (so coherence and caches work as in an animation), and VTK's
+// Per-frame cost of each stage against mesh size (the sphere and the refined libcgal-demo
+// meshes, 10^3..10^7 points), one core and all cores, with the camera sweeping one degree
+// per frame (Scene::SetSweepFrame) so caches and frame coherence work as in an animation; VTK's
 // vtkPolyDataConnectivityFilter on the same specular mask as the peer.
-#include "ToonScene.h"
-#include "vtkHighlightClusterFilter.h"
-#include "vtkHighlightProjectorFilter.h"
+//
+//   Intensity/all/<mesh>/threads:N   Eq. (1) on every point (the Exhaustive pass)
+//   Search/<mode>/<mesh>/threads:N   the cluster filter's whole execution
+//   Projectors/<up>/<mesh>           the projector filter alone (manual time)
+//   Frame/<mode>+<up>/<mesh>         camera move + clusters + projectors
+//   Peer/<vtk filter>/<mesh>         VTK's connected regions of the same mask
+#include "BenchCommon.h"
 
-#include "vtkCamera.h"
-#include "vtkLight.h"
-#include "vtkNew.h"
+#include "HighlightClusterSearch.h"
+#include "ReflectionModel.h"
+
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
+#include "vtkExtractEdges.h"
+#include "vtkIdTypeArray.h"
+#include "vtkLogger.h"
 #include "vtkPointData.h"
-#include "vtkPolyData.h"
+#include "vtkPoints.h"
 #include "vtkPolyDataConnectivityFilter.h"
 #include "vtkSMPTools.h"
-#include "vtkSphereSource.h"
 
 #include <benchmark/benchmark.h>
 
-#include <cmath>
-#include <map>
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
 
 namespace
 {
-/// A UV sphere with about `points` points (and exact normals), cached per size.
-vtkPolyData* Sphere(long points)
+using bench::MeshCase;
+
+/// The scene of the mesh being measured, shared by its benchmarks (one at a time).
+bench::Scene& SceneFor(const MeshCase& mesh)
 {
-  static std::map<long, vtkSmartPointer<vtkPolyData>> cache;
-  auto& mesh = cache[points];
-  if (!mesh)
+  static std::string key;
+  static std::unique_ptr<bench::Scene> scene;
+  const std::string label =
+    mesh.Name + "/" + std::to_string(mesh.Level) + "/" + std::to_string(mesh.Points);
+  if (!scene || key != label)
   {
-    const int resolution = static_cast<int>(std::sqrt(static_cast<double>(points)));
-    vtkNew<vtkSphereSource> source;
-    source->SetThetaResolution(resolution);
-    source->SetPhiResolution(resolution);
-    source->Update();
-    mesh = source->GetOutput();
+    scene.reset();
+    scene = std::make_unique<bench::Scene>(bench::LoadMesh(mesh));
+    scene->Clusters->Update(); // the mesh graph and normals are built once, not per frame
+    key = label;
   }
-  return mesh;
+  return *scene;
 }
 
-struct Setup
+void SetSearch(bench::Scene& scene, const std::string& mode)
 {
-  vtkSmartPointer<vtkCamera> Camera;
-  vtkSmartPointer<vtkLight> Light;
-  vtkNew<vtkHighlightClusterFilter> Clusters;
-
-  Setup(vtkPolyData* mesh, int mode, int threads)
+  if (mode == "Exhaustive")
   {
-    vtkSMPTools::Initialize(threads);
-    this->Camera = toonscene::MakeCamera(mesh);
-    this->Light = toonscene::MakeKeyLight(this->Camera);
-    this->Light->SetLightTypeToCameraLight(); // moves with the camera
-    this->Light->SetPosition(-1.0, 1.0, 2.0);
-    this->Light->SetFocalPoint(0.0, 0.0, 0.0);
-    this->Clusters->SetInputData(mesh);
-    this->Clusters->SetCamera(this->Camera);
-    this->Clusters->SetLight(this->Light);
-    this->Clusters->SetSearchMode(mode);
-    this->Clusters->SetSampleFraction(0.01);
-    this->Clusters->Update(); // the mesh graph and patches are built once, not per frame
+    scene.Clusters->SetSearchModeToExhaustive();
   }
-};
+  else if (mode == "Exact")
+  {
+    scene.Clusters->SetSearchModeToExact();
+  }
+  else
+  {
+    scene.Clusters->SetSearchModeToRandomized();
+    scene.Clusters->SetSampleFraction(0.01);
+    scene.Clusters->SetFrameCoherence(mode == "Randomized1%+coherence");
+  }
+}
 
-void Search(benchmark::State& state)
+void Counters(benchmark::State& state, bench::Scene& scene)
 {
-  vtkPolyData* mesh = Sphere(state.range(0));
-  Setup setup(mesh, static_cast<int>(state.range(1)), static_cast<int>(state.range(2)));
+  state.counters["points"] = static_cast<double>(scene.Mesh->GetNumberOfPoints());
+  state.counters["clusters"] = static_cast<double>(scene.Clusters->GetNumberOfClusters());
+  state.counters["shaded"] = static_cast<double>(scene.Clusters->GetNumberOfShadedPoints());
+}
+
+/// Eq. (1) on every point, as the Exhaustive pass runs it, without the grouping.
+void Intensity(benchmark::State& state, MeshCase mesh, int threads)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  scene.SetSweepFrame(0);
+  scene.Clusters->Update();
+  vtkPolyData* labelled = scene.Clusters->GetOutput();
+  const vtkIdType n = labelled->GetNumberOfPoints();
+  std::vector<double> points(static_cast<std::size_t>(3 * n));
+  std::vector<double> normals(static_cast<std::size_t>(3 * n));
+  vtkDataArray* normalArray = labelled->GetPointData()->GetNormals();
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    labelled->GetPoint(p, points.data() + 3 * p);
+    normalArray->GetTuple(p, normals.data() + 3 * p);
+  }
+  toon::ViewSetup view;
+  scene.Camera->GetPosition(view.EyeVector);
+  bool positional = false;
+  double scale = 1.0;
+  vtkHighlightClusterFilter::GetLightVector(
+    scene.Light, scene.Camera, view.LightVector, positional, scale);
+  view.LightPositional = positional;
+  toon::Material material;
+  material.SpecularPower = scene.Clusters->GetSpecularPower();
+  const toon::VertexShading shading(points.data(), normals.data(), material, view);
+  std::vector<float> intensity(static_cast<std::size_t>(n));
+  std::vector<std::uint8_t> label(static_cast<std::size_t>(n));
+  std::vector<std::int32_t> cluster(static_cast<std::size_t>(n));
+  const toon::PointFields fields{ intensity.data(), label.data(), cluster.data() };
+  const double bright = scene.Clusters->GetBrightThreshold();
+  const double specular = scene.Clusters->GetSpecularThreshold();
+  bench::SetThreads(threads);
   for (auto _ : state)
   {
-    setup.Camera->Azimuth(1.0);
-    setup.Clusters->Update();
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        toon::ShadeRange(shading, bright, specular, static_cast<toon::VertexId>(begin),
+          static_cast<toon::VertexId>(end), fields);
+      });
+    benchmark::DoNotOptimize(intensity.data());
   }
-  state.counters["points"] = static_cast<double>(mesh->GetNumberOfPoints());
-  state.counters["clusters"] = static_cast<double>(setup.Clusters->GetNumberOfClusters());
-  state.counters["shaded"] = static_cast<double>(setup.Clusters->GetNumberOfShadedPoints());
+  bench::SetThreads(1);
+  state.counters["points"] = static_cast<double>(n);
 }
 
-/// The whole per-frame update: clusters and projectors (MinRectangle up vectors).
-void Update(benchmark::State& state)
+void Search(benchmark::State& state, MeshCase mesh, std::string mode, int threads)
 {
-  vtkPolyData* mesh = Sphere(state.range(0));
-  Setup setup(mesh, static_cast<int>(state.range(1)), 1);
-  vtkNew<vtkHighlightProjectorFilter> projectors;
-  projectors->SetInputConnection(setup.Clusters->GetOutputPort());
-  projectors->SetUpVectorModeToMinRectangle();
-  projectors->Update();
+  bench::Scene& scene = SceneFor(mesh);
+  SetSearch(scene, mode);
+  bench::SetThreads(threads);
+  scene.SetSweepFrame(0);
+  scene.Clusters->Update();
+  std::int64_t frame = 0;
   for (auto _ : state)
   {
-    setup.Camera->Azimuth(1.0);
-    projectors->Update();
+    scene.SetSweepFrame(++frame);
+    scene.Clusters->Update();
   }
-  state.counters["points"] = static_cast<double>(mesh->GetNumberOfPoints());
+  bench::SetThreads(1);
+  Counters(state, scene);
 }
 
-/// VTK's peer: connected regions of the specular mask with scalar connectivity.
-void VtkConnectivity(benchmark::State& state)
+void SetUp(bench::Scene& scene, const std::string& up)
 {
-  vtkPolyData* mesh = Sphere(state.range(0));
-  Setup setup(mesh, vtkHighlightClusterFilter::Exhaustive, 1);
+  if (up == "OBB")
+  {
+    scene.Projectors->SetUpVectorModeToOBB();
+  }
+  else
+  {
+    scene.Projectors->SetUpVectorModeToMinRectangle();
+  }
+}
+
+/// The projector filter alone on each frame's clusters (found by Exact; manual time).
+void Projectors(benchmark::State& state, MeshCase mesh, std::string up)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  SetSearch(scene, "Exact");
+  SetUp(scene, up);
+  scene.SetSweepFrame(0);
+  scene.Projectors->Update();
+  std::int64_t frame = 0;
+  for (auto _ : state)
+  {
+    scene.SetSweepFrame(++frame);
+    scene.Clusters->Update();
+    const auto start = std::chrono::steady_clock::now();
+    scene.Projectors->Update();
+    state.SetIterationTime(
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  Counters(state, scene);
+}
+
+void Frame(benchmark::State& state, MeshCase mesh, std::string mode, std::string up, int threads)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  SetSearch(scene, mode);
+  SetUp(scene, up);
+  bench::SetThreads(threads);
+  scene.SetSweepFrame(0);
+  scene.Projectors->Update();
+  std::int64_t frame = 0;
+  for (auto _ : state)
+  {
+    scene.SetSweepFrame(++frame);
+    scene.Projectors->Update();
+  }
+  bench::SetThreads(1);
+  Counters(state, scene);
+}
+
+/// vtkPolyDataConnectivityFilter with scalar connectivity on ToonLabel in [1.5, 2.5]: joins
+/// the cells that touch the mask (not quite our clusters, but what a VTK user would try).
+void PeerScalarConnectivity(benchmark::State& state, MeshCase mesh)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  SetSearch(scene, "Exhaustive");
+  scene.SetSweepFrame(0);
+  scene.Clusters->Update();
   vtkNew<vtkPolyData> labelled;
-  labelled->ShallowCopy(setup.Clusters->GetOutput());
+  labelled->ShallowCopy(scene.Clusters->GetOutput());
   labelled->GetPointData()->SetActiveScalars("ToonLabel");
   vtkNew<vtkPolyDataConnectivityFilter> connectivity;
   connectivity->SetInputData(labelled);
@@ -112,16 +214,147 @@ void VtkConnectivity(benchmark::State& state)
     connectivity->Modified();
     connectivity->Update();
   }
-  state.counters["points"] = static_cast<double>(mesh->GetNumberOfPoints());
+  Counters(state, scene);
   state.counters["regions"] = static_cast<double>(connectivity->GetNumberOfExtractedRegions());
+}
+
+/// The same clusters as ours with VTK's filters: the mesh's edges (vtkExtractEdges, once,
+/// not timed), each frame the edges with both ends specular plus the specular points as
+/// vertex cells, and vtkPolyDataConnectivityFilter on them (what the ClusterOracle test does).
+void PeerEdgeConnectivity(benchmark::State& state, MeshCase mesh)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  SetSearch(scene, "Exhaustive");
+  scene.SetSweepFrame(0);
+  scene.Clusters->Update();
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING);
+  vtkNew<vtkPolyData> structure;
+  structure->CopyStructure(scene.Mesh);
+  vtkNew<vtkExtractEdges> extract;
+  extract->SetInputData(structure);
+  extract->UseAllPointsOn(); // keep the point numbering
+  extract->Update();
+  vtkCellArray* edges = extract->GetOutput()->GetLines();
+  vtkDataArray* labels = scene.Clusters->GetOutput()->GetPointData()->GetArray("ToonLabel");
+  vtkNew<vtkPolyData> mask;
+  vtkNew<vtkPolyDataConnectivityFilter> connectivity;
+  connectivity->SetInputData(mask);
+  connectivity->SetExtractionModeToAllRegions();
+  connectivity->ColorRegionsOn();
+  for (auto _ : state)
+  {
+    vtkNew<vtkCellArray> lines;
+    vtkNew<vtkCellArray> verts;
+    for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+    {
+      if (labels->GetTuple1(p) == 2.0)
+      {
+        verts->InsertNextCell(1, &p);
+      }
+    }
+    vtkIdType size;
+    const vtkIdType* ends;
+    for (edges->InitTraversal(); edges->GetNextCell(size, ends);)
+    {
+      if (size == 2 && labels->GetTuple1(ends[0]) == 2.0 && labels->GetTuple1(ends[1]) == 2.0)
+      {
+        lines->InsertNextCell(2, ends);
+      }
+    }
+    mask->Initialize();
+    mask->SetPoints(extract->GetOutput()->GetPoints());
+    mask->SetVerts(verts);
+    mask->SetLines(lines);
+    connectivity->Modified();
+    connectivity->Update();
+  }
+  Counters(state, scene);
+  state.counters["regions"] = static_cast<double>(connectivity->GetNumberOfExtractedRegions());
+}
+
+void Tune(benchmark::internal::Benchmark* b, long points, bool slow = false)
+{
+  b->Unit(benchmark::kMillisecond);
+  if (points >= 5'000'000L || (slow && points >= 500'000L))
+  {
+    b->Iterations(slow ? 1 : 5);
+  }
+  else if (slow && points >= 50'000L)
+  {
+    b->Iterations(3);
+  }
 }
 }
 
-// Arguments: points, mode (0 Exhaustive, 1 Randomized 1% + coherence, 2 Exact), threads.
-BENCHMARK(Search)
-  ->ArgsProduct({ { 10000, 100000, 1000000 }, { 0, 1, 2 }, { 1 } })
-  ->Args({ 1000000, 0, 2 })
-  ->Unit(benchmark::kMillisecond);
-BENCHMARK(Update)->ArgsProduct({ { 1000000 }, { 0, 1, 2 } })->Unit(benchmark::kMillisecond);
-BENCHMARK(VtkConnectivity)->Arg(10000)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond);
-BENCHMARK_MAIN();
+int main(int argc, char** argv)
+{
+  const bench::Options options = bench::ParseOptions(argc, argv);
+  const int cores = bench::AllCores();
+  for (bench::MeshCase mesh : bench::Catalogue(options))
+  {
+    const std::string label = bench::MeshLabel(mesh);
+    const long points = bench::EstimatedPoints(mesh);
+    const bool paperMesh = mesh.Name == "sphere" || mesh.Name == "bunny00";
+    for (int threads : { 1, cores })
+    {
+      Tune(benchmark::RegisterBenchmark(
+             ("Intensity/all/" + label + "/threads:" + std::to_string(threads)).c_str(), Intensity,
+             mesh, threads),
+        points);
+      Tune(benchmark::RegisterBenchmark(
+             ("Search/Exhaustive/" + label + "/threads:" + std::to_string(threads)).c_str(), Search,
+             mesh, std::string("Exhaustive"), threads),
+        points);
+      Tune(benchmark::RegisterBenchmark(
+             ("Frame/Exhaustive+MinRectangle/" + label + "/threads:" + std::to_string(threads))
+               .c_str(),
+             Frame, mesh, std::string("Exhaustive"), std::string("MinRectangle"), threads),
+        points);
+      if (cores == 1)
+      {
+        break;
+      }
+    }
+    for (const char* mode : { "Randomized1%+coherence", "Randomized1%", "Exact" })
+    {
+      Tune(benchmark::RegisterBenchmark(
+             ("Search/" + std::string(mode) + "/" + label + "/threads:1").c_str(), Search, mesh,
+             std::string(mode), 1),
+        points);
+      Tune(benchmark::RegisterBenchmark(
+             ("Frame/" + std::string(mode) + "+MinRectangle/" + label + "/threads:1").c_str(),
+             Frame, mesh, std::string(mode), std::string("MinRectangle"), 1),
+        points);
+    }
+    Tune(benchmark::RegisterBenchmark(("Frame/Exact+OBB/" + label + "/threads:1").c_str(), Frame,
+           mesh, std::string("Exact"), std::string("OBB"), 1),
+      points);
+    for (const char* up : { "MinRectangle", "OBB" })
+    {
+      Tune(benchmark::RegisterBenchmark(("Projectors/" + std::string(up) + "/" + label).c_str(),
+             Projectors, mesh, std::string(up))
+             ->UseManualTime(),
+        points);
+    }
+    // The peers take seconds per frame at 10^6 points: at most 2*10^6, and on the sphere and
+    // the bunny only.
+    if (paperMesh && points <= 2'000'000L)
+    {
+      Tune(benchmark::RegisterBenchmark(
+             ("Peer/vtkPolyDataConnectivityFilter/" + label).c_str(), PeerScalarConnectivity, mesh),
+        points, true);
+      Tune(benchmark::RegisterBenchmark(
+             ("Peer/vtkExtractEdges+vtkPolyDataConnectivityFilter/" + label).c_str(),
+             PeerEdgeConnectivity, mesh),
+        points, true);
+    }
+  }
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 2;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
+  return 0;
+}

@@ -1,15 +1,30 @@
 find_package(benchmark REQUIRED)
+
+# What the benchmarks share: meshes, scene, accuracy measures.
+add_library(ToonHighlightsBench STATIC BenchCommon.cxx)
+target_include_directories(ToonHighlightsBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
+target_link_libraries(ToonHighlightsBench PUBLIC
+  ToonHighlights::Filters ToonHighlights::Core ToonHighlightsScene VTK::FiltersCore VTK::FiltersSources
+  VTK::FiltersModeling VTK::CommonCore VTK::RenderingCore)
+target_compile_definitions(ToonHighlightsBench PRIVATE
+  "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
+add_dependencies(ToonHighlightsBench ToonHighlightsMeshes)
+
+# Smoke runs (--smoke: tiny meshes, minimal time) keep every benchmark from rotting; they
+# assert nothing about time.
 add_executable(BenchProjectors BenchProjectors.cxx)
 target_link_libraries(BenchProjectors PRIVATE
   ToonHighlights::Core benchmark::benchmark CGAL::CGAL CGAL::Eigen3_support)
-# A smoke run so the benchmark cannot rot; it asserts nothing about time.
 add_test(NAME Benchmarks.ProjectorsSmoke COMMAND BenchProjectors
   --benchmark_filter=/10$|/10/|/24$ --benchmark_min_time=0.001)
 
 add_executable(BenchClusterSearch BenchClusterSearch.cxx)
-target_link_libraries(BenchClusterSearch PRIVATE
-  ToonHighlights::Filters ToonHighlightsScene benchmark::benchmark
-  VTK::FiltersCore VTK::FiltersSources VTK::CommonCore VTK::RenderingCore)
+target_link_libraries(BenchClusterSearch PRIVATE ToonHighlightsBench benchmark::benchmark)
 vtk_module_autoinit(TARGETS BenchClusterSearch MODULES VTK::RenderingCore)
-add_test(NAME Benchmarks.ClusterSearchSmoke COMMAND BenchClusterSearch
-  --benchmark_filter=/10000/ --benchmark_min_time=0.001)
+add_test(NAME Benchmarks.ClusterSearchSmoke COMMAND BenchClusterSearch --smoke
+  --benchmark_min_time=0.001)
+
+add_executable(BenchAccuracy BenchAccuracy.cxx)
+target_link_libraries(BenchAccuracy PRIVATE ToonHighlightsBench benchmark::benchmark)
+vtk_module_autoinit(TARGETS BenchAccuracy MODULES VTK::RenderingCore)
+add_test(NAME Benchmarks.AccuracySmoke COMMAND BenchAccuracy --smoke)
