@@ -9,6 +9,11 @@
 //   Projectors/<up>/<mesh>           the projector filter alone (manual time)
 //   Frame/<mode>+<up>/<mesh>         camera move + clusters + projectors
 //   Peer/<vtk filter>/<mesh>         VTK's connected regions of the same mask
+//   TexCoords/<how>/<mesh>           texture coordinates of every point for the largest
+//                                    cluster's projector: vtkProjectedTexture against our
+//                                    projector matrix applied on the CPU (the mapper applies
+//                                    it per fragment on the GPU, so per frame the CPU pays
+//                                    nothing; this measures the same arithmetic)
 #include "BenchCommon.h"
 
 #include "HighlightClusterSearch.h"
@@ -17,16 +22,21 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkExtractEdges.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
 #include "vtkLogger.h"
+#include "vtkMath.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyDataConnectivityFilter.h"
+#include "vtkProjectedTexture.h"
 #include "vtkSMPTools.h"
 
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -272,6 +282,94 @@ void PeerEdgeConnectivity(benchmark::State& state, MeshCase mesh)
   state.counters["regions"] = static_cast<double>(connectivity->GetNumberOfExtractedRegions());
 }
 
+/// The largest cluster's perspective projector at the start view: position, centre, up,
+/// extent and matrix.
+struct LargestProjector
+{
+  double Position[3];
+  double Center[3];
+  double Up[3];
+  double Extent = 1.0;
+  double Matrix[16];
+};
+
+LargestProjector FindLargestProjector(bench::Scene& scene)
+{
+  SetSearch(scene, "Exact");
+  scene.Projectors->SetProjectionModeToPerspective();
+  scene.SetSweepFrame(0);
+  scene.Projectors->Update();
+  vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
+  vtkDataArray* counts = fd->GetArray("HighlightVertexCount");
+  LargestProjector projector{};
+  vtkIdType best = -1;
+  for (vtkIdType c = 0; c < counts->GetNumberOfTuples(); ++c)
+  {
+    if (best < 0 || counts->GetTuple1(c) > counts->GetTuple1(best))
+    {
+      best = c;
+    }
+  }
+  if (best >= 0)
+  {
+    fd->GetArray("HighlightProjectorPosition")->GetTuple(best, projector.Position);
+    fd->GetArray("HighlightCenter")->GetTuple(best, projector.Center);
+    fd->GetArray("HighlightProjectorUp")->GetTuple(best, projector.Up);
+    projector.Extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(best);
+    fd->GetArray("HighlightProjectorMatrix")->GetTuple(best, projector.Matrix);
+  }
+  scene.Projectors->SetProjectionModeToOrthographic();
+  return projector;
+}
+
+void TexCoordsVtk(benchmark::State& state, MeshCase mesh)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  LargestProjector projector = FindLargestProjector(scene);
+  const double distance =
+    std::sqrt(vtkMath::Distance2BetweenPoints(projector.Position, projector.Center));
+  vtkNew<vtkProjectedTexture> peer;
+  peer->SetInputData(scene.Mesh);
+  peer->SetPosition(projector.Position);
+  peer->SetFocalPoint(projector.Center);
+  peer->SetUp(projector.Up);
+  peer->SetAspectRatio(2.0 * projector.Extent / distance, 2.0 * projector.Extent / distance, 1.0);
+  for (auto _ : state)
+  {
+    peer->Modified();
+    peer->Update();
+  }
+  state.counters["points"] = static_cast<double>(scene.Mesh->GetNumberOfPoints());
+}
+
+void TexCoordsOurs(benchmark::State& state, MeshCase mesh)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  const LargestProjector projector = FindLargestProjector(scene);
+  const double* m = projector.Matrix;
+  vtkPoints* points = scene.Mesh->GetPoints();
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  tcoords->SetNumberOfTuples(n);
+  float* st = tcoords->GetPointer(0);
+  for (auto _ : state)
+  {
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      double x[3];
+      points->GetPoint(p, x);
+      const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
+      st[2 * p] =
+        static_cast<float>(0.5 * ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0));
+      st[2 * p + 1] =
+        static_cast<float>(0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0));
+    }
+    benchmark::DoNotOptimize(st);
+  }
+  state.counters["points"] = static_cast<double>(n);
+}
+
 void Tune(benchmark::internal::Benchmark* b, long points, bool slow = false)
 {
   b->Unit(benchmark::kMillisecond);
@@ -334,6 +432,15 @@ int main(int argc, char** argv)
       Tune(benchmark::RegisterBenchmark(("Projectors/" + std::string(up) + "/" + label).c_str(),
              Projectors, mesh, std::string(up))
              ->UseManualTime(),
+        points);
+    }
+    if (paperMesh)
+    {
+      Tune(benchmark::RegisterBenchmark(
+             ("TexCoords/vtkProjectedTexture/" + label).c_str(), TexCoordsVtk, mesh),
+        points);
+      Tune(benchmark::RegisterBenchmark(
+             ("TexCoords/ProjectorMatrix/" + label).c_str(), TexCoordsOurs, mesh),
         points);
     }
     // The peers take seconds per frame at 10^6 points: at most 2*10^6, and on the sphere and

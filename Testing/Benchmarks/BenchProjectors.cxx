@@ -1,7 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What each up-vector construction costs against cluster size, and what the OBB choices
-// (convex hull first, a cap on the points handed to CGAL's optimizer, reuse) cost and change.
+// (convex hull first, a cap on the points handed to CGAL's optimizer, reuse) cost and change;
+// VTK's vtkOBBTree::ComputeOBB (a PCA box) as the peer of our PCA axis.
 #include "HighlightProjector.h"
+
+#include "vtkNew.h"
+#include "vtkOBBTree.h"
+#include "vtkPoints.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/optimal_bounding_box.h>
@@ -85,6 +90,27 @@ void Pca(benchmark::State& state)
   }
 }
 
+/// VTK's PCA box on the same points; reports the angle of its longest axis to ours.
+void VtkObbTreeComputeObb(benchmark::State& state)
+{
+  const auto cluster = Cluster(static_cast<std::size_t>(state.range(0)));
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  for (const Vector3& q : cluster)
+  {
+    points->InsertNextPoint(q.data());
+  }
+  double corner[3], longest[3], middle[3], shortest[3], size[3];
+  for (auto _ : state)
+  {
+    vtkOBBTree::ComputeOBB(points, corner, longest, middle, shortest, size);
+    benchmark::DoNotOptimize(longest);
+  }
+  const Vector3 ours = toon::PrincipalAxis(cluster);
+  state.counters["degrees_from_our_pca"] =
+    AngleDegrees({ longest[0], longest[1], longest[2] }, ours);
+}
+
 void MinRectangle(benchmark::State& state)
 {
   const auto points = Cluster(static_cast<std::size_t>(state.range(0)));
@@ -137,6 +163,7 @@ BENCHMARK(ObbHullCapped)
   ->Args({ 13000, 1 << 30 })
   ->Unit(benchmark::kMillisecond);
 BENCHMARK(Pca)->Arg(10)->Arg(1000)->Arg(13000)->Unit(benchmark::kMillisecond);
+BENCHMARK(VtkObbTreeComputeObb)->Arg(10)->Arg(1000)->Arg(13000)->Unit(benchmark::kMillisecond);
 BENCHMARK(MinRectangle)->Arg(10)->Arg(1000)->Arg(13000)->Unit(benchmark::kMillisecond);
 BENCHMARK(CurvatureJet)->Arg(24)->Arg(100)->Unit(benchmark::kMillisecond);
 BENCHMARK(Projector)->Args({ 1000, 0 })->Args({ 1000, 1 })->Unit(benchmark::kMillisecond);

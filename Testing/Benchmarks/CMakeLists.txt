@@ -5,7 +5,7 @@ add_library(ToonHighlightsBench STATIC BenchCommon.cxx)
 target_include_directories(ToonHighlightsBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ToonHighlightsBench PUBLIC
   ToonHighlights::Filters ToonHighlights::Core ToonHighlightsScene VTK::FiltersCore VTK::FiltersSources
-  VTK::FiltersModeling VTK::CommonCore VTK::RenderingCore)
+  VTK::FiltersModeling VTK::FiltersGeneral VTK::CommonCore VTK::RenderingCore)
 target_compile_definitions(ToonHighlightsBench PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
 add_dependencies(ToonHighlightsBench ToonHighlightsMeshes)
@@ -14,7 +14,8 @@ add_dependencies(ToonHighlightsBench ToonHighlightsMeshes)
 # assert nothing about time.
 add_executable(BenchProjectors BenchProjectors.cxx)
 target_link_libraries(BenchProjectors PRIVATE
-  ToonHighlights::Core benchmark::benchmark CGAL::CGAL CGAL::Eigen3_support)
+  ToonHighlights::Core benchmark::benchmark CGAL::CGAL CGAL::Eigen3_support VTK::FiltersGeneral
+  VTK::CommonCore)
 add_test(NAME Benchmarks.ProjectorsSmoke COMMAND BenchProjectors
   --benchmark_filter=/10$|/10/|/24$ --benchmark_min_time=0.001)
 
