@@ -115,6 +115,19 @@ void SearchAccuracy(benchmark::State& state, MeshCase mesh, SearchVariant varian
     shaded += static_cast<double>(scene.Clusters->GetNumberOfShadedPoints());
     ++frame;
   }
+  const std::string label = variant.Name + " on " + bench::MeshLabel(mesh);
+  const bool complete = agreement.VertexRecall() == 1.0 && agreement.VertexPrecision() == 1.0 &&
+    agreement.ClusterRecall() == 1.0 && agreement.ClusterPrecision() == 1.0;
+  if (variant.Mode != vtkHighlightClusterFilter::Randomized || variant.Fraction == 1.0)
+  {
+    bench::Claim(complete, label + ": recall and precision 1 against Exhaustive");
+  }
+  else
+  {
+    // Randomized shades only what it finds: never a wrong vertex or cluster.
+    bench::Claim(agreement.VertexPrecision() == 1.0 && agreement.ClusterPrecision() == 1.0,
+      label + ": precision 1");
+  }
   state.counters["points"] = static_cast<double>(scene.Mesh->GetNumberOfPoints());
   state.counters["fraction"] = variant.Fraction;
   state.counters["coherence"] = variant.Coherence ? 1.0 : 0.0;
@@ -254,6 +267,11 @@ void UpVectorAccuracy(benchmark::State& state, MeshCase mesh, UpVariant variant,
         run.Ups[f][c].data(), run.Ups[f - 1][static_cast<std::size_t>(best->first)].data()));
     }
   }
+  if (variant.Mode == vtkHighlightProjectorFilter::OBB && variant.Cap == referenceCap)
+  {
+    bench::Claim(toReference.Quantile(1.0) == 0.0,
+      "OBB against itself on " + bench::MeshLabel(mesh) + ": angle 0 (deterministic)");
+  }
   state.counters["points"] = static_cast<double>(bench::LoadMesh(mesh)->GetNumberOfPoints());
   state.counters["cap"] = variant.Mode == vtkHighlightProjectorFilter::OBB ? variant.Cap : 0;
   state.counters["reference_cap"] = referenceCap;
@@ -351,5 +369,5 @@ int main(int argc, char** argv)
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return bench::FinishClaims();
 }

@@ -463,5 +463,5 @@ int main(int argc, char** argv)
   }
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
-  return 0;
+  return bench::FinishClaims();
 }

@@ -23,6 +23,38 @@
 namespace bench
 {
 
+namespace
+{
+bool& CheckClaims()
+{
+  static bool check = false;
+  return check;
+}
+
+std::vector<std::string>& FailedClaims()
+{
+  static std::vector<std::string> failed;
+  return failed;
+}
+}
+
+void Claim(bool holds, const std::string& what)
+{
+  if (CheckClaims() && !holds)
+  {
+    FailedClaims().push_back(what);
+  }
+}
+
+int FinishClaims()
+{
+  for (const std::string& what : FailedClaims())
+  {
+    std::fprintf(stderr, "claim failed: %s\n", what.c_str());
+  }
+  return FailedClaims().empty() ? 0 : 1;
+}
+
 Options ParseOptions(int& argc, char** argv)
 {
   Options options;
@@ -33,6 +65,11 @@ Options ParseOptions(int& argc, char** argv)
     if (std::strcmp(arg, "--smoke") == 0)
     {
       options.Smoke = true;
+    }
+    else if (std::strcmp(arg, "--check") == 0)
+    {
+      options.Check = true;
+      CheckClaims() = true;
     }
     else if (std::strncmp(arg, "--max-points=", 13) == 0)
     {

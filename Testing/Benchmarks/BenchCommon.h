@@ -41,10 +41,21 @@ struct Options
 {
   bool Smoke = false;           ///< --smoke: tiny meshes only, so ctest can run it in seconds
   long MaxPoints = 20'000'000L; ///< --max-points=N: leave out larger meshes
+  bool Check = false;           ///< --check: the accuracy claims (see Claim) fail the run
 };
 
-/// Parses and removes --smoke and --max-points=N from argv. Exits with a message on a bad value.
+/// Parses and removes --smoke, --check and --max-points=N from argv. Exits with a message
+/// on a bad value.
 Options ParseOptions(int& argc, char** argv);
+
+/**
+ * An accuracy claim the report makes (say, "Exact has recall 1"): with --check a false one
+ * is printed and makes FinishClaims return 1, so the smoke runs in ctest assert them.
+ */
+void Claim(bool holds, const std::string& what);
+
+/// Prints the claims that failed (with --check); the process's exit code.
+int FinishClaims();
 
 /// About how many points the mesh has, without building it.
 long EstimatedPoints(const MeshCase& mesh);

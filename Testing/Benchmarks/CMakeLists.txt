@@ -11,7 +11,7 @@ target_compile_definitions(ToonHighlightsBench PRIVATE
 add_dependencies(ToonHighlightsBench ToonHighlightsMeshes)
 
 # Smoke runs (--smoke: tiny meshes, minimal time) keep every benchmark from rotting; they
-# assert nothing about time.
+# assert nothing about time, only (--check) the accuracy claims the report makes.
 add_executable(BenchProjectors BenchProjectors.cxx)
 target_link_libraries(BenchProjectors PRIVATE
   ToonHighlights::Core benchmark::benchmark CGAL::CGAL CGAL::Eigen3_support VTK::FiltersGeneral
@@ -28,4 +28,13 @@ add_test(NAME Benchmarks.ClusterSearchSmoke COMMAND BenchClusterSearch --smoke
 add_executable(BenchAccuracy BenchAccuracy.cxx)
 target_link_libraries(BenchAccuracy PRIVATE ToonHighlightsBench benchmark::benchmark)
 vtk_module_autoinit(TARGETS BenchAccuracy MODULES VTK::RenderingCore)
-add_test(NAME Benchmarks.AccuracySmoke COMMAND BenchAccuracy --smoke)
+add_test(NAME Benchmarks.AccuracySmoke COMMAND BenchAccuracy --smoke --check)
+
+# Needs an X display (ctest runs under xvfb-run in scripts/test and scripts/bench).
+add_executable(BenchRender BenchRender.cxx)
+target_link_libraries(BenchRender PRIVATE ToonHighlightsBench ToonHighlights::Rendering
+  benchmark::benchmark VTK::RenderingOpenGL2)
+add_dependencies(BenchRender ToonHighlightsPatterns)
+vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
+add_test(NAME Benchmarks.RenderSmoke COMMAND BenchRender --smoke --check)
+set_tests_properties(Benchmarks.RenderSmoke PROPERTIES ENVIRONMENT "${rendering_env}")
