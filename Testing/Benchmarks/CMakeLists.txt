@@ -38,3 +38,9 @@ add_dependencies(BenchRender ToonHighlightsPatterns)
 vtk_module_autoinit(TARGETS BenchRender MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
 add_test(NAME Benchmarks.RenderSmoke COMMAND BenchRender --smoke --check)
 set_tests_properties(Benchmarks.RenderSmoke PROPERTIES ENVIRONMENT "${rendering_env}")
+
+# The report generator (scripts/bench_report.py) on the smoke runs' JSON.
+add_test(NAME Benchmarks.ReportSmoke COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/test_report.sh"
+  "$<TARGET_FILE_DIR:BenchClusterSearch>" "${PROJECT_SOURCE_DIR}/scripts/bench_report.py"
+  "${CMAKE_CURRENT_BINARY_DIR}/report-smoke")
+set_tests_properties(Benchmarks.ReportSmoke PROPERTIES ENVIRONMENT "${rendering_env}")

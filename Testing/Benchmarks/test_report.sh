@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# The report generator on smoke-run JSON: it must write the Markdown tables and the plots,
+# and refuse an input it cannot use with a one-line message and exit code 1.
+#   test_report.sh BIN_DIR REPORT_SCRIPT WORK_DIR      (needs an X display for the charts)
+set -euo pipefail
+bin="$1"
+report="$2"
+work="$3"
+rm -rf "$work"
+mkdir -p "$work/json" "$work/empty"
+json=(--benchmark_out_format=json --benchmark_min_time=0.001)
+"$bin/BenchClusterSearch" --smoke "${json[@]}" --benchmark_out="$work/json/bench-cluster-search.json" > /dev/null
+"$bin/BenchAccuracy" --smoke "${json[@]}" --benchmark_out="$work/json/bench-accuracy.json" > /dev/null
+"$bin/BenchProjectors" --benchmark_filter='/10$' "${json[@]}" --benchmark_out="$work/json/bench-projectors.json" > /dev/null
+"$bin/BenchRender" --smoke "${json[@]}" --benchmark_out="$work/json/bench-render.json" > /dev/null
+/usr/bin/python3 "$report" "$work/json" "$work/out" --elapsed 12
+
+fail() { echo "test_report: $*" >&2; exit 1; }
+md="$work/out/performance.md"
+[ -s "$md" ] || fail "no performance.md"
+for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers on the same data" \
+  "## Accuracy against time: the search" "## Accuracy against time: the up vector" \
+  "### The OBB point cap" "## Up-vector constructions per cluster size" \
+  "## Rendering on this machine's software renderer" \
+  "### The highlight mask against an image-space ground truth"; do
+  grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
+done
+# Table rows of the smoke meshes, with numbers in them.
+grep -qE '^\| sphere\.1000 \| 901 \| [0-9.]+ \|' "$md" || fail "no stage row for sphere.1000"
+grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "$md" ||
+  fail "no Exact accuracy row with recall and precision 1"
+grep -qF "in 0.2 minutes" "$md" || fail "the elapsed time is not reported"
+for png in bench-accuracy-elephant-L0.png bench-upvector.png bench-mask.png; do
+  file="$work/out/images/$png"
+  [ -s "$file" ] || fail "no $png"
+  [ "$(head -c 8 "$file" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$png is not a PNG"
+  [ "$(stat -c %s "$file")" -gt 10000 ] || fail "$png is suspiciously small (an empty chart?)"
+done
+# Unusable input: a clear one-line error, exit code 1, no report.
+set +e
+message=$(/usr/bin/python3 "$report" "$work/empty" "$work/none" 2>&1)
+code=$?
+set -e
+[ "$code" -eq 1 ] || fail "an empty input directory gave exit code $code, not 1"
+[ "$(printf '%s\n' "$message" | wc -l)" -eq 1 ] || fail "the error is not one line: $message"
+[ ! -e "$work/none/performance.md" ] || fail "a report was written from no input"
+echo "test_report: ok"

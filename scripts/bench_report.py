@@ -1,0 +1,666 @@
+#!/usr/bin/python3
+"""Turns the benchmarks' Google Benchmark JSON into docs/performance.md and PNG plots.
+
+    /usr/bin/python3 scripts/bench_report.py JSON_DIR OUT_DIR [--elapsed SECONDS]
+
+JSON_DIR holds bench-cluster-search.json, bench-accuracy.json, bench-projectors.json and
+bench-render.json (any of them may be missing: its sections say so) and bench-machine.json
+(written by scripts/bench). OUT_DIR receives performance.md and images/bench-*.png. The
+plots are drawn with VTK's charts (vtkChartXY) offscreen, so this needs an X display
+(xvfb-run) and ParaView's vtkmodules (/usr/bin/python3 or pvpython). Exits with 1 and a
+one-line message when the input is unusable.
+"""
+import json
+import math
+import os
+import sys
+
+STAGES_FILE = "bench-cluster-search.json"
+ACCURACY_FILE = "bench-accuracy.json"
+PROJECTORS_FILE = "bench-projectors.json"
+RENDER_FILE = "bench-render.json"
+MACHINE_FILE = "bench-machine.json"
+UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
+
+
+def fail(message):
+    sys.stderr.write("bench_report: %s\n" % message)
+    sys.exit(1)
+
+
+class Result:
+    """One benchmark: name parts, milliseconds per iteration, counters."""
+
+    def __init__(self, entry):
+        parts = [p for p in entry["name"].split("/")
+                 if p != "manual_time" and not p.startswith("iterations:")
+                 and not p.startswith("min_time:")]
+        self.threads = 1
+        if parts and parts[-1].startswith("threads:"):
+            self.threads = int(parts[-1].split(":")[1])
+            parts = parts[:-1]
+        self.parts = parts
+        self.ms = float(entry["real_time"]) * UNIT_MS[entry.get("time_unit", "ns")]
+        self.counters = {k: v for k, v in entry.items() if isinstance(v, (int, float))}
+
+    def __getitem__(self, key):
+        return self.counters.get(key, float("nan"))
+
+
+def load(directory, name):
+    path = os.path.join(directory, name)
+    if not os.path.exists(path):
+        return None, []
+    try:
+        with open(path) as f:
+            data = json.load(f)
+    except (OSError, ValueError) as error:
+        fail("%s: not Google Benchmark JSON (%s)" % (path, error))
+    if "benchmarks" not in data:
+        fail("%s: no 'benchmarks' list" % path)
+    results = [Result(b) for b in data["benchmarks"]
+               if b.get("run_type", "iteration") == "iteration" and "error_occurred" not in b]
+    return data.get("context", {}), results
+
+
+def find(results, *parts, threads=None):
+    for r in results:
+        if tuple(r.parts[:len(parts)]) == parts and (threads is None or r.threads == threads):
+            return r
+    return None
+
+
+def meshes_of(results, stage):
+    """Mesh labels in run order (smallest first within a family)."""
+    seen = []
+    for r in results:
+        if r.parts[0] == stage and len(r.parts) >= 3 and r.parts[2] not in seen:
+            seen.append(r.parts[2])
+    return seen
+
+
+def fmt_ms(value):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "—"
+    if value >= 100:
+        return "%.0f" % value
+    if value >= 10:
+        return "%.1f" % value
+    if value >= 1:
+        return "%.2f" % value
+    return "%.3f" % value
+
+
+def fmt_int(value):
+    if value is None or (isinstance(value, float) and math.isnan(value)):
+        return "—"
+    return "{:,}".format(int(round(value)))
+
+
+def fmt_ratio(a, b):
+    if a is None or b is None or not b > 0:
+        return "—"
+    return "%.0f×" % (a / b) if a / b >= 10 else "%.1f×" % (a / b)
+
+
+def ms(result):
+    return result.ms if result else None
+
+
+def table(header, rows, align=None):
+    align = align or ["---:"] * len(header)
+    lines = ["| " + " | ".join(header) + " |", "|" + "|".join(align) + "|"]
+    lines += ["| " + " | ".join(str(c) for c in row) + " |" for row in rows]
+    return "\n".join(lines) + "\n"
+
+
+# ---------------------------------------------------------------------------------------------
+# Plots with VTK's charts
+
+
+def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y_range=None):
+    """series: list of (label, xs, ys, 'line'|'points', (r, g, b)). Writes a PNG."""
+    from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartXY
+    from vtkmodules.vtkCommonCore import vtkFloatArray
+    from vtkmodules.vtkCommonDataModel import vtkTable
+    from vtkmodules.vtkIOImage import vtkPNGWriter
+    from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
+    from vtkmodules.vtkViewsContext2D import vtkContextView
+    import vtkmodules.vtkRenderingContextOpenGL2  # noqa: F401  (the context device)
+    import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+    view = vtkContextView()
+    view.GetRenderer().SetBackground(1.0, 1.0, 1.0)
+    window = view.GetRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.SetSize(900, 560)
+    chart = vtkChartXY()
+    view.GetScene().AddItem(chart)
+    chart.SetTitle(title)
+    chart.GetTitleProperties().SetFontSize(16)
+    chart.SetShowLegend(True)
+    bottom = chart.GetAxis(vtkAxis.BOTTOM)
+    left = chart.GetAxis(vtkAxis.LEFT)
+    bottom.SetTitle(x_title)
+    left.SetTitle(y_title)
+    bottom.SetLogScale(log_x)
+    left.SetLogScale(log_y)
+    if y_range:
+        left.SetBehavior(vtkAxis.FIXED)
+        left.SetRange(*y_range)
+    keep = []
+    for label, xs, ys, kind, colour in series:
+        points = [(x, y) for x, y in zip(xs, ys)
+                  if x is not None and y is not None and not math.isnan(x) and not math.isnan(y)
+                  and (not log_x or x > 0) and (not log_y or y > 0)]
+        if not points:
+            continue
+        if len(points) < 2:
+            kind = "points"  # a line needs two points
+        data = vtkTable()
+        for name in ("x", label):
+            column = vtkFloatArray()
+            column.SetName(name)
+            data.AddColumn(column)
+        data.SetNumberOfRows(len(points))
+        for row, (x, y) in enumerate(points):
+            data.SetValue(row, 0, x)
+            data.SetValue(row, 1, y)
+        plot = chart.AddPlot(vtkChart.LINE if kind == "line" else vtkChart.POINTS)
+        plot.SetInputData(data, 0, 1)
+        plot.SetColor(int(colour[0] * 255), int(colour[1] * 255), int(colour[2] * 255), 255)
+        plot.SetWidth(2.0 if kind == "line" else 1.0)
+        if kind == "line":
+            plot.SetMarkerStyle(2)  # plus: the measured points stay visible on the line
+        else:
+            plot.SetMarkerSize(10.0)
+        keep.append(data)
+    window.Render()
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    writer = vtkPNGWriter()
+    writer.SetFileName(path)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    if not os.path.exists(path):
+        fail("could not write %s" % path)
+
+
+COLOURS = [(0.12, 0.47, 0.71), (1.0, 0.5, 0.05), (0.17, 0.63, 0.17), (0.84, 0.15, 0.16),
+           (0.58, 0.4, 0.74), (0.55, 0.34, 0.29), (0.89, 0.47, 0.76), (0.5, 0.5, 0.5),
+           (0.74, 0.74, 0.13), (0.09, 0.75, 0.81)]
+
+
+# ---------------------------------------------------------------------------------------------
+# Sections
+
+
+def family(label):
+    return label.split(".")[0]
+
+
+def stage_sections(results, images, out):
+    md = []
+    if not results:
+        return "## Per-frame stages\n\nNo `%s` in this run.\n" % STAGES_FILE
+    meshes = meshes_of(results, "Search")
+    cores = max([r.threads for r in results] + [1])
+    md.append("## Per-frame cost of each stage\n")
+    md.append(
+        "Milliseconds per frame, one core unless marked; the camera sweeps ±10° in 1° steps "
+        "(the same views for every column). *Intensity* is Eq. (1) on every point (the "
+        "Exhaustive pass alone); *Search* is the cluster filter's whole execution; "
+        "*Projectors* the projector filter alone; *Frame* the whole per-frame update "
+        "(clusters + projectors, MinRectangle up vectors unless marked). Randomized: 1% "
+        "sample. *Shaded* is how many points Exact evaluated.\n")
+    header = ["mesh", "points", "Intensity", "Intensity %dc" % cores, "Exhaustive",
+              "Exhaustive %dc" % cores, "Rand 1%+coh", "Rand 1%", "Exact", "Exhaustive ÷ Exact",
+              "shaded (Exact)", "clusters"]
+    rows = []
+    for mesh in meshes:
+        exact = find(results, "Search", "Exact", mesh)
+        exhaustive = find(results, "Search", "Exhaustive", mesh, threads=1)
+        rows.append([mesh, fmt_int(exact["points"] if exact else None),
+                     fmt_ms(ms(find(results, "Intensity", "all", mesh, threads=1))),
+                     fmt_ms(ms(find(results, "Intensity", "all", mesh, threads=cores))),
+                     fmt_ms(ms(exhaustive)),
+                     fmt_ms(ms(find(results, "Search", "Exhaustive", mesh, threads=cores))),
+                     fmt_ms(ms(find(results, "Search", "Randomized1%+coherence", mesh))),
+                     fmt_ms(ms(find(results, "Search", "Randomized1%", mesh))),
+                     fmt_ms(ms(exact)), fmt_ratio(ms(exhaustive), ms(exact)),
+                     fmt_int(exact["shaded"] if exact else None),
+                     fmt_int(exhaustive["clusters"] if exhaustive else None)])
+    md.append(table(header, rows, ["---"] + ["---:"] * (len(header) - 1)))
+
+    md.append("\n### Projectors and the whole frame\n")
+    header = ["mesh", "points", "Projectors MinRect", "Projectors OBB", "Frame Exhaustive",
+              "Frame Exhaustive %dc" % cores, "Frame Rand 1%+coh", "Frame Exact",
+              "Frame Exact + OBB"]
+    rows = []
+    for mesh in meshes:
+        exact = find(results, "Frame", "Exact+MinRectangle", mesh)
+        rows.append([mesh, fmt_int(exact["points"] if exact else None),
+                     fmt_ms(ms(find(results, "Projectors", "MinRectangle", mesh))),
+                     fmt_ms(ms(find(results, "Projectors", "OBB", mesh))),
+                     fmt_ms(ms(find(results, "Frame", "Exhaustive+MinRectangle", mesh,
+                                    threads=1))),
+                     fmt_ms(ms(find(results, "Frame", "Exhaustive+MinRectangle", mesh,
+                                    threads=cores))),
+                     fmt_ms(ms(find(results, "Frame", "Randomized1%+coherence+MinRectangle",
+                                    mesh))),
+                     fmt_ms(ms(exact)), fmt_ms(ms(find(results, "Frame", "Exact+OBB", mesh)))])
+    md.append(table(header, rows, ["---"] + ["---:"] * (len(header) - 1)))
+
+    md.append("\n### VTK's peers on the same data\n")
+    md.append(
+        "`vtkPolyDataConnectivityFilter` with scalar connectivity on `ToonLabel` in [1.5, 2.5] "
+        "is what a VTK user would try first; it joins the *cells* touching the mask, which are "
+        "not our clusters. `vtkExtractEdges` (once, not timed) + the edges with both ends "
+        "specular + `vtkPolyDataConnectivityFilter` gives exactly our clusters (the "
+        "`ClusterOracle` tests). Both get the mask for free; *our grouping* is Exhaustive "
+        "minus its intensity pass. `vtkProjectedTexture` computes one projector's texture "
+        "coordinates for every point; our mapper applies the projector matrix per fragment "
+        "on the GPU, so the CPU pays nothing per frame — *matrix on CPU* is the same "
+        "arithmetic as a loop, for comparison.\n")
+    header = ["mesh", "points", "scalar connectivity", "edges + connectivity (same clusters)",
+              "our Exhaustive", "our grouping", "our Exact", "scalar ÷ Exhaustive",
+              "edges ÷ Exhaustive", "edges ÷ Exact", "vtkProjectedTexture",
+              "matrix on CPU"]
+    rows = []
+    for mesh in meshes:
+        scalar = find(results, "Peer", "vtkPolyDataConnectivityFilter", mesh)
+        edges = find(results, "Peer", "vtkExtractEdges+vtkPolyDataConnectivityFilter", mesh)
+        tex = find(results, "TexCoords", "vtkProjectedTexture", mesh)
+        if not scalar and not edges and not tex:
+            continue
+        exhaustive = find(results, "Search", "Exhaustive", mesh, threads=1)
+        intensity = find(results, "Intensity", "all", mesh, threads=1)
+        exact = find(results, "Search", "Exact", mesh)
+        grouping = ms(exhaustive) - ms(intensity) if exhaustive and intensity else None
+        rows.append([mesh, fmt_int(exhaustive["points"] if exhaustive else None),
+                     fmt_ms(ms(scalar)), fmt_ms(ms(edges)), fmt_ms(ms(exhaustive)),
+                     fmt_ms(grouping), fmt_ms(ms(exact)),
+                     fmt_ratio(ms(scalar), ms(exhaustive)), fmt_ratio(ms(edges), ms(exhaustive)),
+                     fmt_ratio(ms(edges), ms(exact)), fmt_ms(ms(tex)),
+                     fmt_ms(ms(find(results, "TexCoords", "ProjectorMatrix", mesh)))])
+    md.append(table(header, rows, ["---"] + ["---:"] * (len(header) - 1)))
+
+    # Log-log scaling plots, one per mesh family with several sizes.
+    for fam, title in (("sphere", "UV sphere"), ("bunny00", "bunny00, Loop-refined")):
+        labels = [m for m in meshes if family(m) == fam]
+        if len(labels) < 2:
+            continue
+        curves = [("Exhaustive", ("Search", "Exhaustive"), 1),
+                  ("Exhaustive, %d cores" % cores, ("Search", "Exhaustive"), cores),
+                  ("Intensity pass", ("Intensity", "all"), 1),
+                  ("Randomized 1% + coherence", ("Search", "Randomized1%+coherence"), None),
+                  ("Exact", ("Search", "Exact"), None),
+                  ("Frame, Exact", ("Frame", "Exact+MinRectangle"), None),
+                  ("vtkPolyDataConnectivityFilter", ("Peer", "vtkPolyDataConnectivityFilter"),
+                   None),
+                  ("vtkExtractEdges + connectivity",
+                   ("Peer", "vtkExtractEdges+vtkPolyDataConnectivityFilter"), None),
+                  ("vtkProjectedTexture", ("TexCoords", "vtkProjectedTexture"), None)]
+        series = []
+        for index, (label, key, threads) in enumerate(curves):
+            if cores == 1 and threads == cores and key == ("Search", "Exhaustive") and index:
+                continue
+            xs, ys = [], []
+            for mesh in labels:
+                r = find(results, key[0], key[1], mesh, threads=threads)
+                if r:
+                    xs.append(r["points"])
+                    ys.append(r.ms)
+            series.append((label, xs, ys, "line", COLOURS[index % len(COLOURS)]))
+        name = "bench-scaling-%s.png" % fam
+        chart_png(os.path.join(images, name), "ms per frame against points: " + title,
+                  "points", "ms per frame", series, log_x=True, log_y=True)
+        md.append("\n![ms against points, %s](images/%s)\n" % (title, name))
+    return "\n".join(md)
+
+
+def fraction_for_recall(results, mesh, coherence, target=0.99):
+    """The smallest swept sample fraction whose vertex recall reaches `target`."""
+    best = None
+    for r in results:
+        if r.parts[:2] != ["Accuracy", "Search"] or r.parts[3] != mesh:
+            continue
+        if not r.parts[2].startswith("Randomized") or int(r["coherence"]) != int(coherence):
+            continue
+        if r["vertex_recall"] >= target and (best is None or r["fraction"] < best["fraction"]):
+            best = r
+    return best
+
+
+def accuracy_sections(results, images):
+    md = []
+    if not results:
+        return "## Accuracy\n\nNo `%s` in this run.\n" % ACCURACY_FILE
+    search = [r for r in results if r.parts[:2] == ["Accuracy", "Search"]]
+    meshes = []
+    for r in search:
+        if r.parts[3] not in meshes:
+            meshes.append(r.parts[3])
+    md.append("## Accuracy against time: the search\n")
+    md.append(
+        "Along a 72-step camera orbit (5° a step, one full turn, the light following the "
+        "camera), every frame compared with Exhaustive's: *vertex recall* = specular vertices "
+        "found / specular vertices, *precision* = found that are specular / found, *cluster "
+        "recall* = Exhaustive clusters found with exactly their points / Exhaustive clusters "
+        "(micro-averaged over the frames); *worst* is the worst frame's vertex recall. Time: "
+        "the cluster filter's execution per frame (one core).\n")
+    for mesh in meshes:
+        rows = []
+        entries = [r for r in search if r.parts[3] == mesh]
+        points = entries[0]["points"] if entries else None
+        for r in entries:
+            rows.append([r.parts[2], fmt_ms(r.ms), "%.4f" % r["vertex_recall"],
+                         "%.4f" % r["vertex_precision"], "%.4f" % r["cluster_recall"],
+                         "%.4f" % r["cluster_precision"], "%.3f" % r["worst_frame_vertex_recall"],
+                         fmt_int(r["shaded_per_frame"])])
+        md.append("\n### %s (%s points, %.1f clusters per frame)\n" % (
+            mesh, fmt_int(points), entries[0]["clusters_per_frame"] if entries else 0))
+        md.append(table(["search", "ms/frame", "vertex recall", "vertex precision",
+                         "cluster recall", "cluster precision", "worst", "shaded/frame"], rows,
+                        ["---"] + ["---:"] * 7))
+        exact = find(results, "Accuracy", "Search", "Exact", mesh)
+        lines = []
+        for coherence in (True, False):
+            hit = fraction_for_recall(results, mesh, coherence)
+            name = "with coherence" if coherence else "without coherence"
+            if hit:
+                lines.append("Randomized %s reaches 99%% vertex recall at fraction %g: "
+                             "%s ms/frame, Exact %s ms/frame (%s)." % (
+                                 name, hit["fraction"], fmt_ms(hit.ms), fmt_ms(ms(exact)),
+                                 "Exact faster" if exact and exact.ms <= hit.ms else
+                                 "Exact slower"))
+            else:
+                lines.append("Randomized %s never reaches 99%% vertex recall below fraction 1."
+                             % name)
+        md.append("\n" + " ".join(lines) + "\n")
+        series = []
+        index = 0
+        for coherence in (True, False):
+            for measure, label in (("vertex_recall", "vertex recall"),
+                                   ("cluster_recall", "cluster recall")):
+                xs, ys = [], []
+                for r in entries:
+                    if r.parts[2].startswith("Randomized") and int(r["coherence"]) == coherence:
+                        xs.append(r.ms)
+                        ys.append(r[measure])
+                series.append(("Randomized %s, %s" % ("+ coherence" if coherence else "alone",
+                                                      label), xs, ys, "line", COLOURS[index]))
+                index += 1
+        for name, colour in (("Exact", COLOURS[4]), ("Exhaustive", COLOURS[7])):
+            r = find(results, "Accuracy", "Search", name, mesh)
+            if r:
+                series.append((name + " (recall 1)", [r.ms], [r["vertex_recall"]], "points",
+                               colour))
+        png = "bench-accuracy-%s.png" % mesh.replace(".", "-")
+        chart_png(os.path.join(images, png),
+                  "Recall against time, %s (%s points): sample fraction 1e-4 .. 1" % (
+                      mesh, fmt_int(points)),
+                  "ms per frame", "recall against Exhaustive", series, log_x=True,
+                  y_range=(0.0, 1.05))
+        md.append("\n![recall against ms, %s](images/%s)\n" % (mesh, png))
+
+    ups = [r for r in results if r.parts[:2] == ["Accuracy", "UpVector"]]
+    caps = [r for r in results if r.parts[:2] == ["Accuracy", "ObbCap"]]
+    if ups:
+        md.append("\n## Accuracy against time: the up vector\n")
+        md.append(
+            "The projector filter alone on Exhaustive's clusters along the same 72-step orbit. "
+            "*to OBB*: angle between the mode's up vector and the OBB mode's (the paper's, "
+            "hull capped at 64 points), as lines (the sign of the up vector does not change a "
+            "symmetric pattern), mean and 95th percentile over all clusters and frames. "
+            "*turn*: how far a cluster's up vector turns from one frame to the next (5° of "
+            "camera orbit), following each cluster to the previous frame's cluster it shares "
+            "most points with.\n")
+        rows = [[r.parts[3], r.parts[2], fmt_ms(r.ms), "%.2f°" % r["angle_to_reference_mean"],
+                 "%.2f°" % r["angle_to_reference_p95"], "%.2f°" % r["turn_mean"],
+                 "%.2f°" % r["turn_p95"], "%.1f°" % r["turn_max"],
+                 "%.1f" % r["clusters_per_frame"]] for r in ups]
+        md.append(table(["mesh", "up vector", "ms/frame", "to OBB, mean", "to OBB, p95",
+                         "turn, mean", "turn, p95", "turn, max", "clusters/frame"], rows,
+                        ["---", "---"] + ["---:"] * 7))
+    if caps:
+        md.append("\n### The OBB point cap\n")
+        md.append("The OBB mode with at most *cap* convex-hull vertices handed to CGAL's "
+                  "optimizer, against the uncapped OBB on the whole hull.\n")
+        rows = [[r.parts[3], r.parts[2], fmt_ms(r.ms), "%.2f°" % r["angle_to_reference_mean"],
+                 "%.2f°" % r["angle_to_reference_p95"], "%.2f°" % r["turn_mean"]] for r in caps]
+        md.append(table(["mesh", "cap", "ms/frame", "to uncapped, mean", "to uncapped, p95",
+                         "turn, mean"], rows, ["---", "---:", "---:", "---:", "---:", "---:"]))
+    if ups or caps:
+        series = []
+        index = 0
+        for r in ups:
+            series.append(("%s, %s" % (r.parts[2], r.parts[3]), [r.ms],
+                           [r["angle_to_reference_mean"]], "points", COLOURS[index % 10]))
+            index += 1
+        for mesh in sorted(set(r.parts[3] for r in caps)):
+            entries = [r for r in caps if r.parts[3] == mesh]
+            series.append(("OBB cap 8..256 vs uncapped, %s" % mesh, [r.ms for r in entries],
+                           [r["angle_to_reference_mean"] for r in entries], "line",
+                           COLOURS[index % 10]))
+            index += 1
+        chart_png(os.path.join(images, "bench-upvector.png"),
+                  "Up vector: mean angle to the reference against time",
+                  "ms per frame (projector filter)", "mean angle (degrees)", series, log_x=True)
+        md.append("\n![up-vector angle against ms](images/bench-upvector.png)\n")
+    return "\n".join(md)
+
+
+def projector_section(results):
+    if not results:
+        return "## Up-vector constructions per cluster\n\nNo `%s` in this run.\n" % \
+            PROJECTORS_FILE
+    md = ["## Up-vector constructions per cluster size\n",
+          "`build/bin/BenchProjectors`: one synthetic elongated cap of *n* points. "
+          "`VtkObbTreeComputeObb` is VTK's PCA box (the peer of our PCA axis; *degrees* is "
+          "its longest axis against ours).\n"]
+    rows = []
+    for r in results:
+        extra = ""
+        if "degrees_from_uncapped" in r.counters:
+            extra = "%.2f° from uncapped" % r["degrees_from_uncapped"]
+        if "degrees_from_our_pca" in r.counters:
+            extra = "%.2f° from our PCA" % r["degrees_from_our_pca"]
+        rows.append([r.parts[0], "/".join(r.parts[1:]), fmt_ms(r.ms), extra])
+    md.append(table(["construction", "n (/cap, /reuse)", "ms", ""], rows,
+                    ["---", "---:", "---:", "---"]))
+    return "\n".join(md)
+
+
+def render_section(results, images):
+    if not results:
+        return "## Rendering\n\nNo `%s` in this run.\n" % RENDER_FILE
+    md = ["## Rendering on this machine's software renderer\n",
+          "Mesa llvmpipe under Xvfb, 400 × 400 pixels, the camera moving 1° a frame. *Toon* is "
+          "the whole toon frame: the filters' update (Exact search, MinRectangle) pulled by "
+          "the mapper, and the draw with a star pattern. *Phong* is VTK's "
+          "`vtkOpenGLPolyDataMapper` with Phong interpolation and the same material.\n"]
+    meshes = meshes_of(results, "Render")
+    rows = []
+    for mesh in meshes:
+        phong = find(results, "Render", "Phong", mesh)
+        toon = find(results, "Render", "Toon+star", mesh)
+        fragment = find(results, "Render", "Toon+star+fragment", mesh)
+        rows.append([mesh, fmt_int(phong["points"] if phong else None), fmt_ms(ms(phong)),
+                     fmt_ms(ms(toon)), fmt_ms(ms(fragment)),
+                     "%.2f" % (toon.ms / phong.ms) if toon and phong else "—",
+                     "%.2f" % (fragment.ms / phong.ms) if fragment and phong else "—"])
+    md.append(table(["mesh", "points", "Phong ms", "Toon ms", "Toon, fragment mask ms",
+                     "Toon ÷ Phong", "fragment ÷ Phong"], rows,
+                    ["---"] + ["---:"] * 6))
+    md.append("\n### The highlight mask against an image-space ground truth\n")
+    md.append(
+        "Plain highlights (no pattern). Ground truth: a ray through each pixel centre "
+        "(`vtkCellLocator`), the surface point and the normal interpolated from the "
+        "vertices, Eq. (1) >= the specular threshold. IoU of the rendered highlight pixels "
+        "with it, over three views (azimuth 0°, 120°, 240°); ms is the frame time of that "
+        "mask mode.\n")
+    rows = []
+    series = []
+    for index, mode in enumerate(("Vertex", "Fragment")):
+        xs, ys = [], []
+        for mesh in meshes:
+            r = find(results, "Mask", mode, mesh)
+            if not r:
+                continue
+            rows.append([mesh, mode, fmt_ms(r.ms), "%.3f" % r["iou"], "%.3f" % r["worst_view_iou"],
+                         fmt_int(r["highlight_pixels"]), fmt_int(r["truth_pixels"])])
+            xs.append(r.ms)
+            ys.append(r["iou"])
+        series.append(("%s mask (one point per mesh)" % mode, xs, ys, "points",
+                       COLOURS[index + 2]))
+    md.append(table(["mesh", "mask", "ms/frame", "IoU", "worst view", "highlight px/view",
+                     "truth px/view"], rows, ["---", "---"] + ["---:"] * 5))
+    chart_png(os.path.join(images, "bench-mask.png"), "Highlight mask IoU against frame time",
+              "ms per frame", "IoU against the ray-cast Eq. (1)", series, log_x=True,
+              y_range=(0.0, 1.05))
+    md.append("\n![mask IoU against ms](images/bench-mask.png)\n")
+    return "\n".join(md)
+
+
+def targets_section(stages, accuracy):
+    rows = []
+
+    def near(label, target_points=1e6):
+        candidates = [r for r in stages if r.parts[0] == "Search" and family(r.parts[2]) == label]
+        if not candidates:
+            return None
+        return min(candidates, key=lambda r: abs(math.log(r["points"] / target_points))).parts[2]
+
+    for fam in ("sphere", "bunny00"):
+        mesh = near(fam)
+        if not mesh:
+            continue
+        points = fmt_int(find(stages, "Search", "Exact", mesh)["points"])
+        exhaustive = ms(find(stages, "Frame", "Exhaustive+MinRectangle", mesh, threads=1))
+        coherent = ms(find(stages, "Frame", "Randomized1%+coherence+MinRectangle", mesh))
+        exact = ms(find(stages, "Frame", "Exact+MinRectangle", mesh))
+        search_exhaustive = ms(find(stages, "Search", "Exhaustive", mesh, threads=1))
+        search_exact = ms(find(stages, "Search", "Exact", mesh))
+        peer = ms(find(stages, "Peer", "vtkPolyDataConnectivityFilter", mesh))
+        edges = ms(find(stages, "Peer", "vtkExtractEdges+vtkPolyDataConnectivityFilter", mesh))
+
+        def verdict(ok):
+            return "**met**" if ok else "**not met**"
+
+        if exhaustive is not None:
+            rows.append(["frame, Exhaustive <= 10 ms", "%s (%s)" % (mesh, points),
+                         fmt_ms(exhaustive) + " ms", verdict(exhaustive <= 10)])
+        if coherent is not None:
+            rows.append(["frame, coherent (Randomized 1%) <= 1 ms", "%s (%s)" % (mesh, points),
+                         fmt_ms(coherent) + " ms", verdict(coherent <= 1)])
+        if exact is not None:
+            rows.append(["frame, Exact <= 1 ms", "%s (%s)" % (mesh, points),
+                         fmt_ms(exact) + " ms", verdict(exact <= 1)])
+        if search_exact and search_exhaustive:
+            rows.append(["Exact >= 10× faster than Exhaustive", "%s (%s)" % (mesh, points),
+                         fmt_ratio(search_exhaustive, search_exact),
+                         verdict(search_exhaustive >= 10 * search_exact)])
+        if peer and search_exhaustive:
+            rows.append(["Exhaustive >= 100× faster than vtkPolyDataConnectivityFilter (scalar)",
+                         "%s (%s)" % (mesh, points), fmt_ratio(peer, search_exhaustive),
+                         verdict(peer >= 100 * search_exhaustive)])
+        if edges and search_exhaustive:
+            rows.append(["… than the VTK pipeline giving the same clusters (edges)",
+                         "%s (%s)" % (mesh, points), fmt_ratio(edges, search_exhaustive),
+                         verdict(edges >= 100 * search_exhaustive)])
+    for r in accuracy:
+        if r.parts[:3] != ["Accuracy", "Search", "Exact"]:
+            continue
+        mesh = r.parts[3]
+        for coherence in (True, False):
+            hit = fraction_for_recall(accuracy, mesh, coherence)
+            label = "Exact at least as fast as Randomized%s at 99%% recall" % (
+                " + coherence" if coherence else "")
+            if hit:
+                rows.append([label, "%s (%s)" % (mesh, fmt_int(r["points"])),
+                             "%s vs %s ms (fraction %g)" % (fmt_ms(r.ms), fmt_ms(hit.ms),
+                                                            hit["fraction"]),
+                             "**met**" if r.ms <= hit.ms else "**not met**"])
+            else:
+                rows.append([label, "%s (%s)" % (mesh, fmt_int(r["points"])),
+                             "%s ms; Randomized below 99%% up to fraction 0.3" % fmt_ms(r.ms),
+                             "**met**"])
+    if not rows:
+        return ""
+    return "## Targets (DESIGN.md and issue 7), as measured\n\n" + table(
+        ["target", "mesh", "measured", ""], rows, ["---", "---", "---:", "---"])
+
+
+def machine_section(directory, context, elapsed):
+    machine = {}
+    path = os.path.join(directory, MACHINE_FILE)
+    if os.path.exists(path):
+        with open(path) as f:
+            machine = json.load(f)
+    lines = ["## Machine and command\n"]
+    cpu = machine.get("cpu", "unknown CPU")
+    lines.append("- %s, %s cores at %s MHz, %s GiB of memory; %s; Release build." % (
+        cpu, context.get("num_cpus", "?"), int(context.get("mhz_per_cpu", 0)),
+        machine.get("memory_gib", "?"), machine.get("system", "Linux")))
+    lines.append("- Run on %s with `./scripts/bench`%s." % (
+        context.get("date", "?"), " in %.1f minutes" % (elapsed / 60.0) if elapsed else ""))
+    lines.append("- One repetition per benchmark (Google Benchmark picks the iteration count for "
+                 "0.2 s each; 5 iterations at ~10^7 points, 1–3 for the slow VTK peers); the "
+                 "machine is shared, so expect ±20% between runs.")
+    lines.append("- Raw JSON beside this page: `bench-cluster-search.json`, `bench-accuracy.json`, "
+                 "`bench-projectors.json`, `bench-render.json`.\n")
+    return "\n".join(lines)
+
+
+def main(argv):
+    args = list(argv[1:])
+    elapsed = None
+    if "--elapsed" in args:
+        i = args.index("--elapsed")
+        try:
+            elapsed = float(args[i + 1])
+        except (IndexError, ValueError):
+            fail("--elapsed wants a number of seconds")
+        del args[i:i + 2]
+    if len(args) != 2:
+        fail("usage: bench_report.py JSON_DIR OUT_DIR [--elapsed SECONDS]")
+    source, out = args
+    if not os.path.isdir(source):
+        fail("%s: no such directory" % source)
+    images = os.path.join(out, "images")
+    os.makedirs(images, exist_ok=True)
+    context, stages = load(source, STAGES_FILE)
+    _, accuracy = load(source, ACCURACY_FILE)
+    _, projectors = load(source, PROJECTORS_FILE)
+    _, render = load(source, RENDER_FILE)
+    if not (stages or accuracy or projectors or render):
+        fail("%s: no benchmark results in any of the JSON files" % source)
+    parts = [
+        "# Performance: what accuracy costs in time\n",
+        "Generated by `./scripts/bench` (`scripts/bench_report.py` from the benchmarks' "
+        "JSON); do not edit by hand. The benchmarks are in `Testing/Benchmarks/`.\n",
+        machine_section(source, context or {}, elapsed),
+        targets_section(stages, accuracy),
+        "### Threads\n\nParaView 5.11's VTK builds vtkSMPTools with the *Sequential* backend "
+        "as the default: `vtkSMPTools::Initialize(2)` alone changes nothing (the earlier "
+        "'2 threads slower than 1' at 10^6 points was that, plus noise). The benchmarks "
+        "select the STDThread backend for the multi-core columns "
+        "(`vtkSMPTools::SetBackend(\"STDThread\")`, or `VTK_SMP_BACKEND_IN_USE=STDThread` "
+        "for an application); only the Exhaustive intensity pass is parallel, the grouping "
+        "and the other searches are serial.\n",
+        stage_sections(stages, images, out),
+        accuracy_sections(accuracy, images),
+        projector_section(projectors),
+        render_section(render, images),
+    ]
+    with open(os.path.join(out, "performance.md"), "w") as f:
+        f.write("\n".join(p for p in parts if p))
+    print("wrote %s" % os.path.join(out, "performance.md"))
+
+
+if __name__ == "__main__":
+    main(sys.argv)
