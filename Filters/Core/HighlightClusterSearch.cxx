@@ -45,11 +45,9 @@ VertexShading::VertexShading(const double* points, const double* normals, const 
   }
 }
 
-bool VertexShading::Shade(VertexId p, double& intensity) const
+bool VertexShading::ShadeAt(const double* point, const double* normal, double& intensity) const
 {
   intensity = 0.0;
-  const double* point = this->Point(p);
-  const double* normal = this->Normal(p);
   if (!IsFinite3(point) || !IsFinite3(normal))
   {
     return false;
@@ -277,12 +275,27 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       {
         continue;
       }
-      for (const VertexId* p = patches.PatchBegin(*patch); p != patches.PatchEnd(*patch); ++p)
+      // Each point is in one patch, so it is shaded once; the patch keeps its points and
+      // normals in patch order, so reading them stays in cache. Cluster ids are already -1
+      // (BeginSparseRun), and a point this run did not shade is Dark.
+      const VertexId* members = patches.PatchBegin(*patch);
+      const std::int64_t count = patches.PatchEnd(*patch) - members;
+      const double* points = patches.PatchPoints(*patch);
+      const double* normals = patches.PatchNormals(*patch);
+      for (std::int64_t k = 0; k < count; ++k)
       {
-        if (this->ShadeOnce(
-              *p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields))
+        const VertexId p = members[k];
+        double intensity = 0.0;
+        const bool shaded = shading.ShadeAt(points + 3 * k, normals + 3 * k, intensity);
+        const ToonLabel label = shaded
+          ? ClassifyIntensity(intensity, parameters.BrightThreshold, parameters.SpecularThreshold)
+          : ToonLabel::Dark;
+        fields.Intensity[p] = static_cast<float>(intensity);
+        fields.Label[p] = static_cast<std::uint8_t>(label);
+        this->Shaded.push_back(p);
+        if (label == ToonLabel::Specular)
         {
-          specular.push_back(*p);
+          specular.push_back(p);
         }
       }
     }
@@ -290,8 +303,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   // Connected components do not depend on the seeds' order, and Finish numbers them by
   // their smallest point: the partition and its order are those of Exhaustive.
   std::int32_t cluster = 0;
-  auto isSpecular = [&](VertexId q)
-  { return this->ShadedStamp[q] == this->Epoch && fields.Label[q] == SpecularLabel; };
+  auto isSpecular = [&](VertexId q) { return fields.Label[q] == SpecularLabel; };
   for (VertexId p : specular)
   {
     if (fields.ClusterId[p] < 0)

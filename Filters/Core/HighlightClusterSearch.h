@@ -43,7 +43,12 @@ public:
     const double* normalMatrix = nullptr);
 
   /// Intensity and label of point `p`; false (and 0, Dark) for an unshadeable point.
-  bool Shade(VertexId p, double& intensity) const;
+  bool Shade(VertexId p, double& intensity) const
+  {
+    return this->ShadeAt(this->Point(p), this->Normal(p), intensity);
+  }
+  /// The same for a point and normal given directly (copies kept in another order).
+  bool ShadeAt(const double* point, const double* normal, double& intensity) const;
 
   const double* Point(VertexId p) const { return this->Points + 3 * static_cast<std::int64_t>(p); }
   const double* Normal(VertexId p) const

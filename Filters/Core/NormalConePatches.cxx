@@ -161,6 +161,14 @@ void NormalConePatches::Build(
     this->Bounds.push_back(Bound{
       { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle });
   }
+  this->MemberPoints.resize(3 * this->Members.size());
+  this->MemberNormals.resize(3 * this->Members.size());
+  for (std::size_t k = 0; k < this->Members.size(); ++k)
+  {
+    const std::int64_t p = this->Members[k];
+    std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
+    std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
+  }
   this->BuildGroups(graph, 16);
 }
 

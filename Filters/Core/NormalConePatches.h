@@ -55,6 +55,16 @@ public:
     return this->Members.data() + this->Offsets[patch + 1];
   }
   std::int32_t PatchOf(VertexId p) const { return this->Patch[p]; }
+  /// The patch's points and normals (as given to Build), 3 doubles each, in PatchBegin order:
+  /// a copy in patch order, so shading a patch reads memory in sequence.
+  const double* PatchPoints(std::int32_t patch) const
+  {
+    return this->MemberPoints.data() + 3 * this->Offsets[patch];
+  }
+  const double* PatchNormals(std::int32_t patch) const
+  {
+    return this->MemberNormals.data() + 3 * this->Offsets[patch];
+  }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
   std::int32_t NumberOfGroups() const
@@ -100,6 +110,8 @@ private:
 
   std::vector<std::int64_t> Offsets;
   std::vector<VertexId> Members;
+  std::vector<double> MemberPoints;  ///< 3 per member, in Members order
+  std::vector<double> MemberNormals; ///< 3 per member, in Members order
   std::vector<std::int32_t> Patch;
   std::vector<Bound> Bounds; ///< one per patch
   std::vector<std::int32_t> GroupOffsets;
