@@ -118,9 +118,11 @@ def table(header, rows, align=None):
 # Plots with VTK's charts
 
 
-def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y_range=None):
-    """series: list of (label, xs, ys, 'line'|'points', (r, g, b)). Writes a PNG."""
-    from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartXY
+def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y_range=None,
+              legend="top-right"):
+    """series: list of (label, xs, ys, 'line'|'points', (r, g, b)). Writes a PNG; `legend`
+    is the corner the legend goes in (where the data leaves room)."""
+    from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartLegend, vtkChartXY
     from vtkmodules.vtkCommonCore import vtkFloatArray
     from vtkmodules.vtkCommonDataModel import vtkTable
     from vtkmodules.vtkIOImage import vtkPNGWriter
@@ -140,6 +142,11 @@ def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y
     chart.SetTitle(title)
     chart.GetTitleProperties().SetFontSize(16)
     chart.SetShowLegend(True)
+    vertical, horizontal = legend.split("-")
+    chart.GetLegend().SetVerticalAlignment(
+        vtkChartLegend.TOP if vertical == "top" else vtkChartLegend.BOTTOM)
+    chart.GetLegend().SetHorizontalAlignment(
+        vtkChartLegend.LEFT if horizontal == "left" else vtkChartLegend.RIGHT)
     bottom = chart.GetAxis(vtkAxis.BOTTOM)
     left = chart.GetAxis(vtkAxis.LEFT)
     bottom.SetTitle(x_title)
@@ -317,7 +324,7 @@ def stage_sections(results, images, out):
             series.append((label, xs, ys, "line", COLOURS[index % len(COLOURS)]))
         name = "bench-scaling-%s.png" % fam
         chart_png(os.path.join(images, name), "ms per frame against points: " + title,
-                  "points", "ms per frame", series, log_x=True, log_y=True)
+                  "points", "ms per frame", series, log_x=True, log_y=True, legend="bottom-right")
         md.append("\n![ms against points, %s](images/%s)\n" % (title, name))
     return "\n".join(md)
 
@@ -404,7 +411,7 @@ def accuracy_sections(results, images):
                   "Recall against time, %s (%s points): sample fraction 1e-4 .. 1" % (
                       mesh, fmt_int(points)),
                   "ms per frame", "recall against Exhaustive", series, log_x=True,
-                  y_range=(0.0, 1.05))
+                  y_range=(0.0, 1.05), legend="bottom-right")
         md.append("\n![recall against ms, %s](images/%s)\n" % (mesh, png))
 
     ups = [r for r in results if r.parts[:2] == ["Accuracy", "UpVector"]]
@@ -505,9 +512,9 @@ def render_section(results, images):
         "mask mode.\n")
     rows = []
     series = []
-    for index, mode in enumerate(("Vertex", "Fragment")):
+    for index, mesh in enumerate(meshes):
         xs, ys = [], []
-        for mesh in meshes:
+        for mode in ("Vertex", "Fragment"):
             r = find(results, "Mask", mode, mesh)
             if not r:
                 continue
@@ -515,13 +522,14 @@ def render_section(results, images):
                          fmt_int(r["highlight_pixels"]), fmt_int(r["truth_pixels"])])
             xs.append(r.ms)
             ys.append(r["iou"])
-        series.append(("%s mask (one point per mesh)" % mode, xs, ys, "points",
-                       COLOURS[index + 2]))
+        series.append(("%s: vertex mask -> fragment mask" % mesh, xs, ys, "line",
+                       COLOURS[index % len(COLOURS)]))
     md.append(table(["mesh", "mask", "ms/frame", "IoU", "worst view", "highlight px/view",
                      "truth px/view"], rows, ["---", "---"] + ["---:"] * 5))
-    chart_png(os.path.join(images, "bench-mask.png"), "Highlight mask IoU against frame time",
+    chart_png(os.path.join(images, "bench-mask.png"),
+              "Highlight mask IoU against frame time (per vertex, then per fragment)",
               "ms per frame", "IoU against the ray-cast Eq. (1)", series, log_x=True,
-              y_range=(0.0, 1.05))
+              y_range=(0.0, 1.05), legend="bottom-right")
     md.append("\n![mask IoU against ms](images/bench-mask.png)\n")
     return "\n".join(md)
 
