@@ -87,7 +87,7 @@ struct SearchVariant
   bool Coherence = false;
 };
 
-void SearchAccuracy(benchmark::State& state, MeshCase mesh, SearchVariant variant)
+void SearchAccuracy(benchmark::State& state, const MeshCase& mesh, const SearchVariant& variant)
 {
   SearchScene& shared = SearchSceneFor(mesh);
   const std::vector<bench::Reference>& references = shared.References;
@@ -220,7 +220,8 @@ struct Spread
   }
 };
 
-void UpVectorAccuracy(benchmark::State& state, MeshCase mesh, UpVariant variant, int referenceCap)
+void UpVectorAccuracy(
+  benchmark::State& state, const MeshCase& mesh, const UpVariant& variant, int referenceCap)
 {
   const UpRun& reference = ReferenceUps(mesh, referenceCap);
   UpRun run;

@@ -88,7 +88,7 @@ void Counters(benchmark::State& state, bench::Scene& scene)
 }
 
 /// Eq. (1) on every point, as the Exhaustive pass runs it, without the grouping.
-void Intensity(benchmark::State& state, MeshCase mesh, int threads)
+void Intensity(benchmark::State& state, const MeshCase& mesh, int threads)
 {
   bench::Scene& scene = SceneFor(mesh);
   scene.SetSweepFrame(0);
@@ -134,7 +134,7 @@ void Intensity(benchmark::State& state, MeshCase mesh, int threads)
   state.counters["points"] = static_cast<double>(n);
 }
 
-void Search(benchmark::State& state, MeshCase mesh, std::string mode, int threads)
+void Search(benchmark::State& state, const MeshCase& mesh, const std::string& mode, int threads)
 {
   bench::Scene& scene = SceneFor(mesh);
   SetSearch(scene, mode);
@@ -164,7 +164,7 @@ void SetUp(bench::Scene& scene, const std::string& up)
 }
 
 /// The projector filter alone on each frame's clusters (found by Exact; manual time).
-void Projectors(benchmark::State& state, MeshCase mesh, std::string up)
+void Projectors(benchmark::State& state, const MeshCase& mesh, const std::string& up)
 {
   bench::Scene& scene = SceneFor(mesh);
   SetSearch(scene, "Exact");
@@ -184,7 +184,8 @@ void Projectors(benchmark::State& state, MeshCase mesh, std::string up)
   Counters(state, scene);
 }
 
-void Frame(benchmark::State& state, MeshCase mesh, std::string mode, std::string up, int threads)
+void Frame(benchmark::State& state, const MeshCase& mesh, const std::string& mode,
+  const std::string& up, int threads)
 {
   bench::Scene& scene = SceneFor(mesh);
   SetSearch(scene, mode);
@@ -204,7 +205,7 @@ void Frame(benchmark::State& state, MeshCase mesh, std::string mode, std::string
 
 /// vtkPolyDataConnectivityFilter with scalar connectivity on ToonLabel in [1.5, 2.5]: joins
 /// the cells that touch the mask (not quite our clusters, but what a VTK user would try).
-void PeerScalarConnectivity(benchmark::State& state, MeshCase mesh)
+void PeerScalarConnectivity(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
   SetSearch(scene, "Exhaustive");
@@ -231,7 +232,7 @@ void PeerScalarConnectivity(benchmark::State& state, MeshCase mesh)
 /// The same clusters as ours with VTK's filters: the mesh's edges (vtkExtractEdges, once,
 /// not timed), each frame the edges with both ends specular plus the specular points as
 /// vertex cells, and vtkPolyDataConnectivityFilter on them (what the ClusterOracle test does).
-void PeerEdgeConnectivity(benchmark::State& state, MeshCase mesh)
+void PeerEdgeConnectivity(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
   SetSearch(scene, "Exhaustive");
@@ -322,7 +323,7 @@ LargestProjector FindLargestProjector(bench::Scene& scene)
   return projector;
 }
 
-void TexCoordsVtk(benchmark::State& state, MeshCase mesh)
+void TexCoordsVtk(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
   LargestProjector projector = FindLargestProjector(scene);
@@ -342,7 +343,7 @@ void TexCoordsVtk(benchmark::State& state, MeshCase mesh)
   state.counters["points"] = static_cast<double>(scene.Mesh->GetNumberOfPoints());
 }
 
-void TexCoordsOurs(benchmark::State& state, MeshCase mesh)
+void TexCoordsOurs(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
   const LargestProjector projector = FindLargestProjector(scene);
@@ -388,7 +389,7 @@ int main(int argc, char** argv)
 {
   const bench::Options options = bench::ParseOptions(argc, argv);
   const int cores = bench::AllCores();
-  for (bench::MeshCase mesh : bench::Catalogue(options))
+  for (const bench::MeshCase& mesh : bench::Catalogue(options))
   {
     const std::string label = bench::MeshLabel(mesh);
     const long points = bench::EstimatedPoints(mesh);

@@ -298,18 +298,7 @@ void Agreement::Add(const Reference& reference, const Reference& found)
     }
     common += r >= 0 ? 1 : 0;
     std::int64_t& m = match[static_cast<std::size_t>(c)];
-    if (r < 0)
-    {
-      m = -2;
-    }
-    else if (m == -1)
-    {
-      m = r;
-    }
-    else if (m != r)
-    {
-      m = -2;
-    }
+    m = (r < 0 || (m != -1 && m != r)) ? -2 : r;
   }
   std::int64_t matched = 0;
   for (std::size_t c = 0; c < match.size(); ++c)

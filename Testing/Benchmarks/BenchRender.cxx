@@ -123,7 +123,7 @@ struct View
   }
 };
 
-void RenderFrame(benchmark::State& state, MeshCase mesh, std::string mapper)
+void RenderFrame(benchmark::State& state, const MeshCase& mesh, const std::string& mapper)
 {
   View view(bench::LoadMesh(mesh), mapper != "Phong");
   if (mapper == "Toon+star+fragment")
@@ -219,14 +219,15 @@ std::vector<bool> GroundTruth(View& view)
       {
         c /= length;
       }
-      truth[static_cast<std::size_t>(y * Size + x)] =
+      truth[static_cast<std::size_t>(y) * static_cast<std::size_t>(Size) +
+        static_cast<std::size_t>(x)] =
         toon::EvaluateIntensity(material, setup, hit, normal) >= threshold;
     }
   }
   return truth;
 }
 
-void MaskAccuracy(benchmark::State& state, MeshCase mesh, int mode)
+void MaskAccuracy(benchmark::State& state, const MeshCase& mesh, int mode)
 {
   View view(bench::LoadMesh(mesh), true);
   view.Toon->SetMaskMode(mode);
