@@ -363,12 +363,5 @@ int main(int argc, char** argv)
         ->Unit(benchmark::kMillisecond);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-  {
-    return 2;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return bench::FinishClaims();
+  return bench::RunBenchmarks(argc, argv);
 }

@@ -457,12 +457,5 @@ int main(int argc, char** argv)
         points, true);
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-  {
-    return 2;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return bench::FinishClaims();
+  return bench::RunBenchmarks(argc, argv);
 }

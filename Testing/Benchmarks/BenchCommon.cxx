@@ -12,6 +12,8 @@
 #include "vtkSphereSource.h"
 #include "vtkTriangleFilter.h"
 
+#include <benchmark/benchmark.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -46,8 +48,15 @@ void Claim(bool holds, const std::string& what)
   }
 }
 
-int FinishClaims()
+int RunBenchmarks(int& argc, char** argv)
 {
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv))
+  {
+    return 2;
+  }
+  benchmark::RunSpecifiedBenchmarks();
+  benchmark::Shutdown();
   for (const std::string& what : FailedClaims())
   {
     std::fprintf(stderr, "claim failed: %s\n", what.c_str());

@@ -54,8 +54,9 @@ Options ParseOptions(int& argc, char** argv);
  */
 void Claim(bool holds, const std::string& what);
 
-/// Prints the claims that failed (with --check); the process's exit code.
-int FinishClaims();
+/// Runs the registered benchmarks (Google Benchmark's own arguments), then prints the
+/// claims that failed (with --check); the process's exit code (2: an unknown argument).
+int RunBenchmarks(int& argc, char** argv);
 
 /// About how many points the mesh has, without building it.
 long EstimatedPoints(const MeshCase& mesh);

@@ -327,12 +327,5 @@ int main(int argc, char** argv)
       }
     }
   }
-  benchmark::Initialize(&argc, argv);
-  if (benchmark::ReportUnrecognizedArguments(argc, argv))
-  {
-    return 2;
-  }
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return bench::FinishClaims();
+  return bench::RunBenchmarks(argc, argv);
 }

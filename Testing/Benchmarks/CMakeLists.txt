@@ -5,7 +5,7 @@ add_library(ToonHighlightsBench STATIC BenchCommon.cxx)
 target_include_directories(ToonHighlightsBench PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ToonHighlightsBench PUBLIC
   ToonHighlights::Filters ToonHighlights::Core ToonHighlightsScene VTK::FiltersCore VTK::FiltersSources
-  VTK::FiltersModeling VTK::FiltersGeneral VTK::CommonCore VTK::RenderingCore)
+  VTK::FiltersModeling VTK::FiltersGeneral VTK::CommonCore VTK::RenderingCore benchmark::benchmark)
 target_compile_definitions(ToonHighlightsBench PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
 add_dependencies(ToonHighlightsBench ToonHighlightsMeshes)
