@@ -40,6 +40,30 @@ bool UnitVectorTo(bool positional, const double vector[3], const double p[3], do
   }
   return true;
 }
+
+/// x^n for the specular term. Integer exponents, the common case (VTK's property takes any
+/// double, but materials are set as 10, 30, 100, ...), by repeated squaring: a handful of
+/// multiplications instead of std::pow's exp/log, within a few ulps of it.
+double SpecularPowerOf(double x, double n)
+{
+  if (n >= 1.0 && n <= 1024.0 && n == std::trunc(n))
+  {
+    auto e = static_cast<unsigned>(n);
+    double result = 1.0;
+    double square = x;
+    while (e != 0)
+    {
+      if ((e & 1U) != 0)
+      {
+        result *= square;
+      }
+      square *= square;
+      e >>= 1U;
+    }
+    return result;
+  }
+  return std::pow(x, n);
+}
 }
 
 double EvaluateIntensity(
@@ -68,7 +92,7 @@ double EvaluateIntensity(
       const double nh = Dot(n, h) / hLength;
       if (nh > 0.0)
       {
-        lit += material.Specular * std::pow(nh, material.SpecularPower);
+        lit += material.Specular * SpecularPowerOf(nh, material.SpecularPower);
       }
     }
   }

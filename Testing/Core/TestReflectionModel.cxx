@@ -107,6 +107,24 @@ TEST(ReflectionModel, LargeShininess)
     toon::EvaluateIntensity(material, DirectionalView(Z, Z), Origin, wide), 0.1 + 0.7 * 0.8);
 }
 
+TEST(ReflectionModel, IntegerAndFractionalShininessAgreeWithExpLog)
+{
+  // The specular term is (N.H)^n = exp(n ln(N.H)) whatever path computes it: integer n by
+  // repeated squaring, other n by std::pow. N.H = 0.95 (L = V = z, N.z = 0.95).
+  const double nh = 0.95;
+  const double n[3] = { std::sqrt(1.0 - nh * nh), 0.0, nh };
+  for (double power :
+    { 1.0, 2.0, 3.0, 7.0, 30.0, 31.0, 64.0, 100.0, 1023.0, 1024.0, 1025.0, 2.5, 30.5, 1e4 + 0.25 })
+  {
+    toon::Material material;
+    material.SpecularPower = power;
+    const double expected = 0.1 + 0.7 * nh + 0.5 * std::exp(power * std::log(nh));
+    EXPECT_NEAR(toon::EvaluateIntensity(material, DirectionalView(Z, Z), Origin, n), expected,
+      1e-13 * expected)
+      << "n = " << power;
+  }
+}
+
 TEST(ReflectionModel, LightAtThePointGivesAmbientOnly)
 {
   toon::ViewSetup view = DirectionalView(Z, Z);
