@@ -26,6 +26,51 @@ std::uint64_t Mix(std::uint64_t x)
   x = (x ^ (x >> 27)) * 0x94d049bb133111ebULL;
   return x ^ (x >> 31);
 }
+
+/// Sorts distinct non-negative point ids in increasing order: short runs with std::sort,
+/// longer ones by least-significant-digit radix sort on 11-bit digits (as many passes as
+/// the largest id needs), which is several times faster on the clusters of large meshes.
+void SortPointIds(VertexId* begin, VertexId* end, std::vector<VertexId>& scratch)
+{
+  const auto count = static_cast<std::size_t>(end - begin);
+  if (count < 256)
+  {
+    std::sort(begin, end);
+    return;
+  }
+  const auto largest = static_cast<std::uint32_t>(*std::max_element(begin, end));
+  constexpr unsigned Bits = 11;
+  constexpr std::uint32_t Mask = (1U << Bits) - 1U;
+  scratch.resize(count);
+  VertexId* from = begin;
+  VertexId* to = scratch.data();
+  std::vector<std::size_t> starts(Mask + 1U);
+  for (unsigned shift = 0; shift < 32U && (largest >> shift) != 0U; shift += Bits)
+  {
+    std::fill(starts.begin(), starts.end(), 0);
+    auto digit = [shift](VertexId p) { return (static_cast<std::uint32_t>(p) >> shift) & Mask; };
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      ++starts[digit(from[k])];
+    }
+    std::size_t total = 0;
+    for (std::size_t& start : starts)
+    {
+      const std::size_t size = start;
+      start = total;
+      total += size;
+    }
+    for (std::size_t k = 0; k < count; ++k)
+    {
+      to[starts[digit(from[k])]++] = from[k];
+    }
+    std::swap(from, to);
+  }
+  if (from != begin)
+  {
+    std::copy(from, from + count, begin);
+  }
+}
 }
 
 VertexShading::VertexShading(const double* points, const double* normals, const Material& material,
@@ -331,8 +376,8 @@ void HighlightClusterSearch::Finish(
   // Sort each cluster's points, then order the clusters by their smallest point.
   for (std::int32_t c = 0; c < found; ++c)
   {
-    std::sort(this->Members.begin() + this->MemberOffsets[c],
-      this->Members.begin() + this->MemberOffsets[c + 1]);
+    SortPointIds(this->Members.data() + this->MemberOffsets[c],
+      this->Members.data() + this->MemberOffsets[c + 1], this->Queue);
   }
   std::vector<std::int32_t> order(static_cast<std::size_t>(found));
   std::iota(order.begin(), order.end(), 0);

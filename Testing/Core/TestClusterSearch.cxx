@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 #include <set>
 #include <vector>
 
@@ -387,4 +388,36 @@ TEST(ClusterSearch, RandomizedGrowsFromOneSampleAndSkipsTheRest)
   randomized.SearchRandomized(graph, shading, parameters, full.View(), true, coherent);
   EXPECT_TRUE(coherent.empty());
   EXPECT_EQ(std::count(full.ClusterId.begin(), full.ClusterId.end(), -1), 900);
+}
+
+TEST(ClusterSearch, LargeClustersListTheirPointsInIncreasingOrder)
+{
+  // Every point of an n x n grid is specular: one cluster, grown breadth-first from point 0,
+  // whose member list must come out sorted (900 points: one radix digit; 12,100: two).
+  for (int n : { 10, 30, 110 })
+  {
+    const Grid grid(n, true);
+    const auto count = static_cast<std::int64_t>(n) * n;
+    std::vector<std::int64_t> all(static_cast<std::size_t>(count));
+    std::iota(all.begin(), all.end(), 0);
+    toon::MeshGraph graph;
+    std::string error;
+    ASSERT_TRUE(graph.Build(grid.Points.data(), count, grid.Polygons(), &error)) << error;
+    Fields fields(static_cast<std::size_t>(count), all);
+    const toon::VertexShading shading(
+      grid.Points.data(), grid.Normals.data(), toon::Material(), toon::ViewSetup());
+    toon::HighlightClusterSearch search;
+    std::vector<toon::HighlightCluster> clusters;
+    search.GroupExhaustive(graph, shading, fields.View(), clusters);
+    ASSERT_EQ(clusters.size(), 1U) << n;
+    const std::vector<toon::VertexId> members(search.ClusterBegin(0), search.ClusterEnd(0));
+    ASSERT_EQ(members.size(), static_cast<std::size_t>(count)) << n;
+    for (std::size_t k = 0; k < members.size(); ++k)
+    {
+      ASSERT_EQ(members[k], static_cast<toon::VertexId>(k)) << n;
+    }
+    // The centre of the whole grid, (n - 1) / 2 in x and y.
+    EXPECT_NEAR(clusters[0].Center[0], 0.5 * (n - 1), 1e-9) << n;
+    EXPECT_NEAR(clusters[0].Center[1], 0.5 * (n - 1), 1e-9) << n;
+  }
 }
