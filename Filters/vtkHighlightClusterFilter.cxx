@@ -10,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -29,7 +30,9 @@
 #include "vtkProp3D.h"
 #include "vtkProperty.h"
 #include "vtkSMPTools.h"
+#include "vtkToonMeshCache.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 
 #include <array>
 #include <cmath>
@@ -138,22 +141,25 @@ bool Normalize3(double v[3])
 }
 }
 
-struct vtkHighlightClusterFilter::Internals
+namespace
 {
-  // What the cached mesh data below was built from.
-  vtkPolyData* MeshSource = nullptr;
-  vtkMTimeType MeshTime = 0;
+/// What the filter keeps of one mesh between executions: built when the mesh (its points,
+/// cells or normals) changes, reused while only the view does.
+struct MeshState
+{
+  // What the data below was built from.
+  vtkMTimeType PointsTime = 0;
+  vtkWeakPointer<vtkCellArray> Strips;
+  vtkMTimeType CellsTime = 0;
+  vtkWeakPointer<vtkDataArray> InputNormals;
+  vtkMTimeType NormalsTime = 0;
+  vtkIdType NumberOfPoints = -1;
   toon::MeshGraph Graph;
   toon::NormalConePatches Patches; ///< built on the first Exact execution for this mesh
   bool PatchesBuilt = false;
   std::vector<double> Points;
   std::vector<double> Normals;
-  vtkSmartPointer<vtkFloatArray> ComputedNormals; ///< set when the input had no normals
-  std::vector<vtkSmartPointer<vtkLight>> Lights;
-  // What the view looked like at the last GetMTime(), and when it last changed.
-  std::array<double, 26> ViewSignature{};
-  bool HadCamera = false;
-  vtkTimeStamp ViewTime;
+  vtkSmartPointer<vtkFloatArray> ComputedNormals;     ///< set when the input had no normals
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
   // Buffers of the lights after the first.
   std::vector<std::vector<float>> ExtraIntensity;
@@ -181,23 +187,42 @@ struct vtkHighlightClusterFilter::Internals
   vtkSmartPointer<vtkIntArray> ClusterId;
   bool ArraysHoldLastRun = false;
 
-  bool UpdateMesh(vtkPolyData* input, std::string* error)
+  /// It holds nothing of the mesh itself: the mesh's own lifetime decides.
+  static bool Orphaned() { return false; }
+
+  /// Whether `input` is still the mesh this state was built from.
+  bool Holds(vtkPolyData* input) const
   {
-    const vtkMTimeType time = input->GetMTime();
-    if (input == this->MeshSource && time == this->MeshTime)
+    vtkDataArray* normals = input->GetPointData()->GetNormals();
+    return this->NumberOfPoints == input->GetNumberOfPoints() &&
+      this->PointsTime == input->GetPoints()->GetMTime() &&
+      this->Strips.Get() == input->GetStrips() && this->CellsTime == CellsTimeOf(input) &&
+      this->InputNormals.Get() == normals &&
+      this->NormalsTime == (normals ? normals->GetMTime() : 0);
+  }
+
+  static vtkMTimeType CellsTimeOf(vtkPolyData* input)
+  {
+    return std::max(input->GetPolys()->GetMTime(), input->GetStrips()->GetMTime());
+  }
+
+  /// Rebuilds the graph and normals when the mesh changed; false (and `error`) when its
+  /// connectivity is unusable. `built` counts the rebuilds.
+  bool Update(vtkPolyData* input, std::string* error, vtkIdType& built)
+  {
+    if (this->Holds(input))
     {
       return true;
     }
-    this->MeshSource = nullptr;
+    this->NumberOfPoints = -1;
     this->ArraysHoldLastRun = false;
-    // Output arrays are reused only for the same mesh: another mesh (the next block of a
-    // composite data set) must not overwrite the arrays of the previous one's output.
     this->Intensity = nullptr;
     this->PatchesBuilt = false;
     for (toon::HighlightClusterSearch& search : this->Searches)
     {
       search.ResetCoherence();
     }
+    ++built;
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
     std::vector<std::int64_t> offsets;
     std::vector<std::int64_t> connectivity;
@@ -225,8 +250,12 @@ struct vtkHighlightClusterFilter::Internals
       this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
       std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
     }
-    this->MeshSource = input;
-    this->MeshTime = time;
+    this->NumberOfPoints = input->GetNumberOfPoints();
+    this->PointsTime = input->GetPoints()->GetMTime();
+    this->Strips = input->GetStrips();
+    this->CellsTime = CellsTimeOf(input);
+    this->InputNormals = normals;
+    this->NormalsTime = normals ? normals->GetMTime() : 0;
     return true;
   }
 
@@ -251,6 +280,18 @@ struct vtkHighlightClusterFilter::Internals
     return toon::PointFields{ this->Intensity->GetPointer(0), this->Label->GetPointer(0),
       this->ClusterId->GetPointer(0) };
   }
+};
+}
+
+struct vtkHighlightClusterFilter::Internals
+{
+  /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
+  vtkToonMeshCache<MeshState> Meshes;
+  std::vector<vtkSmartPointer<vtkLight>> Lights;
+  // What the view looked like at the last GetMTime(), and when it last changed.
+  std::array<double, 26> ViewSignature{};
+  bool HadCamera = false;
+  vtkTimeStamp ViewTime;
 };
 
 vtkHighlightClusterFilter::vtkHighlightClusterFilter()
@@ -292,10 +333,14 @@ vtkProp3D* vtkHighlightClusterFilter::GetProp3D()
 
 void vtkHighlightClusterFilter::ResetCoherence()
 {
-  for (toon::HighlightClusterSearch& search : this->Internal->Searches)
-  {
-    search.ResetCoherence();
-  }
+  this->Internal->Meshes.ForEach(
+    [](MeshState& mesh)
+    {
+      for (toon::HighlightClusterSearch& search : mesh.Searches)
+      {
+        search.ResetCoherence();
+      }
+    });
 }
 
 void vtkHighlightClusterFilter::SetLight(vtkLight* light)
@@ -556,12 +601,12 @@ int vtkHighlightClusterFilter::RequestData(
   }
 
   std::string error;
-  if (!this->Internal->UpdateMesh(input, &error))
+  MeshState& cache = this->Internal->Meshes.Find(input);
+  if (!cache.Update(input, &error, this->MeshBuildCount))
   {
     vtkErrorMacro(<< error);
     return 0;
   }
-  Internals& cache = *this->Internal;
   const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
   cache.Searches.resize(lights.size());
   std::vector<toon::HighlightCluster> clusters;

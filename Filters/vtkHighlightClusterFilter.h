@@ -202,6 +202,17 @@ public:
     return this->NumberOfShadedPoints;
   }
 
+  /**
+   * How many times the filter built its per-mesh data (the welded point graph, the normals,
+   * the exact search's patches): once per mesh, and again when its points, cells or normals
+   * change; a moving camera or light never does. Composite input keeps one such state per
+   * block (up to 16 blocks; beyond that the least recently used is rebuilt when it returns).
+   */
+  vtkIdType GetMeshBuildCount() const
+  {
+    return this->MeshBuildCount;
+  }
+
   /// Includes the lights, and the camera and prop where Eq. (1) depends on them (position,
   /// focal point, view up, projection; the prop's matrix).
   vtkMTimeType GetMTime() override;
@@ -228,6 +239,7 @@ protected:
   bool FrameCoherence = true;
   vtkIdType NumberOfClusters = 0;
   vtkIdType NumberOfShadedPoints = 0;
+  vtkIdType MeshBuildCount = 0;
 
 private:
   vtkHighlightClusterFilter(const vtkHighlightClusterFilter&) = delete;

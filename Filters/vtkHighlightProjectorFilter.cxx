@@ -21,6 +21,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkToonMeshCache.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
@@ -93,8 +94,18 @@ toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
 }
 }
 
-struct vtkHighlightProjectorFilter::Internals
+namespace
 {
+/// What the filter keeps of one mesh between executions.
+struct MeshState
+{
+  /// The locator holds the points: held by nobody else, they belong to no mesh any more.
+  bool Orphaned() const
+  {
+    vtkPoints* points = this->LocatorMesh->GetPoints();
+    return points && points->GetReferenceCount() == 1;
+  }
+
   // Nearest-point queries on the mesh, rebuilt only when its points change.
   vtkNew<vtkStaticPointLocator> Locator;
   vtkNew<vtkPolyData> LocatorMesh;
@@ -253,6 +264,13 @@ struct vtkHighlightProjectorFilter::Internals
     }
   }
 };
+}
+
+struct vtkHighlightProjectorFilter::Internals
+{
+  /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
+  vtkToonMeshCache<MeshState> Meshes;
+};
 
 vtkHighlightProjectorFilter::vtkHighlightProjectorFilter()
   : Internal(new Internals)
@@ -375,7 +393,7 @@ int vtkHighlightProjectorFilter::RequestData(
     }
   }
 
-  Internals& cache = *this->Internal;
+  MeshState& cache = this->Internal->Meshes.Find(input);
   vtkPoints* points = input->GetPoints();
   cache.UpdateLocator(input);
   if (points != cache.BoxPoints || points->GetMTime() != cache.BoxTime ||

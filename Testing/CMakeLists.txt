@@ -26,6 +26,7 @@ add_executable(TestFilters
   Filters/TestMeshReader.cxx
   Filters/TestProjectorFilter.cxx
   Filters/TestExactSearch.cxx
+  Filters/TestCompositeInput.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main
