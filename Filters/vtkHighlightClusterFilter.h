@@ -53,9 +53,11 @@
  *
  * - Exact: the mesh is split once into patches of connected points (N/2048, between 8
  *   and 64), each bounded by a sphere and a normal cone; Eq. (1) is bounded over each
- *   patch and only the patches whose bound reaches SpecularThreshold are shaded. Every
+ *   patch and only the patches whose bound reaches SpecularThreshold are visited. In
+ *   those, a point is shaded only when its normal is close enough to the patch's half
+ *   vectors to reach the threshold (one dot product rules the others out). Every
  *   specular vertex is found: the partition and the cluster table are those of
- *   Exhaustive, bit for bit. Point arrays as in Randomized (the unshaded patches read
+ *   Exhaustive, bit for bit. Point arrays as in Randomized (the unshaded points read
  *   0 / dark / -1). With an actor matrix that is not a similarity (rotation, uniform
  *   scale, translation) it runs as Exhaustive.
  *

@@ -27,6 +27,35 @@ std::uint64_t Mix(std::uint64_t x)
   return x ^ (x >> 31);
 }
 
+/**
+ * The cosine of the widest angle a specular point's normal can make with `halfVector`'s
+ * direction (the patch's H at its centre), or -1 where nothing can be ruled out (or only
+ * beyond a right angle). I >= T needs ks (N.H)^n >= (T - Ia ka) / Il - kd L.N, with
+ * L.N <= MaxLN; so N.H >= cos(thetaS) and, H turning by up to Spread over the patch, the
+ * angle to the centre's H is at most thetaS + Spread. With a margin far above rounding.
+ */
+double SpecularCosineLimit(
+  const NormalConePatches::HalfVectorBound& halfVector, const Material& material, double threshold)
+{
+  constexpr double Pi = 3.14159265358979323846;
+  if (!halfVector.Known || !(material.LightIntensity > 0.0) || !(material.Specular > 0.0) ||
+    !(material.SpecularPower > 0.0))
+  {
+    return -1.0;
+  }
+  const double needed =
+    ((threshold - material.AmbientIntensity * material.Ambient) / material.LightIntensity -
+      material.Diffuse * halfVector.MaxLN) /
+    material.Specular;
+  if (!(needed > 0.0) || !std::isfinite(needed))
+  {
+    return -1.0; // diffuse light alone may reach the threshold
+  }
+  const double cosS = std::min(1.0, std::pow(needed * (1.0 - 1e-9), 1.0 / material.SpecularPower));
+  const double angle = std::acos(cosS) + halfVector.Spread + 1e-7;
+  return angle < 0.5 * Pi ? std::cos(angle) : -1.0;
+}
+
 /// Sorts distinct non-negative point ids in increasing order: short runs with std::sort,
 /// longer ones by least-significant-digit radix sort on 11-bit digits (as many passes as
 /// the largest id needs), which is several times faster on the clusters of large meshes.
@@ -315,23 +344,37 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
     for (const std::int32_t* patch = patches.GroupBegin(group); patch != patches.GroupEnd(group);
          ++patch)
     {
-      if (patches.IntensityBound(*patch, material, view, modelMatrix) <
+      NormalConePatches::HalfVectorBound halfVector;
+      if (patches.IntensityBound(*patch, material, view, modelMatrix, &halfVector) <
         parameters.SpecularThreshold)
       {
         continue;
       }
       // Each point is in one patch, so it is shaded once; the patch keeps its points and
       // normals in patch order, so reading them stays in cache. Cluster ids are already -1
-      // (BeginSparseRun), and a point this run did not shade is Dark.
+      // (BeginSparseRun), and a point this run did not shade is Dark. A point whose normal
+      // is too far from every H of the patch cannot be specular: it is not shaded either.
+      const double limit = SpecularCosineLimit(halfVector, material, parameters.SpecularThreshold);
+      const double limit2 = limit * limit;
+      const double* h = halfVector.Direction;
       const VertexId* members = patches.PatchBegin(*patch);
       const std::int64_t count = patches.PatchEnd(*patch) - members;
       const double* points = patches.PatchPoints(*patch);
       const double* normals = patches.PatchNormals(*patch);
       for (std::int64_t k = 0; k < count; ++k)
       {
+        const double* m = normals + 3 * k;
+        if (limit > 0.0)
+        {
+          const double d = m[0] * h[0] + m[1] * h[1] + m[2] * h[2];
+          if (!(d > 0.0 && d * d >= limit2 * (m[0] * m[0] + m[1] * m[1] + m[2] * m[2])))
+          {
+            continue;
+          }
+        }
         const VertexId p = members[k];
         double intensity = 0.0;
-        const bool shaded = shading.ShadeAt(points + 3 * k, normals + 3 * k, intensity);
+        const bool shaded = shading.ShadeAt(points + 3 * k, m, intensity);
         const ToonLabel label = shaded
           ? ClassifyIntensity(intensity, parameters.BrightThreshold, parameters.SpecularThreshold)
           : ToonLabel::Dark;

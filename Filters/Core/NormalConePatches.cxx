@@ -272,20 +272,24 @@ bool NormalConePatches::IsSimilarity(const double* m)
 }
 
 double NormalConePatches::IntensityBound(std::int32_t patch, const Material& material,
-  const ViewSetup& view, const double* modelMatrix) const
+  const ViewSetup& view, const double* modelMatrix, HalfVectorBound* halfVector) const
 {
-  return BoundIntensity(this->Bounds[patch], material, view, modelMatrix);
+  return BoundIntensity(this->Bounds[patch], material, view, modelMatrix, halfVector);
 }
 
 double NormalConePatches::GroupIntensityBound(std::int32_t group, const Material& material,
   const ViewSetup& view, const double* modelMatrix) const
 {
-  return BoundIntensity(this->GroupBounds[group], material, view, modelMatrix);
+  return BoundIntensity(this->GroupBounds[group], material, view, modelMatrix, nullptr);
 }
 
-double NormalConePatches::BoundIntensity(
-  const Bound& bound, const Material& material, const ViewSetup& view, const double* modelMatrix)
+double NormalConePatches::BoundIntensity(const Bound& bound, const Material& material,
+  const ViewSetup& view, const double* modelMatrix, HalfVectorBound* halfVector)
 {
+  if (halfVector)
+  {
+    *halfVector = HalfVectorBound();
+  }
   const double ambient = material.AmbientIntensity * material.Ambient;
   const double halfAngle = bound.HalfAngle;
   if (halfAngle < 0.0)
@@ -334,6 +338,21 @@ double NormalConePatches::BoundIntensity(
     const double unitH[3] = { h[0] / hLength, h[1] / hLength, h[2] / hLength };
     const double spreadH = std::asin(chord / hLength);
     maxNH = std::cos(std::min(Pi, std::max(0.0, Angle(axis, unitH) - halfAngle - spreadH)));
+    if (halfVector)
+    {
+      halfVector->Known = true;
+      halfVector->Spread = spreadH;
+      halfVector->MaxLN = maxLN;
+      // Back into the patch's frame: the inverse of a similarity's rotation is its
+      // transpose.
+      const double* m = modelMatrix;
+      const double scale = m ? std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]) : 1.0;
+      for (std::size_t r = 0; r < 3; ++r)
+      {
+        halfVector->Direction[r] =
+          m ? (m[r] * unitH[0] + m[4 + r] * unitH[1] + m[8 + r] * unitH[2]) / scale : unitH[r];
+      }
+    }
   }
   if (maxNH > 0.0)
   {

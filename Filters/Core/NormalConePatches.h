@@ -80,13 +80,23 @@ public:
     return this->GroupPatches.data() + this->GroupOffsets[group + 1];
   }
 
+  /// What the bound of a patch knows of its half vectors, for a per-vertex test.
+  struct HalfVectorBound
+  {
+    bool Known = false;       ///< false: H is unbounded (the eye or light is too close)
+    double Direction[3] = {}; ///< H at the patch's centre (unit, in the patch's own frame)
+    double Spread = 0.0;      ///< the largest angle between it and H anywhere in the patch
+    double MaxLN = 1.0;       ///< the largest L.N in the patch
+  };
+
   /**
    * The largest intensity Eq. (1) can reach in `patch` for `view`, in the frame of `view`.
    * `modelMatrix` (row-major 4x4, may be null) takes the patch into that frame; it must be a
-   * similarity (rotation, uniform scale, translation), see IsSimilarity.
+   * similarity (rotation, uniform scale, translation), see IsSimilarity. With `halfVector`,
+   * also what bounds H there (its direction taken back into the patch's frame).
    */
   double IntensityBound(std::int32_t patch, const Material& material, const ViewSetup& view,
-    const double* modelMatrix) const;
+    const double* modelMatrix, HalfVectorBound* halfVector = nullptr) const;
   /// The same bound over every patch of `group` (at least the largest of theirs).
   double GroupIntensityBound(std::int32_t group, const Material& material, const ViewSetup& view,
     const double* modelMatrix) const;
@@ -104,8 +114,8 @@ public:
   };
 
 private:
-  static double BoundIntensity(
-    const Bound& bound, const Material& material, const ViewSetup& view, const double* modelMatrix);
+  static double BoundIntensity(const Bound& bound, const Material& material, const ViewSetup& view,
+    const double* modelMatrix, HalfVectorBound* halfVector);
   void BuildGroups(const MeshGraph& graph, std::int32_t groupSize);
 
   std::vector<std::int64_t> Offsets;

@@ -21,9 +21,21 @@
 
 namespace
 {
+/// The material and thresholds of a comparison.
+struct MaterialCase
+{
+  double Ambient = 0.1;
+  double Diffuse = 0.7;
+  double Specular = 0.5;
+  double SpecularPower = 15.0;
+  double LightIntensity = 1.0;
+  double BrightThreshold = 0.5;
+  double SpecularThreshold = 0.85;
+};
+
 /// Runs both modes on the same view and compares; returns the share of points shaded.
-double CompareWithExhaustive(
-  vtkPolyData* mesh, vtkCamera* camera, vtkLight* light, vtkActor* actor, const std::string& label)
+double CompareWithExhaustive(vtkPolyData* mesh, vtkCamera* camera, vtkLight* light, vtkActor* actor,
+  const std::string& label, const MaterialCase& material = MaterialCase())
 {
   vtkNew<vtkHighlightClusterFilter> exhaustive;
   vtkNew<vtkHighlightClusterFilter> exact;
@@ -33,8 +45,13 @@ double CompareWithExhaustive(
     f->SetCamera(camera);
     f->SetLight(light);
     f->SetProp3D(actor);
-    f->SetSpecularPower(15.0);
-    f->SetSpecularThreshold(0.85);
+    f->SetAmbient(material.Ambient);
+    f->SetDiffuse(material.Diffuse);
+    f->SetSpecular(material.Specular);
+    f->SetSpecularPower(material.SpecularPower);
+    f->SetLightIntensity(material.LightIntensity);
+    f->SetBrightThreshold(material.BrightThreshold);
+    f->SetSpecularThreshold(material.SpecularThreshold);
   }
   exact->SetSearchModeToExact();
   exhaustive->Update();
@@ -96,6 +113,34 @@ TEST(ExactSearch, EqualsExhaustiveOnRealMeshesAndTheSphere)
         entry.second, camera, light, nullptr, entry.first + " view " + std::to_string(view));
       std::printf("%10s %8d %14.3f\n", entry.first.c_str(), view, share);
     }
+  }
+}
+
+TEST(ExactSearch, EqualsExhaustiveForEveryMaterial)
+{
+  // The per-vertex test inside lit patches solves Eq. (1) for the widest N.H a specular
+  // point can have: every term of the material takes part. Shiny and dull, integer and
+  // fractional powers, a dim light, and diffuse light alone reaching the threshold.
+  const MaterialCase cases[] = {
+    { 0.1, 0.7, 0.5, 15.0, 1.0, 0.5, 0.85 }, { 0.1, 0.7, 0.5, 200.0, 1.0, 0.5, 0.9 },
+    { 0.05, 0.3, 1.2, 2.5, 1.0, 0.3, 1.1 }, { 0.2, 0.6, 0.6, 40.0, 0.8, 0.4, 0.75 },
+    { 0.1, 0.9, 0.3, 10.0, 1.0, 0.5, 0.85 }, // kd alone reaches 0.85: no per-vertex test
+    { 0.0, 0.0, 1.0, 1.0, 1.0, 0.2, 0.6 },   // specular only, n = 1: a wide highlight
+  };
+  vtkSmartPointer<vtkPolyData> bunny = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(bunny);
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(5);
+  vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(bunny, 30.0, 15.0);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkNew<vtkActor> actor;
+  actor->RotateX(25.0);
+  actor->SetScale(0.7);
+  for (std::size_t c = 0; c < sizeof(cases) / sizeof(cases[0]); ++c)
+  {
+    const std::string label = "material " + std::to_string(c);
+    CompareWithExhaustive(bunny, camera, light, nullptr, label + " on bunny00", cases[c]);
+    CompareWithExhaustive(bunny, camera, light, actor, label + " on bunny00, moved", cases[c]);
+    CompareWithExhaustive(sphere, camera, light, nullptr, label + " on the sphere", cases[c]);
   }
 }
 
