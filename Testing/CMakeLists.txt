@@ -14,7 +14,8 @@ add_executable(TestCore
   Core/TestReflectionModel.cxx
   Core/TestClusterSearch.cxx
   Core/TestOffFormat.cxx
-  Core/TestProjector.cxx)
+  Core/TestProjector.cxx
+  Core/TestNormalConePatches.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 

@@ -37,7 +37,6 @@ std::uint64_t Mix(std::uint64_t x)
 double SpecularCosineLimit(
   const NormalConePatches::HalfVectorBound& halfVector, const Material& material, double threshold)
 {
-  constexpr double Pi = 3.14159265358979323846;
   if (!halfVector.Known || !(material.LightIntensity > 0.0) || !(material.Specular > 0.0) ||
     !(material.SpecularPower > 0.0))
   {
@@ -52,8 +51,10 @@ double SpecularCosineLimit(
     return -1.0; // diffuse light alone may reach the threshold
   }
   const double cosS = std::min(1.0, std::pow(needed * (1.0 - 1e-9), 1.0 / material.SpecularPower));
-  const double angle = std::acos(cosS) + halfVector.Spread + 1e-7;
-  return angle < 0.5 * Pi ? std::cos(angle) : -1.0;
+  const double sinS = std::sqrt(std::max(0.0, 1.0 - cosS * cosS));
+  // cos(thetaS + Spread); both angles are below a right angle, so their sum is below pi.
+  const double limit = cosS * halfVector.CosSpread - sinS * halfVector.SinSpread - 1e-9;
+  return limit > 0.0 ? limit : -1.0;
 }
 
 /// Sorts distinct non-negative point ids in increasing order: short runs with std::sort,

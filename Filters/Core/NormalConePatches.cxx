@@ -33,12 +33,50 @@ double Angle(const double* a, const double* b)
   return std::atan2(Length(cross), Dot(a, b));
 }
 
-/// Unit vector towards `target` (positional) or the direction itself, and how far it can
-/// turn over a sphere (centre, radius): asin(radius / distance), pi when inside.
-void DirectionOverSphere(bool positional, const double* vector, const double* center, double radius,
-  double direction[3], double& spread)
+/// An angle in [0, pi] by its cosine and sine (sine >= 0).
+struct Turn
 {
-  spread = 0.0;
+  double Cos = 1.0;
+  double Sin = 0.0;
+  bool Full = false; ///< pi or more: every direction
+};
+
+/// The sum of two angles in [0, pi] (Full once it reaches pi).
+Turn Add(const Turn& a, const Turn& b)
+{
+  Turn sum;
+  sum.Cos = a.Cos * b.Cos - a.Sin * b.Sin;
+  sum.Sin = a.Sin * b.Cos + a.Cos * b.Sin;
+  sum.Full = a.Full || b.Full || sum.Sin < 0.0 || (sum.Sin == 0.0 && sum.Cos < 0.0);
+  return sum;
+}
+
+/**
+ * cos(max(0, angle(u, w) - slack)) for unit u and w: 1 where the angle is within the slack,
+ * by cos(a - b) = cos a cos b + sin a sin b otherwise; a little above, against rounding.
+ */
+double CosineBeyond(const double* u, const double* w, const Turn& slack)
+{
+  if (slack.Full)
+  {
+    return 1.0;
+  }
+  const double c = Dot(u, w);
+  if (c >= slack.Cos)
+  {
+    return 1.0;
+  }
+  const double cross[3] = { u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2],
+    u[0] * w[1] - u[1] * w[0] };
+  return std::min(1.0, c * slack.Cos + Length(cross) * slack.Sin + 1e-12);
+}
+
+/// Unit vector towards `target` (positional) or the direction itself, and how far it can
+/// turn over a sphere (centre, radius): asin(radius / distance), all of it when inside.
+void DirectionOverSphere(bool positional, const double* vector, const double* center, double radius,
+  double direction[3], Turn& spread)
+{
+  spread = Turn();
   for (int k = 0; k < 3; ++k)
   {
     direction[k] = positional ? vector[k] - center[k] : vector[k];
@@ -48,7 +86,7 @@ void DirectionOverSphere(bool positional, const double* vector, const double* ce
   {
     direction[0] = direction[1] = 0.0;
     direction[2] = 1.0;
-    spread = Pi;
+    spread.Full = true;
     return;
   }
   for (int k = 0; k < 3; ++k)
@@ -57,8 +95,22 @@ void DirectionOverSphere(bool positional, const double* vector, const double* ce
   }
   if (positional)
   {
-    spread = radius >= distance ? Pi : std::asin(radius / distance);
+    if (radius >= distance)
+    {
+      spread.Full = true;
+      return;
+    }
+    // Widened a little against rounding, as the cone and sphere are.
+    spread.Sin = std::min(1.0, radius / distance * (1.0 + 1e-12));
+    spread.Cos = std::sqrt(std::max(0.0, 1.0 - spread.Sin * spread.Sin));
   }
+}
+
+NormalConePatches::Bound WithTrigonometry(NormalConePatches::Bound bound)
+{
+  bound.CosHalfAngle = std::cos(std::max(0.0, bound.HalfAngle));
+  bound.SinHalfAngle = std::sin(std::max(0.0, bound.HalfAngle));
+  return bound;
 }
 }
 
@@ -158,8 +210,8 @@ void NormalConePatches::Build(
     {
       halfAngle = -1.0; // no valid point: nothing in this patch can be specular
     }
-    this->Bounds.push_back(Bound{
-      { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle });
+    this->Bounds.push_back(WithTrigonometry(Bound{
+      { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle }));
   }
   this->MemberPoints.resize(3 * this->Members.size());
   this->MemberNormals.resize(3 * this->Members.size());
@@ -255,7 +307,7 @@ void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSi
       bound.Radius = bound.Radius * (1.0 + 1e-9) + 1e-300;
       bound.HalfAngle = std::min(Pi, bound.HalfAngle + 1e-9);
     }
-    this->GroupBounds.push_back(bound);
+    this->GroupBounds.push_back(WithTrigonometry(bound));
   }
 }
 
@@ -319,11 +371,15 @@ double NormalConePatches::BoundIntensity(const Bound& bound, const Material& mat
   }
   double l0[3];
   double v0[3];
-  double spreadL = 0.0;
-  double spreadV = 0.0;
+  Turn spreadL;
+  Turn spreadV;
   DirectionOverSphere(view.LightPositional, view.LightVector, center, radius, l0, spreadL);
   DirectionOverSphere(!view.ViewParallel, view.EyeVector, center, radius, v0, spreadV);
-  const double maxLN = std::cos(std::max(0.0, Angle(axis, l0) - halfAngle - spreadL));
+  Turn cone;
+  cone.Cos = bound.CosHalfAngle;
+  cone.Sin = bound.SinHalfAngle;
+  cone.Full = halfAngle >= Pi;
+  const double maxLN = CosineBeyond(axis, l0, Add(cone, spreadL));
   if (!(maxLN > 0.0))
   {
     return ambient; // unlit everywhere: no diffuse, and no highlight on the unlit side
@@ -331,17 +387,22 @@ double NormalConePatches::BoundIntensity(const Bound& bound, const Material& mat
   double intensity = ambient + material.LightIntensity * material.Diffuse * maxLN;
   const double h[3] = { l0[0] + v0[0], l0[1] + v0[1], l0[2] + v0[2] };
   const double hLength = Length(h);
-  const double chord = 2.0 * std::sin(0.5 * spreadL) + 2.0 * std::sin(0.5 * spreadV);
+  // The chords the light and eye directions sweep, 2 sin(spread / 2) each.
+  const double chord =
+    2.0 * std::sqrt(0.5 * (1.0 - spreadL.Cos)) + 2.0 * std::sqrt(0.5 * (1.0 - spreadV.Cos));
   double maxNH = 1.0;
-  if (hLength > 0.0 && chord < hLength && spreadL < Pi && spreadV < Pi)
+  if (hLength > 0.0 && chord < hLength && !spreadL.Full && !spreadV.Full)
   {
     const double unitH[3] = { h[0] / hLength, h[1] / hLength, h[2] / hLength };
-    const double spreadH = std::asin(chord / hLength);
-    maxNH = std::cos(std::min(Pi, std::max(0.0, Angle(axis, unitH) - halfAngle - spreadH)));
+    Turn spreadH;
+    spreadH.Sin = chord / hLength;
+    spreadH.Cos = std::sqrt(std::max(0.0, 1.0 - spreadH.Sin * spreadH.Sin));
+    maxNH = CosineBeyond(axis, unitH, Add(cone, spreadH));
     if (halfVector)
     {
       halfVector->Known = true;
-      halfVector->Spread = spreadH;
+      halfVector->CosSpread = spreadH.Cos;
+      halfVector->SinSpread = spreadH.Sin;
       halfVector->MaxLN = maxLN;
       // Back into the patch's frame: the inverse of a similarity's rotation is its
       // transpose.
@@ -357,7 +418,7 @@ double NormalConePatches::BoundIntensity(const Bound& bound, const Material& mat
   if (maxNH > 0.0)
   {
     intensity +=
-      material.LightIntensity * material.Specular * std::pow(maxNH, material.SpecularPower);
+      material.LightIntensity * material.Specular * SpecularPowerOf(maxNH, material.SpecularPower);
   }
   return intensity * (1.0 + 1e-12);
 }

@@ -85,7 +85,8 @@ public:
   {
     bool Known = false;       ///< false: H is unbounded (the eye or light is too close)
     double Direction[3] = {}; ///< H at the patch's centre (unit, in the patch's own frame)
-    double Spread = 0.0;      ///< the largest angle between it and H anywhere in the patch
+    double CosSpread = 1.0;   ///< cos and sin of the largest angle between it and H anywhere
+    double SinSpread = 0.0;   ///< in the patch (below a right angle)
     double MaxLN = 1.0;       ///< the largest L.N in the patch
   };
 
@@ -111,6 +112,8 @@ public:
     double Radius;
     double Axis[3]; ///< unit; zero when the cone is the whole sphere of directions
     double HalfAngle;
+    double CosHalfAngle = 1.0; ///< of HalfAngle, kept for the bound (which uses no trigonometry)
+    double SinHalfAngle = 0.0;
   };
 
 private:

@@ -41,9 +41,8 @@ bool UnitVectorTo(bool positional, const double vector[3], const double p[3], do
   return true;
 }
 
-/// x^n for the specular term. Integer exponents, the common case (VTK's property takes any
-/// double, but materials are set as 10, 30, 100, ...), by repeated squaring: a handful of
-/// multiplications instead of std::pow's exp/log, within a few ulps of it.
+}
+
 double SpecularPowerOf(double x, double n)
 {
   if (n >= 1.0 && n <= 1024.0 && n == std::trunc(n))
@@ -63,7 +62,6 @@ double SpecularPowerOf(double x, double n)
     return result;
   }
   return std::pow(x, n);
-}
 }
 
 double EvaluateIntensity(

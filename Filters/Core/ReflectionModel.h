@@ -48,6 +48,14 @@ enum class ToonLabel : std::uint8_t
 };
 
 /**
+ * x^n, the specular term's power. Integer exponents, the common case (VTK's property takes
+ * any double, but materials are set as 10, 30, 100, ...), by repeated squaring: a handful of
+ * multiplications instead of std::pow's exp and log, within a few ulps of it; other
+ * exponents by std::pow. Eq. (1) and the exact search's bounds both use it.
+ */
+double SpecularPowerOf(double x, double n);
+
+/**
  * Eq. (1) at point `p` with unit normal `n`. Returns 0 contributions for the direction
  * terms where L or V is undefined (the point coincides with a positional light or the eye).
  */
