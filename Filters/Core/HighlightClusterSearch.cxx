@@ -332,8 +332,9 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   // Shade every point of every patch whose bound reaches the threshold; the others cannot
   // hold a specular point.
   // Groups of patches first: one bound below the threshold skips all their patches.
-  std::vector<VertexId>& specular = this->Candidates;
+  std::vector<VertexId>& specular = this->Candidates; // positions in patch order
   specular.clear();
+  this->Marks.resize(static_cast<std::size_t>(n), 0);
   const std::int32_t groups = patches.NumberOfGroups();
   for (std::int32_t group = 0; group < groups; ++group)
   {
@@ -362,6 +363,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       const std::int64_t count = patches.PatchEnd(*patch) - members;
       const double* points = patches.PatchPoints(*patch);
       const double* normals = patches.PatchNormals(*patch);
+      const std::int64_t offset = patches.PatchOffset(*patch);
       for (std::int64_t k = 0; k < count; ++k)
       {
         const double* m = normals + 3 * k;
@@ -384,21 +386,43 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
         this->Shaded.push_back(p);
         if (label == ToonLabel::Specular)
         {
-          specular.push_back(p);
+          specular.push_back(static_cast<VertexId>(offset + k)); // its position in patch order
+          this->Marks[static_cast<std::size_t>(offset + k)] = 1;
         }
       }
     }
   }
   // Connected components do not depend on the seeds' order, and Finish numbers them by
-  // their smallest point: the partition and its order are those of Exhaustive.
-  std::int32_t cluster = 0;
-  auto isSpecular = [&](VertexId q) { return fields.Label[q] == SpecularLabel; };
-  for (VertexId p : specular)
+  // their smallest point: the partition and its order are those of Exhaustive. The growth
+  // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken).
+  this->Members.clear();
+  this->MemberOffsets.clear();
+  for (const VertexId seed : specular)
   {
-    if (fields.ClusterId[p] < 0)
+    if (this->Marks[static_cast<std::size_t>(seed)] != 1)
     {
-      this->Grow(graph, p, cluster++, fields, isSpecular);
+      continue;
     }
+    this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
+    this->Marks[static_cast<std::size_t>(seed)] = 2;
+    this->Queue.assign(1, seed);
+    for (std::size_t head = 0; head < this->Queue.size(); ++head)
+    {
+      const VertexId k = this->Queue[head];
+      this->Members.push_back(patches.PointAt(k));
+      for (const std::int32_t* q = patches.LinksBegin(k); q != patches.LinksEnd(k); ++q)
+      {
+        if (this->Marks[static_cast<std::size_t>(*q)] == 1)
+        {
+          this->Marks[static_cast<std::size_t>(*q)] = 2;
+          this->Queue.push_back(*q);
+        }
+      }
+    }
+  }
+  for (const VertexId k : specular)
+  {
+    this->Marks[static_cast<std::size_t>(k)] = 0;
   }
   this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
   this->Finish(shading, fields, clusters);

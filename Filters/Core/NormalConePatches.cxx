@@ -124,11 +124,35 @@ void NormalConePatches::Build(
   this->Members.reserve(static_cast<std::size_t>(n));
   this->Bounds.clear();
   std::vector<VertexId> queue;
-  for (VertexId seed = 0; seed < n; ++seed)
+  // Each patch is seeded next to the earlier ones (from the points just beyond their
+  // borders, first come first served), so patches tile the surface as a wavefront instead
+  // of starting all over it at once and leaving slivers between them (subdivided meshes
+  // number their coarse vertices first, which are spread over the whole surface).
+  std::vector<VertexId> frontier;
+  std::size_t frontierHead = 0;
+  VertexId nextUnassigned = 0;
+  for (;;)
   {
-    if (this->Patch[seed] >= 0)
+    VertexId seed = -1;
+    while (frontierHead < frontier.size() && seed < 0)
     {
-      continue;
+      const VertexId candidate = frontier[frontierHead++];
+      seed = this->Patch[candidate] < 0 ? candidate : -1;
+    }
+    while (seed < 0 && nextUnassigned < n)
+    {
+      seed = this->Patch[nextUnassigned] < 0 ? nextUnassigned : -1;
+      ++nextUnassigned;
+    }
+    if (seed < 0)
+    {
+      break;
+    }
+    if (frontierHead > frontier.size() / 2 && frontierHead > 4096)
+    {
+      frontier.erase(
+        frontier.begin(), frontier.begin() + static_cast<std::ptrdiff_t>(frontierHead));
+      frontierHead = 0;
     }
     const auto patch = static_cast<std::int32_t>(this->Offsets.size() - 1);
     const std::size_t first = this->Members.size();
@@ -153,6 +177,17 @@ void NormalConePatches::Build(
         });
     }
     this->Offsets.push_back(static_cast<std::int64_t>(this->Members.size()));
+    for (std::size_t k = first; k < this->Members.size(); ++k)
+    {
+      graph.ForEachLinkedPoint(this->Members[k],
+        [&](VertexId q)
+        {
+          if (this->Patch[q] < 0)
+          {
+            frontier.push_back(q);
+          }
+        });
+    }
 
     // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
     auto forEachValid = [&](auto&& visit)
@@ -215,11 +250,22 @@ void NormalConePatches::Build(
   }
   this->MemberPoints.resize(3 * this->Members.size());
   this->MemberNormals.resize(3 * this->Members.size());
+  std::vector<std::int32_t> position(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < this->Members.size(); ++k)
   {
     const std::int64_t p = this->Members[k];
     std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
     std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
+    position[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(k);
+  }
+  this->LinkOffsets.assign(1, 0);
+  this->LinkOffsets.reserve(this->Members.size() + 1);
+  this->Links.clear();
+  for (const VertexId p : this->Members)
+  {
+    graph.ForEachLinkedPoint(
+      p, [&](VertexId q) { this->Links.push_back(position[static_cast<std::size_t>(q)]); });
+    this->LinkOffsets.push_back(static_cast<std::int64_t>(this->Links.size()));
   }
   this->BuildGroups(graph, 16);
 }

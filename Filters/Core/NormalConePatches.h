@@ -38,9 +38,10 @@ class NormalConePatches
 {
 public:
   /**
-   * Grows patches of at most `patchSize` points breadth-first over `graph`, each seeded at
-   * the smallest unassigned point, and bounds each one. Points with a non-finite coordinate
-   * or a zero or non-finite normal are left out of the bounds (they are never specular).
+   * Grows patches of at most `patchSize` points breadth-first over `graph`, each seeded
+   * next to the patches before it (the smallest unassigned point when there is none, as
+   * for the first patch of each connected part), and bounds each one. Points with a non-finite
+   * coordinate or a zero or non-finite normal are left out of the bounds (they are never specular).
    */
   void Build(const MeshGraph& graph, const double* points, const double* normals,
     std::int32_t patchSize = 64);
@@ -64,6 +65,24 @@ public:
   const double* PatchNormals(std::int32_t patch) const
   {
     return this->MemberNormals.data() + 3 * this->Offsets[patch];
+  }
+
+  /// Where `patch`'s points start in patch order (PatchBegin(patch) - PatchBegin(0)).
+  std::int64_t PatchOffset(std::int32_t patch) const { return this->Offsets[patch]; }
+  /// The point at position k of patch order.
+  VertexId PointAt(std::int64_t k) const { return this->Members[k]; }
+  /**
+   * The mesh graph again, in patch order: the positions (in patch order) of the points
+   * linked to the point at position k (MeshGraph::ForEachLinkedPoint). Neighbours mostly lie
+   * in the same or a nearby patch, so growing a cluster over these reads memory close by.
+   */
+  const std::int32_t* LinksBegin(std::int64_t k) const
+  {
+    return this->Links.data() + this->LinkOffsets[k];
+  }
+  const std::int32_t* LinksEnd(std::int64_t k) const
+  {
+    return this->Links.data() + this->LinkOffsets[k + 1];
   }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
@@ -126,7 +145,9 @@ private:
   std::vector<double> MemberPoints;  ///< 3 per member, in Members order
   std::vector<double> MemberNormals; ///< 3 per member, in Members order
   std::vector<std::int32_t> Patch;
-  std::vector<Bound> Bounds; ///< one per patch
+  std::vector<std::int64_t> LinkOffsets; ///< per position in patch order, into Links
+  std::vector<std::int32_t> Links;       ///< positions in patch order
+  std::vector<Bound> Bounds;             ///< one per patch
   std::vector<std::int32_t> GroupOffsets;
   std::vector<std::int32_t> GroupPatches;
   std::vector<Bound> GroupBounds; ///< one per group
