@@ -6,10 +6,8 @@ compared with the builtin session's baseline.
 usage: pvpython test_client_server.py PLUGIN MESH BASELINE OUTPUT_DIR
 
 The script starts pvserver and runs the client in a second pvpython against it; on a
-failure it prints what pvserver printed. A pvserver that dies under the client (seen once
-in CI, at the first Show; never here, and clean under valgrind) gets one second attempt
-with a new server and a new client. The crash is reported either way; a second crash, or
-any failed check, fails the test.
+failure it prints what pvserver printed (a pvserver crash at the first Show was seen once
+in CI, never here, and pvserver runs this test clean under valgrind).
 """
 
 import os
@@ -45,30 +43,25 @@ def main():
         return
     client = [shutil.which("pvpython"), "--force-offscreen-rendering", os.path.abspath(__file__)]
     log_file = os.path.join(sys.argv[4], "pvserver.log")
-    for attempt in (1, 2):
-        port = free_port()
-        with open(log_file, "w") as log:
-            server = subprocess.Popen(["pvserver", f"--server-port={port}",
-                                       "--force-offscreen-rendering"],
-                                      stdout=log, stderr=subprocess.STDOUT)
-        status = 1
-        if wait_for_server(server, log_file):
-            status = subprocess.call(client + sys.argv[1:5],
-                                     env={**os.environ, CLIENT_PORT: str(port)})
-        # pvserver may end by itself once the client disconnects; anything else is a crash.
-        died = server.poll() not in (None, 0)
-        if server.poll() is None:
-            server.terminate()
-            server.wait(timeout=30)
-        if status == 0 and not died:
-            return
-        state = "died under the client" if died else "was still running"
-        print(f"attempt {attempt}: the client exited with {status}; pvserver {state} and "
-              f"printed, in {log_file}:")
-        with open(log_file, errors="replace") as log:
-            print("".join(log.readlines()[-80:]), flush=True)
-        if not died:
-            break
+    port = free_port()
+    with open(log_file, "w") as log:
+        server = subprocess.Popen(["pvserver", f"--server-port={port}",
+                                   "--force-offscreen-rendering"],
+                                  stdout=log, stderr=subprocess.STDOUT)
+    status = 1
+    if wait_for_server(server, log_file):
+        status = subprocess.call(client + sys.argv[1:5], env={**os.environ, CLIENT_PORT: str(port)})
+    # pvserver may end by itself once the client disconnects; anything else is a crash.
+    died = server.poll() not in (None, 0)
+    if server.poll() is None:
+        server.terminate()
+        server.wait(timeout=30)
+    if status == 0 and not died:
+        return
+    state = f"died under the client ({server.returncode})" if died else "was still running"
+    print(f"the client exited with {status}; pvserver {state} and printed, in {log_file}:")
+    with open(log_file, errors="replace") as log:
+        print("".join(log.readlines()[-80:]), flush=True)
     sys.exit(1)
 
 
