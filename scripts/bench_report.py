@@ -268,7 +268,8 @@ def stage_sections(results, images, out):
         "not our clusters. `vtkExtractEdges` (once, not timed) + the edges with both ends "
         "specular + `vtkPolyDataConnectivityFilter` gives exactly our clusters (the "
         "`ClusterOracle` tests). Both get the mask for free; *our grouping* is Exhaustive "
-        "minus its intensity pass. `vtkProjectedTexture` computes one projector's texture "
+        "minus its intensity pass, two separate timings (*noise* where their difference is "
+        "within 10% of Exhaustive's time). `vtkProjectedTexture` computes one projector's texture "
         "coordinates for every point; our mapper applies the projector matrix per fragment "
         "on the GPU, so the CPU pays nothing per frame — *matrix on CPU* is the same "
         "arithmetic as a loop, for comparison.\n")
@@ -287,9 +288,12 @@ def stage_sections(results, images, out):
         intensity = find(results, "Intensity", "all", mesh, threads=1)
         exact = find(results, "Search", "Exact", mesh)
         grouping = ms(exhaustive) - ms(intensity) if exhaustive and intensity else None
+        grouping_text = fmt_ms(grouping)
+        if grouping is not None and grouping < 0.1 * ms(exhaustive):
+            grouping_text = "noise"
         rows.append([mesh, fmt_int(exhaustive["points"] if exhaustive else None),
                      fmt_ms(ms(scalar)), fmt_ms(ms(edges)), fmt_ms(ms(exhaustive)),
-                     fmt_ms(grouping), fmt_ms(ms(exact)),
+                     grouping_text, fmt_ms(ms(exact)),
                      fmt_ratio(ms(scalar), ms(exhaustive)), fmt_ratio(ms(edges), ms(exhaustive)),
                      fmt_ratio(ms(edges), ms(exact)), fmt_ms(ms(tex)),
                      fmt_ms(ms(find(results, "TexCoords", "ProjectorMatrix", mesh)))])
