@@ -1,11 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonPolyDataMapper.h"
 
+#include "vtkActor.h"
+#include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkDataObject.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 
 #include <algorithm>
@@ -52,6 +60,35 @@ void vtkToonPolyDataMapper::ReplaceShaderValues(
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 
+void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly)
+{
+  vtkStateStorage& state = this->TempState;
+  state.Clear();
+  for (vtkCellArray* cells :
+    { poly->GetVerts(), poly->GetLines(), poly->GetPolys(), poly->GetStrips() })
+  {
+    state.Append(cells, "cells");
+    state.Append(cells->GetNumberOfCells() ? cells->GetMTime() : 0, "cells mtime");
+  }
+  vtkPoints* points = poly->GetPoints();
+  state.Append(points, "points");
+  state.Append(points ? points->GetMTime() : 0, "points mtime");
+  vtkProperty* property = act->GetProperty();
+  state.Append(property->GetRepresentation(), "representation");
+  state.Append(property->GetVertexVisibility(), "vertex visibility");
+  state.Append(property->GetEdgeVisibility(), "edge visibility");
+  vtkDataArray* edgeFlags = poly->GetPointData()->GetAttribute(vtkDataSetAttributes::EDGEFLAG);
+  state.Append(edgeFlags, "edge flags");
+  state.Append(edgeFlags ? edgeFlags->GetMTime() : 0, "edge flags mtime");
+  state.Append(this->LastSelectionState, "selection state");
+  state.Append(this->PointPicking, "point picking");
+  if (this->IndexBufferState != state)
+  {
+    this->IndexBufferState = state;
+    this->Superclass::BuildIBO(ren, act, poly);
+  }
+}
+
 void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
 {
   this->Superclass::RenderPieceStart(ren, actor);
@@ -74,6 +111,7 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
 
 void vtkToonPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
+  this->IndexBufferState.Clear(); // the index buffers go with the context
   this->Shading->ReleaseGraphicsResources(*this->Resources, window);
   this->Superclass::ReleaseGraphicsResources(window);
 }

@@ -28,6 +28,7 @@
 #include "ToonHighlightsRenderingModule.h" // for export macro
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkStateStorage.h" // for vtkStateStorage
 #include "vtkToonShading.h"  // for the shading's API
 
 #include <string> // for std::string
@@ -117,6 +118,15 @@ protected:
   void RenderPieceStart(vtkRenderer* ren, vtkActor* actor) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override;
 
+  /**
+   * Rebuilds the index buffers only when what they are made of changed: the cells, the
+   * points (polygons are triangulated), the representation and what the property draws
+   * (vertices, edges, edge flags). VTK 9.2 rebuilds them whenever the input's modification
+   * time changes, and the toon input changes every frame in its point arrays alone (labels
+   * and projector ids): rebuilding was half of a frame at a million points.
+   */
+  void BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly) override;
+
   vtkSmartPointer<vtkToonShading> Shading;
 
 private:
@@ -124,6 +134,7 @@ private:
   void operator=(const vtkToonPolyDataMapper&) = delete;
 
   vtkToonShading::ResourcesPointer Resources;
+  vtkStateStorage IndexBufferState; ///< what the index buffers were last built from
 };
 
 #endif

@@ -10,10 +10,12 @@
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkCommand.h"
 #include "vtkCoordinate.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
@@ -535,6 +537,57 @@ TEST(ToonRendering, ShadersAreNotRebuiltAlongAnOrbit)
   scene.Mapper->SetOutline(true); // a new effect: one rebuild
   scene.Render();
   EXPECT_GT(scene.Mapper->GetShaderBuildCount(), builds);
+}
+
+TEST(ToonRendering, IndexBuffersFollowTheCellsAndTheRepresentation)
+{
+  // The mapper keeps its index buffers while only point arrays change (every frame), and
+  // must rebuild them when the cells or the representation change. The oracle: the same
+  // scene drawn again after the mapper dropped all its graphics resources (nothing else
+  // changed, so the filters do not run again).
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(toonscene::MakeSphere(5));
+  auto samePicture = [](Scene& scene, const std::string& label)
+  {
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    scene.Mapper->ReleaseGraphicsResources(scene.Window);
+    vtkSmartPointer<vtkImageData> expected = scene.Render();
+    EXPECT_TRUE(toontest::SameBytes(
+      image->GetPointData()->GetScalars(), expected->GetPointData()->GetScalars()))
+      << label;
+  };
+  Scene scene({}, mesh);
+  scene.Render();
+  scene.Renderer->GetActiveCamera()->Azimuth(25.0); // new labels, same cells
+  samePicture(scene, "after a camera move");
+
+  // Half the triangles, in a new cell array.
+  vtkNew<vtkCellArray> half;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (vtkIdType c = 0; c < polys->GetNumberOfCells() / 2; ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    polys->GetCellAtId(c, ids);
+    half->InsertNextCell(ids);
+  }
+  mesh->SetPolys(half);
+  samePicture(scene, "after the cells were replaced");
+
+  // The same cell array, edited in place: a quarter of its triangles collapsed to a point.
+  for (vtkIdType c = 0; c < half->GetNumberOfCells() / 4; ++c)
+  {
+    vtkNew<vtkIdList> ids;
+    half->GetCellAtId(c, ids);
+    const vtkIdType collapsed[3] = { ids->GetId(0), ids->GetId(0), ids->GetId(0) };
+    half->ReplaceCellAtId(c, 3, collapsed);
+  }
+  half->Modified();
+  mesh->Modified();
+  samePicture(scene, "after a cell was edited");
+
+  scene.Actor->GetProperty()->SetRepresentationToWireframe();
+  samePicture(scene, "as a wireframe");
+  EXPECT_EQ(scene.Errors->Count, 0);
 }
 
 TEST(ToonRendering, EveryEffectCombinationCompiles)
