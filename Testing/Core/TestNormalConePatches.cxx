@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstdint>
 #include <random>
 #include <string>
@@ -59,7 +60,7 @@ struct BumpyGrid
 /// x through the row-major 4x4 `m` (w = 1 for points, 0 for directions).
 void Apply(const double* m, const double* x, double w, double* out)
 {
-  for (int r = 0; r < 3; ++r)
+  for (std::size_t r = 0; r < 3; ++r)
   {
     out[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3] * w;
   }
@@ -153,8 +154,8 @@ TEST(NormalConePatches, BoundsHoldEveryPointsIntensityAndHalfVector)
         {
           double x[3];
           double m[3];
-          const double* point = grid.Points.data() + 3 * *p;
-          const double* normal = grid.Normals.data() + 3 * *p;
+          const double* point = grid.Points.data() + 3 * static_cast<std::ptrdiff_t>(*p);
+          const double* normal = grid.Normals.data() + 3 * static_cast<std::ptrdiff_t>(*p);
           if (model)
           {
             Apply(model, point, 1.0, x);
