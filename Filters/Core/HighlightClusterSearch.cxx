@@ -329,9 +329,8 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
 {
   const VertexId n = graph.NumberOfPoints();
   this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
-  // Shade every point of every patch whose bound reaches the threshold; the others cannot
-  // hold a specular point.
-  // Groups of patches first: one bound below the threshold skips all their patches.
+  // Only the patches whose bound reaches the threshold can hold a specular point; groups of
+  // patches first: one bound below the threshold skips all their patches.
   std::vector<VertexId>& specular = this->Candidates; // positions in patch order
   specular.clear();
   this->Marks.resize(static_cast<std::size_t>(n), 0);
@@ -394,9 +393,8 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   }
   // Connected components do not depend on the seeds' order, and Finish numbers them by
   // their smallest point: the partition and its order are those of Exhaustive. The growth
-  // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken).
-  this->Members.clear();
-  this->MemberOffsets.clear();
+  // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken);
+  // BeginSparseRun emptied the member lists.
   for (const VertexId seed : specular)
   {
     if (this->Marks[static_cast<std::size_t>(seed)] != 1)

@@ -399,10 +399,10 @@ double NormalConePatches::BoundIntensity(const Bound& bound, const Material& mat
   double radius = bound.Radius;
   const double* c = bound.Center;
   const double* a = bound.Axis;
-  if (modelMatrix)
+  const double* m = modelMatrix;
+  const double scale = m ? std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]) : 1.0;
+  if (m)
   {
-    const double* m = modelMatrix;
-    const double scale = std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]);
     for (std::size_t r = 0; r < 3; ++r)
     {
       center[r] = m[4 * r] * c[0] + m[4 * r + 1] * c[1] + m[4 * r + 2] * c[2] + m[4 * r + 3];
@@ -452,8 +452,6 @@ double NormalConePatches::BoundIntensity(const Bound& bound, const Material& mat
       halfVector->MaxLN = maxLN;
       // Back into the patch's frame: the inverse of a similarity's rotation is its
       // transpose.
-      const double* m = modelMatrix;
-      const double scale = m ? std::sqrt(m[0] * m[0] + m[4] * m[4] + m[8] * m[8]) : 1.0;
       for (std::size_t r = 0; r < 3; ++r)
       {
         halfVector->Direction[r] =

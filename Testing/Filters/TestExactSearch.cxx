@@ -66,15 +66,27 @@ double CompareWithExhaustive(vtkPolyData* mesh, vtkCamera* camera, vtkLight* lig
     vtkDataArray* y = exact->GetOutput()->GetFieldData()->GetArray(name);
     EXPECT_TRUE(toontest::SameBytes(x, y)) << label << ": " << name;
   }
-  // Every shaded point carries the Exhaustive intensity.
-  vtkDataArray* a = exhaustive->GetOutput()->GetPointData()->GetArray("ToonLabel");
-  vtkDataArray* b = exact->GetOutput()->GetPointData()->GetArray("ToonLabel");
+  // No specular point is missed, and every point the exact search shaded (the others read
+  // 0) carries the Exhaustive intensity and label.
+  vtkPointData* all = exhaustive->GetOutput()->GetPointData();
+  vtkPointData* some = exact->GetOutput()->GetPointData();
+  vtkDataArray* a = all->GetArray("ToonLabel");
+  vtkDataArray* b = some->GetArray("ToonLabel");
+  vtkDataArray* intensityAll = all->GetArray("ToonIntensity");
+  vtkDataArray* intensitySome = some->GetArray("ToonIntensity");
   vtkIdType missed = 0;
+  vtkIdType differing = 0;
   for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
   {
     missed += a->GetTuple1(p) == 2.0 && b->GetTuple1(p) != 2.0 ? 1 : 0;
+    const double shaded = intensitySome->GetTuple1(p);
+    differing +=
+      shaded != 0.0 && (shaded != intensityAll->GetTuple1(p) || b->GetTuple1(p) != a->GetTuple1(p))
+      ? 1
+      : 0;
   }
   EXPECT_EQ(missed, 0) << label << ": specular points missed";
+  EXPECT_EQ(differing, 0) << label << ": shaded points unlike Exhaustive's";
   return double(exact->GetNumberOfShadedPoints()) / double(mesh->GetNumberOfPoints());
 }
 }
