@@ -3,5 +3,10 @@ vtk_module_add_module(ToonHighlights::Filters
     vtkHighlightClusterFilter
     vtkHighlightProjectorFilter
     vtkToonMeshReader
-    vtkToonSphereSource)
+    vtkToonSphereSource
+    vtkToonXMLPolyDataReader
+    vtkToonXMLUnstructuredGridReader
+  PRIVATE_CLASSES
+    vtkToonXMLDataParser)
 vtk_module_link(ToonHighlights::Filters PRIVATE ToonHighlights::Core)
+vtk_module_link(ToonHighlights::Filters PRIVATE ${CMAKE_DL_LIBS})

@@ -5,6 +5,7 @@
 
 #include "vtkCellArray.h"
 #include "vtkCommand.h"
+#include "vtkGeometryFilter.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -16,7 +17,9 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataReader.h"
 #include "vtkSTLReader.h"
-#include "vtkXMLPolyDataReader.h"
+#include "vtkToonXMLPolyDataReader.h"
+#include "vtkToonXMLUnstructuredGridReader.h"
+#include "vtkUnstructuredGrid.h"
 
 #include <algorithm>
 #include <cctype>
@@ -276,7 +279,17 @@ bool ReadWithVTK(const std::string& fileName, vtkPolyData* output, std::string& 
     error = errors->Message.empty() ? "the reader could not parse it" : errors->Message;
     return false;
   }
-  output->ShallowCopy(reader->GetOutput());
+  vtkDataObject* data = reader->GetOutputDataObject(0);
+  if (auto* polyData = vtkPolyData::SafeDownCast(data))
+  {
+    output->ShallowCopy(polyData);
+    return true;
+  }
+  // A volume mesh (.vtu): its boundary surface, as ParaView's Extract Surface gives it.
+  vtkNew<vtkGeometryFilter> surface;
+  surface->SetInputData(data);
+  surface->Update();
+  output->ShallowCopy(surface->GetOutput());
   return true;
 }
 }
@@ -290,7 +303,7 @@ bool vtkToonMeshReader::CanReadFileExtension(const char* fileName)
 {
   const std::string extension = LowerExtension(fileName ? fileName : "");
   return extension == "off" || extension == "ply" || extension == "obj" || extension == "stl" ||
-    extension == "vtp" || extension == "vtk";
+    extension == "vtp" || extension == "vtu" || extension == "vtk";
 }
 
 bool vtkToonMeshReader::Fail(const std::string& message)
@@ -316,7 +329,7 @@ int vtkToonMeshReader::RequestData(
   if (!CanReadFileExtension(this->FileName.c_str()))
   {
     this->Fail(
-      "unknown mesh format '." + extension + "' (expected off, ply, obj, stl, vtp or vtk)");
+      "unknown mesh format '." + extension + "' (expected off, ply, obj, stl, vtp, vtu or vtk)");
     return 0;
   }
   std::ifstream file(this->FileName, std::ios::binary);
@@ -371,7 +384,11 @@ int vtkToonMeshReader::RequestData(
   }
   else if (extension == "vtp")
   {
-    read = ReadWithVTK<vtkXMLPolyDataReader>(this->FileName, mesh, error);
+    read = ReadWithVTK<vtkToonXMLPolyDataReader>(this->FileName, mesh, error);
+  }
+  else if (extension == "vtu")
+  {
+    read = ReadWithVTK<vtkToonXMLUnstructuredGridReader>(this->FileName, mesh, error);
   }
   else
   {

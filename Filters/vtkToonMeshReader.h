@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkToonMeshReader
- * @brief   Reads a surface mesh from OFF, PLY, OBJ, STL, VTP or legacy VTK by extension.
+ * @brief   Reads a surface mesh from OFF, PLY, OBJ, STL, VTP, VTU or legacy VTK by extension.
  *
- * OFF (CGAL's data sets) is parsed here; the other formats go to VTK's readers. Failures
+ * OFF (CGAL's data sets) is parsed here; the other formats go to VTK's readers, VTK's XML
+ * files through vtkToonXMLPolyDataReader / vtkToonXMLUnstructuredGridReader, which read them
+ * with any expat (VTK 9.2's own readers fail on appended data with Debian 12's current one);
+ * a .vtu gives its boundary surface (vtkGeometryFilter). Failures
  * (missing or unreadable file, unknown extension, malformed content) leave an empty output,
  * raise vtkErrorMacro and keep a one-line description in GetErrorMessage(), which the
  * command-line tools print as is.

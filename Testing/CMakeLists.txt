@@ -177,6 +177,13 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.Plugin PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
+  # The plugin's VTP/VTU readers: every XML data mode opens with any expat.
+  add_test(NAME ParaView.XmlReader
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_xml_reader.py"
+            "$<TARGET_FILE:ToonHighlights>" "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  set_tests_properties(ParaView.XmlReader PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
   # The same with a separate pvserver (client and server both load the plugin), rendered
   # on the client and on the server.
   add_test(NAME ParaView.ClientServer

@@ -18,6 +18,26 @@ TH_PACKAGES=(
   libdouble-conversion-dev libjpeg-dev libtiff-dev libfreetype-dev
 )
 
+# apt's package lists, refreshed when missing or older than a day (a fresh machine's lists
+# may be empty or stale, and "current" means what Debian serves today).
+th_refresh_package_lists() {
+  local sudo="$1"
+  if [ -z "$(find /var/lib/apt/lists -maxdepth 1 -name '*InRelease' -mmin -1440 2>/dev/null)" ]; then
+    $sudo apt-get update -q
+  fi
+}
+
+# What the project depends on (the packages above and everything they pull in) that has a
+# newer version than the installed one: a fresh machine gets the current versions, security
+# updates included, and those are the ones to build and test against (libexpat1's security
+# updates broke VTK's XML reader while machines with the older one passed).
+th_outdated_packages() {
+  apt-cache depends --recurse --no-recommends --no-suggests --no-conflicts --no-breaks \
+    --no-replaces --no-enhances "$@" 2>/dev/null | grep -v '^ ' | sort -u > "$TH_TMP/closure"
+  apt list --upgradable 2>/dev/null | sed -n 's|^\([^/]*\)/.*|\1|p' | sort -u > "$TH_TMP/upgradable"
+  comm -12 "$TH_TMP/closure" "$TH_TMP/upgradable"
+}
+
 th_install_packages() {
   local missing=()
   local pkg
@@ -26,16 +46,27 @@ th_install_packages() {
       missing+=("$pkg")
     fi
   done
-  if [ "${#missing[@]}" -eq 0 ]; then
-    return 0
-  fi
-  echo "toonhighlights: installing missing packages: ${missing[*]}"
   local sudo=""
   if [ "$(id -u)" -ne 0 ]; then
     sudo="sudo"
   fi
-  $sudo apt-get update -q
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+  th_refresh_package_lists "$sudo"
+  TH_TMP="$(mktemp -d)"
+  local outdated=()
+  mapfile -t outdated < <(th_outdated_packages "${TH_PACKAGES[@]}")
+  rm -rf "$TH_TMP"
+  if [ "${#missing[@]}" -eq 0 ] && [ "${#outdated[@]}" -eq 0 ]; then
+    return 0
+  fi
+  if [ "${#missing[@]}" -gt 0 ]; then
+    echo "toonhighlights: installing missing packages: ${missing[*]}"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --no-install-recommends "${missing[@]}"
+  fi
+  if [ "${#outdated[@]}" -gt 0 ]; then
+    echo "toonhighlights: upgrading to the current Debian versions: ${outdated[*]}"
+    DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -q --only-upgrade \
+      --no-install-recommends "${outdated[@]}"
+  fi
 }
 
 th_build() {

@@ -13,12 +13,18 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataWriter.h"
 #include "vtkSTLWriter.h"
+#include "vtkToonXMLDataParser.h"
+#include "vtkUnstructuredGrid.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtkXMLUnstructuredGridWriter.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <iostream>
 
 namespace
 {
@@ -78,6 +84,96 @@ TEST(MeshReader, EveryFormatGivesTheSameClusters)
     // STL stores a triangle soup: the filter welds it, so the count is the same.
     EXPECT_EQ(mesh->GetNumberOfPolys(), sphere->GetNumberOfPolys()) << extension;
     EXPECT_EQ(CountClusters(mesh), expected) << extension;
+  }
+}
+
+namespace
+{
+/// One way VTK's XML writers store data.
+struct XmlMode
+{
+  const char* Name;
+  int DataMode; ///< vtkXMLWriter::Ascii, Binary or Appended
+  bool EncodeAppended;
+  bool Compressed;
+};
+
+void ConfigureWriter(vtkXMLWriter* writer, const XmlMode& mode)
+{
+  writer->SetDataMode(mode.DataMode);
+  writer->SetEncodeAppendedData(mode.EncodeAppended);
+  if (mode.Compressed)
+  {
+    writer->SetCompressorTypeToZLib();
+  }
+  else
+  {
+    writer->SetCompressorTypeToNone();
+  }
+}
+
+double LargestPointDifference(vtkPolyData* a, vtkPolyData* b)
+{
+  double largest = 0.0;
+  for (vtkIdType p = 0; p < a->GetNumberOfPoints(); ++p)
+  {
+    const double* x = a->GetPoint(p);
+    const double* y = b->GetPoint(p);
+    for (int k = 0; k < 3; ++k)
+    {
+      largest = std::max(largest, std::abs(x[k] - y[k]));
+    }
+  }
+  return largest;
+}
+}
+
+// Every data mode of VTK's XML files reads back through vtkToonMeshReader, whatever the
+// system's expat: VTK 9.2's own reader fails on appended data with an expat that defers
+// reparsing (Debian 12's libexpat1 from 2.5.0-1+deb12u2 on).
+TEST(MeshReader, XmlFilesInEveryDataModeReadBack)
+{
+  const XmlMode modes[] = {
+    { "ascii", vtkXMLWriter::Ascii, false, false },
+    { "binary", vtkXMLWriter::Binary, false, false },
+    { "binary-zlib", vtkXMLWriter::Binary, false, true },
+    { "appended-raw", vtkXMLWriter::Appended, false, false },
+    { "appended-raw-zlib", vtkXMLWriter::Appended, false, true },
+    { "appended-base64", vtkXMLWriter::Appended, true, false },
+    { "appended-base64-zlib", vtkXMLWriter::Appended, true, true },
+  };
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  vtkNew<vtkUnstructuredGrid> grid;
+  grid->SetPoints(sphere->GetPoints());
+  grid->SetCells(VTK_TRIANGLE, sphere->GetPolys()); // MakeSphere gives triangles
+  const vtkIdType expected = CountClusters(sphere);
+  ASSERT_GE(expected, 1);
+  std::cout << "expat with reparse deferral: "
+            << (vtkToonXMLDataParser::ExpatHasReparseDeferral() ? "yes" : "no") << std::endl;
+  for (const XmlMode& mode : modes)
+  {
+    const std::string base = std::string("reader-xml-") + mode.Name;
+    vtkNew<vtkXMLPolyDataWriter> polyWriter;
+    ConfigureWriter(polyWriter, mode);
+    polyWriter->SetInputData(sphere);
+    polyWriter->SetFileName((base + ".vtp").c_str());
+    ASSERT_EQ(polyWriter->Write(), 1) << base;
+    vtkNew<vtkXMLUnstructuredGridWriter> gridWriter;
+    ConfigureWriter(gridWriter, mode);
+    gridWriter->SetInputData(grid);
+    gridWriter->SetFileName((base + ".vtu").c_str());
+    ASSERT_EQ(gridWriter->Write(), 1) << base;
+    for (const char* extension : { ".vtp", ".vtu" })
+    {
+      std::string error;
+      vtkSmartPointer<vtkPolyData> mesh = toonscene::ReadMesh(base + extension, &error);
+      ASSERT_TRUE(mesh) << base << extension << ": " << error;
+      ASSERT_EQ(mesh->GetNumberOfPoints(), sphere->GetNumberOfPoints()) << base << extension;
+      EXPECT_EQ(mesh->GetNumberOfPolys(), sphere->GetNumberOfPolys()) << base << extension;
+      // Binary data is exact; ASCII prints doubles with enough digits for 1e-12 here.
+      EXPECT_LE(LargestPointDifference(mesh, sphere), 1e-12) << base << extension;
+      EXPECT_EQ(CountClusters(mesh), expected) << base << extension;
+    }
   }
 }
 
