@@ -27,7 +27,7 @@ constexpr int UsageError = 2;
 
 const char* const Usage = R"(usage: toon-clusters [MESH] [options]
 
-Finds the highlight clusters of MESH (OFF, PLY, OBJ, STL, VTP or VTK; default: the
+Finds the highlight clusters of MESH (OFF, PLY, OBJ, STL, VTP, VTU or VTK; default: the
 built-in subdivided sphere) for the default camera (looking down -z at the mesh) and key
 light (directional, from the upper left) and places a texture projector on each; prints
 the cluster and projector tables and writes the mesh with its ToonIntensity, ToonLabel and

@@ -43,7 +43,7 @@ constexpr int UsageError = 2;
 
 const char* const Usage = R"(usage: toon-render [MESH] [options]
 
-Renders MESH (OFF, PLY, OBJ, STL, VTP or VTK; default: the built-in subdivided sphere) with
+Renders MESH (OFF, PLY, OBJ, STL, VTP, VTU or VTK; default: the built-in subdivided sphere) with
 toon tones and pattern highlights, as a PNG or as the frames of an orbit.
 
 output:

@@ -21,6 +21,8 @@ string(FIND "${vtp}" "VTKFile" is_vtp)
 if (is_vtp EQUAL -1)
   message(FATAL_ERROR "elephant.vtp is not a VTK XML file")
 endif ()
+# Its own output (appended raw data) reads back with any expat, same clusters.
+run_tool(reread-vtp 0 "clusters" "${WORK_DIR}/elephant.vtp" --out elephant-again.vtp)
 
 # Errors: one line naming the problem, exit code 2.
 run_tool(missing 2 "no-such-mesh.off: cannot open" "${WORK_DIR}/no-such-mesh.off")
