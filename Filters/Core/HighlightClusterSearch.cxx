@@ -184,7 +184,7 @@ void HighlightClusterSearch::Grow(const MeshGraph& graph, VertexId seed, std::in
   {
     const VertexId p = this->Queue[head];
     this->Members.push_back(p);
-    graph.ForEachLinkedPoint(p,
+    this->Walk.ForEachLinkedPoint(graph, p,
       [&](VertexId q)
       {
         if (fields.ClusterId[q] < 0 && admit(q))
@@ -203,6 +203,7 @@ void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph, const Verte
   this->MemberOffsets.clear();
   const VertexId n = graph.NumberOfPoints();
   auto isSpecular = [&fields](VertexId q) { return fields.Label[q] == SpecularLabel; };
+  this->Walk.Begin(graph); // one walk for every cluster of the run: each weld group once
   std::int32_t cluster = 0;
   for (VertexId p = 0; p < n; ++p)
   {
@@ -298,6 +299,7 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
       p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields);
   };
   std::int32_t cluster = 0;
+  this->Walk.Begin(graph);
   auto trySeed = [&](VertexId p)
   {
     if (shade(p) && fields.ClusterId[p] < 0)
@@ -391,6 +393,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       }
     }
   }
+  this->Walk.Begin(graph);
   // Connected components do not depend on the seeds' order, and Finish numbers them by
   // their smallest point: the partition and its order are those of Exhaustive. The growth
   // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken);
@@ -404,17 +407,25 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
     this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
     this->Marks[static_cast<std::size_t>(seed)] = 2;
     this->Queue.assign(1, seed);
+    auto take = [this](std::int32_t q)
+    {
+      if (this->Marks[static_cast<std::size_t>(q)] == 1)
+      {
+        this->Marks[static_cast<std::size_t>(q)] = 2;
+        this->Queue.push_back(q);
+      }
+    };
     for (std::size_t head = 0; head < this->Queue.size(); ++head)
     {
       const VertexId k = this->Queue[head];
-      this->Members.push_back(patches.PointAt(k));
-      for (const std::int32_t* q = patches.LinksBegin(k); q != patches.LinksEnd(k); ++q)
+      const VertexId p = patches.PointAt(k);
+      this->Members.push_back(p);
+      std::for_each(patches.LinksBegin(k), patches.LinksEnd(k), take);
+      // Weld partners, each group once per run (see LinkWalk).
+      if (graph.WeldGroupSize(p) > 1 && this->Walk.FirstVisit(graph.WeldGroup(p)))
       {
-        if (this->Marks[static_cast<std::size_t>(*q)] == 1)
-        {
-          this->Marks[static_cast<std::size_t>(*q)] = 2;
-          this->Queue.push_back(*q);
-        }
+        std::for_each(patches.WeldPositionsBegin(graph.WeldGroup(p)),
+          patches.WeldPositionsEnd(graph.WeldGroup(p)), take);
       }
     }
   }

@@ -177,8 +177,9 @@ private:
   std::vector<VertexId> Members;           ///< cluster points, cluster after cluster
   std::vector<std::int64_t> MemberOffsets; ///< start of each cluster in Members (and the end)
   std::vector<VertexId> Queue;
-  std::vector<VertexId> Candidates;       ///< Exact: specular points found, kept to reuse memory
-  std::vector<std::uint8_t> Marks;        ///< Exact: per position in patch order, 0 between runs
+  LinkWalk Walk;                    ///< the run's walk over the graph: each weld group visited once
+  std::vector<VertexId> Candidates; ///< Exact: specular points found, kept to reuse memory
+  std::vector<std::uint8_t> Marks;  ///< Exact: per position in patch order, 0 between runs
   std::vector<std::uint32_t> ShadedStamp; ///< Randomized: == Epoch when shaded this run
   std::uint32_t Epoch = 0;
   std::vector<VertexId> Shaded;           ///< Randomized: points written this run

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace toon
 {
@@ -139,6 +140,10 @@ bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector
     covariance += d * d.transpose();
   }
   covariance /= static_cast<double>(relativePoints.size());
+  if (!covariance.allFinite())
+  {
+    return false; // non-finite or overflowing points: Eigen's solver would iterate on NaN
+  }
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(covariance);
   if (solver.info() != Eigen::Success)
   {
@@ -149,6 +154,56 @@ bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector
     const Eigen::Vector3d axis = solver.eigenvectors().col(2 - k);
     axes[k] = { axis[0], axis[1], axis[2] };
     variances[k] = solver.eigenvalues()[2 - k];
+  }
+  return true;
+}
+
+std::vector<Vector3> DistinctPoints(const std::vector<Vector3>& points)
+{
+  std::vector<std::size_t> order;
+  order.reserve(points.size());
+  for (std::size_t k = 0; k < points.size(); ++k)
+  {
+    if (IsFinite(points[k]))
+    {
+      order.push_back(k);
+    }
+  }
+  // Sorted by coordinates (then index), each run of equal points keeps its first index.
+  std::sort(order.begin(), order.end(),
+    [&points](std::size_t a, std::size_t b)
+    { return std::tie(points[a], a) < std::tie(points[b], b); });
+  std::vector<std::size_t> kept;
+  kept.reserve(order.size());
+  for (std::size_t k = 0; k < order.size(); ++k)
+  {
+    if (k == 0 || points[order[k]] != points[order[k - 1]])
+    {
+      kept.push_back(order[k]);
+    }
+  }
+  std::sort(kept.begin(), kept.end());
+  std::vector<Vector3> distinct;
+  distinct.reserve(kept.size());
+  for (const std::size_t k : kept)
+  {
+    distinct.push_back(points[k]);
+  }
+  return distinct;
+}
+
+bool SpansDimensions(const std::array<double, 3>& variances, int dimensions)
+{
+  if (!(variances[0] > 0.0) || !std::isfinite(variances[0]))
+  {
+    return false;
+  }
+  for (int k = 1; k < dimensions; ++k)
+  {
+    if (!(variances[k] > RankTolerance * variances[0]))
+    {
+      return false;
+    }
   }
   return true;
 }

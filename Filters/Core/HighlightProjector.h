@@ -110,6 +110,26 @@ struct Projector
 };
 
 /**
+ * The finite points of `points` without exact duplicates, the first point kept first and the
+ * rest in their first-seen order. float32 meshes far from the origin collapse onto a coarse
+ * grid, where a neighbourhood of dozens of points may hold only a few distinct positions.
+ */
+std::vector<Vector3> DistinctPoints(const std::vector<Vector3>& points);
+
+/**
+ * Whether `variances` (largest first, from PrincipalAxes) span `dimensions` directions: each
+ * of the first `dimensions` at least RankTolerance of the largest (1e-12 in variance, 1e-6
+ * in extent, far above double rounding of relative coordinates).
+ */
+bool SpansDimensions(const std::array<double, 3>& variances, int dimensions);
+constexpr double RankTolerance = 1e-12;
+
+/**
+ * Guards, for every call into CGAL and Eigen below: points deduplicated and counted, rank
+ * checked (and, for the jet, the conditioning of the fitting system) before the problem is
+ * handed on, CGAL's and the standard library's exceptions caught. A degenerate problem returns
+ * false, and the caller falls back along the documented chain (UpSource).
+ *
  * Axis V_p of a cluster for `mode`, before projection on the plane (not normalized; zero
  * when the construction cannot give one). Exposed for tests and benchmarks.
  */
@@ -122,7 +142,12 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
   unsigned int seed, Vector3& axis);
 bool MinRectangleAxis(
   const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis);
-/// Minimal principal direction at the first point; false near an umbilic or if fitting fails.
+/**
+ * Minimal principal direction at the first point; false near an umbilic, when the
+ * neighbourhood has fewer than 6 distinct points, no tangent plane (the second variance
+ * below RankTolerance of the first, or the normal's not below half the second), or a fitting
+ * system whose condition number exceeds 1e6, or if CGAL fails.
+ */
 bool MinimalCurvatureDirection(
   const std::vector<Vector3>& relativeNeighborhood, double isotropyTolerance, Vector3& direction);
 

@@ -10,10 +10,12 @@
 #include <CGAL/convex_hull_3.h>
 #include <CGAL/min_quadrilateral_2.h>
 #include <CGAL/optimal_bounding_box.h>
+#include <Eigen/Eigenvalues>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 
 namespace toon
 {
@@ -22,28 +24,78 @@ namespace
 using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
 using Cartesian = CGAL::Simple_cartesian<double>;
 
+bool IsUsableAxis(const Vector3& axis)
+{
+  return std::isfinite(axis[0]) && std::isfinite(axis[1]) && std::isfinite(axis[2]) &&
+    (axis[0] != 0.0 || axis[1] != 0.0 || axis[2] != 0.0);
+}
+
+/**
+ * Whether the least-squares system of a degree-2 height function over the tangent plane
+ * (axes[0], axes[1]) through the first point is well conditioned: the eigenvalues of its
+ * 6 x 6 normal matrix, coordinates scaled to [-1, 1], within 1e12 of each other (a
+ * condition number of the system below 1e6). Points that fall on a few lines or on a conic
+ * of the plane leave it singular.
+ */
+bool IsWellConditionedQuadraticFit(
+  const std::vector<Vector3>& points, const std::array<Vector3, 3>& axes)
+{
+  const Vector3& origin = points.front();
+  std::vector<std::array<double, 2>> plane;
+  plane.reserve(points.size());
+  double scale = 0.0;
+  for (const Vector3& q : points)
+  {
+    const double d[3] = { q[0] - origin[0], q[1] - origin[1], q[2] - origin[2] };
+    const double u = d[0] * axes[0][0] + d[1] * axes[0][1] + d[2] * axes[0][2];
+    const double v = d[0] * axes[1][0] + d[1] * axes[1][1] + d[2] * axes[1][2];
+    plane.push_back({ u, v });
+    scale = std::max({ scale, std::abs(u), std::abs(v) });
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    return false;
+  }
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& uv : plane)
+  {
+    const double u = uv[0] / scale;
+    const double v = uv[1] / scale;
+    const Eigen::Matrix<double, 6, 1> row(1.0, u, v, u * u, u * v, v * v);
+    normal += row * row.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(normal);
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  const double smallest = solver.eigenvalues()[0];
+  const double largest = solver.eigenvalues()[5];
+  return largest > 0.0 && std::isfinite(largest) && smallest > 1e-12 * largest;
+}
 }
 
 bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
   unsigned int seed, Vector3& axis)
 {
-  // CGAL's optimizer needs four points that span a volume: on a line there is no box
+  // CGAL's optimizer needs four distinct points that span a volume: on a line there is no box
   // axis to choose (the caller falls back to the line), and in a plane every in-plane
   // orientation gives a zero-volume box, so there the box is the plane's minimum rectangle.
+  const std::vector<Vector3> distinct = DistinctPoints(relativePoints);
   std::array<Vector3, 3> axes{};
   std::array<double, 3> variances{};
-  if (relativePoints.size() < 4 || !PrincipalAxes(relativePoints, axes, variances) ||
-    !(variances[1] > 1e-18 * variances[0]))
+  if (distinct.size() < 4 || !PrincipalAxes(distinct, axes, variances) ||
+    !SpansDimensions(variances, 2))
   {
     return false;
   }
-  if (!(variances[2] > 1e-18 * variances[0]))
+  if (!SpansDimensions(variances, 3))
   {
-    return MinRectangleAxis(relativePoints, axes[2], axis);
+    return MinRectangleAxis(distinct, axes[2], axis);
   }
   std::vector<Epick::Point_3> points;
-  points.reserve(relativePoints.size());
-  for (const Vector3& q : relativePoints)
+  points.reserve(distinct.size());
+  for (const Vector3& q : distinct)
   {
     points.emplace_back(q[0], q[1], q[2]);
   }
@@ -82,75 +134,98 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
     }
     axis = PrincipalAxis(box);
   }
-  catch (const CGAL::Failure_exception&)
+  catch (const std::exception&) // CGAL::Failure_exception, std::bad_alloc
   {
     return false;
   }
-  return std::isfinite(axis[0]) && (axis[0] != 0.0 || axis[1] != 0.0 || axis[2] != 0.0);
+  return IsUsableAxis(axis);
 }
 
 bool MinRectangleAxis(
   const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis)
 {
-  if (relativePoints.size() < 3)
-  {
-    return false;
-  }
   // An orthonormal basis (e1, e2) of the plane normal to V_look.
   const Vector3 seed = std::abs(look[0]) < 0.9 ? Vector3{ 1, 0, 0 } : Vector3{ 0, 1, 0 };
   const double s = seed[0] * look[0] + seed[1] * look[1] + seed[2] * look[2];
   Vector3 e1{ seed[0] - s * look[0], seed[1] - s * look[1], seed[2] - s * look[2] };
   const double l1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
+  if (!(l1 > 0.0) || !std::isfinite(l1))
+  {
+    return false; // a zero or non-finite V_look
+  }
   e1 = { e1[0] / l1, e1[1] / l1, e1[2] / l1 };
   const Vector3 e2{ look[1] * e1[2] - look[2] * e1[1], look[2] * e1[0] - look[0] * e1[2],
     look[0] * e1[1] - look[1] * e1[0] };
-  std::vector<Cartesian::Point_2> projected;
-  projected.reserve(relativePoints.size());
+  std::vector<Vector3> inPlane;
+  inPlane.reserve(relativePoints.size());
   for (const Vector3& q : relativePoints)
   {
-    projected.emplace_back(
-      q[0] * e1[0] + q[1] * e1[1] + q[2] * e1[2], q[0] * e2[0] + q[1] * e2[1] + q[2] * e2[2]);
+    inPlane.push_back({ q[0] * e1[0] + q[1] * e1[1] + q[2] * e1[2],
+      q[0] * e2[0] + q[1] * e2[1] + q[2] * e2[2], 0.0 });
+  }
+  // Three distinct points that span the plane; the hull and the rectangle use exact
+  // predicates, so the hull handed to min_rectangle_2 is convex.
+  const std::vector<Vector3> distinct = DistinctPoints(inPlane);
+  std::array<Vector3, 3> axes{};
+  std::array<double, 3> variances{};
+  if (distinct.size() < 3 || !PrincipalAxes(distinct, axes, variances) ||
+    !SpansDimensions(variances, 2))
+  {
+    return false;
+  }
+  std::vector<Epick::Point_2> projected;
+  projected.reserve(distinct.size());
+  for (const Vector3& q : distinct)
+  {
+    projected.emplace_back(q[0], q[1]);
   }
   try
   {
-    std::vector<Cartesian::Point_2> hull;
+    std::vector<Epick::Point_2> hull;
     CGAL::convex_hull_2(projected.begin(), projected.end(), std::back_inserter(hull));
     if (hull.size() < 3)
     {
       return false;
     }
-    std::vector<Cartesian::Point_2> rectangle;
+    std::vector<Epick::Point_2> rectangle;
     CGAL::min_rectangle_2(hull.begin(), hull.end(), std::back_inserter(rectangle));
     if (rectangle.size() != 4)
     {
       return false;
     }
-    const Cartesian::Vector_2 a = rectangle[1] - rectangle[0];
-    const Cartesian::Vector_2 b = rectangle[2] - rectangle[1];
-    const Cartesian::Vector_2 longer = a.squared_length() >= b.squared_length() ? a : b;
+    const Epick::Vector_2 a = rectangle[1] - rectangle[0];
+    const Epick::Vector_2 b = rectangle[2] - rectangle[1];
+    const Epick::Vector_2 longer = a.squared_length() >= b.squared_length() ? a : b;
     axis = { longer.x() * e1[0] + longer.y() * e2[0], longer.x() * e1[1] + longer.y() * e2[1],
       longer.x() * e1[2] + longer.y() * e2[2] };
   }
-  catch (const CGAL::Failure_exception&)
+  catch (const std::exception&) // CGAL::Failure_exception, std::bad_alloc
   {
     return false;
   }
-  return std::isfinite(axis[0]) && (axis[0] != 0.0 || axis[1] != 0.0 || axis[2] != 0.0);
+  return IsUsableAxis(axis);
 }
 
 bool MinimalCurvatureDirection(
   const std::vector<Vector3>& relativeNeighborhood, double isotropyTolerance, Vector3& direction)
 {
-  // A degree-2 jet needs (2+1)(2+2)/2 = 6 points.
+  // A degree-2 jet needs (2+1)(2+2)/2 = 6 distinct points around a tangent plane, and a
+  // fitting system CGAL's SVD can solve: Eigen's JacobiSVD crashes on the NaN that a
+  // collapsed neighbourhood gives (a float32 mesh far from the origin).
   constexpr int degree = 2;
-  if (relativeNeighborhood.size() < 6)
+  const std::vector<Vector3> distinct = DistinctPoints(relativeNeighborhood);
+  std::array<Vector3, 3> axes{};
+  std::array<double, 3> variances{};
+  if (distinct.size() < 6 || !PrincipalAxes(distinct, axes, variances) ||
+    !SpansDimensions(variances, 2) || !(variances[2] <= 0.5 * variances[1]) ||
+    !IsWellConditionedQuadraticFit(distinct, axes))
   {
     return false;
   }
   using Fitting = CGAL::Monge_via_jet_fitting<Cartesian>;
   std::vector<Cartesian::Point_3> points;
-  points.reserve(relativeNeighborhood.size());
-  for (const Vector3& q : relativeNeighborhood)
+  points.reserve(distinct.size());
+  for (const Vector3& q : distinct)
   {
     points.emplace_back(q[0], q[1], q[2]);
   }
@@ -172,11 +247,11 @@ bool MinimalCurvatureDirection(
       : monge.maximal_principal_direction();
     direction = { d2.x(), d2.y(), d2.z() };
   }
-  catch (const CGAL::Failure_exception&)
+  catch (const std::exception&) // CGAL::Failure_exception, std::bad_alloc
   {
     return false;
   }
-  return std::isfinite(direction[0]) && std::isfinite(direction[1]) && std::isfinite(direction[2]);
+  return IsUsableAxis(direction);
 }
 
 }

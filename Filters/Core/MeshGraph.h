@@ -14,6 +14,7 @@
 #ifndef ToonHighlights_MeshGraph_h
 #define ToonHighlights_MeshGraph_h
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -69,21 +70,10 @@ public:
     return this->WeldMembers.data() + this->WeldOffsets[this->WeldGroupOf[p] + 1];
   }
 
-  /// Calls `visit(q)` for every point linked to `p`: edge neighbours, then weld partners.
-  template <typename Visitor>
-  void ForEachLinkedPoint(VertexId p, Visitor&& visit) const
+  /// The number of points in the weld group of `p` (1: a point of its own).
+  VertexId WeldGroupSize(VertexId p) const
   {
-    for (const VertexId* q = this->NeighborsBegin(p); q != this->NeighborsEnd(p); ++q)
-    {
-      visit(*q);
-    }
-    for (const VertexId* q = this->WeldMembersBegin(p); q != this->WeldMembersEnd(p); ++q)
-    {
-      if (*q != p)
-      {
-        visit(*q);
-      }
-    }
+    return this->WeldOffsets[this->WeldGroupOf[p] + 1] - this->WeldOffsets[this->WeldGroupOf[p]];
   }
 
   /**
@@ -96,6 +86,7 @@ public:
     const double* points, const PolygonList& polygons, double* normals) const;
 
 private:
+  friend class LinkWalk;
   VertexId PointCount = 0;
   VertexId WeldCount = 0;
   std::int64_t Skipped = 0;
@@ -105,6 +96,69 @@ private:
   std::vector<VertexId> WeldOffsets;
   std::vector<VertexId> WeldMembers;
   std::vector<std::uint8_t> PolygonUsable;
+};
+
+/**
+ * One walk over the links of a MeshGraph (a breadth-first search, a pass of cluster growth):
+ * polygon edges, and weld partners. A weld group of k points links each of them to the
+ * k - 1 others, k^2 links in all: thousands of points on one position (a float32 mesh
+ * collapsed far from the origin) would make every walk quadratic. A walk goes through each
+ * weld group once instead: the first time it reaches one of its points it visits all the
+ * others, and later never again. Every point reachable is still reached, so a search that
+ * admits points by a property of the point alone (its label) finds the same components.
+ * Cost: O(points + polygon corners) per walk, plus one stamp per weld group.
+ */
+class LinkWalk
+{
+public:
+  /// Starts a new walk over `graph` (constant time but for the first walk or a bigger graph).
+  void Begin(const MeshGraph& graph)
+  {
+    if (this->Stamp.size() != static_cast<std::size_t>(graph.WeldCount))
+    {
+      this->Stamp.assign(static_cast<std::size_t>(graph.WeldCount), 0);
+      this->Epoch = 0;
+    }
+    if (++this->Epoch == 0) // wrapped around: forget every stamp
+    {
+      std::fill(this->Stamp.begin(), this->Stamp.end(), 0);
+      this->Epoch = 1;
+    }
+  }
+
+  /// True the first time this walk reaches weld group `group`.
+  bool FirstVisit(VertexId group)
+  {
+    std::uint32_t& stamp = this->Stamp[static_cast<std::size_t>(group)];
+    const bool first = stamp != this->Epoch;
+    stamp = this->Epoch;
+    return first;
+  }
+
+  /// Calls `visit(q)` for the edge neighbours of `p`, then, the first time the walk reaches
+  /// `p`'s weld group, for its other points.
+  template <typename Visitor>
+  void ForEachLinkedPoint(const MeshGraph& graph, VertexId p, Visitor&& visit)
+  {
+    for (const VertexId* q = graph.NeighborsBegin(p); q != graph.NeighborsEnd(p); ++q)
+    {
+      visit(*q);
+    }
+    if (graph.WeldGroupSize(p) > 1 && this->FirstVisit(graph.WeldGroup(p)))
+    {
+      for (const VertexId* q = graph.WeldMembersBegin(p); q != graph.WeldMembersEnd(p); ++q)
+      {
+        if (*q != p)
+        {
+          visit(*q);
+        }
+      }
+    }
+  }
+
+private:
+  std::vector<std::uint32_t> Stamp; ///< per weld group: the walk that last reached it
+  std::uint32_t Epoch = 0;
 };
 
 }

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 
 namespace toon
 {
@@ -124,6 +125,13 @@ void NormalConePatches::Build(
   this->Members.reserve(static_cast<std::size_t>(n));
   this->Bounds.clear();
   std::vector<VertexId> queue;
+  // Two walks over the graph, each through every weld group once (LinkWalk): the growth,
+  // and the border that collects the next seeds (points a full patch left out of the growth
+  // are on the border, so every point is still reached).
+  LinkWalk growth;
+  LinkWalk border;
+  growth.Begin(graph);
+  border.Begin(graph);
   // Each patch is seeded next to the earlier ones (from the points just beyond their
   // borders, first come first served), so patches tile the surface as a wavefront instead
   // of starting all over it at once and leaving slivers between them (subdivided meshes
@@ -166,7 +174,7 @@ void NormalConePatches::Build(
       {
         continue;
       }
-      graph.ForEachLinkedPoint(p,
+      growth.ForEachLinkedPoint(graph, p,
         [&](VertexId q)
         {
           if (this->Patch[q] < 0 && static_cast<std::int32_t>(queue.size()) < patchSize)
@@ -179,7 +187,7 @@ void NormalConePatches::Build(
     this->Offsets.push_back(static_cast<std::int64_t>(this->Members.size()));
     for (std::size_t k = first; k < this->Members.size(); ++k)
     {
-      graph.ForEachLinkedPoint(this->Members[k],
+      border.ForEachLinkedPoint(graph, this->Members[k],
         [&](VertexId q)
         {
           if (this->Patch[q] < 0)
@@ -263,9 +271,28 @@ void NormalConePatches::Build(
   this->Links.clear();
   for (const VertexId p : this->Members)
   {
-    graph.ForEachLinkedPoint(
-      p, [&](VertexId q) { this->Links.push_back(position[static_cast<std::size_t>(q)]); });
+    for (const VertexId* q = graph.NeighborsBegin(p); q != graph.NeighborsEnd(p); ++q)
+    {
+      this->Links.push_back(position[static_cast<std::size_t>(*q)]);
+    }
     this->LinkOffsets.push_back(static_cast<std::int64_t>(this->Links.size()));
+  }
+  // Weld groups by their points' positions, in the graph's group order.
+  const VertexId groups = graph.NumberOfWeldedVertices();
+  this->WeldPositionOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
+  for (VertexId p = 0; p < n; ++p)
+  {
+    ++this->WeldPositionOffsets[static_cast<std::size_t>(graph.WeldGroup(p)) + 1];
+  }
+  std::partial_sum(this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end(),
+    this->WeldPositionOffsets.begin());
+  this->WeldPositions.resize(static_cast<std::size_t>(n));
+  std::vector<std::int32_t> fill(
+    this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end() - 1);
+  for (VertexId p = 0; p < n; ++p)
+  {
+    this->WeldPositions[static_cast<std::size_t>(fill[graph.WeldGroup(p)]++)] =
+      position[static_cast<std::size_t>(p)];
   }
   this->BuildGroups(graph, 16);
 }
@@ -279,6 +306,8 @@ void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSi
   this->GroupPatches.reserve(static_cast<std::size_t>(count));
   this->GroupBounds.clear();
   std::vector<std::int32_t> queue;
+  LinkWalk walk; // each weld group once: which patches neighbour each other is a heuristic
+  walk.Begin(graph);
   for (std::int32_t seed = 0; seed < count; ++seed)
   {
     if (groupOf[seed] >= 0)
@@ -295,7 +324,7 @@ void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSi
       for (const VertexId* p = this->PatchBegin(patch);
            p != this->PatchEnd(patch) && static_cast<std::int32_t>(queue.size()) < groupSize; ++p)
       {
-        graph.ForEachLinkedPoint(*p,
+        walk.ForEachLinkedPoint(graph, *p,
           [&](VertexId q)
           {
             const std::int32_t other = this->Patch[q];

@@ -72,9 +72,11 @@ public:
   /// The point at position k of patch order.
   VertexId PointAt(std::int64_t k) const { return this->Members[k]; }
   /**
-   * The mesh graph again, in patch order: the positions (in patch order) of the points
-   * linked to the point at position k (MeshGraph::ForEachLinkedPoint). Neighbours mostly lie
-   * in the same or a nearby patch, so growing a cluster over these reads memory close by.
+   * The mesh graph again, in patch order: the positions (in patch order) of the polygon-edge
+   * neighbours of the point at position k. Neighbours mostly lie in the same or a nearby
+   * patch, so growing a cluster over these reads memory close by. Weld partners are listed
+   * once per weld group (WeldPositionsBegin), not per point, which keeps the copy
+   * O(points + polygon corners) however many points share a position.
    */
   const std::int32_t* LinksBegin(std::int64_t k) const
   {
@@ -83,6 +85,16 @@ public:
   const std::int32_t* LinksEnd(std::int64_t k) const
   {
     return this->Links.data() + this->LinkOffsets[k + 1];
+  }
+
+  /// The positions in patch order of the points of weld group `weldGroup` (MeshGraph).
+  const std::int32_t* WeldPositionsBegin(VertexId weldGroup) const
+  {
+    return this->WeldPositions.data() + this->WeldPositionOffsets[weldGroup];
+  }
+  const std::int32_t* WeldPositionsEnd(VertexId weldGroup) const
+  {
+    return this->WeldPositions.data() + this->WeldPositionOffsets[weldGroup + 1];
   }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
@@ -145,9 +157,11 @@ private:
   std::vector<double> MemberPoints;  ///< 3 per member, in Members order
   std::vector<double> MemberNormals; ///< 3 per member, in Members order
   std::vector<std::int32_t> Patch;
-  std::vector<std::int64_t> LinkOffsets; ///< per position in patch order, into Links
-  std::vector<std::int32_t> Links;       ///< positions in patch order
-  std::vector<Bound> Bounds;             ///< one per patch
+  std::vector<std::int64_t> LinkOffsets;         ///< per position in patch order, into Links
+  std::vector<std::int32_t> Links;               ///< positions in patch order
+  std::vector<std::int32_t> WeldPositionOffsets; ///< per weld group, into WeldPositions
+  std::vector<std::int32_t> WeldPositions;       ///< positions in patch order, group by group
+  std::vector<Bound> Bounds;                     ///< one per patch
   std::vector<std::int32_t> GroupOffsets;
   std::vector<std::int32_t> GroupPatches;
   std::vector<Bound> GroupBounds; ///< one per group
