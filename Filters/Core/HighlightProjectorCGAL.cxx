@@ -16,6 +16,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <limits>
 
 namespace toon
 {
@@ -28,6 +29,63 @@ bool IsUsableAxis(const Vector3& axis)
 {
   return std::isfinite(axis[0]) && std::isfinite(axis[1]) && std::isfinite(axis[2]) &&
     (axis[0] != 0.0 || axis[1] != 0.0 || axis[2] != 0.0);
+}
+
+/**
+ * At most HullInputCap + 26 of `points` for the convex hull, in a deterministic order: all of
+ * them when there are few, else every k-th one plus the extreme points along the 26
+ * directions of a cube's faces, edges and corners, which keep the box's extent. CGAL's
+ * quickhull takes time proportional to points times hull vertices, and a large cluster whose
+ * points all lie on its hull (a fan of a million triangles: its rim) would take minutes; the
+ * optimizer sees at most ObbPointCap hull vertices anyway.
+ */
+std::vector<Vector3> HullCandidates(const std::vector<Vector3>& points)
+{
+  constexpr std::size_t HullInputCap = 4096;
+  if (points.size() <= HullInputCap)
+  {
+    return points;
+  }
+  std::vector<std::size_t> chosen;
+  const std::size_t stride = (points.size() + HullInputCap - 1) / HullInputCap;
+  for (std::size_t k = 0; k < points.size(); k += stride)
+  {
+    chosen.push_back(k);
+  }
+  for (int dx = -1; dx <= 1; ++dx)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dz = -1; dz <= 1; ++dz)
+      {
+        if (dx == 0 && dy == 0 && dz == 0)
+        {
+          continue;
+        }
+        std::size_t best = 0;
+        double bestValue = -std::numeric_limits<double>::infinity();
+        for (std::size_t k = 0; k < points.size(); ++k)
+        {
+          const double value = dx * points[k][0] + dy * points[k][1] + dz * points[k][2];
+          if (value > bestValue)
+          {
+            bestValue = value;
+            best = k;
+          }
+        }
+        chosen.push_back(best);
+      }
+    }
+  }
+  std::sort(chosen.begin(), chosen.end());
+  chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+  std::vector<Vector3> candidates;
+  candidates.reserve(chosen.size());
+  for (const std::size_t k : chosen)
+  {
+    candidates.push_back(points[k]);
+  }
+  return candidates;
 }
 
 /**
@@ -94,8 +152,7 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
     return MinRectangleAxis(distinct, axes[2], axis);
   }
   std::vector<Epick::Point_3> points;
-  points.reserve(distinct.size());
-  for (const Vector3& q : distinct)
+  for (const Vector3& q : HullCandidates(distinct))
   {
     points.emplace_back(q[0], q[1], q[2]);
   }

@@ -445,3 +445,102 @@ TEST(Projector, ReusedAxisGivesTheSameProjector)
   EXPECT_EQ(reused.Source, UpSource::Cached);
   EXPECT_TRUE(BitsEqual(fresh.Matrix, reused.Matrix));
 }
+
+TEST(Projector, DistinctPointsDropDuplicatesAndNonFiniteAndKeepTheFirst)
+{
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::vector<Vector3> points = { { 2, 0, 0 }, { 1, 0, 0 }, { 2, 0, 0 }, { nan, 0, 0 },
+    { 0, 5, 0 }, { 1, 0, 0 }, { 2, 0, 0 } };
+  const std::vector<Vector3> expected = { { 2, 0, 0 }, { 1, 0, 0 }, { 0, 5, 0 } };
+  EXPECT_EQ(toon::DistinctPoints(points), expected);
+  EXPECT_TRUE(toon::DistinctPoints({}).empty());
+}
+
+// A float32 mesh far from the origin puts a neighbourhood of dozens of points on a handful
+// of positions. Every construction must decline such problems (Eigen's SVD inside CGAL's
+// jet fitting crashed on them), and a projector must still come out valid.
+TEST(Projector, CollapsedNeighbourhoodsNeverReachCGAL)
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (int trial = 0; trial < 600; ++trial)
+  {
+    const int distinct = 1 + trial % 8;
+    const double scale = std::pow(10.0, -9 + 3 * (trial % 7)); // 1e-9 .. 1e9
+    // Positions on a line, a plane or in space, as a coarse float grid leaves them.
+    const int dimensions = 1 + (trial / 8) % 3;
+    std::vector<Vector3> positions;
+    for (int k = 0; k < distinct; ++k)
+    {
+      positions.push_back({ scale * std::round(4 * unit(random)),
+        dimensions > 1 ? scale * std::round(4 * unit(random)) : 0.0,
+        dimensions > 2 ? scale * std::round(4 * unit(random)) : 0.0 });
+    }
+    std::vector<Vector3> points;
+    const int count = 6 + trial % 40;
+    for (int k = 0; k < count; ++k)
+    {
+      points.push_back(positions[static_cast<std::size_t>(k % distinct)]);
+    }
+    const std::string label = "trial " + std::to_string(trial) + ": " + std::to_string(distinct) +
+      " positions in " + std::to_string(dimensions) + "D";
+    Vector3 axis{};
+    if (toon::MinimalCurvatureDirection(points, 0.1, axis))
+    {
+      EXPECT_TRUE(Finite(axis.data(), 3)) << label;
+    }
+    if (toon::ObbLongestAxis(points, 64, 0, axis))
+    {
+      EXPECT_TRUE(Finite(axis.data(), 3)) << label;
+    }
+    if (toon::MinRectangleAxis(points, { 0.0, 0.0, -1.0 }, axis))
+    {
+      EXPECT_TRUE(Finite(axis.data(), 3)) << label;
+    }
+    // Fewer than six distinct points cannot carry a quadratic jet.
+    if (distinct < 6)
+    {
+      EXPECT_FALSE(toon::MinimalCurvatureDirection(points, 0.1, axis)) << label;
+    }
+    ClusterGeometry cluster = Make(points);
+    cluster.Neighborhood = points;
+    cluster.Spacing = 0.0;
+    for (UpVectorMode mode : Modes)
+    {
+      toon::ProjectorParameters parameters;
+      parameters.UpMode = mode;
+      const Projector projector = toon::ComputeProjector(cluster, parameters);
+      ExpectValid(projector, label + " mode " + std::to_string(int(mode)));
+    }
+  }
+}
+
+// Points on a conic or on two lines of the tangent plane leave the quadratic fit singular
+// although there are enough of them: the fit is declined, not handed to the SVD.
+TEST(Projector, SingularJetFitIsDeclined)
+{
+  std::vector<Vector3> twoLines;
+  for (int k = -5; k <= 5; ++k)
+  {
+    twoLines.push_back({ 0.1 * k, 0.0, 0.01 * k * k });
+    twoLines.push_back({ 0.0, 0.1 * k, 0.02 * k * k });
+  }
+  twoLines.insert(twoLines.begin(), { 0.0, 0.0, 0.0 });
+  Vector3 axis{};
+  EXPECT_FALSE(toon::MinimalCurvatureDirection(twoLines, 0.1, axis));
+  // The same surface sampled on a grid is fitted: z = x^2 + 2 y^2 bends least along x.
+  std::vector<Vector3> grid = { { 0.0, 0.0, 0.0 } };
+  for (int i = -3; i <= 3; ++i)
+  {
+    for (int j = -3; j <= 3; ++j)
+    {
+      if (i != 0 || j != 0)
+      {
+        grid.push_back(
+          { 0.05 * i, 0.05 * j, 0.5 * (0.05 * i) * (0.05 * i) + (0.05 * j) * (0.05 * j) });
+      }
+    }
+  }
+  ASSERT_TRUE(toon::MinimalCurvatureDirection(grid, 0.1, axis));
+  EXPECT_GT(Parallelism(axis, { 1.0, 0.0, 0.0 }), 0.99);
+}

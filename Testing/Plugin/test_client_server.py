@@ -28,7 +28,7 @@ from paraview.simple import (Connect, Disconnect, GetActiveCamera,  # noqa: E402
 
 def free_port():
     with socket.socket() as s:
-        s.bind(("localhost", 0))
+        s.bind(("127.0.0.1", 0))
         return s.getsockname()[1]
 
 
@@ -79,7 +79,7 @@ def wait_for_server(server, log_file):
 def run_client(port, plugin, mesh_file, baseline, output_dir):
     """Connects to the server, shows the mesh with the representation, renders on both
     sides."""
-    Connect("localhost", port)
+    Connect("127.0.0.1", port)
     LoadPlugin(plugin, remote=True, ns=globals())
     LoadPlugin(plugin, remote=False, ns=globals())
     reader = OpenDataFile(mesh_file)
