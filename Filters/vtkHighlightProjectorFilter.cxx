@@ -235,7 +235,8 @@ struct MeshState
           for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
           {
             const vtkIdType q = this->CellPoints[static_cast<std::size_t>(k)];
-            if (ids[q] < 0.0F)
+            // A cell may name points the mesh does not have (the cluster filter skips it).
+            if (q >= 0 && q < n && ids[q] < 0.0F)
             {
               ids[q] = static_cast<float>(c);
               this->Assigned.push_back(q);

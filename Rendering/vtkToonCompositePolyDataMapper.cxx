@@ -80,6 +80,30 @@ protected:
     this->Superclass::ReplaceShaderValues(shaders, ren, actor);
   }
 
+  // As in vtkToonPolyDataMapper: the program is compiled before VTK uses it.
+  void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override
+  {
+    if (this->GetNeedToRebuildShaders(cellBO, ren, actor) &&
+      !this->Shading->CheckProgram(ren,
+        [&](std::map<vtkShader::Type, vtkShader*>& shaders)
+        {
+          this->LastBoundBO = &cellBO; // what VTK's UpdateShaders sets before it builds
+          this->BuildShaders(shaders, ren, actor);
+        }))
+    {
+      return;
+    }
+    this->Superclass::UpdateShaders(cellBO, ren, actor);
+  }
+
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* actor) override
+  {
+    if (this->Shading->GetShaderFallback() != vtkToonShading::NothingCompiles)
+    {
+      this->Superclass::RenderPieceDraw(ren, actor);
+    }
+  }
+
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* actor) override
   {
     this->Superclass::BuildBufferObjects(ren, actor);

@@ -60,6 +60,30 @@ void vtkToonPolyDataMapper::ReplaceShaderValues(
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 
+void vtkToonPolyDataMapper::UpdateShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
+{
+  if (this->GetNeedToRebuildShaders(cellBO, ren, actor) &&
+    !this->Shading->CheckProgram(ren,
+      [&](std::map<vtkShader::Type, vtkShader*>& shaders)
+      {
+        this->LastBoundBO = &cellBO; // what VTK's UpdateShaders sets before it builds
+        this->BuildShaders(shaders, ren, actor);
+      }))
+  {
+    return;
+  }
+  this->Superclass::UpdateShaders(cellBO, ren, actor);
+}
+
+void vtkToonPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
+{
+  if (this->Shading->GetShaderFallback() != vtkToonShading::NothingCompiles)
+  {
+    this->Superclass::RenderPieceDraw(ren, actor);
+  }
+}
+
 void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly)
 {
   vtkStateStorage& state = this->TempState;

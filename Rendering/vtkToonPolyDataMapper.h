@@ -115,6 +115,10 @@ protected:
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override;
   void SetMapperShaderParameters(
     vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
+  /// Checks the program compiles before VTK uses it (see vtkToonShading::CheckProgram).
+  void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
+  /// Draws nothing when no program compiles (VTK 9.2 would crash on it).
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* actor) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* actor) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override;
 

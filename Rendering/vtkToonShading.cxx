@@ -25,6 +25,7 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -326,8 +327,17 @@ vtkToonShading::ResourcesPointer vtkToonShading::NewResources()
 
 void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders)
 {
-  ++this->ShaderBuildCount;
-  const bool pattern = this->Internal->PatternEffect(this);
+  if (!this->CheckingProgram)
+  {
+    ++this->ShaderBuildCount;
+  }
+  if (this->ShaderFallback >= VTKShadingFallback)
+  {
+    return; // VTK's own lighting
+  }
+  const bool plain = this->ShaderFallback == PlainToonFallback;
+  const bool pattern = !plain && this->Internal->PatternEffect(this);
+  const bool outline = !plain && this->Outline;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", ToonVertexDec);
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", ToonVertexImpl);
@@ -339,7 +349,7 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   {
     declarations += ToonPatternDec;
   }
-  if (this->Outline)
+  if (outline)
   {
     declarations += ToonOutlineDec;
   }
@@ -348,10 +358,64 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
     this->Highlights ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "");
   vtkShaderProgram::Substitute(implementation, "//TOON::Highlight",
     this->Highlights ? (pattern ? ToonPattern : ToonHighlightPlain) : "");
-  vtkShaderProgram::Substitute(implementation, "//TOON::Outline", this->Outline ? ToonOutline : "");
+  vtkShaderProgram::Substitute(implementation, "//TOON::Outline", outline ? ToonOutline : "");
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", declarations);
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", implementation);
   shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+bool vtkToonShading::CheckProgram(
+  vtkRenderer* renderer, const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& build)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow());
+  while (window && this->ShaderFallback != NothingCompiles)
+  {
+    vtkNew<vtkShader> vertex;
+    vtkNew<vtkShader> geometry;
+    vtkNew<vtkShader> fragment;
+    vertex->SetType(vtkShader::Vertex);
+    geometry->SetType(vtkShader::Geometry);
+    fragment->SetType(vtkShader::Fragment);
+    std::map<vtkShader::Type, vtkShader*> shaders = { { vtkShader::Vertex, vertex },
+      { vtkShader::Geometry, geometry }, { vtkShader::Fragment, fragment } };
+    this->CheckingProgram = true;
+    build(shaders);
+    this->CheckingProgram = false;
+    // Compiled and cached: VTK's own UpdateShaders finds the same program by its source.
+    if (window->GetShaderCache()->ReadyShaderProgram(shaders))
+    {
+      return true;
+    }
+    ++this->ShaderFallback;
+    switch (this->ShaderFallback)
+    {
+      case PlainToonFallback:
+        vtkErrorMacro("the toon shader program failed to compile (the compiler's message is "
+                      "above); going on with toon tones and plain highlights");
+        break;
+      case VTKShadingFallback:
+        vtkErrorMacro("the plain toon shader program failed to compile too; going on with "
+                      "VTK's own shading");
+        break;
+      default:
+        vtkErrorMacro("even VTK's own shader program fails to compile (a custom shader "
+                      "replacement on the actor?); the toon mapper draws nothing");
+        break;
+    }
+    this->Internal->EffectTime.Modified(); // other mappers sharing it rebuild theirs too
+    this->Modified();
+  }
+  return this->ShaderFallback != NothingCompiles;
+}
+
+void vtkToonShading::ResetShaderFallback()
+{
+  if (this->ShaderFallback != NoFallback)
+  {
+    this->ShaderFallback = NoFallback;
+    this->Internal->EffectTime.Modified();
+    this->Modified();
+  }
 }
 
 void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
@@ -534,6 +598,7 @@ void vtkToonShading::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfTones: " << this->NumberOfTones << "\n";
+  os << indent << "ShaderFallback: " << this->ShaderFallback << "\n";
   os << indent << "HighlightColor: " << this->HighlightColor[0] << " " << this->HighlightColor[1]
      << " " << this->HighlightColor[2] << "\n";
   os << indent << "Highlights: " << (this->Highlights ? "On" : "Off") << "\n";

@@ -31,10 +31,11 @@
 #include "vtkObject.h"
 #include "vtkShader.h" // for vtkShader::Type
 
-#include <map>    // for std::map
-#include <memory> // for std::unique_ptr
-#include <string> // for std::string
-#include <vector> // for std::vector
+#include <functional> // for std::function
+#include <map>        // for std::map
+#include <memory>     // for std::unique_ptr
+#include <string>     // for std::string
+#include <vector>     // for std::vector
 
 class vtkActor;
 class vtkLight;
@@ -143,6 +144,24 @@ public:
   /// Shader programs built so far with this shading (all mappers that share it).
   int GetShaderBuildCount() const { return this->ShaderBuildCount; }
 
+  /**
+   * What the mappers fell back to after a shader program failed to compile (VTK 9.2 crashes
+   * when it uses a program that did not): the toon program is compiled once before VTK uses
+   * it; if it fails, the error is reported (vtkErrorMacro) and the mappers go on with toon
+   * tones and plain highlights (no pattern, no outline), then with VTK's own shading, and
+   * draw nothing only when even that fails (a broken custom shader replacement on the actor).
+   * The fallback stays until ResetShaderFallback().
+   */
+  enum ShaderFallbacks
+  {
+    NoFallback = 0,
+    PlainToonFallback = 1,
+    VTKShadingFallback = 2,
+    NothingCompiles = 3
+  };
+  int GetShaderFallback() const { return this->ShaderFallback; }
+  void ResetShaderFallback();
+
 #ifndef __VTK_WRAP__
   ///@{
   /// For the toon mappers. Each mapper (or composite helper) owns a resource object (its
@@ -155,6 +174,13 @@ public:
   static ResourcesPointer NewResources();
   /// Replaces VTK's lighting in the vertex and fragment shaders by the enabled effects.
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders);
+  /**
+   * Compiles the program `build` makes (the mapper's BuildShaders) before VTK uses it and
+   * falls back along ShaderFallbacks until one compiles. False when nothing does: the mapper
+   * must then not draw.
+   */
+  bool CheckProgram(vtkRenderer* renderer,
+    const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& build);
   /// Before drawing: uploads the projectors of `pieces` (one texture, the pieces' projectors
   /// one after another, re-uploaded only when a piece changed) and the pattern, and
   /// activates both textures.
@@ -190,6 +216,8 @@ protected:
   double LightIntensity = 1.0;
   double SpecularThreshold = 1.0;
   int ShaderBuildCount = 0;
+  int ShaderFallback = NoFallback;
+  bool CheckingProgram = false; ///< CheckProgram's build is not counted in ShaderBuildCount
 
 private:
   vtkToonShading(const vtkToonShading&) = delete;

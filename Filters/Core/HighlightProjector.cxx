@@ -30,6 +30,11 @@ Vector3 Scaled(const Vector3& a, double s)
   return { a[0] * s, a[1] * s, a[2] * s };
 }
 
+Vector3 Add(const Vector3& a, const Vector3& b)
+{
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
+}
+
 Vector3 Sub(const Vector3& a, const Vector3& b)
 {
   return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
@@ -219,8 +224,83 @@ Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
   return axes[0];
 }
 
+namespace
+{
+/// The largest coordinate of the cluster's points relative to P_m (finite ones only).
+double RelativeMagnitude(const ClusterGeometry& cluster)
+{
+  double magnitude = 0.0;
+  for (const std::vector<Vector3>* points : { &cluster.Points, &cluster.Neighborhood })
+  {
+    for (const Vector3& p : *points)
+    {
+      const Vector3 q = Sub(p, cluster.Center);
+      if (IsFinite(q))
+      {
+        magnitude = std::max({ magnitude, std::abs(q[0]), std::abs(q[1]), std::abs(q[2]) });
+      }
+    }
+  }
+  return magnitude;
+}
+
+/// `points` relative to `center`, divided by `magnitude`; non-finite results left out.
+std::vector<Vector3> Rescaled(
+  const std::vector<Vector3>& points, const Vector3& center, double magnitude)
+{
+  std::vector<Vector3> scaled;
+  scaled.reserve(points.size());
+  for (const Vector3& p : points)
+  {
+    const Vector3 q = Scaled(Sub(p, center), 1.0 / magnitude);
+    if (IsFinite(q))
+    {
+      scaled.push_back(q);
+    }
+  }
+  return scaled;
+}
+}
+
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
   const Vector3* cachedAxis, Vector3* computedAxis)
+{
+  // Lengths and covariances square the coordinates: beyond 1e100 (relative to P_m) they
+  // overflow, below 1e-100 they underflow. There the cluster is solved at unit size and the
+  // projector scaled back, which is exact for every quantity (a similarity).
+  const double magnitude = RelativeMagnitude(cluster);
+  if (!(magnitude > 1e100 || (magnitude > 0.0 && magnitude < 1e-100)))
+  {
+    return ComputeProjectorAtScale(cluster, parameters, cachedAxis, computedAxis);
+  }
+  ClusterGeometry unit;
+  unit.MeanNormal = cluster.MeanNormal;
+  unit.Points = Rescaled(cluster.Points, cluster.Center, magnitude);
+  unit.Neighborhood = Rescaled(cluster.Neighborhood, cluster.Center, magnitude);
+  unit.Spacing = std::isfinite(cluster.Spacing) ? cluster.Spacing / magnitude : 0.0;
+  ProjectorParameters unitParameters = parameters;
+  if (parameters.AbsoluteDistance)
+  {
+    unitParameters.Distance = parameters.Distance / magnitude;
+  }
+  Projector projector = ComputeProjectorAtScale(unit, unitParameters, cachedAxis, computedAxis);
+  projector.Position = Add(cluster.Center, Scaled(projector.Position, magnitude));
+  projector.Center = cluster.Center;
+  projector.DepthRange = { projector.DepthRange[0] * magnitude,
+    projector.DepthRange[1] * magnitude };
+  projector.Extent *= magnitude;
+  // clip = R_unit * (p - P_m) / magnitude.
+  const glm::dmat4 relative =
+    ToGlm(projector.RelativeMatrix) * glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / magnitude));
+  projector.RelativeMatrix = ToRowMajor(relative);
+  projector.Matrix = ToRowMajor(relative *
+    glm::translate(
+      glm::dmat4(1.0), glm::dvec3(-cluster.Center[0], -cluster.Center[1], -cluster.Center[2])));
+  return projector;
+}
+
+Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
+  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis)
 {
   Projector projector;
   const Vector3& center = cluster.Center;

@@ -158,6 +158,12 @@ bool MinimalCurvatureDirection(
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
   const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr);
 
+/// ComputeProjector for a cluster whose coordinates relative to P_m neither overflow nor
+/// underflow when squared (within 1e-100 .. 1e100); ComputeProjector rescales the others.
+Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
+  const ProjectorParameters& parameters, const Vector3* cachedAxis = nullptr,
+  Vector3* computedAxis = nullptr);
+
 /// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);
 

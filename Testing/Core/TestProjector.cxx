@@ -544,3 +544,38 @@ TEST(Projector, SingularJetFitIsDeclined)
   ASSERT_TRUE(toon::MinimalCurvatureDirection(grid, 0.1, axis));
   EXPECT_GT(Parallelism(axis, { 1.0, 0.0, 0.0 }), 0.99);
 }
+
+// A cluster 1e150 or 1e-150 across squares past double's range: solved at unit size and
+// scaled back, it gives the unit cluster's frame (a similarity changes no direction).
+TEST(Projector, HugeAndTinyClustersGiveTheUnitClustersFrame)
+{
+  // A bent rectangle, clearly longer one way, so every mode has one axis to find.
+  std::vector<Vector3> cap = Rectangle(0.4, 0.15, 0.3, 9, 5);
+  for (Vector3& p : cap)
+  {
+    p[2] = 1.0 - 0.5 * (p[0] * p[0] + 0.2 * p[1] * p[1]);
+  }
+  for (const double scale : { 1e150, 1e-150 })
+  {
+    std::vector<Vector3> scaled = cap;
+    for (Vector3& p : scaled)
+    {
+      p = { p[0] * scale, p[1] * scale, p[2] * scale };
+    }
+    ClusterGeometry unit = Make(cap);
+    unit.Neighborhood = cap;
+    ClusterGeometry far = Make(scaled);
+    far.Neighborhood = scaled;
+    far.Spacing = unit.Spacing * scale;
+    const std::string name = "scale " + std::to_string(std::log10(scale));
+    ForEveryMode(far, name,
+      [&](UpVectorMode mode, const Projector& projector)
+      {
+        toon::ProjectorParameters parameters;
+        parameters.UpMode = mode;
+        const Projector expected = toon::ComputeProjector(unit, parameters);
+        EXPECT_GT(Dot(projector.Up, expected.Up), 1.0 - 1e-9) << name << " mode " << int(mode);
+        EXPECT_NEAR(projector.Extent / scale, expected.Extent, 1e-9 * expected.Extent) << name;
+      });
+  }
+}

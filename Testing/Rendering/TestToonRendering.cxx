@@ -5,7 +5,9 @@
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
+#include "vtkShaderProperty.h"
 #include "vtkToonPolyDataMapper.h"
+#include "vtkToonShading.h"
 
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
@@ -635,4 +637,67 @@ TEST(ToonRendering, MissingPatternIsAnErrorAndStillRenders)
   vtkSmartPointer<vtkImageData> image = scene.Render();
   // Plain toon highlights instead.
   CheckPatternInsideFootprints(scene, image, "plain");
+}
+
+// VTK 9.2 crashes after a shader fails to compile. The toon mappers compile the program
+// first, report the error and fall back: plain toon highlights when the pattern code breaks,
+// VTK's own shading when the toon code breaks, nothing drawn when even VTK's shaders break.
+// The breakage comes from the actor's own shader replacements, as a user's would.
+TEST(ToonRendering, ShaderThatFailsToCompileIsAnErrorAndFallsBack)
+{
+  struct Breakage
+  {
+    const char* Name;
+    const char* Target; // replaced by code that does not compile
+    bool BeforeToon;    // a replacement VTK applies before the mapper's (ReplaceFirst)
+    int Fallback;
+  };
+  const Breakage breakages[] = {
+    { "pattern code", "toonProjectorId", false, vtkToonShading::PlainToonFallback },
+    { "toon diffuse", "toonLN", false, vtkToonShading::VTKShadingFallback },
+    { "VTK's lighting", "//VTK::Light::Impl", true, vtkToonShading::NothingCompiles },
+  };
+  for (const Breakage& breakage : breakages)
+  {
+    vtkNew<vtkStringOutputWindow> log; // the compiler's messages
+    vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+    vtkOutputWindow::SetInstance(log);
+    SceneOptions options;
+    Scene scene(options);
+    scene.Actor->GetShaderProperty()->AddFragmentShaderReplacement(
+      breakage.Target, breakage.BeforeToon, "this is not GLSL;", true);
+    scene.Window->Render();
+    scene.Window->Render(); // the fallback program is reused, nothing crashes
+    while (glGetError() != GL_NO_ERROR)
+    {
+    }
+    vtkOutputWindow::SetInstance(previous);
+    EXPECT_EQ(scene.Mapper->GetShading()->GetShaderFallback(), breakage.Fallback) << breakage.Name;
+    EXPECT_GE(scene.Errors->Count, 1) << breakage.Name;
+    EXPECT_NE(scene.Errors->Last.find("compile"), std::string::npos) << breakage.Name;
+    EXPECT_NE(log->GetOutput().find("this is not GLSL"), std::string::npos) << breakage.Name;
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(scene.Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    vtkImageData* image = grab->GetOutput();
+    int covered = 0;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        covered += IsBackground(Pixel(image, x, y)) ? 0 : 1;
+      }
+    }
+    // The sphere is drawn by every fallback but the last.
+    if (breakage.Fallback == vtkToonShading::NothingCompiles)
+    {
+      EXPECT_EQ(covered, 0) << breakage.Name;
+    }
+    else
+    {
+      EXPECT_GT(covered, Width * Height / 10) << breakage.Name;
+    }
+  }
 }
