@@ -195,6 +195,14 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.XmlReader PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
+  # The representation on collapsed and far-from-origin float32 meshes, in every mode.
+  add_test(NAME ParaView.CollapsedMeshes
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_collapsed.py"
+            "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}"
+            "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  set_tests_properties(ParaView.CollapsedMeshes PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 600)
+
   # The same with a separate pvserver (client and server both load the plugin), rendered
   # on the client and on the server.
   add_test(NAME ParaView.ClientServer

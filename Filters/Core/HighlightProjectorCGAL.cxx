@@ -32,6 +32,35 @@ bool IsUsableAxis(const Vector3& axis)
 }
 
 /**
+ * `points` minus `origin`, divided by their largest coordinate: the constructions below only
+ * give directions, which a similarity does not change, while CGAL's own arithmetic (volumes,
+ * the jet's fourth powers) overflows or underflows far sooner than the coordinates do.
+ */
+std::vector<Vector3> AtUnitScale(const std::vector<Vector3>& points, const Vector3& origin)
+{
+  double magnitude = 0.0;
+  for (const Vector3& q : points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      magnitude = std::max(magnitude, std::abs(q[k] - origin[k]));
+    }
+  }
+  std::vector<Vector3> scaled;
+  scaled.reserve(points.size());
+  for (const Vector3& q : points)
+  {
+    const Vector3 d{ (q[0] - origin[0]) / magnitude, (q[1] - origin[1]) / magnitude,
+      (q[2] - origin[2]) / magnitude };
+    if (std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]))
+    {
+      scaled.push_back(d);
+    }
+  }
+  return scaled;
+}
+
+/**
  * At most HullInputCap + 26 of `points` for the convex hull, in a deterministic order: all of
  * them when there are few, else every k-th one plus the extreme points along the 26
  * directions of a cube's faces, edges and corners, which keep the box's extent. CGAL's
@@ -139,7 +168,8 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
   // CGAL's optimizer needs four distinct points that span a volume: on a line there is no box
   // axis to choose (the caller falls back to the line), and in a plane every in-plane
   // orientation gives a zero-volume box, so there the box is the plane's minimum rectangle.
-  const std::vector<Vector3> distinct = DistinctPoints(relativePoints);
+  const std::vector<Vector3> distinct =
+    AtUnitScale(DistinctPoints(relativePoints), Vector3{ 0.0, 0.0, 0.0 });
   std::array<Vector3, 3> axes{};
   std::array<double, 3> variances{};
   if (distinct.size() < 4 || !PrincipalAxes(distinct, axes, variances) ||
@@ -222,7 +252,8 @@ bool MinRectangleAxis(
   }
   // Three distinct points that span the plane; the hull and the rectangle use exact
   // predicates, so the hull handed to min_rectangle_2 is convex.
-  const std::vector<Vector3> distinct = DistinctPoints(inPlane);
+  const std::vector<Vector3> distinct =
+    AtUnitScale(DistinctPoints(inPlane), Vector3{ 0.0, 0.0, 0.0 });
   std::array<Vector3, 3> axes{};
   std::array<double, 3> variances{};
   if (distinct.size() < 3 || !PrincipalAxes(distinct, axes, variances) ||
@@ -270,7 +301,12 @@ bool MinimalCurvatureDirection(
   // fitting system CGAL's SVD can solve: Eigen's JacobiSVD crashes on the NaN that a
   // collapsed neighbourhood gives (a float32 mesh far from the origin).
   constexpr int degree = 2;
-  const std::vector<Vector3> distinct = DistinctPoints(relativeNeighborhood);
+  std::vector<Vector3> distinct = DistinctPoints(relativeNeighborhood);
+  if (distinct.size() < 6)
+  {
+    return false;
+  }
+  distinct = AtUnitScale(distinct, Vector3(distinct.front())); // the peak at the origin
   std::array<Vector3, 3> axes{};
   std::array<double, 3> variances{};
   if (distinct.size() < 6 || !PrincipalAxes(distinct, axes, variances) ||
