@@ -226,19 +226,20 @@ Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints)
 
 namespace
 {
-/// The largest coordinate of the cluster's points relative to P_m (finite ones only).
+/**
+ * The cluster's size: its largest coordinate relative to P_m (finite ones only), or the
+ * mesh spacing when that is larger (a single vertex). The neighbourhood is left out: a far
+ * neighbour must not shrink the cluster to nothing (jet fitting rescales on its own).
+ */
 double RelativeMagnitude(const ClusterGeometry& cluster)
 {
-  double magnitude = 0.0;
-  for (const std::vector<Vector3>* points : { &cluster.Points, &cluster.Neighborhood })
+  double magnitude = std::isfinite(cluster.Spacing) ? std::abs(cluster.Spacing) : 0.0;
+  for (const Vector3& p : cluster.Points)
   {
-    for (const Vector3& p : *points)
+    const Vector3 q = Sub(p, cluster.Center);
+    if (IsFinite(q))
     {
-      const Vector3 q = Sub(p, cluster.Center);
-      if (IsFinite(q))
-      {
-        magnitude = std::max({ magnitude, std::abs(q[0]), std::abs(q[1]), std::abs(q[2]) });
-      }
+      magnitude = std::max({ magnitude, std::abs(q[0]), std::abs(q[1]), std::abs(q[2]) });
     }
   }
   return magnitude;

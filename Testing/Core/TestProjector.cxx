@@ -579,3 +579,13 @@ TEST(Projector, HugeAndTinyClustersGiveTheUnitClustersFrame)
       });
   }
 }
+
+// A float32 mesh may hold a point at 1e300 next to a highlight of ordinary size: among the
+// curvature neighbourhood it must not shrink the cluster to nothing (a fuzz finding).
+TEST(Projector, FarNeighbourLeavesTheFrameFinite)
+{
+  ClusterGeometry single = Make({ { -5374.0, 1.0, -1686.5 } }, { -0.678, 0.0, 0.735 });
+  single.Spacing = 5743.0;
+  single.Neighborhood = { single.Center, { 1e300, 0.0, 0.0 }, { -3e299, 1.0, 2.0 } };
+  ForEveryMode(single, "single vertex with far neighbours");
+}

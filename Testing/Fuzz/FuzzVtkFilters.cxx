@@ -102,6 +102,25 @@ bool FiniteArray(vtkDataArray* array)
   return true;
 }
 
+/// On a finding: what the filters gave, for whoever fixes it.
+void Describe(vtkFieldData* table)
+{
+  for (int a = 0; a < table->GetNumberOfArrays(); ++a)
+  {
+    vtkDataArray* array = table->GetArray(a);
+    if (!array || array->GetNumberOfTuples() == 0)
+    {
+      continue;
+    }
+    std::fprintf(stderr, "%s[0]:", array->GetName());
+    for (int c = 0; c < array->GetNumberOfComponents(); ++c)
+    {
+      std::fprintf(stderr, " %g", array->GetComponent(0, c));
+    }
+    std::fprintf(stderr, "\n");
+  }
+}
+
 const double Scales[] = { 1e-9, 1e-3, 1.0, 1e3, 1e9 };
 const double Offsets[] = { 0.0, 1.0, 1e4, 1e9, 1e12 };
 }
@@ -219,6 +238,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
       projectors->Update();
       vtkPolyData* output = projectors->GetOutput();
       vtkFieldData* table = output->GetFieldData();
+      const bool finite = FiniteArray(table->GetArray("HighlightProjectorUp")) &&
+        FiniteArray(table->GetArray("HighlightProjectorLook")) &&
+        FiniteArray(table->GetArray("HighlightProjectorMatrix"));
+      if (!finite)
+      {
+        Describe(table);
+      }
       Check(FiniteArray(table->GetArray("HighlightProjectorUp")), "finite HighlightProjectorUp");
       Check(
         FiniteArray(table->GetArray("HighlightProjectorLook")), "finite HighlightProjectorLook");
