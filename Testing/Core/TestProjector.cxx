@@ -470,6 +470,7 @@ TEST(Projector, CollapsedNeighbourhoodsNeverReachCGAL)
     // Positions on a line, a plane or in space, as a coarse float grid leaves them.
     const int dimensions = 1 + (trial / 8) % 3;
     std::vector<Vector3> positions;
+    positions.reserve(static_cast<std::size_t>(distinct));
     for (int k = 0; k < distinct; ++k)
     {
       positions.push_back({ scale * std::round(4 * unit(random)),
@@ -478,6 +479,7 @@ TEST(Projector, CollapsedNeighbourhoodsNeverReachCGAL)
     }
     std::vector<Vector3> points;
     const int count = 6 + trial % 40;
+    points.reserve(static_cast<std::size_t>(count));
     for (int k = 0; k < count; ++k)
     {
       points.push_back(positions[static_cast<std::size_t>(k % distinct)]);
