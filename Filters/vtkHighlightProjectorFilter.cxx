@@ -92,6 +92,40 @@ toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
   points->GetPoint(id, p.data());
   return p;
 }
+
+/**
+ * The `wanted` nearest points of `at` with distinct positions, nearest first (the first is
+ * at `at`'s position when that is a mesh point): welded meshes (STL soups, split normals)
+ * and float32 meshes collapsed far from the origin repeat positions, and coincident points
+ * tell a jet nothing. Asks the locator for up to 16 times as many points; fewer come back
+ * where the mesh has no more distinct positions near by.
+ */
+std::vector<toon::Vector3> NearestDistinctPoints(vtkStaticPointLocator* locator, vtkPoints* points,
+  const toon::Vector3& at, int wanted, vtkIdList* nearest)
+{
+  std::vector<toon::Vector3> distinct;
+  for (int asked = wanted;; asked *= 2)
+  {
+    locator->FindClosestNPoints(asked, at.data(), nearest);
+    std::vector<toon::Vector3> found;
+    found.reserve(static_cast<std::size_t>(nearest->GetNumberOfIds()));
+    for (vtkIdType j = 0; j < nearest->GetNumberOfIds(); ++j)
+    {
+      found.push_back(PointOf(points, nearest->GetId(j)));
+    }
+    distinct = toon::DistinctPoints(found);
+    if (static_cast<int>(distinct.size()) >= wanted || nearest->GetNumberOfIds() < asked ||
+      asked >= 16 * wanted)
+    {
+      break;
+    }
+  }
+  if (static_cast<int>(distinct.size()) > wanted)
+  {
+    distinct.resize(static_cast<std::size_t>(wanted));
+  }
+  return distinct;
+}
 }
 
 namespace
@@ -456,12 +490,13 @@ int vtkHighlightProjectorFilter::RequestData(
     }
     const toon::Vector3 peakPoint = PointOf(points, peak);
     const int wanted = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 7;
-    cache.Locator->FindClosestNPoints(wanted, peakPoint.data(), nearest);
+    const std::vector<toon::Vector3> around =
+      NearestDistinctPoints(cache.Locator, points, peakPoint, wanted, nearest);
     double spacing = 0.0;
     int counted = 0;
-    for (vtkIdType j = 0; j < nearest->GetNumberOfIds() && j < 7; ++j)
+    for (std::size_t j = 1; j < around.size() && j < 7; ++j) // around[0] is the peak's position
     {
-      const toon::Vector3 q = PointOf(points, nearest->GetId(j));
+      const toon::Vector3& q = around[j];
       const double d = std::sqrt((q[0] - peakPoint[0]) * (q[0] - peakPoint[0]) +
         (q[1] - peakPoint[1]) * (q[1] - peakPoint[1]) +
         (q[2] - peakPoint[2]) * (q[2] - peakPoint[2]));
@@ -474,10 +509,7 @@ int vtkHighlightProjectorFilter::RequestData(
     cluster.Spacing = counted ? spacing / counted : 0.0;
     if (this->UpVectorMode == Curvature)
     {
-      for (vtkIdType j = 0; j < nearest->GetNumberOfIds(); ++j)
-      {
-        cluster.Neighborhood.push_back(PointOf(points, nearest->GetId(j)));
-      }
+      cluster.Neighborhood = around;
     }
 
     const toon::Vector3* reused = nullptr;

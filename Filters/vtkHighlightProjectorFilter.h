@@ -33,7 +33,7 @@
  * - MinRectangle: CGAL's minimum-area rectangle of the cluster projected on the plane
  *   normal to V_look, longer side;
  * - Curvature: minimal principal curvature direction at the peak vertex, by CGAL jet
- *   fitting over its CurvatureNeighbors nearest mesh points.
+ *   fitting over its CurvatureNeighbors nearest mesh points with distinct positions.
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
  * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.

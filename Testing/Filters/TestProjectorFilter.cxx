@@ -8,6 +8,7 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkLight.h"
@@ -392,4 +393,66 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
   errors->Count = 0;
   alone->Update();
   EXPECT_EQ(errors->Count, 0);
+}
+
+// A triangle soup (an STL file) repeats each position at every triangle around it. Jet
+// fitting and the vertex spacing take the nearest *distinct* positions, so Curvature mode and
+// the extents on the soup are those of the indexed mesh: the same construction (source), the
+// same up vector to 1 degree (before, the 24 nearest points held about 4 positions and the
+// fit fell back).
+TEST(ProjectorFilter, TriangleSoupGivesTheIndexedMeshsProjectors)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("knot1");
+  ASSERT_TRUE(mesh);
+  vtkNew<vtkPoints> soupPoints;
+  soupPoints->SetDataTypeToDouble();
+  vtkNew<vtkCellArray> soupPolys;
+  vtkIdType size;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(size, ids);)
+  {
+    soupPolys->InsertNextCell(size);
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      soupPolys->InsertCellPoint(soupPoints->InsertNextPoint(mesh->GetPoint(ids[k])));
+    }
+  }
+  vtkNew<vtkPolyData> soup;
+  soup->SetPoints(soupPoints);
+  soup->SetPolys(soupPolys);
+  Pipeline indexed(mesh, 20.0, 10.0);
+  Pipeline welded(soup, 20.0, 10.0);
+  welded.Clusters->SetCamera(indexed.Camera); // the soup's bounds are the mesh's
+  for (const int up : { vtkHighlightProjectorFilter::Curvature, vtkHighlightProjectorFilter::PCA })
+  {
+    indexed.Projectors->SetUpVectorMode(up);
+    welded.Projectors->SetUpVectorMode(up);
+    vtkFieldData* expected = indexed.Run()->GetFieldData();
+    vtkFieldData* got = welded.Run()->GetFieldData();
+    const std::string label = "up mode " + std::to_string(up);
+    vtkDataArray* expectedUp = expected->GetArray("HighlightProjectorUp");
+    vtkDataArray* gotUp = got->GetArray("HighlightProjectorUp");
+    ASSERT_TRUE(expectedUp && gotUp) << label;
+    ASSERT_GE(expectedUp->GetNumberOfTuples(), 1) << label;
+    ASSERT_EQ(gotUp->GetNumberOfTuples(), expectedUp->GetNumberOfTuples()) << label;
+    vtkDataArray* expectedSource = expected->GetArray("HighlightUpVectorSource");
+    vtkDataArray* gotSource = got->GetArray("HighlightUpVectorSource");
+    vtkDataArray* expectedExtent = expected->GetArray("HighlightProjectorExtent");
+    vtkDataArray* gotExtent = got->GetArray("HighlightProjectorExtent");
+    for (vtkIdType c = 0; c < gotUp->GetNumberOfTuples(); ++c)
+    {
+      double a[3], b[3];
+      expectedUp->GetTuple(c, a);
+      gotUp->GetTuple(c, b);
+      // P_m is the mean over the cluster's points, and the soup counts each position once per
+      // triangle: the frames agree closely, not to the bit.
+      EXPECT_GT(vtkMath::Dot(a, b), std::cos(vtkMath::RadiansFromDegrees(1.0)))
+        << label << " cluster " << c;
+      EXPECT_EQ(gotSource->GetTuple1(c), expectedSource->GetTuple1(c)) << label;
+      EXPECT_NEAR(
+        gotExtent->GetTuple1(c), expectedExtent->GetTuple1(c), 0.01 * expectedExtent->GetTuple1(c))
+        << label;
+    }
+  }
 }
