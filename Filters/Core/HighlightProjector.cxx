@@ -245,22 +245,26 @@ double RelativeMagnitude(const ClusterGeometry& cluster)
   return magnitude;
 }
 
-/// `points` relative to `center`, divided by `magnitude`; non-finite results left out.
-std::vector<Vector3> Rescaled(
-  const std::vector<Vector3>& points, const Vector3& center, double magnitude)
+/// ComputeProjector for a cluster whose coordinates relative to P_m neither overflow nor
+/// underflow when squared (within 1e-100 .. 1e100); ComputeProjector rescales the others.
+Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
+  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis);
+}
+
+std::vector<Vector3> ScaledAbout(
+  const std::vector<Vector3>& points, const Vector3& origin, double magnitude)
 {
   std::vector<Vector3> scaled;
   scaled.reserve(points.size());
   for (const Vector3& p : points)
   {
-    const Vector3 q = Scaled(Sub(p, center), 1.0 / magnitude);
+    const Vector3 q = Scaled(Sub(p, origin), 1.0 / magnitude);
     if (IsFinite(q))
     {
       scaled.push_back(q);
     }
   }
   return scaled;
-}
 }
 
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
@@ -276,8 +280,8 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
   }
   ClusterGeometry unit;
   unit.MeanNormal = cluster.MeanNormal;
-  unit.Points = Rescaled(cluster.Points, cluster.Center, magnitude);
-  unit.Neighborhood = Rescaled(cluster.Neighborhood, cluster.Center, magnitude);
+  unit.Points = ScaledAbout(cluster.Points, cluster.Center, magnitude);
+  unit.Neighborhood = ScaledAbout(cluster.Neighborhood, cluster.Center, magnitude);
   unit.Spacing = std::isfinite(cluster.Spacing) ? cluster.Spacing / magnitude : 0.0;
   ProjectorParameters unitParameters = parameters;
   if (parameters.AbsoluteDistance)
@@ -300,6 +304,8 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
   return projector;
 }
 
+namespace
+{
 Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis)
 {
@@ -455,6 +461,7 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   projector.Extent = extent;
   projector.Source = source;
   return projector;
+}
 }
 
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point)

@@ -116,6 +116,10 @@ struct Projector
  */
 std::vector<Vector3> DistinctPoints(const std::vector<Vector3>& points);
 
+/// (p - origin) / magnitude for each of `points`, the non-finite results left out.
+std::vector<Vector3> ScaledAbout(
+  const std::vector<Vector3>& points, const Vector3& origin, double magnitude);
+
 /**
  * Whether `variances` (largest first, from PrincipalAxes) span `dimensions` directions: each
  * of the first `dimensions` at least RankTolerance of the largest (1e-12 in variance, 1e-6
@@ -157,12 +161,6 @@ bool MinimalCurvatureDirection(
  */
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
   const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr);
-
-/// ComputeProjector for a cluster whose coordinates relative to P_m neither overflow nor
-/// underflow when squared (within 1e-100 .. 1e100); ComputeProjector rescales the others.
-Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
-  const ProjectorParameters& parameters, const Vector3* cachedAxis = nullptr,
-  Vector3* computedAxis = nullptr);
 
 /// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);

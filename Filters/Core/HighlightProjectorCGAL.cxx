@@ -46,18 +46,7 @@ std::vector<Vector3> AtUnitScale(const std::vector<Vector3>& points, const Vecto
       magnitude = std::max(magnitude, std::abs(q[k] - origin[k]));
     }
   }
-  std::vector<Vector3> scaled;
-  scaled.reserve(points.size());
-  for (const Vector3& q : points)
-  {
-    const Vector3 d{ (q[0] - origin[0]) / magnitude, (q[1] - origin[1]) / magnitude,
-      (q[2] - origin[2]) / magnitude };
-    if (std::isfinite(d[0]) && std::isfinite(d[1]) && std::isfinite(d[2]))
-    {
-      scaled.push_back(d);
-    }
-  }
-  return scaled;
+  return ScaledAbout(points, origin, magnitude);
 }
 
 /**
