@@ -13,6 +13,7 @@
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -28,8 +29,8 @@ constexpr int UsageError = 2;
 const char* const Usage = R"(usage: toon-clusters [MESH] [options]
 
 Finds the highlight clusters of MESH (OFF, PLY, OBJ, STL, VTP, VTU or VTK; default: the
-built-in subdivided sphere) for the default camera (looking down -z at the mesh) and key
-light (directional, from the upper left) and places a texture projector on each; prints
+built-in subdivided sphere) for the default camera (looking down -z at the mesh), key
+light (directional, from the upper left) and VTK's default material, and places a texture projector on each; prints
 the cluster and projector tables and writes the mesh with its ToonIntensity, ToonLabel and
 HighlightClusterId arrays and the cluster and projector field data.
 
@@ -37,7 +38,7 @@ options:
   --out FILE.vtp            output mesh (default: toon-clusters.vtp)
   --search MODE             exhaustive, randomized or exact (default: exhaustive)
   --sample-fraction F       randomized: share of vertices sampled, in (0, 1] (default: 0.05)
-  --thresholds B,S          bright and specular thresholds, B < S (default: 0.5,1.0)
+  --thresholds B,S          bright and specular thresholds, B < S (default: {thresholds})
   --headlight               light from the camera instead of the key light
   --up MODE                 projector up vector: obb, pca, minrect or curvature (default: obb)
   --projection MODE         projector frustum: orthographic or perspective (default: orthographic)
@@ -81,7 +82,13 @@ int main(int argc, char* argv[])
     std::string text;
     if (arg == "--help" || arg == "-h")
     {
-      std::cout << Usage;
+      std::string text = Usage;
+      vtkNew<vtkHighlightClusterFilter> defaults;
+      char thresholds[64];
+      std::snprintf(thresholds, sizeof(thresholds), "%g,%g", defaults->GetBrightThreshold(),
+        defaults->GetSpecularThreshold());
+      text.replace(text.find("{thresholds}"), 12, thresholds);
+      std::cout << text;
       return 0;
     }
     if (arg == "--out")
@@ -179,13 +186,12 @@ int main(int argc, char* argv[])
   }
 
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
+  // The view as a renderer would hold it; the material is VTK's default vtkProperty.
+  vtkSmartPointer<vtkRenderer> renderer =
+    headlight ? toonscene::MakeRenderer(camera) : toonscene::MakeRenderer(camera, { light.Get() });
   filter->SetInputData(mesh);
-  filter->SetCamera(camera);
-  if (!headlight)
-  {
-    filter->SetLight(light);
-  }
+  filter->SetRenderer(renderer);
   projectors->SetInputConnection(filter->GetOutputPort());
   projectors->Update();
   vtkPolyData* output = projectors->GetOutput();

@@ -29,6 +29,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -53,22 +54,24 @@ output:
 look:
   --pattern NAME|FILE.png     star, sparkle, cross, streak, ring, dots, or a PNG with alpha
                               (default: star)
-  --tones N                   flat diffuse tones, 1..16 (default: 3)
-  --light X,Y,Z[,1]           a light; repeatable. X,Y,Z: directional, the direction towards
-                              the light in the camera's frame (x right, y up, z towards the
-                              viewer); X,Y,Z,1: positional, at that world point
+  --tones N                   flat diffuse tones, 1..16 (default: {tones})
+  --light X,Y,Z[,1]           a light; repeatable, at most 8. X,Y,Z: directional, the
+                              direction towards the light in the camera's frame (x right,
+                              y up, z towards the viewer), a camera light that follows the
+                              view; X,Y,Z,1: positional, at that world point
                               (default: one directional light from -1,1,2)
   --camera AZ,EL,ZOOM         camera azimuth and elevation in degrees and zoom around the
                               mesh (default: 0,0,1)
-  --thresholds B,S            bright and specular thresholds, B < S (default: 0.5,0.9)
-  --material KA,KD,KS,N       Eq. (1) coefficients and shininess (default: 0.1,0.7,0.5,30)
+  --thresholds B,S            bright and specular thresholds, B < S (default: {thresholds})
+  --material KA,KD,KS,N       the actor's vtkProperty: ambient, diffuse, specular, specular
+                              power (default: VTK's, {material})
   --mask vertex|fragment      highlight mask: per-vertex labels (the paper) or Eq. (1) per
-                              fragment (default: vertex)
+                              fragment (default: {mask})
   --outline                   draw silhouettes
 method:
-  --search exhaustive|randomized|exact   cluster search (default: exhaustive)
-  --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: 0.05)
-  --up obb|pca|minrect|curvature   projector up vector (default: obb)
+  --search exhaustive|randomized|exact   cluster search (default: {search})
+  --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: {fraction})
+  --up obb|pca|minrect|curvature   projector up vector (default: {up})
 animation (frame coherence stays on from frame to frame):
   --orbit N                   N frames of a camera orbit
   --light-orbit N             N frames of the light(s) circling the view axis
@@ -76,6 +79,10 @@ animation (frame coherence stays on from frame to frame):
   --video FILE.mp4            also encode the frames as a video
   --help                      this text
 )";
+
+const char* const SearchNames[] = { "exhaustive", "randomized", "exact" };
+const char* const UpNames[] = { "obb", "pca", "minrect", "curvature" };
+const char* const MaskNames[] = { "vertex", "fragment" };
 
 int Fail(const std::string& message)
 {
@@ -110,6 +117,8 @@ bool ParseNumbers(
   return out.size() >= count && out.size() <= count + optional;
 }
 
+/// The options. The look's defaults are the classes' own (and VTK's vtkProperty's), read
+/// from fresh instances, so the tool cannot disagree with C++, Python or ParaView.
 struct Options
 {
   std::string Mesh;
@@ -118,21 +127,57 @@ struct Options
   int Height = 600;
   bool Stats = false;
   std::string Pattern = "star";
-  int Tones = 3;
+  int Tones = vtkNew<vtkToonPolyDataMapper>()->GetNumberOfTones();
   std::vector<std::vector<double>> Lights;
   double Azimuth = 0.0, Elevation = 0.0, Zoom = 1.0;
-  double Bright = 0.5, Specular = 0.9;
-  double Material[4] = { 0.1, 0.7, 0.5, 30.0 };
-  int Mask = vtkToonPolyDataMapper::VertexMask;
+  double Bright = vtkNew<vtkHighlightClusterFilter>()->GetBrightThreshold();
+  double Specular = vtkNew<vtkHighlightClusterFilter>()->GetSpecularThreshold();
+  double Material[4];
+  int Mask = vtkNew<vtkToonPolyDataMapper>()->GetMaskMode();
   bool Outline = false;
-  int Search = vtkHighlightClusterFilter::Exhaustive;
-  double SampleFraction = 0.05;
-  int Up = vtkHighlightProjectorFilter::OBB;
+  int Search = vtkNew<vtkHighlightClusterFilter>()->GetSearchMode();
+  double SampleFraction = vtkNew<vtkHighlightClusterFilter>()->GetSampleFraction();
+  int Up = vtkNew<vtkHighlightProjectorFilter>()->GetUpVectorMode();
   int Orbit = 0;
   int LightOrbit = 0;
   std::string OutDir = "toon-frames";
   std::string Video;
+
+  Options()
+  {
+    vtkNew<vtkProperty> property;
+    const double material[4] = { property->GetAmbient(), property->GetDiffuse(),
+      property->GetSpecular(), property->GetSpecularPower() };
+    std::copy(material, material + 4, this->Material);
+  }
 };
+
+std::string Number(double value)
+{
+  char text[32];
+  std::snprintf(text, sizeof(text), "%g", value);
+  return text;
+}
+
+/// The usage text with the defaults filled in.
+std::string UsageText()
+{
+  const Options o;
+  std::string text = Usage;
+  const std::pair<const char*, std::string> values[] = { { "{tones}", Number(o.Tones) },
+    { "{thresholds}", Number(o.Bright) + "," + Number(o.Specular) },
+    { "{material}",
+      Number(o.Material[0]) + "," + Number(o.Material[1]) + "," + Number(o.Material[2]) + "," +
+        Number(o.Material[3]) },
+    { "{mask}", MaskNames[o.Mask] }, { "{search}", SearchNames[o.Search] },
+    { "{fraction}", Number(o.SampleFraction) }, { "{up}", UpNames[o.Up] } };
+  for (const auto& value : values)
+  {
+    const std::size_t at = text.find(value.first);
+    text.replace(at, std::string(value.first).size(), value.second);
+  }
+  return text;
+}
 
 /// Parses argv into `options`; returns an error message, empty when all is well, or "help".
 std::string Parse(int argc, char* argv[], Options& o)
@@ -210,8 +255,9 @@ std::string Parse(int argc, char* argv[], Options& o)
         (numbers.size() == 4 && numbers[3] != 1.0) ||
         (numbers.size() == 3 && numbers[0] == 0 && numbers[1] == 0 && numbers[2] == 0))
         return "--light must be X,Y,Z (a non-zero direction) or X,Y,Z,1 (a position)";
-      if (o.Lights.size() == 8)
-        return "--light: at most 8 lights";
+      if (o.Lights.size() == vtkHighlightClusterFilter::MaximumLights)
+        return "--light: at most " + std::to_string(vtkHighlightClusterFilter::MaximumLights) +
+          " lights";
       o.Lights.push_back(numbers);
     }
     else if (arg == "--camera")
@@ -290,22 +336,6 @@ std::string Parse(int argc, char* argv[], Options& o)
   return {};
 }
 
-/// The direction of a camera-frame vector in world coordinates.
-void CameraToWorld(vtkCamera* camera, const double in[3], double out[3])
-{
-  double up[3], back[3], right[3];
-  camera->GetViewUp(up);
-  vtkMath::Subtract(camera->GetPosition(), camera->GetFocalPoint(), back);
-  vtkMath::Normalize(back);
-  vtkMath::Cross(up, back, right);
-  vtkMath::Normalize(right);
-  vtkMath::Cross(back, right, up);
-  for (int k = 0; k < 3; ++k)
-  {
-    out[k] = in[0] * right[k] + in[1] * up[k] + in[2] * back[k];
-  }
-}
-
 /// Writes `image` as PNG through a temporary name.
 bool WritePNG(vtkImageData* image, const std::string& fileName)
 {
@@ -374,7 +404,7 @@ int main(int argc, char* argv[])
   const std::string problem = Parse(argc, argv, o);
   if (problem == "help")
   {
-    std::cout << Usage;
+    std::cout << UsageText();
     return 0;
   }
   if (!problem.empty())
@@ -417,61 +447,52 @@ int main(int argc, char* argv[])
   {
     o.Lights.push_back({ -1.0, 1.0, 2.0 });
   }
-  std::vector<vtkSmartPointer<vtkLight>> lights;
-  std::vector<std::array<double, 3>> lightDirections; // camera frame, for directional ones
+  // The lights are the renderer's, which the cluster filter and the mapper both read.
+  // Directional ones are camera lights, so they follow the view.
+  std::vector<vtkSmartPointer<vtkLight>> directional;
+  std::vector<std::array<double, 3>> directions; // in the camera's frame
   vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkHighlightClusterFilter> clusters;
-  vtkNew<FirstError> errors;
-  clusters->AddObserver(vtkCommand::ErrorEvent, errors);
+  renderer->SetActiveCamera(camera);
   for (const std::vector<double>& spec : o.Lights)
   {
     auto light = vtkSmartPointer<vtkLight>::New();
-    light->SetLightTypeToSceneLight();
-    light->SetFocalPoint(camera->GetFocalPoint());
     if (spec.size() == 4)
     {
+      light->SetLightTypeToSceneLight();
       light->SetPositional(true);
       light->SetConeAngle(180.0);
       light->SetPosition(spec[0], spec[1], spec[2]);
+      light->SetFocalPoint(camera->GetFocalPoint());
     }
-    lightDirections.push_back({ spec[0], spec[1], spec[2] });
-    lights.push_back(light);
-    clusters->AddLight(light);
+    else
+    {
+      light->SetLightTypeToCameraLight();
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+      directional.push_back(light);
+      directions.push_back({ spec[0], spec[1], spec[2] });
+    }
     renderer->AddLight(light);
   }
-  auto placeLights = [&](double turn)
+  auto turnLights = [&](double turn)
   {
-    // Directional lights keep their direction in the camera's frame, turned by `turn`
-    // degrees about the view axis (the light orbit).
-    for (std::size_t l = 0; l < lights.size(); ++l)
+    // The light orbit: the directional lights turned by `turn` degrees about the view axis.
+    const double c = std::cos(vtkMath::RadiansFromDegrees(turn));
+    const double s = std::sin(vtkMath::RadiansFromDegrees(turn));
+    for (std::size_t l = 0; l < directional.size(); ++l)
     {
-      if (lights[l]->GetPositional())
-      {
-        continue;
-      }
-      const double c = std::cos(vtkMath::RadiansFromDegrees(turn));
-      const double s = std::sin(vtkMath::RadiansFromDegrees(turn));
-      const std::array<double, 3>& d = lightDirections[l];
-      const double turned[3] = { c * d[0] - s * d[1], s * d[0] + c * d[1], d[2] };
-      double world[3];
-      CameraToWorld(camera, turned, world);
-      const double* f = camera->GetFocalPoint();
-      const double scale = camera->GetDistance(); // keeps position != focus far from the origin
-      lights[l]->SetFocalPoint(f);
-      lights[l]->SetPosition(
-        f[0] + scale * world[0], f[1] + scale * world[1], f[2] + scale * world[2]);
+      const std::array<double, 3>& d = directions[l];
+      directional[l]->SetPosition(c * d[0] - s * d[1], s * d[0] + c * d[1], d[2]);
     }
   };
-  placeLights(0.0);
+  turnLights(0.0);
 
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  vtkNew<FirstError> errors;
+  clusters->AddObserver(vtkCommand::ErrorEvent, errors);
   clusters->SetInputData(mesh);
-  clusters->SetCamera(camera);
+  clusters->SetRenderer(renderer);
   clusters->SetBrightThreshold(o.Bright);
   clusters->SetSpecularThreshold(o.Specular);
-  clusters->SetAmbient(o.Material[0]);
-  clusters->SetDiffuse(o.Material[1]);
-  clusters->SetSpecular(o.Material[2]);
-  clusters->SetSpecularPower(o.Material[3]);
   clusters->SetSearchMode(o.Search);
   clusters->SetSampleFraction(o.SampleFraction);
   vtkNew<vtkHighlightProjectorFilter> projectors;
@@ -479,13 +500,11 @@ int main(int argc, char* argv[])
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorMode(o.Up);
   mapper->SetInputConnection(projectors->GetOutputPort());
-  toonscene::MatchMapperToFilter(mapper, clusters);
   mapper->SetNumberOfTones(o.Tones);
   mapper->SetMaskMode(o.Mask);
   mapper->SetOutline(o.Outline);
 
   renderer->SetBackground(0.16, 0.18, 0.25);
-  renderer->SetActiveCamera(camera);
   vtkNew<vtkRenderWindow> window;
   window->SetOffScreenRendering(1);
   window->SetMultiSamples(0);
@@ -493,6 +512,10 @@ int main(int argc, char* argv[])
   window->AddRenderer(renderer);
   vtkNew<vtkActor> actor;
   actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+  actor->GetProperty()->SetAmbient(o.Material[0]);
+  actor->GetProperty()->SetDiffuse(o.Material[1]);
+  actor->GetProperty()->SetSpecular(o.Material[2]);
+  actor->GetProperty()->SetSpecularPower(o.Material[3]);
   actor->SetMapper(mapper);
   clusters->SetProp3D(actor);
   renderer->AddActor(actor);
@@ -555,11 +578,10 @@ int main(int argc, char* argv[])
       {
         camera->Azimuth(360.0 / frames * (f == 0 ? 0 : 1));
         camera->OrthogonalizeViewUp();
-        placeLights(0.0);
       }
       else
       {
-        placeLights(360.0 * f / frames);
+        turnLights(360.0 * f / frames);
       }
       renderFrame();
       char name[32];

@@ -6,6 +6,7 @@
 #include "NormalConePatches.h"
 #include "ReflectionModel.h"
 
+#include "vtkActor.h"
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -20,15 +21,18 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProp3D.h"
 #include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkToonMeshCache.h"
 #include "vtkUnsignedCharArray.h"
@@ -287,10 +291,11 @@ struct vtkHighlightClusterFilter::Internals
 {
   /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
   vtkToonMeshCache<MeshState> Meshes;
-  std::vector<vtkSmartPointer<vtkLight>> Lights;
-  // What the view looked like at the last GetMTime(), and when it last changed.
-  std::array<double, 26> ViewSignature{};
-  bool HadCamera = false;
+  /// The material without an actor: VTK's default vtkProperty.
+  vtkNew<vtkProperty> DefaultProperty;
+  // What Eq. (1) read from the view and the material at the last GetMTime(), and when that
+  // last changed.
+  std::vector<double> ViewSignature;
   vtkTimeStamp ViewTime;
 };
 
@@ -304,17 +309,23 @@ vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
   vtkHighlightClusterFilter::SetCamera(nullptr);
 }
 
-void vtkHighlightClusterFilter::SetMaterialFromProperty(vtkProperty* property)
+void vtkHighlightClusterFilter::SetRenderer(vtkRenderer* renderer)
 {
-  if (!property)
+  if (this->Renderer != renderer)
   {
-    vtkErrorMacro("SetMaterialFromProperty: property is null");
-    return;
+    this->Renderer = renderer;
+    this->Modified();
   }
-  this->SetAmbient(property->GetAmbient());
-  this->SetDiffuse(property->GetDiffuse());
-  this->SetSpecular(property->GetSpecular());
-  this->SetSpecularPower(property->GetSpecularPower());
+}
+
+vtkRenderer* vtkHighlightClusterFilter::GetRenderer()
+{
+  return this->Renderer;
+}
+
+vtkCamera* vtkHighlightClusterFilter::GetViewCamera()
+{
+  return this->Renderer ? this->Renderer->GetActiveCamera() : this->Camera;
 }
 
 void vtkHighlightClusterFilter::SetProp3D(vtkProp3D* prop)
@@ -343,54 +354,11 @@ void vtkHighlightClusterFilter::ResetCoherence()
     });
 }
 
-void vtkHighlightClusterFilter::SetLight(vtkLight* light)
+namespace
 {
-  if (this->Internal->Lights.size() == 1 && this->Internal->Lights[0] == light)
-  {
-    return;
-  }
-  this->Internal->Lights.clear();
-  if (light)
-  {
-    this->Internal->Lights.emplace_back(light);
-  }
-  this->Modified();
-}
-
-void vtkHighlightClusterFilter::AddLight(vtkLight* light)
+/// One light in world coordinates; false when a directional light has no direction.
+bool ToSceneLight(vtkLight* light, vtkCamera* camera, vtkHighlightClusterFilter::SceneLight& out)
 {
-  if (light)
-  {
-    this->Internal->Lights.emplace_back(light);
-    this->Modified();
-  }
-}
-
-void vtkHighlightClusterFilter::RemoveAllLights()
-{
-  if (!this->Internal->Lights.empty())
-  {
-    this->Internal->Lights.clear();
-    this->Modified();
-  }
-}
-
-int vtkHighlightClusterFilter::GetNumberOfLights()
-{
-  return static_cast<int>(this->Internal->Lights.size());
-}
-
-vtkLight* vtkHighlightClusterFilter::GetLight(int index)
-{
-  return index >= 0 && index < this->GetNumberOfLights() ? this->Internal->Lights[index].Get()
-                                                         : nullptr;
-}
-
-bool vtkHighlightClusterFilter::GetLightVector(
-  vtkLight* light, vtkCamera* camera, double vector[3], bool& positional, double& scale)
-{
-  scale = 1.0;
-  positional = false;
   double position[3];
   double focus[3];
   if (!light || light->LightTypeIsHeadlight())
@@ -419,64 +387,135 @@ bool vtkHighlightClusterFilter::GetLightVector(
     light->GetTransformedPosition(position);
     light->GetTransformedFocalPoint(focus);
   }
-  if (light && !light->LightTypeIsHeadlight())
+  out.Positional = light && !light->LightTypeIsHeadlight() && light->GetPositional() != 0;
+  out.Intensity = light ? light->GetIntensity() : 1.0;
+  if (light)
   {
-    positional = light->GetPositional() != 0;
-    scale = light->GetSwitch() ? light->GetIntensity() : 0.0;
+    light->GetDiffuseColor(out.Color);
   }
-  if (positional)
+  if (out.Positional)
   {
-    std::copy(position, position + 3, vector);
+    std::copy(position, position + 3, out.Vector);
     return true;
   }
-  vtkMath::Subtract(position, focus, vector);
-  return Normalize3(vector);
+  vtkMath::Subtract(position, focus, out.Vector);
+  return Normalize3(out.Vector);
+}
+}
+
+bool vtkHighlightClusterFilter::GetSceneLights(
+  vtkRenderer* renderer, vtkCamera* camera, std::vector<SceneLight>& lights, std::string& error)
+{
+  lights.clear();
+  error.clear();
+  std::vector<vtkLight*> on;
+  if (vtkLightCollection* collection = renderer ? renderer->GetLights() : nullptr)
+  {
+    vtkCollectionSimpleIterator it;
+    collection->InitTraversal(it);
+    while (vtkLight* light = collection->GetNextLight(it))
+    {
+      if (light->GetSwitch())
+      {
+        on.push_back(light);
+      }
+    }
+  }
+  if (on.empty() && (!renderer || renderer->GetAutomaticLightCreation()))
+  {
+    on.push_back(nullptr); // the headlight VTK's renderer creates when no light is on
+  }
+  if (on.size() > static_cast<std::size_t>(MaximumLights))
+  {
+    error = "the renderer has " + std::to_string(on.size()) +
+      " lights switched on; the toon shading uses at most " + std::to_string(MaximumLights) +
+      " (the first " + std::to_string(MaximumLights) + ")";
+    on.resize(MaximumLights);
+  }
+  for (vtkLight* light : on)
+  {
+    SceneLight scene;
+    if (!ToSceneLight(light, camera, scene))
+    {
+      error = "a directional light's position and focal point coincide";
+      lights.clear();
+      return false;
+    }
+    if (!(scene.Intensity >= 0.0) || !std::isfinite(scene.Intensity))
+    {
+      error =
+        "a light's intensity must be a finite value >= 0, got " + std::to_string(scene.Intensity);
+      lights.clear();
+      return false;
+    }
+    lights.push_back(scene);
+  }
+  return error.empty();
+}
+
+vtkProperty* vtkHighlightClusterFilter::GetMaterial()
+{
+  auto* actor = vtkActor::SafeDownCast(this->Prop3D);
+  return actor ? actor->GetProperty() : this->Internal->DefaultProperty.Get();
 }
 
 vtkMTimeType vtkHighlightClusterFilter::GetMTime()
 {
-  // Only what Eq. (1) depends on counts: the camera's position, focal point, view up (for
-  // camera lights) and projection, and the actor's matrix; not, say, the camera's clipping
-  // range or the actor's colour, which a renderer changes on every frame.
-  std::array<double, 26> view{};
-  if (this->Camera)
+  // Only what Eq. (1) reads counts: the camera's position, focal point, view up (for camera
+  // lights) and projection, the lights in world coordinates, the actor's matrix and the four
+  // coefficients; not, say, the camera's clipping range or the actor's colour, which a
+  // renderer or an application changes on every frame.
+  std::vector<double> view;
+  view.reserve(64);
+  if (vtkCamera* camera = this->GetViewCamera())
   {
-    this->Camera->GetPosition(view.data());
-    this->Camera->GetFocalPoint(view.data() + 3);
-    this->Camera->GetViewUp(view.data() + 6);
-    view[9] = this->Camera->GetParallelProjection();
+    const double* vectors[] = { camera->GetPosition(), camera->GetFocalPoint(),
+      camera->GetViewUp() };
+    for (const double* v : vectors)
+    {
+      view.insert(view.end(), v, v + 3);
+    }
+    view.push_back(camera->GetParallelProjection());
+    std::vector<SceneLight> lights;
+    std::string error;
+    const bool usable = GetSceneLights(this->Renderer, camera, lights, error);
+    view.push_back(usable ? 1.0 : 0.0);
+    for (const SceneLight& light : lights)
+    {
+      view.insert(view.end(), light.Vector, light.Vector + 3);
+      view.push_back(light.Positional ? 1.0 : 0.0);
+      view.push_back(light.Intensity);
+    }
   }
   if (this->Prop3D)
   {
-    vtkMatrix4x4::DeepCopy(view.data() + 10, this->Prop3D->GetMatrix());
+    const double* matrix = this->Prop3D->GetMatrix()->GetData();
+    view.insert(view.end(), matrix, matrix + 16);
   }
+  vtkProperty* material = this->GetMaterial();
+  view.insert(view.end(),
+    { material->GetAmbient(), material->GetDiffuse(), material->GetSpecular(),
+      material->GetSpecularPower() });
   Internals& internal = *this->Internal;
-  if (view != internal.ViewSignature || (this->Camera != nullptr) != internal.HadCamera)
+  if (view != internal.ViewSignature)
   {
-    internal.ViewSignature = view;
-    internal.HadCamera = this->Camera != nullptr;
+    internal.ViewSignature = std::move(view);
     internal.ViewTime.Modified();
   }
-  vtkMTimeType time = std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
-  for (const auto& light : internal.Lights)
-  {
-    time = std::max(time, light->GetMTime());
-  }
-  return time;
+  return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
 }
 
-bool vtkHighlightClusterFilter::CheckParameters()
+bool vtkHighlightClusterFilter::CheckParameters(vtkProperty* material)
 {
-  const std::pair<const char*, double> coefficients[] = { { "Ambient", this->Ambient },
-    { "Diffuse", this->Diffuse }, { "Specular", this->Specular },
-    { "SpecularPower", this->SpecularPower }, { "AmbientIntensity", this->AmbientIntensity },
-    { "LightIntensity", this->LightIntensity } };
+  const std::pair<const char*, double> coefficients[] = { { "Ambient", material->GetAmbient() },
+    { "Diffuse", material->GetDiffuse() }, { "Specular", material->GetSpecular() },
+    { "SpecularPower", material->GetSpecularPower() } };
   for (const auto& coefficient : coefficients)
   {
     if (!(coefficient.second >= 0.0) || !std::isfinite(coefficient.second))
     {
-      vtkErrorMacro(<< coefficient.first << " must be a finite value >= 0, got "
-                    << coefficient.second);
+      vtkErrorMacro("the actor's property: "
+        << coefficient.first << " must be a finite value >= 0, got " << coefficient.second);
       return false;
     }
   }
@@ -494,9 +533,9 @@ bool vtkHighlightClusterFilter::CheckParameters()
     vtkErrorMacro("SampleFraction must be in (0, 1], got " << this->SampleFraction);
     return false;
   }
-  if (!this->Camera)
+  if (!this->GetViewCamera())
   {
-    vtkErrorMacro("no camera: call SetCamera() before updating");
+    vtkErrorMacro("no view: call SetRenderer() or SetCamera() before updating");
     return false;
   }
   return true;
@@ -510,7 +549,8 @@ int vtkHighlightClusterFilter::RequestData(
   output->Initialize();
   this->NumberOfClusters = 0;
   this->NumberOfShadedPoints = 0;
-  if (!input || !this->CheckParameters())
+  vtkProperty* property = this->GetMaterial();
+  if (!input || !this->CheckParameters(property))
   {
     return input ? 0 : 1;
   }
@@ -522,11 +562,12 @@ int vtkHighlightClusterFilter::RequestData(
   }
 
   // The view in world coordinates.
+  vtkCamera* camera = this->GetViewCamera();
   toon::ViewSetup view;
   double cameraPosition[3];
   double cameraFocus[3];
-  this->Camera->GetPosition(cameraPosition);
-  this->Camera->GetFocalPoint(cameraFocus);
+  camera->GetPosition(cameraPosition);
+  camera->GetFocalPoint(cameraFocus);
   double toCamera[3];
   vtkMath::Subtract(cameraPosition, cameraFocus, toCamera);
   if (!Normalize3(toCamera))
@@ -534,38 +575,33 @@ int vtkHighlightClusterFilter::RequestData(
     vtkErrorMacro("camera position and focal point coincide");
     return 0;
   }
-  view.ViewParallel = this->Camera->GetParallelProjection() != 0;
+  view.ViewParallel = camera->GetParallelProjection() != 0;
   std::copy(view.ViewParallel ? toCamera : cameraPosition,
     (view.ViewParallel ? toCamera : cameraPosition) + 3, view.EyeVector);
 
   // One view per light (the headlight when there is none).
-  std::vector<vtkLight*> lights;
-  for (const auto& light : this->Internal->Lights)
+  std::vector<SceneLight> lights;
+  std::string lightError;
+  if (!GetSceneLights(this->Renderer, camera, lights, lightError))
   {
-    lights.push_back(light);
-  }
-  if (lights.empty())
-  {
-    lights.push_back(nullptr);
+    vtkErrorMacro(<< lightError);
+    if (lights.empty())
+    {
+      return 0; // an unusable light; too many lights go on with the first ones
+    }
   }
   std::vector<toon::ViewSetup> views(lights.size(), view);
-  std::vector<double> lightScales(lights.size(), 1.0);
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
-    bool positional = false;
-    if (!GetLightVector(lights[l], this->Camera, views[l].LightVector, positional, lightScales[l]))
-    {
-      vtkErrorMacro("directional light: position and focal point coincide");
-      return 0;
-    }
-    views[l].LightPositional = positional;
+    std::copy(lights[l].Vector, lights[l].Vector + 3, views[l].LightVector);
+    views[l].LightPositional = lights[l].Positional;
   }
   toon::Material material;
-  material.Ambient = this->Ambient;
-  material.Diffuse = this->Diffuse;
-  material.Specular = this->Specular;
-  material.SpecularPower = this->SpecularPower;
-  material.AmbientIntensity = this->AmbientIntensity;
+  material.Ambient = property->GetAmbient();
+  material.Diffuse = property->GetDiffuse();
+  material.Specular = property->GetSpecular();
+  material.SpecularPower = property->GetSpecularPower();
+  material.AmbientIntensity = 1.0;
 
   // The actor's matrix, and the inverse transpose of its 3x3 part for normals.
   double model[16];
@@ -608,6 +644,13 @@ int vtkHighlightClusterFilter::RequestData(
     return 0;
   }
   const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
+  if (lights.empty())
+  {
+    // No light on and none created: every point is dark.
+    std::fill_n(fields.Intensity, numberOfPoints, 0.0F);
+    std::fill_n(fields.Label, numberOfPoints, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
+    std::fill_n(fields.ClusterId, numberOfPoints, -1);
+  }
   cache.Searches.resize(lights.size());
   std::vector<toon::HighlightCluster> clusters;
   std::vector<int> clusterLights;
@@ -627,7 +670,7 @@ int vtkHighlightClusterFilter::RequestData(
       target = cache.LightFields(l, numberOfPoints);
     }
     toon::Material lit = material;
-    lit.LightIntensity = this->LightIntensity * lightScales[l];
+    lit.LightIntensity = lights[l].Intensity;
     const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, views[l],
       transformed ? model : nullptr, transformed ? normalModel : nullptr);
     std::vector<toon::HighlightCluster> found;
@@ -749,21 +792,19 @@ int vtkHighlightClusterFilter::RequestData(
   fieldData->AddArray(lightIndex);
   fieldData->AddArray(memberOffsets);
   fieldData->AddArray(memberIds);
+  vtkNew<vtkDoubleArray> threshold;
+  threshold->SetName("ToonSpecularThreshold");
+  threshold->InsertNextValue(this->SpecularThreshold);
+  fieldData->AddArray(threshold);
   return 1;
 }
 
 void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Renderer: " << this->Renderer.Get() << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
-  os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
   os << indent << "Prop3D: " << this->Prop3D.Get() << "\n";
-  os << indent << "Ambient: " << this->Ambient << "\n";
-  os << indent << "Diffuse: " << this->Diffuse << "\n";
-  os << indent << "Specular: " << this->Specular << "\n";
-  os << indent << "SpecularPower: " << this->SpecularPower << "\n";
-  os << indent << "AmbientIntensity: " << this->AmbientIntensity << "\n";
-  os << indent << "LightIntensity: " << this->LightIntensity << "\n";
   os << indent << "BrightThreshold: " << this->BrightThreshold << "\n";
   os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
   static const char* const modes[] = { "Exhaustive", "Randomized", "Exact" };

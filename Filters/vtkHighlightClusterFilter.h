@@ -9,18 +9,22 @@
  * into clusters connected along the edges of the welded mesh (points with identical
  * coordinates count as one vertex, so STL soups and split-normal meshes stay whole).
  *
- * Inputs besides the mesh:
- * - the camera (SetCamera, required): its position, or for a parallel projection its view
- *   direction, gives V;
- * - the light (SetLight, optional): a positional or directional vtkLight; scene lights are
- *   used in world coordinates, camera lights through the camera's light transform. Without
- *   one, a headlight at the camera. Cones and attenuation are ignored;
- * - the actor (SetProp3D, optional): its matrix takes the mesh into world coordinates;
- * - the material: setters, or SetMaterialFromProperty to copy a vtkProperty's
- *   ambient, diffuse, specular and specular power.
- * The light intensity Il is LightIntensity times the vtkLight's intensity (0 when the light
- * is switched off). The filter's modification time includes the camera, light and prop, so
- * it re-executes only when the view, the light, the actor, the input or a parameter changed.
+ * The look comes from VTK, as for any actor (one source of truth for Eq. (1)):
+ * - the view: SetRenderer gives the renderer's active camera and its switched-on lights
+ *   (positional or directional; scene lights in world coordinates, camera lights and
+ *   headlights through the camera). A renderer without lights gets a headlight, as VTK's
+ *   renderer creates one itself. At most MaximumLights lights: more is an error, and the
+ *   first MaximumLights are used (vtkToonPolyDataMapper draws the same ones). Without a
+ *   renderer, SetCamera gives the camera and a headlight. Cones and attenuation are ignored;
+ *   each light's intensity is its Il;
+ * - the material: the actor given with SetProp3D (a vtkActor) supplies ka, kd, ks and n from
+ *   its vtkProperty (Ambient, Diffuse, Specular, SpecularPower), and its matrix takes the
+ *   mesh into world coordinates; Ia is 1, as in VTK's shaders. Without an actor, a default
+ *   vtkProperty (VTK's defaults: ka 0, kd 1, ks 0, n 1).
+ * Changing the property, the lights or the camera is enough: the filter's modification time
+ * follows what Eq. (1) reads from them (not the colours or the clipping range, which change
+ * without changing the labels), so it re-executes only when the view, the light, the actor,
+ * the material, the input or a parameter changed.
  *
  * Normals: the input's point normals when present (normalized here; zero or non-finite
  * ones make the vertex dark), otherwise area-weighted normals computed on the welded mesh
@@ -35,6 +39,8 @@
  *   `HighlightLightIndex` (int: which light the highlight belongs to),
  *   `HighlightMemberOffset` (vtkIdType: where the cluster's points start in
  *   `HighlightMemberIds`);
+ * - `ToonSpecularThreshold` (double, one tuple): the threshold the labels were made with, so
+ *   the toon mapper's fragment mask uses the same one;
  * - and `HighlightMemberIds` (vtkIdType, one tuple per clustered point): the points whose
  *   HighlightClusterId is c, cluster after cluster, each in increasing id order, so that
  *   downstream filters (vtkHighlightProjectorFilter) need not scan every point per frame.
@@ -69,16 +75,18 @@
 
 #include "ToonHighlightsFiltersModule.h" // for export macro
 #include "vtkPolyDataAlgorithm.h"
+#include "vtkProp3D.h"       // for vtkWeakPointer<vtkProp3D>
+#include "vtkRenderer.h"     // for vtkWeakPointer<vtkRenderer>
 #include "vtkSmartPointer.h" // for members
-#include "vtkWeakPointer.h"  // for Prop3D
+#include "vtkWeakPointer.h"  // for Prop3D and Renderer
 
 #include <memory> // for std::unique_ptr
+#include <string> // for std::string
+#include <vector> // for std::vector
 
 class vtkCamera;
 class vtkFloatArray;
 class vtkIntArray;
-class vtkLight;
-#include "vtkProp3D.h" // for vtkWeakPointer<vtkProp3D>
 class vtkProperty;
 class vtkUnsignedCharArray;
 
@@ -98,57 +106,41 @@ public:
 
   ///@{
   /// The camera that sees the mesh (required).
+  /// Largest number of lights (the toon shader's arrays have this many entries).
+  enum Limits
+  {
+    MaximumLights = 8
+  };
+
+  ///@{
+  /// The view: the renderer's active camera and its lights (see above). Not reference
+  /// counted: the renderer owns the actors whose meshes the filter labels.
+  void SetRenderer(vtkRenderer* renderer);
+  vtkRenderer* GetRenderer();
+  ///@}
+
+  ///@{
+  /// The camera when no renderer is given (then with a headlight).
   virtual void SetCamera(vtkCamera*);
   vtkGetObjectMacro(Camera, vtkCamera);
   ///@}
 
   ///@{
-  /// The light(s). SetLight makes `light` the only one (nullptr: none, which means a
-  /// headlight at the camera, the default); AddLight adds another. Each light's highlights
-  /// are clusters of their own (light by light in the cluster table, see
-  /// `HighlightLightIndex`); a point keeps the larger intensity and label over the lights and
-  /// the first light's cluster.
-  void SetLight(vtkLight* light);
-  void AddLight(vtkLight* light);
-  void RemoveAllLights();
-  int GetNumberOfLights();
-  vtkLight* GetLight(int index = 0);
-  ///@}
-
-  ///@{
-  /// The actor whose matrix places the mesh in the world; nullptr means identity.
-  /// Held weakly: the actor usually holds this pipeline through its mapper, and a strong
-  /// reference back would make a cycle that is never freed.
+  /// The actor: its matrix and its vtkProperty (the material of Eq. (1)).
   void SetProp3D(vtkProp3D* prop);
   vtkProp3D* GetProp3D();
   ///@}
 
   ///@{
-  /// Eq. (1) coefficients ka, kd, ks, n and intensities Ia, Il (all >= 0).
-  vtkSetMacro(Ambient, double);
-  vtkGetMacro(Ambient, double);
-  vtkSetMacro(Diffuse, double);
-  vtkGetMacro(Diffuse, double);
-  vtkSetMacro(Specular, double);
-  vtkGetMacro(Specular, double);
-  vtkSetMacro(SpecularPower, double);
-  vtkGetMacro(SpecularPower, double);
-  vtkSetMacro(AmbientIntensity, double);
-  vtkGetMacro(AmbientIntensity, double);
-  vtkSetMacro(LightIntensity, double);
-  vtkGetMacro(LightIntensity, double);
-  ///@}
-
-  /// Copies ambient, diffuse, specular and specular power from a vtkProperty.
-  void SetMaterialFromProperty(vtkProperty* property);
-
-  ///@{
-  /// Intensity at or above BrightThreshold is bright, at or above SpecularThreshold
-  /// specular. BrightThreshold must be below SpecularThreshold.
+  /// The labels' thresholds on Eq. (1): dark below BrightThreshold (default 0.5), specular
+  /// from SpecularThreshold (default 0.7). The defaults give highlights with VTK's and
+  /// ParaView's default materials, which have no specular term: under a headlight of
+  /// intensity 1 where N.L >= 0.7, under ParaView's key light (0.75) where N.L >= 0.93.
   vtkSetMacro(BrightThreshold, double);
   vtkGetMacro(BrightThreshold, double);
   vtkSetMacro(SpecularThreshold, double);
   vtkGetMacro(SpecularThreshold, double);
+  ///@}
   ///@}
 
   ///@{
@@ -186,16 +178,24 @@ public:
   vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
 
 #ifndef __VTK_WRAP__
+  /// A light as Eq. (1) sees it, in world coordinates.
+  struct SceneLight
+  {
+    /// Positional: the light's position. Directional: the unit vector towards the light.
+    double Vector[3] = { 0.0, 0.0, 1.0 };
+    bool Positional = false;
+    double Intensity = 1.0;              ///< Il
+    double Color[3] = { 1.0, 1.0, 1.0 }; ///< for the tones
+  };
   /**
-   * The light as Eq. (1) sees it, in world coordinates: a positional light's position, or
-   * the unit vector towards a directional one (nullptr or a headlight: towards `camera`);
-   * camera lights go through the camera's light transform. `scale` is the light's
-   * intensity (0 when switched off, 1 for the headlight). False when a directional light's
-   * position and focal point coincide. vtkToonPolyDataMapper uses it too, so the CPU labels
-   * and the GPU tones see the same lights.
+   * The lights of `renderer` as the filter uses them (see above), for `camera` (the
+   * renderer's active camera); `renderer` null: the headlight of `camera`. vtkToonShading
+   * uses it too, so the CPU labels and the GPU pixels see the same lights. Returns false with
+   * `error` set when a light is unusable (a directional light whose position and focal point
+   * coincide) or when there are more than MaximumLights (then `lights` holds the first ones).
    */
-  static bool GetLightVector(
-    vtkLight* light, vtkCamera* camera, double vector[3], bool& positional, double& scale);
+  static bool GetSceneLights(
+    vtkRenderer* renderer, vtkCamera* camera, std::vector<SceneLight>& lights, std::string& error);
 #endif
 
   /// Vertices shaded by the last execution (all of them in Exhaustive mode).
@@ -227,14 +227,9 @@ protected:
 
   vtkCamera* Camera = nullptr;
   vtkWeakPointer<vtkProp3D> Prop3D;
-  double Ambient = 0.1;
-  double Diffuse = 0.7;
-  double Specular = 0.5;
-  double SpecularPower = 40.0;
-  double AmbientIntensity = 1.0;
-  double LightIntensity = 1.0;
+  vtkWeakPointer<vtkRenderer> Renderer;
   double BrightThreshold = 0.5;
-  double SpecularThreshold = 1.0;
+  double SpecularThreshold = 0.7;
   int SearchMode = Exhaustive;
   double SampleFraction = 0.05;
   vtkTypeUInt64 RandomSeed = 0;
@@ -247,7 +242,9 @@ private:
   vtkHighlightClusterFilter(const vtkHighlightClusterFilter&) = delete;
   void operator=(const vtkHighlightClusterFilter&) = delete;
 
-  bool CheckParameters();
+  bool CheckParameters(vtkProperty* property);
+  vtkCamera* GetViewCamera();
+  vtkProperty* GetMaterial();
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -17,9 +17,8 @@ vtk_module_build(
 # surface; the exposed properties are listed once.
 set(toon_exposed_properties
   ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
-  ToonHighlightColor ToonMaskMode ToonPatternScale ToonOutline ToonOutlineWidth
-  ToonOutlineColor ToonAmbient ToonDiffuse ToonSpecular ToonSpecularPower
-  ToonBrightThreshold ToonSpecularThreshold ToonLightMode ToonSearchMode
+  ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonOutline
+  ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonUpVectorMode ToonProjectionMode)
 set(TOON_EXPOSED "")
 foreach (property IN LISTS toon_exposed_properties)

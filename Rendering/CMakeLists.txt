@@ -1,6 +1,6 @@
 # Each effect's GLSL is its own file, embedded at build time.
 set(toon_shaders
-  ToonDiffuse ToonFragmentDec ToonHighlightPlain ToonMaskFragment ToonMaskVertex
+  ToonDiffuse ToonFragmentDec ToonHighlightImpl ToonHighlightPlain ToonMaskEnd ToonMaskFragment ToonMaskVertex
   ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonVertexDec ToonVertexImpl)
 set(shader_sources)
 set(shader_headers)

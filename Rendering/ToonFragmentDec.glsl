@@ -1,7 +1,8 @@
 //VTK::Light::Dec
-// ToonHighlights (fragment stage) declarations. Eq. (1) uses the same coefficients as
-// vtkHighlightClusterFilter, in view coordinates (the view transform is rigid, so the
-// values equal the filter's world-coordinate ones).
+// ToonHighlights (fragment stage) declarations. Eq. (1) uses VTK's own material uniforms
+// (ambientIntensity, diffuseIntensity, specularIntensity, specularPowerUniform: the actor's
+// vtkProperty, as vtkHighlightClusterFilter reads it) and the renderer's lights in view
+// coordinates (the view transform is rigid, so the values equal the filter's world ones).
 in vec4 toonPositionMCVSOutput;
 in float toonSpecularVSOutput;
 flat in float toonProjectorVSOutput;
@@ -9,14 +10,33 @@ flat in float toonProjectorVSOutput;
 uniform vec3 toonLightVC[8];
 uniform int toonLightPositional[8];
 uniform float toonIl[8];
+uniform vec3 toonLightTint; // the brightest light's colour
 uniform int toonLightCount;
 uniform int toonViewParallel;
 uniform vec3 toonTones[16];
+uniform int toonToneSet[16];
+uniform float toonToneLevels[16];
 uniform int toonToneCount;
+// The highlight colour: explicit, or (automatic) the property's specular colour with a
+// keyline where it would not stand out against the tone.
 uniform vec3 toonHighlightColor;
-uniform float toonKa;
-uniform float toonKd;
-uniform float toonKs;
-uniform float toonPower;
-uniform float toonIa;
+uniform int toonHighlightAutomatic;
 uniform float toonSpecularThreshold;
+float toonLuminance(vec3 color)
+{
+  return dot(color, vec3(0.2126, 0.7152, 0.0722));
+}
+// 1 where an automatic highlight colour is too close to the tone to be seen on its own.
+float toonNeedsKeyline(vec3 tone)
+{
+  if (toonHighlightAutomatic == 0)
+  {
+    return 0.0;
+  }
+  return 1.0 - smoothstep(0.25, 0.4, abs(toonLuminance(toonHighlightColor) - toonLuminance(tone)));
+}
+// The keyline: a dark shade of the tone itself.
+vec3 toonKeylineColor(vec3 tone)
+{
+  return 0.15 * tone;
+}

@@ -1,5 +1,7 @@
-  // Plain toon highlight: one flat colour on the highlight region.
+  // Plain toon highlight: one flat colour on the highlight region (with a keyline along its
+  // border when an automatic colour does not stand out against the tone).
   if (toonIsSpecular)
   {
-    toonColor = toonHighlightColor;
+    toonColor = toonMaskBorder && toonNeedsKeyline(toonColor) > 0.5 ? toonKeylineColor(toonColor)
+                                                                     : toonHighlightColor;
   }

@@ -1,2 +1,4 @@
   // Highlight mask from the per-vertex labels, interpolated (the paper).
-  bool toonIsSpecular = toonSpecularVSOutput >= 0.5;
+  float toonMaskValue = toonSpecularVSOutput;
+  float toonMaskEdge = 0.5;
+  //TOON::MaskEnd

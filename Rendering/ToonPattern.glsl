@@ -12,7 +12,23 @@
     vec3 toonNDC = toonClip.xyz / toonClip.w;
     if (toonClip.w > 0.0 && all(lessThanEqual(abs(toonNDC), vec3(1.0))))
     {
-      vec4 toonTexel = texture(toonPattern, 0.5 * toonNDC.xy + 0.5);
+      vec2 toonUV = 0.5 * toonNDC.xy + 0.5;
+      vec4 toonTexel = textureLod(toonPattern, toonUV, 0.0);
+      // Keyline: where the pattern's alpha grows within a small radius but not here, a
+      // dark shade of the tone, when the automatic colour would not read against it.
+      float toonKeyline = toonNeedsKeyline(toonColor);
+      if (toonKeyline > 0.0)
+      {
+        float toonRim = 0.0;
+        for (int toonTap = 0; toonTap < 8; ++toonTap)
+        {
+          float toonAngle = 0.7853982 * float(toonTap);
+          toonRim = max(toonRim,
+            textureLod(toonPattern, toonUV + 0.035 * vec2(cos(toonAngle), sin(toonAngle)), 0.0).a);
+        }
+        toonColor = mix(toonColor, toonKeylineColor(toonColor),
+          toonKeyline * clamp(toonRim - toonTexel.a, 0.0, 1.0));
+      }
       toonColor = mix(toonColor, toonHighlightColor * toonTexel.rgb, toonTexel.a);
     }
   }

@@ -10,9 +10,10 @@
  * share.
  *
  * The input is the output of vtkHighlightProjectorFilter (or of the cluster filter alone
- * for plain highlights). Eq. (1) uses the shading's own coefficients and light, which
- * should be the cluster filter's (toon-render copies them), so CPU labels and GPU pixels
- * agree.
+ * for plain highlights). The look comes from VTK: the colour from the mapper's usual
+ * colouring (solid colour, scalars through the lookup table, textures), Eq. (1) from the
+ * actor's vtkProperty and the renderer's lights, as the cluster filter reads them (give it
+ * the same actor and renderer), so CPU labels and GPU pixels agree.
  *
  * Only enabled effects are compiled into the shader, and the shader is rebuilt only when
  * the set of effects changes (pattern on/off, mask mode, outline on/off): tones, colours,
@@ -32,8 +33,6 @@
 #include "vtkToonShading.h"  // for the shading's API
 
 #include <string> // for std::string
-
-class vtkLight;
 
 class TOONHIGHLIGHTSRENDERING_EXPORT vtkToonPolyDataMapper : public vtkOpenGLPolyDataMapper
 {
@@ -67,7 +66,12 @@ public:
   {
     this->Shading->SetHighlightColor(r, g, b);
   }
-  const double* GetHighlightColor() const { return this->Shading->GetHighlightColor(); }
+  double* GetHighlightColor() VTK_SIZEHINT(3) { return this->Shading->GetHighlightColor(); }
+  void SetAutomaticHighlightColor(bool automatic)
+  {
+    this->Shading->SetAutomaticHighlightColor(automatic);
+  }
+  bool GetAutomaticHighlightColor() const { return this->Shading->GetAutomaticHighlightColor(); }
   void SetHighlights(bool enabled) { this->Shading->SetHighlights(enabled); }
   bool GetHighlights() const { return this->Shading->GetHighlights(); }
   void SetMaskMode(int mode) { this->Shading->SetMaskMode(mode); }
@@ -84,21 +88,6 @@ public:
   {
     return vtkToonShading::GetBuiltInPatternDirectory();
   }
-  void SetMaterial(double ka, double kd, double ks, double power)
-  {
-    this->Shading->SetMaterial(ka, kd, ks, power);
-  }
-  void SetIntensities(double ambient, double light)
-  {
-    this->Shading->SetIntensities(ambient, light);
-  }
-  void SetSpecularThreshold(double threshold) { this->Shading->SetSpecularThreshold(threshold); }
-  double GetSpecularThreshold() const { return this->Shading->GetSpecularThreshold(); }
-  void SetLight(vtkLight* light) { this->Shading->SetLight(light); }
-  void AddLight(vtkLight* light) { this->Shading->AddLight(light); }
-  void RemoveAllLights() { this->Shading->RemoveAllLights(); }
-  int GetNumberOfLights() const { return this->Shading->GetNumberOfLights(); }
-  vtkLight* GetLight(int index = 0) const { return this->Shading->GetLight(index); }
   int GetShaderBuildCount() const { return this->Shading->GetShaderBuildCount(); }
   ///@}
 

@@ -5,7 +5,9 @@
 
 #include "ToonDiffuse.h"
 #include "ToonFragmentDec.h"
+#include "ToonHighlightImpl.h"
 #include "ToonHighlightPlain.h"
+#include "ToonMaskEnd.h"
 #include "ToonMaskFragment.h"
 #include "ToonMaskVertex.h"
 #include "ToonOutline.h"
@@ -20,7 +22,6 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
-#include "vtkLight.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -58,6 +59,8 @@ struct vtkToonShadingResources
   std::vector<std::pair<vtkPolyData*, vtkMTimeType>> Uploaded;
   std::map<vtkPolyData*, int> Offsets;
   int ProjectorCount = 0;
+  /// The cluster filter's threshold, read from the pieces (for the fragment mask).
+  double SpecularThreshold = 0.0;
   unsigned long PatternGeneration = 0;
   bool Active = false;
 };
@@ -88,7 +91,10 @@ struct vtkToonShading::Internals
 {
   std::array<std::array<double, 3>, MaximumTones> ToneColors{};
   std::array<bool, MaximumTones> ToneColorSet{};
-  std::vector<vtkSmartPointer<vtkLight>> Lights;
+  /// The threshold of a cluster filter with its defaults, for input without one.
+  double DefaultSpecularThreshold = vtkNew<vtkHighlightClusterFilter>()->GetSpecularThreshold();
+  /// The last light error reported, so that a scene with too many lights says so once.
+  std::string LastLightError;
   vtkSmartPointer<vtkImageData> PatternImage;
   /// Counts pattern changes, so each mapper's texture knows when it is stale.
   unsigned long PatternGeneration = 1;
@@ -152,7 +158,17 @@ void vtkToonShading::SetHighlightColor(double r, double g, double b)
   this->HighlightColor[0] = r;
   this->HighlightColor[1] = g;
   this->HighlightColor[2] = b;
+  this->AutomaticHighlightColor = false;
   this->Modified();
+}
+
+void vtkToonShading::SetAutomaticHighlightColor(bool automatic)
+{
+  if (automatic != this->AutomaticHighlightColor)
+  {
+    this->AutomaticHighlightColor = automatic;
+    this->Modified();
+  }
 }
 
 void vtkToonShading::SetOutlineColor(double r, double g, double b)
@@ -202,67 +218,6 @@ void vtkToonShading::SetOutline(bool enabled)
     this->Internal->EffectTime.Modified();
     this->Modified();
   }
-}
-
-void vtkToonShading::SetMaterial(double ka, double kd, double ks, double power)
-{
-  this->Ambient = ka;
-  this->Diffuse = kd;
-  this->Specular = ks;
-  this->SpecularPower = power;
-  this->Modified();
-}
-
-void vtkToonShading::SetIntensities(double ambient, double light)
-{
-  this->AmbientIntensity = ambient;
-  this->LightIntensity = light;
-  this->Modified();
-}
-
-void vtkToonShading::SetSpecularThreshold(double threshold)
-{
-  this->SpecularThreshold = threshold;
-  this->Modified();
-}
-
-void vtkToonShading::SetLight(vtkLight* light)
-{
-  this->Internal->Lights.clear();
-  this->AddLight(light);
-  this->Modified();
-}
-
-void vtkToonShading::AddLight(vtkLight* light)
-{
-  if (!light)
-  {
-    return;
-  }
-  if (this->Internal->Lights.size() >= static_cast<std::size_t>(MaximumLights))
-  {
-    vtkErrorMacro("AddLight: at most " << MaximumLights << " lights");
-    return;
-  }
-  this->Internal->Lights.emplace_back(light);
-  this->Modified();
-}
-
-void vtkToonShading::RemoveAllLights()
-{
-  this->Internal->Lights.clear();
-  this->Modified();
-}
-
-int vtkToonShading::GetNumberOfLights() const
-{
-  return static_cast<int>(this->Internal->Lights.size());
-}
-
-vtkLight* vtkToonShading::GetLight(int index) const
-{
-  return index >= 0 && index < this->GetNumberOfLights() ? this->Internal->Lights[index].Get()
-                                                         : nullptr;
 }
 
 bool vtkToonShading::GetPatternLoaded() const
@@ -353,14 +308,19 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   {
     declarations += ToonOutlineDec;
   }
-  std::string implementation = ToonDiffuse;
-  vtkShaderProgram::Substitute(implementation, "//TOON::Mask",
-    this->Highlights ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "");
-  vtkShaderProgram::Substitute(implementation, "//TOON::Highlight",
+  // The tones replace VTK's lighting; the highlights follow VTK's textures.
+  std::string tones = ToonDiffuse;
+  std::string mask =
+    this->Highlights ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "";
+  vtkShaderProgram::Substitute(mask, "//TOON::MaskEnd", ToonMaskEnd);
+  vtkShaderProgram::Substitute(tones, "//TOON::Mask", mask);
+  std::string highlights = ToonHighlightImpl;
+  vtkShaderProgram::Substitute(highlights, "//TOON::Highlight",
     this->Highlights ? (pattern ? ToonPattern : ToonHighlightPlain) : "");
-  vtkShaderProgram::Substitute(implementation, "//TOON::Outline", outline ? ToonOutline : "");
+  vtkShaderProgram::Substitute(highlights, "//TOON::Outline", outline ? ToonOutline : "");
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", declarations);
-  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", implementation);
+  vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", tones);
+  vtkShaderProgram::Substitute(fs, "//VTK::TCoord::Impl", highlights);
   shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
@@ -421,6 +381,17 @@ void vtkToonShading::ResetShaderFallback()
 void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
   const std::vector<vtkPolyData*>& pieces) const
 {
+  resources.SpecularThreshold = this->Internal->DefaultSpecularThreshold;
+  for (vtkPolyData* piece : pieces)
+  {
+    vtkDataArray* threshold =
+      piece ? piece->GetFieldData()->GetArray("ToonSpecularThreshold") : nullptr;
+    if (threshold && threshold->GetNumberOfTuples() > 0)
+    {
+      resources.SpecularThreshold = threshold->GetTuple1(0);
+      break;
+    }
+  }
   if (!this->Internal->PatternEffect(this) || !window)
   {
     return;
@@ -509,66 +480,79 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
   {
     return; // lines or points drawn without lighting
   }
-  const Internals& internal = *this->Internal;
+  Internals& internal = *this->Internal;
 
-  // The lights in view coordinates, as vtkHighlightClusterFilter sees them in world ones.
+  // The renderer's lights in view coordinates, as vtkHighlightClusterFilter sees them in
+  // world ones.
   vtkCamera* camera = ren->GetActiveCamera();
   vtkMatrix4x4* view = camera->GetViewTransformMatrix();
-  float lights[3 * MaximumLights] = {};
-  int positional[MaximumLights] = {};
-  float intensities[MaximumLights] = {};
-  const std::size_t count = std::max<std::size_t>(1, internal.Lights.size());
-  for (std::size_t l = 0; l < count; ++l)
+  std::vector<vtkHighlightClusterFilter::SceneLight> scene;
+  std::string error;
+  if (!vtkHighlightClusterFilter::GetSceneLights(ren, camera, scene, error) &&
+    error != internal.LastLightError)
   {
-    vtkLight* source = l < internal.Lights.size() ? internal.Lights[l].Get() : nullptr;
-    double world[3] = { 0.0, 0.0, 1.0 };
-    bool isPositional = false;
-    double scale = 1.0;
-    if (!vtkHighlightClusterFilter::GetLightVector(source, camera, world, isPositional, scale))
-    {
-      scale = 0.0; // a directional light without a direction lights nothing (the filter errs)
-    }
+    vtkErrorMacro(<< error); // once, not on every frame
+  }
+  internal.LastLightError = error;
+  constexpr int maximumLights = vtkHighlightClusterFilter::MaximumLights;
+  float lights[3 * maximumLights] = {};
+  float tint[3] = { 1.0F, 1.0F, 1.0F };
+  double brightest = -1.0;
+  int positional[maximumLights] = {};
+  float intensities[maximumLights] = {};
+  const int count = std::max(1, static_cast<int>(scene.size()));
+  for (int l = 0; l < static_cast<int>(scene.size()); ++l)
+  {
+    const vtkHighlightClusterFilter::SceneLight& light = scene[l];
     // World to view coordinates: a position as a point, a direction as a vector.
-    const double homogeneous[4] = { world[0], world[1], world[2], isPositional ? 1.0 : 0.0 };
+    const double homogeneous[4] = { light.Vector[0], light.Vector[1], light.Vector[2],
+      light.Positional ? 1.0 : 0.0 };
     double transformed[4];
     view->MultiplyPoint(homogeneous, transformed);
-    positional[l] = isPositional ? 1 : 0;
+    positional[l] = light.Positional ? 1 : 0;
     for (int k = 0; k < 3; ++k)
     {
       lights[3 * l + k] = static_cast<float>(transformed[k]);
     }
-    intensities[l] = static_cast<float>(this->LightIntensity * scale);
+    intensities[l] = static_cast<float>(light.Intensity);
+    if (light.Intensity > brightest)
+    {
+      brightest = light.Intensity;
+      std::copy(light.Color, light.Color + 3, tint);
+    }
   }
-  program->SetUniform3fv("toonLightVC", static_cast<int>(count), lights);
-  program->SetUniform1iv("toonLightPositional", static_cast<int>(count), positional);
-  program->SetUniform1fv("toonIl", static_cast<int>(count), intensities);
-  program->SetUniformi("toonLightCount", static_cast<int>(count));
+  program->SetUniform3fv("toonLightVC", count, lights);
+  program->SetUniform3f("toonLightTint", tint);
+  program->SetUniform1iv("toonLightPositional", count, positional);
+  program->SetUniform1fv("toonIl", count, intensities);
+  program->SetUniformi("toonLightCount", static_cast<int>(scene.size()));
   program->SetUniformi("toonViewParallel", camera->GetParallelProjection());
 
-  // Tones: explicit colours, or the actor's diffuse colour from 35% to 100%.
-  const double* base = actor->GetProperty()->GetDiffuseColor();
-  float tones[3 * MaximumTones];
+  // Tones: VTK's colour at the tone's level, or an explicit colour.
+  float tones[3 * MaximumTones] = {};
+  float levels[MaximumTones] = {};
+  int set[MaximumTones] = {};
   for (int t = 0; t < this->NumberOfTones; ++t)
   {
-    const double level =
-      this->NumberOfTones > 1 ? 0.35 + 0.65 * t / (this->NumberOfTones - 1.0) : 1.0;
+    levels[t] = static_cast<float>(
+      this->NumberOfTones > 1 ? 0.35 + 0.65 * t / (this->NumberOfTones - 1.0) : 1.0);
+    set[t] = internal.ToneColorSet[t] ? 1 : 0;
     for (int k = 0; k < 3; ++k)
     {
-      tones[3 * t + k] =
-        static_cast<float>(internal.ToneColorSet[t] ? internal.ToneColors[t][k] : base[k] * level);
+      tones[3 * t + k] = static_cast<float>(internal.ToneColors[t][k]);
     }
   }
   program->SetUniform3fv("toonTones", this->NumberOfTones, tones);
+  program->SetUniform1fv("toonToneLevels", this->NumberOfTones, levels);
+  program->SetUniform1iv("toonToneSet", this->NumberOfTones, set);
   program->SetUniformi("toonToneCount", this->NumberOfTones);
-  const float highlight[3] = { static_cast<float>(this->HighlightColor[0]),
-    static_cast<float>(this->HighlightColor[1]), static_cast<float>(this->HighlightColor[2]) };
+  const double* color =
+    this->AutomaticHighlightColor ? actor->GetProperty()->GetSpecularColor() : this->HighlightColor;
+  const float highlight[3] = { static_cast<float>(color[0]), static_cast<float>(color[1]),
+    static_cast<float>(color[2]) };
   program->SetUniform3f("toonHighlightColor", highlight);
-  program->SetUniformf("toonKa", static_cast<float>(this->Ambient));
-  program->SetUniformf("toonKd", static_cast<float>(this->Diffuse));
-  program->SetUniformf("toonKs", static_cast<float>(this->Specular));
-  program->SetUniformf("toonPower", static_cast<float>(this->SpecularPower));
-  program->SetUniformf("toonIa", static_cast<float>(this->AmbientIntensity));
-  program->SetUniformf("toonSpecularThreshold", static_cast<float>(this->SpecularThreshold));
+  program->SetUniformi("toonHighlightAutomatic", this->AutomaticHighlightColor ? 1 : 0);
+  program->SetUniformf("toonSpecularThreshold", static_cast<float>(resources.SpecularThreshold));
   if (program->IsUniformUsed("toonProjectors"))
   {
     program->SetUniformi("toonProjectors", resources.ProjectorTexture->GetTextureUnit());
@@ -607,9 +591,7 @@ void vtkToonShading::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "Pattern: " << this->Pattern << (this->GetPatternLoaded() ? "" : " (not loaded)")
      << "\n";
-  os << indent << "Material: " << this->Ambient << " " << this->Diffuse << " " << this->Specular
-     << " " << this->SpecularPower << "\n";
-  os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";
-  os << indent << "Lights: " << this->Internal->Lights.size() << "\n";
+  os << indent << "AutomaticHighlightColor: " << (this->AutomaticHighlightColor ? "On" : "Off")
+     << "\n";
   os << indent << "ShaderBuildCount: " << this->ShaderBuildCount << "\n";
 }

@@ -6,17 +6,33 @@
  * Holds the parameters of the toon shading and does the work every toon mapper needs, so
  * the single-block mapper and the composite mapper (ParaView's representations render
  * through a vtkCompositePolyDataMapper2) draw the same pixels from the same code:
- * - toon diffuse after Lake et al.: NumberOfTones flat tones from L.N (colours set with
- *   SetToneColor, or by default shades of the actor's diffuse colour from 35% to 100%);
- * - highlights: the highlight region (from the per-vertex `ToonLabel` interpolated, the
- *   paper, or Eq. (1) per fragment against SpecularThreshold) drawn in HighlightColor, or,
- *   with a pattern, the pattern texture projected by each cluster's projector (the field
- *   arrays of vtkHighlightProjectorFilter) and drawn with its alpha on the highlight region
- *   only, and only inside the projector's frustum and depth range;
+ * - toon diffuse after Lake et al.: VTK computes the surface colour as usual (the actor's
+ *   solid colour, point or cell scalars through the mapper's lookup table, colour textures)
+ *   and the toon code lights it in NumberOfTones flat tones instead of smoothly: the diffuse
+ *   light sum(Il max(L.N, 0)) over the renderer's lights, clamped to 1, picks the tone,
+ *   whose colour is ambient colour + diffuse colour x level x the colour of the brightest
+ *   light, the levels from 35% to 100%.
+ *   A tone given a colour with SetToneColor replaces that (ParaView's Tone Colors). Actor
+ *   textures multiply the tones as they multiply VTK's lighting;
+ * - highlights on top: the highlight region (the per-vertex `ToonLabel` interpolated, the
+ *   paper, or Eq. (1) per fragment against the cluster filter's SpecularThreshold) drawn in
+ *   the highlight colour, or, with a pattern, the pattern texture projected by each
+ *   cluster's projector (the field arrays of vtkHighlightProjectorFilter) and drawn with its
+ *   alpha on the highlight region only, and only inside the projector's frustum and depth
+ *   range;
  * - an optional outline where N.V is below OutlineWidth (off by default).
  *
- * Eq. (1) uses these coefficients and lights, which should be the cluster filter's so CPU
- * labels and GPU pixels agree.
+ * The highlight colour is automatic by default: the actor's specular colour (VTK's default
+ * white), with a keyline (a dark shade of the tone, about 1.5 pixels, around the pattern's
+ * shapes or inside the plain highlight's border) wherever that colour's luminance is within
+ * 0.4 of the tone's, so a white, light grey or yellow mesh still shows its patterns.
+ * SetHighlightColor gives an explicit colour instead (no keyline).
+ *
+ * Eq. (1) reads what vtkHighlightClusterFilter reads, so CPU labels and GPU pixels agree:
+ * the material is the actor's vtkProperty (VTK's own uniforms), the lights are the
+ * renderer's (vtkHighlightClusterFilter::GetSceneLights) and the threshold of the fragment
+ * mask is the one the filter wrote into its output (`ToonSpecularThreshold`; without it the
+ * filter's default).
  *
  * Only enabled effects are compiled into the shader: GetEffectTime() changes only when the
  * set of effects changes (highlights on/off, pattern on/off, mask mode, outline on/off), and
@@ -38,7 +54,6 @@
 #include <vector>     // for std::vector
 
 class vtkActor;
-class vtkLight;
 class vtkOpenGLRenderWindow;
 class vtkPolyData;
 class vtkRenderer;
@@ -59,11 +74,10 @@ public:
     FragmentMask = 1
   };
 
-  /// Largest NumberOfTones and number of lights (the arrays in ToonFragmentDec.glsl).
+  /// Largest NumberOfTones (the arrays in ToonFragmentDec.glsl).
   enum Limits
   {
-    MaximumTones = 16,
-    MaximumLights = 8
+    MaximumTones = 16
   };
 
   ///@{
@@ -73,16 +87,22 @@ public:
   ///@}
 
   ///@{
-  /// Explicit colour of tone `index` (0 the darkest). Tones never set follow the actor's
-  /// diffuse colour.
+  /// Explicit colour of tone `index` (0 the darkest). Tones never set are VTK's colour lit
+  /// by the tone's level.
   void SetToneColor(int index, double r, double g, double b);
   void ClearToneColors();
   ///@}
 
   ///@{
-  /// Colour of the highlight and of the pattern (default white).
+  /// The colour of the highlight and of the pattern. SetHighlightColor gives an explicit one
+  /// and turns AutomaticHighlightColor off; AutomaticHighlightColor on (default): the
+  /// actor's specular colour with a keyline where it does not stand out (see above).
   void SetHighlightColor(double r, double g, double b);
-  const double* GetHighlightColor() const { return this->HighlightColor; }
+  vtkGetVector3Macro(HighlightColor, double);
+  void SetAutomaticHighlightColor(bool automatic);
+  bool GetAutomaticHighlightColor() const { return this->AutomaticHighlightColor; }
+  void AutomaticHighlightColorOn() { this->SetAutomaticHighlightColor(true); }
+  void AutomaticHighlightColorOff() { this->SetAutomaticHighlightColor(false); }
   ///@}
 
   ///@{
@@ -104,6 +124,7 @@ public:
   void SetOutlineWidth(double width);
   double GetOutlineWidth() const { return this->OutlineWidth; }
   void SetOutlineColor(double r, double g, double b);
+  vtkGetVector3Macro(OutlineColor, double);
   ///@}
 
   ///@{
@@ -116,26 +137,6 @@ public:
   bool GetPatternLoaded() const;
   /// Where the built-in patterns are (set at build time; TOONHIGHLIGHTS_TEXTURE_DIR overrides).
   static std::string GetBuiltInPatternDirectory();
-  ///@}
-
-  ///@{
-  /// Eq. (1) coefficients and threshold for the fragment mask; keep them equal to the
-  /// cluster filter's.
-  void SetMaterial(double ka, double kd, double ks, double power);
-  void SetIntensities(double ambient, double light);
-  void SetSpecularThreshold(double threshold);
-  double GetSpecularThreshold() const { return this->SpecularThreshold; }
-  ///@}
-
-  ///@{
-  /// The lights of the tones and the fragment mask, as in vtkHighlightClusterFilter: SetLight
-  /// makes `light` the only one, AddLight adds another (at most 8); none (default): a
-  /// headlight. The tone follows the light that lights a fragment most.
-  void SetLight(vtkLight* light);
-  void AddLight(vtkLight* light);
-  void RemoveAllLights();
-  int GetNumberOfLights() const;
-  vtkLight* GetLight(int index = 0) const;
   ///@}
 
   /// Changes only when the effects compiled into the shader change.
@@ -181,9 +182,9 @@ public:
    */
   bool CheckProgram(vtkRenderer* renderer,
     const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& build);
-  /// Before drawing: uploads the projectors of `pieces` (one texture, the pieces' projectors
-  /// one after another, re-uploaded only when a piece changed) and the pattern, and
-  /// activates both textures.
+  /// Before drawing: reads the fragment mask's threshold from `pieces`, uploads their
+  /// projectors (one texture, the pieces' projectors one after another, re-uploaded only
+  /// when a piece changed) and the pattern, and activates both textures.
   void StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
     const std::vector<vtkPolyData*>& pieces) const;
   /// Where the projectors of `piece` start in the texture of the last StartRender.
@@ -202,19 +203,13 @@ protected:
 
   int NumberOfTones = 3;
   double HighlightColor[3] = { 1.0, 1.0, 1.0 };
+  bool AutomaticHighlightColor = true;
   bool Highlights = true;
   int MaskMode = VertexMask;
   bool Outline = false;
   double OutlineWidth = 0.2;
   double OutlineColor[3] = { 0.05, 0.05, 0.05 };
   std::string Pattern;
-  double Ambient = 0.1;
-  double Diffuse = 0.7;
-  double Specular = 0.5;
-  double SpecularPower = 40.0;
-  double AmbientIntensity = 1.0;
-  double LightIntensity = 1.0;
-  double SpecularThreshold = 1.0;
   int ShaderBuildCount = 0;
   int ShaderFallback = NoFallback;
   bool CheckingProgram = false; ///< CheckProgram's build is not counted in ShaderBuildCount

@@ -126,7 +126,12 @@ add_test(NAME Python.RenderPipeline
 add_test(NAME Python.RenderPipeline.pvpython
   COMMAND "${TOONHIGHLIGHTS_PVPYTHON}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_render_pipeline.py")
-set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython
+# One set of defaults: C++ (through the wrapping), the command-line tools and the plugin XML.
+add_test(NAME Python.Defaults
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_defaults.py"
+          "$<TARGET_FILE:toon-render>" "$<TARGET_FILE:toon-clusters>"
+          "${PROJECT_BINARY_DIR}/Plugin/ToonHighlights.xml")
+set_tests_properties(Python.ClusterPipeline Python.ClusterPipeline.pvpython Python.Defaults
   Python.RenderPipeline Python.RenderPipeline.pvpython
   PROPERTIES ENVIRONMENT "${python_env}")
 
@@ -163,7 +168,7 @@ add_executable(TestRendering Rendering/TestToonRendering.cxx Rendering/TestToonC
 target_link_libraries(TestRendering PRIVATE
   ToonHighlights::Filters ToonHighlights::Rendering ToonHighlightsScene GTest::gtest_main
   VTK::RenderingOpenGL2 VTK::TestingRendering VTK::FiltersCore VTK::FiltersSources VTK::IOImage
-  VTK::FiltersGeneral VTK::glew OpenGL::GL)
+  VTK::FiltersGeneral VTK::FiltersTexture VTK::glew OpenGL::GL)
 file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/rendering")
 target_include_directories(TestRendering PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Filters")
 target_compile_definitions(TestRendering PRIVATE
@@ -186,6 +191,15 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
             "${CMAKE_CURRENT_SOURCE_DIR}/Baseline/paraview-elephant.png"
             "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   set_tests_properties(ParaView.Plugin PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
+  # Stock ParaView's defaults with Toon Highlights: Color By point and cell arrays (the
+  # lookup table in the tones, the scalar bar), the default white solid colour.
+  add_test(NAME ParaView.Coloring
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_coloring.py"
+            "$<TARGET_FILE:ToonHighlights>" "${CMAKE_CURRENT_SOURCE_DIR}/Baseline"
+            "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  set_tests_properties(ParaView.Coloring PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
   # The plugin's VTP/VTU readers: every XML data mode opens with any expat.
@@ -223,4 +237,11 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.ToonStudio PROPERTIES
     ENVIRONMENT "${python_env};TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_TEST_MESH=${TOONHIGHLIGHTS_MESH_DIR}/elephant.off;TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
     LABELS ParaView TIMEOUT 300)
+
+  # A mesh on the command line: applied at once and shown with Toon Highlights.
+  add_test(NAME ParaView.ToonStudioOpensMesh COMMAND sh -c
+    "rm -f '${studio}'/mesh-*; '$<TARGET_FILE:toonstudio>' '${TOONHIGHLIGHTS_MESH_DIR}/elephant.off' > '${studio}/mesh-log.txt' 2>&1; /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_toonstudio.py' --mesh '${studio}/mesh-log.txt' '${studio}/mesh-window.png'")
+  set_tests_properties(ParaView.ToonStudioOpensMesh PROPERTIES
+    ENVIRONMENT "${python_env};TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/mesh-window.png"
+    DEPENDS ParaView.ToonStudio LABELS ParaView TIMEOUT 300)
 endif ()

@@ -1,16 +1,17 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ToonScene.h"
 
-#include "vtkHighlightClusterFilter.h"
 #include "vtkToonMeshReader.h"
-#include "vtkToonPolyDataMapper.h"
 #include "vtkToonSphereSource.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkXMLPolyDataWriter.h"
 
 #include <algorithm>
@@ -92,48 +93,37 @@ vtkSmartPointer<vtkCamera> MakeCamera(
   return camera;
 }
 
-vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera)
+vtkSmartPointer<vtkLight> MakeKeyLight()
 {
   auto light = vtkSmartPointer<vtkLight>::New();
-  light->SetLightTypeToSceneLight();
+  light->SetLightTypeToCameraLight();
   light->SetPositional(false);
-  // From the upper left, in front: (-1, 1, 2) in the camera's frame, turned into world.
-  double position[3];
-  double focus[3];
-  double up[3];
-  double right[3];
-  double back[3];
-  camera->GetPosition(position);
-  camera->GetFocalPoint(focus);
-  camera->GetViewUp(up);
-  vtkMath::Subtract(position, focus, back);
-  vtkMath::Normalize(back);
-  vtkMath::Cross(up, back, right);
-  vtkMath::Normalize(right);
-  // Scaled with the scene, so the position stays distinct from the focus in floating point
-  // for meshes far from the origin or very large.
-  const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(position, focus));
-  double direction[3];
-  for (int k = 0; k < 3; ++k)
-  {
-    direction[k] = distance * (-right[k] + up[k] + 2.0 * back[k]);
-  }
-  light->SetFocalPoint(focus);
-  light->SetPosition(focus[0] + direction[0], focus[1] + direction[1], focus[2] + direction[2]);
+  light->SetPosition(-1.0, 1.0, 2.0);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
   return light;
 }
 
-void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilter* clusters)
+vtkSmartPointer<vtkRenderer> MakeRenderer(
+  vtkCamera* camera, std::initializer_list<vtkLight*> lights)
 {
-  mapper->SetMaterial(clusters->GetAmbient(), clusters->GetDiffuse(), clusters->GetSpecular(),
-    clusters->GetSpecularPower());
-  mapper->SetIntensities(clusters->GetAmbientIntensity(), clusters->GetLightIntensity());
-  mapper->SetSpecularThreshold(clusters->GetSpecularThreshold());
-  mapper->RemoveAllLights();
-  for (int l = 0; l < clusters->GetNumberOfLights(); ++l)
+  auto renderer = vtkSmartPointer<vtkRenderer>::New();
+  renderer->SetActiveCamera(camera);
+  for (vtkLight* light : lights)
   {
-    mapper->AddLight(clusters->GetLight(l));
+    renderer->AddLight(light);
   }
+  return renderer;
+}
+
+vtkSmartPointer<vtkActor> MakeActor(double ka, double kd, double ks, double n)
+{
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  vtkProperty* property = actor->GetProperty();
+  property->SetAmbient(ka);
+  property->SetDiffuse(kd);
+  property->SetSpecular(ks);
+  property->SetSpecularPower(n);
+  return actor;
 }
 
 bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error)

@@ -9,13 +9,14 @@
 
 #include "vtkSmartPointer.h"
 
+#include <initializer_list>
 #include <string>
 
+class vtkActor;
 class vtkCamera;
-class vtkHighlightClusterFilter;
 class vtkLight;
 class vtkPolyData;
-class vtkToonPolyDataMapper;
+class vtkRenderer;
 
 namespace toonscene
 {
@@ -32,12 +33,19 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& fileName, std::string* 
 vtkSmartPointer<vtkCamera> MakeCamera(
   vtkPolyData* mesh, double azimuth = 0.0, double elevation = 0.0, double zoom = 1.0);
 
-/// The default key light: directional, from the upper left in front of the camera.
-vtkSmartPointer<vtkLight> MakeKeyLight(vtkCamera* camera);
+/// The default key light: a directional camera light from the upper left in front of the
+/// camera, (-1, 1, 2) in the camera's frame, so it follows the view.
+vtkSmartPointer<vtkLight> MakeKeyLight();
 
-/// Copies the cluster filter's material, light and threshold into the mapper, so the
-/// fragment mask and the tones use what the labels were computed with.
-void MatchMapperToFilter(vtkToonPolyDataMapper* mapper, vtkHighlightClusterFilter* clusters);
+/// A renderer (without a window) whose active camera is `camera` and whose lights are
+/// `lights` (none: the headlight VTK creates), for the cluster filter's SetRenderer.
+vtkSmartPointer<vtkRenderer> MakeRenderer(
+  vtkCamera* camera, std::initializer_list<vtkLight*> lights = {});
+
+/// An actor whose vtkProperty is a shiny toon material: ambient `ka`, diffuse `kd`,
+/// specular `ks`, specular power `n` (the scene of the tests and benchmarks).
+vtkSmartPointer<vtkActor> MakeActor(
+  double ka = 0.1, double kd = 0.7, double ks = 0.5, double n = 40.0);
 
 /// Writes `mesh` as VTP through a temporary file and a rename, so a failure leaves nothing
 /// half-written. Returns false and sets `error` on failure.

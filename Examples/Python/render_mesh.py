@@ -33,12 +33,19 @@ light.SetPosition(-1.0, 1.0, 2.0)
 light.SetFocalPoint(0.0, 0.0, 0.0)
 renderer.AddLight(light)
 
-# 1. Eq. (1) per vertex for this camera and light; the specular vertices become clusters.
+# The look is VTK's: the actor's property is the material of Eq. (1), the renderer's
+# lights and camera are the view. The filter and the mapper both read them.
+actor = vtkActor()
+actor.GetProperty().SetAmbientColor(0.95, 0.45, 0.2)
+actor.GetProperty().SetDiffuseColor(0.95, 0.45, 0.2)
+actor.GetProperty().SetSpecular(0.5)
+actor.GetProperty().SetSpecularPower(20.0)
+
+# 1. Eq. (1) per vertex for this view and material; the specular vertices become clusters.
 clusters = vtkHighlightClusterFilter()
 clusters.SetInputConnection(reader.GetOutputPort())
-clusters.SetCamera(renderer.GetActiveCamera())
-clusters.SetLight(light)
-clusters.SetSpecularPower(20.0)
+clusters.SetRenderer(renderer)
+clusters.SetProp3D(actor)
 clusters.SetSpecularThreshold(0.88)
 
 # 2. One texture projector per cluster.
@@ -47,19 +54,12 @@ projectors.SetInputConnection(clusters.GetOutputPort())
 projectors.SetUpVectorModeToMinRectangle()
 projectors.SetPatternScale(1.5)
 
-# 3. Toon tones, and the pattern projected on each highlight (same light and material).
+# 3. Toon tones, and the pattern projected on each highlight.
 mapper = vtkToonPolyDataMapper()
 mapper.SetInputConnection(projectors.GetOutputPort())
 mapper.SetPattern("star")
-mapper.SetLight(light)
-mapper.SetMaterial(clusters.GetAmbient(), clusters.GetDiffuse(), clusters.GetSpecular(),
-                   clusters.GetSpecularPower())
-mapper.SetSpecularThreshold(clusters.GetSpecularThreshold())
 
-actor = vtkActor()
 actor.SetMapper(mapper)
-actor.GetProperty().SetDiffuseColor(0.95, 0.45, 0.2)
-clusters.SetProp3D(actor)               # the actor's matrix, if it ever moves
 renderer.AddActor(actor)
 renderer.ResetCamera()
 

@@ -17,5 +17,6 @@ paraview_client_add(
 # typeinfo at link time).
 target_link_libraries(toonstudio PRIVATE
   ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
-  ParaView::RemotingViews ParaView::RemotingServerManager ParaView::RemotingCore Qt5::Widgets)
+  ParaView::RemotingViews ParaView::RemotingServerManager ParaView::RemotingSettings
+  ParaView::RemotingCore Qt5::Widgets)
 add_dependencies(toonstudio ToonHighlights)

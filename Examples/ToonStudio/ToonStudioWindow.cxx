@@ -14,6 +14,7 @@
 #include <pqPipelineSource.h>
 #include <pqPropertiesPanel.h>
 #include <pqServer.h>
+#include <pqServerManagerModel.h>
 #include <pqTabbedMultiViewWidget.h>
 #include <pqView.h>
 #include <vtkSMPVRepresentationProxy.h>
@@ -21,17 +22,21 @@
 #include <vtkSMProxy.h>
 
 #include <vtkNew.h>
+#include <vtkPVGeneralSettings.h>
 #include <vtkPVPluginLoader.h>
+#include <vtkSMViewProxy.h>
 
 #include <QCoreApplication>
 #include <QDir>
 #include <QDockWidget>
 #include <QMenuBar>
 #include <QPixmap>
+#include <QPointer>
 #include <QTimer>
 
 #include <cstdlib>
 #include <iostream>
+#include <string>
 
 namespace
 {
@@ -95,6 +100,18 @@ ToonStudioWindow::ToonStudioWindow(QWidget* parent, Qt::WindowFlags flags)
   pqParaViewMenuBuilders::buildToolbars(*this);
   new pqParaViewBehaviors(this, this);
 
+  // A toon application: what is opened is applied at once and surfaces come up with the
+  // Toon Highlights representation (plain ParaView with the plugin keeps its defaults).
+  vtkPVGeneralSettings::GetInstance()->SetAutoApply(true);
+  QObject::connect(pqApplicationCore::instance()->getServerManagerModel(),
+    &pqServerManagerModel::representationAdded, this,
+    [this](pqRepresentation* representation)
+    {
+      // After ParaView has chosen the type (the representation is registered first).
+      QPointer<pqDataRepresentation> added(qobject_cast<pqDataRepresentation*>(representation));
+      QTimer::singleShot(0, this, [this, added]() { this->showToon(added); });
+    });
+
   this->SceneTimer.setSingleShot(true);
   QObject::connect(&this->SceneTimer, &QTimer::timeout, this, &ToonStudioWindow::openDefaultScene);
   this->ScreenshotTimer.setSingleShot(true);
@@ -144,13 +161,47 @@ void ToonStudioWindow::openDefaultScene()
   pqActiveObjects::instance().setActiveSource(sphere);
   view->resetDisplay();
   view->render();
-  if (std::getenv("TOONSTUDIO_WINDOW_SCREENSHOT"))
+  this->startScreenshot();
+}
+
+void ToonStudioWindow::startScreenshot()
+{
+  if (std::getenv("TOONSTUDIO_WINDOW_SCREENSHOT") && !this->ScreenshotTimer.isActive())
   {
     // A fixed layout, then the picture once every panel has been laid out and painted.
     this->resize(1280, 860);
     this->resizeDocks({ this->PipelineDock, this->PropertiesDock }, { 170, 590 }, Qt::Vertical);
     this->PropertiesDock->setMinimumWidth(380);
     this->ScreenshotTimer.start(2000);
+  }
+}
+
+void ToonStudioWindow::showToon(pqDataRepresentation* representation)
+{
+  auto* proxy =
+    representation ? vtkSMPVRepresentationProxy::SafeDownCast(representation->getProxy()) : nullptr;
+  if (!proxy || !proxy->GetProperty("Representation") ||
+    std::string(vtkSMPropertyHelper(proxy, "Representation").GetAsString()) != "Surface")
+  {
+    return; // not a surface (outlines of large data, volumes, charts)
+  }
+  if (!proxy->SetRepresentationType("Toon Highlights"))
+  {
+    return; // no Toon Highlights for this view or data
+  }
+  proxy->UpdateVTKObjects();
+  if (pqView* view = representation->getView())
+  {
+    view->render();
+  }
+  pqPipelineSource* source = representation->getInput();
+  std::cout << "toonstudio: showing " << (source ? source->getSMName().toLocal8Bit().data() : "?")
+            << " with Toon Highlights"
+            << (source && source->modifiedState() != pqProxy::UNMODIFIED ? " (not applied)" : "")
+            << std::endl;
+  if (!pqCoreConfiguration::instance()->dataFileNames().empty())
+  {
+    this->startScreenshot(); // the files given on the command line are shown
   }
 }
 
@@ -164,5 +215,12 @@ void ToonStudioWindow::saveWindowScreenshot()
     return;
   }
   std::cout << "toonstudio: saved the window to " << path << std::endl;
+  for (pqPipelineSource* source :
+    pqApplicationCore::instance()->getServerManagerModel()->findItems<pqPipelineSource*>())
+  {
+    std::cout << "toonstudio: " << source->getSMName().toLocal8Bit().data()
+              << (source->modifiedState() == pqProxy::UNMODIFIED ? " applied" : " not applied")
+              << std::endl;
+  }
   QCoreApplication::exit(0); // screenshot mode ends here
 }

@@ -18,6 +18,7 @@
 #include <QTimer>
 
 class QDockWidget;
+class pqDataRepresentation;
 
 class ToonStudioWindow : public QMainWindow
 {
@@ -31,6 +32,10 @@ public:
 private:
   /// Opens the default scene once the built-in server and the first view exist.
   void openDefaultScene();
+  /// A new surface representation becomes Toon Highlights.
+  void showToon(pqDataRepresentation* representation);
+  /// In screenshot mode (TOONSTUDIO_WINDOW_SCREENSHOT): a fixed layout, then the picture.
+  void startScreenshot();
   void saveWindowScreenshot();
 
   int Attempts = 0;

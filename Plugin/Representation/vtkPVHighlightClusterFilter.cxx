@@ -1,10 +1,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVHighlightClusterFilter.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkObjectFactory.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
 
 vtkStandardNewMacro(vtkPVHighlightClusterFilter);
 
@@ -13,8 +16,40 @@ vtkPVHighlightClusterFilter::vtkPVHighlightClusterFilter()
   this->ViewCamera->ParallelProjectionOn();
   this->DirectionalLight->SetLightTypeToSceneLight();
   this->DirectionalLight->PositionalOff();
+  this->ViewRenderer->SetActiveCamera(this->ViewCamera);
   this->UpdateView();
-  this->SetCamera(this->ViewCamera);
+  this->SetRenderer(this->ViewRenderer);
+  this->SetProp3D(this->Material);
+}
+
+void vtkPVHighlightClusterFilter::SetAmbient(double ka)
+{
+  this->Material->GetProperty()->SetAmbient(ka);
+  this->Modified();
+}
+
+void vtkPVHighlightClusterFilter::SetDiffuse(double kd)
+{
+  this->Material->GetProperty()->SetDiffuse(kd);
+  this->Modified();
+}
+
+void vtkPVHighlightClusterFilter::SetSpecular(double ks)
+{
+  this->Material->GetProperty()->SetSpecular(ks);
+  this->Modified();
+}
+
+void vtkPVHighlightClusterFilter::SetSpecularPower(double power)
+{
+  this->Material->GetProperty()->SetSpecularPower(power);
+  this->Modified();
+}
+
+void vtkPVHighlightClusterFilter::SetLightIntensity(double intensity)
+{
+  this->DirectionalLight->SetIntensity(intensity);
+  this->Modified();
 }
 
 vtkPVHighlightClusterFilter::~vtkPVHighlightClusterFilter() = default;
@@ -67,13 +102,10 @@ void vtkPVHighlightClusterFilter::UpdateView()
   }
   this->DirectionalLight->SetFocalPoint(0.0, 0.0, 0.0);
   this->DirectionalLight->SetPosition(this->LightDirection);
-  if (this->UseHeadlight)
+  this->ViewRenderer->RemoveAllLights();
+  if (!this->UseHeadlight)
   {
-    this->RemoveAllLights();
-  }
-  else
-  {
-    this->SetLight(this->DirectionalLight);
+    this->ViewRenderer->AddLight(this->DirectionalLight);
   }
 }
 

@@ -17,8 +17,10 @@
 #include "vtkHighlightClusterFilter.h"
 #include "vtkNew.h" // for vtkNew
 
-class vtkCamera;
-class vtkLight;
+#include "vtkActor.h"    // for vtkNew<vtkActor>
+#include "vtkCamera.h"   // for vtkNew<vtkCamera>
+#include "vtkLight.h"    // for vtkNew<vtkLight>
+#include "vtkRenderer.h" // for vtkNew<vtkRenderer>
 
 class TOONHIGHLIGHTSPARAVIEW_EXPORT vtkPVHighlightClusterFilter : public vtkHighlightClusterFilter
 {
@@ -45,6 +47,16 @@ public:
   vtkGetVector3Macro(LightDirection, double);
   ///@}
 
+  ///@{
+  /// The material (the filter's own vtkProperty, VTK's defaults) and the directional light's
+  /// intensity, for a pipeline filter that has no actor.
+  void SetAmbient(double ka);
+  void SetDiffuse(double kd);
+  void SetSpecular(double ks);
+  void SetSpecularPower(double power);
+  void SetLightIntensity(double intensity);
+  ///@}
+
   /// RandomSeed for the randomized search, as an int for ParaView's properties.
   void SetSeed(int seed) { this->SetRandomSeed(static_cast<vtkTypeUInt64>(seed)); }
 
@@ -67,6 +79,8 @@ private:
 
   vtkNew<vtkCamera> ViewCamera;
   vtkNew<vtkLight> DirectionalLight;
+  vtkNew<vtkRenderer> ViewRenderer;
+  vtkNew<vtkActor> Material;
 };
 
 #endif

@@ -10,11 +10,11 @@
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataObject.h"
 #include "vtkInformation.h"
-#include "vtkLight.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
+#include "vtkRenderer.h"
 
 #include <array>
 
@@ -56,9 +56,7 @@ struct vtkToonHighlightsRepresentation::Internals
   Path Full;
   Path LevelOfDetail;
   vtkNew<vtkToonShading> Shading;
-  vtkNew<vtkLight> KeyLight;
-  int LightMode = 1;
-  double Material[4] = { 0.1, 0.7, 0.5, 30.0 };
+  bool AutomaticHighlightColor = true;
   int Pattern = 1;
   std::string PatternFile;
   int ToneColors = 0;
@@ -68,12 +66,6 @@ vtkToonHighlightsRepresentation::vtkToonHighlightsRepresentation()
   : Internal(new Internals)
 {
   Internals& internal = *this->Internal;
-  // The key light of toon-render: from the upper left, in front, in the camera's frame, so
-  // it follows the view.
-  internal.KeyLight->SetLightTypeToCameraLight();
-  internal.KeyLight->PositionalOff();
-  internal.KeyLight->SetPosition(-1.0, 1.0, 2.0);
-  internal.KeyLight->SetFocalPoint(0.0, 0.0, 0.0);
   internal.Shading->SetPattern(PatternNames[internal.Pattern]);
 
   // The actor draws through the toon mappers; the superclass's mappers still receive the
@@ -94,16 +86,11 @@ vtkToonHighlightsRepresentation::vtkToonHighlightsRepresentation()
     [&](Path& path)
     {
       path.Mapper->SetShading(internal.Shading);
-      path.Mapper->ScalarVisibilityOff();
       path.Clusters->SetProp3D(this->Actor);
       path.Clusters->SetSearchModeToExact();
     });
   this->Actor->SetMapper(internal.Full.Mapper);
   this->Actor->SetLODMapper(internal.LevelOfDetail.Mapper);
-  this->SetLightMode(internal.LightMode);
-  this->SetBrightThreshold(0.5);
-  this->SetSpecularThreshold(0.9);
-  this->UpdateMaterial();
 }
 
 vtkToonHighlightsRepresentation::~vtkToonHighlightsRepresentation()
@@ -128,13 +115,17 @@ int vtkToonHighlightsRepresentation::ProcessViewRequest(
   if (request_type == vtkPVView::REQUEST_RENDER())
   {
     // Just before the render: the delivered geometry goes through the highlight filters,
-    // which follow the view's camera. They execute only when the view (or the data) changed.
+    // which follow the view's renderer (its camera and lights) and the actor's property.
+    // They execute only when what Eq. (1) reads from them (or the data) changed. The toon
+    // mappers colour as the surface mappers ParaView configured (Color By, lookup table).
     auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
-    vtkCamera* camera = view ? view->GetActiveCamera() : nullptr;
+    vtkRenderer* renderer = view ? view->GetRenderer() : nullptr;
     Internals& internal = *this->Internal;
     internal.Full.SetInput(vtkPVView::GetDeliveredPiece(inInfo, this));
     internal.LevelOfDetail.SetInput(vtkPVView::GetDeliveredPieceLOD(inInfo, this));
-    this->ForEachPath([&](Path& path) { path.Clusters->SetCamera(camera); });
+    internal.Full.Mapper->vtkMapper::ShallowCopy(this->Mapper);
+    internal.LevelOfDetail.Mapper->vtkMapper::ShallowCopy(this->LODMapper);
+    this->ForEachPath([&](Path& path) { path.Clusters->SetRenderer(renderer); });
   }
   return 1;
 }
@@ -162,7 +153,15 @@ void vtkToonHighlightsRepresentation::SetShowHighlights(bool show)
 
 void vtkToonHighlightsRepresentation::SetHighlightColor(double r, double g, double b)
 {
+  // ParaView sets the properties in any order: the colour keeps the automatic choice.
   this->Internal->Shading->SetHighlightColor(r, g, b);
+  this->Internal->Shading->SetAutomaticHighlightColor(this->Internal->AutomaticHighlightColor);
+}
+
+void vtkToonHighlightsRepresentation::SetAutomaticHighlightColor(bool automatic)
+{
+  this->Internal->AutomaticHighlightColor = automatic;
+  this->Internal->Shading->SetAutomaticHighlightColor(automatic);
 }
 
 void vtkToonHighlightsRepresentation::SetPattern(int pattern)
@@ -218,44 +217,6 @@ void vtkToonHighlightsRepresentation::SetOutlineColor(double r, double g, double
   this->Internal->Shading->SetOutlineColor(r, g, b);
 }
 
-void vtkToonHighlightsRepresentation::SetToonAmbient(double ka)
-{
-  this->Internal->Material[0] = ka;
-  this->UpdateMaterial();
-}
-
-void vtkToonHighlightsRepresentation::SetToonDiffuse(double kd)
-{
-  this->Internal->Material[1] = kd;
-  this->UpdateMaterial();
-}
-
-void vtkToonHighlightsRepresentation::SetToonSpecular(double ks)
-{
-  this->Internal->Material[2] = ks;
-  this->UpdateMaterial();
-}
-
-void vtkToonHighlightsRepresentation::SetToonSpecularPower(double power)
-{
-  this->Internal->Material[3] = power;
-  this->UpdateMaterial();
-}
-
-void vtkToonHighlightsRepresentation::UpdateMaterial()
-{
-  const double* m = this->Internal->Material;
-  this->Internal->Shading->SetMaterial(m[0], m[1], m[2], m[3]);
-  this->ForEachPath(
-    [&](Path& path)
-    {
-      path.Clusters->SetAmbient(m[0]);
-      path.Clusters->SetDiffuse(m[1]);
-      path.Clusters->SetSpecular(m[2]);
-      path.Clusters->SetSpecularPower(m[3]);
-    });
-}
-
 void vtkToonHighlightsRepresentation::SetBrightThreshold(double threshold)
 {
   this->ForEachPath([&](Path& path) { path.Clusters->SetBrightThreshold(threshold); });
@@ -263,22 +224,7 @@ void vtkToonHighlightsRepresentation::SetBrightThreshold(double threshold)
 
 void vtkToonHighlightsRepresentation::SetSpecularThreshold(double threshold)
 {
-  this->Internal->Shading->SetSpecularThreshold(threshold);
   this->ForEachPath([&](Path& path) { path.Clusters->SetSpecularThreshold(threshold); });
-}
-
-void vtkToonHighlightsRepresentation::SetLightMode(int mode)
-{
-  if (mode != 0 && mode != 1)
-  {
-    vtkErrorMacro("LightMode must be 0 (headlight) or 1 (key light), got " << mode);
-    return;
-  }
-  Internals& internal = *this->Internal;
-  internal.LightMode = mode;
-  vtkLight* light = mode == 1 ? internal.KeyLight.Get() : nullptr;
-  internal.Shading->SetLight(light);
-  this->ForEachPath([&](Path& path) { path.Clusters->SetLight(light); });
 }
 
 void vtkToonHighlightsRepresentation::SetSearchMode(int mode)
@@ -329,8 +275,6 @@ vtkToonShading* vtkToonHighlightsRepresentation::GetShading() const
 void vtkToonHighlightsRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "LightMode: " << (this->Internal->LightMode == 1 ? "key light" : "headlight")
-     << "\n";
   os << indent << "Shading:\n";
   this->Internal->Shading->PrintSelf(os, indent.GetNextIndent());
 }

@@ -6,15 +6,18 @@
  * A surface representation whose actor draws through vtkToonCompositePolyDataMapper. The
  * highlights depend on the view, and ParaView's filters never see the camera, so the
  * view-dependent work lives here: on every render (REQUEST_RENDER) the delivered geometry
- * goes through a vtkHighlightClusterFilter that follows the view's active camera and a
- * vtkHighlightProjectorFilter, whose output the toon mapper draws. The cluster filter's
- * modification time follows the view (camera position, focal point, up, projection and the
- * actor's matrix), so rotating the view recomputes the highlights and nothing else does.
+ * goes through a vtkHighlightClusterFilter that follows the view's renderer (its active
+ * camera and its lights: ParaView's light kit, or the lights of the Light Inspector) and the
+ * actor's property (ParaView's Ambient, Diffuse, Specular and Specular Power, shared with
+ * the Surface representation), and a vtkHighlightProjectorFilter, whose output the toon
+ * mapper draws. The cluster filter's modification time follows what Eq. (1) reads, so
+ * rotating the view recomputes the highlights and nothing else does.
  * The level-of-detail geometry ParaView renders during interaction with large data gets its
  * own pair of filters, so the highlights stay on while the view turns.
  *
- * The toon tones come from the representation's solid colour (or explicit tone colours):
- * colouring by a data array does not apply to this representation.
+ * The toon mappers colour as the Surface representation does (solid colour, Color By a
+ * point or cell array through its lookup table, textures) and quantize the light into
+ * tones; explicit tone colours override.
  */
 #ifndef vtkToonHighlightsRepresentation_h
 #define vtkToonHighlightsRepresentation_h
@@ -27,7 +30,6 @@
 
 class vtkHighlightClusterFilter;
 class vtkHighlightProjectorFilter;
-class vtkLight;
 class vtkToonCompositePolyDataMapper;
 class vtkToonShading;
 
@@ -56,6 +58,7 @@ public:
   /// mask (0 per vertex as in the paper, 1 per fragment) and the pattern's size.
   void SetShowHighlights(bool show);
   void SetHighlightColor(double r, double g, double b);
+  void SetAutomaticHighlightColor(bool automatic);
   void SetPattern(int pattern);
   void SetPatternFile(const char* file);
   void SetMaskMode(int mode);
@@ -70,15 +73,10 @@ public:
   ///@}
 
   ///@{
-  /// Eq. (1): material, thresholds and light (0 headlight, 1 key light from the upper left
-  /// of the view, following the camera). Used by the clusters and the shader alike.
-  void SetToonAmbient(double ka);
-  void SetToonDiffuse(double kd);
-  void SetToonSpecular(double ks);
-  void SetToonSpecularPower(double power);
+  /// The labels' thresholds on Eq. (1) (the material is the representation's own Ambient,
+  /// Diffuse, Specular and Specular Power; the lights are the view's).
   void SetBrightThreshold(double threshold);
   void SetSpecularThreshold(double threshold);
-  void SetLightMode(int mode);
   ///@}
 
   ///@{
@@ -112,7 +110,6 @@ private:
   struct Path;
   template <typename Function>
   void ForEachPath(Function function);
-  void UpdateMaterial();
   void UpdatePattern();
 
   struct Internals;

@@ -31,6 +31,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyDataConnectivityFilter.h"
 #include "vtkProjectedTexture.h"
+#include "vtkProperty.h"
 #include "vtkSMPTools.h"
 
 #include <benchmark/benchmark.h>
@@ -105,13 +106,17 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads)
   }
   toon::ViewSetup view;
   scene.Camera->GetPosition(view.EyeVector);
-  bool positional = false;
-  double scale = 1.0;
-  vtkHighlightClusterFilter::GetLightVector(
-    scene.Light, scene.Camera, view.LightVector, positional, scale);
-  view.LightPositional = positional;
+  std::vector<vtkHighlightClusterFilter::SceneLight> lights;
+  std::string error;
+  vtkHighlightClusterFilter::GetSceneLights(scene.Renderer, scene.Camera, lights, error);
+  std::copy(lights[0].Vector, lights[0].Vector + 3, view.LightVector);
+  view.LightPositional = lights[0].Positional;
   toon::Material material;
-  material.SpecularPower = scene.Clusters->GetSpecularPower();
+  vtkProperty* property = scene.Actor->GetProperty();
+  material.Ambient = property->GetAmbient();
+  material.Diffuse = property->GetDiffuse();
+  material.Specular = property->GetSpecular();
+  material.SpecularPower = property->GetSpecularPower();
   const toon::VertexShading shading(points.data(), normals.data(), material, view);
   std::vector<float> intensity(static_cast<std::size_t>(n));
   std::vector<std::uint8_t> label(static_cast<std::size_t>(n));

@@ -246,9 +246,12 @@ Scene::Scene(vtkPolyData* mesh)
   this->Light->SetPositional(false);
   this->Light->SetPosition(-1.0, 1.0, 2.0);
   this->Light->SetFocalPoint(0.0, 0.0, 0.0);
+  this->Renderer = toonscene::MakeRenderer(this->Camera, { this->Light.Get() });
+  this->Actor = toonscene::MakeActor(0.1, 0.7, 0.5, 40.0);
   this->Clusters->SetInputData(mesh);
-  this->Clusters->SetCamera(this->Camera);
-  this->Clusters->SetLight(this->Light);
+  this->Clusters->SetRenderer(this->Renderer);
+  this->Clusters->SetProp3D(this->Actor);
+  this->Clusters->SetSpecularThreshold(1.0);
   this->Clusters->SetSampleFraction(0.01);
   this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
   this->Projectors->SetUpVectorModeToMinRectangle();

@@ -12,12 +12,14 @@
 #ifndef ToonHighlights_BenchCommon_h
 #define ToonHighlights_BenchCommon_h
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 
 #include <cstdint>
@@ -79,13 +81,16 @@ void SetThreads(int threads);
 int AllCores();
 
 /// A camera framing the mesh, a camera light from the upper left (it follows the camera as
-/// in an interactive view), and the two filters on the mesh with their default material and
-/// thresholds (n = 40, specular threshold 1.0) and MinRectangle up vectors.
+/// in an interactive view) in a renderer, an actor with the round-1 material (ka 0.1,
+/// kd 0.7, ks 0.5, n 40), and the two filters on the mesh with specular threshold 1.0 (the
+/// figures in docs/ were measured so) and MinRectangle up vectors.
 struct Scene
 {
   vtkSmartPointer<vtkPolyData> Mesh;
   vtkSmartPointer<vtkCamera> Camera;
   vtkSmartPointer<vtkLight> Light;
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
   vtkNew<vtkHighlightClusterFilter> Clusters;
   vtkNew<vtkHighlightProjectorFilter> Projectors;
 

@@ -65,23 +65,15 @@ struct View
     this->Renderer->SetActiveCamera(this->Scene.Camera);
     this->Renderer->AddLight(this->Scene.Light);
     this->Scene.Clusters->SetSearchModeToExact();
+    // This window's renderer and actor: the filter and the toon mapper read the same ones.
+    this->Scene.Clusters->SetRenderer(this->Renderer);
     this->Scene.Clusters->SetProp3D(this->Actor);
+    this->Actor->GetProperty()->DeepCopy(this->Scene.Actor->GetProperty());
+    this->Actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
     vtkProperty* property = this->Actor->GetProperty();
-    property->SetDiffuseColor(0.95, 0.45, 0.2);
-    property->SetAmbient(this->Scene.Clusters->GetAmbient());
-    property->SetDiffuse(this->Scene.Clusters->GetDiffuse());
-    property->SetSpecular(this->Scene.Clusters->GetSpecular());
-    property->SetSpecularPower(this->Scene.Clusters->GetSpecularPower());
     if (toon)
     {
       this->Toon->SetInputConnection(this->Scene.Projectors->GetOutputPort());
-      this->Toon->SetMaterial(this->Scene.Clusters->GetAmbient(),
-        this->Scene.Clusters->GetDiffuse(), this->Scene.Clusters->GetSpecular(),
-        this->Scene.Clusters->GetSpecularPower());
-      this->Toon->SetIntensities(
-        this->Scene.Clusters->GetAmbientIntensity(), this->Scene.Clusters->GetLightIntensity());
-      this->Toon->SetSpecularThreshold(this->Scene.Clusters->GetSpecularThreshold());
-      this->Toon->SetLight(this->Scene.Light);
       this->Actor->SetMapper(this->Toon);
     }
     else
@@ -158,18 +150,19 @@ std::vector<bool> GroundTruth(View& view)
   locator->BuildLocator();
   toon::ViewSetup setup;
   view.Scene.Camera->GetPosition(setup.EyeVector);
-  bool positional = false;
-  double scale = 1.0;
-  vtkHighlightClusterFilter::GetLightVector(
-    view.Scene.Light, view.Scene.Camera, setup.LightVector, positional, scale);
-  setup.LightPositional = positional;
+  std::vector<vtkHighlightClusterFilter::SceneLight> lights;
+  std::string error;
+  vtkHighlightClusterFilter::GetSceneLights(view.Renderer, view.Scene.Camera, lights, error);
+  std::copy(lights[0].Vector, lights[0].Vector + 3, setup.LightVector);
+  setup.LightPositional = lights[0].Positional;
   toon::Material material;
-  material.Ambient = clusters->GetAmbient();
-  material.Diffuse = clusters->GetDiffuse();
-  material.Specular = clusters->GetSpecular();
-  material.SpecularPower = clusters->GetSpecularPower();
-  material.AmbientIntensity = clusters->GetAmbientIntensity();
-  material.LightIntensity = clusters->GetLightIntensity() * scale;
+  vtkProperty* property = view.Actor->GetProperty();
+  material.Ambient = property->GetAmbient();
+  material.Diffuse = property->GetDiffuse();
+  material.Specular = property->GetSpecular();
+  material.SpecularPower = property->GetSpecularPower();
+  material.AmbientIntensity = 1.0;
+  material.LightIntensity = lights[0].Intensity;
   const double threshold = clusters->GetSpecularThreshold();
   vtkRenderer* renderer = view.Renderer;
   std::vector<bool> truth(static_cast<std::size_t>(Size * Size), false);

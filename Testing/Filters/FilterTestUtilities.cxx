@@ -2,7 +2,9 @@
 #include "FilterTestUtilities.h"
 
 #include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
 
+#include "vtkActor.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkExtractEdges.h"
@@ -12,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataConnectivityFilter.h"
+#include "vtkRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -20,6 +23,15 @@
 
 namespace toontest
 {
+ToonView::ToonView(vtkHighlightClusterFilter* filter, vtkCamera* camera,
+  std::initializer_list<vtkLight*> lights, double power)
+  : Renderer(toonscene::MakeRenderer(camera, lights))
+  , Actor(toonscene::MakeActor(0.1, 0.7, 0.5, power))
+{
+  filter->SetRenderer(this->Renderer);
+  filter->SetProp3D(this->Actor);
+}
+
 const std::vector<std::string>& RealMeshNames()
 {
   static const std::vector<std::string> names = { "elephant", "cow", "bunny00", "fandisk", "knot1",

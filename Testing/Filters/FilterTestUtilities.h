@@ -6,11 +6,14 @@
 #include "vtkCommand.h"
 #include "vtkSmartPointer.h"
 
+#include <initializer_list>
 #include <set>
 #include <string>
 #include <vector>
 
+class vtkActor;
 class vtkCamera;
+class vtkRenderer;
 class vtkDataArray;
 class vtkHighlightClusterFilter;
 class vtkLight;
@@ -38,6 +41,20 @@ Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
 
 /// True when both arrays exist and hold the same bytes (empty arrays included).
 bool SameBytes(vtkDataArray* a, vtkDataArray* b);
+
+/**
+ * What a test gives a cluster filter in place of a rendered scene: a renderer whose active
+ * camera is `camera` and whose lights are `lights` (none: VTK's headlight), and an actor
+ * with the shiny toon material ka 0.1, kd 0.7, ks 0.5 and specular power `power`. It sets
+ * both on `filter` and keeps them alive (the filter does not).
+ */
+struct ToonView
+{
+  ToonView(vtkHighlightClusterFilter* filter, vtkCamera* camera,
+    std::initializer_list<vtkLight*> lights = {}, double power = 40.0);
+  vtkSmartPointer<vtkRenderer> Renderer;
+  vtkSmartPointer<vtkActor> Actor;
+};
 
 /// Counts the executions of an algorithm (its StartEvent) or the errors it raised.
 class EventCounter : public vtkCommand

@@ -18,6 +18,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkSphereSource.h"
 #include "vtkStripper.h"
 #include "vtkTransform.h"
@@ -41,18 +42,35 @@ vtkSmartPointer<vtkCamera> FrontCamera()
   return camera;
 }
 
-/// Runs a filter on `mesh` with a headlight and returns errors raised.
+/// Runs a filter on `mesh` in a renderer with a headlight, on an actor with the shiny toon
+/// material (ka 0.1, kd 0.7, ks 0.5, n 40) and specular threshold 1 (only the specular lobe
+/// reaches it), and counts the errors raised.
 struct FilterRun
 {
   vtkNew<vtkHighlightClusterFilter> Filter;
   vtkNew<toontest::EventCounter> Errors;
   vtkSmartPointer<vtkCamera> Camera = FrontCamera();
+  vtkSmartPointer<vtkRenderer> Renderer = toonscene::MakeRenderer(Camera);
+  vtkSmartPointer<vtkActor> Actor = toonscene::MakeActor();
 
   explicit FilterRun(vtkPolyData* mesh)
   {
     this->Filter->SetInputData(mesh);
-    this->Filter->SetCamera(this->Camera);
+    this->Filter->SetRenderer(this->Renderer);
+    this->Filter->SetProp3D(this->Actor);
+    this->Filter->SetSpecularThreshold(1.0);
     this->Filter->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+  /// `light` becomes the renderer's only light.
+  void SetLight(vtkLight* light)
+  {
+    this->Renderer->RemoveAllLights();
+    this->Renderer->AddLight(light);
+  }
+  void SetCamera(vtkCamera* camera)
+  {
+    this->Camera = camera;
+    this->Renderer->SetActiveCamera(camera);
   }
   vtkPolyData* Output()
   {
@@ -125,8 +143,7 @@ TEST(ClusterFilter, OutputArraysAndFieldData)
   EXPECT_EQ(fd->GetArray("HighlightVertexCount")->GetTuple1(0), specular);
   std::ostringstream printed;
   run.Filter->Print(printed);
-  for (const char* property : { "Camera", "Light", "Prop3D", "Ambient", "Diffuse",
-         "Specular:", "SpecularPower", "AmbientIntensity", "LightIntensity", "BrightThreshold",
+  for (const char* property : { "Renderer", "Camera", "Prop3D", "BrightThreshold",
          "SpecularThreshold", "SearchMode", "SampleFraction", "RandomSeed", "FrameCoherence" })
   {
     EXPECT_NE(printed.str().find(property), std::string::npos) << property;
@@ -139,9 +156,8 @@ TEST(ClusterFilter, PipelineExecutesOnlyWhenSomethingChanged)
   FilterRun run(sphere);
   vtkNew<vtkLight> light;
   light->SetPosition(1.0, 1.0, 5.0);
-  run.Filter->SetLight(light);
-  vtkNew<vtkActor> actor;
-  run.Filter->SetProp3D(actor);
+  run.SetLight(light);
+  vtkActor* actor = run.Actor;
   vtkNew<toontest::EventCounter> executions;
   run.Filter->AddObserver(vtkCommand::StartEvent, executions);
   run.Output();
@@ -165,6 +181,25 @@ TEST(ClusterFilter, PipelineExecutesOnlyWhenSomethingChanged)
   run.Filter->SetSpecularThreshold(0.95);
   run.Output();
   EXPECT_EQ(executions->Count, 5);
+  // What Eq. (1) does not read leaves the output alone: the actor's colour, the camera's
+  // clipping range, the same material set again.
+  actor->GetProperty()->SetColor(0.2, 0.4, 0.6);
+  run.Camera->SetClippingRange(0.5, 50.0);
+  actor->GetProperty()->SetSpecular(actor->GetProperty()->GetSpecular());
+  run.Output();
+  EXPECT_EQ(executions->Count, 5);
+  // The material does: a property change alone re-executes.
+  actor->GetProperty()->SetSpecularPower(20.0);
+  run.Output();
+  EXPECT_EQ(executions->Count, 6);
+  // So do the renderer's lights: one more, one switched off.
+  vtkNew<vtkLight> second;
+  run.Renderer->AddLight(second);
+  run.Output();
+  EXPECT_EQ(executions->Count, 7);
+  second->SwitchOff();
+  run.Output();
+  EXPECT_EQ(executions->Count, 8);
 }
 
 TEST(ClusterFilter, ParallelProjectionHasOneViewDirection)
@@ -182,7 +217,7 @@ TEST(ClusterFilter, ParallelProjectionHasOneViewDirection)
     FilterRun run(plane->GetOutput());
     run.Camera->SetPosition(0.0, 0.0, 1.5);
     run.Camera->SetParallelProjection(parallel);
-    run.Filter->SetLight(light);
+    run.SetLight(light);
     vtkDataArray* intensity = PointArray(run.Output(), "ToonIntensity");
     double range[2];
     intensity->GetRange(range);
@@ -208,7 +243,7 @@ TEST(ClusterFilter, LightsAndHeadlight)
   light->SetLightTypeToCameraLight();
   light->SetPosition(0.0, 0.0, 1.0);
   light->SetFocalPoint(0.0, 0.0, 0.0);
-  cameraLight.Filter->SetLight(light);
+  cameraLight.SetLight(light);
   cameraLight.Output();
   EXPECT_EQ(toontest::ClusterPartition(headlight.Filter->GetOutput()),
     toontest::ClusterPartition(cameraLight.Filter->GetOutput()));
@@ -217,13 +252,17 @@ TEST(ClusterFilter, LightsAndHeadlight)
   vtkNew<vtkLight> sceneLight;
   sceneLight->SetPosition(10.0, 0.0, 0.0);
   sceneLight->SetFocalPoint(0.0, 0.0, 0.0);
-  side.Filter->SetLight(sceneLight);
+  side.SetLight(sceneLight);
   vtkPolyData* out = side.Output();
   ASSERT_EQ(side.Filter->GetNumberOfClusters(), 1);
   const double* center = out->GetFieldData()->GetArray("HighlightCenter")->GetTuple3(0);
   EXPECT_NEAR(center[0] / center[2], 1.0, 0.15); // H is halfway: 45 degrees
-  // Switched off: no light, no highlight.
+  // Switched off: as in VTK's renderer, a headlight takes its place when the renderer
+  // creates lights automatically (the default), and no light lights nothing otherwise.
   sceneLight->SwitchOff();
+  EXPECT_EQ(toontest::ClusterPartition(side.Output()),
+    toontest::ClusterPartition(headlight.Filter->GetOutput()));
+  side.Renderer->AutomaticLightCreationOff();
   side.Output();
   EXPECT_EQ(side.Filter->GetNumberOfClusters(), 0);
 }
@@ -239,14 +278,11 @@ TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
   transform->RotateY(35.0);
   transform->RotateX(-20.0);
   transform->Scale(1.5, 0.7, 1.0); // non-uniform: normals need the inverse transpose
-  vtkNew<vtkActor> actor;
-  actor->SetUserTransform(transform);
-
   FilterRun moved(mesh);
+  moved.Actor->SetUserTransform(transform);
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 20.0, 10.0);
-  moved.Filter->SetCamera(camera);
-  moved.Filter->SetLight(toonscene::MakeKeyLight(camera));
-  moved.Filter->SetProp3D(actor);
+  moved.SetCamera(camera);
+  moved.SetLight(toonscene::MakeKeyLight());
   vtkPolyData* viaActor = moved.Output();
 
   // The bunny has no normals: give both runs the normals the filter computes.
@@ -258,8 +294,8 @@ TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
   transformed->SetTransform(transform);
   transformed->Update();
   FilterRun direct(transformed->GetOutput());
-  direct.Filter->SetCamera(camera);
-  direct.Filter->SetLight(toonscene::MakeKeyLight(camera));
+  direct.SetCamera(camera);
+  direct.SetLight(toonscene::MakeKeyLight());
   vtkPolyData* viaGeometry = direct.Output();
 
   vtkDataArray* a = PointArray(viaActor, "ToonIntensity");
@@ -273,19 +309,50 @@ TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
   EXPECT_GT(moved.Filter->GetNumberOfClusters(), 0);
 }
 
-TEST(ClusterFilter, MaterialFromProperty)
+TEST(ClusterFilter, MaterialIsTheActorsPropertyAndVTKsDefaultWithoutOne)
 {
-  vtkNew<vtkProperty> property;
+  // Oracle: Eq. (1) by hand at the vertex facing the camera and the headlight (N = L = V):
+  // I = ka + kd + ks.
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun run(sphere);
+  vtkProperty* property = run.Actor->GetProperty();
   property->SetAmbient(0.2);
   property->SetDiffuse(0.3);
   property->SetSpecular(0.4);
   property->SetSpecularPower(12.0);
-  vtkNew<vtkHighlightClusterFilter> filter;
-  filter->SetMaterialFromProperty(property);
-  EXPECT_EQ(filter->GetAmbient(), 0.2);
-  EXPECT_EQ(filter->GetDiffuse(), 0.3);
-  EXPECT_EQ(filter->GetSpecular(), 0.4);
-  EXPECT_EQ(filter->GetSpecularPower(), 12.0);
+  run.Filter->SetSpecularThreshold(0.8);
+  vtkPolyData* out = run.Output();
+  ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("HighlightPeakIntensity")->GetTuple1(0), 0.9, 5e-3);
+  EXPECT_EQ(out->GetFieldData()->GetArray("ToonSpecularThreshold")->GetTuple1(0), 0.8);
+  // Without an actor: VTK's default vtkProperty (ka 0, kd 1, ks 0): the peak is 1.
+  run.Filter->SetProp3D(nullptr);
+  out = run.Output();
+  ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  EXPECT_NEAR(out->GetFieldData()->GetArray("HighlightPeakIntensity")->GetTuple1(0), 1.0, 5e-3);
+}
+
+TEST(ClusterFilter, TooManyLightsIsAnErrorAndTheFirstOnesAreUsed)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
+  FilterRun run(sphere);
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  for (int l = 0; l < vtkHighlightClusterFilter::MaximumLights + 1; ++l)
+  {
+    lights.push_back(vtkSmartPointer<vtkLight>::New());
+    lights.back()->SetPosition(std::cos(0.7 * l), std::sin(0.7 * l), 2.0);
+    run.Renderer->AddLight(lights.back());
+  }
+  vtkPolyData* out = run.Output();
+  EXPECT_GE(run.Errors->Count, 1);
+  EXPECT_NE(run.Errors->LastMessage.find("at most 8"), std::string::npos)
+    << run.Errors->LastMessage;
+  vtkDataArray* lightIndex = out->GetFieldData()->GetArray("HighlightLightIndex");
+  ASSERT_NE(lightIndex, nullptr);
+  double range[2];
+  lightIndex->GetRange(range);
+  EXPECT_LE(range[1], vtkHighlightClusterFilter::MaximumLights - 1);
+  EXPECT_GE(run.Filter->GetNumberOfClusters(), 1);
 }
 
 TEST(ClusterFilter, EmptyInputGivesEmptyOutputWithoutError)
@@ -308,11 +375,26 @@ TEST(ClusterFilter, BadParametersAreNamedAndGiveNoOutput)
   const Case cases[] = {
     { "BrightThreshold", [](vtkHighlightClusterFilter* f) { f->SetBrightThreshold(1.0); } },
     { "BrightThreshold", [](vtkHighlightClusterFilter* f) { f->SetBrightThreshold(2.0); } },
-    { "Diffuse", [](vtkHighlightClusterFilter* f) { f->SetDiffuse(-0.1); } },
-    { "Ambient", [](vtkHighlightClusterFilter* f) { f->SetAmbient(-1.0); } },
-    { "Specular", [](vtkHighlightClusterFilter* f) { f->SetSpecular(-0.5); } },
-    { "SpecularPower", [](vtkHighlightClusterFilter* f) { f->SetSpecularPower(-2.0); } },
-    { "LightIntensity", [](vtkHighlightClusterFilter* f) { f->SetLightIntensity(-1.0); } },
+    // vtkProperty clamps negative coefficients itself; NaN passes its clamp.
+    { "Diffuse",
+      [](vtkHighlightClusterFilter* f)
+      { vtkActor::SafeDownCast(f->GetProp3D())->GetProperty()->SetDiffuse(std::nan("")); } },
+    { "Ambient",
+      [](vtkHighlightClusterFilter* f)
+      { vtkActor::SafeDownCast(f->GetProp3D())->GetProperty()->SetAmbient(std::nan("")); } },
+    { "Specular",
+      [](vtkHighlightClusterFilter* f)
+      { vtkActor::SafeDownCast(f->GetProp3D())->GetProperty()->SetSpecular(std::nan("")); } },
+    { "SpecularPower",
+      [](vtkHighlightClusterFilter* f)
+      { vtkActor::SafeDownCast(f->GetProp3D())->GetProperty()->SetSpecularPower(std::nan("")); } },
+    { "intensity",
+      [](vtkHighlightClusterFilter* f)
+      {
+        vtkNew<vtkLight> light;
+        light->SetIntensity(-1.0);
+        f->GetRenderer()->AddLight(light);
+      } },
     { "SampleFraction",
       [](vtkHighlightClusterFilter* f)
       {
@@ -325,7 +407,12 @@ TEST(ClusterFilter, BadParametersAreNamedAndGiveNoOutput)
         f->SetSearchModeToRandomized();
         f->SetSampleFraction(1.5);
       } },
-    { "camera", [](vtkHighlightClusterFilter* f) { f->SetCamera(nullptr); } },
+    { "SetCamera",
+      [](vtkHighlightClusterFilter* f)
+      {
+        f->SetRenderer(nullptr);
+        f->SetCamera(nullptr);
+      } },
   };
   for (const Case& c : cases)
   {
@@ -459,8 +546,8 @@ TEST(ClusterFilter, SplitVerticesAreWelded)
   FilterRun split(soup);
   vtkSmartPointer<vtkLight> light = vtkSmartPointer<vtkLight>::New();
   light->SetPosition(-2.0, 3.0, 4.0);
-  welded.Filter->SetLight(light);
-  split.Filter->SetLight(light);
+  welded.SetLight(light);
+  split.SetLight(light);
   toontest::Partition expected = toontest::ClusterPartition(welded.Output());
   toontest::Partition mapped;
   for (const auto& cluster : toontest::ClusterPartition(split.Output()))

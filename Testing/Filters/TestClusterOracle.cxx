@@ -44,24 +44,24 @@ void CheckAgainstOracle(const std::string& label, vtkPolyData* mesh)
     camera->SetParallelProjection(view.Parallel);
     vtkNew<vtkHighlightClusterFilter> filter;
     filter->SetInputData(mesh);
-    filter->SetCamera(camera);
     // A lower threshold and a broader lobe than the defaults: many clusters to compare.
-    filter->SetSpecularPower(15.0);
     filter->SetSpecularThreshold(0.85);
+    vtkSmartPointer<vtkLight> light;
     if (view.LightKind == ViewCase::KeyLight)
     {
-      filter->SetLight(toonscene::MakeKeyLight(camera));
+      light = toonscene::MakeKeyLight();
     }
     else if (view.LightKind == ViewCase::PositionalLight)
     {
-      vtkNew<vtkLight> light;
+      light = vtkSmartPointer<vtkLight>::New();
       light->SetPositional(true);
       double position[3];
       camera->GetPosition(position);
       light->SetPosition(position[0] + 0.3, position[1] + 0.6, position[2]);
       light->SetFocalPoint(camera->GetFocalPoint());
-      filter->SetLight(light);
     }
+    toontest::ToonView scene = light ? toontest::ToonView(filter, camera, { light.Get() }, 15.0)
+                                     : toontest::ToonView(filter, camera, {}, 15.0);
     filter->Update();
     vtkPolyData* output = filter->GetOutput();
     const toontest::Partition ours = toontest::ClusterPartition(output);

@@ -34,13 +34,12 @@ struct Pipeline
   vtkNew<vtkHighlightClusterFilter> Clusters;
   vtkNew<vtkHighlightProjectorFilter> Projectors;
   vtkNew<toontest::EventCounter> Errors;
+  toontest::ToonView View;
 
   Pipeline(vtkDataObject* input, vtkCamera* camera, vtkLight* light)
+    : View(this->Clusters, camera, { light }, 15.0)
   {
     this->Clusters->SetInputDataObject(input);
-    this->Clusters->SetCamera(camera);
-    this->Clusters->SetLight(light);
-    this->Clusters->SetSpecularPower(15.0);
     this->Clusters->SetSpecularThreshold(0.85);
     this->Clusters->SetSearchModeToExact();
     this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
@@ -69,7 +68,7 @@ TEST(CompositeInput, EachBlockMatchesItsOwnPipelineAndKeepsItsMeshState)
     blocks->SetBlock(b, meshes[b]);
   }
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(meshes[0], 0.0, 0.0);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   Pipeline composite(blocks, camera, light);
 
   // Three frames: a turn, then a tiny move that keeps most clusters' vertex sets.
@@ -140,7 +139,7 @@ TEST(CompositeInput, MoreBlocksThanTheCacheHoldsStayCorrect)
     blocks->SetBlock(b, mesh);
   }
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(sphere, 0.0, 0.0);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   Pipeline composite(blocks, camera, light);
   for (int frame = 0; frame < 2; ++frame)
   {

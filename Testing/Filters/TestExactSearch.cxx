@@ -13,6 +13,8 @@
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
 
 #include <gtest/gtest.h>
 
@@ -39,17 +41,20 @@ double CompareWithExhaustive(vtkPolyData* mesh, vtkCamera* camera, vtkLight* lig
 {
   vtkNew<vtkHighlightClusterFilter> exhaustive;
   vtkNew<vtkHighlightClusterFilter> exact;
+  vtkSmartPointer<vtkRenderer> renderer = toonscene::MakeRenderer(camera, { light });
+  light->SetIntensity(material.LightIntensity);
+  vtkSmartPointer<vtkActor> material3D =
+    actor ? vtkSmartPointer<vtkActor>(actor) : vtkSmartPointer<vtkActor>::New();
+  vtkProperty* property = material3D->GetProperty();
+  property->SetAmbient(material.Ambient);
+  property->SetDiffuse(material.Diffuse);
+  property->SetSpecular(material.Specular);
+  property->SetSpecularPower(material.SpecularPower);
   for (vtkHighlightClusterFilter* f : { exhaustive.Get(), exact.Get() })
   {
     f->SetInputData(mesh);
-    f->SetCamera(camera);
-    f->SetLight(light);
-    f->SetProp3D(actor);
-    f->SetAmbient(material.Ambient);
-    f->SetDiffuse(material.Diffuse);
-    f->SetSpecular(material.Specular);
-    f->SetSpecularPower(material.SpecularPower);
-    f->SetLightIntensity(material.LightIntensity);
+    f->SetRenderer(renderer);
+    f->SetProp3D(material3D);
     f->SetBrightThreshold(material.BrightThreshold);
     f->SetSpecularThreshold(material.SpecularThreshold);
   }
@@ -143,7 +148,7 @@ TEST(ExactSearch, EqualsExhaustiveForEveryMaterial)
   ASSERT_TRUE(bunny);
   vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(5);
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(bunny, 30.0, 15.0);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   vtkNew<vtkActor> actor;
   actor->RotateX(25.0);
   actor->SetScale(0.7);
@@ -161,7 +166,7 @@ TEST(ExactSearch, FollowsTheActorAndFallsBackForNonSimilarities)
   vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
   ASSERT_TRUE(mesh);
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 20.0, 10.0);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   vtkNew<vtkActor> actor;
   actor->RotateY(30.0);
   actor->SetScale(1.3);
@@ -175,7 +180,7 @@ TEST(ExactSearch, ShadesLittleOfALargeMeshAlongAnOrbit)
 {
   vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(7); // 163,842 points
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(sphere);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   double largest = 0.0;
   for (int step = 0; step < 6; ++step)
   {
@@ -194,14 +199,14 @@ TEST(ExactSearch, SwitchingModesLeavesNoStaleLabels)
   vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
   ASSERT_TRUE(mesh);
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(mesh, 30.0, 10.0);
-  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight(camera);
+  vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   vtkNew<vtkHighlightClusterFilter> switching;
   vtkNew<vtkHighlightClusterFilter> fresh;
+  toontest::ToonView switchingView(switching, camera, { light });
+  toontest::ToonView freshView(fresh, camera, { light });
   for (vtkHighlightClusterFilter* f : { switching.Get(), fresh.Get() })
   {
     f->SetInputData(mesh);
-    f->SetCamera(camera);
-    f->SetLight(light);
     f->SetSpecularThreshold(0.85);
     f->SetSearchModeToExact();
   }

@@ -18,6 +18,8 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProjectedTexture.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
 
@@ -40,14 +42,13 @@ struct Pipeline
   vtkNew<vtkHighlightProjectorFilter> Projectors;
   vtkNew<toontest::EventCounter> Errors;
   vtkSmartPointer<vtkCamera> Camera;
+  toontest::ToonView View;
 
   Pipeline(vtkPolyData* mesh, double azimuth = 0.0, double elevation = 0.0)
+    : Camera(toonscene::MakeCamera(mesh, azimuth, elevation))
+    , View(this->Clusters, this->Camera, { toonscene::MakeKeyLight().Get() }, 15.0)
   {
-    this->Camera = toonscene::MakeCamera(mesh, azimuth, elevation);
     this->Clusters->SetInputData(mesh);
-    this->Clusters->SetCamera(this->Camera);
-    this->Clusters->SetLight(toonscene::MakeKeyLight(this->Camera));
-    this->Clusters->SetSpecularPower(15.0);
     this->Clusters->SetSpecularThreshold(0.85);
     this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
     this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
@@ -237,8 +238,7 @@ TEST(ProjectorFilter, ScaledAndMovedMeshesGiveTheSameProjectors)
     camera->SetPosition(p);
     camera->SetFocalPoint(f);
     Pipeline transformed(moved->GetOutput());
-    transformed.Clusters->SetCamera(camera);
-    transformed.Clusters->SetLight(toonscene::MakeKeyLight(reference.Camera));
+    transformed.View.Renderer->SetActiveCamera(camera); // its key light turns with it
     vtkPolyData* actual = transformed.Run();
     ASSERT_EQ(transformed.Clusters->GetNumberOfClusters(), k) << s.Scale << " " << s.Shift;
     ExpectValidProjectors(actual, "similarity");
@@ -274,7 +274,7 @@ TEST(ProjectorFilter, ExtremeShininessAndViewsOnTheSurface)
     {
       Pipeline pipeline(mesh);
       pipeline.Projectors->SetUpVectorMode(mode);
-      pipeline.Clusters->SetSpecularPower(power);
+      pipeline.View.Actor->GetProperty()->SetSpecularPower(power); // vtkProperty: n <= 128
       // n = 0 makes every lit vertex specular (huge clusters); with n = 1e4 a threshold
       // just under the brightest vertex leaves clusters of one or a few vertices.
       pipeline.Clusters->SetSpecularThreshold(0.95);
@@ -296,7 +296,8 @@ TEST(ProjectorFilter, ExtremeShininessAndViewsOnTheSurface)
     vtkNew<vtkLight> light;
     light->SetPositional(true);
     light->SetPosition(mesh->GetPoint(20));
-    onSurface.Clusters->SetLight(light);
+    onSurface.View.Renderer->RemoveAllLights();
+    onSurface.View.Renderer->AddLight(light);
     ExpectValidProjectors(onSurface.Run(), "on the surface");
     EXPECT_EQ(onSurface.Errors->Count, 0);
   }
@@ -423,7 +424,7 @@ TEST(ProjectorFilter, TriangleSoupGivesTheIndexedMeshsProjectors)
   soup->SetPolys(soupPolys);
   Pipeline indexed(mesh, 20.0, 10.0);
   Pipeline welded(soup, 20.0, 10.0);
-  welded.Clusters->SetCamera(indexed.Camera); // the soup's bounds are the mesh's
+  welded.View.Renderer->SetActiveCamera(indexed.Camera); // the soup's bounds are the mesh's
   for (const int up : { vtkHighlightProjectorFilter::Curvature, vtkHighlightProjectorFilter::PCA })
   {
     indexed.Projectors->SetUpVectorMode(up);

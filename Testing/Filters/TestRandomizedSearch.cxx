@@ -5,6 +5,7 @@
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 
+#include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -51,11 +52,13 @@ Recall Measure(const toontest::Partition& truth, const toontest::Partition& foun
   return recall;
 }
 
+/// The headlight of `camera` on an actor with specular power 15 (kept for the whole test).
 void Configure(vtkHighlightClusterFilter* filter, vtkPolyData* mesh, vtkCamera* camera)
 {
+  static const vtkSmartPointer<vtkActor> actor = toonscene::MakeActor(0.1, 0.7, 0.5, 15.0);
   filter->SetInputData(mesh);
   filter->SetCamera(camera);
-  filter->SetSpecularPower(15.0);
+  filter->SetProp3D(actor);
   filter->SetSpecularThreshold(0.85);
 }
 }

@@ -160,8 +160,7 @@ std::vector<Frames> CheckEveryMode(vtkPolyData* mesh, View& view, const std::str
   std::vector<Frames> frames;
   vtkNew<vtkHighlightClusterFilter> clusters;
   clusters->SetInputData(mesh);
-  clusters->SetCamera(view.Camera);
-  clusters->SetLight(view.Light);
+  toontest::ToonView scene(clusters, view.Camera, { view.Light.Get() });
   clusters->SetSpecularThreshold(0.85);
   vtkSmartPointer<vtkIntArray> exhaustiveIds;
   vtkSmartPointer<vtkPolyData> exhaustive;
@@ -418,8 +417,7 @@ TEST(BoundedMemory, FanOfAMillionTrianglesAroundOnePoint)
   View view(1.0, 0.0);
   vtkNew<vtkHighlightClusterFilter> clusters;
   clusters->SetInputData(fan);
-  clusters->SetCamera(view.Camera);
-  clusters->SetLight(view.Light);
+  toontest::ToonView scene(clusters, view.Camera, { view.Light.Get() });
   clusters->SetSpecularThreshold(0.7); // the cone is nearly flat: a wide highlight
   vtkNew<vtkHighlightProjectorFilter> projectors;
   projectors->SetInputConnection(clusters->GetOutputPort());

@@ -43,13 +43,10 @@ long ResidentKiB()
 #endif
 }
 
-void Configure(vtkHighlightClusterFilter* clusters, vtkPolyData* mesh, vtkCamera* camera,
-  vtkLight* light, int mode)
+/// The filter's input, search mode and thresholds; the view and the material are `view`'s.
+void Configure(vtkHighlightClusterFilter* clusters, vtkPolyData* mesh, int mode)
 {
   clusters->SetInputData(mesh);
-  clusters->SetCamera(camera);
-  clusters->SetLight(light);
-  clusters->SetSpecularPower(15.0);
   clusters->SetSpecularThreshold(0.85);
   clusters->SetSearchMode(mode);
 }
@@ -64,7 +61,8 @@ TEST(Soak, TenThousandExecutions)
   light->SetFocalPoint(camera->GetFocalPoint());
   // Exhaustive (the result must not depend on history) with the exact search alternating.
   vtkNew<vtkHighlightClusterFilter> clusters;
-  Configure(clusters, mesh, camera, light, vtkHighlightClusterFilter::Exhaustive);
+  toontest::ToonView view(clusters, camera, { light }, 15.0);
+  Configure(clusters, mesh, vtkHighlightClusterFilter::Exhaustive);
   vtkNew<vtkHighlightProjectorFilter> projectors;
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorModeToMinRectangle();
@@ -87,7 +85,9 @@ TEST(Soak, TenThousandExecutions)
     if (i % 2500 == 0 || i == executions - 1)
     {
       vtkNew<vtkHighlightClusterFilter> fresh;
-      Configure(fresh, mesh, camera, light, clusters->GetSearchMode());
+      fresh->SetRenderer(view.Renderer);
+      fresh->SetProp3D(view.Actor);
+      Configure(fresh, mesh, clusters->GetSearchMode());
       vtkNew<vtkHighlightProjectorFilter> freshProjectors;
       freshProjectors->SetInputConnection(fresh->GetOutputPort());
       freshProjectors->SetUpVectorModeToMinRectangle();

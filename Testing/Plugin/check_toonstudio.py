@@ -1,5 +1,6 @@
 """Judges a ToonStudio start: what its --script recorded, its render view and the whole
-window's screenshot. usage: check_toonstudio.py OUTPUT_DIR"""
+window's screenshot; or (--mesh) a start with a mesh on the command line: its log and the
+window's screenshot. usage: check_toonstudio.py OUTPUT_DIR | --mesh LOG WINDOW_PNG"""
 
 import json
 import os
@@ -30,7 +31,36 @@ def toon_highlights(rgb, label):
           f"{label}: flat toon tones (the 3 commonest colours cover {share:.0%})")
 
 
+def check_mesh_start(log_file, window_file):
+    """`toonstudio elephant.off`: applied at once, shown with Toon Highlights and its
+    patterns, in ParaView's default white (so the patterns read by their keyline)."""
+    log = open(log_file).read() if os.path.exists(log_file) else ""
+    check("showing elephant.off with Toon Highlights" in log,
+          "the mesh on the command line is shown with Toon Highlights")
+    check("toonstudio: elephant.off applied" in log, "and applied at once (no pending Apply)")
+    check(os.path.exists(window_file), "ToonStudio saved its window")
+    if not os.path.exists(window_file):
+        return
+    window = pixels(window_file)
+    height, width, _ = window.shape
+    view = window[height // 5:, width // 3:]
+    colours, counts = np.unique(view.reshape(-1, 3), axis=0, return_counts=True)
+    background = colours[np.argmax(counts)]  # the view's background is its commonest colour
+    mesh = np.any(np.abs(view - background) > 12, axis=-1)
+    check(mesh.sum() > 20000, f"the elephant fills the view ({mesh.sum()} px)")
+    rows, cols = np.nonzero(mesh)
+    box = view[rows.min():rows.max() + 1, cols.min():cols.max() + 1]
+    light = np.all(box > 150, axis=-1)
+    keyline = np.all(box < 70, axis=-1)
+    check(light.sum() > 5000, f"light toon tones of the white solid colour ({light.sum()} px)")
+    check(keyline.sum() > 30, f"the patterns' dark keyline on the light tones ({keyline.sum()} px)")
+
+
 def main():
+    if sys.argv[1] == "--mesh":
+        check_mesh_start(sys.argv[2], sys.argv[3])
+        finish()
+        return
     out = sys.argv[1]
     record_file = os.path.join(out, "toonstudio-script.json")
     check(os.path.exists(record_file), "ToonStudio ran the --script")

@@ -6,7 +6,6 @@ import sys
 
 import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
-from vtkmodules.vtkImagingCore import vtkImageDifference
 from vtkmodules.vtkIOImage import vtkPNGReader
 
 FAILURES = []
@@ -47,9 +46,13 @@ def pattern_pixels(path):
 
 
 def image_error(picture, baseline):
-    """vtkTesting's measure: the thresholded error between two PNGs."""
-    difference = vtkImageDifference()
-    difference.SetInputData(read_png(picture))
-    difference.SetImageData(read_png(baseline))
-    difference.Update()
-    return difference.GetThresholdedError()
+    """Percent of the pixels that differ by more than 32 in a channel.
+
+    Not vtkTesting's thresholded error: VTK 9.2's vtkImageDifference ignores colour
+    differences below 105 and passes a red picture against a blue one.
+    """
+    a = pixels(picture)
+    b = pixels(baseline)
+    if a.shape != b.shape:
+        return 100.0
+    return 100.0 * float(np.count_nonzero(np.abs(a - b).max(axis=-1) > 32)) / (a.shape[0] * a.shape[1])

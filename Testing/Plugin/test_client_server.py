@@ -92,14 +92,14 @@ def run_client(port, plugin, mesh_file, baseline, output_dir):
         picture = os.path.join(output_dir, f"client-server-{where}.png")
         SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
         error = image_error(picture, baseline)
-        check(error < 10.0, f"rendered on the {where}: matches the builtin baseline "
-              f"(thresholded error {error:.2f})")
+        check(error < 0.5, f"rendered on the {where}: matches the builtin baseline "
+              f"({error:.2f}% of the pixels differ)")
     GetActiveCamera().Azimuth(40.0)
     Render(view)
     turned = os.path.join(output_dir, "client-server-turned.png")
     SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
     check(pattern_pixels(turned) > 40, "turned on the server: the pattern highlights are there")
-    check(image_error(turned, baseline) > 10.0, "turned on the server: the picture changed")
+    check(image_error(turned, baseline) > 2.0, "turned on the server: the picture changed")
     Disconnect()
 
 

@@ -37,34 +37,61 @@ def show_toon(source):
     return view, display
 
 
-def key_light_direction(camera):
-    """The representation's key light, (-1, 1, 2) in the camera's frame, in world."""
-    position = np.array(camera.GetPosition())
-    focus = np.array(camera.GetFocalPoint())
-    back = position - focus
+def camera_frame(camera):
+    """The camera's right, up and back (towards the viewer) unit vectors."""
+    back = np.array(camera.GetPosition()) - np.array(camera.GetFocalPoint())
     back /= np.linalg.norm(back)
     up = np.array(camera.GetViewUp())
     up -= back * up.dot(back)
     up /= np.linalg.norm(up)
-    right = np.cross(up, back)
-    light = -right + up + 2.0 * back
-    return light / np.linalg.norm(light)
+    return np.cross(up, back), up, back
 
 
-def eq1_specular(mesh, view_of, light, ka=0.1, kd=0.7, ks=0.5, power=30.0, threshold=0.9):
-    """Eq. (1) per vertex: `view_of(points)` gives the unit vectors towards the viewer,
-    `light` the unit vector towards a directional light. Returns the intensities and which
-    vertices are specular."""
+def view_lights(view, camera):
+    """The render view's switched-on lights as Eq. (1) sees them: (unit vector towards the
+    light in world, intensity), from each vtkLight's own parameters (ParaView's light kit:
+    camera lights; its headlight is off by default). A view without one: a headlight."""
+    right, up, back = camera_frame(camera)
+    lights = []
+    collection = view.GetClientSideObject().GetRenderer().GetLights()
+    on = [collection.GetItemAsObject(i) for i in range(collection.GetNumberOfItems())]
+    on = [light for light in on if light.GetSwitch()]
+    if any(light.GetPositional() for light in on):
+        check(False, "the view's lights are directional (the oracle handles no other)")
+    for light in on:
+        if light.LightTypeIsHeadlight():
+            direction = back
+        else:
+            direction = np.array(light.GetPosition()) - np.array(light.GetFocalPoint())
+            if light.LightTypeIsCameraLight():
+                direction = direction[0] * right + direction[1] * up + direction[2] * back
+        lights.append((direction / np.linalg.norm(direction), light.GetIntensity()))
+    return lights or [(back, 1.0)]
+
+
+def eq1_specular(mesh, view_of, lights, material, threshold):
+    """Eq. (1) per vertex and light: `view_of(points)` gives the unit vectors towards the
+    viewer, `lights` (direction, intensity) pairs, `material` (ka, kd, ks, n). Returns each
+    vertex's intensities (one column per light) and which vertices are specular for a light."""
+    ka, kd, ks, power = material
     points = np.asarray(mesh.Points, dtype=float)
     normals = np.asarray(mesh.PointData["Normals"], dtype=float)
     normals /= np.linalg.norm(normals, axis=1)[:, None]
     view = view_of(points)
-    ln = normals @ light
-    half = view + light[None, :]
-    half /= np.linalg.norm(half, axis=1)[:, None]
-    nh = np.maximum(np.einsum("ij,ij->i", normals, half), 0.0)
-    intensity = ka + np.where(ln > 0.0, kd * ln + ks * nh ** power, 0.0)
-    return intensity, intensity >= threshold
+    columns = []
+    for light, il in lights:
+        ln = normals @ light
+        half = view + light[None, :]
+        half /= np.linalg.norm(half, axis=1)[:, None]
+        nh = np.maximum(np.einsum("ij,ij->i", normals, half), 0.0)
+        columns.append(ka + np.where(ln > 0.0, il * (kd * ln + ks * nh ** power), 0.0))
+    intensity = np.stack(columns, axis=1)
+    return intensity, np.any(intensity >= threshold, axis=1)
+
+
+def display_material(display):
+    """ParaView's own material properties, which the representation's property holds."""
+    return (display.Ambient, display.Diffuse, display.Specular, display.SpecularPower)
 
 
 def perspective_view(camera):
@@ -77,7 +104,7 @@ def perspective_view(camera):
 def check_labels(mesh, intensity, expected, threshold, label):
     labels = np.asarray(mesh.PointData["ToonLabel"])
     found = labels == 2
-    decided = np.abs(intensity - threshold) > 1e-4
+    decided = np.all(np.abs(intensity - threshold) > 1e-4, axis=1)
     wrong = int(np.count_nonzero((found != expected) & decided))
     check(expected.sum() > 0, f"{label}: the view has highlights ({int(expected.sum())} vertices)")
     check(wrong == 0, f"{label}: specular labels match Eq. (1) ({wrong} of {len(labels)} differ)")
@@ -88,12 +115,13 @@ def first_block(data):
     return dsa.WrapDataObject(data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data)
 
 
-def check_follows_view(cluster_filter, camera, label, threshold=0.9):
-    """The representation's specular labels are Eq. (1) at this view (up to rounding at the
-    threshold); returns the set of specular vertices and the mesh."""
+def check_follows_view(view, display, cluster_filter, camera, label, threshold=0.7):
+    """The representation's specular labels are Eq. (1) at this view, for the view's lights
+    and the display's material (up to rounding at the threshold); returns the set of
+    specular vertices and the mesh."""
     mesh = first_block(cluster_filter.GetOutputDataObject(0))
-    intensity, expected = eq1_specular(mesh, perspective_view(camera),
-                                       key_light_direction(camera), threshold=threshold)
+    intensity, expected = eq1_specular(mesh, perspective_view(camera), view_lights(view, camera),
+                                       display_material(display), threshold)
     return check_labels(mesh, intensity, expected, threshold, label), mesh
 
 
@@ -107,9 +135,10 @@ def check_filters(reader):
     projectors.UpVectorMode = "Min Rectangle"
     mesh = dsa.WrapDataObject(servermanager.Fetch(clusters))
     towards = np.array([0.0, 0.0, 1.0])
-    intensity, expected = eq1_specular(
-        mesh, lambda points: np.tile(towards, (len(points), 1)), towards)
-    check_labels(mesh, intensity, expected, 0.9, "Highlight Clusters filter, view -Z")
+    # The filter's own material: VTK's default vtkProperty (ka 0, kd 1, ks 0, n 1).
+    intensity, expected = eq1_specular(mesh, lambda points: np.tile(towards, (len(points), 1)),
+                                       [(towards, 1.0)], (0.0, 1.0, 0.0, 1.0), 0.7)
+    check_labels(mesh, intensity, expected, 0.7, "Highlight Clusters filter, view -Z")
     table = mesh.GetFieldData().GetArray("HighlightVertexCount")
     check(table is not None and table.GetNumberOfTuples() >= 1,
           "Highlight Clusters: the cluster table is field data")
@@ -137,7 +166,8 @@ def main():
     check(representation.GetClassName() == "vtkToonHighlightsRepresentation",
           "the display's active representation is vtkToonHighlightsRepresentation")
     camera = GetActiveCamera()
-    before, full = check_follows_view(representation.GetClusterFilter(), camera, "initial view")
+    before, full = check_follows_view(view, display, representation.GetClusterFilter(),
+                                      camera, "initial view")
 
     picture = os.path.join(output_dir, "paraview-elephant.png")
     SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
@@ -147,7 +177,7 @@ def main():
         print("wrote " + baseline)
     else:
         error = image_error(picture, baseline)
-        check(error < 10.0, f"the picture matches {baseline} (thresholded error {error:.2f})")
+        check(error < 0.5, f"the picture matches {baseline} ({error:.2f}% of the pixels differ)")
 
     # Nothing changed: rendering again recomputes nothing.
     clusters = representation.GetClusterFilter()
@@ -160,7 +190,8 @@ def main():
     camera.Azimuth(40.0)
     camera.Elevation(15.0)
     Render(view)
-    after, _ = check_follows_view(representation.GetClusterFilter(), camera, "turned view")
+    after, _ = check_follows_view(view, display, representation.GetClusterFilter(), camera,
+                                  "turned view")
     overlap = len(before & after) / max(1, len(before | after))
     check(overlap < 0.5, f"the specular vertices moved with the camera (overlap {overlap:.2f})")
     turned = os.path.join(output_dir, "paraview-elephant-turned.png")
@@ -168,21 +199,32 @@ def main():
     check(pattern_pixels(turned) > 40, "the turned picture shows the pattern highlights")
 
     # A representation property reaches the filters: a lower threshold, larger highlights.
-    display.ToonSpecularThreshold = 0.8
+    display.ToonSpecularThreshold = 0.6
     Render(view)
-    lower, _ = check_follows_view(representation.GetClusterFilter(), camera,
-                                  "specular threshold 0.8", threshold=0.8)
+    lower, _ = check_follows_view(view, display, representation.GetClusterFilter(), camera,
+                                  "specular threshold 0.6", threshold=0.6)
     check(len(lower) > len(after), f"a lower threshold gives more specular vertices "
           f"({len(lower)} > {len(after)})")
-    display.ToonSpecularThreshold = 0.9
+    display.ToonSpecularThreshold = 0.7
+
+    # ParaView's own material is Eq. (1)'s: Specular and Specular Power move the highlights
+    # with no toon property touched.
+    display.Specular = 0.6
+    display.SpecularPower = 20.0
+    Render(view)
+    shiny, _ = check_follows_view(view, display, representation.GetClusterFilter(), camera,
+                                  "Specular 0.6, Specular Power 20")
+    check(shiny != after, "the display's Specular changes the highlights")
+    display.Specular = 0.0
+    display.SpecularPower = 100.0
 
     # While the view turns ParaView may draw decimated geometry: it has its own highlights.
     view.LODThreshold = 0.0
     view.LODResolution = 0.3
     camera.Azimuth(-25.0)
     view.SMProxy.InteractiveRender()
-    _, coarse = check_follows_view(representation.GetLevelOfDetailClusterFilter(), camera,
-                                   "level-of-detail geometry")
+    _, coarse = check_follows_view(view, display, representation.GetLevelOfDetailClusterFilter(),
+                                   camera, "level-of-detail geometry")
     check(coarse.GetNumberOfPoints() < full.GetNumberOfPoints(),
           f"the level-of-detail geometry is coarser ({coarse.GetNumberOfPoints()} < "
           f"{full.GetNumberOfPoints()} points)")
@@ -197,7 +239,8 @@ def main():
     rgb = pixels(toned).reshape(-1, 3)
     near = [np.all(np.abs(rgb - np.array(t)) <= 3, axis=1) for t in tones]
     counts = [int(n.sum()) for n in near]
-    check(all(c > 200 for c in counts), f"the three tone colours are drawn ({counts} px)")
+    # The light kit's fill and back lights leave little of the darkest tone.
+    check(all(c > 100 for c in counts), f"the three tone colours are drawn ({counts} px)")
     orange = (rgb[:, 0] > rgb[:, 1] + 40) & (rgb[:, 1] > rgb[:, 2] + 10)
     check(int(orange.sum()) == 0, f"no shade of the solid colour is left ({int(orange.sum())} px)")
 

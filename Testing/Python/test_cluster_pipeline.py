@@ -10,7 +10,7 @@ import sys
 
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
 from vtkmodules.vtkFiltersCore import vtkPolyDataConnectivityFilter, vtkThreshold
-from vtkmodules.vtkRenderingCore import vtkCamera, vtkLight
+from vtkmodules.vtkRenderingCore import vtkActor, vtkCamera, vtkLight, vtkRenderer
 
 from toonhighlights import (vtkHighlightClusterFilter, vtkHighlightProjectorFilter,
                             vtkToonMeshReader)
@@ -48,11 +48,18 @@ light = vtkLight()
 light.SetPosition(-1.0, 1.0, 2.0)
 light.SetFocalPoint(0.0, 0.0, 0.0)
 
+renderer = vtkRenderer()                # the view: its camera and lights, no window
+renderer.SetActiveCamera(camera)
+renderer.AddLight(light)
+actor = vtkActor()                      # the material: its property
+actor.GetProperty().SetAmbient(0.1)
+actor.GetProperty().SetDiffuse(0.7)
+actor.GetProperty().SetSpecular(0.5)
+actor.GetProperty().SetSpecularPower(15.0)
 clusters = vtkHighlightClusterFilter()
 clusters.SetInputConnection(reader.GetOutputPort())
-clusters.SetCamera(camera)
-clusters.SetLight(light)
-clusters.SetSpecularPower(15.0)
+clusters.SetRenderer(renderer)
+clusters.SetProp3D(actor)
 clusters.SetSpecularThreshold(0.85)
 clusters.Update()
 out = clusters.GetOutput()

@@ -58,25 +58,25 @@ struct TwoSpheres
     both->AddInputData(this->Right);
     both->Update();
     this->Camera = toonscene::MakeCamera(both->GetOutput(), 20.0, 10.0, 1.0);
-    this->Light = toonscene::MakeKeyLight(this->Camera);
+    this->Light = toonscene::MakeKeyLight();
   }
 
-  void Configure(vtkHighlightClusterFilter* clusters, vtkActor* actor) const
+  /// The filter reads the renderer's lights (see Render) and the actor's material.
+  void Configure(vtkHighlightClusterFilter* clusters, vtkActor* actor, vtkRenderer* renderer) const
   {
-    clusters->SetCamera(this->Camera);
-    clusters->SetLight(this->Light);
+    clusters->SetRenderer(renderer);
     clusters->SetProp3D(actor);
     clusters->SetSpecularThreshold(0.9);
-    clusters->SetSpecularPower(30.0);
+    vtkProperty* property = actor->GetProperty();
+    property->SetAmbientColor(0.95, 0.45, 0.2); // the specular colour stays white
+    property->SetDiffuseColor(0.95, 0.45, 0.2);
+    property->SetAmbient(0.1);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.5);
+    property->SetSpecularPower(30.0);
   }
 
-  void Configure(vtkToonShading* shading) const
-  {
-    shading->SetPattern("star");
-    shading->SetLight(this->Light);
-    shading->SetMaterial(0.1, 0.7, 0.5, 30.0);
-    shading->SetSpecularThreshold(0.9);
-  }
+  static void Configure(vtkToonShading* shading) { shading->SetPattern("star"); }
 };
 
 vtkSmartPointer<vtkImageData> Render(vtkRenderer* renderer, const TwoSpheres& scene)
@@ -128,17 +128,16 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
   blocks->SetBlock(0, scene.Left);
   blocks->SetBlock(1, scene.Right);
   vtkNew<vtkActor> compositeActor;
+  vtkNew<vtkRenderer> compositeRenderer;
   vtkNew<vtkHighlightClusterFilter> clusters;
   clusters->SetInputData(blocks);
-  scene.Configure(clusters, compositeActor);
+  scene.Configure(clusters, compositeActor, compositeRenderer);
   vtkNew<vtkHighlightProjectorFilter> projectors;
   projectors->SetInputConnection(clusters->GetOutputPort());
   vtkNew<vtkToonCompositePolyDataMapper> composite;
   composite->SetInputConnection(projectors->GetOutputPort());
   scene.Configure(composite->GetShading());
   compositeActor->SetMapper(composite);
-  compositeActor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
-  vtkNew<vtkRenderer> compositeRenderer;
   compositeRenderer->AddActor(compositeActor);
   vtkSmartPointer<vtkImageData> image = Render(compositeRenderer, scene);
 
@@ -168,14 +167,13 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
     vtkNew<vtkActor> actor;
     auto one = vtkSmartPointer<vtkHighlightClusterFilter>::New();
     one->SetInputData(sphere);
-    scene.Configure(one, actor);
+    scene.Configure(one, actor, referenceRenderer);
     vtkNew<vtkHighlightProjectorFilter> oneProjectors;
     oneProjectors->SetInputConnection(one->GetOutputPort());
     vtkNew<vtkToonPolyDataMapper> mapper;
     mapper->SetShading(shared);
     mapper->SetInputConnection(oneProjectors->GetOutputPort());
     actor->SetMapper(mapper);
-    actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
     referenceRenderer->AddActor(actor);
     keep.push_back(one);
   }

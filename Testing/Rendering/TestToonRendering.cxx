@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// Regression images of vtkToonPolyDataMapper (baselines in Testing/Baseline/, compared with
-// vtkTesting), and quantitative checks that fail when the effect is wrong.
+// Regression images of vtkToonPolyDataMapper (baselines in Testing/Baseline/, compared pixel
+// by pixel), and quantitative checks that fail when the effect is wrong.
 #include "FilterTestUtilities.h"
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
@@ -16,17 +16,21 @@
 #include "vtkCommand.h"
 #include "vtkCoordinate.h"
 #include "vtkDataArray.h"
+#include "vtkElevationFilter.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOutputWindow.h"
+#include "vtkPNGReader.h"
 #include "vtkPNGWriter.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
+#include "vtkPointDataToCellData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
@@ -34,7 +38,8 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkStringOutputWindow.h"
-#include "vtkTesting.h"
+#include "vtkTexture.h"
+#include "vtkTextureMapToSphere.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 #include "vtk_glew.h"
@@ -44,6 +49,7 @@
 #include <array>
 #include <cstdlib>
 #include <set>
+#include <vector>
 
 namespace
 {
@@ -112,28 +118,30 @@ struct Scene
     vtkSmartPointer<vtkCamera> camera =
       toonscene::MakeCamera(input, options.Azimuth, options.Elevation, 1.0);
     this->Renderer->SetActiveCamera(camera);
-    this->Light = toonscene::MakeKeyLight(camera);
+    this->Light = toonscene::MakeKeyLight();
     this->Renderer->AddLight(this->Light);
 
+    // The look comes from VTK: the filter and the mapper read the renderer's lights and the
+    // actor's property.
     this->Clusters->SetInputData(input);
-    this->Clusters->SetCamera(camera);
-    this->Clusters->SetLight(this->Light);
-    this->Mapper->SetLight(this->Light);
+    this->Clusters->SetRenderer(this->Renderer);
     this->Clusters->SetProp3D(this->Actor);
     this->Clusters->SetSpecularThreshold(options.SpecularThreshold);
-    this->Clusters->SetSpecularPower(options.SpecularPower);
+    vtkProperty* property = this->Actor->GetProperty();
+    property->SetAmbientColor(0.95, 0.45, 0.2); // the specular colour stays white
+    property->SetDiffuseColor(0.95, 0.45, 0.2);
+    property->SetAmbient(0.1);
+    property->SetDiffuse(0.7);
+    property->SetSpecular(0.5);
+    property->SetSpecularPower(options.SpecularPower);
     if (options.SecondLight)
     {
+      // A directional camera light from the lower right: (1.2, -0.8, 1) in the camera's frame.
       vtkNew<vtkLight> second;
-      second->SetFocalPoint(camera->GetFocalPoint());
-      const double* p = camera->GetPosition();
-      const double* f = camera->GetFocalPoint();
-      // In this scene's camera frame (looking down -z, up +y): from (1.2, -0.8, 1).
-      const double distance = std::sqrt(vtkMath::Distance2BetweenPoints(p, f));
-      second->SetPosition(f[0] + 1.2 * distance, f[1] - 0.8 * distance, f[2] + distance);
+      second->SetLightTypeToCameraLight();
+      second->SetFocalPoint(0.0, 0.0, 0.0);
+      second->SetPosition(1.2, -0.8, 1.0);
       this->Renderer->AddLight(second);
-      this->Clusters->AddLight(second);
-      this->Mapper->AddLight(second);
     }
     this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
     this->Projectors->SetUpVectorMode(options.UpMode);
@@ -143,13 +151,9 @@ struct Scene
     this->Mapper->GetShading()->AddObserver(vtkCommand::ErrorEvent, this->Errors);
     this->Mapper->SetPattern(options.Pattern);
 
-    this->Mapper->SetMaterial(this->Clusters->GetAmbient(), this->Clusters->GetDiffuse(),
-      this->Clusters->GetSpecular(), this->Clusters->GetSpecularPower());
-    this->Mapper->SetSpecularThreshold(options.SpecularThreshold);
     this->Mapper->SetMaskMode(options.MaskMode);
     this->Mapper->SetHighlights(options.Highlights);
     this->Actor->SetMapper(this->Mapper);
-    this->Actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
     this->Renderer->AddActor(this->Actor);
     this->Renderer->ResetCameraClippingRange();
   }
@@ -184,15 +188,48 @@ struct Scene
       writer->Write();
       return;
     }
-    vtkNew<vtkTesting> testing;
-    testing->AddArgument("-V");
-    testing->AddArgument(baseline.c_str());
-    testing->AddArgument("-T");
-    testing->AddArgument(TOONHIGHLIGHTS_TEST_OUTPUT_DIR);
-    testing->SetRenderWindow(this->Window);
-    EXPECT_EQ(testing->RegressionTest(0.05), vtkTesting::PASSED)
-      << name << ": differs from " << baseline << " (see " << TOONHIGHLIGHTS_TEST_OUTPUT_DIR
-      << " for the .diff.png)";
+    // VTK 9.2's vtkTesting::RegressionTest (vtkImageDifference) ignores colour differences
+    // below a threshold of 105: it passes a red picture against a blue one. The comparison
+    // here is per pixel: at most 0.3% of the pixels may differ by more than 32 in a channel
+    // (rasterization differences between Mesa versions).
+    vtkSmartPointer<vtkImageData> actual = this->Render();
+    vtkNew<vtkPNGReader> reader;
+    reader->SetFileName(baseline.c_str());
+    reader->Update();
+    vtkImageData* expected = reader->GetOutput();
+    int dims[3];
+    expected->GetDimensions(dims);
+    ASSERT_EQ(dims[0], Width) << baseline;
+    ASSERT_EQ(dims[1], Height) << baseline;
+    const int components = expected->GetNumberOfScalarComponents();
+    ASSERT_GE(components, 3) << baseline;
+    int differing = 0;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        const auto* e = static_cast<unsigned char*>(expected->GetScalarPointer(x, y, 0));
+        const auto* a = static_cast<unsigned char*>(actual->GetScalarPointer(x, y, 0));
+        int worst = 0;
+        for (int k = 0; k < 3; ++k)
+        {
+          worst = std::max(worst, std::abs(static_cast<int>(e[k]) - static_cast<int>(a[k])));
+        }
+        differing += worst > 32 ? 1 : 0;
+      }
+    }
+    const int allowed = Width * Height * 3 / 1000;
+    if (differing > allowed)
+    {
+      const std::string file = std::string(TOONHIGHLIGHTS_TEST_OUTPUT_DIR) + "/" + name + ".png";
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(actual);
+      writer->SetFileName(file.c_str());
+      writer->Write();
+    }
+    EXPECT_LE(differing, allowed) << name << ": " << differing << " pixels differ from " << baseline
+                                  << " (the picture is in " << TOONHIGHLIGHTS_TEST_OUTPUT_DIR
+                                  << ")";
   }
 };
 
@@ -654,7 +691,7 @@ TEST(ToonRendering, ShaderThatFailsToCompileIsAnErrorAndFallsBack)
   };
   const Breakage breakages[] = {
     { "pattern code", "toonProjectorId", false, vtkToonShading::PlainToonFallback },
-    { "toon diffuse", "toonLN", false, vtkToonShading::VTKShadingFallback },
+    { "toon diffuse", "toonDiffuseLight", false, vtkToonShading::VTKShadingFallback },
     { "VTK's lighting", "//VTK::Light::Impl", true, vtkToonShading::NothingCompiles },
   };
   for (const Breakage& breakage : breakages)
@@ -700,4 +737,319 @@ TEST(ToonRendering, ShaderThatFailsToCompileIsAnErrorAndFallsBack)
       EXPECT_GT(covered, Width * Height / 10) << breakage.Name;
     }
   }
+}
+
+namespace
+{
+/// Surface pixels whose colour is none of the tones of `colors` (the colours VTK computed):
+/// level x colour for the three tone levels, within `tolerance` in a channel. Pixels of the
+/// background, of a highlight (white) and inside the clusters' footprints are not judged.
+int PixelsOffTheTones(Scene& scene, vtkImageData* image,
+  const std::vector<std::array<double, 3>>& colors, int tolerance, int* judged)
+{
+  const auto boxes = ClusterFootprints(scene, 3.0);
+  const double levels[3] = { 0.35, 0.675, 1.0 };
+  int off = 0;
+  *judged = 0;
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      const std::array<int, 3> c = Pixel(image, x, y);
+      bool inside = false;
+      for (const auto& box : boxes)
+      {
+        inside = inside || (x >= box[0] && x <= box[2] && y >= box[1] && y <= box[3]);
+      }
+      if (IsBackground(c) || IsHighlight(c) || inside)
+      {
+        continue;
+      }
+      ++*judged;
+      bool found = false;
+      for (const auto& color : colors)
+      {
+        for (double level : levels)
+        {
+          int worst = 0;
+          for (int k = 0; k < 3; ++k)
+          {
+            worst = std::max(worst, std::abs(c[k] - static_cast<int>(255.0 * level * color[k])));
+          }
+          found = found || worst <= tolerance;
+        }
+      }
+      off += found ? 0 : 1;
+    }
+  }
+  return off;
+}
+
+/// Pixels with a bluish and with a reddish hue (a colour map from blue to red in use).
+std::array<int, 2> BlueAndRedPixels(vtkImageData* image)
+{
+  std::array<int, 2> counts{};
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      const std::array<int, 3> c = Pixel(image, x, y);
+      counts[0] += c[2] > c[0] + 40 && !IsBackground(c) ? 1 : 0;
+      counts[1] += c[0] > c[2] + 40 ? 1 : 0;
+    }
+  }
+  return counts;
+}
+
+int HighlightPixels(vtkImageData* image)
+{
+  int count = 0;
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      count += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
+    }
+  }
+  return count;
+}
+}
+
+// Colour by data: VTK's own colouring (the lookup table) runs first and the tones quantize
+// only the light, so every surface pixel is a lookup-table colour at one of the tone levels.
+// The oracle is the lookup table itself (ambient 0, diffuse 1: a tone is level x colour).
+TEST(ToonRendering, PointAndCellScalarsThroughTheLookupTableAreTheTones)
+{
+  vtkNew<vtkElevationFilter> elevation;
+  elevation->SetInputData(toonscene::MakeSphere(5));
+  elevation->SetLowPoint(0.0, -1.0, 0.0);
+  elevation->SetHighPoint(0.0, 1.0, 0.0);
+  vtkNew<vtkPointDataToCellData> toCells;
+  toCells->SetInputConnection(elevation->GetOutputPort());
+  toCells->PassPointDataOff();
+  vtkNew<vtkLookupTable> table;
+  table->SetHueRange(0.667, 0.0);
+  table->SetTableRange(0.0, 1.0);
+  table->SetNumberOfTableValues(64);
+  table->Build();
+  std::vector<std::array<double, 3>> colors;
+  for (vtkIdType i = 0; i < table->GetNumberOfTableValues(); ++i)
+  {
+    double rgba[4];
+    table->GetTableValue(i, rgba);
+    colors.push_back({ rgba[0], rgba[1], rgba[2] });
+  }
+  for (const bool cells : { false, true })
+  {
+    vtkAlgorithm* source = cells ? static_cast<vtkAlgorithm*>(toCells) : elevation;
+    source->Update();
+    Scene scene({}, vtkPolyData::SafeDownCast(source->GetOutputDataObject(0)));
+    scene.Actor->GetProperty()->SetAmbient(0.0);
+    scene.Actor->GetProperty()->SetDiffuse(1.0);
+    scene.Mapper->ScalarVisibilityOn();
+    scene.Mapper->SetLookupTable(table);
+    scene.Mapper->UseLookupTableScalarRangeOn();
+    scene.Mapper->SetScalarMode(
+      cells ? VTK_SCALAR_MODE_USE_CELL_FIELD_DATA : VTK_SCALAR_MODE_USE_POINT_FIELD_DATA);
+    scene.Mapper->SelectColorArray("Elevation");
+    scene.Mapper->InterpolateScalarsBeforeMappingOn(); // the table's own colours per fragment
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    const std::string label = cells ? "cell scalars" : "point scalars";
+    EXPECT_EQ(scene.Errors->Count, 0) << label;
+    int judged = 0;
+    const int off = PixelsOffTheTones(scene, image, colors, 4, &judged);
+    EXPECT_GT(judged, 10000) << label;
+    EXPECT_LE(off, judged / 200) << label << ": " << off << " of " << judged
+                                 << " surface pixels are no lookup-table colour at a tone level";
+    const std::array<int, 2> hues = BlueAndRedPixels(image);
+    EXPECT_GT(hues[0], 1000) << label << ": the blue end of the table";
+    EXPECT_GT(hues[1], 1000) << label << ": the red end of the table";
+    EXPECT_GT(HighlightPixels(image), 100) << label << ": the highlights on top of the colours";
+  }
+}
+
+// A texture multiplies the tones as it multiplies VTK's lighting; the highlights and their
+// patterns stay on top (white, not tinted by the texture).
+TEST(ToonRendering, TexturedMeshKeepsItsTextureInTheTonesAndPatternsOnTop)
+{
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputData(toonscene::MakeSphere(5));
+  map->PreventSeamOff();
+  map->Update();
+  vtkNew<vtkImageData> stripes;
+  stripes->SetDimensions(8, 8, 1);
+  stripes->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  const std::array<double, 3> red = { 220 / 255.0, 40 / 255.0, 40 / 255.0 };
+  const std::array<double, 3> green = { 40 / 255.0, 200 / 255.0, 40 / 255.0 };
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 8; ++x)
+    {
+      auto* p = static_cast<unsigned char*>(stripes->GetScalarPointer(x, y, 0));
+      const std::array<double, 3>& c = x % 2 == 0 ? red : green;
+      for (int k = 0; k < 3; ++k)
+      {
+        p[k] = static_cast<unsigned char>(std::lround(255.0 * c[k]));
+      }
+    }
+  }
+  vtkNew<vtkTexture> texture;
+  texture->SetInputData(stripes);
+  texture->InterpolateOff();
+  Scene scene({}, vtkPolyData::SafeDownCast(map->GetOutput()));
+  vtkProperty* property = scene.Actor->GetProperty();
+  property->SetAmbient(0.0);
+  property->SetDiffuse(1.0);
+  property->SetAmbientColor(1.0, 1.0, 1.0);
+  property->SetDiffuseColor(1.0, 1.0, 1.0);
+  scene.Actor->SetTexture(texture);
+  vtkSmartPointer<vtkImageData> image = scene.Render();
+  EXPECT_EQ(scene.Errors->Count, 0);
+  int judged = 0;
+  const int off = PixelsOffTheTones(scene, image, { red, green }, 4, &judged);
+  EXPECT_GT(judged, 10000);
+  EXPECT_LE(off, judged / 100) << off << " of " << judged
+                               << " surface pixels are neither texture colour at a tone level";
+  EXPECT_GT(HighlightPixels(image), 100) << "the white pattern on top of the texture";
+  CheckPatternInsideFootprints(scene, image, "textured");
+}
+
+// One source of truth: the actor's property alone (no call on the filter or the mapper)
+// moves the clusters and the picture the same way, in both masks; a light added to the
+// renderer appears in both.
+TEST(ToonRendering, PropertyAndRendererLightsAloneMoveClustersAndPicture)
+{
+  for (const int mask : { vtkToonPolyDataMapper::VertexMask, vtkToonPolyDataMapper::FragmentMask })
+  {
+    SceneOptions options;
+    options.Pattern = ""; // plain highlights: their pixels are the highlight region
+    options.MaskMode = mask;
+    Scene scene(options);
+    const std::string label = mask == vtkToonPolyDataMapper::VertexMask ? "vertex" : "fragment";
+    auto specularVertices = [&]()
+    {
+      vtkDataArray* labels = scene.Clusters->GetOutput()->GetPointData()->GetArray("ToonLabel");
+      int count = 0;
+      for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+      {
+        count += labels->GetTuple1(p) == 2.0 ? 1 : 0;
+      }
+      return count;
+    };
+    const int pixels = HighlightPixels(scene.Render());
+    const int vertices = specularVertices();
+    ASSERT_GT(vertices, 0) << label;
+    ASSERT_GT(pixels, 0) << label;
+    // A broader lobe: more specular vertices and more highlight pixels.
+    scene.Actor->GetProperty()->SetSpecularPower(10.0);
+    const int broaderPixels = HighlightPixels(scene.Render());
+    const int broaderVertices = specularVertices();
+    EXPECT_GT(broaderVertices, vertices * 3 / 2) << label;
+    EXPECT_GT(broaderPixels, pixels * 3 / 2) << label;
+    // Less specular and less diffuse: fewer of both.
+    scene.Actor->GetProperty()->SetSpecular(0.3);
+    scene.Actor->GetProperty()->SetDiffuse(0.6);
+    const int dimmerPixels = HighlightPixels(scene.Render());
+    const int dimmerVertices = specularVertices();
+    EXPECT_LT(dimmerVertices, broaderVertices) << label;
+    EXPECT_LT(dimmerPixels, broaderPixels) << label;
+    // The picture and the labels agree about the region's size: the highlight pixels per
+    // specular vertex stay within a factor of two over the three looks.
+    const double ratios[3] = { double(pixels) / vertices, double(broaderPixels) / broaderVertices,
+      double(dimmerPixels) / std::max(1, dimmerVertices) };
+    EXPECT_LT(*std::max_element(ratios, ratios + 3), 2.0 * *std::min_element(ratios, ratios + 3))
+      << label;
+    // A second light in the renderer: its own highlight in the clusters and in the picture.
+    vtkNew<vtkLight> second;
+    second->SetLightTypeToCameraLight();
+    second->SetPosition(1.2, -0.8, 1.0);
+    second->SetFocalPoint(0.0, 0.0, 0.0);
+    scene.Renderer->AddLight(second);
+    const int twoLightPixels = HighlightPixels(scene.Render());
+    vtkDataArray* lightIndex =
+      scene.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightLightIndex");
+    double range[2];
+    lightIndex->GetRange(range);
+    EXPECT_EQ(range[1], 1.0) << label << ": a cluster of the second light";
+    EXPECT_GT(twoLightPixels, dimmerPixels) << label;
+    EXPECT_EQ(scene.Errors->Count, 0) << label;
+  }
+}
+
+// Visible by default: on a white mesh the automatic highlight colour (the white specular
+// colour) would vanish in the brightest tone; a keyline (a dark shade of the tone) outlines
+// the pattern there, in colours no tone has. An explicit colour draws no keyline.
+TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
+{
+  for (const bool automatic : { true, false })
+  {
+    Scene scene({});
+    scene.Actor->GetProperty()->SetAmbientColor(1.0, 1.0, 1.0);
+    scene.Actor->GetProperty()->SetDiffuseColor(1.0, 1.0, 1.0);
+    if (!automatic)
+    {
+      scene.Mapper->SetHighlightColor(1.0, 1.0, 1.0);
+    }
+    EXPECT_EQ(scene.Mapper->GetAutomaticHighlightColor(), automatic);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    // The tones: 0.1 + 0.7 x level of white.
+    std::vector<int> tones;
+    for (double level : { 0.35, 0.675, 1.0 })
+    {
+      tones.push_back(static_cast<int>(255.0 * (0.1 + 0.7 * level)));
+    }
+    const auto boxes = ClusterFootprints(scene, 3.0);
+    ASSERT_EQ(boxes.size(), 1U);
+    int keyline = 0;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        const std::array<int, 3> c = Pixel(image, x, y);
+        const auto& box = boxes[0];
+        if (IsBackground(c) || x < box[0] || x > box[2] || y < box[1] || y > box[3])
+        {
+          continue;
+        }
+        int nearest = 255;
+        for (int tone : tones)
+        {
+          nearest = std::min(nearest, std::abs(c[0] - tone));
+        }
+        keyline += (nearest > 40 && c[0] < tones[0]) ? 1 : 0;
+      }
+    }
+    if (automatic)
+    {
+      EXPECT_GT(keyline, 40) << "the pattern's keyline, darker than every tone";
+    }
+    else
+    {
+      EXPECT_EQ(keyline, 0) << "an explicit highlight colour draws no keyline";
+    }
+  }
+}
+
+// One light limit, where lights enter: a renderer with nine lights is an error for both the
+// filter and the mapper (once), and both use the same first eight.
+TEST(ToonRendering, NineLightsAreAnErrorOnceAndTheFirstEightAreDrawn)
+{
+  Scene scene({});
+  std::vector<vtkSmartPointer<vtkLight>> lights;
+  for (int l = 0; l < 8; ++l)
+  {
+    lights.push_back(vtkSmartPointer<vtkLight>::New());
+    lights.back()->SetLightTypeToCameraLight();
+    lights.back()->SetPosition(std::cos(0.8 * l), std::sin(0.8 * l), 1.5);
+    lights.back()->SetIntensity(0.3);
+    scene.Renderer->AddLight(lights.back());
+  }
+  vtkNew<toontest::EventCounter> filterErrors;
+  scene.Clusters->AddObserver(vtkCommand::ErrorEvent, filterErrors);
+  scene.Render();
+  scene.Render();
+  EXPECT_EQ(scene.Errors->Count, 1) << scene.Errors->Last;
+  EXPECT_NE(scene.Errors->Last.find("at most 8"), std::string::npos) << scene.Errors->Last;
+  EXPECT_GE(filterErrors->Count, 1);
+  EXPECT_NE(filterErrors->LastMessage.find("at most 8"), std::string::npos);
 }
