@@ -21,6 +21,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRenderer.h"
 
 #include <cmath>
 #include <cstdint>
@@ -211,13 +212,15 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     actor->SetUserMatrix(matrix);
   }
 
-  vtkNew<vtkHighlightClusterFilter> clusters;
-  clusters->SetInputData(mesh);
-  clusters->SetCamera(camera);
+  vtkNew<vtkRenderer> view; // the camera and the lights, as a renderer holds them
+  view->SetActiveCamera(camera);
   if ((lightKind & 4) != 0)
   {
-    clusters->SetLight(light);
+    view->AddLight(light);
   }
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  clusters->SetInputData(mesh);
+  clusters->SetRenderer(view);
   if ((lightKind & 8) != 0)
   {
     clusters->SetProp3D(actor);
