@@ -17,7 +17,6 @@
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
-#include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -336,22 +335,6 @@ std::string Parse(int argc, char* argv[], Options& o)
   return {};
 }
 
-/// Writes `image` as PNG through a temporary name.
-bool WritePNG(vtkImageData* image, const std::string& fileName)
-{
-  const std::string temporary = fileName + ".part.png";
-  vtkNew<vtkPNGWriter> writer;
-  writer->SetInputData(image);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  if (writer->GetErrorCode() != 0 || std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    return false;
-  }
-  return true;
-}
-
 void Progress(int done, int total)
 {
   if (isatty(STDERR_FILENO))
@@ -371,24 +354,6 @@ void Progress(int done, int total)
     std::fprintf(stderr, "frame %d/%d\n", done, total);
   }
 }
-
-/// Keeps the first error message a filter raises, for the one-line report.
-class FirstError : public vtkCommand
-{
-public:
-  static FirstError* New() { return new FirstError; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    if (this->Message.empty() && data)
-    {
-      this->Message = static_cast<const char*>(data);
-      const auto end = this->Message.find_last_not_of("\n ");
-      this->Message = this->Message.substr(0, end + 1);
-      this->Message = this->Message.substr(this->Message.rfind('\n') + 1);
-    }
-  }
-  std::string Message;
-};
 
 double Milliseconds(std::chrono::steady_clock::time_point since)
 {
@@ -487,7 +452,7 @@ int main(int argc, char* argv[])
   turnLights(0.0);
 
   vtkNew<vtkHighlightClusterFilter> clusters;
-  vtkNew<FirstError> errors;
+  vtkNew<toonscene::EventRecorder> errors;
   clusters->AddObserver(vtkCommand::ErrorEvent, errors);
   clusters->SetInputData(mesh);
   clusters->SetRenderer(renderer);
@@ -548,11 +513,12 @@ int main(int argc, char* argv[])
     if (projectors->GetOutput()->GetNumberOfPoints() != mesh->GetNumberOfPoints())
     {
       return Fail("the cluster or projector filter failed" +
-        (errors->Message.empty() ? std::string() : ": " + errors->Message));
+        (errors->Count == 0 ? std::string() : ": " + errors->FirstLine()));
     }
-    if (!WritePNG(grab->GetOutput(), o.Out))
+    std::string error;
+    if (!toonscene::WritePNGAtomically(grab->GetOutput(), o.Out, &error))
     {
-      return Fail(o.Out + ": cannot write the image");
+      return Fail(error);
     }
   }
   else
@@ -587,9 +553,10 @@ int main(int argc, char* argv[])
       char name[32];
       std::snprintf(name, sizeof(name), "frame-%04d.png", f);
       const std::string file = o.OutDir + "/" + name;
-      if (!WritePNG(grab->GetOutput(), file))
+      std::string error;
+      if (!toonscene::WritePNGAtomically(grab->GetOutput(), file, &error))
       {
-        return Fail(file + ": cannot write the frame");
+        return Fail(error);
       }
       if (!o.Video.empty())
       {
@@ -634,9 +601,10 @@ int main(int argc, char* argv[])
     }
     sheet->Update();
     const std::string sheetFile = o.OutDir + "/contact-sheet.png";
-    if (!WritePNG(sheet->GetOutput(), sheetFile))
+    std::string error;
+    if (!toonscene::WritePNGAtomically(sheet->GetOutput(), sheetFile, &error))
     {
-      return Fail(sheetFile + ": cannot write the contact sheet");
+      return Fail(error);
     }
     std::printf("%d frames in %s, contact sheet %s\n", frames, o.OutDir.c_str(), sheetFile.c_str());
     if (!o.Video.empty())

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHighlightClusterFilter.h"
 
+#include "Geometry.h"
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
 #include "NormalConePatches.h"
@@ -131,18 +132,6 @@ void MergeLight(const toon::PointFields& light, const toon::PointFields& output,
   }
 }
 
-bool Normalize3(double v[3])
-{
-  const double length = vtkMath::Norm(v);
-  if (!(length > 0.0) || !std::isfinite(length))
-  {
-    return false;
-  }
-  v[0] /= length;
-  v[1] /= length;
-  v[2] /= length;
-  return true;
-}
 }
 
 namespace
@@ -399,7 +388,7 @@ bool ToSceneLight(vtkLight* light, vtkCamera* camera, vtkHighlightClusterFilter:
     return true;
   }
   vtkMath::Subtract(position, focus, out.Vector);
-  return Normalize3(out.Vector);
+  return toon::Normalize3(out.Vector);
 }
 }
 
@@ -570,7 +559,7 @@ int vtkHighlightClusterFilter::RequestData(
   camera->GetFocalPoint(cameraFocus);
   double toCamera[3];
   vtkMath::Subtract(cameraPosition, cameraFocus, toCamera);
-  if (!Normalize3(toCamera))
+  if (!toon::Normalize3(toCamera))
   {
     vtkErrorMacro("camera position and focal point coincide");
     return 0;

@@ -6,13 +6,16 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkImageData.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
 #include <cmath>
@@ -126,32 +129,80 @@ vtkSmartPointer<vtkActor> MakeActor(double ka, double kd, double ks, double n)
   return actor;
 }
 
+bool WriteAtomically(const std::string& fileName,
+  const std::function<bool(const std::string& temporary)>& write, std::string* error)
+{
+  const std::string temporary =
+    fileName + ".part" + vtksys::SystemTools::GetFilenameLastExtension(fileName);
+  std::string problem;
+  if (!write(temporary))
+  {
+    problem = fileName + ": cannot write the file";
+  }
+  else if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
+  {
+    problem = fileName + ": cannot rename the temporary file into place";
+  }
+  if (problem.empty())
+  {
+    return true;
+  }
+  std::remove(temporary.c_str());
+  if (error)
+  {
+    *error = problem;
+  }
+  return false;
+}
+
 bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error)
 {
-  const std::string temporary = fileName + ".part";
-  vtkNew<vtkXMLPolyDataWriter> writer;
-  writer->SetInputData(mesh);
-  writer->SetFileName(temporary.c_str());
-  writer->SetDataModeToBinary();
-  if (!writer->Write() || writer->GetErrorCode() != 0)
-  {
-    std::remove(temporary.c_str());
-    if (error)
+  return WriteAtomically(
+    fileName,
+    [mesh](const std::string& temporary)
     {
-      *error = fileName + ": cannot write the file";
-    }
-    return false;
-  }
-  if (std::rename(temporary.c_str(), fileName.c_str()) != 0)
-  {
-    std::remove(temporary.c_str());
-    if (error)
+      vtkNew<vtkXMLPolyDataWriter> writer;
+      writer->SetInputData(mesh);
+      writer->SetFileName(temporary.c_str());
+      writer->SetDataModeToBinary();
+      return writer->Write() != 0 && writer->GetErrorCode() == 0;
+    },
+    error);
+}
+
+bool WritePNGAtomically(vtkImageData* image, const std::string& fileName, std::string* error)
+{
+  return WriteAtomically(
+    fileName,
+    [image](const std::string& temporary)
     {
-      *error = fileName + ": cannot rename the temporary file into place";
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputData(image);
+      writer->SetFileName(temporary.c_str());
+      writer->Write();
+      return writer->GetErrorCode() == 0;
+    },
+    error);
+}
+
+void EventRecorder::Execute(vtkObject*, unsigned long, void* callData)
+{
+  ++this->Count;
+  if (callData)
+  {
+    this->LastMessage = static_cast<const char*>(callData);
+    if (this->FirstMessage.empty())
+    {
+      this->FirstMessage = this->LastMessage;
     }
-    return false;
   }
-  return true;
+}
+
+std::string EventRecorder::FirstLine() const
+{
+  const std::string trimmed =
+    this->FirstMessage.substr(0, this->FirstMessage.find_last_not_of("\n ") + 1);
+  return trimmed.substr(trimmed.rfind('\n') + 1);
 }
 
 }

@@ -7,13 +7,16 @@
 #ifndef ToonHighlights_ToonScene_h
 #define ToonHighlights_ToonScene_h
 
+#include "vtkCommand.h"
 #include "vtkSmartPointer.h"
 
+#include <functional>
 #include <initializer_list>
 #include <string>
 
 class vtkActor;
 class vtkCamera;
+class vtkImageData;
 class vtkLight;
 class vtkPolyData;
 class vtkRenderer;
@@ -47,9 +50,34 @@ vtkSmartPointer<vtkRenderer> MakeRenderer(
 vtkSmartPointer<vtkActor> MakeActor(
   double ka = 0.1, double kd = 0.7, double ks = 0.5, double n = 40.0);
 
-/// Writes `mesh` as VTP through a temporary file and a rename, so a failure leaves nothing
-/// half-written. Returns false and sets `error` on failure.
+/// Writes `fileName` through `write(temporary)` into `temporary` (`fileName` + ".part" +
+/// its extension) and a rename, so a failure leaves nothing half-written. Returns false and
+/// sets `error` (one line) when `write` fails or the rename does.
+bool WriteAtomically(const std::string& fileName,
+  const std::function<bool(const std::string& temporary)>& write, std::string* error);
+
+/// Writes `mesh` as VTP with WriteAtomically.
 bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::string* error);
+
+/// Writes `image` as PNG with WriteAtomically.
+bool WritePNGAtomically(vtkImageData* image, const std::string& fileName, std::string* error);
+
+/**
+ * Observes events and keeps what they say: an object's ErrorEvents (the messages) or an
+ * algorithm's StartEvents (how often it executed). The command-line tools report the first
+ * error in one line (FirstLine); the tests count and read the last message.
+ */
+class EventRecorder : public vtkCommand
+{
+public:
+  static EventRecorder* New() { return new EventRecorder; }
+  void Execute(vtkObject*, unsigned long, void* callData) override;
+  /// The last line of the first message (VTK's messages start with the file and line).
+  std::string FirstLine() const;
+  int Count = 0;
+  std::string FirstMessage;
+  std::string LastMessage;
+};
 
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HighlightClusterSearch.h"
 
+#include "Geometry.h"
+
 #include "NormalConePatches.h"
 
 #include <algorithm>
@@ -12,11 +14,6 @@ namespace toon
 namespace
 {
 constexpr auto SpecularLabel = static_cast<std::uint8_t>(ToonLabel::Specular);
-
-bool IsFinite3(const double* v)
-{
-  return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]);
-}
 
 /// SplitMix64: a counter-based generator, so sample i depends only on (seed, i).
 std::uint64_t Mix(std::uint64_t x)

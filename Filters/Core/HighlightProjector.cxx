@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "HighlightProjector.h"
 
+#include "Geometry.h"
+
 #include <Eigen/Eigenvalues>
 
 #define GLM_FORCE_CTOR_INIT
@@ -15,11 +17,6 @@ namespace toon
 {
 namespace
 {
-double Dot(const Vector3& a, const Vector3& b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 Vector3 Cross(const Vector3& a, const Vector3& b)
 {
   return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
@@ -38,16 +35,6 @@ Vector3 Add(const Vector3& a, const Vector3& b)
 Vector3 Sub(const Vector3& a, const Vector3& b)
 {
   return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-double Length(const Vector3& a)
-{
-  return std::sqrt(Dot(a, a));
-}
-
-bool IsFinite(const Vector3& a)
-{
-  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
 }
 
 Vector3 Normalized(const Vector3& a)
@@ -169,7 +156,7 @@ std::vector<Vector3> DistinctPoints(const std::vector<Vector3>& points)
   order.reserve(points.size());
   for (std::size_t k = 0; k < points.size(); ++k)
   {
-    if (IsFinite(points[k]))
+    if (IsFinite3(points[k]))
     {
       order.push_back(k);
     }
@@ -237,7 +224,7 @@ double RelativeMagnitude(const ClusterGeometry& cluster)
   for (const Vector3& p : cluster.Points)
   {
     const Vector3 q = Sub(p, cluster.Center);
-    if (IsFinite(q))
+    if (IsFinite3(q))
     {
       magnitude = std::max({ magnitude, std::abs(q[0]), std::abs(q[1]), std::abs(q[2]) });
     }
@@ -259,7 +246,7 @@ std::vector<Vector3> ScaledAbout(
   for (const Vector3& p : points)
   {
     const Vector3 q = Scaled(Sub(p, origin), 1.0 / magnitude);
-    if (IsFinite(q))
+    if (IsFinite3(q))
     {
       scaled.push_back(q);
     }
@@ -383,7 +370,7 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   }
   // Eq. (4): V_up = V_p - (V_p . V_look) V_look, unless V_p is (nearly) along V_look.
   Vector3 up = InPlane(axis, look);
-  if (!found || !IsFinite(up) || !(Length(up) > 1e-6 * Length(axis)))
+  if (!found || !IsFinite3(up) || !(Length(up) > 1e-6 * Length(axis)))
   {
     up = InPlane(reference, look);
     source = UpSource::Reference;

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "MeshGraph.h"
 
+#include "Geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -8,14 +10,6 @@
 
 namespace toon
 {
-namespace
-{
-bool IsFinitePoint(const double* p)
-{
-  return std::isfinite(p[0]) && std::isfinite(p[1]) && std::isfinite(p[2]);
-}
-}
-
 bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   const PolygonList& polygons, std::string* error)
 {
@@ -111,7 +105,7 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   order.reserve(static_cast<std::size_t>(n));
   for (VertexId p = 0; p < n; ++p)
   {
-    if (IsFinitePoint(points + 3 * static_cast<std::int64_t>(p)))
+    if (IsFinite3(points + 3 * static_cast<std::int64_t>(p)))
     {
       order.push_back(p);
     }
@@ -196,9 +190,9 @@ void MeshGraph::ComputeWeldedNormals(
       area[0] += (ay - by) * (az + bz);
       area[1] += (az - bz) * (ax + bx);
       area[2] += (ax - bx) * (ay + by);
-      finite = finite && IsFinitePoint(a);
+      finite = finite && IsFinite3(a);
     }
-    if (!finite || !IsFinitePoint(area))
+    if (!finite || !IsFinite3(area))
     {
       continue;
     }

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "NormalConePatches.h"
 
+#include "Geometry.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -10,21 +12,6 @@ namespace toon
 namespace
 {
 constexpr double Pi = 3.14159265358979323846;
-
-double Dot(const double* a, const double* b)
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
-double Length(const double* a)
-{
-  return std::sqrt(Dot(a, a));
-}
-
-bool Finite(const double* a)
-{
-  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
-}
 
 /// Angle between two unit vectors, robust near 0 and pi.
 double Angle(const double* a, const double* b)
@@ -205,7 +192,7 @@ void NormalConePatches::Build(
         const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
         const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
         const double length = Length(m);
-        if (Finite(x) && Finite(m) && length > 0.0)
+        if (IsFinite3(x) && IsFinite3(m) && length > 0.0)
         {
           const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
           visit(x, unit);

@@ -1,17 +1,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ReflectionModel.h"
 
+#include "Geometry.h"
+
 #include <cmath>
 
 namespace toon
 {
 namespace
 {
-double Dot(const double a[3], const double b[3])
-{
-  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-}
-
 /// Unit vector to `target` (directional: already unit), false where it is undefined.
 bool UnitVectorTo(bool positional, const double vector[3], const double p[3], double out[3])
 {

@@ -9,6 +9,7 @@
 #include "vtkDataArray.h"
 #include "vtkExtractEdges.h"
 #include "vtkIdTypeArray.h"
+#include "vtkImageData.h"
 #include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -18,6 +19,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <map>
 
@@ -46,6 +49,35 @@ vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name)
     toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
   EXPECT_TRUE(mesh) << error;
   return mesh;
+}
+
+int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance)
+{
+  int da[3];
+  int db[3];
+  a->GetDimensions(da);
+  b->GetDimensions(db);
+  if (da[0] != db[0] || da[1] != db[1] || a->GetNumberOfScalarComponents() < 3 ||
+    b->GetNumberOfScalarComponents() < 3)
+  {
+    return -1;
+  }
+  int differing = 0;
+  for (int y = 0; y < da[1]; ++y)
+  {
+    for (int x = 0; x < da[0]; ++x)
+    {
+      const auto* pa = static_cast<unsigned char*>(a->GetScalarPointer(x, y, 0));
+      const auto* pb = static_cast<unsigned char*>(b->GetScalarPointer(x, y, 0));
+      int worst = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        worst = std::max(worst, std::abs(static_cast<int>(pa[k]) - static_cast<int>(pb[k])));
+      }
+      differing += worst > tolerance ? 1 : 0;
+    }
+  }
+  return differing;
 }
 
 bool SameBytes(vtkDataArray* a, vtkDataArray* b)

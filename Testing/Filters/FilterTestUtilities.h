@@ -3,7 +3,7 @@
 #ifndef ToonHighlights_FilterTestUtilities_h
 #define ToonHighlights_FilterTestUtilities_h
 
-#include "vtkCommand.h"
+#include "ToonScene.h" // for toonscene::EventRecorder
 #include "vtkSmartPointer.h"
 
 #include <initializer_list>
@@ -15,6 +15,7 @@ class vtkActor;
 class vtkCamera;
 class vtkRenderer;
 class vtkDataArray;
+class vtkImageData;
 class vtkHighlightClusterFilter;
 class vtkLight;
 class vtkPolyData;
@@ -42,6 +43,10 @@ Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
 /// True when both arrays exist and hold the same bytes (empty arrays included).
 bool SameBytes(vtkDataArray* a, vtkDataArray* b);
 
+/// Pixels of two RGB(A) images of the same size that differ by more than `tolerance` in a
+/// channel (-1 when the sizes differ).
+int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance);
+
 /**
  * What a test gives a cluster filter in place of a rendered scene: a renderer whose active
  * camera is `camera` and whose lights are `lights` (none: VTK's headlight), and an actor
@@ -56,22 +61,8 @@ struct ToonView
   vtkSmartPointer<vtkActor> Actor;
 };
 
-/// Counts the executions of an algorithm (its StartEvent) or the errors it raised.
-class EventCounter : public vtkCommand
-{
-public:
-  static EventCounter* New() { return new EventCounter; }
-  void Execute(vtkObject*, unsigned long, void* callData) override
-  {
-    ++this->Count;
-    if (callData)
-    {
-      this->LastMessage = static_cast<const char*>(callData);
-    }
-  }
-  int Count = 0;
-  std::string LastMessage;
-};
+/// Counts an object's errors (and keeps their messages) or an algorithm's executions.
+using EventCounter = toonscene::EventRecorder;
 }
 
 #endif

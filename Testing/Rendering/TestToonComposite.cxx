@@ -3,6 +3,7 @@
 // vtkToonPolyDataMapper each must give the same picture. Two spheres of the same size in one
 // vtkMultiBlockDataSet: one helper draws both, so the second block's projectors are found
 // only through the per-block offset into the shared projector texture.
+#include "FilterTestUtilities.h"
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
@@ -179,21 +180,7 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
   }
   vtkSmartPointer<vtkImageData> reference = Render(referenceRenderer, scene);
 
-  int differing = 0;
-  for (int y = 0; y < Size; ++y)
-  {
-    for (int x = 0; x < Size; ++x)
-    {
-      const auto* a = static_cast<unsigned char*>(image->GetScalarPointer(x, y, 0));
-      const auto* r = static_cast<unsigned char*>(reference->GetScalarPointer(x, y, 0));
-      int worst = 0;
-      for (int k = 0; k < 3; ++k)
-      {
-        worst = std::max(worst, std::abs(a[k] - r[k]));
-      }
-      differing += worst > 24 ? 1 : 0;
-    }
-  }
+  const int differing = toontest::DifferingPixels(image, reference, 24);
   EXPECT_LE(differing, Size * Size / 500) << "composite and per-block pictures differ";
 
   // Both spheres show their pattern (the left one is in the left half of the picture).

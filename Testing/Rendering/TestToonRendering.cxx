@@ -57,20 +57,6 @@ constexpr int Width = 320;
 constexpr int Height = 320;
 const double Background[3] = { 0.16, 0.18, 0.25 };
 
-/// Counts errors raised by an object.
-class ErrorCounter : public vtkCommand
-{
-public:
-  static ErrorCounter* New() { return new ErrorCounter; }
-  void Execute(vtkObject*, unsigned long, void* data) override
-  {
-    ++this->Count;
-    this->Last = data ? static_cast<const char*>(data) : "";
-  }
-  int Count = 0;
-  std::string Last;
-};
-
 struct SceneOptions
 {
   std::string Mesh; // empty: the sphere
@@ -96,7 +82,7 @@ struct Scene
   vtkNew<vtkToonPolyDataMapper> Mapper;
   vtkNew<vtkActor> Actor;
   vtkSmartPointer<vtkLight> Light;
-  vtkNew<ErrorCounter> Errors;
+  vtkNew<toontest::EventCounter> Errors;
 
   explicit Scene(const SceneOptions& options, vtkPolyData* mesh = nullptr)
   {
@@ -197,27 +183,8 @@ struct Scene
     reader->SetFileName(baseline.c_str());
     reader->Update();
     vtkImageData* expected = reader->GetOutput();
-    int dims[3];
-    expected->GetDimensions(dims);
-    ASSERT_EQ(dims[0], Width) << baseline;
-    ASSERT_EQ(dims[1], Height) << baseline;
-    const int components = expected->GetNumberOfScalarComponents();
-    ASSERT_GE(components, 3) << baseline;
-    int differing = 0;
-    for (int y = 0; y < Height; ++y)
-    {
-      for (int x = 0; x < Width; ++x)
-      {
-        const auto* e = static_cast<unsigned char*>(expected->GetScalarPointer(x, y, 0));
-        const auto* a = static_cast<unsigned char*>(actual->GetScalarPointer(x, y, 0));
-        int worst = 0;
-        for (int k = 0; k < 3; ++k)
-        {
-          worst = std::max(worst, std::abs(static_cast<int>(e[k]) - static_cast<int>(a[k])));
-        }
-        differing += worst > 32 ? 1 : 0;
-      }
-    }
+    const int differing = toontest::DifferingPixels(expected, actual, 32);
+    ASSERT_GE(differing, 0) << baseline << ": not an RGB picture of " << Width << "x" << Height;
     const int allowed = Width * Height * 3 / 1000;
     if (differing > allowed)
     {
@@ -669,7 +636,7 @@ TEST(ToonRendering, MissingPatternIsAnErrorAndStillRenders)
   options.Pattern = "/no/such/pattern.png";
   Scene scene(options);
   EXPECT_GE(scene.Errors->Count, 1);
-  EXPECT_NE(scene.Errors->Last.find("/no/such/pattern.png"), std::string::npos);
+  EXPECT_NE(scene.Errors->LastMessage.find("/no/such/pattern.png"), std::string::npos);
   EXPECT_FALSE(scene.Mapper->GetPatternLoaded());
   vtkSmartPointer<vtkImageData> image = scene.Render();
   // Plain toon highlights instead.
@@ -711,7 +678,7 @@ TEST(ToonRendering, ShaderThatFailsToCompileIsAnErrorAndFallsBack)
     vtkOutputWindow::SetInstance(previous);
     EXPECT_EQ(scene.Mapper->GetShading()->GetShaderFallback(), breakage.Fallback) << breakage.Name;
     EXPECT_GE(scene.Errors->Count, 1) << breakage.Name;
-    EXPECT_NE(scene.Errors->Last.find("compile"), std::string::npos) << breakage.Name;
+    EXPECT_NE(scene.Errors->LastMessage.find("compile"), std::string::npos) << breakage.Name;
     EXPECT_NE(log->GetOutput().find("this is not GLSL"), std::string::npos) << breakage.Name;
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(scene.Window);
@@ -1048,8 +1015,9 @@ TEST(ToonRendering, NineLightsAreAnErrorOnceAndTheFirstEightAreDrawn)
   scene.Clusters->AddObserver(vtkCommand::ErrorEvent, filterErrors);
   scene.Render();
   scene.Render();
-  EXPECT_EQ(scene.Errors->Count, 1) << scene.Errors->Last;
-  EXPECT_NE(scene.Errors->Last.find("at most 8"), std::string::npos) << scene.Errors->Last;
+  EXPECT_EQ(scene.Errors->Count, 1) << scene.Errors->LastMessage;
+  EXPECT_NE(scene.Errors->LastMessage.find("at most 8"), std::string::npos)
+    << scene.Errors->LastMessage;
   EXPECT_GE(filterErrors->Count, 1);
   EXPECT_NE(filterErrors->LastMessage.find("at most 8"), std::string::npos);
 }

@@ -1,0 +1,52 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file Geometry.h
+ * @brief The small 3-vector helpers every part of the core uses, in one place: any type
+ *        indexable by 0..2 (double[3], const double*, std::array<double, 3>).
+ */
+#ifndef ToonHighlights_Geometry_h
+#define ToonHighlights_Geometry_h
+
+#include <cmath>
+
+namespace toon
+{
+
+template <typename A, typename B>
+inline double Dot(const A& a, const B& b)
+{
+  return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+}
+
+template <typename A>
+inline double Length(const A& a)
+{
+  return std::sqrt(Dot(a, a));
+}
+
+template <typename A>
+inline bool IsFinite3(const A& a)
+{
+  return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+/// Scales `v` to unit length in place; false (and `v` unchanged) when its length is zero
+/// or not finite.
+template <typename A>
+inline bool Normalize3(A& v)
+{
+  const double length = Length(v);
+  if (!(length > 0.0) || !std::isfinite(length))
+  {
+    return false;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    v[k] /= length;
+  }
+  return true;
+}
+
+}
+
+#endif
