@@ -579,6 +579,16 @@ int vtkHighlightClusterFilter::RequestData(
       return 0; // an unusable light; too many lights go on with the first ones
     }
   }
+  // The thresholds are for a scene whose brightest light has intensity 1: they scale with
+  // it, so ParaView's light kit (key light 0.75) and a headlight give the same highlights.
+  double brightest = 0.0;
+  for (const SceneLight& light : lights)
+  {
+    brightest = std::max(brightest, light.Intensity);
+  }
+  const double thresholdScale = brightest > 0.0 ? brightest : 1.0;
+  const double brightThreshold = this->BrightThreshold * thresholdScale;
+  const double specularThreshold = this->SpecularThreshold * thresholdScale;
   std::vector<toon::ViewSetup> views(lights.size(), view);
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
@@ -680,8 +690,8 @@ int vtkHighlightClusterFilter::RequestData(
       }
       toon::ClusterSearchParameters parameters;
       parameters.Mode = toon::SearchMode::Exact;
-      parameters.BrightThreshold = this->BrightThreshold;
-      parameters.SpecularThreshold = this->SpecularThreshold;
+      parameters.BrightThreshold = brightThreshold;
+      parameters.SpecularThreshold = specularThreshold;
       search.SearchExact(cache.Graph, cache.Patches, shading, lit, views[l],
         transformed ? model : nullptr, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false,
         found);
@@ -689,7 +699,7 @@ int vtkHighlightClusterFilter::RequestData(
     else if (this->SearchMode != Randomized)
     {
       vtkSMPTools::For(0, numberOfPoints,
-        ShadeFunctor{ shading, this->BrightThreshold, this->SpecularThreshold, target });
+        ShadeFunctor{ shading, brightThreshold, specularThreshold, target });
       sparse = false;
       search.GroupExhaustive(cache.Graph, shading, target, found);
     }
@@ -697,8 +707,8 @@ int vtkHighlightClusterFilter::RequestData(
     {
       toon::ClusterSearchParameters parameters;
       parameters.Mode = toon::SearchMode::Randomized;
-      parameters.BrightThreshold = this->BrightThreshold;
-      parameters.SpecularThreshold = this->SpecularThreshold;
+      parameters.BrightThreshold = brightThreshold;
+      parameters.SpecularThreshold = specularThreshold;
       parameters.SampleFraction = this->SampleFraction;
       parameters.Seed = this->RandomSeed;
       parameters.FrameCoherence = this->FrameCoherence;
@@ -783,7 +793,7 @@ int vtkHighlightClusterFilter::RequestData(
   fieldData->AddArray(memberIds);
   vtkNew<vtkDoubleArray> threshold;
   threshold->SetName("ToonSpecularThreshold");
-  threshold->InsertNextValue(this->SpecularThreshold);
+  threshold->InsertNextValue(specularThreshold);
   fieldData->AddArray(threshold);
   return 1;
 }

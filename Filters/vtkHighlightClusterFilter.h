@@ -39,8 +39,9 @@
  *   `HighlightLightIndex` (int: which light the highlight belongs to),
  *   `HighlightMemberOffset` (vtkIdType: where the cluster's points start in
  *   `HighlightMemberIds`);
- * - `ToonSpecularThreshold` (double, one tuple): the threshold the labels were made with, so
- *   the toon mapper's fragment mask uses the same one;
+ * - `ToonSpecularThreshold` (double, one tuple): the threshold the labels were made with
+ *   (SpecularThreshold times the brightest light's intensity), so the toon mapper's
+ *   fragment mask uses the same one;
  * - and `HighlightMemberIds` (vtkIdType, one tuple per clustered point): the points whose
  *   HighlightClusterId is c, cluster after cluster, each in increasing id order, so that
  *   downstream filters (vtkHighlightProjectorFilter) need not scan every point per frame.
@@ -133,9 +134,11 @@ public:
 
   ///@{
   /// The labels' thresholds on Eq. (1): dark below BrightThreshold (default 0.5), specular
-  /// from SpecularThreshold (default 0.7). The defaults give highlights with VTK's and
-  /// ParaView's default materials, which have no specular term: under a headlight of
-  /// intensity 1 where N.L >= 0.7, under ParaView's key light (0.75) where N.L >= 0.93.
+  /// from SpecularThreshold (default 0.9). They are for a scene whose brightest light has
+  /// intensity 1 and scale with that intensity, so the highlights of ParaView's light kit
+  /// (key light 0.75) and of VTK's headlight are alike. The default is reached by VTK's and
+  /// ParaView's default materials, which have no specular term, where N.L >= 0.9 for the
+  /// brightest light.
   vtkSetMacro(BrightThreshold, double);
   vtkGetMacro(BrightThreshold, double);
   vtkSetMacro(SpecularThreshold, double);
@@ -229,7 +232,7 @@ protected:
   vtkWeakPointer<vtkProp3D> Prop3D;
   vtkWeakPointer<vtkRenderer> Renderer;
   double BrightThreshold = 0.5;
-  double SpecularThreshold = 0.7;
+  double SpecularThreshold = 0.9;
   int SearchMode = Exhaustive;
   double SampleFraction = 0.05;
   vtkTypeUInt64 RandomSeed = 0;

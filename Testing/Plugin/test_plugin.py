@@ -115,12 +115,14 @@ def first_block(data):
     return dsa.WrapDataObject(data.GetBlock(0) if data.IsA("vtkMultiBlockDataSet") else data)
 
 
-def check_follows_view(view, display, cluster_filter, camera, label, threshold=0.7):
+def check_follows_view(view, display, cluster_filter, camera, label, threshold=0.9):
     """The representation's specular labels are Eq. (1) at this view, for the view's lights
-    and the display's material (up to rounding at the threshold); returns the set of
-    specular vertices and the mesh."""
+    and the display's material (up to rounding at the threshold, which scales with the
+    brightest light's intensity); returns the set of specular vertices and the mesh."""
     mesh = first_block(cluster_filter.GetOutputDataObject(0))
-    intensity, expected = eq1_specular(mesh, perspective_view(camera), view_lights(view, camera),
+    lights = view_lights(view, camera)
+    threshold *= max(intensity for _, intensity in lights)
+    intensity, expected = eq1_specular(mesh, perspective_view(camera), lights,
                                        display_material(display), threshold)
     return check_labels(mesh, intensity, expected, threshold, label), mesh
 
@@ -137,8 +139,8 @@ def check_filters(reader):
     towards = np.array([0.0, 0.0, 1.0])
     # The filter's own material: VTK's default vtkProperty (ka 0, kd 1, ks 0, n 1).
     intensity, expected = eq1_specular(mesh, lambda points: np.tile(towards, (len(points), 1)),
-                                       [(towards, 1.0)], (0.0, 1.0, 0.0, 1.0), 0.7)
-    check_labels(mesh, intensity, expected, 0.7, "Highlight Clusters filter, view -Z")
+                                       [(towards, 1.0)], (0.0, 1.0, 0.0, 1.0), 0.9)
+    check_labels(mesh, intensity, expected, 0.9, "Highlight Clusters filter, view -Z")
     table = mesh.GetFieldData().GetArray("HighlightVertexCount")
     check(table is not None and table.GetNumberOfTuples() >= 1,
           "Highlight Clusters: the cluster table is field data")
@@ -205,7 +207,7 @@ def main():
                                   "specular threshold 0.6", threshold=0.6)
     check(len(lower) > len(after), f"a lower threshold gives more specular vertices "
           f"({len(lower)} > {len(after)})")
-    display.ToonSpecularThreshold = 0.7
+    display.ToonSpecularThreshold = 0.9
 
     # ParaView's own material is Eq. (1)'s: Specular and Specular Power move the highlights
     # with no toon property touched.
