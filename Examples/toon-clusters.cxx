@@ -66,104 +66,93 @@ int main(int argc, char* argv[])
   std::string outFile = "toon-clusters.vtp";
   vtkNew<vtkHighlightClusterFilter> filter;
   vtkNew<vtkHighlightProjectorFilter> projectors;
-  bool headlight = false;
-  for (int i = 1; i < argc; ++i)
+  toonscene::CommandLine line;
+  const std::string problem = toonscene::ParseCommandLine(argc, argv,
+    { "--out", "--search", "--sample-fraction", "--thresholds", "--up", "--projection" },
+    { "--help", "-h", "--headlight" }, line);
+  if (line.Flags.count("--help") || line.Flags.count("-h"))
   {
-    const std::string arg = argv[i];
-    auto value = [&](std::string& out)
+    std::string text = Usage;
+    vtkNew<vtkHighlightClusterFilter> defaults;
+    char thresholds[64];
+    std::snprintf(thresholds, sizeof(thresholds), "%g,%g", defaults->GetBrightThreshold(),
+      defaults->GetSpecularThreshold());
+    text.replace(text.find("{thresholds}"), 12, thresholds);
+    std::cout << text;
+    return 0;
+  }
+  if (!problem.empty())
+  {
+    return Fail(problem);
+  }
+  if (line.Positional.size() > 1)
+  {
+    return Fail("unknown option or extra argument '" + line.Positional[1] + "' (see --help)");
+  }
+  if (!line.Positional.empty())
+  {
+    meshFile = line.Positional[0];
+  }
+  const bool headlight = line.Flags.count("--headlight") > 0;
+  if (const std::string* text = line.Last("--out"))
+  {
+    if (text->empty())
     {
-      if (i + 1 >= argc)
-      {
-        return false;
-      }
-      out = argv[++i];
-      return true;
-    };
-    std::string text;
-    if (arg == "--help" || arg == "-h")
-    {
-      std::string text = Usage;
-      vtkNew<vtkHighlightClusterFilter> defaults;
-      char thresholds[64];
-      std::snprintf(thresholds, sizeof(thresholds), "%g,%g", defaults->GetBrightThreshold(),
-        defaults->GetSpecularThreshold());
-      text.replace(text.find("{thresholds}"), 12, thresholds);
-      std::cout << text;
-      return 0;
+      return Fail("--out needs a file name");
     }
-    if (arg == "--out")
+    outFile = *text;
+  }
+  if (const std::string* text = line.Last("--search"))
+  {
+    const char* const modes[] = { "exhaustive", "randomized", "exact" };
+    const auto* mode = std::find(std::begin(modes), std::end(modes), *text);
+    if (mode == std::end(modes))
     {
-      if (!value(outFile) || outFile.empty())
-      {
-        return Fail("--out needs a file name");
-      }
+      return Fail("--search must be exhaustive, randomized or exact");
     }
-    else if (arg == "--search")
+    filter->SetSearchMode(static_cast<int>(mode - std::begin(modes)));
+  }
+  if (const std::string* text = line.Last("--sample-fraction"))
+  {
+    double fraction = 0.0;
+    if (!ParseDouble(*text, fraction) || !(fraction > 0.0 && fraction <= 1.0))
     {
-      const char* const modes[] = { "exhaustive", "randomized", "exact" };
-      const auto* mode =
-        value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
-      if (mode == std::end(modes))
-      {
-        return Fail("--search must be exhaustive, randomized or exact");
-      }
-      filter->SetSearchMode(static_cast<int>(mode - std::begin(modes)));
+      return Fail("--sample-fraction must be a number in (0, 1]");
     }
-    else if (arg == "--sample-fraction")
+    filter->SetSampleFraction(fraction);
+  }
+  if (const std::string* text = line.Last("--thresholds"))
+  {
+    double bright = 0.0;
+    double specular = 0.0;
+    const std::size_t comma = text->find(',');
+    if (comma == std::string::npos || !ParseDouble(text->substr(0, comma), bright) ||
+      !ParseDouble(text->substr(comma + 1), specular) || !(bright < specular))
     {
-      double fraction = 0.0;
-      if (!value(text) || !ParseDouble(text, fraction) || !(fraction > 0.0 && fraction <= 1.0))
-      {
-        return Fail("--sample-fraction must be a number in (0, 1]");
-      }
-      filter->SetSampleFraction(fraction);
+      return Fail("--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR");
     }
-    else if (arg == "--thresholds")
+    filter->SetBrightThreshold(bright);
+    filter->SetSpecularThreshold(specular);
+  }
+  if (const std::string* text = line.Last("--up"))
+  {
+    const char* const modes[] = { "obb", "pca", "minrect", "curvature" };
+    const auto* mode = std::find(std::begin(modes), std::end(modes), *text);
+    if (mode == std::end(modes))
     {
-      double bright = 0.0;
-      double specular = 0.0;
-      if (!value(text) || text.find(',') == std::string::npos ||
-        !ParseDouble(text.substr(0, text.find(',')), bright) ||
-        !ParseDouble(text.substr(text.find(',') + 1), specular) || !(bright < specular))
-      {
-        return Fail("--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR");
-      }
-      filter->SetBrightThreshold(bright);
-      filter->SetSpecularThreshold(specular);
+      return Fail("--up must be obb, pca, minrect or curvature");
     }
-    else if (arg == "--up")
+    projectors->SetUpVectorMode(static_cast<int>(mode - std::begin(modes)));
+  }
+  if (const std::string* text = line.Last("--projection"))
+  {
+    if (*text != "orthographic" && *text != "perspective")
     {
-      const char* const modes[] = { "obb", "pca", "minrect", "curvature" };
-      const auto* mode =
-        value(text) ? std::find(std::begin(modes), std::end(modes), text) : std::end(modes);
-      if (mode == std::end(modes))
-      {
-        return Fail("--up must be obb, pca, minrect or curvature");
-      }
-      projectors->SetUpVectorMode(static_cast<int>(mode - std::begin(modes)));
+      return Fail("--projection must be orthographic or perspective");
     }
-    else if (arg == "--projection")
-    {
-      if (!value(text) || (text != "orthographic" && text != "perspective"))
-      {
-        return Fail("--projection must be orthographic or perspective");
-      }
-      projectors->SetProjectionMode(text == "orthographic"
-          ? vtkHighlightProjectorFilter::Orthographic
-          : vtkHighlightProjectorFilter::Perspective);
-    }
-    else if (arg == "--headlight")
-    {
-      headlight = true;
-    }
-    else if (arg.rfind("--", 0) == 0 || !meshFile.empty())
-    {
-      return Fail("unknown option or extra argument '" + arg + "' (see --help)");
-    }
-    else
-    {
-      meshFile = arg;
-    }
+    projectors->SetProjectionMode(*text == "orthographic"
+        ? vtkHighlightProjectorFilter::Orthographic
+        : vtkHighlightProjectorFilter::Perspective);
   }
 
   vtkSmartPointer<vtkPolyData> mesh;

@@ -178,155 +178,152 @@ std::string UsageText()
   return text;
 }
 
+/// The index of `text` in `names`, or -1.
+int Pick(const std::string* text, std::initializer_list<const char*> names)
+{
+  int index = 0;
+  for (const char* name : names)
+  {
+    if (text && *text == name)
+    {
+      return index;
+    }
+    ++index;
+  }
+  return -1;
+}
+
 /// Parses argv into `options`; returns an error message, empty when all is well, or "help".
 std::string Parse(int argc, char* argv[], Options& o)
 {
-  std::vector<double> numbers;
-  for (int i = 1; i < argc; ++i)
+  toonscene::CommandLine line;
+  const std::string problem = toonscene::ParseCommandLine(argc, argv,
+    { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
+      "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
+      "--out-dir", "--video" },
+    { "--help", "-h", "--stats", "--outline" }, line);
+  if (line.Flags.count("--help") || line.Flags.count("-h"))
   {
-    const std::string arg = argv[i];
-    std::string text;
-    auto value = [&]()
+    return "help";
+  }
+  if (!problem.empty())
+  {
+    return problem;
+  }
+  if (line.Positional.size() > 1)
+  {
+    return "unknown option or extra argument '" + line.Positional[1] + "' (see --help)";
+  }
+  if (!line.Positional.empty())
+  {
+    o.Mesh = line.Positional[0];
+  }
+  o.Stats = line.Flags.count("--stats") > 0;
+  o.Outline = line.Flags.count("--outline") > 0;
+  std::vector<double> numbers;
+  if (const std::string* text = line.Last("--out"))
+  {
+    if (text->empty())
+      return "--out needs a file name";
+    o.Out = *text;
+  }
+  if (const std::string* text = line.Last("--size"))
+  {
+    int w = 0, h = 0;
+    char tail = 0;
+    if (std::sscanf(text->c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 || h < 16 || w > 8192 ||
+      h > 8192)
+      return "--size must be WxH with 16 <= W, H <= 8192";
+    o.Width = w;
+    o.Height = h;
+  }
+  if (const std::string* text = line.Last("--pattern"))
+  {
+    if (text->empty())
+      return "--pattern needs a name or a PNG file";
+    o.Pattern = *text;
+  }
+  if (const std::string* text = line.Last("--tones"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+      numbers[0] < 1 || numbers[0] > 16)
+      return "--tones must be an integer in 1..16";
+    o.Tones = static_cast<int>(numbers[0]);
+  }
+  for (const std::string& text : line.Values["--light"])
+  {
+    if (!ParseNumbers(text, 3, numbers, 1) || (numbers.size() == 4 && numbers[3] != 1.0) ||
+      (numbers.size() == 3 && numbers[0] == 0 && numbers[1] == 0 && numbers[2] == 0))
+      return "--light must be X,Y,Z (a non-zero direction) or X,Y,Z,1 (a position)";
+    if (o.Lights.size() == vtkHighlightClusterFilter::MaximumLights)
+      return "--light: at most " + std::to_string(vtkHighlightClusterFilter::MaximumLights) +
+        " lights";
+    o.Lights.push_back(numbers);
+  }
+  if (const std::string* text = line.Last("--camera"))
+  {
+    if (!ParseNumbers(*text, 3, numbers) || !(numbers[2] > 0.0))
+      return "--camera must be AZIMUTH,ELEVATION,ZOOM with ZOOM > 0";
+    o.Azimuth = numbers[0];
+    o.Elevation = numbers[1];
+    o.Zoom = numbers[2];
+  }
+  if (const std::string* text = line.Last("--thresholds"))
+  {
+    if (!ParseNumbers(*text, 2, numbers) || !(numbers[0] < numbers[1]))
+      return "--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR";
+    o.Bright = numbers[0];
+    o.Specular = numbers[1];
+  }
+  if (const std::string* text = line.Last("--material"))
+  {
+    if (!ParseNumbers(*text, 4, numbers) ||
+      std::any_of(numbers.begin(), numbers.end(), [](double v) { return v < 0.0; }))
+      return "--material must be KA,KD,KS,N, all >= 0";
+    std::copy(numbers.begin(), numbers.end(), o.Material);
+  }
+  if (const std::string* text = line.Last("--mask"))
+  {
+    if ((o.Mask = Pick(text, { "vertex", "fragment" })) < 0)
+      return "--mask must be vertex or fragment";
+  }
+  if (const std::string* text = line.Last("--search"))
+  {
+    if ((o.Search = Pick(text, { "exhaustive", "randomized", "exact" })) < 0)
+      return "--search must be exhaustive, randomized or exact";
+  }
+  if (const std::string* text = line.Last("--sample-fraction"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] > 0.0 && numbers[0] <= 1.0))
+      return "--sample-fraction must be a number in (0, 1]";
+    o.SampleFraction = numbers[0];
+  }
+  if (const std::string* text = line.Last("--up"))
+  {
+    if ((o.Up = Pick(text, { "obb", "pca", "minrect", "curvature" })) < 0)
+      return "--up must be obb, pca, minrect or curvature";
+  }
+  for (const char* option : { "--orbit", "--light-orbit" })
+  {
+    if (const std::string* text = line.Last(option))
     {
-      if (i + 1 >= argc)
-      {
-        return false;
-      }
-      text = argv[++i];
-      return true;
-    };
-    auto pick = [&](std::initializer_list<const char*> names, int& out)
-    {
-      if (!value())
-      {
-        return false;
-      }
-      int index = 0;
-      for (const char* name : names)
-      {
-        if (text == name)
-        {
-          out = index;
-          return true;
-        }
-        ++index;
-      }
-      return false;
-    };
-    if (arg == "--help" || arg == "-h")
-    {
-      return "help";
-    }
-    if (arg == "--out")
-    {
-      if (!value() || text.empty())
-        return "--out needs a file name";
-      o.Out = text;
-    }
-    else if (arg == "--size")
-    {
-      int w = 0, h = 0;
-      char tail = 0;
-      if (!value() || std::sscanf(text.c_str(), "%dx%d%c", &w, &h, &tail) != 2 || w < 16 ||
-        h < 16 || w > 8192 || h > 8192)
-        return "--size must be WxH with 16 <= W, H <= 8192";
-      o.Width = w;
-      o.Height = h;
-    }
-    else if (arg == "--stats")
-      o.Stats = true;
-    else if (arg == "--pattern")
-    {
-      if (!value() || text.empty())
-        return "--pattern needs a name or a PNG file";
-      o.Pattern = text;
-    }
-    else if (arg == "--tones")
-    {
-      if (!value() || !ParseNumbers(text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
-        numbers[0] < 1 || numbers[0] > 16)
-        return "--tones must be an integer in 1..16";
-      o.Tones = static_cast<int>(numbers[0]);
-    }
-    else if (arg == "--light")
-    {
-      if (!value() || !ParseNumbers(text, 3, numbers, 1) ||
-        (numbers.size() == 4 && numbers[3] != 1.0) ||
-        (numbers.size() == 3 && numbers[0] == 0 && numbers[1] == 0 && numbers[2] == 0))
-        return "--light must be X,Y,Z (a non-zero direction) or X,Y,Z,1 (a position)";
-      if (o.Lights.size() == vtkHighlightClusterFilter::MaximumLights)
-        return "--light: at most " + std::to_string(vtkHighlightClusterFilter::MaximumLights) +
-          " lights";
-      o.Lights.push_back(numbers);
-    }
-    else if (arg == "--camera")
-    {
-      if (!value() || !ParseNumbers(text, 3, numbers) || !(numbers[2] > 0.0))
-        return "--camera must be AZIMUTH,ELEVATION,ZOOM with ZOOM > 0";
-      o.Azimuth = numbers[0];
-      o.Elevation = numbers[1];
-      o.Zoom = numbers[2];
-    }
-    else if (arg == "--thresholds")
-    {
-      if (!value() || !ParseNumbers(text, 2, numbers) || !(numbers[0] < numbers[1]))
-        return "--thresholds must be BRIGHT,SPECULAR with BRIGHT < SPECULAR";
-      o.Bright = numbers[0];
-      o.Specular = numbers[1];
-    }
-    else if (arg == "--material")
-    {
-      if (!value() || !ParseNumbers(text, 4, numbers) ||
-        std::any_of(numbers.begin(), numbers.end(), [](double v) { return v < 0.0; }))
-        return "--material must be KA,KD,KS,N, all >= 0";
-      std::copy(numbers.begin(), numbers.end(), o.Material);
-    }
-    else if (arg == "--mask")
-    {
-      if (!pick({ "vertex", "fragment" }, o.Mask))
-        return "--mask must be vertex or fragment";
-    }
-    else if (arg == "--outline")
-      o.Outline = true;
-    else if (arg == "--search")
-    {
-      if (!pick({ "exhaustive", "randomized", "exact" }, o.Search))
-        return "--search must be exhaustive, randomized or exact";
-    }
-    else if (arg == "--sample-fraction")
-    {
-      if (!value() || !ParseNumbers(text, 1, numbers) || !(numbers[0] > 0.0 && numbers[0] <= 1.0))
-        return "--sample-fraction must be a number in (0, 1]";
-      o.SampleFraction = numbers[0];
-    }
-    else if (arg == "--up")
-    {
-      if (!pick({ "obb", "pca", "minrect", "curvature" }, o.Up))
-        return "--up must be obb, pca, minrect or curvature";
-    }
-    else if (arg == "--orbit" || arg == "--light-orbit")
-    {
-      if (!value() || !ParseNumbers(text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+      if (!ParseNumbers(*text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
         numbers[0] < 1 || numbers[0] > 10000)
-        return arg + " must be a frame count in 1..10000";
-      (arg == "--orbit" ? o.Orbit : o.LightOrbit) = static_cast<int>(numbers[0]);
+        return std::string(option) + " must be a frame count in 1..10000";
+      (std::string(option) == "--orbit" ? o.Orbit : o.LightOrbit) = static_cast<int>(numbers[0]);
     }
-    else if (arg == "--out-dir")
-    {
-      if (!value() || text.empty())
-        return "--out-dir needs a folder";
-      o.OutDir = text;
-    }
-    else if (arg == "--video")
-    {
-      if (!value() || text.empty())
-        return "--video needs a file name";
-      o.Video = text;
-    }
-    else if (arg.rfind("--", 0) == 0 || !o.Mesh.empty())
-      return "unknown option or extra argument '" + arg + "' (see --help)";
-    else
-      o.Mesh = arg;
+  }
+  if (const std::string* text = line.Last("--out-dir"))
+  {
+    if (text->empty())
+      return "--out-dir needs a folder";
+    o.OutDir = *text;
+  }
+  if (const std::string* text = line.Last("--video"))
+  {
+    if (text->empty())
+      return "--video needs a file name";
+    o.Video = *text;
   }
   if (o.Orbit && o.LightOrbit)
     return "--orbit and --light-orbit cannot be combined";

@@ -15,6 +15,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkXMLPolyDataWriter.h"
+#include "vtksys/CommandLineArguments.hxx"
 #include "vtksys/SystemTools.hxx"
 
 #include <algorithm>
@@ -127,6 +128,57 @@ vtkSmartPointer<vtkActor> MakeActor(double ka, double kd, double ks, double n)
   property->SetSpecular(ks);
   property->SetSpecularPower(n);
   return actor;
+}
+
+const std::string* CommandLine::Last(const std::string& option) const
+{
+  const auto found = this->Values.find(option);
+  return found != this->Values.end() && !found->second.empty() ? &found->second.back() : nullptr;
+}
+
+std::string ParseCommandLine(int argc, char* argv[], const std::vector<std::string>& valued,
+  const std::vector<std::string>& flags, CommandLine& line)
+{
+  vtksys::CommandLineArguments arguments;
+  arguments.Initialize(argc, argv);
+  arguments.StoreUnusedArguments(true);
+  for (const std::string& option : valued)
+  {
+    arguments.AddArgument(
+      option.c_str(), vtksys::CommandLineArguments::SPACE_ARGUMENT, &line.Values[option], "");
+  }
+  std::map<std::string, bool> given;
+  for (const std::string& option : flags)
+  {
+    arguments.AddBooleanArgument(option.c_str(), &given[option], "");
+  }
+  if (!arguments.Parse())
+  {
+    // vtksys stops at an option whose value is missing: the last argument.
+    return std::string(argv[argc - 1]) + " needs a value (see --help)";
+  }
+  for (const auto& flag : given)
+  {
+    if (flag.second)
+    {
+      line.Flags.insert(flag.first);
+    }
+  }
+  int unusedCount = 0;
+  char** unused = nullptr;
+  arguments.GetUnusedArguments(&unusedCount, &unused);
+  std::string problem;
+  for (int i = 1; i < unusedCount; ++i) // unused[0] is the program
+  {
+    const std::string argument = unused[i];
+    if (argument.rfind('-', 0) == 0 && problem.empty())
+    {
+      problem = "unknown option or extra argument '" + argument + "' (see --help)";
+    }
+    line.Positional.push_back(argument);
+  }
+  arguments.DeleteRemainingArguments(unusedCount, &unused);
+  return problem;
 }
 
 bool WriteAtomically(const std::string& fileName,

@@ -12,7 +12,10 @@
 
 #include <functional>
 #include <initializer_list>
+#include <map>
+#include <set>
 #include <string>
+#include <vector>
 
 class vtkActor;
 class vtkCamera;
@@ -49,6 +52,24 @@ vtkSmartPointer<vtkRenderer> MakeRenderer(
 /// specular `ks`, specular power `n` (the scene of the tests and benchmarks).
 vtkSmartPointer<vtkActor> MakeActor(
   double ka = 0.1, double kd = 0.7, double ks = 0.5, double n = 40.0);
+
+/// The command line as vtksys::CommandLineArguments parsed it for ParseCommandLine.
+struct CommandLine
+{
+  /// Each valued option's values in order (an option given twice has two).
+  std::map<std::string, std::vector<std::string>> Values;
+  std::set<std::string> Flags;
+  /// The arguments that are no option (the mesh).
+  std::vector<std::string> Positional;
+  /// The last value of `option`, or nullptr when it was not given.
+  const std::string* Last(const std::string& option) const;
+};
+
+/// Parses argv with vtksys::CommandLineArguments: the `valued` options take the next
+/// argument (repeatable), the `flags` none. Returns an error line, or empty: the option at
+/// the end without its value, or an unknown option.
+std::string ParseCommandLine(int argc, char* argv[], const std::vector<std::string>& valued,
+  const std::vector<std::string>& flags, CommandLine& line);
 
 /// Writes `fileName` through `write(temporary)` into `temporary` (`fileName` + ".part" +
 /// its extension) and a rename, so a failure leaves nothing half-written. Returns false and

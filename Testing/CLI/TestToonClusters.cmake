@@ -36,6 +36,7 @@ run_tool(unknown-option 2 "unknown option or extra argument '--frobnicate'" --fr
 run_tool(bad-thresholds 2 "--thresholds must be" --thresholds 1.0,0.5)
 run_tool(bad-fraction 2 "--sample-fraction must be" --sample-fraction 0)
 run_tool(bad-search 2 "--search must be" --search fast)
+run_tool(missing-value 2 "--up needs a value" --up)
 run_tool(exact 0 "clusters" "${MESH_DIR}/knot1.off" --search exact --out knot.vtp)
 run_tool(unwritable 2 "cannot write" --out "${WORK_DIR}/no/such/dir/out.vtp")
 file(GLOB leftovers "${WORK_DIR}/no/such/dir/*" "${WORK_DIR}/*.part")
