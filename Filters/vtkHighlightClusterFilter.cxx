@@ -115,23 +115,6 @@ struct ShadeFunctor
       static_cast<toon::VertexId>(begin), static_cast<toon::VertexId>(end), this->Fields);
   }
 };
-
-/// Adds a further light's result to the output: the larger intensity and label, and the
-/// cluster (renumbered after the previous lights') where the point has none yet.
-void MergeLight(const toon::PointFields& light, const toon::PointFields& output,
-  std::int32_t clusterOffset, vtkIdType numberOfPoints)
-{
-  for (vtkIdType p = 0; p < numberOfPoints; ++p)
-  {
-    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
-    output.Label[p] = std::max(output.Label[p], light.Label[p]);
-    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
-    {
-      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
-    }
-  }
-}
-
 }
 
 namespace
@@ -274,6 +257,64 @@ struct MeshState
       this->ClusterId->GetPointer(0) };
   }
 };
+
+/// The search parameters of the filter.
+struct SearchSettings
+{
+  int Mode;
+  double SampleFraction;
+  vtkTypeUInt64 Seed;
+  bool FrameCoherence;
+};
+
+/// One light's search in the filter's mode: its clusters in `found`, its labels in `target`.
+/// The exact search bounds patches under a similarity only; other matrices run Exhaustive.
+/// Returns false when the mode wrote every point (the next sparse run must reset them).
+bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& settings,
+  const toon::VertexShading& shading, const toon::Material& material, const toon::ViewSetup& view,
+  const double* model, const double thresholds[2], const toon::PointFields& target,
+  std::vector<toon::HighlightCluster>& found, vtkIdType& shaded)
+{
+  toon::HighlightClusterSearch& search = cache.Searches[light];
+  toon::ClusterSearchParameters parameters;
+  parameters.BrightThreshold = thresholds[0];
+  parameters.SpecularThreshold = thresholds[1];
+  const bool holdsLastRun = light == 0 && cache.ArraysHoldLastRun;
+  const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
+  bool wroteEveryPoint = false;
+  if (settings.Mode == vtkHighlightClusterFilter::Exact &&
+    (!model || toon::NormalConePatches::IsSimilarity(model)))
+  {
+    if (!cache.PatchesBuilt)
+    {
+      // Small patches on coarse meshes (their normals turn fast between neighbours, so
+      // large patches bound poorly), up to 64 points on fine ones.
+      const auto patchSize = static_cast<std::int32_t>(std::clamp<vtkIdType>(n / 2048, 8, 64));
+      cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data(), patchSize);
+      cache.PatchesBuilt = true;
+    }
+    parameters.Mode = toon::SearchMode::Exact;
+    search.SearchExact(cache.Graph, cache.Patches, shading, material, view, model, parameters,
+      target, holdsLastRun, found);
+  }
+  else if (settings.Mode != vtkHighlightClusterFilter::Randomized)
+  {
+    vtkSMPTools::For(0, n, ShadeFunctor{ shading, thresholds[0], thresholds[1], target });
+    search.GroupExhaustive(cache.Graph, shading, target, found);
+    wroteEveryPoint = true;
+  }
+  else
+  {
+    parameters.Mode = toon::SearchMode::Randomized;
+    parameters.SampleFraction = settings.SampleFraction;
+    parameters.Seed = settings.Seed;
+    parameters.FrameCoherence = settings.FrameCoherence;
+    search.SearchRandomized(cache.Graph, shading, parameters, target, holdsLastRun, found);
+  }
+  shaded += search.ShadedCount();
+  return !wroteEveryPoint;
+}
+
 }
 
 struct vtkHighlightClusterFilter::Internals
@@ -530,6 +571,99 @@ bool vtkHighlightClusterFilter::CheckParameters(vtkProperty* material)
   return true;
 }
 
+namespace
+{
+/// The eye of Eq. (1) for `camera`, in world coordinates; false when its position and focal
+/// point coincide.
+bool EyeOf(vtkCamera* camera, toon::ViewSetup& view)
+{
+  double toCamera[3];
+  vtkMath::Subtract(camera->GetPosition(), camera->GetFocalPoint(), toCamera);
+  view.ViewParallel = camera->GetParallelProjection() != 0;
+  const double* eye = view.ViewParallel ? toCamera : camera->GetPosition();
+  std::copy(eye, eye + 3, view.EyeVector);
+  return toon::Normalize3(toCamera) && (!view.ViewParallel || toon::Normalize3(view.EyeVector));
+}
+
+/// Eq. (1)'s coefficients from `property`; Ia is 1, as in VTK's shaders.
+toon::Material MaterialOf(vtkProperty* property)
+{
+  toon::Material material;
+  material.Ambient = property->GetAmbient();
+  material.Diffuse = property->GetDiffuse();
+  material.Specular = property->GetSpecular();
+  material.SpecularPower = property->GetSpecularPower();
+  material.AmbientIntensity = 1.0;
+  return material;
+}
+
+/// The thresholds are for a scene whose brightest light has intensity 1 and scale with it,
+/// so ParaView's light kit (key light 0.75) and a headlight give the same highlights.
+double ThresholdScale(const std::vector<vtkHighlightClusterFilter::SceneLight>& lights)
+{
+  double brightest = 0.0;
+  for (const auto& light : lights)
+  {
+    brightest = std::max(brightest, light.Intensity);
+  }
+  return brightest > 0.0 ? brightest : 1.0;
+}
+
+/// The cluster table as field data: one tuple per cluster, the member lists and the
+/// threshold the labels were made with.
+void AddClusterTable(vtkFieldData* fieldData, const std::vector<toon::HighlightCluster>& clusters,
+  const std::vector<int>& clusterLights, const std::vector<std::int64_t>& members,
+  const std::vector<std::int64_t>& offsets, double threshold)
+{
+  const auto k = static_cast<vtkIdType>(clusters.size());
+  auto add = [&](vtkDataArray* array, const char* name, int components)
+  {
+    array->SetName(name);
+    array->SetNumberOfComponents(components);
+    array->SetNumberOfTuples(k);
+    fieldData->AddArray(array);
+  };
+  vtkNew<vtkIntArray> vertexCount;
+  add(vertexCount, "HighlightVertexCount", 1);
+  vtkNew<vtkDoubleArray> center;
+  add(center, "HighlightCenter", 3);
+  vtkNew<vtkDoubleArray> meanNormal;
+  add(meanNormal, "HighlightMeanNormal", 3);
+  vtkNew<vtkDoubleArray> peakIntensity;
+  add(peakIntensity, "HighlightPeakIntensity", 1);
+  vtkNew<vtkIdTypeArray> peakPoint;
+  add(peakPoint, "HighlightPeakPointId", 1);
+  vtkNew<vtkIntArray> lightIndex;
+  add(lightIndex, "HighlightLightIndex", 1);
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    const toon::HighlightCluster& cluster = clusters[c];
+    vertexCount->SetValue(c, cluster.VertexCount);
+    center->SetTypedTuple(c, cluster.Center);
+    meanNormal->SetTypedTuple(c, cluster.MeanNormal);
+    peakIntensity->SetValue(c, cluster.PeakIntensity);
+    peakPoint->SetValue(c, cluster.PeakVertex);
+    lightIndex->SetValue(c, clusterLights[c]);
+  }
+  vtkNew<vtkIdTypeArray> memberOffsets;
+  memberOffsets->SetName("HighlightMemberOffset");
+  for (const std::int64_t offset : offsets)
+  {
+    memberOffsets->InsertNextValue(static_cast<vtkIdType>(offset));
+  }
+  fieldData->AddArray(memberOffsets);
+  vtkNew<vtkIdTypeArray> memberIds;
+  memberIds->SetName("HighlightMemberIds");
+  memberIds->SetNumberOfTuples(static_cast<vtkIdType>(members.size()));
+  std::copy(members.begin(), members.end(), memberIds->GetPointer(0));
+  fieldData->AddArray(memberIds);
+  vtkNew<vtkDoubleArray> thresholdArray;
+  thresholdArray->SetName("ToonSpecularThreshold");
+  thresholdArray->InsertNextValue(threshold);
+  fieldData->AddArray(thresholdArray);
+}
+}
+
 int vtkHighlightClusterFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -550,92 +684,41 @@ int vtkHighlightClusterFilter::RequestData(
     return 1;
   }
 
-  // The view in world coordinates.
+  // The view, the lights (one search each; the headlight when there is none) and the
+  // material, in world coordinates; the actor's matrix and its normal matrix.
   vtkCamera* camera = this->GetViewCamera();
   toon::ViewSetup view;
-  double cameraPosition[3];
-  double cameraFocus[3];
-  camera->GetPosition(cameraPosition);
-  camera->GetFocalPoint(cameraFocus);
-  double toCamera[3];
-  vtkMath::Subtract(cameraPosition, cameraFocus, toCamera);
-  if (!toon::Normalize3(toCamera))
+  std::vector<SceneLight> lights;
+  std::string error;
+  if (!EyeOf(camera, view))
   {
     vtkErrorMacro("camera position and focal point coincide");
     return 0;
   }
-  view.ViewParallel = camera->GetParallelProjection() != 0;
-  std::copy(view.ViewParallel ? toCamera : cameraPosition,
-    (view.ViewParallel ? toCamera : cameraPosition) + 3, view.EyeVector);
-
-  // One view per light (the headlight when there is none).
-  std::vector<SceneLight> lights;
-  std::string lightError;
-  if (!GetSceneLights(this->Renderer, camera, lights, lightError))
+  if (!GetSceneLights(this->Renderer, camera, lights, error))
   {
-    vtkErrorMacro(<< lightError);
+    vtkErrorMacro(<< error);
     if (lights.empty())
     {
       return 0; // an unusable light; too many lights go on with the first ones
     }
   }
-  // The thresholds are for a scene whose brightest light has intensity 1: they scale with
-  // it, so ParaView's light kit (key light 0.75) and a headlight give the same highlights.
-  double brightest = 0.0;
-  for (const SceneLight& light : lights)
-  {
-    brightest = std::max(brightest, light.Intensity);
-  }
-  const double thresholdScale = brightest > 0.0 ? brightest : 1.0;
-  const double brightThreshold = this->BrightThreshold * thresholdScale;
-  const double specularThreshold = this->SpecularThreshold * thresholdScale;
-  std::vector<toon::ViewSetup> views(lights.size(), view);
-  for (std::size_t l = 0; l < lights.size(); ++l)
-  {
-    std::copy(lights[l].Vector, lights[l].Vector + 3, views[l].LightVector);
-    views[l].LightPositional = lights[l].Positional;
-  }
-  toon::Material material;
-  material.Ambient = property->GetAmbient();
-  material.Diffuse = property->GetDiffuse();
-  material.Specular = property->GetSpecular();
-  material.SpecularPower = property->GetSpecularPower();
-  material.AmbientIntensity = 1.0;
-
-  // The actor's matrix, and the inverse transpose of its 3x3 part for normals.
+  const toon::Material material = MaterialOf(property);
   double model[16];
   double normalModel[9];
-  bool transformed = false;
-  if (this->Prop3D && !this->Prop3D->GetMatrix()->IsIdentity())
+  const bool transformed = this->Prop3D && !this->Prop3D->GetMatrix()->IsIdentity();
+  if (transformed)
   {
     vtkMatrix4x4::DeepCopy(model, this->Prop3D->GetMatrix());
-    double linear[3][3];
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        linear[r][c] = model[4 * r + c];
-      }
-    }
-    const double determinant = vtkMath::Determinant3x3(linear);
-    if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant))
+    if (!toon::NormalMatrix(model, normalModel))
     {
       vtkErrorMacro("the Prop3D's matrix is singular");
       return 0;
     }
-    double inverse[3][3];
-    vtkMath::Invert3x3(linear, inverse);
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        normalModel[3 * r + c] = inverse[c][r];
-      }
-    }
-    transformed = true;
   }
+  const double scale = ThresholdScale(lights);
+  const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
 
-  std::string error;
   MeshState& cache = this->Internal->Meshes.Find(input);
   if (!cache.Update(input, &error, this->MeshBuildCount))
   {
@@ -651,88 +734,35 @@ int vtkHighlightClusterFilter::RequestData(
     std::fill_n(fields.ClusterId, numberOfPoints, -1);
   }
   cache.Searches.resize(lights.size());
+  const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
+    this->FrameCoherence };
   std::vector<toon::HighlightCluster> clusters;
   std::vector<int> clusterLights;
+  std::vector<std::int64_t> members;
+  std::vector<std::int64_t> offsets;
   bool sparse = true; // every light's search wrote only the points it shaded
-  vtkNew<vtkIdTypeArray> memberIds;
-  memberIds->SetName("HighlightMemberIds");
-  vtkNew<vtkIdTypeArray> memberOffsets;
-  memberOffsets->SetName("HighlightMemberOffset");
-  this->NumberOfShadedPoints = 0;
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
     // Light 0 writes straight into the output arrays; the others into their own buffers,
-    // merged below (each light's highlights are its own clusters).
-    toon::PointFields target = fields;
-    if (l > 0)
-    {
-      target = cache.LightFields(l, numberOfPoints);
-    }
+    // merged after (each light's highlights are its own clusters).
+    const toon::PointFields target = l == 0 ? fields : cache.LightFields(l, numberOfPoints);
+    std::copy(lights[l].Vector, lights[l].Vector + 3, view.LightVector);
+    view.LightPositional = lights[l].Positional;
     toon::Material lit = material;
     lit.LightIntensity = lights[l].Intensity;
-    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, views[l],
+    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, view,
       transformed ? model : nullptr, transformed ? normalModel : nullptr);
     std::vector<toon::HighlightCluster> found;
-    toon::HighlightClusterSearch& search = cache.Searches[l];
-    // The exact search bounds patches under a similarity only; other matrices: Exhaustive.
-    const bool exact =
-      this->SearchMode == Exact && (!transformed || toon::NormalConePatches::IsSimilarity(model));
-    if (exact)
-    {
-      if (!cache.PatchesBuilt)
-      {
-        // Small patches on coarse meshes (their normals turn fast between neighbours, so
-        // large patches bound poorly), up to 64 points on fine ones.
-        const auto patchSize =
-          static_cast<std::int32_t>(std::clamp<vtkIdType>(numberOfPoints / 2048, 8, 64));
-        cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data(), patchSize);
-        cache.PatchesBuilt = true;
-      }
-      toon::ClusterSearchParameters parameters;
-      parameters.Mode = toon::SearchMode::Exact;
-      parameters.BrightThreshold = brightThreshold;
-      parameters.SpecularThreshold = specularThreshold;
-      search.SearchExact(cache.Graph, cache.Patches, shading, lit, views[l],
-        transformed ? model : nullptr, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false,
-        found);
-    }
-    else if (this->SearchMode != Randomized)
-    {
-      vtkSMPTools::For(0, numberOfPoints,
-        ShadeFunctor{ shading, brightThreshold, specularThreshold, target });
-      sparse = false;
-      search.GroupExhaustive(cache.Graph, shading, target, found);
-    }
-    else
-    {
-      toon::ClusterSearchParameters parameters;
-      parameters.Mode = toon::SearchMode::Randomized;
-      parameters.BrightThreshold = brightThreshold;
-      parameters.SpecularThreshold = specularThreshold;
-      parameters.SampleFraction = this->SampleFraction;
-      parameters.Seed = this->RandomSeed;
-      parameters.FrameCoherence = this->FrameCoherence;
-      search.SearchRandomized(
-        cache.Graph, shading, parameters, target, l == 0 ? cache.ArraysHoldLastRun : false, found);
-    }
-    this->NumberOfShadedPoints += search.ShadedCount();
+    sparse = SearchLight(cache, l, settings, shading, lit, view, transformed ? model : nullptr,
+               thresholds, target, found, this->NumberOfShadedPoints) &&
+      sparse;
     const auto clusterOffset = static_cast<std::int32_t>(clusters.size());
     if (l > 0)
     {
-      MergeLight(target, fields, clusterOffset, numberOfPoints);
+      toon::MergeLight(target, fields, clusterOffset, numberOfPoints);
     }
-    // A point in the highlights of two lights belongs to the first light's cluster only.
-    for (std::int32_t c = 0; c < static_cast<std::int32_t>(found.size()); ++c)
-    {
-      memberOffsets->InsertNextValue(memberIds->GetNumberOfTuples());
-      for (const toon::VertexId* p = search.ClusterBegin(c); p != search.ClusterEnd(c); ++p)
-      {
-        if (fields.ClusterId[*p] == clusterOffset + c)
-        {
-          memberIds->InsertNextValue(*p);
-        }
-      }
-    }
+    toon::AppendMembers(cache.Searches[l], static_cast<std::int32_t>(found.size()),
+      fields.ClusterId, clusterOffset, members, offsets);
     clusters.insert(clusters.end(), found.begin(), found.end());
     clusterLights.insert(clusterLights.end(), found.size(), static_cast<int>(l));
   }
@@ -750,51 +780,7 @@ int vtkHighlightClusterFilter::RequestData(
     // The normals the labels were computed from, so a renderer shades the same surface.
     pointData->SetNormals(cache.ComputedNormals);
   }
-
-  const auto k = static_cast<vtkIdType>(clusters.size());
-  vtkNew<vtkIntArray> vertexCount;
-  vertexCount->SetName("HighlightVertexCount");
-  vertexCount->SetNumberOfTuples(k);
-  vtkNew<vtkDoubleArray> center;
-  center->SetName("HighlightCenter");
-  center->SetNumberOfComponents(3);
-  center->SetNumberOfTuples(k);
-  vtkNew<vtkDoubleArray> meanNormal;
-  meanNormal->SetName("HighlightMeanNormal");
-  meanNormal->SetNumberOfComponents(3);
-  meanNormal->SetNumberOfTuples(k);
-  vtkNew<vtkDoubleArray> peakIntensity;
-  peakIntensity->SetName("HighlightPeakIntensity");
-  peakIntensity->SetNumberOfTuples(k);
-  vtkNew<vtkIdTypeArray> peakPoint;
-  peakPoint->SetName("HighlightPeakPointId");
-  peakPoint->SetNumberOfTuples(k);
-  vtkNew<vtkIntArray> lightIndex;
-  lightIndex->SetName("HighlightLightIndex");
-  lightIndex->SetNumberOfTuples(k);
-  for (vtkIdType c = 0; c < k; ++c)
-  {
-    const toon::HighlightCluster& cluster = clusters[c];
-    vertexCount->SetValue(c, cluster.VertexCount);
-    center->SetTypedTuple(c, cluster.Center);
-    meanNormal->SetTypedTuple(c, cluster.MeanNormal);
-    peakIntensity->SetValue(c, cluster.PeakIntensity);
-    peakPoint->SetValue(c, cluster.PeakVertex);
-    lightIndex->SetValue(c, clusterLights[c]);
-  }
-  vtkFieldData* fieldData = output->GetFieldData();
-  fieldData->AddArray(vertexCount);
-  fieldData->AddArray(center);
-  fieldData->AddArray(meanNormal);
-  fieldData->AddArray(peakIntensity);
-  fieldData->AddArray(peakPoint);
-  fieldData->AddArray(lightIndex);
-  fieldData->AddArray(memberOffsets);
-  fieldData->AddArray(memberIds);
-  vtkNew<vtkDoubleArray> threshold;
-  threshold->SetName("ToonSpecularThreshold");
-  threshold->InsertNextValue(specularThreshold);
-  fieldData->AddArray(threshold);
+  AddClusterTable(output->GetFieldData(), clusters, clusterLights, members, offsets, thresholds[1]);
   return 1;
 }
 

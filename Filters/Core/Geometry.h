@@ -47,6 +47,29 @@ inline bool Normalize3(A& v)
   return true;
 }
 
+/// The inverse transpose of the 3x3 part of the row-major 4x4 `model`, row-major in
+/// `normal`: what takes normals where `model` takes points. False when that part is
+/// singular or not finite.
+inline bool NormalMatrix(const double model[16], double normal[9])
+{
+  const double* m = model;
+  // Cofactors of the 3x3 part: the inverse transpose is cofactor / determinant.
+  const double c[9] = { m[5] * m[10] - m[6] * m[9], m[6] * m[8] - m[4] * m[10],
+    m[4] * m[9] - m[5] * m[8], m[2] * m[9] - m[1] * m[10], m[0] * m[10] - m[2] * m[8],
+    m[1] * m[8] - m[0] * m[9], m[1] * m[6] - m[2] * m[5], m[2] * m[4] - m[0] * m[6],
+    m[0] * m[5] - m[1] * m[4] };
+  const double determinant = m[0] * c[0] + m[1] * c[1] + m[2] * c[2];
+  if (!(std::abs(determinant) > 0.0) || !std::isfinite(determinant))
+  {
+    return false;
+  }
+  for (int k = 0; k < 9; ++k)
+  {
+    normal[k] = c[k] / determinant;
+  }
+  return true;
+}
+
 }
 
 #endif

@@ -518,4 +518,35 @@ void HighlightClusterSearch::Finish(
   this->MemberOffsets.swap(sortedOffsets);
 }
 
+void MergeLight(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
+  std::int64_t numberOfPoints)
+{
+  for (std::int64_t p = 0; p < numberOfPoints; ++p)
+  {
+    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
+    output.Label[p] = std::max(output.Label[p], light.Label[p]);
+    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
+    {
+      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
+    }
+  }
+}
+
+void AppendMembers(const HighlightClusterSearch& search, std::int32_t count,
+  const std::int32_t* clusterId, std::int32_t clusterOffset, std::vector<std::int64_t>& members,
+  std::vector<std::int64_t>& offsets)
+{
+  for (std::int32_t c = 0; c < count; ++c)
+  {
+    offsets.push_back(static_cast<std::int64_t>(members.size()));
+    for (const VertexId* p = search.ClusterBegin(c); p != search.ClusterEnd(c); ++p)
+    {
+      if (clusterId[*p] == clusterOffset + c)
+      {
+        members.push_back(*p);
+      }
+    }
+  }
+}
+
 }

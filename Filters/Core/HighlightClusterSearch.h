@@ -187,6 +187,23 @@ private:
   std::int64_t LastShadedCount = 0;
 };
 
+/**
+ * Adds a further light's labels to `output` (numberOfPoints points): the larger intensity
+ * and label, and the light's cluster id plus `clusterOffset` where the point has none yet
+ * (a point in the highlights of two lights belongs to the first light's cluster).
+ */
+void MergeLight(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
+  std::int64_t numberOfPoints);
+
+/**
+ * Appends the member lists of `search`'s clusters 0..count-1 to `members` (each cluster's
+ * points in increasing order, after `offsets` gets where it starts): only the points whose
+ * merged id in `clusterId` is the cluster's own (its id plus `clusterOffset`).
+ */
+void AppendMembers(const HighlightClusterSearch& search, std::int32_t count,
+  const std::int32_t* clusterId, std::int32_t clusterOffset, std::vector<std::int64_t>& members,
+  std::vector<std::int64_t>& offsets);
+
 }
 
 #endif

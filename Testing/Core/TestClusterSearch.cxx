@@ -421,3 +421,53 @@ TEST(ClusterSearch, LargeClustersListTheirPointsInIncreasingOrder)
     EXPECT_NEAR(clusters[0].Center[1], 0.5 * (n - 1), 1e-9) << n;
   }
 }
+
+// Two lights' results merged as the filter does: the larger intensity and label, the first
+// light's cluster where both have one, the second's renumbered after the first's.
+TEST(ClusterSearch, MergeLightKeepsTheFirstLightsClusters)
+{
+  std::vector<float> intensity = { 0.2F, 1.2F, 0.0F, 1.1F };
+  std::vector<std::uint8_t> label = { 0, Specular, 0, Specular };
+  std::vector<std::int32_t> id = { -1, 0, -1, 1 };
+  std::vector<float> lightIntensity = { 1.3F, 1.0F, 0.6F, 1.4F };
+  std::vector<std::uint8_t> lightLabel = { Specular, Specular, 1, Specular };
+  std::vector<std::int32_t> lightId = { 0, 0, -1, 1 };
+  const toon::PointFields output{ intensity.data(), label.data(), id.data() };
+  const toon::PointFields light{ lightIntensity.data(), lightLabel.data(), lightId.data() };
+  toon::MergeLight(light, output, 2, 4);
+  EXPECT_EQ(intensity, (std::vector<float>{ 1.3F, 1.2F, 0.6F, 1.4F }));
+  EXPECT_EQ(label, (std::vector<std::uint8_t>{ Specular, Specular, 1, Specular }));
+  EXPECT_EQ(id, (std::vector<std::int32_t>{ 2, 0, -1, 1 }));
+}
+
+// The member lists: each cluster's points in increasing order, without the points that a
+// light before it took (their merged id is another cluster's).
+TEST(ClusterSearch, MemberListsFollowTheMergedIds)
+{
+  const Grid grid(10, true);
+  const std::vector<std::int64_t> specular = { grid.Id(6, 6), grid.Id(7, 6), grid.Id(6, 7),
+    grid.Id(7, 7), grid.Id(1, 1), grid.Id(2, 1), grid.Id(3, 1) };
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(grid.Points.data(), 100, grid.Polygons(), nullptr));
+  Fields fields(100, specular);
+  const toon::VertexShading shading(
+    grid.Points.data(), grid.Normals.data(), toon::Material(), toon::ViewSetup());
+  toon::HighlightClusterSearch search;
+  std::vector<toon::HighlightCluster> clusters;
+  search.GroupExhaustive(graph, shading, fields.View(), clusters);
+  ASSERT_EQ(clusters.size(), 2U);
+  // As the second light's clusters (offset 5), with point (7, 7) already a first light's.
+  std::vector<std::int32_t> merged(100, -1);
+  for (std::int64_t p : specular)
+  {
+    merged[p] = fields.ClusterId[p] + 5;
+  }
+  merged[grid.Id(7, 7)] = 3;
+  std::vector<std::int64_t> members = { 42 };
+  std::vector<std::int64_t> offsets = { 0 };
+  toon::AppendMembers(search, 2, merged.data(), 5, members, offsets);
+  EXPECT_EQ(offsets, (std::vector<std::int64_t>{ 0, 1, 4 }));
+  EXPECT_EQ(members,
+    (std::vector<std::int64_t>{ 42, grid.Id(1, 1), grid.Id(2, 1), grid.Id(3, 1), grid.Id(6, 6),
+      grid.Id(7, 6), grid.Id(6, 7) }));
+}

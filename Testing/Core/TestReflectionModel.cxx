@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Eq. (1) against values computed by hand (the arithmetic is in the comments).
+#include "Geometry.h"
 #include "ReflectionModel.h"
 
 #include <gtest/gtest.h>
@@ -150,4 +151,30 @@ TEST(ReflectionModel, LabelsAtThresholdBoundaries)
   EXPECT_EQ(toon::ClassifyIntensity(1.0, 0.5, 1.0), ToonLabel::Specular);
   EXPECT_EQ(toon::ClassifyIntensity(std::nextafter(1.0, 0.0), 0.5, 1.0), ToonLabel::Bright);
   EXPECT_EQ(toon::ClassifyIntensity(-1.0, 0.5, 1.0), ToonLabel::Dark);
+}
+
+// The normal matrix by hand: the inverse transpose of a scale and of a shear; none for a
+// singular or a non-finite matrix.
+TEST(ReflectionModel, NormalMatrixIsTheInverseTransposeByHand)
+{
+  const double scale[16] = { 2, 0, 0, 5, 0, 4, 0, 6, 0, 0, 0.5, 7, 0, 0, 0, 1 };
+  double normal[9];
+  ASSERT_TRUE(toon::NormalMatrix(scale, normal));
+  const double scaleExpected[9] = { 0.5, 0, 0, 0, 0.25, 0, 0, 0, 2 };
+  for (int k = 0; k < 9; ++k)
+  {
+    EXPECT_DOUBLE_EQ(normal[k], scaleExpected[k]) << k;
+  }
+  // x += y: the inverse is x -= y, its transpose moves y by -x.
+  const double shear[16] = { 1, 1, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  ASSERT_TRUE(toon::NormalMatrix(shear, normal));
+  const double shearExpected[9] = { 1, 0, 0, -1, 1, 0, 0, 0, 1 };
+  for (int k = 0; k < 9; ++k)
+  {
+    EXPECT_DOUBLE_EQ(normal[k], shearExpected[k]) << k;
+  }
+  const double flat[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1 };
+  EXPECT_FALSE(toon::NormalMatrix(flat, normal));
+  const double broken[16] = { NAN, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 };
+  EXPECT_FALSE(toon::NormalMatrix(broken, normal));
 }
