@@ -197,7 +197,7 @@ int Pick(const std::string* text, std::initializer_list<const char*> names)
 std::string Parse(int argc, char* argv[], Options& o)
 {
   toonscene::CommandLine line;
-  const std::string problem = toonscene::ParseCommandLine(argc, argv,
+  std::string problem = toonscene::ParseCommandLine(argc, argv,
     { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
       "--out-dir", "--video" },
