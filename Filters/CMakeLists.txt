@@ -7,6 +7,10 @@ vtk_module_add_module(ToonHighlights::Filters
     vtkToonXMLPolyDataReader
     vtkToonXMLUnstructuredGridReader
   PRIVATE_CLASSES
-    vtkToonXMLDataParser)
+    vtkToonXMLDataParser
+  SOURCES
+    vtkToonPolygons.cxx
+  PRIVATE_HEADERS
+    vtkToonPolygons.h)
 vtk_module_link(ToonHighlights::Filters PRIVATE ToonHighlights::Core)
 vtk_module_link(ToonHighlights::Filters PRIVATE ${CMAKE_DL_LIBS})

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHighlightClusterFilter.h"
 
+#include "ClusterTracking.h"
 #include "Geometry.h"
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
@@ -11,7 +12,6 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkDoubleArray.h"
@@ -36,6 +36,7 @@
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkToonMeshCache.h"
+#include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWeakPointer.h"
 
@@ -65,39 +66,6 @@ void CopyToDouble(vtkDataArray* array, std::vector<double>& out)
   if (!vtkArrayDispatch::Dispatch::Execute(array, CopyTuplesToDouble{}, out))
   {
     CopyTuplesToDouble{}(array, out); // vtkDataArray fallback
-  }
-}
-
-/// Polygons and the triangles of strips as one compressed list.
-void CollectPolygons(
-  vtkPolyData* mesh, std::vector<std::int64_t>& offsets, std::vector<std::int64_t>& connectivity)
-{
-  offsets.assign(1, 0);
-  connectivity.clear();
-  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    connectivity.insert(connectivity.end(), ids, ids + size);
-    offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-  }
-  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      // Every other triangle of a strip is reversed to keep one orientation.
-      const bool odd = (k % 2) != 0;
-      connectivity.push_back(ids[k]);
-      connectivity.push_back(ids[odd ? k + 2 : k + 1]);
-      connectivity.push_back(ids[odd ? k + 1 : k + 2]);
-      offsets.push_back(static_cast<std::int64_t>(connectivity.size()));
-    }
   }
 }
 
@@ -137,6 +105,8 @@ struct MeshState
   std::vector<double> Normals;
   vtkSmartPointer<vtkFloatArray> ComputedNormals;     ///< set when the input had no normals
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
+  toon::ClusterTracker Tracker;
+  double MeanEdgeLength = 0.0; ///< how far tracking lets a cluster slide, with its radius
   // Buffers of the lights after the first.
   std::vector<std::vector<float>> ExtraIntensity;
   std::vector<std::vector<std::uint8_t>> ExtraLabel;
@@ -198,13 +168,12 @@ struct MeshState
     {
       search.ResetCoherence();
     }
+    this->Tracker.Reset();
     ++built;
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
-    std::vector<std::int64_t> offsets;
-    std::vector<std::int64_t> connectivity;
-    CollectPolygons(input, offsets, connectivity);
-    const toon::PolygonList polygons{ offsets.data(), connectivity.data(),
-      static_cast<std::int64_t>(offsets.size()) - 1 };
+    vtkToonPolygons collected;
+    collected.Collect(input);
+    const toon::PolygonList polygons = collected.List();
     if (!this->Graph.Build(this->Points.data(), input->GetNumberOfPoints(), polygons, error))
     {
       return false;
@@ -226,6 +195,7 @@ struct MeshState
       this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
       std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
     }
+    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
     this->NumberOfPoints = input->GetNumberOfPoints();
     this->PointsTime = input->GetPoints()->GetMTime();
     this->Strips = input->GetStrips();
@@ -370,6 +340,11 @@ void vtkHighlightClusterFilter::SetProp3D(vtkProp3D* prop)
 vtkProp3D* vtkHighlightClusterFilter::GetProp3D()
 {
   return this->Prop3D;
+}
+
+void vtkHighlightClusterFilter::ResetTracking()
+{
+  this->Internal->Meshes.ForEach([](MeshState& mesh) { mesh.Tracker.Reset(); });
 }
 
 void vtkHighlightClusterFilter::ResetCoherence()
@@ -609,12 +584,109 @@ double ThresholdScale(const std::vector<vtkHighlightClusterFilter::SceneLight>& 
   return brightest > 0.0 ? brightest : 1.0;
 }
 
+/// The actor's matrix and its normal matrix, when it is not the identity.
+struct ModelTransform
+{
+  /// False when the matrix is singular.
+  bool From(vtkProp3D* prop)
+  {
+    this->Transformed = prop && !prop->GetMatrix()->IsIdentity();
+    if (!this->Transformed)
+    {
+      return true;
+    }
+    vtkMatrix4x4::DeepCopy(this->Model, prop->GetMatrix());
+    return toon::NormalMatrix(this->Model, this->NormalModel);
+  }
+  const double* ModelOrNull() const { return this->Transformed ? this->Model : nullptr; }
+  const double* NormalOrNull() const { return this->Transformed ? this->NormalModel : nullptr; }
+
+  bool Transformed = false;
+  double Model[16];
+  double NormalModel[9];
+};
+
+/// Every light's clusters, in light order, and their member lists (HighlightMemberIds).
+struct FoundClusters
+{
+  std::vector<toon::HighlightCluster> Clusters;
+  std::vector<int> Lights; ///< the light of each cluster
+  std::vector<std::int64_t> Members;
+  std::vector<std::int64_t> Offsets;
+  std::vector<toon::TrackState> Tracks; ///< one per cluster when tracked
+  bool Tracked = false;
+};
+
+/// The track of each cluster in `found` (Filters/Core/ClusterTracking.h).
+void AssignTracks(MeshState& cache, FoundClusters& found)
+{
+  toon::TrackingInput input;
+  input.Members = &found.Members;
+  input.Offsets = &found.Offsets;
+  for (const toon::HighlightCluster& cluster : found.Clusters)
+  {
+    input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
+  }
+  input.Reach = toon::ClusterReach(
+    cache.Points.data(), found.Members, found.Offsets, input.Centers, 2.0 * cache.MeanEdgeLength);
+  input.Lights = found.Lights;
+  found.Tracks = cache.Tracker.Update(input);
+  found.Tracked = true;
+}
+
+/**
+ * One search per light (each light's highlights are its own clusters): light 0 writes
+ * straight into `fields`, the others into their own buffers, merged after; no light leaves
+ * every point dark. Returns false
+ * when a search wrote every point (after an Exhaustive run a sparse one must reset them).
+ */
+bool SearchLights(MeshState& cache,
+  const std::vector<vtkHighlightClusterFilter::SceneLight>& lights, const SearchSettings& settings,
+  const toon::Material& material, toon::ViewSetup view, const ModelTransform& transform,
+  const double thresholds[2], const toon::PointFields& fields, FoundClusters& result,
+  vtkIdType& shaded)
+{
+  const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
+  if (lights.empty())
+  {
+    // No light on and none created: every point is dark.
+    std::fill_n(fields.Intensity, n, 0.0F);
+    std::fill_n(fields.Label, n, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
+    std::fill_n(fields.ClusterId, n, -1);
+  }
+  cache.Searches.resize(lights.size());
+  bool sparse = true;
+  for (std::size_t l = 0; l < lights.size(); ++l)
+  {
+    const toon::PointFields target = l == 0 ? fields : cache.LightFields(l, n);
+    std::copy(lights[l].Vector, lights[l].Vector + 3, view.LightVector);
+    view.LightPositional = lights[l].Positional;
+    toon::Material lit = material;
+    lit.LightIntensity = lights[l].Intensity;
+    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, view,
+      transform.ModelOrNull(), transform.NormalOrNull());
+    std::vector<toon::HighlightCluster> found;
+    sparse = SearchLight(cache, l, settings, shading, lit, view, transform.ModelOrNull(),
+               thresholds, target, found, shaded) &&
+      sparse;
+    const auto clusterOffset = static_cast<std::int32_t>(result.Clusters.size());
+    if (l > 0)
+    {
+      toon::MergeLight(target, fields, clusterOffset, n);
+    }
+    toon::AppendMembers(cache.Searches[l], static_cast<std::int32_t>(found.size()),
+      fields.ClusterId, clusterOffset, result.Members, result.Offsets);
+    result.Clusters.insert(result.Clusters.end(), found.begin(), found.end());
+    result.Lights.insert(result.Lights.end(), found.size(), static_cast<int>(l));
+  }
+  return sparse;
+}
+
 /// The cluster table as field data: one tuple per cluster, the member lists and the
 /// threshold the labels were made with.
-void AddClusterTable(vtkFieldData* fieldData, const std::vector<toon::HighlightCluster>& clusters,
-  const std::vector<int>& clusterLights, const std::vector<std::int64_t>& members,
-  const std::vector<std::int64_t>& offsets, double threshold)
+void AddClusterTable(vtkFieldData* fieldData, const FoundClusters& found, double threshold)
 {
+  const std::vector<toon::HighlightCluster>& clusters = found.Clusters;
   const auto k = static_cast<vtkIdType>(clusters.size());
   auto add = [&](vtkDataArray* array, const char* name, int components)
   {
@@ -643,20 +715,32 @@ void AddClusterTable(vtkFieldData* fieldData, const std::vector<toon::HighlightC
     meanNormal->SetTypedTuple(c, cluster.MeanNormal);
     peakIntensity->SetValue(c, cluster.PeakIntensity);
     peakPoint->SetValue(c, cluster.PeakVertex);
-    lightIndex->SetValue(c, clusterLights[c]);
+    lightIndex->SetValue(c, found.Lights[c]);
   }
   vtkNew<vtkIdTypeArray> memberOffsets;
   memberOffsets->SetName("HighlightMemberOffset");
-  for (const std::int64_t offset : offsets)
+  for (const std::int64_t offset : found.Offsets)
   {
     memberOffsets->InsertNextValue(static_cast<vtkIdType>(offset));
   }
   fieldData->AddArray(memberOffsets);
   vtkNew<vtkIdTypeArray> memberIds;
   memberIds->SetName("HighlightMemberIds");
-  memberIds->SetNumberOfTuples(static_cast<vtkIdType>(members.size()));
-  std::copy(members.begin(), members.end(), memberIds->GetPointer(0));
+  memberIds->SetNumberOfTuples(static_cast<vtkIdType>(found.Members.size()));
+  std::copy(found.Members.begin(), found.Members.end(), memberIds->GetPointer(0));
   fieldData->AddArray(memberIds);
+  if (found.Tracked)
+  {
+    vtkNew<vtkIntArray> trackId;
+    add(trackId, "HighlightTrackId", 1);
+    vtkNew<vtkIntArray> trackAge;
+    add(trackAge, "HighlightTrackAge", 1);
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      trackId->SetValue(c, found.Tracks[c].Id);
+      trackAge->SetValue(c, found.Tracks[c].Age);
+    }
+  }
   vtkNew<vtkDoubleArray> thresholdArray;
   thresholdArray->SetName("ToonSpecularThreshold");
   thresholdArray->InsertNextValue(threshold);
@@ -704,17 +788,11 @@ int vtkHighlightClusterFilter::RequestData(
     }
   }
   const toon::Material material = MaterialOf(property);
-  double model[16];
-  double normalModel[9];
-  const bool transformed = this->Prop3D && !this->Prop3D->GetMatrix()->IsIdentity();
-  if (transformed)
+  ModelTransform transform;
+  if (!transform.From(this->Prop3D))
   {
-    vtkMatrix4x4::DeepCopy(model, this->Prop3D->GetMatrix());
-    if (!toon::NormalMatrix(model, normalModel))
-    {
-      vtkErrorMacro("the Prop3D's matrix is singular");
-      return 0;
-    }
+    vtkErrorMacro("the Prop3D's matrix is singular");
+    return 0;
   }
   const double scale = ThresholdScale(lights);
   const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
@@ -726,49 +804,17 @@ int vtkHighlightClusterFilter::RequestData(
     return 0;
   }
   const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
-  if (lights.empty())
-  {
-    // No light on and none created: every point is dark.
-    std::fill_n(fields.Intensity, numberOfPoints, 0.0F);
-    std::fill_n(fields.Label, numberOfPoints, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
-    std::fill_n(fields.ClusterId, numberOfPoints, -1);
-  }
-  cache.Searches.resize(lights.size());
   const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
     this->FrameCoherence };
-  std::vector<toon::HighlightCluster> clusters;
-  std::vector<int> clusterLights;
-  std::vector<std::int64_t> members;
-  std::vector<std::int64_t> offsets;
-  bool sparse = true; // every light's search wrote only the points it shaded
-  for (std::size_t l = 0; l < lights.size(); ++l)
-  {
-    // Light 0 writes straight into the output arrays; the others into their own buffers,
-    // merged after (each light's highlights are its own clusters).
-    const toon::PointFields target = l == 0 ? fields : cache.LightFields(l, numberOfPoints);
-    std::copy(lights[l].Vector, lights[l].Vector + 3, view.LightVector);
-    view.LightPositional = lights[l].Positional;
-    toon::Material lit = material;
-    lit.LightIntensity = lights[l].Intensity;
-    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, view,
-      transformed ? model : nullptr, transformed ? normalModel : nullptr);
-    std::vector<toon::HighlightCluster> found;
-    sparse = SearchLight(cache, l, settings, shading, lit, view, transformed ? model : nullptr,
-               thresholds, target, found, this->NumberOfShadedPoints) &&
-      sparse;
-    const auto clusterOffset = static_cast<std::int32_t>(clusters.size());
-    if (l > 0)
-    {
-      toon::MergeLight(target, fields, clusterOffset, numberOfPoints);
-    }
-    toon::AppendMembers(cache.Searches[l], static_cast<std::int32_t>(found.size()),
-      fields.ClusterId, clusterOffset, members, offsets);
-    clusters.insert(clusters.end(), found.begin(), found.end());
-    clusterLights.insert(clusterLights.end(), found.size(), static_cast<int>(l));
-  }
-  // After an Exhaustive run every entry is written: a later sparse run must reset them all.
+  FoundClusters found;
+  const bool sparse = SearchLights(cache, lights, settings, material, view, transform, thresholds,
+    fields, found, this->NumberOfShadedPoints);
   cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
-  this->NumberOfClusters = static_cast<vtkIdType>(clusters.size());
+  if (this->TrackClusters)
+  {
+    AssignTracks(cache, found);
+  }
+  this->NumberOfClusters = static_cast<vtkIdType>(found.Clusters.size());
 
   output->ShallowCopy(input);
   vtkPointData* pointData = output->GetPointData();
@@ -780,7 +826,7 @@ int vtkHighlightClusterFilter::RequestData(
     // The normals the labels were computed from, so a renderer shades the same surface.
     pointData->SetNormals(cache.ComputedNormals);
   }
-  AddClusterTable(output->GetFieldData(), clusters, clusterLights, members, offsets, thresholds[1]);
+  AddClusterTable(output->GetFieldData(), found, thresholds[1]);
   return 1;
 }
 
@@ -797,6 +843,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleFraction: " << this->SampleFraction << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";
+  os << indent << "TrackClusters: " << (this->TrackClusters ? "On" : "Off") << "\n";
   os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
   os << indent << "NumberOfShadedPoints: " << this->NumberOfShadedPoints << "\n";
 }

@@ -45,9 +45,20 @@
  * - and `HighlightMemberIds` (vtkIdType, one tuple per clustered point): the points whose
  *   HighlightClusterId is c, cluster after cluster, each in increasing id order, so that
  *   downstream filters (vtkHighlightProjectorFilter) need not scan every point per frame.
+ * - with TrackClusters (default on), `HighlightTrackId` and `HighlightTrackAge` (int, one
+ *   tuple per cluster): the cluster's identity across executions and how many executions
+ *   ago it appeared (0: new), see below.
  * Positions and normals in the field data are in the input's coordinates. Cluster ids are
  * 0..K-1 in increasing order of each cluster's smallest point id. A cluster whose normals
  * cancel takes the normal of its peak vertex as N_m.
+ *
+ * Tracking: each execution matches its clusters to the previous execution's on the same
+ * mesh (Filters/Core/ClusterTracking.h): by shared points (a split keeps the id on the part
+ * holding most of the parent, a merge keeps the oldest id), else, for a cluster that slid
+ * off its old points, by its centre within its radius plus twice the mesh's mean edge
+ * length. Ids count up from 0 and are never given twice; the same sequence of inputs gives
+ * the same ids. A changed mesh (other points or cells) or ResetTracking() starts afresh.
+ * vtkHighlightProjectorFilter follows tracked clusters smoothly (TemporalCoherence).
  *
  * Search modes:
  * - Exhaustive: every vertex is shaded (in parallel); all three point arrays are complete.
@@ -177,6 +188,16 @@ public:
   /// Forgets the previous execution, so the next Randomized one starts cold.
   void ResetCoherence();
 
+  ///@{
+  /// Give each cluster an identity across executions (default on; see Tracking above).
+  vtkSetMacro(TrackClusters, bool);
+  vtkGetMacro(TrackClusters, bool);
+  vtkBooleanMacro(TrackClusters, bool);
+  ///@}
+
+  /// Forgets every track: the next execution's clusters get new ids, from 0.
+  void ResetTracking();
+
   /// Clusters found by the last execution.
   vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
 
@@ -237,6 +258,7 @@ protected:
   double SampleFraction = 0.05;
   vtkTypeUInt64 RandomSeed = 0;
   bool FrameCoherence = true;
+  bool TrackClusters = true;
   vtkIdType NumberOfClusters = 0;
   vtkIdType NumberOfShadedPoints = 0;
   vtkIdType MeshBuildCount = 0;

@@ -2,9 +2,10 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "HighlightProjector.h"
+#include "ProjectorCoherence.h"
+#include "ProjectorLabels.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -22,12 +23,11 @@
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkToonMeshCache.h"
+#include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
-#include <map>
-#include <numeric>
 #include <string>
 #include <vector>
 
@@ -45,17 +45,72 @@ vtkSmartPointer<vtkDoubleArray> NewClusterArray(const char* name, int components
   return array;
 }
 
+/// The cluster filter's arrays the projectors are built from.
+struct ClusterTable
+{
+  vtkDataArray* ClusterIds = nullptr; ///< per point
+  vtkDataArray* Centers = nullptr;
+  vtkDataArray* MeanNormals = nullptr;
+  vtkDataArray* Peaks = nullptr;
+  vtkDataArray* TrackIds = nullptr; ///< null when the clusters are not tracked
+  vtkDataArray* TrackAges = nullptr;
+  vtkIdType NumberOfClusters = 0;
+
+  bool Fetch(vtkPolyData* input, std::string& error)
+  {
+    vtkFieldData* fieldData = input->GetFieldData();
+    this->ClusterIds = input->GetPointData()->GetArray("HighlightClusterId");
+    this->Centers = fieldData->GetArray("HighlightCenter");
+    this->MeanNormals = fieldData->GetArray("HighlightMeanNormal");
+    this->Peaks = fieldData->GetArray("HighlightPeakPointId");
+    const std::pair<const char*, vtkDataArray*> required[] = {
+      { "HighlightClusterId", this->ClusterIds }, { "HighlightCenter", this->Centers },
+      { "HighlightMeanNormal", this->MeanNormals }, { "HighlightPeakPointId", this->Peaks }
+    };
+    for (const auto& array : required)
+    {
+      if (!array.second)
+      {
+        error = std::string("the input has no ") + array.first +
+          " array: run vtkHighlightClusterFilter first";
+        return false;
+      }
+    }
+    this->NumberOfClusters = this->Centers->GetNumberOfTuples();
+    if (this->MeanNormals->GetNumberOfTuples() != this->NumberOfClusters ||
+      this->Peaks->GetNumberOfTuples() != this->NumberOfClusters ||
+      this->Centers->GetNumberOfComponents() != 3 ||
+      this->MeanNormals->GetNumberOfComponents() != 3)
+    {
+      error = "the cluster field arrays disagree on the number of clusters";
+      return false;
+    }
+    this->TrackIds = fieldData->GetArray("HighlightTrackId");
+    this->TrackAges = fieldData->GetArray("HighlightTrackAge");
+    if (!this->TrackIds || !this->TrackAges ||
+      this->TrackIds->GetNumberOfTuples() != this->NumberOfClusters ||
+      this->TrackAges->GetNumberOfTuples() != this->NumberOfClusters)
+    {
+      this->TrackIds = this->TrackAges = nullptr;
+    }
+    return true;
+  }
+};
+
+using MemberLists = std::vector<std::vector<std::int64_t>>;
+
 /**
  * The clusters' points from the cluster filter's HighlightMemberIds / HighlightMemberOffset,
  * checked against HighlightClusterId for every listed point (time proportional to the
  * clusters, not to the mesh). False when the lists are missing or disagree.
  */
-bool ListedMembers(vtkPolyData* input, vtkDataArray* clusterIds, vtkIdType k,
-  std::vector<std::vector<vtkIdType>>& members)
+bool ListedMembers(vtkPolyData* input, const ClusterTable& table, MemberLists& members)
 {
   vtkFieldData* fieldData = input->GetFieldData();
   auto* ids = vtkArrayDownCast<vtkIdTypeArray>(fieldData->GetArray("HighlightMemberIds"));
   auto* offsets = vtkArrayDownCast<vtkIdTypeArray>(fieldData->GetArray("HighlightMemberOffset"));
+  const vtkIdType k = table.NumberOfClusters;
+  members.assign(static_cast<std::size_t>(k), {});
   if (!ids || !offsets || offsets->GetNumberOfTuples() != k || ids->GetNumberOfComponents() != 1 ||
     offsets->GetNumberOfComponents() != 1)
   {
@@ -71,16 +126,41 @@ bool ListedMembers(vtkPolyData* input, vtkDataArray* clusterIds, vtkIdType k,
     {
       return false;
     }
-    std::vector<vtkIdType>& cluster = members[static_cast<std::size_t>(c)];
+    std::vector<std::int64_t>& cluster = members[static_cast<std::size_t>(c)];
     for (vtkIdType j = begin; j < end; ++j)
     {
       const vtkIdType p = ids->GetValue(j);
-      if (p < 0 || p >= n || clusterIds->GetTuple1(p) != static_cast<double>(c) ||
+      if (p < 0 || p >= n || table.ClusterIds->GetTuple1(p) != static_cast<double>(c) ||
         (!cluster.empty() && p <= cluster.back()))
       {
         return false;
       }
       cluster.push_back(p);
+    }
+  }
+  return true;
+}
+
+/// The clusters' points by a scan of HighlightClusterId over every point.
+bool ScannedMembers(
+  vtkPolyData* input, const ClusterTable& table, MemberLists& members, std::string& error)
+{
+  const vtkIdType k = table.NumberOfClusters;
+  members.assign(static_cast<std::size_t>(k), {});
+  auto* typedIds = vtkArrayDownCast<vtkIntArray>(table.ClusterIds);
+  const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
+  for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
+  {
+    const double c = rawIds ? static_cast<double>(rawIds[p]) : table.ClusterIds->GetTuple1(p);
+    if (c >= 0.0)
+    {
+      if (!(c < static_cast<double>(k)))
+      {
+        error = "HighlightClusterId " + std::to_string(c) + " at point " + std::to_string(p) +
+          " but only " + std::to_string(k) + " clusters in the field data";
+        return false;
+      }
+      members[static_cast<std::size_t>(c)].push_back(p);
     }
   }
   return true;
@@ -126,6 +206,58 @@ std::vector<toon::Vector3> NearestDistinctPoints(vtkStaticPointLocator* locator,
   }
   return distinct;
 }
+
+/// The output field arrays, one tuple per cluster.
+struct ProjectorArrays
+{
+  explicit ProjectorArrays(vtkIdType k)
+    : Position(NewClusterArray("HighlightProjectorPosition", 3, k))
+    , Look(NewClusterArray("HighlightProjectorLook", 3, k))
+    , Up(NewClusterArray("HighlightProjectorUp", 3, k))
+    , Right(NewClusterArray("HighlightProjectorRight", 3, k))
+    , Matrix(NewClusterArray("HighlightProjectorMatrix", 16, k))
+    , Depth(NewClusterArray("HighlightDepthRange", 2, k))
+    , Extent(NewClusterArray("HighlightProjectorExtent", 1, k))
+  {
+    this->Source->SetName("HighlightUpVectorSource");
+    this->Source->SetNumberOfTuples(k);
+    this->Opacity->SetName("HighlightPatternOpacity");
+    this->Opacity->SetNumberOfTuples(k);
+    this->TrackId->SetName("HighlightProjectorTrackId");
+    this->TrackId->SetNumberOfTuples(k);
+  }
+
+  void Set(vtkIdType c, const toon::Projector& projector, double opacity, int track)
+  {
+    this->Opacity->SetValue(c, opacity);
+    this->TrackId->SetValue(c, track);
+    this->Position->SetTypedTuple(c, projector.Position.data());
+    this->Look->SetTypedTuple(c, projector.Look.data());
+    this->Up->SetTypedTuple(c, projector.Up.data());
+    this->Right->SetTypedTuple(c, projector.Right.data());
+    this->Matrix->SetTypedTuple(c, projector.Matrix.data());
+    this->Depth->SetTypedTuple(c, projector.DepthRange.data());
+    this->Extent->SetValue(c, projector.Extent);
+    this->Source->SetValue(c, static_cast<unsigned char>(projector.Source));
+  }
+
+  void AddTo(vtkFieldData* fieldData) const
+  {
+    for (vtkDataArray* array : { this->Position, this->Look, this->Up, this->Right, this->Matrix,
+           this->Depth, this->Extent })
+    {
+      fieldData->AddArray(array);
+    }
+    fieldData->AddArray(this->Source);
+    fieldData->AddArray(this->Opacity);
+    fieldData->AddArray(this->TrackId);
+  }
+
+  vtkSmartPointer<vtkDoubleArray> Position, Look, Up, Right, Matrix, Depth, Extent;
+  vtkNew<vtkUnsignedCharArray> Source;
+  vtkNew<vtkDoubleArray> Opacity;
+  vtkNew<vtkIntArray> TrackId;
+};
 }
 
 namespace
@@ -146,27 +278,17 @@ struct MeshState
   vtkPoints* LocatorPoints = nullptr;
   vtkMTimeType LocatorTime = 0;
 
-  // OBB axes of the previous execution, by exact vertex set, valid for one geometry and
-  // one set of OBB parameters.
-  std::map<std::vector<vtkIdType>, toon::Vector3> Boxes;
-  vtkPoints* BoxPoints = nullptr;
-  vtkMTimeType BoxTime = 0;
-  int BoxCap = -1;
-  int BoxSeed = -1;
-  double BoxTolerance = -1.0;
-  double BoxNormal[3] = { 0, 0, 0 };
+  toon::AxisCache Boxes;              ///< OBB axes of the previous execution
+  toon::ProjectorCoherence Coherence; ///< the tracked clusters' previous projectors
 
   // Polygons around each point (polys and strips), rebuilt when the cells change, and the
   // HighlightProjectorId array, reused while the point count stays.
   vtkCellArray* LinkedPolys = nullptr;
   vtkCellArray* LinkedStrips = nullptr;
   vtkMTimeType LinkedTime = 0;
-  std::vector<std::int64_t> CellOffsets; ///< cell c: CellPoints[CellOffsets[c]..[c+1])
-  std::vector<vtkIdType> CellPoints;
-  std::vector<std::int64_t> PointCellOffsets; ///< point p: PointCells[...[p]..[p+1])
-  std::vector<std::int64_t> PointCells;
+  toon::PointPolygons Links;
+  toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
-  std::vector<vtkIdType> Assigned; ///< points given an id by the previous execution
 
   void UpdateLinks(vtkPolyData* mesh)
   {
@@ -174,66 +296,24 @@ struct MeshState
     vtkCellArray* strips = mesh->GetStrips();
     const vtkMTimeType time = std::max(polys->GetMTime(), strips->GetMTime());
     if (polys == this->LinkedPolys && strips == this->LinkedStrips && time == this->LinkedTime &&
-      this->PointCellOffsets.size() == static_cast<std::size_t>(mesh->GetNumberOfPoints()) + 1)
+      this->Links.NumberOfPoints() == mesh->GetNumberOfPoints())
     {
       return;
     }
     // Another mesh: its projector ids must not overwrite the previous output's.
     this->ProjectorIds = nullptr;
-    this->Assigned.clear();
-    this->CellOffsets.assign(1, 0);
-    this->CellPoints.clear();
-    for (vtkCellArray* cells : { polys, strips })
-    {
-      auto it = vtk::TakeSmartPointer(cells->NewIterator());
-      for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
-      {
-        vtkIdType size;
-        const vtkIdType* ids;
-        it->GetCurrentCell(size, ids);
-        this->CellPoints.insert(this->CellPoints.end(), ids, ids + size);
-        this->CellOffsets.push_back(static_cast<std::int64_t>(this->CellPoints.size()));
-      }
-    }
-    const auto n = static_cast<std::size_t>(mesh->GetNumberOfPoints());
-    this->PointCellOffsets.assign(n + 1, 0);
-    for (vtkIdType p : this->CellPoints)
-    {
-      if (p >= 0 && static_cast<std::size_t>(p) < n)
-      {
-        ++this->PointCellOffsets[static_cast<std::size_t>(p) + 1];
-      }
-    }
-    std::partial_sum(
-      this->PointCellOffsets.begin(), this->PointCellOffsets.end(), this->PointCellOffsets.begin());
-    this->PointCells.assign(static_cast<std::size_t>(this->PointCellOffsets[n]), 0);
-    std::vector<std::int64_t> fill(
-      this->PointCellOffsets.begin(), this->PointCellOffsets.end() - 1);
-    for (std::size_t c = 0; c + 1 < this->CellOffsets.size(); ++c)
-    {
-      for (std::int64_t k = this->CellOffsets[c]; k < this->CellOffsets[c + 1]; ++k)
-      {
-        const vtkIdType p = this->CellPoints[static_cast<std::size_t>(k)];
-        if (p >= 0 && static_cast<std::size_t>(p) < n)
-        {
-          this->PointCells[static_cast<std::size_t>(fill[static_cast<std::size_t>(p)]++)] =
-            static_cast<std::int64_t>(c);
-        }
-      }
-    }
+    vtkToonPolygons polygons;
+    polygons.Collect(mesh);
+    this->Links.Build(polygons.List(), mesh->GetNumberOfPoints());
     this->LinkedPolys = polys;
     this->LinkedStrips = strips;
     this->LinkedTime = time;
   }
 
-  /**
-   * Each point's cluster, then, for points outside every cluster, the lowest-numbered
-   * cluster of a polygon they share with one: every vertex of a border triangle names the
-   * same projector, so a flat per-vertex attribute picks it for the whole triangle. Costs
-   * time proportional to the clusters and their one ring, not to the mesh.
-   */
+  /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
+  /// the lists after the first `live` (fading projectors) take only what those leave.
   vtkFloatArray* DilatedProjectorIds(
-    vtkPolyData* mesh, const std::vector<std::vector<vtkIdType>>& members)
+    vtkPolyData* mesh, const MemberLists& members, std::size_t live)
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
@@ -243,42 +323,9 @@ struct MeshState
       this->ProjectorIds->SetName("HighlightProjectorId");
       this->ProjectorIds->SetNumberOfTuples(n);
       this->ProjectorIds->FillValue(-1.0F);
-      this->Assigned.clear();
+      this->Labels.Forget();
     }
-    float* ids = this->ProjectorIds->GetPointer(0);
-    for (vtkIdType p : this->Assigned)
-    {
-      ids[p] = -1.0F;
-    }
-    this->Assigned.clear();
-    for (std::size_t c = 0; c < members.size(); ++c)
-    {
-      for (vtkIdType p : members[c])
-      {
-        ids[p] = static_cast<float>(c);
-        this->Assigned.push_back(p);
-      }
-    }
-    for (std::size_t c = 0; c < members.size(); ++c)
-    {
-      for (vtkIdType p : members[c])
-      {
-        for (std::int64_t j = this->PointCellOffsets[p]; j < this->PointCellOffsets[p + 1]; ++j)
-        {
-          const auto cell = static_cast<std::size_t>(this->PointCells[static_cast<std::size_t>(j)]);
-          for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
-          {
-            const vtkIdType q = this->CellPoints[static_cast<std::size_t>(k)];
-            // A cell may name points the mesh does not have (the cluster filter skips it).
-            if (q >= 0 && q < n && ids[q] < 0.0F)
-            {
-              ids[q] = static_cast<float>(c);
-              this->Assigned.push_back(q);
-            }
-          }
-        }
-      }
-    }
+    this->Labels.Assign(this->Links, members, this->ProjectorIds->GetPointer(0), live);
     this->ProjectorIds->Modified();
     return this->ProjectorIds;
   }
@@ -298,9 +345,42 @@ struct MeshState
       this->LocatorTime = points->GetMTime();
     }
   }
+
+  /// What the core needs of cluster `c`: its points, P_m, N_m, the spacing at its peak and,
+  /// for Curvature mode, the mesh points around the peak.
+  toon::ClusterGeometry GeometryOf(const ClusterTable& table, vtkIdType c,
+    const std::vector<std::int64_t>& ids, vtkPoints* points, int neighbors, vtkIdList* nearest)
+  {
+    toon::ClusterGeometry cluster;
+    table.Centers->GetTuple(c, cluster.Center.data());
+    table.MeanNormals->GetTuple(c, cluster.MeanNormal.data());
+    cluster.Points.reserve(ids.size());
+    for (std::int64_t p : ids)
+    {
+      cluster.Points.push_back(PointOf(points, p));
+    }
+    if (cluster.Points.empty())
+    {
+      cluster.Points.push_back(cluster.Center);
+    }
+    auto peak = static_cast<vtkIdType>(table.Peaks->GetTuple1(c));
+    if (peak < 0 || peak >= points->GetNumberOfPoints())
+    {
+      peak = ids.empty() ? 0 : ids.front();
+    }
+    // The spacing is the mean distance to the six nearest distinct points.
+    std::vector<toon::Vector3> around = NearestDistinctPoints(
+      this->Locator, points, PointOf(points, peak), std::max(neighbors, 7), nearest);
+    cluster.Spacing = toon::MeanSpacing(around, 6);
+    if (neighbors > 0)
+    {
+      around.resize(std::min(around.size(), static_cast<std::size_t>(neighbors)));
+      cluster.Neighborhood = std::move(around);
+    }
+    return cluster;
+  }
 };
 }
-
 struct vtkHighlightProjectorFilter::Internals
 {
   /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
@@ -353,6 +433,26 @@ bool vtkHighlightProjectorFilter::CheckParameters()
     vtkErrorMacro("ObbPointCap must be at least 4, got " << this->ObbPointCap);
     return false;
   }
+  if (!(this->SmoothingTime >= 0.0) || !std::isfinite(this->SmoothingTime))
+  {
+    vtkErrorMacro("SmoothingTime must be a finite value >= 0, got " << this->SmoothingTime);
+    return false;
+  }
+  if (!(this->MaximumTurn > 0.0 && this->MaximumTurn <= 180.0))
+  {
+    vtkErrorMacro("MaximumTurn must be in (0, 180] degrees, got " << this->MaximumTurn);
+    return false;
+  }
+  if (this->FadeFrames < 0 || this->FadeFrames > 1000)
+  {
+    vtkErrorMacro("FadeFrames must be in 0..1000, got " << this->FadeFrames);
+    return false;
+  }
+  if (!(this->ObbReuseOverlap > 0.0 && this->ObbReuseOverlap <= 1.0))
+  {
+    vtkErrorMacro("ObbReuseOverlap must be in (0, 1], got " << this->ObbReuseOverlap);
+    return false;
+  }
   if (this->CurvatureNeighbors < 6)
   {
     vtkErrorMacro("CurvatureNeighbors must be at least 6, got " << this->CurvatureNeighbors);
@@ -377,73 +477,89 @@ int vtkHighlightProjectorFilter::RequestData(
     output->ShallowCopy(input);
     return 1;
   }
-
-  vtkDataArray* clusterIds = input->GetPointData()->GetArray("HighlightClusterId");
-  vtkFieldData* fieldData = input->GetFieldData();
-  vtkDataArray* centers = fieldData->GetArray("HighlightCenter");
-  vtkDataArray* normals = fieldData->GetArray("HighlightMeanNormal");
-  vtkDataArray* peaks = fieldData->GetArray("HighlightPeakPointId");
-  const std::pair<const char*, vtkDataArray*> required[] = { { "HighlightClusterId", clusterIds },
-    { "HighlightCenter", centers }, { "HighlightMeanNormal", normals },
-    { "HighlightPeakPointId", peaks } };
-  for (const auto& array : required)
+  ClusterTable table;
+  std::string error;
+  MemberLists members; // each cluster's points, in increasing id order
+  if (!table.Fetch(input, error) ||
+    (!ListedMembers(input, table, members) && !ScannedMembers(input, table, members, error)))
   {
-    if (!array.second)
-    {
-      vtkErrorMacro(
-        "the input has no " << array.first << " array: run vtkHighlightClusterFilter first");
-      return 0;
-    }
-  }
-  const vtkIdType k = centers->GetNumberOfTuples();
-  if (normals->GetNumberOfTuples() != k || peaks->GetNumberOfTuples() != k ||
-    centers->GetNumberOfComponents() != 3 || normals->GetNumberOfComponents() != 3)
-  {
-    vtkErrorMacro("the cluster field arrays disagree on the number of clusters");
+    vtkErrorMacro(<< error);
     return 0;
   }
 
-  // The points of each cluster, in increasing id order: from the cluster filter's member
-  // list when it is there and agrees with HighlightClusterId, else by a scan of every point.
-  const vtkIdType n = input->GetNumberOfPoints();
-  std::vector<std::vector<vtkIdType>> members(static_cast<std::size_t>(k));
-  if (!ListedMembers(input, clusterIds, k, members))
+  MeshState& cache = this->Internal->Meshes.Find(input);
+  cache.UpdateLocator(input);
+  const toon::ProjectorParameters parameters = this->Parameters();
+  const bool coherent = this->TemporalCoherence && table.TrackIds;
+  if (!coherent)
   {
-    members.assign(static_cast<std::size_t>(k), {});
-    vtkIntArray* typedIds = vtkArrayDownCast<vtkIntArray>(clusterIds);
-    const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
-    for (vtkIdType p = 0; p < n; ++p)
+    cache.Coherence.Reset();
+  }
+  const toon::CoherenceParameters coherence = this->Coherence();
+  const double reuse = coherent ? this->ObbReuseOverlap : 1.0;
+  vtkPoints* points = input->GetPoints();
+  cache.Boxes.Begin(points, points->GetMTime(), parameters);
+  const int neighbors = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 0;
+  std::vector<toon::Projector> projectors;
+  std::vector<double> opacity(static_cast<std::size_t>(table.NumberOfClusters), 1.0);
+  std::vector<int> tracks(static_cast<std::size_t>(table.NumberOfClusters), -1);
+  vtkNew<vtkIdList> nearest;
+  for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
+  {
+    const auto slot = static_cast<std::size_t>(c);
+    const std::vector<std::int64_t>& ids = members[slot];
+    const toon::ClusterGeometry cluster =
+      cache.GeometryOf(table, c, ids, points, neighbors, nearest);
+    tracks[slot] = table.TrackIds ? static_cast<int>(table.TrackIds->GetTuple1(c)) : -1;
+    const toon::AxisCache::Hit box = this->UpVectorMode == OBB
+      ? cache.Boxes.Find(ids, tracks[slot], reuse)
+      : toon::AxisCache::Hit{};
+    this->NumberOfReusedBoxes += box.Axis ? 1 : 0;
+    toon::Vector3 axis{ 0, 0, 0 };
+    projectors.push_back(toon::ComputeProjector(cluster, parameters, box.Axis, &axis));
+    if (this->UpVectorMode == OBB)
     {
-      const double c = rawIds ? static_cast<double>(rawIds[p]) : clusterIds->GetTuple1(p);
-      if (c >= 0.0)
-      {
-        if (!(c < static_cast<double>(k)))
-        {
-          vtkErrorMacro("HighlightClusterId " << c << " at point " << p << " but only " << k
-                                              << " clusters in the field data");
-          return 0;
-        }
-        members[static_cast<std::size_t>(c)].push_back(p);
-      }
+      cache.Boxes.Keep(box.Basis ? *box.Basis : ids, axis, tracks[slot]);
+    }
+    if (coherent)
+    {
+      const auto age = static_cast<std::int32_t>(table.TrackAges->GetTuple1(c));
+      projectors.back() = cache.Coherence.Follow(
+        tracks[slot], age, projectors.back(), cluster, ids, parameters, coherence, opacity[slot]);
+    }
+    if (c % 64 == 0)
+    {
+      this->UpdateProgress(static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
     }
   }
-
-  MeshState& cache = this->Internal->Meshes.Find(input);
-  vtkPoints* points = input->GetPoints();
-  cache.UpdateLocator(input);
-  if (points != cache.BoxPoints || points->GetMTime() != cache.BoxTime ||
-    cache.BoxCap != this->ObbPointCap || cache.BoxSeed != this->ObbSeed ||
-    cache.BoxTolerance != this->IsotropyTolerance)
+  cache.Boxes.End();
+  std::vector<toon::FadingProjector> fading;
+  if (coherent)
   {
-    cache.Boxes.clear();
-    cache.BoxPoints = points;
-    cache.BoxTime = points->GetMTime();
-    cache.BoxCap = this->ObbPointCap;
-    cache.BoxSeed = this->ObbSeed;
-    cache.BoxTolerance = this->IsotropyTolerance;
+    cache.Coherence.End(coherence, fading);
   }
-  std::map<std::vector<vtkIdType>, toon::Vector3> boxes;
+  const std::size_t live = members.size();
+  for (toon::FadingProjector& faded : fading)
+  {
+    projectors.push_back(faded.Last);
+    opacity.push_back(faded.Opacity);
+    tracks.push_back(faded.Track);
+    members.push_back(std::move(faded.Members));
+  }
 
+  output->ShallowCopy(input);
+  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live));
+  ProjectorArrays arrays(static_cast<vtkIdType>(projectors.size()));
+  for (std::size_t j = 0; j < projectors.size(); ++j)
+  {
+    arrays.Set(static_cast<vtkIdType>(j), projectors[j], opacity[j], tracks[j]);
+  }
+  arrays.AddTo(output->GetFieldData());
+  return 1;
+}
+
+toon::ProjectorParameters vtkHighlightProjectorFilter::Parameters() const
+{
   toon::ProjectorParameters parameters;
   parameters.UpMode = static_cast<toon::UpVectorMode>(this->UpVectorMode);
   parameters.Projection = static_cast<toon::ProjectionMode>(this->ProjectionMode);
@@ -454,107 +570,21 @@ int vtkHighlightProjectorFilter::RequestData(
   parameters.IsotropyTolerance = this->IsotropyTolerance;
   parameters.ObbPointCap = static_cast<std::size_t>(this->ObbPointCap);
   parameters.ObbSeed = static_cast<unsigned int>(this->ObbSeed);
+  return parameters;
+}
 
-  auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
-  auto look = NewClusterArray("HighlightProjectorLook", 3, k);
-  auto up = NewClusterArray("HighlightProjectorUp", 3, k);
-  auto right = NewClusterArray("HighlightProjectorRight", 3, k);
-  auto matrix = NewClusterArray("HighlightProjectorMatrix", 16, k);
-  auto depth = NewClusterArray("HighlightDepthRange", 2, k);
-  auto extent = NewClusterArray("HighlightProjectorExtent", 1, k);
-  vtkNew<vtkUnsignedCharArray> source;
-  source->SetName("HighlightUpVectorSource");
-  source->SetNumberOfTuples(k);
+toon::CoherenceParameters vtkHighlightProjectorFilter::Coherence() const
+{
+  toon::CoherenceParameters coherence;
+  coherence.TimeConstant = this->SmoothingTime;
+  coherence.MaximumTurn = this->MaximumTurn;
+  coherence.FadeFrames = this->FadeFrames;
+  return coherence;
+}
 
-  vtkNew<vtkIdList> nearest;
-  for (vtkIdType c = 0; c < k; ++c)
-  {
-    const std::vector<vtkIdType>& ids = members[static_cast<std::size_t>(c)];
-    toon::ClusterGeometry cluster;
-    centers->GetTuple(c, cluster.Center.data());
-    normals->GetTuple(c, cluster.MeanNormal.data());
-    cluster.Points.reserve(ids.size());
-    for (vtkIdType p : ids)
-    {
-      cluster.Points.push_back(PointOf(points, p));
-    }
-    if (cluster.Points.empty())
-    {
-      cluster.Points.push_back(cluster.Center);
-    }
-    // The mesh's spacing at the peak: mean distance to its six nearest distinct points.
-    auto peak = static_cast<vtkIdType>(peaks->GetTuple1(c));
-    if (peak < 0 || peak >= n)
-    {
-      peak = ids.empty() ? 0 : ids.front();
-    }
-    const toon::Vector3 peakPoint = PointOf(points, peak);
-    const int wanted = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 7;
-    const std::vector<toon::Vector3> around =
-      NearestDistinctPoints(cache.Locator, points, peakPoint, wanted, nearest);
-    double spacing = 0.0;
-    int counted = 0;
-    for (std::size_t j = 1; j < around.size() && j < 7; ++j) // around[0] is the peak's position
-    {
-      const toon::Vector3& q = around[j];
-      const double d = std::sqrt((q[0] - peakPoint[0]) * (q[0] - peakPoint[0]) +
-        (q[1] - peakPoint[1]) * (q[1] - peakPoint[1]) +
-        (q[2] - peakPoint[2]) * (q[2] - peakPoint[2]));
-      if (d > 0.0 && std::isfinite(d))
-      {
-        spacing += d;
-        ++counted;
-      }
-    }
-    cluster.Spacing = counted ? spacing / counted : 0.0;
-    if (this->UpVectorMode == Curvature)
-    {
-      cluster.Neighborhood = around;
-    }
-
-    const toon::Vector3* reused = nullptr;
-    if (this->UpVectorMode == OBB)
-    {
-      const auto hit = cache.Boxes.find(ids);
-      if (hit != cache.Boxes.end())
-      {
-        reused = &hit->second;
-        ++this->NumberOfReusedBoxes;
-      }
-    }
-    toon::Vector3 axis{ 0, 0, 0 };
-    const toon::Projector projector = toon::ComputeProjector(cluster, parameters, reused, &axis);
-    if (this->UpVectorMode == OBB)
-    {
-      boxes.emplace(ids, axis);
-    }
-    position->SetTypedTuple(c, projector.Position.data());
-    look->SetTypedTuple(c, projector.Look.data());
-    up->SetTypedTuple(c, projector.Up.data());
-    right->SetTypedTuple(c, projector.Right.data());
-    matrix->SetTypedTuple(c, projector.Matrix.data());
-    depth->SetTypedTuple(c, projector.DepthRange.data());
-    extent->SetValue(c, projector.Extent);
-    source->SetValue(c, static_cast<unsigned char>(projector.Source));
-    if (c % 64 == 0)
-    {
-      this->UpdateProgress(static_cast<double>(c) / static_cast<double>(k));
-    }
-  }
-  cache.Boxes.swap(boxes);
-
-  output->ShallowCopy(input);
-  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members));
-  vtkFieldData* outField = output->GetFieldData();
-  for (vtkDataArray* array :
-    { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
-      static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
-      static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
-      static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source) })
-  {
-    outField->AddArray(array);
-  }
-  return 1;
+void vtkHighlightProjectorFilter::ResetCoherence()
+{
+  this->Internal->Meshes.ForEach([](MeshState& mesh) { mesh.Coherence.Reset(); });
 }
 
 void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
@@ -577,5 +607,10 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ObbPointCap: " << this->ObbPointCap << "\n";
   os << indent << "ObbSeed: " << this->ObbSeed << "\n";
   os << indent << "CurvatureNeighbors: " << this->CurvatureNeighbors << "\n";
+  os << indent << "TemporalCoherence: " << (this->TemporalCoherence ? "On" : "Off") << "\n";
+  os << indent << "SmoothingTime: " << this->SmoothingTime << "\n";
+  os << indent << "MaximumTurn: " << this->MaximumTurn << "\n";
+  os << indent << "FadeFrames: " << this->FadeFrames << "\n";
+  os << indent << "ObbReuseOverlap: " << this->ObbReuseOverlap << "\n";
   os << indent << "NumberOfReusedBoxes: " << this->NumberOfReusedBoxes << "\n";
 }

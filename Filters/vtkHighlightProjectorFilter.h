@@ -12,14 +12,17 @@
  * range covers the cluster's depth extent plus the margin, so a renderer can reject
  * surfaces behind the highlight. Everything is computed in double relative to P_m.
  *
- * Output: the input shallow-copied plus field data, one tuple per cluster:
+ * Output: the input shallow-copied plus field data, one tuple per projector (one per
+ * cluster, in cluster order, then the fading projectors of vanished clusters):
  * `HighlightProjectorPosition`, `HighlightProjectorLook`, `HighlightProjectorUp`,
  * `HighlightProjectorRight` (3 components, unit, orthonormal), `HighlightProjectorMatrix`
  * (16, row-major like vtkMatrix4x4: input coordinates -> projector clip space),
  * `HighlightDepthRange` (2: near and far distance along Look from Position),
  * `HighlightProjectorExtent` (half-size of the frustum at P_m) and
  * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
- * axis fallback, 3 an OBB reused from the previous execution), and the point array
+ * axis fallback, 3 an OBB reused from the previous execution), `HighlightPatternOpacity`
+ * (the pattern's opacity, 0..1: below 1 while it fades) and `HighlightProjectorTrackId`
+ * (its cluster's track, -1 untracked), and the point array
  * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
  * cluster the cluster of a polygon it shares with one (-1 elsewhere), so that the renderer
  * picks one projector for every vertex of a highlight's border triangles.
@@ -35,6 +38,20 @@
  * - Curvature: minimal principal curvature direction at the peak vertex, by CGAL jet
  *   fitting over its CurvatureNeighbors nearest mesh points with distinct positions.
  *
+ * Temporal coherence (TemporalCoherence, default on; Filters/Core/ProjectorCoherence.h):
+ * with the cluster filter's HighlightTrackId / HighlightTrackAge (TrackClusters), a tracked
+ * cluster's projector starts from its previous one: the up vector keeps its sign and axis
+ * where the cluster's shape does not clearly say otherwise (a near-isotropic cluster, a
+ * reference-axis fallback), is carried along as the mean normal turns, and turns toward the
+ * fresh construction by 1 - exp(-1 / SmoothingTime) of the angle per execution, at most
+ * MaximumTurn degrees; P_m, N_m and the frustum size are smoothed the same way. A new
+ * cluster's pattern fades in over FadeFrames executions, and a vanished cluster's projector
+ * stays where it was while its pattern fades out: those projectors follow the clusters' in
+ * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
+ * overlaps the one the box was computed for by at least ObbReuseOverlap (intersection over
+ * union). The first execution, and TemporalCoherence off, give the projectors of the
+ * construction alone, bit for bit.
+ *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
  * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.
  */
@@ -45,6 +62,12 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+
+namespace toon
+{
+struct CoherenceParameters;
+struct ProjectorParameters;
+}
 
 class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
 {
@@ -130,6 +153,38 @@ public:
   vtkGetMacro(CurvatureNeighbors, int);
   ///@}
 
+  ///@{
+  /// Follow tracked clusters from one execution to the next (default on; see above).
+  vtkSetMacro(TemporalCoherence, bool);
+  vtkGetMacro(TemporalCoherence, bool);
+  vtkBooleanMacro(TemporalCoherence, bool);
+  ///@}
+
+  ///@{
+  /// Time constant of the smoothing in executions (>= 0, default 2; 0 follows at once) and
+  /// the most the up vector turns per execution in degrees (> 0, default 5).
+  vtkSetMacro(SmoothingTime, double);
+  vtkGetMacro(SmoothingTime, double);
+  vtkSetMacro(MaximumTurn, double);
+  vtkGetMacro(MaximumTurn, double);
+  ///@}
+
+  ///@{
+  /// Executions a pattern takes to fade in or out (0..1000, default 4; 0: no fades).
+  vtkSetMacro(FadeFrames, int);
+  vtkGetMacro(FadeFrames, int);
+  ///@}
+
+  ///@{
+  /// OBB mode with tracking: the overlap (0..1] down to which a tracked cluster reuses its
+  /// box (default 0.8; 1: only an unchanged vertex set).
+  vtkSetMacro(ObbReuseOverlap, double);
+  vtkGetMacro(ObbReuseOverlap, double);
+  ///@}
+
+  /// Forgets the previous executions: the next one places every projector afresh.
+  void ResetCoherence();
+
   /// Clusters of the last execution whose OBB was reused from the one before.
   vtkIdType GetNumberOfReusedBoxes() const { return this->NumberOfReusedBoxes; }
 
@@ -149,6 +204,11 @@ protected:
   int ObbPointCap = 64;
   int ObbSeed = 0;
   int CurvatureNeighbors = 24;
+  bool TemporalCoherence = true;
+  double SmoothingTime = 2.0;
+  double MaximumTurn = 5.0;
+  int FadeFrames = 4;
+  double ObbReuseOverlap = 0.8;
   vtkIdType NumberOfReusedBoxes = 0;
 
 private:
@@ -156,6 +216,8 @@ private:
   void operator=(const vtkHighlightProjectorFilter&) = delete;
 
   bool CheckParameters();
+  toon::ProjectorParameters Parameters() const;
+  toon::CoherenceParameters Coherence() const;
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

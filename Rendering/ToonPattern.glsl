@@ -14,6 +14,9 @@
     {
       vec2 toonUV = 0.5 * toonNDC.xy + 0.5;
       vec4 toonTexel = textureLod(toonPattern, toonUV, 0.0);
+      // The pattern fades in and out with its projector (temporal coherence).
+      float toonOpacity = texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).r;
+      toonTexel.a *= toonOpacity;
       // Keyline: where the pattern's alpha grows within a small radius but not here, a
       // dark shade of the tone, when the automatic colour would not read against it.
       float toonKeyline = toonNeedsKeyline(toonColor);
@@ -24,7 +27,7 @@
         {
           float toonAngle = 0.7853982 * float(toonTap);
           toonRim = max(toonRim,
-            textureLod(toonPattern, toonUV + 0.035 * vec2(cos(toonAngle), sin(toonAngle)), 0.0).a);
+            toonOpacity * textureLod(toonPattern, toonUV + 0.035 * vec2(cos(toonAngle), sin(toonAngle)), 0.0).a);
         }
         toonColor = mix(toonColor, toonKeylineColor(toonColor),
           toonKeyline * clamp(toonRim - toonTexel.a, 0.0, 1.0));

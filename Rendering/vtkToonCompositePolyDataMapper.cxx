@@ -193,14 +193,8 @@ vtkToonCompositePolyDataMapper::~vtkToonCompositePolyDataMapper() = default;
 
 void vtkToonCompositePolyDataMapper::SetShading(vtkToonShading* shading)
 {
-  if (!shading)
+  if (vtkToonShading::Assign(this, this->Shading, shading))
   {
-    vtkErrorMacro("SetShading: the shading cannot be null");
-    return;
-  }
-  if (shading != this->Shading)
-  {
-    this->Shading = shading;
     this->Modified();
   }
 }

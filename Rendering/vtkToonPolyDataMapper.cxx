@@ -36,14 +36,8 @@ vtkToonPolyDataMapper::~vtkToonPolyDataMapper() = default;
 
 void vtkToonPolyDataMapper::SetShading(vtkToonShading* shading)
 {
-  if (!shading)
+  if (vtkToonShading::Assign(this, this->Shading, shading))
   {
-    vtkErrorMacro("SetShading: the shading cannot be null");
-    return;
-  }
-  if (shading != this->Shading)
-  {
-    this->Shading = shading;
     this->Modified();
   }
 }

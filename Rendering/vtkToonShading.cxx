@@ -79,6 +79,19 @@ void UploadFloatTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window
   texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, texels.data());
 }
 
+/// Texels per projector row: the four rows of its matrix, then its pattern opacity.
+constexpr unsigned int ProjectorTexels = 5;
+
+/// The projectors' HighlightPatternOpacity when it has one value per projector.
+vtkDataArray* PatternOpacity(vtkPolyData* piece, int projectors)
+{
+  vtkDataArray* opacity = piece->GetFieldData()->GetArray("HighlightPatternOpacity");
+  return opacity && opacity->GetNumberOfComponents() == 1 &&
+      opacity->GetNumberOfTuples() == projectors
+    ? opacity
+    : nullptr;
+}
+
 vtkDataArray* ProjectorMatrices(vtkPolyData* piece)
 {
   vtkDataArray* matrices =
@@ -280,6 +293,22 @@ vtkToonShading::ResourcesPointer vtkToonShading::NewResources()
   return ResourcesPointer(new vtkToonShadingResources);
 }
 
+bool vtkToonShading::Assign(
+  vtkObject* owner, vtkSmartPointer<vtkToonShading>& held, vtkToonShading* shading)
+{
+  if (!shading)
+  {
+    vtkErrorWithObjectMacro(owner, "SetShading: the shading cannot be null");
+    return false;
+  }
+  if (shading == held)
+  {
+    return false;
+  }
+  held = shading;
+  return true;
+}
+
 void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders)
 {
   if (!this->CheckingProgram)
@@ -421,17 +450,21 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
         vtkWarningMacro(<< count + available << " projectors but the texture holds " << maximum
                         << ": the others get plain highlights");
       }
+      vtkDataArray* opacity = PatternOpacity(piece, available);
       for (int c = 0; c < taken; ++c)
       {
         double m[16];
         matrices->GetTuple(c, m);
         texels.insert(texels.end(), m, m + 16);
+        // The fifth texel: the pattern's opacity (fades), 1 without the array.
+        const double alpha = opacity ? std::clamp(opacity->GetTuple1(c), 0.0, 1.0) : 1.0;
+        texels.insert(texels.end(), { static_cast<float>(alpha), 0.0F, 0.0F, 0.0F });
       }
       count += taken;
     }
-    texels.resize(16 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
-    UploadFloatTexture(
-      resources.ProjectorTexture, window, 4, static_cast<unsigned int>(std::max(count, 1)), texels);
+    texels.resize(ProjectorTexels * 4 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
+    UploadFloatTexture(resources.ProjectorTexture, window, ProjectorTexels,
+      static_cast<unsigned int>(std::max(count, 1)), texels);
     resources.ProjectorCount = count;
     resources.Uploaded = std::move(current);
   }

@@ -45,7 +45,8 @@
 
 #include "ToonHighlightsRenderingModule.h" // for export macro
 #include "vtkObject.h"
-#include "vtkShader.h" // for vtkShader::Type
+#include "vtkShader.h"       // for vtkShader::Type
+#include "vtkSmartPointer.h" // for vtkSmartPointer
 
 #include <functional> // for std::function
 #include <map>        // for std::map
@@ -173,6 +174,10 @@ public:
   };
   using ResourcesPointer = std::unique_ptr<vtkToonShadingResources, ResourcesDeleter>;
   static ResourcesPointer NewResources();
+  /// A mapper's SetShading: `shading` into `held` (null is an error reported on `owner`);
+  /// true when `held` changed.
+  static bool Assign(
+    vtkObject* owner, vtkSmartPointer<vtkToonShading>& held, vtkToonShading* shading);
   /// Replaces VTK's lighting in the vertex and fragment shaders by the enabled effects.
   void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders);
   /**

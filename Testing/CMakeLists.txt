@@ -15,7 +15,10 @@ add_executable(TestCore
   Core/TestClusterSearch.cxx
   Core/TestOffFormat.cxx
   Core/TestProjector.cxx
-  Core/TestNormalConePatches.cxx)
+  Core/TestNormalConePatches.cxx
+  Core/TestProjectorLabels.cxx
+  Core/TestClusterTracking.cxx
+  Core/TestProjectorCoherence.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 

@@ -1,10 +1,13 @@
 add_library(ToonHighlightsCore STATIC
+  ClusterTracking.cxx
   HighlightClusterSearch.cxx
   HighlightProjector.cxx
   HighlightProjectorCGAL.cxx
   MeshGraph.cxx
   NormalConePatches.cxx
   OffFormat.cxx
+  ProjectorCoherence.cxx
+  ProjectorLabels.cxx
   ReflectionModel.cxx)
 add_library(ToonHighlights::Core ALIAS ToonHighlightsCore)
 target_include_directories(ToonHighlightsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

@@ -7,6 +7,7 @@
 #ifndef ToonHighlights_Geometry_h
 #define ToonHighlights_Geometry_h
 
+#include <array>
 #include <cmath>
 
 namespace toon
@@ -45,6 +46,40 @@ inline bool Normalize3(A& v)
     v[k] /= length;
   }
   return true;
+}
+
+using Vec3 = std::array<double, 3>;
+
+inline Vec3 Cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+inline Vec3 Scaled(const Vec3& a, double s)
+{
+  return { a[0] * s, a[1] * s, a[2] * s };
+}
+
+inline Vec3 Add(const Vec3& a, const Vec3& b)
+{
+  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
+}
+
+inline Vec3 Sub(const Vec3& a, const Vec3& b)
+{
+  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
+}
+
+/// `a` / |a| (not finite when `a` is zero).
+inline Vec3 Normalized(const Vec3& a)
+{
+  return Scaled(a, 1.0 / Length(a));
+}
+
+/// `v` without its component along the unit vector `axis`.
+inline Vec3 InPlane(const Vec3& v, const Vec3& axis)
+{
+  return Sub(v, Scaled(axis, Dot(v, axis)));
 }
 
 /// The inverse transpose of the 3x3 part of the row-major 4x4 `model`, row-major in

@@ -17,38 +17,6 @@ namespace toon
 {
 namespace
 {
-Vector3 Cross(const Vector3& a, const Vector3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
-Vector3 Scaled(const Vector3& a, double s)
-{
-  return { a[0] * s, a[1] * s, a[2] * s };
-}
-
-Vector3 Add(const Vector3& a, const Vector3& b)
-{
-  return { a[0] + b[0], a[1] + b[1], a[2] + b[2] };
-}
-
-Vector3 Sub(const Vector3& a, const Vector3& b)
-{
-  return { a[0] - b[0], a[1] - b[1], a[2] - b[2] };
-}
-
-Vector3 Normalized(const Vector3& a)
-{
-  return Scaled(a, 1.0 / Length(a));
-}
-
-/// `v` without its component along the unit vector `look`.
-Vector3 InPlane(const Vector3& v, const Vector3& look)
-{
-  return Sub(v, Scaled(look, Dot(v, look)));
-}
-
-/// +y, or +z when the look direction is within acos(0.9) = 25.8 degrees of +-y.
 Vector3 ReferenceAxis(const Vector3& look)
 {
   return std::abs(look[1]) > 0.9 ? Vector3{ 0.0, 0.0, 1.0 } : Vector3{ 0.0, 1.0, 0.0 };
@@ -254,6 +222,98 @@ std::vector<Vector3> ScaledAbout(
   return scaled;
 }
 
+double MeanSpacing(const std::vector<Vector3>& around, std::size_t count)
+{
+  double sum = 0.0;
+  int counted = 0;
+  for (std::size_t j = 1; j < around.size() && j <= count; ++j)
+  {
+    const double d = Length(Sub(around[j], around[0]));
+    if (d > 0.0 && std::isfinite(d))
+    {
+      sum += d;
+      ++counted;
+    }
+  }
+  return counted ? sum / counted : 0.0;
+}
+
+void AxisCache::Begin(
+  const void* geometry, std::uint64_t geometryTime, const ProjectorParameters& parameters)
+{
+  if (geometry != this->Geometry || geometryTime != this->GeometryTime ||
+    parameters.ObbPointCap != this->PointCap || parameters.ObbSeed != this->Seed ||
+    parameters.IsotropyTolerance != this->Tolerance)
+  {
+    this->Previous.clear();
+    this->PreviousTracks.clear();
+    this->Geometry = geometry;
+    this->GeometryTime = geometryTime;
+    this->PointCap = parameters.ObbPointCap;
+    this->Seed = parameters.ObbSeed;
+    this->Tolerance = parameters.IsotropyTolerance;
+  }
+  this->Current.clear();
+  this->CurrentTracks.clear();
+}
+
+AxisCache::Hit AxisCache::Find(const Members& members, std::int32_t track, double overlap) const
+{
+  const auto exact = this->Previous.find(members);
+  if (exact != this->Previous.end())
+  {
+    return { &exact->second, &exact->first };
+  }
+  const auto tracked = track >= 0 ? this->PreviousTracks.find(track) : this->PreviousTracks.end();
+  if (tracked != this->PreviousTracks.end() && overlap < 1.0 &&
+    Overlap(members, tracked->second.Basis) >= overlap)
+  {
+    return { &tracked->second.Axis, &tracked->second.Basis };
+  }
+  return {};
+}
+
+void AxisCache::Keep(const Members& basis, const Vector3& axis, std::int32_t track)
+{
+  this->Current.emplace(basis, axis);
+  if (track >= 0)
+  {
+    this->CurrentTracks[track] = Entry{ basis, axis };
+  }
+}
+
+void AxisCache::End()
+{
+  this->Previous.swap(this->Current);
+  this->PreviousTracks.swap(this->CurrentTracks);
+  this->Current.clear();
+  this->CurrentTracks.clear();
+}
+
+double AxisCache::Overlap(const Members& a, const Members& b)
+{
+  std::size_t shared = 0;
+  for (std::size_t i = 0, j = 0; i < a.size() && j < b.size();)
+  {
+    if (a[i] == b[j])
+    {
+      ++shared;
+      ++i;
+      ++j;
+    }
+    else if (a[i] < b[j])
+    {
+      ++i;
+    }
+    else
+    {
+      ++j;
+    }
+  }
+  const std::size_t united = a.size() + b.size() - shared;
+  return united ? static_cast<double>(shared) / static_cast<double>(united) : 1.0;
+}
+
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
   const Vector3* cachedAxis, Vector3* computedAxis)
 {
@@ -282,6 +342,7 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
     projector.DepthRange[1] * magnitude };
   projector.Extent *= magnitude;
   // clip = R_unit * (p - P_m) / magnitude.
+  projector.HalfSize *= magnitude;
   const glm::dmat4 relative =
     ToGlm(projector.RelativeMatrix) * glm::scale(glm::dmat4(1.0), glm::dvec3(1.0 / magnitude));
   projector.RelativeMatrix = ToRowMajor(relative);
@@ -296,7 +357,6 @@ namespace
 Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis)
 {
-  Projector projector;
   const Vector3& center = cluster.Center;
   std::vector<Vector3> relative;
   relative.reserve(cluster.Points.size());
@@ -322,9 +382,9 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
 
   // V_p from the requested construction, or a documented fallback.
   const Vector3 reference = ReferenceAxis(look);
-  const bool isotropic =
-    InPlaneAnisotropy(relative.empty() ? std::vector<Vector3>{ { 0, 0, 0 } } : relative, look,
-      size) < parameters.IsotropyTolerance;
+  const double anisotropy = InPlaneAnisotropy(
+    relative.empty() ? std::vector<Vector3>{ { 0, 0, 0 } } : relative, look, size);
+  const bool isotropic = anisotropy < parameters.IsotropyTolerance;
   Vector3 axis{ 0.0, 0.0, 0.0 };
   UpSource source = UpSource::Mode;
   bool found = false;
@@ -395,17 +455,38 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   up = Normalized(Cross(right, look));
 
   // The frustum: square, fitting the cluster's in-plane extent, at least the vertex spacing.
+  ProjectorFrame frame;
+  frame.Center = center;
+  frame.Normal = normal;
+  frame.Up = up;
+  frame.Right = right;
+  frame.HalfSize = FrameHalfSize(relative, up, right, cluster.Spacing, size);
+  Projector projector = FramedProjector(frame, relative, radius, parameters);
+  projector.Source = source;
+  projector.Anisotropy = anisotropy;
+  return projector;
+}
+}
+
+double FrameHalfSize(const std::vector<Vector3>& relative, const Vector3& up, const Vector3& right,
+  double spacing, double fallback)
+{
   double halfSize = 0.0;
   for (const Vector3& q : relative)
   {
     halfSize = std::max({ halfSize, std::abs(Dot(q, right)), std::abs(Dot(q, up)) });
   }
-  halfSize = std::max(halfSize, cluster.Spacing);
-  if (!(halfSize > 0.0))
-  {
-    halfSize = size;
-  }
-  const double extent = halfSize * (1.0 + parameters.Margin) * parameters.PatternScale;
+  halfSize = std::max(halfSize, spacing);
+  return halfSize > 0.0 ? halfSize : fallback;
+}
+
+Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3>& relative,
+  double radius, const ProjectorParameters& parameters)
+{
+  const Vector3& center = frame.Center;
+  const Vector3& normal = frame.Normal;
+  const Vector3& up = frame.Up;
+  const double extent = frame.HalfSize * (1.0 + parameters.Margin) * parameters.PatternScale;
   const double distance = parameters.AbsoluteDistance
     ? parameters.Distance
     : parameters.Distance * std::max(radius, extent);
@@ -437,18 +518,18 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   const glm::dmat4 matrix = relativeMatrix *
     glm::translate(glm::dmat4(1.0), glm::dvec3(-center[0], -center[1], -center[2]));
 
+  Projector projector;
   projector.Position = { center[0] + eye.x, center[1] + eye.y, center[2] + eye.z };
   projector.Center = center;
-  projector.Look = look;
+  projector.Look = Scaled(normal, -1.0);
   projector.Up = up;
-  projector.Right = right;
+  projector.Right = frame.Right;
   projector.Matrix = ToRowMajor(matrix);
   projector.RelativeMatrix = ToRowMajor(relativeMatrix);
   projector.DepthRange = { nearest, farthest };
   projector.Extent = extent;
-  projector.Source = source;
+  projector.HalfSize = frame.HalfSize;
   return projector;
-}
 }
 
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point)

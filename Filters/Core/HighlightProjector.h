@@ -39,6 +39,7 @@
 
 #include <array>
 #include <cstdint>
+#include <map>
 #include <vector>
 
 namespace toon
@@ -106,7 +107,23 @@ struct Projector
   std::array<double, 16> RelativeMatrix{};
   std::array<double, 2> DepthRange{ 0, 0 }; ///< distance along Look from Position
   double Extent = 0.0;                      ///< half-size of the frustum at P_m
+  /// The cluster's half-size in the frame (Extent before the margin and the pattern scale).
+  double HalfSize = 0.0;
   UpSource Source = UpSource::Mode;
+  /// In-plane anisotropy of the cluster, (l1 - l2) / (l1 + l2) of its covariance in the
+  /// plane normal to Look: 0 round, 1 a segment (IsotropyTolerance is compared with it).
+  double Anisotropy = 0.0;
+};
+
+/// A projector before its frustum: what the construction chose, and what temporal
+/// coherence smooths from one execution to the next.
+struct ProjectorFrame
+{
+  Vector3 Center{ 0, 0, 0 }; ///< P_m
+  Vector3 Normal{ 0, 0, 1 }; ///< N_m, unit (V_look = -N_m)
+  Vector3 Up{ 0, 1, 0 };     ///< unit, normal to N_m
+  Vector3 Right{ 1, 0, 0 };  ///< V_look x V_up
+  double HalfSize = 1.0;     ///< the cluster's half-size in this frame (> 0)
 };
 
 /**
@@ -161,6 +178,81 @@ bool MinimalCurvatureDirection(
  */
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
   const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr);
+
+/**
+ * The mesh's vertex spacing at a point: the mean distance from `around[0]` (the point's own
+ * position) to the next `count` points of `around` (nearest first, distinct, as
+ * DistinctPoints gives them). Distances that are zero or not finite are left out; 0 when
+ * none is left.
+ */
+double MeanSpacing(const std::vector<Vector3>& around, std::size_t count);
+
+/**
+ * V_p of the previous execution, for OBB mode: CGAL's optimizer is its whole cost, and a
+ * still camera or a light that moved elsewhere leaves most clusters as they were, while a
+ * moving one changes a tracked cluster's vertex set only a little. An axis is found for
+ * exactly the vertex set it was computed for, or, for a tracked cluster, for a vertex set
+ * within `overlap` (intersection over union) of that one: the axis stays tied to the set
+ * it was computed for, so a cluster that drifts gets a fresh box once it has drifted far
+ * enough. Valid for one geometry (the caller names it by an address and a modification
+ * time) and one set of OBB parameters; anything else forgets every axis.
+ */
+class AxisCache
+{
+public:
+  using Members = std::vector<std::int64_t>;
+  struct Hit
+  {
+    const Vector3* Axis = nullptr;  ///< null: compute one
+    const Members* Basis = nullptr; ///< the vertex set it was computed for
+  };
+
+  /// Starts an execution on `geometry` as of `geometryTime`.
+  void Begin(
+    const void* geometry, std::uint64_t geometryTime, const ProjectorParameters& parameters);
+  /// The axis for `members` of track `track` (-1: untracked, exact sets only).
+  Hit Find(const Members& members, std::int32_t track = -1, double overlap = 1.0) const;
+  /// Keeps `axis`, computed for `basis`, for the next execution.
+  void Keep(const Members& basis, const Vector3& axis, std::int32_t track = -1);
+  /// Ends the execution: what was kept replaces what was there.
+  void End();
+
+  /// |a n b| / |a u b| of two increasing lists (1 for two empty ones).
+  static double Overlap(const Members& a, const Members& b);
+
+private:
+  struct Entry
+  {
+    Members Basis;
+    Vector3 Axis;
+  };
+  std::map<Members, Vector3> Previous;
+  std::map<Members, Vector3> Current;
+  std::map<std::int32_t, Entry> PreviousTracks;
+  std::map<std::int32_t, Entry> CurrentTracks;
+  const void* Geometry = nullptr;
+  std::uint64_t GeometryTime = 0;
+  std::size_t PointCap = 0;
+  unsigned int Seed = 0;
+  double Tolerance = -1.0;
+};
+
+/**
+ * The half-size of the square that holds `relative` points (p - P_m) in the frame (`up`,
+ * `right`), at least `spacing`; `fallback` when that is 0.
+ */
+double FrameHalfSize(const std::vector<Vector3>& relative, const Vector3& up, const Vector3& right,
+  double spacing, double fallback);
+
+/**
+ * The projector of a frame (Eqs. 2-3 and the frustum): the extent is the frame's half-size
+ * with the margin and the pattern scale, the distance d relative to the larger of `radius`
+ * (the cluster's) and the extent unless absolute, and the depth range covers `relative`
+ * (the cluster's points minus the frame's centre) plus the margin. Source and Anisotropy
+ * are left at their defaults.
+ */
+Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3>& relative,
+  double radius, const ProjectorParameters& parameters);
 
 /// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);

@@ -217,4 +217,28 @@ void MeshGraph::ComputeWeldedNormals(
   }
 }
 
+double MeshGraph::MeanEdgeLength(const double* points) const
+{
+  double sum = 0.0;
+  std::int64_t count = 0;
+  for (VertexId p = 0; p < this->PointCount; ++p)
+  {
+    for (const VertexId* q = this->NeighborsBegin(p); q != this->NeighborsEnd(p); ++q)
+    {
+      if (*q > p)
+      {
+        const double d[3] = { points[3 * *q] - points[3 * p],
+          points[3 * *q + 1] - points[3 * p + 1], points[3 * *q + 2] - points[3 * p + 2] };
+        const double length = Length(d);
+        if (std::isfinite(length))
+        {
+          sum += length;
+          ++count;
+        }
+      }
+    }
+  }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
 }

@@ -85,6 +85,10 @@ public:
   void ComputeWeldedNormals(
     const double* points, const PolygonList& polygons, double* normals) const;
 
+  /// The mean length of the polygon edges (each edge once; 0 without edges): the mesh's
+  /// typical spacing. Edges with a non-finite length are left out.
+  double MeanEdgeLength(const double* points) const;
+
 private:
   friend class LinkWalk;
   VertexId PointCount = 0;

@@ -264,6 +264,22 @@ TEST(ClusterSearch, WeldedNormalsOfAPlaneAndOfATent)
   EXPECT_NEAR(tentNormals[8], 1.0 / std::sqrt(2.0), 1e-15);
 }
 
+// Edges of the tent by hand: 0-1 of length 1, 0-2 and 0-3 of sqrt 2, 1-2 and 1-3 of sqrt 3,
+// the shared edge 0-1 counted once.
+TEST(ClusterSearch, MeanEdgeLengthCountsEachEdgeOnce)
+{
+  const std::vector<double> tent = { 0, 0, 0, 0, 1, 0, -1, 0, -1, 1, 0, -1 };
+  const std::vector<std::int64_t> offsets = { 0, 3, 6 };
+  const std::vector<std::int64_t> cells = { 0, 1, 2, 0, 3, 1 };
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(tent.data(), 4, { offsets.data(), cells.data(), 2 }, nullptr));
+  EXPECT_NEAR(graph.MeanEdgeLength(tent.data()),
+    (1.0 + 2.0 * std::sqrt(2.0) + 2.0 * std::sqrt(3.0)) / 5.0, 1e-15);
+  toon::MeshGraph empty;
+  ASSERT_TRUE(empty.Build(tent.data(), 4, { offsets.data(), cells.data(), 0 }, nullptr));
+  EXPECT_EQ(empty.MeanEdgeLength(tent.data()), 0.0);
+}
+
 TEST(ClusterSearch, BadPolygonsAreSkippedAndNonFinitePointsAreDark)
 {
   Grid grid(5, true);

@@ -591,3 +591,110 @@ TEST(Projector, FarNeighbourLeavesTheFrameFinite)
   single.Neighborhood = { single.Center, { 1e300, 0.0, 0.0 }, { -3e299, 1.0, 2.0 } };
   ForEveryMode(single, "single vertex with far neighbours");
 }
+
+// Spacing by hand: distances 1, 2 and 3 from the first point, a zero distance left out.
+TEST(Projector, MeanSpacingAveragesTheNextDistances)
+{
+  const std::vector<Vector3> around = { { 1, 1, 1 }, { 2, 1, 1 }, { 1, 3, 1 }, { 1, 1, 1 },
+    { 1, 1, 4 } };
+  EXPECT_DOUBLE_EQ(toon::MeanSpacing(around, 6), 2.0);
+  EXPECT_DOUBLE_EQ(toon::MeanSpacing(around, 2), 1.5);
+  EXPECT_DOUBLE_EQ(toon::MeanSpacing(around, 1), 1.0);
+  EXPECT_EQ(toon::MeanSpacing({ { 1, 1, 1 } }, 6), 0.0);
+  EXPECT_EQ(toon::MeanSpacing({}, 6), 0.0);
+  const double inf = std::numeric_limits<double>::infinity();
+  EXPECT_DOUBLE_EQ(toon::MeanSpacing({ { 0, 0, 0 }, { inf, 0, 0 }, { 0, 0, 5 } }, 6), 5.0);
+}
+
+// The OBB cache gives back an axis for the same vertex set on the next execution only, and
+// forgets everything when the geometry, its time or an OBB parameter changes.
+TEST(Projector, AxisCacheReusesExactVertexSetsOfTheLastExecution)
+{
+  toon::AxisCache cache;
+  toon::ProjectorParameters parameters;
+  const int geometry = 0;
+  const toon::AxisCache::Members a = { 1, 2, 3 };
+  const toon::AxisCache::Members b = { 1, 2, 4 };
+  const Vector3 axis = { 0, 1, 0 };
+  cache.Begin(&geometry, 7, parameters);
+  EXPECT_EQ(cache.Find(a).Axis, nullptr);
+  cache.Keep(a, axis);
+  EXPECT_EQ(cache.Find(a).Axis, nullptr) << "kept axes serve the next execution, not this one";
+  cache.End();
+
+  cache.Begin(&geometry, 7, parameters);
+  ASSERT_NE(cache.Find(a).Axis, nullptr);
+  EXPECT_EQ(*cache.Find(a).Axis, axis);
+  EXPECT_EQ(cache.Find(b).Axis, nullptr);
+  cache.End(); // `a` not kept this time
+  cache.Begin(&geometry, 7, parameters);
+  EXPECT_EQ(cache.Find(a).Axis, nullptr) << "an axis lives one execution unless kept again";
+  cache.Keep(a, axis);
+  cache.End();
+
+  const auto forgets = [&](const void* where, std::uint64_t time,
+                         const toon::ProjectorParameters& changed, const char* what)
+  {
+    toon::AxisCache copy = cache;
+    copy.Begin(where, time, changed);
+    EXPECT_EQ(copy.Find(a).Axis, nullptr) << what;
+  };
+  const int other = 0;
+  forgets(&other, 7, parameters, "other geometry");
+  forgets(&geometry, 8, parameters, "geometry modified");
+  toon::ProjectorParameters changed = parameters;
+  changed.ObbPointCap = 32;
+  forgets(&geometry, 7, changed, "point cap");
+  changed = parameters;
+  changed.ObbSeed = 1;
+  forgets(&geometry, 7, changed, "seed");
+  changed = parameters;
+  changed.IsotropyTolerance = 0.2;
+  forgets(&geometry, 7, changed, "isotropy tolerance");
+  cache.Begin(&geometry, 7, parameters);
+  EXPECT_NE(cache.Find(a).Axis, nullptr);
+}
+
+// A tracked cluster reuses its axis while its vertex set stays within the overlap of the set
+// the axis was computed for, however many executions that takes; then it needs a new box.
+TEST(Projector, AxisCacheFollowsATrackedClusterWhileItOverlaps)
+{
+  EXPECT_DOUBLE_EQ(toon::AxisCache::Overlap({ 1, 2, 3, 4 }, { 2, 3, 4, 5 }), 3.0 / 5.0);
+  EXPECT_DOUBLE_EQ(toon::AxisCache::Overlap({}, {}), 1.0);
+  EXPECT_DOUBLE_EQ(toon::AxisCache::Overlap({ 1 }, {}), 0.0);
+  toon::AxisCache cache;
+  const toon::ProjectorParameters parameters;
+  const int geometry = 0;
+  const Vector3 axis = { 1, 0, 0 };
+  toon::AxisCache::Members basis;
+  for (std::int64_t p = 0; p < 10; ++p)
+  {
+    basis.push_back(p);
+  }
+  cache.Begin(&geometry, 1, parameters);
+  cache.Keep(basis, axis, 4);
+  cache.End();
+  // One point more each execution: 10/11, 10/12, 10/13 of the basis (>= 0.75), then 10/14.
+  toon::AxisCache::Members members = basis;
+  for (std::int64_t extra = 1; extra <= 4; ++extra)
+  {
+    members.push_back(100 + extra);
+    cache.Begin(&geometry, 1, parameters);
+    const toon::AxisCache::Hit untracked = cache.Find(members, -1, 0.75);
+    EXPECT_EQ(untracked.Axis, nullptr) << "only a track may reuse a changed set";
+    const toon::AxisCache::Hit other = cache.Find(members, 5, 0.75);
+    EXPECT_EQ(other.Axis, nullptr) << "another track's axis";
+    const toon::AxisCache::Hit hit = cache.Find(members, 4, 0.75);
+    if (extra <= 3)
+    {
+      ASSERT_NE(hit.Axis, nullptr) << extra;
+      EXPECT_EQ(*hit.Basis, basis);
+      cache.Keep(*hit.Basis, *hit.Axis, 4);
+    }
+    else
+    {
+      EXPECT_EQ(hit.Axis, nullptr) << "drifted beyond the overlap";
+    }
+    cache.End();
+  }
+}

@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <memory>
+
 #include <string>
 #include <vector>
 
@@ -25,8 +27,9 @@ namespace
 {
 const char* const PointArrays[] = { "ToonIntensity", "ToonLabel", "HighlightClusterId",
   "HighlightProjectorId" };
-const char* const FieldArrays[] = { "HighlightCenter", "HighlightMemberIds",
-  "HighlightProjectorMatrix", "HighlightProjectorUp" };
+const char* const FieldArrays[] = { "HighlightCenter", "HighlightMemberIds", "HighlightTrackId",
+  "HighlightTrackAge", "HighlightProjectorMatrix", "HighlightProjectorUp",
+  "HighlightPatternOpacity", "HighlightProjectorTrackId" };
 
 /// Cluster filter (Exact search) + projector filter (OBB up vectors) for one camera.
 struct Pipeline
@@ -70,6 +73,13 @@ TEST(CompositeInput, EachBlockMatchesItsOwnPipelineAndKeepsItsMeshState)
   vtkSmartPointer<vtkCamera> camera = toonscene::MakeCamera(meshes[0], 0.0, 0.0);
   vtkSmartPointer<vtkLight> light = toonscene::MakeKeyLight();
   Pipeline composite(blocks, camera, light);
+  // Each block's own pipeline, kept across frames: tracking and temporal coherence keep
+  // one history per block, the same as the block's own pipeline.
+  std::vector<std::unique_ptr<Pipeline>> alone;
+  for (unsigned int b = 0; b < 2; ++b)
+  {
+    alone.push_back(std::make_unique<Pipeline>(meshes[b], camera, light));
+  }
 
   // Three frames: a turn, then a tiny move that keeps most clusters' vertex sets.
   for (double azimuth : { 0.0, 20.0, 0.05 })
@@ -84,9 +94,8 @@ TEST(CompositeInput, EachBlockMatchesItsOwnPipelineAndKeepsItsMeshState)
         "block " + std::to_string(b) + " at azimuth step " + std::to_string(azimuth);
       auto* block = vtkPolyData::SafeDownCast(output->GetBlock(b));
       ASSERT_NE(block, nullptr) << label;
-      Pipeline alone(meshes[b], camera, light);
-      auto* expected = vtkPolyData::SafeDownCast(alone.Run());
-      EXPECT_GT(alone.Clusters->GetNumberOfClusters(), 0) << label;
+      auto* expected = vtkPolyData::SafeDownCast(alone[b]->Run());
+      EXPECT_GT(alone[b]->Clusters->GetNumberOfClusters(), 0) << label;
       for (const char* name : PointArrays)
       {
         EXPECT_TRUE(toontest::SameBytes(

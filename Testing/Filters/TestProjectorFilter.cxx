@@ -330,6 +330,7 @@ TEST(ProjectorFilter, ObbIsReusedForAnUnchangedVertexSet)
   vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
   ASSERT_TRUE(mesh);
   Pipeline moving(mesh);
+  moving.Projectors->TemporalCoherenceOff(); // the construction alone, compared bit for bit
   moving.Run();
   const vtkIdType k = moving.Clusters->GetNumberOfClusters();
   ASSERT_GT(k, 0);

@@ -63,9 +63,15 @@ TEST(Soak, TenThousandExecutions)
   vtkNew<vtkHighlightClusterFilter> clusters;
   toontest::ToonView view(clusters, camera, { light }, 15.0);
   Configure(clusters, mesh, vtkHighlightClusterFilter::Exhaustive);
+  // Without temporal coherence the projectors must not depend on history either; a second
+  // projector filter follows the tracks (its state must not grow).
   vtkNew<vtkHighlightProjectorFilter> projectors;
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorModeToMinRectangle();
+  projectors->TemporalCoherenceOff();
+  vtkNew<vtkHighlightProjectorFilter> followers;
+  followers->SetInputConnection(clusters->GetOutputPort());
+  followers->SetUpVectorModeToMinRectangle();
   constexpr int executions = 10000;
   long startKiB = 0;
   int checkpoints = 0;
@@ -78,6 +84,7 @@ TEST(Soak, TenThousandExecutions)
     clusters->SetSearchMode(
       i % 2 == 0 ? vtkHighlightClusterFilter::Exhaustive : vtkHighlightClusterFilter::Exact);
     projectors->Update();
+    followers->Update();
     if (i == 100)
     {
       startKiB = ResidentKiB(); // after the caches and allocator pools have settled
@@ -91,7 +98,20 @@ TEST(Soak, TenThousandExecutions)
       vtkNew<vtkHighlightProjectorFilter> freshProjectors;
       freshProjectors->SetInputConnection(fresh->GetOutputPort());
       freshProjectors->SetUpVectorModeToMinRectangle();
+      freshProjectors->TemporalCoherenceOff();
       freshProjectors->Update();
+      // The followed projectors: every cluster has one, and each is a unit frame.
+      vtkFieldData* followed = followers->GetOutput()->GetFieldData();
+      vtkDataArray* up = followed->GetArray("HighlightProjectorUp");
+      vtkDataArray* look = followed->GetArray("HighlightProjectorLook");
+      ASSERT_TRUE(up && look);
+      EXPECT_GE(up->GetNumberOfTuples(), clusters->GetNumberOfClusters());
+      for (vtkIdType c = 0; c < up->GetNumberOfTuples(); ++c)
+      {
+        const double* u = up->GetTuple3(c);
+        const double norm = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+        EXPECT_NEAR(norm, 1.0, 1e-9) << "execution " << i;
+      }
       vtkPolyData* a = projectors->GetOutput();
       vtkPolyData* b = freshProjectors->GetOutput();
       EXPECT_TRUE(toontest::SameBytes(a->GetPointData()->GetArray("HighlightClusterId"),

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "ProjectorCoherence.h"
+
+#include "Geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace toon
+{
+namespace
+{
+constexpr double Pi = 3.14159265358979323846;
+
+/// `v` rotated by `angle` (radians) about the unit `axis` (Rodrigues).
+Vector3 Rotated(const Vector3& v, const Vector3& axis, double angle)
+{
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  return Add(Add(Scaled(v, c), Scaled(Cross(axis, v), s)), Scaled(axis, Dot(axis, v) * (1.0 - c)));
+}
+
+/// `v` carried by the rotation that takes the unit `from` to the unit `to` along their
+/// great circle.
+Vector3 Transported(const Vector3& v, const Vector3& from, const Vector3& to)
+{
+  Vector3 axis = Cross(from, to);
+  const double sine = Length(axis);
+  const double cosine = Dot(from, to);
+  if (!(sine > 1e-12))
+  {
+    return v; // the same plane (or the opposite side, where no rotation is preferred)
+  }
+  axis = Scaled(axis, 1.0 / sine);
+  return Rotated(v, axis, std::atan2(sine, cosine));
+}
+
+bool Finite(const Projector& p)
+{
+  const auto finite = [](const double* v, int n)
+  { return std::all_of(v, v + n, [](double x) { return std::isfinite(x); }); };
+  return finite(p.Matrix.data(), 16) && finite(p.RelativeMatrix.data(), 16) &&
+    finite(p.DepthRange.data(), 2) && finite(p.Position.data(), 3) && std::isfinite(p.Extent);
+}
+
+ProjectorFrame FrameOf(const Projector& p)
+{
+  ProjectorFrame frame;
+  frame.Center = p.Center;
+  frame.Normal = Scaled(p.Look, -1.0);
+  frame.Up = p.Up;
+  frame.Right = p.Right;
+  frame.HalfSize = p.HalfSize;
+  return frame;
+}
+}
+
+Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const Projector& fresh,
+  const ClusterGeometry& cluster, const std::vector<std::int64_t>& members,
+  const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity)
+{
+  const double fadeStep = coherence.FadeFrames > 0 ? 1.0 / coherence.FadeFrames : 1.0;
+  const auto found = this->States.find(track);
+  if (found == this->States.end() || age == 0)
+  {
+    // A new track fades in; one known from the first execution, or older than what this
+    // object saw (coherence switched on), is simply there.
+    opacity = this->HasHistory && age == 0 ? fadeStep : 1.0;
+    State& state = this->States[track];
+    state = State{ fresh, FrameOf(fresh), opacity, true, members };
+    return fresh;
+  }
+  State& state = found->second;
+  const ProjectorFrame& before = state.Frame;
+  const double alpha =
+    coherence.TimeConstant > 0.0 ? 1.0 - std::exp(-1.0 / coherence.TimeConstant) : 1.0;
+  const ProjectorFrame target = FrameOf(fresh);
+
+  ProjectorFrame frame;
+  frame.Normal = Add(before.Normal, Scaled(Sub(target.Normal, before.Normal), alpha));
+  if (!Normalize3(frame.Normal))
+  {
+    frame.Normal = target.Normal; // opposite normals: nothing to interpolate
+  }
+  frame.Center = Add(before.Center, Scaled(Sub(target.Center, before.Center), alpha));
+
+  // The previous up vector on the new plane, then toward the fresh one.
+  Vector3 carried = InPlane(Transported(before.Up, before.Normal, frame.Normal), frame.Normal);
+  if (!Normalize3(carried))
+  {
+    carried = InPlane(target.Up, frame.Normal);
+    Normalize3(carried);
+  }
+  Vector3 goal = InPlane(target.Up, frame.Normal);
+  const bool hold = fresh.Source == UpSource::Reference ||
+    fresh.Anisotropy < coherence.Hysteresis * parameters.IsotropyTolerance || !Normalize3(goal);
+  if (hold)
+  {
+    goal = carried;
+  }
+  if (Dot(goal, carried) < 0.0)
+  {
+    goal = Scaled(goal, -1.0); // an axis has two signs: the nearer one
+  }
+  const double angle = std::atan2(Dot(Cross(carried, goal), frame.Normal), Dot(carried, goal));
+  const double limit = coherence.MaximumTurn * Pi / 180.0;
+  const double turn = std::clamp(alpha * angle, -limit, limit);
+  const Vector3 look = Scaled(frame.Normal, -1.0);
+  frame.Up = Rotated(carried, frame.Normal, turn);
+  frame.Right = Normalized(Cross(look, frame.Up));
+  frame.Up = Normalized(Cross(frame.Right, look));
+
+  // The size in the new frame, smoothed.
+  std::vector<Vector3> relative;
+  relative.reserve(cluster.Points.size());
+  double radius = 0.0;
+  for (const Vector3& p : cluster.Points)
+  {
+    relative.push_back(Sub(p, frame.Center));
+    radius = std::max(radius, Length(relative.back()));
+  }
+  const double size =
+    FrameHalfSize(relative, frame.Up, frame.Right, cluster.Spacing, fresh.HalfSize);
+  frame.HalfSize = before.HalfSize + alpha * (size - before.HalfSize);
+
+  Projector projector = FramedProjector(frame, relative, radius, parameters);
+  projector.Source = fresh.Source;
+  projector.Anisotropy = fresh.Anisotropy;
+  if (!Finite(projector) || !(frame.HalfSize > 0.0))
+  {
+    projector = fresh; // beyond what smoothing can represent (coordinates near overflow)
+    frame = target;
+  }
+  opacity = std::min(1.0, state.Opacity + fadeStep);
+  state = State{ projector, frame, opacity, true, members };
+  return projector;
+}
+
+void ProjectorCoherence::End(
+  const CoherenceParameters& coherence, std::vector<FadingProjector>& fading)
+{
+  const double fadeStep = coherence.FadeFrames > 0 ? 1.0 / coherence.FadeFrames : 1.0;
+  for (auto it = this->States.begin(); it != this->States.end();)
+  {
+    State& state = it->second;
+    if (!state.Seen)
+    {
+      state.Opacity -= fadeStep;
+      if (state.Opacity <= 1e-9)
+      {
+        it = this->States.erase(it);
+        continue;
+      }
+      fading.push_back(FadingProjector{ it->first, state.Last, state.Opacity, state.Members });
+    }
+    state.Seen = false;
+    ++it;
+  }
+  this->HasHistory = true;
+}
+
+void ProjectorCoherence::Reset()
+{
+  this->States.clear();
+  this->HasHistory = false;
+}
+
+}

@@ -1,0 +1,89 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ProjectorCoherence.h
+ * @brief Projectors that follow their tracked highlight smoothly from one execution to the
+ *        next, and patterns that fade in and out instead of popping.
+ *
+ * The paper places each projector afresh every frame. Its up vector then jumps whenever the
+ * construction's answer does: a sign flip of a symmetric axis, a swap between two nearly
+ * equal axes of a round highlight, the reference axis switching, an OBB optimizer landing on
+ * another box. Here each tracked cluster (ClusterTracking.h) keeps its last frame, and the
+ * new one is found from it:
+ * - N_m, P_m and the half-size move toward the fresh construction's by the fraction
+ *   alpha = 1 - exp(-1 / TimeConstant) per execution (exponential smoothing; a time
+ *   constant of 0 follows at once);
+ * - the previous up vector is carried to the new plane by the rotation that takes the old
+ *   N_m to the new one (parallel transport), so a turning surface does not spin it;
+ * - the fresh up vector, with the sign nearer the carried one, is the target, unless the
+ *   cluster is near-isotropic (anisotropy below Hysteresis x IsotropyTolerance) or the
+ *   construction fell back to the reference axis: then the carried vector is kept;
+ * - the up vector turns toward the target by alpha of the angle, at most MaximumTurn
+ *   degrees per execution.
+ * A new track starts from the fresh projector. Its pattern fades in over FadeFrames
+ * executions (opacity 1 / FadeFrames, 2 / FadeFrames, ..., 1) unless it is there from the
+ * first execution; a track that ends keeps its last projector and fades out the same way
+ * (monotonically, to 0, then it is dropped).
+ */
+#ifndef ToonHighlights_ProjectorCoherence_h
+#define ToonHighlights_ProjectorCoherence_h
+
+#include "HighlightProjector.h"
+
+#include <cstdint>
+#include <map>
+#include <vector>
+
+namespace toon
+{
+
+struct CoherenceParameters
+{
+  double TimeConstant = 2.0; ///< executions (>= 0) for 63% of a change of P_m, N_m, size, up
+  double MaximumTurn = 5.0;  ///< degrees the up vector may turn per execution (> 0)
+  double Hysteresis = 2.0;   ///< hold the axis below this times IsotropyTolerance (>= 1)
+  int FadeFrames = 4;        ///< executions to fade in or out (0: no fades)
+};
+
+/// A projector whose track ended, drawn while it fades out.
+struct FadingProjector
+{
+  std::int32_t Track = 0;
+  Projector Last;
+  double Opacity = 0.0;
+  std::vector<std::int64_t> Members; ///< the cluster's points when it was last seen
+};
+
+class ProjectorCoherence
+{
+public:
+  /**
+   * The projector to draw for the cluster of track `track` (age `age`: 0 when it is new),
+   * given today's construction `fresh` for it, and the pattern's opacity.
+   */
+  Projector Follow(std::int32_t track, std::int32_t age, const Projector& fresh,
+    const ClusterGeometry& cluster, const std::vector<std::int64_t>& members,
+    const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity);
+
+  /// Ends an execution: the tracks not followed in it fade out, and those still visible
+  /// are appended to `fading` in increasing track order.
+  void End(const CoherenceParameters& coherence, std::vector<FadingProjector>& fading);
+
+  /// Forgets every track (a new mesh, coherence switched off).
+  void Reset();
+
+private:
+  struct State
+  {
+    Projector Last;
+    ProjectorFrame Frame;
+    double Opacity = 1.0;
+    bool Seen = false;
+    std::vector<std::int64_t> Members;
+  };
+  std::map<std::int32_t, State> States;
+  bool HasHistory = false;
+};
+
+}
+
+#endif

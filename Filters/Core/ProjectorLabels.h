@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file ProjectorLabels.h
+ * @brief Which projector each mesh point draws with: its cluster's, dilated by one ring of
+ *        polygons, in time proportional to the clusters.
+ *
+ * The mappers pass the projector id as a flat per-vertex attribute: a triangle takes the id
+ * of its provoking vertex. For the pattern to reach the border of a highlight, every vertex
+ * of a polygon that touches a cluster must name that cluster, so the points outside every
+ * cluster take the lowest-numbered cluster of a polygon they share with one.
+ */
+#ifndef ToonHighlights_ProjectorLabels_h
+#define ToonHighlights_ProjectorLabels_h
+
+#include "MeshGraph.h"
+
+#include <cstdint>
+#include <vector>
+
+namespace toon
+{
+
+/// The polygons around each point of a polygon list (compressed both ways).
+class PointPolygons
+{
+public:
+  /**
+   * Links the points [0, numberOfPoints) to the polygons that use them. Indices outside
+   * that range are ignored (the cluster filter skips such polygons too). Copies `polygons`.
+   */
+  void Build(const PolygonList& polygons, std::int64_t numberOfPoints);
+
+  std::int64_t NumberOfPoints() const
+  {
+    return static_cast<std::int64_t>(this->PointOffsets.size()) - 1;
+  }
+
+  /// Calls `visit(q)` for every point of every polygon around `p` (`p` itself included,
+  /// a point repeated for each polygon that has it).
+  template <typename Visitor>
+  void ForEachPointAround(std::int64_t p, Visitor&& visit) const
+  {
+    for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
+    {
+      const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
+      for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
+      {
+        visit(this->CellPoints[static_cast<std::size_t>(k)]);
+      }
+    }
+  }
+
+private:
+  std::vector<std::int64_t> CellOffsets;  ///< polygon c: CellPoints[CellOffsets[c]..[c+1])
+  std::vector<std::int64_t> CellPoints;   ///< only indices in range
+  std::vector<std::int64_t> PointOffsets; ///< point p: Cells[PointOffsets[p]..[p+1])
+  std::vector<std::int64_t> Cells;
+};
+
+/**
+ * Writes the projector id of every point into a float array the caller keeps between frames:
+ * -1 outside every cluster and its ring. Only the entries the previous call wrote are reset,
+ * so a frame costs time proportional to the clusters and their one ring.
+ */
+class ProjectorLabels
+{
+public:
+  /**
+   * `labels` holds links.NumberOfPoints() entries, all -1 but those this object wrote on
+   * its previous call (call Forget() when the array is new). `members[c]` lists the points
+   * of projector c, each in range. The first `live` lists (all by default) are the
+   * clusters: their points, then their rings. The others (fading projectors of clusters
+   * that vanished) take, in order, their points and then their rings where no cluster did.
+   */
+  void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
+    float* labels, std::size_t live = static_cast<std::size_t>(-1));
+
+  /// The array was replaced by one filled with -1: nothing to reset on the next call.
+  void Forget() { this->Assigned.clear(); }
+
+private:
+  std::vector<std::int64_t> Assigned; ///< entries written by the previous call
+};
+
+}
+
+#endif
