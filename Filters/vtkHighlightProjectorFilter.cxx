@@ -579,6 +579,7 @@ toon::CoherenceParameters vtkHighlightProjectorFilter::Coherence() const
   coherence.TimeConstant = this->SmoothingTime;
   coherence.MaximumTurn = this->MaximumTurn;
   coherence.FadeFrames = this->FadeFrames;
+  coherence.MaximumTilt = this->MaximumTurn;
   return coherence;
 }
 

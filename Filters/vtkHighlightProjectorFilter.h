@@ -44,7 +44,8 @@
  * where the cluster's shape does not clearly say otherwise (a near-isotropic cluster, a
  * reference-axis fallback), is carried along as the mean normal turns, and turns toward the
  * fresh construction by 1 - exp(-1 / SmoothingTime) of the angle per execution, at most
- * MaximumTurn degrees; P_m, N_m and the frustum size are smoothed the same way. A new
+ * MaximumTurn degrees; P_m, N_m and the frustum size are smoothed the same way (N_m by at
+ * most MaximumTurn too, with a bounded lag). A new
  * cluster's pattern fades in over FadeFrames executions, and a vanished cluster's projector
  * stays where it was while its pattern fades out: those projectors follow the clusters' in
  * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
@@ -161,8 +162,9 @@ public:
   ///@}
 
   ///@{
-  /// Time constant of the smoothing in executions (>= 0, default 2; 0 follows at once) and
-  /// the most the up vector turns per execution in degrees (> 0, default 5).
+  /// Time constant of the smoothing in executions (>= 0, default 4; 0 follows at once) and
+  /// the most the up vector turns about N_m, and N_m itself, per execution in degrees (> 0,
+  /// default 1.5; N_m turns faster rather than fall more than 10 degrees behind).
   vtkSetMacro(SmoothingTime, double);
   vtkGetMacro(SmoothingTime, double);
   vtkSetMacro(MaximumTurn, double);
@@ -205,8 +207,8 @@ protected:
   int ObbSeed = 0;
   int CurvatureNeighbors = 24;
   bool TemporalCoherence = true;
-  double SmoothingTime = 2.0;
-  double MaximumTurn = 5.0;
+  double SmoothingTime = 4.0;
+  double MaximumTurn = 1.5;
   int FadeFrames = 4;
   double ObbReuseOverlap = 0.8;
   vtkIdType NumberOfReusedBoxes = 0;

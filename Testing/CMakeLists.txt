@@ -31,6 +31,7 @@ add_executable(TestFilters
   Filters/TestProjectorFilter.cxx
   Filters/TestExactSearch.cxx
   Filters/TestCompositeInput.cxx
+  Filters/TestTemporalCoherence.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main

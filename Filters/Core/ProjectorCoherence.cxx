@@ -67,7 +67,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     // object saw (coherence switched on), is simply there.
     opacity = this->HasHistory && age == 0 ? fadeStep : 1.0;
     State& state = this->States[track];
-    state = State{ fresh, FrameOf(fresh), opacity, true, members };
+    state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up };
     return fresh;
   }
   State& state = found->second;
@@ -82,7 +82,26 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   {
     frame.Normal = target.Normal; // opposite normals: nothing to interpolate
   }
+  {
+    // At most MaximumTilt, unless that would leave N_m more than MaximumLag behind.
+    const double tilt = std::acos(std::clamp(Dot(frame.Normal, before.Normal), -1.0, 1.0));
+    const double behind = std::acos(std::clamp(Dot(target.Normal, before.Normal), -1.0, 1.0));
+    const double most = std::max(coherence.MaximumTilt, 0.0) * Pi / 180.0;
+    const double allowed = std::max(most, behind - coherence.MaximumLag * Pi / 180.0);
+    Vector3 axis = Cross(before.Normal, frame.Normal);
+    if (tilt > allowed && Normalize3(axis))
+    {
+      frame.Normal = Normalized(Rotated(before.Normal, axis, allowed));
+    }
+  }
+  // P_m likewise, never more than a quarter of the half-size behind.
   frame.Center = Add(before.Center, Scaled(Sub(target.Center, before.Center), alpha));
+  const Vector3 gap = Sub(target.Center, frame.Center);
+  const double slack = 0.25 * before.HalfSize;
+  if (Length(gap) > slack)
+  {
+    frame.Center = Sub(target.Center, Scaled(gap, slack / Length(gap)));
+  }
 
   // The previous up vector on the new plane, then toward the fresh one.
   Vector3 carried = InPlane(Transported(before.Up, before.Normal, frame.Normal), frame.Normal);
@@ -92,8 +111,13 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     Normalize3(carried);
   }
   Vector3 goal = InPlane(target.Up, frame.Normal);
+  // The construction's axis in the last execution, carried here: a jump is followed only
+  // once the construction repeats it (a one-frame flip or swap is not).
+  Vector3 lastGoal = InPlane(Transported(state.Goal, before.Normal, frame.Normal), frame.Normal);
+  const bool confirmed = Normalize3(lastGoal) && Normalize3(goal) &&
+    std::abs(Dot(goal, lastGoal)) >= std::cos(coherence.ConfirmAngle * Pi / 180.0);
   const bool hold = fresh.Source == UpSource::Reference ||
-    fresh.Anisotropy < coherence.Hysteresis * parameters.IsotropyTolerance || !Normalize3(goal);
+    fresh.Anisotropy < coherence.Hysteresis * parameters.IsotropyTolerance || !confirmed;
   if (hold)
   {
     goal = carried;
@@ -132,7 +156,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     frame = target;
   }
   opacity = std::min(1.0, state.Opacity + fadeStep);
-  state = State{ projector, frame, opacity, true, members };
+  state = State{ projector, frame, opacity, true, members, target.Up };
   return projector;
 }
 

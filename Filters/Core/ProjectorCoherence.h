@@ -11,12 +11,18 @@
  * new one is found from it:
  * - N_m, P_m and the half-size move toward the fresh construction's by the fraction
  *   alpha = 1 - exp(-1 / TimeConstant) per execution (exponential smoothing; a time
- *   constant of 0 follows at once);
+ *   constant of 0 follows at once); N_m turns by at most MaximumTilt degrees, unless it
+ *   would then be more than MaximumLag behind the fresh N_m, and P_m is never more than a
+ *   quarter of the half-size behind the fresh P_m, so a highlight that keeps moving (a fast
+ *   orbit) is followed with a bounded lag;
  * - the previous up vector is carried to the new plane by the rotation that takes the old
  *   N_m to the new one (parallel transport), so a turning surface does not spin it;
  * - the fresh up vector, with the sign nearer the carried one, is the target, unless the
- *   cluster is near-isotropic (anisotropy below Hysteresis x IsotropyTolerance) or the
- *   construction fell back to the reference axis: then the carried vector is kept;
+ *   cluster is near-isotropic (anisotropy below Hysteresis x IsotropyTolerance), the
+ *   construction fell back to the reference axis, or its axis jumped by more than
+ *   ConfirmAngle since the last execution (as an axis, either sign): then the carried vector
+ *   is kept. A jump that the next execution repeats is a real change and is followed; a
+ *   construction flapping between two answers is never followed;
  * - the up vector turns toward the target by alpha of the angle, at most MaximumTurn
  *   degrees per execution.
  * A new track starts from the fresh projector. Its pattern fades in over FadeFrames
@@ -38,10 +44,15 @@ namespace toon
 
 struct CoherenceParameters
 {
-  double TimeConstant = 2.0; ///< executions (>= 0) for 63% of a change of P_m, N_m, size, up
-  double MaximumTurn = 5.0;  ///< degrees the up vector may turn per execution (> 0)
+  double TimeConstant = 4.0; ///< executions (>= 0) for 63% of a change of P_m, N_m, size, up
+  double MaximumTurn = 1.5;  ///< degrees the up vector may turn about N_m per execution (> 0)
+  double MaximumTilt = 1.5;  ///< degrees N_m may turn per execution (> 0) ...
+  double MaximumLag = 15.0;  ///< ... unless it would fall more than this behind (degrees)
   double Hysteresis = 2.0;   ///< hold the axis below this times IsotropyTolerance (>= 1)
-  int FadeFrames = 4;        ///< executions to fade in or out (0: no fades)
+  /// A fresh axis more than this many degrees from the last execution's is a jump, followed
+  /// only when the next execution confirms it.
+  double ConfirmAngle = 15.0;
+  int FadeFrames = 4; ///< executions to fade in or out (0: no fades)
 };
 
 /// A projector whose track ended, drawn while it fades out.
@@ -79,6 +90,7 @@ private:
     double Opacity = 1.0;
     bool Seen = false;
     std::vector<std::int64_t> Members;
+    Vector3 Goal{ 0, 1, 0 }; ///< the construction's up vector in the last execution
   };
   std::map<std::int32_t, State> States;
   bool HasHistory = false;

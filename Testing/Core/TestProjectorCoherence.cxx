@@ -146,7 +146,7 @@ TEST(ProjectorCoherence, TurnsAreBoundedAndReachTheTarget)
                  .Up;
   const Projector target = toon::ComputeProjector(after, parameters);
   double turned = 0.0;
-  for (int frame = 1; frame < 60; ++frame)
+  for (int frame = 1; frame < 120; ++frame)
   {
     std::vector<toon::FadingProjector> fading;
     follower.End(coherence, fading);
@@ -169,6 +169,7 @@ TEST(ProjectorCoherence, TheUpVectorIsCarriedAlongATurningNormal)
   parameters.UpMode = toon::UpVectorMode::PCA;
   toon::CoherenceParameters coherence;
   coherence.TimeConstant = 0.0; // follow N_m at once
+  coherence.MaximumTilt = 180.0;
   toon::ProjectorCoherence follower;
   std::mt19937 random(9);
   const ClusterGeometry round = EllipticalCap(1.0, 1.0, 0.0, 0.0, random);
@@ -254,4 +255,40 @@ TEST(ProjectorCoherence, FadesAreMonotonicAndEndAtZeroOrOne)
   fading.clear();
   plain.End(sudden, fading);
   EXPECT_TRUE(fading.empty());
+}
+
+TEST(ProjectorCoherence, TheNormalTurnsAtMostMaximumTiltWithABoundedLag)
+{
+  // The normal tilts by 2 degrees per frame, the cap is 1.5: the lag grows by 0.5 degrees
+  // per frame up to MaximumLag (10), then stays there (no smoothing, to see the cap alone).
+  toon::ProjectorParameters parameters;
+  parameters.UpMode = toon::UpVectorMode::PCA;
+  toon::CoherenceParameters coherence;
+  coherence.TimeConstant = 0.0;
+  toon::ProjectorCoherence follower;
+  std::mt19937 random(13);
+  const ClusterGeometry round = EllipticalCap(1.0, 1.0, 0.0, 0.0, random);
+  Vector3 look{ 0, 0, -1 };
+  double lag = 0.0;
+  for (int frame = 0; frame < 40; ++frame)
+  {
+    const double tilt = 2.0 * frame * Pi / 180.0;
+    ClusterGeometry tilted = round;
+    tilted.MeanNormal = { 0.0, -std::sin(tilt), std::cos(tilt) };
+    double opacity = 0.0;
+    const Projector followed = follower.Follow(0, frame, toon::ComputeProjector(tilted, parameters),
+      tilted, {}, parameters, coherence, opacity);
+    std::vector<toon::FadingProjector> fading;
+    follower.End(coherence, fading);
+    const Vector3 fresh = { 0.0, std::sin(tilt), -std::cos(tilt) };
+    lag = Degrees(followed.Look, fresh);
+    EXPECT_LE(lag, coherence.MaximumLag + 1e-9) << "frame " << frame;
+    if (frame > 0)
+    {
+      EXPECT_LE(Degrees(followed.Look, look), 2.0 + 1e-9) << "frame " << frame;
+      EXPECT_NEAR(lag, std::min(0.5 * frame, coherence.MaximumLag), 1e-6) << "frame " << frame;
+    }
+    look = followed.Look;
+  }
+  EXPECT_NEAR(lag, coherence.MaximumLag, 1e-6);
 }

@@ -368,6 +368,10 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
     { "ObbPointCap", [](vtkHighlightProjectorFilter* f) { f->SetObbPointCap(2); } },
     { "CurvatureNeighbors", [](vtkHighlightProjectorFilter* f) { f->SetCurvatureNeighbors(3); } },
     { "IsotropyTolerance", [](vtkHighlightProjectorFilter* f) { f->SetIsotropyTolerance(1.0); } },
+    { "SmoothingTime", [](vtkHighlightProjectorFilter* f) { f->SetSmoothingTime(-1.0); } },
+    { "MaximumTurn", [](vtkHighlightProjectorFilter* f) { f->SetMaximumTurn(0.0); } },
+    { "FadeFrames", [](vtkHighlightProjectorFilter* f) { f->SetFadeFrames(-1); } },
+    { "ObbReuseOverlap", [](vtkHighlightProjectorFilter* f) { f->SetObbReuseOverlap(1.5); } },
   };
   for (const Case& c : cases)
   {

@@ -1,0 +1,319 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Tracking and temporal coherence through the VTK filters, along camera and light orbits:
+// track ids on a rotating sphere, determinism, a changed mesh and ResetTracking starting
+// afresh, coherence off (and the first execution) reproducing the construction bit for bit,
+// the up-vector turn per degree of orbit on a real mesh, and monotonic fades.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <vector>
+
+namespace
+{
+const char* const ProjectorArrays[] = { "HighlightProjectorPosition", "HighlightProjectorUp",
+  "HighlightProjectorRight", "HighlightProjectorMatrix", "HighlightDepthRange",
+  "HighlightProjectorExtent" };
+
+struct Pipeline
+{
+  vtkNew<vtkHighlightClusterFilter> Clusters;
+  vtkNew<vtkHighlightProjectorFilter> Projectors;
+  vtkNew<toontest::EventCounter> Errors;
+  vtkSmartPointer<vtkCamera> Camera;
+  toontest::ToonView View;
+
+  explicit Pipeline(vtkPolyData* mesh, int mode = vtkHighlightProjectorFilter::OBB)
+    : Camera(toonscene::MakeCamera(mesh))
+    , View(this->Clusters, this->Camera, { toonscene::MakeKeyLight().Get() }, 15.0)
+  {
+    this->Clusters->SetInputData(mesh);
+    this->Clusters->SetSpecularThreshold(0.85);
+    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
+    this->Projectors->SetUpVectorMode(mode);
+    this->Clusters->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+
+  vtkPolyData* Step(double azimuth)
+  {
+    this->Camera->Azimuth(azimuth);
+    this->Camera->OrthogonalizeViewUp();
+    this->Projectors->Update();
+    return this->Projectors->GetOutput();
+  }
+};
+
+std::vector<int> Ints(vtkPolyData* output, const char* name)
+{
+  std::vector<int> values;
+  vtkDataArray* array = output->GetFieldData()->GetArray(name);
+  for (vtkIdType i = 0; array && i < array->GetNumberOfTuples(); ++i)
+  {
+    values.push_back(static_cast<int>(array->GetTuple1(i)));
+  }
+  return values;
+}
+
+/// Each live projector's up vector by track id (the first NumberOfClusters projectors).
+std::map<int, std::array<double, 3>> UpByTrack(vtkPolyData* output, vtkIdType clusters)
+{
+  std::map<int, std::array<double, 3>> ups;
+  vtkDataArray* tracks = output->GetFieldData()->GetArray("HighlightProjectorTrackId");
+  vtkDataArray* up = output->GetFieldData()->GetArray("HighlightProjectorUp");
+  for (vtkIdType c = 0; c < clusters; ++c)
+  {
+    std::array<double, 3> u;
+    up->GetTuple(c, u.data());
+    ups[static_cast<int>(tracks->GetTuple1(c))] = u;
+  }
+  return ups;
+}
+
+double Degrees(const std::array<double, 3>& a, const std::array<double, 3>& b)
+{
+  const double dot = a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+  return std::acos(std::clamp(dot, -1.0, 1.0)) * 180.0 / M_PI;
+}
+
+/// Per-step turns (degrees) of the up vectors of tracks live in consecutive frames.
+std::vector<double> OrbitTurns(vtkPolyData* mesh, int mode, bool coherence, int frames, double step)
+{
+  Pipeline pipeline(mesh, mode);
+  pipeline.Projectors->SetTemporalCoherence(coherence);
+  std::map<int, std::array<double, 3>> before;
+  std::vector<double> turns;
+  for (int f = 0; f < frames; ++f)
+  {
+    vtkPolyData* out = pipeline.Step(f == 0 ? 0.0 : step);
+    const auto now = UpByTrack(out, pipeline.Clusters->GetNumberOfClusters());
+    for (const auto& entry : now)
+    {
+      const auto previous = before.find(entry.first);
+      if (previous != before.end())
+      {
+        const double d = Degrees(entry.second, previous->second);
+        turns.push_back(std::min(d, 180.0 - d)); // as lines, as the issue measures it
+      }
+    }
+    before = now;
+  }
+  std::sort(turns.begin(), turns.end());
+  return turns;
+}
+
+double Quantile(const std::vector<double>& sorted, double q)
+{
+  return sorted.empty()
+    ? 0.0
+    : sorted[static_cast<std::size_t>(q * static_cast<double>(sorted.size() - 1))];
+}
+}
+
+TEST(TemporalCoherence, ARotatingSphereKeepsTrackZero)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere();
+  Pipeline pipeline(sphere);
+  for (int f = 0; f < 72; ++f)
+  {
+    vtkPolyData* out = pipeline.Step(f == 0 ? 0.0 : 5.0);
+    ASSERT_EQ(pipeline.Clusters->GetNumberOfClusters(), 1) << "frame " << f;
+    EXPECT_EQ(Ints(out, "HighlightTrackId"), std::vector<int>{ 0 }) << "frame " << f;
+    EXPECT_EQ(Ints(out, "HighlightTrackAge"), std::vector<int>{ f }) << "frame " << f;
+    EXPECT_EQ(Ints(out, "HighlightProjectorTrackId"), std::vector<int>{ 0 }) << "frame " << f;
+  }
+  EXPECT_EQ(pipeline.Errors->Count, 0);
+}
+
+TEST(TemporalCoherence, TrackIdsAreDeterministicAndResetStartsAfresh)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Pipeline first(mesh);
+  Pipeline second(mesh);
+  int largest = 0;
+  for (int f = 0; f < 30; ++f)
+  {
+    const std::vector<int> a = Ints(first.Step(f == 0 ? 0.0 : 3.0), "HighlightTrackId");
+    const std::vector<int> b = Ints(second.Step(f == 0 ? 0.0 : 3.0), "HighlightTrackId");
+    EXPECT_EQ(a, b) << "frame " << f;
+    ASSERT_FALSE(a.empty());
+    largest = std::max(largest, *std::max_element(a.begin(), a.end()));
+  }
+  EXPECT_GT(largest, static_cast<int>(first.Clusters->GetNumberOfClusters()))
+    << "30 frames of orbit make new tracks: the ids are not cluster indices";
+  // ResetTracking: ids from 0 again, every track new.
+  first.Clusters->ResetTracking();
+  first.Clusters->Modified();
+  vtkPolyData* out = first.Step(0.0);
+  std::vector<int> ids = Ints(out, "HighlightTrackId");
+  std::vector<int> expected(ids.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+  {
+    expected[i] = static_cast<int>(i);
+  }
+  std::sort(ids.begin(), ids.end());
+  EXPECT_EQ(ids, expected);
+  for (int age : Ints(out, "HighlightTrackAge"))
+  {
+    EXPECT_EQ(age, 0);
+  }
+  // A changed mesh (its points moved) starts afresh too.
+  second.Step(3.0);
+  mesh->GetPoints()->Modified();
+  out = second.Step(0.0);
+  ids = Ints(out, "HighlightTrackId");
+  std::sort(ids.begin(), ids.end());
+  expected.resize(ids.size());
+  for (std::size_t i = 0; i < expected.size(); ++i)
+  {
+    expected[i] = static_cast<int>(i);
+  }
+  EXPECT_EQ(ids, expected);
+}
+
+TEST(TemporalCoherence, CoherenceOffAndTheFirstExecutionAreTheConstructionBitForBit)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  for (int mode : { vtkHighlightProjectorFilter::OBB, vtkHighlightProjectorFilter::MinRectangle })
+  {
+    Pipeline coherent(mesh, mode);
+    Pipeline off(mesh, mode);
+    off.Projectors->TemporalCoherenceOff();
+    Pipeline untracked(mesh, mode);
+    untracked.Clusters->TrackClustersOff();
+    for (int f = 0; f < 12; ++f)
+    {
+      const double step = f == 0 ? 0.0 : 2.0;
+      vtkPolyData* a = coherent.Step(step);
+      vtkPolyData* b = off.Step(step);
+      vtkPolyData* c = untracked.Step(step);
+      // A fresh pipeline at the same view: the construction alone.
+      Pipeline fresh(mesh, mode);
+      fresh.Camera->DeepCopy(off.Camera);
+      fresh.Projectors->TemporalCoherenceOff();
+      vtkPolyData* d = fresh.Step(0.0);
+      for (const char* name : ProjectorArrays)
+      {
+        EXPECT_TRUE(
+          toontest::SameBytes(b->GetFieldData()->GetArray(name), d->GetFieldData()->GetArray(name)))
+          << "mode " << mode << " frame " << f << ": " << name;
+        EXPECT_TRUE(
+          toontest::SameBytes(c->GetFieldData()->GetArray(name), d->GetFieldData()->GetArray(name)))
+          << "untracked, mode " << mode << " frame " << f << ": " << name;
+        if (f == 0)
+        {
+          EXPECT_TRUE(toontest::SameBytes(
+            a->GetFieldData()->GetArray(name), d->GetFieldData()->GetArray(name)))
+            << "first execution, mode " << mode << ": " << name;
+        }
+      }
+      EXPECT_EQ(c->GetFieldData()->GetArray("HighlightTrackId"), nullptr);
+    }
+  }
+}
+
+// The turn per 1-degree step of the orbit, over tracks live in consecutive frames: the bound
+// documented in docs/temporal.md, against the construction alone on the same orbit.
+TEST(TemporalCoherence, TheUpVectorTurnsLittleAlongARealOrbit)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  for (int mode : { vtkHighlightProjectorFilter::OBB, vtkHighlightProjectorFilter::MinRectangle })
+  {
+    const std::vector<double> smooth = OrbitTurns(mesh, mode, true, 60, 1.0);
+    const std::vector<double> fresh = OrbitTurns(mesh, mode, false, 60, 1.0);
+    ASSERT_GT(smooth.size(), 100U);
+    std::printf("mode %d, turn per step: coherent p95 %.2f max %.2f, construction alone p95 %.2f "
+                "max %.2f (degrees, %zu turns)\n",
+      mode, Quantile(smooth, 0.95), Quantile(smooth, 1.0), Quantile(fresh, 0.95),
+      Quantile(fresh, 1.0), smooth.size());
+    EXPECT_LE(Quantile(smooth, 0.95), 2.0) << "mode " << mode;
+    EXPECT_LE(Quantile(smooth, 1.0), 10.0) << "mode " << mode;
+    EXPECT_GT(Quantile(fresh, 1.0), Quantile(smooth, 1.0)) << "mode " << mode;
+  }
+}
+
+// Along a light orbit clusters appear and vanish: each track's opacity rises while it
+// lives and falls once it has vanished, never leaving (0, 1], and a fading projector is one
+// whose track no cluster has.
+TEST(TemporalCoherence, FadesAreMonotonic)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  vtkLightCollection* lights = pipeline.View.Renderer->GetLights();
+  lights->InitTraversal();
+  vtkLight* light = lights->GetNextItem();
+  ASSERT_NE(light, nullptr);
+  std::map<int, double> last; // opacity by track at the previous frame
+  std::map<int, bool> wasFading;
+  int fades = 0;
+  int faded = 0;
+  for (int f = 0; f < 48; ++f)
+  {
+    const double turn = 7.5 * f * M_PI / 180.0;
+    light->SetPosition(std::cos(turn), std::sin(turn), 1.0);
+    vtkPolyData* out = pipeline.Step(1.0);
+    const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
+    vtkDataArray* opacity = out->GetFieldData()->GetArray("HighlightPatternOpacity");
+    ASSERT_TRUE(opacity);
+    ASSERT_EQ(static_cast<std::size_t>(opacity->GetNumberOfTuples()), tracks.size());
+    const auto live = static_cast<std::size_t>(pipeline.Clusters->GetNumberOfClusters());
+    std::map<int, double> now;
+    for (std::size_t j = 0; j < tracks.size(); ++j)
+    {
+      const double o = opacity->GetTuple1(static_cast<vtkIdType>(j));
+      const int track = tracks[j];
+      EXPECT_GT(o, 0.0);
+      EXPECT_LE(o, 1.0);
+      const bool fading = j >= live;
+      if (fading)
+      {
+        ++faded;
+        EXPECT_EQ(std::count(tracks.begin(), tracks.begin() + static_cast<long>(live), track), 0);
+      }
+      const auto previous = last.find(track);
+      if (previous != last.end())
+      {
+        if (fading)
+        {
+          EXPECT_LT(o, previous->second) << "track " << track << " frame " << f;
+        }
+        else if (!wasFading[track])
+        {
+          EXPECT_GE(o, previous->second) << "track " << track << " frame " << f;
+        }
+      }
+      if (o < 1.0 && !fading)
+      {
+        ++fades;
+      }
+      now[track] = o;
+      wasFading[track] = fading;
+    }
+    last = now;
+  }
+  EXPECT_GT(fades, 0) << "no cluster faded in: the test saw nothing";
+  EXPECT_GT(faded, 0) << "no cluster faded out: the test saw nothing";
+  EXPECT_EQ(pipeline.Errors->Count, 0);
+}
