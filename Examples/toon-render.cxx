@@ -74,8 +74,15 @@ method:
 animation (frame coherence stays on from frame to frame):
   --orbit N                   N frames of a camera orbit
   --light-orbit N             N frames of the light(s) circling the view axis
+  --step DEGREES              the turn per frame of either orbit, in (0, 360] (default:
+                              360 / N, a whole turn)
   --out-dir DIR               where frames go (default: toon-frames), with contact-sheet.png
   --video FILE.mp4            also encode the frames as a video
+  --no-tracking               place every frame's projectors afresh: no cluster tracking,
+                              no smoothing, no fades (the paper)
+  --compare                   render the animation with and without tracking (the second
+                              run's frames in DIR/no-tracking) and write compare-sheet.png:
+                              each pair of rows shows the same frames, with tracking on top
   --help                      this text
 )";
 
@@ -141,6 +148,9 @@ struct Options
   int LightOrbit = 0;
   std::string OutDir = "toon-frames";
   std::string Video;
+  bool Tracking = vtkNew<vtkHighlightProjectorFilter>()->GetTemporalCoherence();
+  bool Compare = false;
+  double Step = 0.0; ///< degrees per frame; 0: a whole turn over the frames
 
   Options()
   {
@@ -200,8 +210,8 @@ std::string Parse(int argc, char* argv[], Options& o)
   std::string problem = toonscene::ParseCommandLine(argc, argv,
     { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
-      "--out-dir", "--video" },
-    { "--help", "-h", "--stats", "--outline" }, line);
+      "--out-dir", "--video", "--step" },
+    { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare" }, line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
   {
     return "help";
@@ -220,6 +230,8 @@ std::string Parse(int argc, char* argv[], Options& o)
   }
   o.Stats = line.Flags.count("--stats") > 0;
   o.Outline = line.Flags.count("--outline") > 0;
+  o.Tracking = o.Tracking && line.Flags.count("--no-tracking") == 0;
+  o.Compare = line.Flags.count("--compare") > 0;
   std::vector<double> numbers;
   if (const std::string* text = line.Last("--out"))
   {
@@ -329,6 +341,19 @@ std::string Parse(int argc, char* argv[], Options& o)
     return "--orbit and --light-orbit cannot be combined";
   if (!o.Video.empty() && !o.Orbit && !o.LightOrbit)
     return "--video needs --orbit or --light-orbit";
+  if (const std::string* text = line.Last("--step"))
+  {
+    std::vector<double> numbers;
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] > 0.0 && numbers[0] <= 360.0))
+      return "--step must be a number of degrees in (0, 360]";
+    if (!o.Orbit && !o.LightOrbit)
+      return "--step needs --orbit or --light-orbit";
+    o.Step = numbers[0];
+  }
+  if (o.Compare && !o.Orbit && !o.LightOrbit)
+    return "--compare needs --orbit or --light-orbit";
+  if (o.Compare && !o.Tracking)
+    return "--compare already renders without tracking: drop --no-tracking";
   return {};
 }
 
@@ -350,6 +375,40 @@ void Progress(int done, int total)
   {
     std::fprintf(stderr, "frame %d/%d\n", done, total);
   }
+}
+
+using Thumbnails = std::vector<vtkSmartPointer<vtkImageData>>;
+
+/**
+ * The thumbnails of one or more runs of the same frames, up to 8 per row, top to bottom:
+ * frames 0-7 of each run (one row per run), then frames 8-15 of each run, and so on.
+ */
+vtkSmartPointer<vtkImageData> ContactSheet(const std::vector<const Thumbnails*>& runs)
+{
+  const int frames = static_cast<int>(runs.front()->size());
+  const int columns = std::min(frames, 8);
+  const int chunks = (frames + columns - 1) / columns;
+  // VTK images grow upwards, so the first row is appended last.
+  vtkNew<vtkImageAppend> sheet;
+  sheet->SetAppendAxis(1);
+  for (int r = chunks * static_cast<int>(runs.size()) - 1; r >= 0; --r)
+  {
+    const Thumbnails& run = *runs[static_cast<std::size_t>(r) % runs.size()];
+    const int chunk = r / static_cast<int>(runs.size());
+    vtkNew<vtkImageAppend> row;
+    row->SetAppendAxis(0);
+    for (int c = 0; c < columns; ++c)
+    {
+      row->AddInputData(run[static_cast<std::size_t>(std::min(chunk * columns + c, frames - 1))]);
+    }
+    row->Update();
+    auto copy = vtkSmartPointer<vtkImageData>::New();
+    copy->DeepCopy(row->GetOutput());
+    sheet->AddInputData(copy);
+  }
+  sheet->Update();
+  vtkSmartPointer<vtkImageData> image = sheet->GetOutput();
+  return image;
 }
 
 double Milliseconds(std::chrono::steady_clock::time_point since)
@@ -461,6 +520,8 @@ int main(int argc, char* argv[])
   projectors->AddObserver(vtkCommand::ErrorEvent, errors);
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorMode(o.Up);
+  clusters->SetTrackClusters(o.Tracking);
+  projectors->SetTemporalCoherence(o.Tracking);
   mapper->SetInputConnection(projectors->GetOutputPort());
   mapper->SetNumberOfTones(o.Tones);
   mapper->SetMaskMode(o.Mask);
@@ -521,85 +582,72 @@ int main(int argc, char* argv[])
   else
   {
     const int frames = std::max(o.Orbit, o.LightOrbit);
-    vtkNew<vtkFFMPEGWriter> video;
-    const std::string videoTemporary = o.Video + ".part.mp4";
-    if (!o.Video.empty())
+    vtkNew<vtkCamera> start;
+    start->DeepCopy(camera);
+    // One run of the animation: its frames into `dir` (and the video), a thumbnail a
+    // quarter of the size of each frame into `thumbnails`. Returns an error, empty if none.
+    auto animate = [&](const std::string& dir, bool withVideo, Thumbnails& thumbnails)
     {
-      video->SetInputConnection(grab->GetOutputPort());
-      video->SetFileName(videoTemporary.c_str());
-      video->SetRate(24);
-      video->SetBitRate(4000000);
-      video->Start();
-    }
-    // The contact sheet: thumbnails a quarter of the size, up to 8 per row.
-    const int columns = std::min(frames, 8);
-    const int shrink = 4;
-    std::vector<vtkSmartPointer<vtkImageData>> thumbnails;
-    for (int f = 0; f < frames; ++f)
-    {
-      if (o.Orbit)
+      vtkNew<vtkFFMPEGWriter> video;
+      const std::string videoTemporary = o.Video + ".part.mp4";
+      if (withVideo)
       {
-        camera->Azimuth(360.0 / frames * (f == 0 ? 0 : 1));
-        camera->OrthogonalizeViewUp();
+        video->SetInputConnection(grab->GetOutputPort());
+        video->SetFileName(videoTemporary.c_str());
+        video->SetRate(24);
+        video->SetBitRate(4000000);
+        video->Start();
       }
-      else
+      for (int f = 0; f < frames; ++f)
       {
-        turnLights(360.0 * f / frames);
+        const double step = o.Step > 0.0 ? o.Step : 360.0 / frames;
+        if (o.Orbit)
+        {
+          camera->Azimuth(f == 0 ? 0.0 : step);
+          camera->OrthogonalizeViewUp();
+        }
+        else
+        {
+          turnLights(step * f);
+        }
+        renderFrame();
+        char name[32];
+        std::snprintf(name, sizeof(name), "frame-%04d.png", f);
+        std::string error;
+        if (!toonscene::WritePNGAtomically(grab->GetOutput(), dir + "/" + name, &error))
+        {
+          return error;
+        }
+        if (withVideo)
+        {
+          video->Write();
+        }
+        vtkNew<vtkImageShrink3D> small;
+        small->SetInputData(grab->GetOutput());
+        small->SetShrinkFactors(4, 4, 1);
+        small->AveragingOn();
+        small->Update();
+        auto thumbnail = vtkSmartPointer<vtkImageData>::New();
+        thumbnail->DeepCopy(small->GetOutput());
+        thumbnails.push_back(thumbnail);
+        Progress(f + 1, frames);
       }
-      renderFrame();
-      char name[32];
-      std::snprintf(name, sizeof(name), "frame-%04d.png", f);
-      const std::string file = o.OutDir + "/" + name;
-      std::string error;
-      if (!toonscene::WritePNGAtomically(grab->GetOutput(), file, &error))
+      if (withVideo)
       {
-        return Fail(error);
+        video->End();
+        if (video->GetError() || std::rename(videoTemporary.c_str(), o.Video.c_str()) != 0)
+        {
+          std::remove(videoTemporary.c_str());
+          return o.Video + ": cannot write the video";
+        }
       }
-      if (!o.Video.empty())
-      {
-        video->Write();
-      }
-      vtkNew<vtkImageShrink3D> small;
-      small->SetInputData(grab->GetOutput());
-      small->SetShrinkFactors(shrink, shrink, 1);
-      small->AveragingOn();
-      small->Update();
-      auto thumbnail = vtkSmartPointer<vtkImageData>::New();
-      thumbnail->DeepCopy(small->GetOutput());
-      thumbnails.push_back(thumbnail);
-      Progress(f + 1, frames);
-    }
-    if (!o.Video.empty())
-    {
-      video->End();
-      if (video->GetError() || std::rename(videoTemporary.c_str(), o.Video.c_str()) != 0)
-      {
-        std::remove(videoTemporary.c_str());
-        return Fail(o.Video + ": cannot write the video");
-      }
-    }
-    // Rows top to bottom: VTK images grow upwards, so the first row is appended last.
-    vtkNew<vtkImageAppend> sheet;
-    sheet->SetAppendAxis(1);
-    const int rows = (frames + columns - 1) / columns;
-    for (int r = rows - 1; r >= 0; --r)
-    {
-      vtkNew<vtkImageAppend> row;
-      row->SetAppendAxis(0);
-      for (int c = 0; c < columns; ++c)
-      {
-        const int f = r * columns + c;
-        row->AddInputData(thumbnails[static_cast<std::size_t>(std::min(f, frames - 1))]);
-      }
-      row->Update();
-      auto copy = vtkSmartPointer<vtkImageData>::New();
-      copy->DeepCopy(row->GetOutput());
-      sheet->AddInputData(copy);
-    }
-    sheet->Update();
+      return std::string();
+    };
+    Thumbnails tracked;
+    std::string error = animate(o.OutDir, !o.Video.empty(), tracked);
     const std::string sheetFile = o.OutDir + "/contact-sheet.png";
-    std::string error;
-    if (!toonscene::WritePNGAtomically(sheet->GetOutput(), sheetFile, &error))
+    if (!error.empty() ||
+      !toonscene::WritePNGAtomically(ContactSheet({ &tracked }), sheetFile, &error))
     {
       return Fail(error);
     }
@@ -607,6 +655,30 @@ int main(int argc, char* argv[])
     if (!o.Video.empty())
     {
       std::printf("video %s\n", o.Video.c_str());
+    }
+    if (o.Compare)
+    {
+      // The same animation from the same start, every projector placed afresh.
+      camera->DeepCopy(start);
+      turnLights(0.0);
+      clusters->TrackClustersOff();
+      clusters->ResetTracking();
+      projectors->TemporalCoherenceOff();
+      const std::string plainDir = o.OutDir + "/no-tracking";
+      if (!vtksys::SystemTools::MakeDirectory(plainDir))
+      {
+        return Fail(plainDir + ": cannot create the folder");
+      }
+      Thumbnails plain;
+      error = animate(plainDir, false, plain);
+      const std::string compareFile = o.OutDir + "/compare-sheet.png";
+      if (!error.empty() ||
+        !toonscene::WritePNGAtomically(ContactSheet({ &tracked, &plain }), compareFile, &error))
+      {
+        return Fail(error);
+      }
+      std::printf(
+        "without tracking: frames in %s, comparison %s\n", plainDir.c_str(), compareFile.c_str());
     }
   }
 

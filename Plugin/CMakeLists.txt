@@ -19,7 +19,8 @@ set(toon_exposed_properties
   ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
   ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
-  ToonSampleFraction ToonFrameCoherence ToonUpVectorMode ToonProjectionMode)
+  ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
+  ToonUpVectorMode ToonProjectionMode)
 set(TOON_EXPOSED "")
 foreach (property IN LISTS toon_exposed_properties)
   string(APPEND TOON_EXPOSED "            <Property name=\"${property}\"/>\n")

@@ -1,7 +1,10 @@
 """An orbit animation that prints, frame by frame, the recall of the paper's Randomized search
-against Exhaustive, with and without frame coherence, and renders the coherent one.
+against Exhaustive, with and without frame coherence, and renders the coherent one with
+tracked clusters and temporally coherent projectors (on by default; "no-tracking" as the
+fourth argument places every frame's projectors afresh, as the paper does).
 
-usage: orbit.py [MESH] [FRAMES] [OUT_DIR]   (default: the elephant, 36 frames, orbit-frames)
+usage: orbit.py [MESH] [FRAMES] [OUT_DIR] [no-tracking]
+       (default: the elephant, 36 frames, orbit-frames)
 """
 
 import os
@@ -19,6 +22,7 @@ mesh = sys.argv[1] if len(sys.argv) > 1 else os.path.join(
     os.environ.get("TOONHIGHLIGHTS_MESH_DIR", "build/Data/data/meshes"), "elephant.off")
 frames = int(sys.argv[2]) if len(sys.argv) > 2 else 36
 out_dir = sys.argv[3] if len(sys.argv) > 3 else "orbit-frames"
+tracking = not (len(sys.argv) > 4 and sys.argv[4] == "no-tracking")
 os.makedirs(out_dir, exist_ok=True)
 
 reader = vtkToonMeshReader()
@@ -63,8 +67,10 @@ def specular_ids(f):
     return {p for p in range(ids.GetNumberOfTuples()) if ids.GetValue(p) >= 0}
 
 
+coherent.SetTrackClusters(tracking)     # HighlightTrackId / HighlightTrackAge per cluster
 projectors = vtkHighlightProjectorFilter()
 projectors.SetInputConnection(coherent.GetOutputPort())
+projectors.SetTemporalCoherence(tracking)  # smooth up vectors, fades in and out
 mapper = vtkToonPolyDataMapper()
 mapper.SetInputConnection(projectors.GetOutputPort())
 mapper.SetPattern("sparkle")
@@ -80,7 +86,8 @@ grab.SetInput(window)
 writer = vtkPNGWriter()
 writer.SetInputConnection(grab.GetOutputPort())
 
-print("%5s %10s %18s %18s" % ("frame", "clusters", "recall coherent", "recall cold"))
+print("%5s %10s %18s %18s %11s" % ("frame", "clusters", "recall coherent", "recall cold",
+                                   "new tracks"))
 totals = [0.0, 0.0]
 for frame in range(frames):
     camera.Azimuth(360.0 / frames)
@@ -90,8 +97,12 @@ for frame in range(frames):
     truth = specular_ids(exhaustive)
     recalls = [len(specular_ids(f) & truth) / len(truth) if truth else 1.0 for f in (coherent, cold)]
     totals = [t + r / frames for t, r in zip(totals, recalls)]
-    print("%5d %10d %18.3f %18.3f" % (frame, exhaustive.GetNumberOfClusters(), recalls[0], recalls[1]))
     renderer.ResetCameraClippingRange()
+    projectors.Update()
+    ages = coherent.GetOutput().GetFieldData().GetArray("HighlightTrackAge")
+    new = sum(1 for c in range(ages.GetNumberOfTuples()) if ages.GetValue(c) == 0) if ages else "-"
+    print("%5d %10d %18.3f %18.3f %11s" % (frame, exhaustive.GetNumberOfClusters(), recalls[0],
+                                           recalls[1], new))
     window.Render()
     grab.Modified()
     writer.SetFileName(os.path.join(out_dir, "frame-%04d.png" % frame))

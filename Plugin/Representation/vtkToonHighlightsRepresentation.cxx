@@ -252,6 +252,21 @@ void vtkToonHighlightsRepresentation::SetProjectionMode(int mode)
   this->ForEachPath([&](Path& path) { path.Projectors->SetProjectionMode(mode); });
 }
 
+void vtkToonHighlightsRepresentation::SetTrackHighlights(bool track)
+{
+  this->ForEachPath([&](Path& path) { path.Clusters->SetTrackClusters(track); });
+}
+
+void vtkToonHighlightsRepresentation::SetSmoothProjectors(bool smooth)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetTemporalCoherence(smooth); });
+}
+
+void vtkToonHighlightsRepresentation::SetFadeFrames(int frames)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetFadeFrames(frames); });
+}
+
 vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetClusterFilter() const
 {
   return this->Internal->Full.Clusters;

@@ -90,6 +90,14 @@ public:
   ///@}
 
   ///@{
+  /// Motion: tracked clusters (vtkHighlightClusterFilter::TrackClusters), projectors that
+  /// follow them (vtkHighlightProjectorFilter::TemporalCoherence) and pattern fades.
+  void SetTrackHighlights(bool track);
+  void SetSmoothProjectors(bool smooth);
+  void SetFadeFrames(int frames);
+  ///@}
+
+  ///@{
   /// The filters and the shading, for tests and for inspection (the level-of-detail
   /// geometry has its own cluster filter).
   vtkHighlightClusterFilter* GetClusterFilter() const;

@@ -151,6 +151,20 @@ def check_filters(reader):
           "Highlight Projectors: one projector matrix per cluster")
     ids = projected.GetPointData().GetArray("HighlightProjectorId")
     check(ids is not None, "Highlight Projectors: each point's projector id")
+    tracks = projected.GetFieldData().GetArray("HighlightTrackId")
+    check(tracks is not None and tracks.GetNumberOfTuples() == table.GetNumberOfTuples(),
+          "Highlight Clusters: a track id per cluster (Track Clusters is on by default)")
+    # The motion properties of the filter proxies reach the filters.
+    clusters.TrackClusters = 0
+    projectors.TemporalCoherence = 0
+    projectors.FadeFrames = 9
+    projected = servermanager.Fetch(projectors)
+    check(projected.GetFieldData().GetArray("HighlightTrackId") is None,
+          "Highlight Clusters: Track Clusters off, no track ids")
+    opacity = projected.GetFieldData().GetArray("HighlightPatternOpacity")
+    check(opacity is not None and all(opacity.GetValue(c) == 1.0
+                                      for c in range(opacity.GetNumberOfTuples())),
+          "Highlight Projectors: without tracking every pattern is opaque")
 
 
 def main():
@@ -219,6 +233,28 @@ def main():
     check(shiny != after, "the display's Specular changes the highlights")
     display.Specular = 0.0
     display.SpecularPower = 100.0
+
+    # Motion: the representation tracks its highlights and smooths their projectors by
+    # default, and its properties reach both paths' filters.
+    projectors = representation.GetProjectorFilter()
+    lod = representation.GetLevelOfDetailClusterFilter()
+    check(clusters.GetTrackClusters() and lod.GetTrackClusters() and
+          projectors.GetTemporalCoherence() and projectors.GetFadeFrames() == 4,
+          "Track Highlights, Smooth Projectors and Fade Frames 4 by default")
+    field = first_block(projectors.GetOutputDataObject(0)).GetFieldData()
+    check(field.GetArray("HighlightTrackId") is not None and
+          field.GetArray("HighlightPatternOpacity") is not None,
+          "the representation's highlights carry track ids and pattern opacities")
+    display.ToonTrackHighlights = 0
+    display.ToonSmoothProjectors = 0
+    display.ToonFadeFrames = 7
+    Render(view)
+    check(not clusters.GetTrackClusters() and not lod.GetTrackClusters() and
+          not projectors.GetTemporalCoherence() and projectors.GetFadeFrames() == 7,
+          "Track Highlights, Smooth Projectors and Fade Frames reach the filters")
+    display.ToonTrackHighlights = 1
+    display.ToonSmoothProjectors = 1
+    display.ToonFadeFrames = 4
 
     # While the view turns ParaView may draw decimated geometry: it has its own highlights.
     view.LODThreshold = 0.0

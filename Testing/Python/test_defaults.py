@@ -78,6 +78,7 @@ targets = {
         "SetSampleFraction": clusters.GetSampleFraction(),
         "SetSeed": clusters.GetRandomSeed(),
         "SetFrameCoherence": int(clusters.GetFrameCoherence()),
+        "SetTrackClusters": int(clusters.GetTrackClusters()),
         "SetAmbient": material.GetAmbient(),
         "SetDiffuse": material.GetDiffuse(),
         "SetSpecular": material.GetSpecular(),
@@ -88,7 +89,8 @@ targets = {
         "Set" + name: getattr(projectors, "Get" + name)()
         for name in ("UpVectorMode", "ProjectionMode", "DistanceMode", "Distance", "Margin",
                      "PatternScale", "IsotropyTolerance", "ObbPointCap", "ObbSeed",
-                     "CurvatureNeighbors")
+                     "CurvatureNeighbors", "TemporalCoherence", "SmoothingTime", "MaximumTurn",
+                     "FadeFrames", "ObbReuseOverlap")
     },
     "ToonHighlightsRepresentation": {
         "SetNumberOfTones": shading.GetNumberOfTones(),
@@ -107,6 +109,9 @@ targets = {
         "SetFrameCoherence": int(clusters.GetFrameCoherence()),
         "SetUpVectorMode": projectors.GetUpVectorMode(),
         "SetProjectionMode": projectors.GetProjectionMode(),
+        "SetTrackHighlights": int(clusters.GetTrackClusters()),
+        "SetSmoothProjectors": int(projectors.GetTemporalCoherence()),
+        "SetFadeFrames": projectors.GetFadeFrames(),
         # The pattern: the C++ mapper starts plain (it may be fed the cluster filter alone);
         # the applications (toon-render, ParaView) start with the star.
         "SetPattern": 1,
