@@ -516,10 +516,23 @@ int vtkHighlightProjectorFilter::RequestData(
       : toon::AxisCache::Hit{};
     this->NumberOfReusedBoxes += box.Axis ? 1 : 0;
     toon::Vector3 axis{ 0, 0, 0 };
-    projectors.push_back(toon::ComputeProjector(cluster, parameters, box.Axis, &axis));
+    toon::BoxAxes computed{};
+    // A cluster born while tracks are followed starts from its principal axes, refined
+    // (CGAL's optimizer serves the first execution, and everything without coherence).
+    toon::BoxAxes principal{};
+    const toon::BoxAxes* seed = box.Seed;
+    if (!seed && !box.Axis && reuse < 1.0 && this->UpVectorMode == OBB &&
+      cache.Coherence.HasHistory() && toon::PrincipalBox(cluster, principal))
+    {
+      seed = &principal;
+    }
+    projectors.push_back(
+      toon::ComputeProjector(cluster, parameters, box.Axis, &axis, seed, &computed));
     if (this->UpVectorMode == OBB)
     {
-      cache.Boxes.Keep(box.Basis ? *box.Basis : ids, axis, tracks[slot]);
+      // A reused axis keeps the box it came with; a new or refined box is this set's.
+      cache.Boxes.Keep(box.Basis ? *box.Basis : ids, axis, tracks[slot],
+        box.Axis ? (box.Box ? *box.Box : toon::BoxAxes{}) : computed);
     }
     if (coherent)
     {

@@ -20,7 +20,8 @@
  * `HighlightDepthRange` (2: near and far distance along Look from Position),
  * `HighlightProjectorExtent` (half-size of the frustum at P_m) and
  * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
- * axis fallback, 3 an OBB reused from the previous execution), `HighlightPatternOpacity`
+ * axis fallback, 3 an OBB reused from the previous execution, 4 an OBB refined from the
+ * track's previous box or the cluster's principal axes), `HighlightPatternOpacity`
  * (the pattern's opacity, 0..1: below 1 while it fades) and `HighlightProjectorTrackId`
  * (its cluster's track, -1 untracked), and the point array
  * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
@@ -50,7 +51,10 @@
  * stays where it was while its pattern fades out: those projectors follow the clusters' in
  * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
  * overlaps the one the box was computed for by at least ObbReuseOverlap (intersection over
- * union). The first execution, and TemporalCoherence off, give the projectors of the
+ * union); past that, its previous box is refined locally (toon::RefineBox), and a cluster
+ * born after the first execution refines its principal axes, instead of running CGAL's
+ * optimizer (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer for every
+ * changed vertex set. The first execution, and TemporalCoherence off, give the projectors of the
  * construction alone, bit for bit.
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
@@ -179,7 +183,8 @@ public:
 
   ///@{
   /// OBB mode with tracking: the overlap (0..1] down to which a tracked cluster reuses its
-  /// box (default 0.8; 1: only an unchanged vertex set).
+  /// box (default 0.8); below it boxes are refined locally. 1: CGAL's optimizer for every
+  /// changed vertex set, as without tracking.
   vtkSetMacro(ObbReuseOverlap, double);
   vtkGetMacro(ObbReuseOverlap, double);
   ///@}

@@ -19,6 +19,7 @@ STAGES_FILE = "bench-cluster-search.json"
 ACCURACY_FILE = "bench-accuracy.json"
 PROJECTORS_FILE = "bench-projectors.json"
 RENDER_FILE = "bench-render.json"
+TEMPORAL_FILE = "bench-temporal.json"
 MACHINE_FILE = "bench-machine.json"
 UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
@@ -486,6 +487,125 @@ def projector_section(results):
     return "\n".join(md)
 
 
+def temporal_section(results, images):
+    """Issue 14's measures: Temporal/<path>/<mode>/<variant>/<mesh>, ObbReuse/<path>/<mesh>."""
+    if not results:
+        return "## Highlights in motion\n\nNo `%s` in this run.\n" % TEMPORAL_FILE
+    runs = {}
+    reuse = []
+    for r in results:
+        if r.parts[0] == "Temporal" and len(r.parts) >= 5:
+            runs[tuple(r.parts[1:5])] = r
+        elif r.parts[0] == "ObbReuse" and len(r.parts) >= 3:
+            reuse.append(r)
+    paths = [p for p in ("orbit1", "orbit5", "light5") if any(k[0] == p for k in runs)]
+    meshes = []
+    for key in runs:
+        if key[3] not in meshes:
+            meshes.append(key[3])
+    modes = ["OBB", "PCA", "MinRectangle", "Curvature"]
+    described = {"orbit1": "camera orbit, 1° per frame", "orbit5": "camera orbit, 5° per frame",
+                 "light5": "light circling the view axis, 5° per frame"}
+    md = ["## Highlights in motion: tracking and temporal coherence\n",
+          "`build/bin/BenchTemporal` (`./scripts/bench --temporal` alone). Each run is a whole "
+          "path on one mesh, the scene of the other benchmarks (camera light, ka 0.1, kd 0.7, "
+          "ks 0.5, n 40, specular threshold 1.0, Exhaustive search). *coherent*: tracked "
+          "clusters and `TemporalCoherence` (the defaults); *fresh*: the same tracks, every "
+          "projector placed afresh (the paper). The turn is the up vector's angle from one "
+          "frame to the next as lines, over the tracks live in both frames. The flicker ratio "
+          "is |P_t xor P_t+1| / |P_t or P_t+1| of the rendered pattern pixels over the same "
+          "for the plain highlight mask (300 × 300 pixels, summed over the path); 1 means the "
+          "pattern changes no more than the highlight under it. How it works: "
+          "[temporal.md](temporal.md).\n"]
+    for path in paths:
+        rows = []
+        for mesh in meshes:
+            for mode in modes:
+                c = runs.get((path, mode, "coherent", mesh))
+                f = runs.get((path, mode, "fresh", mesh))
+                if not c or not f:
+                    continue
+                flicker = "—"
+                if "flicker_ratio" in c.counters:
+                    flicker = "%.2f / %.2f" % (c["flicker_ratio"], f["flicker_ratio"])
+                rows.append([mesh, mode, "%.2f / %.1f" % (c["turn_mean"], f["turn_mean"]),
+                             "%.2f / %.1f" % (c["turn_p95"], f["turn_p95"]),
+                             "%.1f / %.1f" % (c["turn_max"], f["turn_max"]), flicker,
+                             "%.1f" % c["lifetime_mean"],
+                             "%.2f / %.2f" % (c["births_per_frame"], c["deaths_per_frame"]),
+                             "%s / %s" % (fmt_ms(c["projector_ms"]), fmt_ms(f["projector_ms"]))])
+        if not rows:
+            continue
+        md.append("### %s (%s)\n" % (path, described.get(path, path)))
+        md.append(table(["mesh", "up vector", "turn mean °", "turn p95 °", "turn max °",
+                         "flicker ratio", "track life (frames)", "births / deaths per frame",
+                         "projector ms"],
+                        rows, ["---", "---"] + ["---:"] * 7))
+        md.append("Each pair: coherent / fresh.\n")
+    # The goal at 1 degree per frame, over every mesh and mode.
+    coherent1 = [r for k, r in runs.items() if k[0] == "orbit1" and k[2] == "coherent"]
+    if coherent1:
+        worst_p95 = max(r["turn_p95"] for r in coherent1)
+        worst_max = max(r["turn_max"] for r in coherent1)
+        flickers = [r["flicker_ratio"] for r in coherent1 if "flicker_ratio" in r.counters]
+        md.append("**Against the goals at 1° per frame** (p95 ≤ 2°, max ≤ 10°, flicker ratio "
+                  "≤ 1): worst p95 over the meshes and modes %.2f°, worst max %.2f°; flicker "
+                  "ratio %s.\n" % (worst_p95, worst_max,
+                                    "%.2f–%.2f" % (min(flickers), max(flickers))
+                                    if flickers else "not measured"))
+    # Cost of tracking (cluster filter) and of smoothing and fades (projector filter).
+    rows = []
+    for mesh in meshes:
+        t = runs.get(("orbit1", "MinRectangle", "coherent", mesh))
+        u = runs.get(("orbit1", "MinRectangle", "untracked", mesh))
+        f = runs.get(("orbit1", "MinRectangle", "fresh", mesh))
+        o = runs.get(("orbit1", "OBB", "coherent", mesh))
+        if not (t and u and f):
+            continue
+        rows.append([mesh, fmt_int(t["points"]), "%.1f" % t["clusters_per_frame"],
+                     fmt_ms(u["cluster_ms"]), fmt_ms(t["cluster_ms"]),
+                     fmt_ms(f["projector_ms"]), fmt_ms(t["projector_ms"]),
+                     fmt_ms(o["projector_ms"]) if o else "—",
+                     fmt_ratio(o["projector_ms"], t["projector_ms"]) if o else "—",
+                     "%.0f%%" % (100 * o["reused_share"]) if o else "—"])
+    if rows:
+        md.append("### What following costs per frame (orbit1)\n")
+        md.append(table(["mesh", "points", "clusters", "cluster ms untracked",
+                         "cluster ms tracked", "MinRect ms fresh", "MinRect ms coherent",
+                         "OBB ms coherent", "OBB / MinRect", "OBB boxes reused"], rows,
+                        ["---"] + ["---:"] * 9))
+    rows = []
+    for r in reuse:
+        rows.append([r.parts[1], r.parts[2], fmt_ms(r["reusing_ms"]), fmt_ms(r["recomputing_ms"]),
+                     "%.2f" % r["angle_mean"], "%.2f" % r["angle_p95"]])
+    if rows:
+        md.append("### OBB boxes of tracked clusters: reused against recomputed\n")
+        md.append("Both with temporal coherence; *reused*: a tracked cluster keeps its box "
+                  "while its vertices overlap the box's by 0.8 (intersection over union), "
+                  "*recomputed*: CGAL's optimizer for every changed vertex set. The angle is "
+                  "between the two runs' drawn up vectors, per cluster and frame.\n")
+        md.append(table(["path", "mesh", "ms reused", "ms recomputed", "angle mean °",
+                         "angle p95 °"], rows, ["---", "---"] + ["---:"] * 4))
+    # A chart: the turn's p95 per mesh at 1 degree per frame, coherent against fresh.
+    series = []
+    for i, (mode, variant) in enumerate([(m, v) for m in ("OBB", "MinRectangle")
+                                         for v in ("coherent", "fresh")]):
+        xs, ys = [], []
+        for j, mesh in enumerate(meshes):
+            r = runs.get(("orbit1", mode, variant, mesh))
+            if r:
+                xs.append(j + 1)
+                ys.append(max(r["turn_p95"], 0.01))
+        series.append(("%s %s" % (mode, variant), xs, ys, "points", COLOURS[i]))
+    if any(s[1] for s in series):
+        chart_png(os.path.join(images, "bench-temporal-turn.png"),
+                  "Up-vector turn per frame, p95, 1° camera orbit",
+                  "mesh (" + ", ".join("%d %s" % (j + 1, m) for j, m in enumerate(meshes)) + ")",
+                  "degrees (log)", series, log_y=True, legend="top-left")
+        md.append("\n![turn p95 per mesh](images/bench-temporal-turn.png)\n")
+    return "\n".join(md)
+
+
 def render_section(results, images):
     if not results:
         return "## Rendering\n\nNo `%s` in this run.\n" % RENDER_FILE
@@ -649,7 +769,8 @@ def main(argv):
     _, accuracy = load(source, ACCURACY_FILE)
     _, projectors = load(source, PROJECTORS_FILE)
     _, render = load(source, RENDER_FILE)
-    if not (stages or accuracy or projectors or render):
+    _, temporal = load(source, TEMPORAL_FILE)
+    if not (stages or accuracy or projectors or render or temporal):
         fail("%s: no benchmark results in any of the JSON files" % source)
     parts = [
         "# Performance: what accuracy costs in time\n",
@@ -668,6 +789,7 @@ def main(argv):
         accuracy_sections(accuracy, images),
         projector_section(projectors),
         render_section(render, images),
+        temporal_section(temporal, images),
     ]
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(p for p in parts if p))

@@ -203,7 +203,8 @@ double RelativeMagnitude(const ClusterGeometry& cluster)
 /// ComputeProjector for a cluster whose coordinates relative to P_m neither overflow nor
 /// underflow when squared (within 1e-100 .. 1e100); ComputeProjector rescales the others.
 Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
-  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis);
+  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis,
+  const BoxAxes* seedBox, BoxAxes* computedBox);
 }
 
 std::vector<Vector3> ScaledAbout(
@@ -238,6 +239,117 @@ double MeanSpacing(const std::vector<Vector3>& around, std::size_t count)
   return counted ? sum / counted : 0.0;
 }
 
+bool PrincipalBox(const ClusterGeometry& cluster, BoxAxes& box)
+{
+  std::vector<Vector3> relative;
+  relative.reserve(cluster.Points.size());
+  for (const Vector3& p : cluster.Points)
+  {
+    relative.push_back(Sub(p, cluster.Center));
+  }
+  std::array<double, 3> variances{};
+  return PrincipalAxes(DistinctPoints(relative), box, variances) && IsFinite3(box[0]) &&
+    IsFinite3(box[1]);
+}
+
+double BoxMeasure(const std::vector<Vector3>& relativePoints, const BoxAxes& axes)
+{
+  std::array<double, 3> low{ 0, 0, 0 }, high{ 0, 0, 0 };
+  bool first = true;
+  for (const Vector3& q : relativePoints)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double d = Dot(q, axes[static_cast<std::size_t>(k)]);
+      low[k] = first ? d : std::min(low[k], d);
+      high[k] = first ? d : std::max(high[k], d);
+    }
+    first = false;
+  }
+  const double largest = std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+  const double eps = largest > 0.0 ? 1e-3 * largest : 0.0;
+  return (high[0] - low[0] + eps) * (high[1] - low[1] + eps) * (high[2] - low[2] + eps);
+}
+
+BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& start)
+{
+  // Orthonormal, right-handed, from the start's first two axes.
+  BoxAxes axes{ Normalized(start[0]), { 0, 0, 0 }, { 0, 0, 0 } };
+  axes[1] = Normalized(InPlane(start[1], axes[0]));
+  axes[2] = Cross(axes[0], axes[1]);
+  if (!IsFinite3(axes[0]) || !IsFinite3(axes[1]))
+  {
+    return start;
+  }
+  // Rotations about the box's axes and the six diagonals between two of them: the box's
+  // measure is a maximum of linear functions, with ridges that rotations about the axes
+  // alone cannot follow.
+  const auto rotated = [](const BoxAxes& box, std::size_t about, double angle)
+  {
+    static const int pairs[9][3] = { { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 0 }, { 0, 1, 1 },
+      { 0, 1, -1 }, { 1, 2, 1 }, { 1, 2, -1 }, { 0, 2, 1 }, { 0, 2, -1 } };
+    const int* pair = pairs[about];
+    Vector3 k = pair[2] == 0 ? box[static_cast<std::size_t>(pair[0])]
+                             : Normalized(Add(box[static_cast<std::size_t>(pair[0])],
+                                 Scaled(box[static_cast<std::size_t>(pair[1])], pair[2])));
+    const double c = std::cos(angle), s = std::sin(angle);
+    BoxAxes out{};
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      const Vector3& v = box[a];
+      out[a] = Add(Add(Scaled(v, c), Scaled(Cross(k, v), s)), Scaled(k, Dot(k, v) * (1.0 - c)));
+    }
+    out[0] = Normalized(out[0]);
+    out[1] = Normalized(InPlane(out[1], out[0]));
+    out[2] = Cross(out[0], out[1]);
+    return out;
+  };
+  double best = BoxMeasure(relativePoints, axes);
+  for (double step = 4.0; step >= 0.125; step /= 2.0)
+  {
+    for (int round = 0; round < 16; ++round)
+    {
+      bool improved = false;
+      for (std::size_t about = 0; about < 9; ++about)
+      {
+        for (double sign : { 1.0, -1.0 })
+        {
+          const BoxAxes candidate =
+            rotated(axes, about, sign * step * 3.14159265358979323846 / 180.0);
+          const double measure = BoxMeasure(relativePoints, candidate);
+          if (measure < best * (1.0 - 1e-12))
+          {
+            axes = candidate;
+            best = measure;
+            improved = true;
+          }
+        }
+      }
+      if (!improved)
+      {
+        break;
+      }
+    }
+  }
+  // Longest extent first.
+  std::array<std::pair<double, std::size_t>, 3> extents{};
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    double low = 0.0, high = 0.0;
+    bool first = true;
+    for (const Vector3& q : relativePoints)
+    {
+      const double d = Dot(q, axes[a]);
+      low = first ? d : std::min(low, d);
+      high = first ? d : std::max(high, d);
+      first = false;
+    }
+    extents[a] = { -(high - low), a };
+  }
+  std::sort(extents.begin(), extents.end());
+  return { axes[extents[0].second], axes[extents[1].second], axes[extents[2].second] };
+}
+
 void AxisCache::Begin(
   const void* geometry, std::uint64_t geometryTime, const ProjectorParameters& parameters)
 {
@@ -262,23 +374,35 @@ AxisCache::Hit AxisCache::Find(const Members& members, std::int32_t track, doubl
   const auto exact = this->Previous.find(members);
   if (exact != this->Previous.end())
   {
-    return { &exact->second, &exact->first };
+    // The track's box when it was computed for this very set.
+    const auto tracked = track >= 0 ? this->PreviousTracks.find(track) : this->PreviousTracks.end();
+    const BoxAxes* box = tracked != this->PreviousTracks.end() &&
+        tracked->second.Basis == members && Length(tracked->second.Box[0]) > 0.0
+      ? &tracked->second.Box
+      : nullptr;
+    return { &exact->second, &exact->first, box, nullptr };
   }
   const auto tracked = track >= 0 ? this->PreviousTracks.find(track) : this->PreviousTracks.end();
-  if (tracked != this->PreviousTracks.end() && overlap < 1.0 &&
-    Overlap(members, tracked->second.Basis) >= overlap)
+  if (tracked == this->PreviousTracks.end() || !(overlap < 1.0))
   {
-    return { &tracked->second.Axis, &tracked->second.Basis };
+    return {};
   }
-  return {};
+  const Entry& entry = tracked->second;
+  const BoxAxes* box = Length(entry.Box[0]) > 0.0 ? &entry.Box : nullptr;
+  if (Overlap(members, entry.Basis) >= overlap)
+  {
+    return { &entry.Axis, &entry.Basis, box, nullptr };
+  }
+  return { nullptr, nullptr, nullptr, box };
 }
 
-void AxisCache::Keep(const Members& basis, const Vector3& axis, std::int32_t track)
+void AxisCache::Keep(
+  const Members& basis, const Vector3& axis, std::int32_t track, const BoxAxes& box)
 {
   this->Current.emplace(basis, axis);
   if (track >= 0)
   {
-    this->CurrentTracks[track] = Entry{ basis, axis };
+    this->CurrentTracks[track] = Entry{ basis, axis, box };
   }
 }
 
@@ -315,15 +439,20 @@ double AxisCache::Overlap(const Members& a, const Members& b)
 }
 
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
-  const Vector3* cachedAxis, Vector3* computedAxis)
+  const Vector3* cachedAxis, Vector3* computedAxis, const BoxAxes* seedBox, BoxAxes* computedBox)
 {
+  if (computedBox)
+  {
+    *computedBox = BoxAxes{};
+  }
   // Lengths and covariances square the coordinates: beyond 1e100 (relative to P_m) they
   // overflow, below 1e-100 they underflow. There the cluster is solved at unit size and the
   // projector scaled back, which is exact for every quantity (a similarity).
   const double magnitude = RelativeMagnitude(cluster);
   if (!(magnitude > 1e100 || (magnitude > 0.0 && magnitude < 1e-100)))
   {
-    return ComputeProjectorAtScale(cluster, parameters, cachedAxis, computedAxis);
+    return ComputeProjectorAtScale(
+      cluster, parameters, cachedAxis, computedAxis, seedBox, computedBox);
   }
   ClusterGeometry unit;
   unit.MeanNormal = cluster.MeanNormal;
@@ -335,7 +464,8 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
   {
     unitParameters.Distance = parameters.Distance / magnitude;
   }
-  Projector projector = ComputeProjectorAtScale(unit, unitParameters, cachedAxis, computedAxis);
+  Projector projector =
+    ComputeProjectorAtScale(unit, unitParameters, cachedAxis, computedAxis, seedBox, computedBox);
   projector.Position = Add(cluster.Center, Scaled(projector.Position, magnitude));
   projector.Center = cluster.Center;
   projector.DepthRange = { projector.DepthRange[0] * magnitude,
@@ -355,7 +485,8 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
 namespace
 {
 Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
-  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis)
+  const ProjectorParameters& parameters, const Vector3* cachedAxis, Vector3* computedAxis,
+  const BoxAxes* seedBox, BoxAxes* computedBox)
 {
   const Vector3& center = cluster.Center;
   std::vector<Vector3> relative;
@@ -397,10 +528,21 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
         source = UpSource::Cached;
         found = true;
       }
+      else if (seedBox && !isotropic && relative.size() >= 2)
+      {
+        const BoxAxes box = RefineBox(relative, *seedBox);
+        axis = box[0];
+        source = UpSource::Refined;
+        found = IsFinite3(axis) && Length(axis) > 0.0;
+        if (found && computedBox)
+        {
+          *computedBox = box;
+        }
+      }
       else
       {
-        found =
-          !isotropic && ObbLongestAxis(relative, parameters.ObbPointCap, parameters.ObbSeed, axis);
+        found = !isotropic &&
+          ObbLongestAxis(relative, parameters.ObbPointCap, parameters.ObbSeed, axis, computedBox);
       }
       break;
     case UpVectorMode::PCA:

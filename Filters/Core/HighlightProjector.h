@@ -67,8 +67,12 @@ enum class UpSource : std::uint8_t
   Mode = 0,          ///< the requested mode's own construction
   PrincipalAxis = 1, ///< fell back to the PCA axis (collinear / too few points)
   Reference = 2,     ///< fell back to the reference axis (isotropic / parallel / single)
-  Cached = 3         ///< OBB reused from the previous execution (same vertex set)
+  Cached = 3,        ///< OBB reused from the previous execution (same vertex set)
+  Refined = 4        ///< OBB: the tracked cluster's previous box refined locally
 };
+
+/// An oriented box's axes: orthonormal, the longest extent first (for the points it boxes).
+using BoxAxes = std::array<Vector3, 3>;
 
 struct ProjectorParameters
 {
@@ -160,7 +164,26 @@ Vector3 PrincipalAxis(const std::vector<Vector3>& relativePoints);
 bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector3, 3>& axes,
   std::array<double, 3>& variances);
 bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
-  unsigned int seed, Vector3& axis);
+  unsigned int seed, Vector3& axis, BoxAxes* box = nullptr);
+
+/**
+ * The box of `relativePoints` whose orientation is a local optimum near `start`: rotations
+ * about the box's own axes and their diagonals by 4, 2, 1, ... 1/8 degrees, each kept
+ * while it shrinks the box,
+ * of the volume (e_1 + eps)(e_2 + eps)(e_3 + eps) with eps = 1e-3 of the largest extent, so
+ * that a flat cluster's box is its minimum rectangle. The box never grows from `start`'s.
+ * What a tracked cluster whose vertex set changed does instead of running CGAL's global
+ * optimizer again: its box moves a little from one frame to the next. Microseconds for the
+ * ~100 points of a highlight; deterministic.
+ */
+BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& start);
+
+/// The principal axes of a cluster's points (about P_m), largest variance first, as a box
+/// to refine; false with fewer than two distinct points.
+bool PrincipalBox(const ClusterGeometry& cluster, BoxAxes& box);
+
+/// The objective RefineBox minimizes, for tests and benchmarks.
+double BoxMeasure(const std::vector<Vector3>& relativePoints, const BoxAxes& axes);
 bool MinRectangleAxis(
   const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis);
 /**
@@ -174,10 +197,14 @@ bool MinimalCurvatureDirection(
 
 /**
  * Computes the projector of one cluster. `cachedAxis`, when not null, is a V_p computed
- * earlier for the same vertex set (OBB reuse); `computedAxis` receives the V_p used.
+ * earlier for the same vertex set (OBB reuse); `computedAxis` receives the V_p used. OBB
+ * mode: `seedBox`, when not null (and no cached axis), is refined locally (RefineBox)
+ * instead of running CGAL's optimizer; `computedBox` receives the box when there is one
+ * (its first axis zero otherwise).
  */
 Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParameters& parameters,
-  const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr);
+  const Vector3* cachedAxis = nullptr, Vector3* computedAxis = nullptr,
+  const BoxAxes* seedBox = nullptr, BoxAxes* computedBox = nullptr);
 
 /**
  * The mesh's vertex spacing at a point: the mean distance from `around[0]` (the point's own
@@ -205,6 +232,10 @@ public:
   {
     const Vector3* Axis = nullptr;  ///< null: compute one
     const Members* Basis = nullptr; ///< the vertex set it was computed for
+    const BoxAxes* Box = nullptr;   ///< the box the axis came from (null if none)
+    /// No axis to reuse, but the track's previous box, to refine (RefineBox) rather than
+    /// run CGAL's optimizer again; null when there is none.
+    const BoxAxes* Seed = nullptr;
   };
 
   /// Starts an execution on `geometry` as of `geometryTime`.
@@ -212,8 +243,10 @@ public:
     const void* geometry, std::uint64_t geometryTime, const ProjectorParameters& parameters);
   /// The axis for `members` of track `track` (-1: untracked, exact sets only).
   Hit Find(const Members& members, std::int32_t track = -1, double overlap = 1.0) const;
-  /// Keeps `axis`, computed for `basis`, for the next execution.
-  void Keep(const Members& basis, const Vector3& axis, std::int32_t track = -1);
+  /// Keeps `axis` (and its `box` when it has one: a first axis not zero), computed for
+  /// `basis`, for the next execution.
+  void Keep(const Members& basis, const Vector3& axis, std::int32_t track = -1,
+    const BoxAxes& box = BoxAxes{});
   /// Ends the execution: what was kept replaces what was there.
   void End();
 
@@ -225,6 +258,7 @@ private:
   {
     Members Basis;
     Vector3 Axis;
+    BoxAxes Box;
   };
   std::map<Members, Vector3> Previous;
   std::map<Members, Vector3> Current;

@@ -3,6 +3,8 @@
 // headers are heavy to compile.
 #include "HighlightProjector.h"
 
+#include "Geometry.h"
+
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Monge_via_jet_fitting.h>
 #include <CGAL/Simple_cartesian.h>
@@ -152,7 +154,7 @@ bool IsWellConditionedQuadraticFit(
 }
 
 bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
-  unsigned int seed, Vector3& axis)
+  unsigned int seed, Vector3& axis, BoxAxes* box)
 {
   // CGAL's optimizer needs four distinct points that span a volume: on a line there is no box
   // axis to choose (the caller falls back to the line), and in a plane every in-plane
@@ -168,7 +170,17 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
   }
   if (!SpansDimensions(variances, 3))
   {
-    return MinRectangleAxis(distinct, axes[2], axis);
+    // Flat: the plane's minimum rectangle, its normal the box's shortest axis.
+    if (!MinRectangleAxis(distinct, axes[2], axis))
+    {
+      return false;
+    }
+    if (box)
+    {
+      const Vector3 u = Normalized(axis);
+      *box = { u, Normalized(Cross(axes[2], u)), axes[2] };
+    }
+    return true;
   }
   std::vector<Epick::Point_3> points;
   for (const Vector3& q : HullCandidates(distinct))
@@ -202,13 +214,19 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
       hull, corners, CGAL::parameters::use_convex_hull(false).random_seed(seed));
     // The box's longest axis is the principal axis of its eight corners, whatever order
     // CGAL lists them in.
-    std::vector<Vector3> box;
-    box.reserve(corners.size());
+    std::vector<Vector3> cornerPoints;
+    cornerPoints.reserve(corners.size());
     for (const Epick::Point_3& c : corners)
     {
-      box.push_back({ c.x(), c.y(), c.z() });
+      cornerPoints.push_back({ c.x(), c.y(), c.z() });
     }
-    axis = PrincipalAxis(box);
+    axis = PrincipalAxis(cornerPoints);
+    std::array<Vector3, 3> boxAxes{};
+    std::array<double, 3> boxVariances{};
+    if (box && PrincipalAxes(cornerPoints, boxAxes, boxVariances))
+    {
+      *box = boxAxes;
+    }
   }
   catch (const std::exception&) // CGAL::Failure_exception, std::bad_alloc
   {

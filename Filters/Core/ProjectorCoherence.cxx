@@ -65,7 +65,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   {
     // A new track fades in; one known from the first execution, or older than what this
     // object saw (coherence switched on), is simply there.
-    opacity = this->HasHistory && age == 0 ? fadeStep : 1.0;
+    opacity = this->History && age == 0 ? fadeStep : 1.0;
     State& state = this->States[track];
     state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up };
     return fresh;
@@ -180,13 +180,13 @@ void ProjectorCoherence::End(
     state.Seen = false;
     ++it;
   }
-  this->HasHistory = true;
+  this->History = true;
 }
 
 void ProjectorCoherence::Reset()
 {
   this->States.clear();
-  this->HasHistory = false;
+  this->History = false;
 }
 
 }

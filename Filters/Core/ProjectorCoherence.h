@@ -82,6 +82,9 @@ public:
   /// Forgets every track (a new mesh, coherence switched off).
   void Reset();
 
+  /// Whether an execution has ended since the last Reset().
+  bool HasHistory() const { return this->History; }
+
 private:
   struct State
   {
@@ -93,7 +96,7 @@ private:
     Vector3 Goal{ 0, 1, 0 }; ///< the construction's up vector in the last execution
   };
   std::map<std::int32_t, State> States;
-  bool HasHistory = false;
+  bool History = false;
 };
 
 }

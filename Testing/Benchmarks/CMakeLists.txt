@@ -44,3 +44,13 @@ add_test(NAME Benchmarks.ReportSmoke COMMAND bash "${CMAKE_CURRENT_SOURCE_DIR}/t
   "$<TARGET_FILE_DIR:BenchClusterSearch>" "${PROJECT_SOURCE_DIR}/scripts/bench_report.py"
   "${CMAKE_CURRENT_BINARY_DIR}/report-smoke")
 set_tests_properties(Benchmarks.ReportSmoke PROPERTIES ENVIRONMENT "${rendering_env}")
+
+# Highlights in motion: tracking and temporal coherence against the construction alone.
+# Renders (the flicker measure): needs an X display.
+add_executable(BenchTemporal BenchTemporal.cxx)
+target_link_libraries(BenchTemporal PRIVATE ToonHighlightsBench ToonHighlights::Rendering
+  benchmark::benchmark VTK::RenderingOpenGL2)
+add_dependencies(BenchTemporal ToonHighlightsPatterns)
+vtk_module_autoinit(TARGETS BenchTemporal MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
+add_test(NAME Benchmarks.TemporalSmoke COMMAND BenchTemporal --smoke --benchmark_min_time=0.001)
+set_tests_properties(Benchmarks.TemporalSmoke PROPERTIES ENVIRONMENT "${rendering_env}")

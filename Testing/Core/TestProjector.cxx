@@ -698,3 +698,141 @@ TEST(Projector, AxisCacheFollowsATrackedClusterWhileItOverlaps)
     cache.End();
   }
 }
+
+namespace
+{
+/// Points filling a box of half-extents (3, 2, 1) turned by `rotation` (its columns), plus
+/// its eight corners so the optimal box is known.
+std::vector<Vector3> TurnedCuboid(const toon::BoxAxes& rotation, unsigned seed)
+{
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const double half[3] = { 3.0, 2.0, 1.0 };
+  std::vector<Vector3> points;
+  const auto place = [&](double a, double b, double c)
+  {
+    Vector3 p{ 0, 0, 0 };
+    for (int k = 0; k < 3; ++k)
+    {
+      p[static_cast<std::size_t>(k)] = a * rotation[0][static_cast<std::size_t>(k)] +
+        b * rotation[1][static_cast<std::size_t>(k)] + c * rotation[2][static_cast<std::size_t>(k)];
+    }
+    points.push_back(p);
+  };
+  for (int i = 0; i < 200; ++i)
+  {
+    place(half[0] * unit(random), half[1] * unit(random), half[2] * unit(random));
+  }
+  for (int corner = 0; corner < 8; ++corner)
+  {
+    place(corner & 1 ? half[0] : -half[0], corner & 2 ? half[1] : -half[1],
+      corner & 4 ? half[2] : -half[2]);
+  }
+  return points;
+}
+
+/// The rotation by `degrees` about the unit `axis` applied to the identity's columns.
+toon::BoxAxes Turned(const Vector3& axis, double degrees)
+{
+  const double a = degrees * M_PI / 180.0;
+  const double c = std::cos(a), s = std::sin(a);
+  toon::BoxAxes out{};
+  const Vector3 basis[3] = { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vector3& v = basis[k];
+    const double d = Dot(axis, v);
+    const Vector3 cross{ axis[1] * v[2] - axis[2] * v[1], axis[2] * v[0] - axis[0] * v[2],
+      axis[0] * v[1] - axis[1] * v[0] };
+    for (int j = 0; j < 3; ++j)
+    {
+      out[static_cast<std::size_t>(k)][static_cast<std::size_t>(j)] =
+        v[static_cast<std::size_t>(j)] * c + cross[static_cast<std::size_t>(j)] * s +
+        axis[static_cast<std::size_t>(j)] * d * (1.0 - c);
+    }
+  }
+  return out;
+}
+}
+
+// A box turned 7 degrees from the truth comes back to it: each axis within half a degree, the
+// longest first, the volume within 1% (the measure grows linearly with the angle off a box's
+// faces, so half a degree is about half a percent).
+TEST(Projector, RefineBoxFindsTheBoxNearItsStart)
+{
+  const double n = 1.0 / std::sqrt(3.0);
+  const toon::BoxAxes truth = Turned({ n, n, n }, 35.0);
+  const std::vector<Vector3> points = TurnedCuboid(truth, 3);
+  const toon::BoxAxes start = Turned({ 0.0, 0.6, 0.8 }, 7.0);
+  toon::BoxAxes startTurned{};
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    // start = truth turned by 7 degrees: compose by expressing start's columns in truth's frame.
+    for (std::size_t j = 0; j < 3; ++j)
+    {
+      startTurned[a][j] =
+        start[a][0] * truth[0][j] + start[a][1] * truth[1][j] + start[a][2] * truth[2][j];
+    }
+  }
+  const toon::BoxAxes refined = toon::RefineBox(points, startTurned);
+  EXPECT_LE(toon::BoxMeasure(points, refined), toon::BoxMeasure(points, startTurned));
+  EXPECT_NEAR(toon::BoxMeasure(points, refined), toon::BoxMeasure(points, truth),
+    1e-2 * toon::BoxMeasure(points, truth));
+  EXPECT_GT(toon::BoxMeasure(points, startTurned), 1.1 * toon::BoxMeasure(points, truth))
+    << "the start is clearly off";
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    EXPECT_GT(std::abs(Dot(refined[a], truth[a])), std::cos(0.5 * M_PI / 180.0)) << "axis " << a;
+  }
+  // Deterministic, and a start at the optimum stays there.
+  const toon::BoxAxes again = toon::RefineBox(points, startTurned);
+  EXPECT_TRUE(BitsEqual(again[0], refined[0]) && BitsEqual(again[2], refined[2]));
+  const toon::BoxAxes stay = toon::RefineBox(points, truth);
+  EXPECT_GT(std::abs(Dot(stay[0], truth[0])), std::cos(0.2 * M_PI / 180.0));
+}
+
+// On random clouds the refined box is never larger than the start's, and its axes stay
+// orthonormal.
+TEST(Projector, RefineBoxNeverGrowsTheBox)
+{
+  std::mt19937 random(17);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    std::vector<Vector3> points;
+    for (int i = 0; i < 40; ++i)
+    {
+      points.push_back({ 2.0 * gauss(random), gauss(random), 0.3 * gauss(random) });
+    }
+    const toon::BoxAxes start = Turned({ 0.0, 0.0, 1.0 }, 10.0 * trial);
+    const toon::BoxAxes refined = toon::RefineBox(points, start);
+    EXPECT_LE(toon::BoxMeasure(points, refined), toon::BoxMeasure(points, start) * (1 + 1e-12));
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      EXPECT_NEAR(Dot(refined[a], refined[a]), 1.0, 1e-9);
+      EXPECT_NEAR(Dot(refined[a], refined[(a + 1) % 3]), 0.0, 1e-9);
+    }
+  }
+}
+
+// ComputeProjector with a seed box refines it instead of running CGAL, and says so.
+TEST(Projector, SeedBoxIsRefinedNotRecomputed)
+{
+  ClusterGeometry cluster = Make(RoundCap());
+  for (Vector3& p : cluster.Points)
+  {
+    p[0] = 2.5 * p[0]; // elongated along x
+  }
+  toon::ProjectorParameters parameters;
+  toon::BoxAxes fresh{};
+  Vector3 axis{ 0, 0, 0 };
+  const Projector first =
+    toon::ComputeProjector(cluster, parameters, nullptr, &axis, nullptr, &fresh);
+  EXPECT_EQ(first.Source, UpSource::Mode);
+  EXPECT_GT(Dot(fresh[0], fresh[0]), 0.5) << "CGAL's box comes back";
+  toon::BoxAxes refined{};
+  const Projector second =
+    toon::ComputeProjector(cluster, parameters, nullptr, &axis, &fresh, &refined);
+  EXPECT_EQ(second.Source, UpSource::Refined);
+  EXPECT_GT(std::abs(Dot(second.Up, first.Up)), std::cos(1.0 * M_PI / 180.0));
+}

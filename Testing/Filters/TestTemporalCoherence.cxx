@@ -317,3 +317,40 @@ TEST(TemporalCoherence, FadesAreMonotonic)
   EXPECT_GT(faded, 0) << "no cluster faded out: the test saw nothing";
   EXPECT_EQ(pipeline.Errors->Count, 0);
 }
+
+// OBB with tracking: after the first execution, clusters whose vertex set changed refine a
+// box (their previous one, or their principal axes when new) instead of running CGAL's
+// optimizer (HighlightUpVectorSource 4); without coherence, or with ObbReuseOverlap 1,
+// every changed vertex set runs the optimizer (0) as the paper does.
+TEST(TemporalCoherence, ObbRefinesBoxesOnlyWhileFollowingTracks)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  const auto sources = [&](bool coherence, double overlap)
+  {
+    Pipeline pipeline(mesh, vtkHighlightProjectorFilter::OBB);
+    pipeline.Projectors->SetTemporalCoherence(coherence);
+    pipeline.Projectors->SetObbReuseOverlap(overlap);
+    std::map<int, int> count;
+    for (int f = 0; f < 8; ++f)
+    {
+      vtkPolyData* out = pipeline.Step(f == 0 ? 0.0 : 1.0);
+      const std::vector<int> used = Ints(out, "HighlightUpVectorSource");
+      for (std::size_t c = 0;
+           c < static_cast<std::size_t>(pipeline.Clusters->GetNumberOfClusters()); ++c)
+      {
+        ++count[f == 0 ? -used[c] - 1 : used[c]]; // the first frame's apart, as -source - 1
+      }
+    }
+    return count;
+  };
+  std::map<int, int> followed = sources(true, 0.8);
+  EXPECT_GT(followed[4], 0) << "refined boxes";
+  EXPECT_EQ(followed[-5], 0) << "the first execution refines nothing";
+  for (const auto& plain : { sources(false, 0.8), sources(true, 1.0) })
+  {
+    const auto refined = plain.find(4);
+    EXPECT_TRUE(refined == plain.end() || refined->second == 0);
+    EXPECT_GT(plain.count(0) ? plain.at(0) : 0, 0) << "CGAL's optimizer on changed sets";
+  }
+}

@@ -1,0 +1,410 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Highlights in motion, with and without tracking and temporal coherence (issue 14's
+// measures), along three paths: a camera orbit of 1 degree per frame, one of 5 degrees, and
+// the light circling the view axis by 5 degrees per frame (the camera still).
+//
+//   Temporal/<path>/<mode>/<coherent|fresh|untracked>/<mesh>   one whole path:
+//     turn_mean, turn_p95, turn_max  the up vector's turn per frame (degrees, as lines) over
+//                                    the tracks live in consecutive frames
+//     lifetime_mean                  frames a track lives (tracks still alive at the end
+//                                    counted up to the end)
+//     births_per_frame, deaths_per_frame   tracks that appear / vanish per frame
+//     cluster_ms, projector_ms       per frame, the two filters (tracking is in cluster_ms,
+//                                    smoothing and fades in projector_ms)
+//     reused_share                   OBB: share of clusters whose box was reused
+//     flicker_ratio (orbit1, OBB and MinRectangle)  |P_t xor P_t+1| / |P_t or P_t+1| of the
+//                                    rendered pattern pixels, summed over the path, over the
+//                                    same for the plain highlight mask: 1 means the pattern
+//                                    changes no more than the highlight under it
+//   ObbReuse/<path>/<mesh>  OBB with coherence, reusing and refining tracked boxes
+//                           (ObbReuseOverlap 0.8) against CGAL's optimizer for every changed
+//                           vertex set (1.0): per-frame projector ms of both (after the
+//                           first frame too) and the angle between their drawn up vectors.
+#include "BenchCommon.h"
+
+#include "vtkToonPolyDataMapper.h"
+#include "vtkToonShading.h"
+
+#include "vtkDataArray.h"
+#include "vtkFieldData.h"
+#include "vtkImageData.h"
+#include "vtkPointData.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <benchmark/benchmark.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+using bench::MeshCase;
+
+struct PathCase
+{
+  std::string Name;
+  double Step = 1.0;  ///< degrees per frame
+  bool Light = false; ///< the light turns, not the camera
+  int Frames = 90;
+};
+
+struct Variant
+{
+  std::string Name;
+  bool Tracking = true;
+  bool Coherence = true;
+};
+
+double Seconds(std::chrono::steady_clock::time_point since)
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - since).count();
+}
+
+double Quantile(std::vector<double> values, double q)
+{
+  if (values.empty())
+  {
+    return 0.0;
+  }
+  std::sort(values.begin(), values.end());
+  return values[static_cast<std::size_t>(q * static_cast<double>(values.size() - 1))];
+}
+
+/// Moves the scene to frame `f` of `path`.
+void Move(bench::Scene& scene, const PathCase& path, int f)
+{
+  if (path.Light)
+  {
+    const double turn = path.Step * f * M_PI / 180.0;
+    scene.Light->SetPosition(
+      -std::cos(turn) - std::sin(turn), std::cos(turn) - std::sin(turn), 2.0);
+  }
+  else
+  {
+    scene.SetAzimuth(path.Step * f);
+  }
+}
+
+/// Three renderings of the scene's projector output with the scene's camera and light: the
+/// pattern, plain highlights, and no highlights, to tell pattern and highlight pixels apart.
+struct Masks
+{
+  static constexpr int Size = 300;
+  struct Window
+  {
+    vtkNew<vtkRenderer> Renderer;
+    vtkNew<vtkRenderWindow> Render;
+    vtkNew<vtkActor> Actor;
+    vtkNew<vtkToonPolyDataMapper> Mapper;
+    vtkNew<vtkWindowToImageFilter> Grab;
+  };
+  std::array<Window, 3> Windows;
+  std::vector<std::uint8_t> Pattern, Highlight; // this frame's masks
+  double PatternChanged = 0, PatternUnion = 0, HighlightChanged = 0, HighlightUnion = 0;
+
+  explicit Masks(bench::Scene& scene)
+  {
+    for (int w = 0; w < 3; ++w)
+    {
+      Window& window = this->Windows[static_cast<std::size_t>(w)];
+      window.Render->SetSize(Size, Size);
+      window.Render->SetMultiSamples(0);
+      window.Render->SetOffScreenRendering(1);
+      window.Render->AddRenderer(window.Renderer);
+      window.Renderer->SetActiveCamera(scene.Camera);
+      window.Renderer->AddLight(scene.Light);
+      window.Actor->GetProperty()->DeepCopy(scene.Actor->GetProperty());
+      window.Actor->GetProperty()->SetDiffuseColor(0.95, 0.45, 0.2);
+      window.Mapper->SetInputConnection(scene.Projectors->GetOutputPort());
+      window.Mapper->SetPattern(w == 0 ? "star" : "");
+      window.Mapper->GetShading()->SetHighlights(w < 2);
+      window.Actor->SetMapper(window.Mapper);
+      window.Renderer->AddActor(window.Actor);
+      window.Grab->SetInput(window.Render);
+      window.Grab->ReadFrontBufferOff();
+    }
+  }
+
+  /// Renders the frame and adds its change against the previous frame.
+  void Add(bool first)
+  {
+    std::array<vtkUnsignedCharArray*, 3> rgb{};
+    for (std::size_t w = 0; w < 3; ++w)
+    {
+      Window& window = this->Windows[w];
+      window.Renderer->ResetCameraClippingRange();
+      window.Render->Render();
+      window.Grab->Modified();
+      window.Grab->Update();
+      rgb[w] = vtkArrayDownCast<vtkUnsignedCharArray>(
+        window.Grab->GetOutput()->GetPointData()->GetScalars());
+    }
+    const vtkIdType n = rgb[0]->GetNumberOfTuples();
+    const int components = rgb[0]->GetNumberOfComponents();
+    std::vector<std::uint8_t> pattern(static_cast<std::size_t>(n)), highlight(pattern.size());
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      int toPattern = 0, toHighlight = 0;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int none = rgb[2]->GetValue(p * components + k);
+        toPattern = std::max(toPattern, std::abs(rgb[0]->GetValue(p * components + k) - none));
+        toHighlight = std::max(toHighlight, std::abs(rgb[1]->GetValue(p * components + k) - none));
+      }
+      pattern[static_cast<std::size_t>(p)] = toPattern > 40;
+      highlight[static_cast<std::size_t>(p)] = toHighlight > 40;
+    }
+    if (!first)
+    {
+      for (std::size_t p = 0; p < pattern.size(); ++p)
+      {
+        this->PatternChanged += pattern[p] != this->Pattern[p];
+        this->PatternUnion += pattern[p] || this->Pattern[p];
+        this->HighlightChanged += highlight[p] != this->Highlight[p];
+        this->HighlightUnion += highlight[p] || this->Highlight[p];
+      }
+    }
+    this->Pattern.swap(pattern);
+    this->Highlight.swap(highlight);
+  }
+
+  double Ratio() const
+  {
+    const double pattern = this->PatternUnion > 0 ? this->PatternChanged / this->PatternUnion : 0;
+    const double highlight =
+      this->HighlightUnion > 0 ? this->HighlightChanged / this->HighlightUnion : 0;
+    return highlight > 0 ? pattern / highlight : 0.0;
+  }
+};
+
+/// Each live projector's up vector by track, and every cluster's track age.
+std::map<int, std::array<double, 3>> UpsByTrack(vtkPolyData* out, vtkIdType clusters)
+{
+  std::map<int, std::array<double, 3>> ups;
+  vtkFieldData* field = out->GetFieldData();
+  vtkDataArray* tracks = field->GetArray("HighlightProjectorTrackId");
+  vtkDataArray* up = field->GetArray("HighlightProjectorUp");
+  for (vtkIdType c = 0; tracks && c < clusters; ++c)
+  {
+    std::array<double, 3> u;
+    up->GetTuple(c, u.data());
+    ups[static_cast<int>(tracks->GetTuple1(c))] = u;
+  }
+  return ups;
+}
+
+void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& path, int mode,
+  const Variant& variant, bool flicker)
+{
+  std::vector<double> turns;
+  std::map<int, int> born, last; // track -> first and last frame seen
+  double clusterSeconds = 0.0, projectorSeconds = 0.0, firstProjectorSeconds = 0.0;
+  std::int64_t clusters = 0, reused = 0, births = 0, deaths = 0;
+  double ratio = 0.0;
+  for (auto _ : state)
+  {
+    bench::Scene scene(bench::LoadMesh(mesh));
+    scene.Projectors->SetUpVectorMode(mode);
+    scene.Clusters->SetTrackClusters(variant.Tracking);
+    scene.Projectors->SetTemporalCoherence(variant.Coherence);
+    std::unique_ptr<Masks> masks = flicker ? std::make_unique<Masks>(scene) : nullptr;
+    std::map<int, std::array<double, 3>> before;
+    for (int f = 0; f < path.Frames; ++f)
+    {
+      Move(scene, path, f);
+      auto start = std::chrono::steady_clock::now();
+      scene.Clusters->Update();
+      clusterSeconds += Seconds(start);
+      start = std::chrono::steady_clock::now();
+      scene.Projectors->Update();
+      projectorSeconds += Seconds(start);
+      if (f == 0)
+      {
+        firstProjectorSeconds = projectorSeconds;
+      }
+      const vtkIdType k = scene.Clusters->GetNumberOfClusters();
+      clusters += k;
+      reused += scene.Projectors->GetNumberOfReusedBoxes();
+      const auto now = UpsByTrack(scene.Projectors->GetOutput(), k);
+      for (const auto& entry : now)
+      {
+        const auto previous = before.find(entry.first);
+        if (previous != before.end())
+        {
+          turns.push_back(bench::LineAngleDegrees(entry.second.data(), previous->second.data()));
+        }
+        else if (f > 0)
+        {
+          ++births;
+        }
+        born.emplace(entry.first, f);
+        last[entry.first] = f;
+      }
+      for (const auto& entry : before)
+      {
+        deaths += now.count(entry.first) == 0;
+      }
+      before = now;
+      if (masks)
+      {
+        masks->Add(f == 0);
+      }
+    }
+    ratio = masks ? masks->Ratio() : 0.0;
+    state.SetIterationTime((clusterSeconds + projectorSeconds) / path.Frames);
+  }
+  double lifetime = 0.0;
+  for (const auto& entry : born)
+  {
+    lifetime += static_cast<double>(last[entry.first] - entry.second + 1);
+  }
+  double mean = 0.0;
+  for (double t : turns)
+  {
+    mean += t / static_cast<double>(turns.size());
+  }
+  const double frames = path.Frames;
+  state.counters["points"] = static_cast<double>(bench::LoadMesh(mesh)->GetNumberOfPoints());
+  if (variant.Tracking) // without tracks there is nothing to follow
+  {
+    state.counters["turn_mean"] = mean;
+    state.counters["turn_p95"] = Quantile(turns, 0.95);
+    state.counters["turn_max"] = Quantile(turns, 1.0);
+    state.counters["lifetime_mean"] =
+      born.empty() ? 0.0 : lifetime / static_cast<double>(born.size());
+    state.counters["births_per_frame"] = static_cast<double>(births) / (frames - 1);
+    state.counters["deaths_per_frame"] = static_cast<double>(deaths) / (frames - 1);
+  }
+  state.counters["clusters_per_frame"] = static_cast<double>(clusters) / frames;
+  state.counters["cluster_ms"] = 1e3 * clusterSeconds / frames;
+  state.counters["projector_ms"] = 1e3 * projectorSeconds / frames;
+  // After the first frame, whose projectors are all new (OBB: one CGAL optimization each).
+  state.counters["projector_ms_after_first"] =
+    1e3 * (projectorSeconds - firstProjectorSeconds) / (frames - 1);
+  state.counters["reused_share"] =
+    clusters ? static_cast<double>(reused) / static_cast<double>(clusters) : 0.0;
+  if (flicker)
+  {
+    state.counters["flicker_ratio"] = ratio;
+  }
+}
+
+/// OBB with coherence: reusing tracked boxes against recomputing every changed vertex set.
+void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& path)
+{
+  std::vector<double> angles;
+  double reusing = 0.0, recomputing = 0.0, firstReusing = 0.0, firstRecomputing = 0.0;
+  for (auto _ : state)
+  {
+    bench::Scene scene(bench::LoadMesh(mesh));
+    scene.Projectors->SetUpVectorModeToOBB();
+    vtkNew<vtkHighlightProjectorFilter> fresh;
+    fresh->SetInputConnection(scene.Clusters->GetOutputPort());
+    fresh->SetUpVectorModeToOBB();
+    fresh->SetObbReuseOverlap(1.0);
+    for (int f = 0; f < path.Frames; ++f)
+    {
+      Move(scene, path, f);
+      scene.Clusters->Update();
+      auto start = std::chrono::steady_clock::now();
+      scene.Projectors->Update();
+      reusing += Seconds(start);
+      start = std::chrono::steady_clock::now();
+      fresh->Update();
+      recomputing += Seconds(start);
+      if (f == 0)
+      {
+        firstReusing = reusing;
+        firstRecomputing = recomputing;
+      }
+      const vtkIdType k = scene.Clusters->GetNumberOfClusters();
+      const auto a = UpsByTrack(scene.Projectors->GetOutput(), k);
+      const auto b = UpsByTrack(fresh->GetOutput(), k);
+      for (const auto& entry : a)
+      {
+        angles.push_back(bench::LineAngleDegrees(entry.second.data(), b.at(entry.first).data()));
+      }
+    }
+    state.SetIterationTime(reusing / path.Frames);
+  }
+  double mean = 0.0;
+  for (double a : angles)
+  {
+    mean += a / static_cast<double>(angles.size());
+  }
+  state.counters["points"] = static_cast<double>(bench::LoadMesh(mesh)->GetNumberOfPoints());
+  state.counters["reusing_ms"] = 1e3 * reusing / path.Frames;
+  state.counters["recomputing_ms"] = 1e3 * recomputing / path.Frames;
+  state.counters["reusing_ms_after_first"] = 1e3 * (reusing - firstReusing) / (path.Frames - 1);
+  state.counters["recomputing_ms_after_first"] =
+    1e3 * (recomputing - firstRecomputing) / (path.Frames - 1);
+  state.counters["angle_mean"] = mean;
+  state.counters["angle_p95"] = Quantile(angles, 0.95);
+}
+}
+
+int main(int argc, char** argv)
+{
+  const bench::Options options = bench::ParseOptions(argc, argv);
+  std::vector<MeshCase> meshes;
+  std::vector<PathCase> paths;
+  if (options.Smoke)
+  {
+    meshes = { { "bunny00", 0, 0 } };
+    paths = { { "orbit1", 1.0, false, 6 } };
+  }
+  else
+  {
+    meshes = { { "elephant", 0, 0 }, { "bunny00", 0, 0 }, { "cow", 0, 0 }, { "fandisk", 0, 0 },
+      { "knot1", 0, 0 }, { "mushroom", 0, 0 }, { "sphere", 0, 20000 } };
+    paths = { { "orbit1", 1.0, false, 60 }, { "orbit5", 5.0, false, 72 },
+      { "light5", 5.0, true, 72 } };
+  }
+  const char* const modeNames[] = { "OBB", "PCA", "MinRectangle", "Curvature" };
+  const std::vector<Variant> variants = { { "coherent", true, true }, { "fresh", true, false } };
+  for (const MeshCase& mesh : meshes)
+  {
+    for (const PathCase& path : paths)
+    {
+      for (int mode = 0; mode < 4; ++mode)
+      {
+        for (const Variant& variant : variants)
+        {
+          const bool flicker = path.Name == "orbit1" && (mode == 0 || mode == 2);
+          benchmark::RegisterBenchmark(("Temporal/" + path.Name + "/" + modeNames[mode] + "/" +
+                                         variant.Name + "/" + bench::MeshLabel(mesh))
+                                         .c_str(),
+            Temporal, mesh, path, mode, variant, flicker)
+            ->Iterations(1)
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+        }
+      }
+      if (path.Name == "orbit1")
+      {
+        // The cost of tracking itself: the same orbit with no tracks at all.
+        benchmark::RegisterBenchmark(
+          ("Temporal/" + path.Name + "/MinRectangle/untracked/" + bench::MeshLabel(mesh)).c_str(),
+          Temporal, mesh, path, 2, Variant{ "untracked", false, false }, false)
+          ->Iterations(1)
+          ->UseManualTime()
+          ->Unit(benchmark::kMillisecond);
+      }
+      benchmark::RegisterBenchmark(
+        ("ObbReuse/" + path.Name + "/" + bench::MeshLabel(mesh)).c_str(), ObbReuse, mesh, path)
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kMillisecond);
+    }
+  }
+  return bench::RunBenchmarks(argc, argv);
+}
