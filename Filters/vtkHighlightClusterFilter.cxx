@@ -617,9 +617,13 @@ struct FoundClusters
   bool Tracked = false;
 };
 
-/// The track of each cluster in `found` (Filters/Core/ClusterTracking.h).
-void AssignTracks(MeshState& cache, FoundClusters& found)
+/// The track of each cluster in `found` (Filters/Core/ClusterTracking.h), when `track`.
+void AssignTracks(MeshState& cache, FoundClusters& found, bool track)
 {
+  if (!track)
+  {
+    return;
+  }
   toon::TrackingInput input;
   input.Members = &found.Members;
   input.Offsets = &found.Offsets;
@@ -810,10 +814,7 @@ int vtkHighlightClusterFilter::RequestData(
   const bool sparse = SearchLights(cache, lights, settings, material, view, transform, thresholds,
     fields, found, this->NumberOfShadedPoints);
   cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
-  if (this->TrackClusters)
-  {
-    AssignTracks(cache, found);
-  }
+  AssignTracks(cache, found, this->TrackClusters);
   this->NumberOfClusters = static_cast<vtkIdType>(found.Clusters.size());
 
   output->ShallowCopy(input);

@@ -56,6 +56,15 @@ struct ClusterTable
   vtkDataArray* TrackAges = nullptr;
   vtkIdType NumberOfClusters = 0;
 
+  int TrackOf(vtkIdType c) const
+  {
+    return this->TrackIds ? static_cast<int>(this->TrackIds->GetTuple1(c)) : -1;
+  }
+  int AgeOf(vtkIdType c) const
+  {
+    return this->TrackAges ? static_cast<int>(this->TrackAges->GetTuple1(c)) : 0;
+  }
+
   bool Fetch(vtkPolyData* input, std::string& error)
   {
     vtkFieldData* fieldData = input->GetFieldData();
@@ -207,56 +216,75 @@ std::vector<toon::Vector3> NearestDistinctPoints(vtkStaticPointLocator* locator,
   return distinct;
 }
 
-/// The output field arrays, one tuple per cluster.
-struct ProjectorArrays
+/// The projectors of one execution, in output order, and their field arrays.
+struct ProjectorTable
 {
-  explicit ProjectorArrays(vtkIdType k)
-    : Position(NewClusterArray("HighlightProjectorPosition", 3, k))
-    , Look(NewClusterArray("HighlightProjectorLook", 3, k))
-    , Up(NewClusterArray("HighlightProjectorUp", 3, k))
-    , Right(NewClusterArray("HighlightProjectorRight", 3, k))
-    , Matrix(NewClusterArray("HighlightProjectorMatrix", 16, k))
-    , Depth(NewClusterArray("HighlightDepthRange", 2, k))
-    , Extent(NewClusterArray("HighlightProjectorExtent", 1, k))
+  std::vector<toon::Projector> Projectors;
+  std::vector<double> Opacity;
+  std::vector<int> Tracks;
+
+  void Add(const toon::Projector& projector, double opacity, int track)
   {
-    this->Source->SetName("HighlightUpVectorSource");
-    this->Source->SetNumberOfTuples(k);
-    this->Opacity->SetName("HighlightPatternOpacity");
-    this->Opacity->SetNumberOfTuples(k);
-    this->TrackId->SetName("HighlightProjectorTrackId");
-    this->TrackId->SetNumberOfTuples(k);
+    this->Projectors.push_back(projector);
+    this->Opacity.push_back(opacity);
+    this->Tracks.push_back(track);
   }
 
-  void Set(vtkIdType c, const toon::Projector& projector, double opacity, int track)
+  /// The projectors of vanished clusters still fading out, after the clusters' (their
+  /// points appended to `members`).
+  void AddFading(toon::ProjectorCoherence& coherence, const toon::CoherenceParameters& parameters,
+    MemberLists& members)
   {
-    this->Opacity->SetValue(c, opacity);
-    this->TrackId->SetValue(c, track);
-    this->Position->SetTypedTuple(c, projector.Position.data());
-    this->Look->SetTypedTuple(c, projector.Look.data());
-    this->Up->SetTypedTuple(c, projector.Up.data());
-    this->Right->SetTypedTuple(c, projector.Right.data());
-    this->Matrix->SetTypedTuple(c, projector.Matrix.data());
-    this->Depth->SetTypedTuple(c, projector.DepthRange.data());
-    this->Extent->SetValue(c, projector.Extent);
-    this->Source->SetValue(c, static_cast<unsigned char>(projector.Source));
+    std::vector<toon::FadingProjector> fading;
+    coherence.End(parameters, fading);
+    for (toon::FadingProjector& faded : fading)
+    {
+      this->Add(faded.Last, faded.Opacity, faded.Track);
+      members.push_back(std::move(faded.Members));
+    }
   }
 
   void AddTo(vtkFieldData* fieldData) const
   {
-    for (vtkDataArray* array : { this->Position, this->Look, this->Up, this->Right, this->Matrix,
-           this->Depth, this->Extent })
+    const auto k = static_cast<vtkIdType>(this->Projectors.size());
+    auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
+    auto look = NewClusterArray("HighlightProjectorLook", 3, k);
+    auto up = NewClusterArray("HighlightProjectorUp", 3, k);
+    auto right = NewClusterArray("HighlightProjectorRight", 3, k);
+    auto matrix = NewClusterArray("HighlightProjectorMatrix", 16, k);
+    auto depth = NewClusterArray("HighlightDepthRange", 2, k);
+    auto extent = NewClusterArray("HighlightProjectorExtent", 1, k);
+    auto opacity = NewClusterArray("HighlightPatternOpacity", 1, k);
+    vtkNew<vtkUnsignedCharArray> source;
+    source->SetName("HighlightUpVectorSource");
+    source->SetNumberOfTuples(k);
+    vtkNew<vtkIntArray> track;
+    track->SetName("HighlightProjectorTrackId");
+    track->SetNumberOfTuples(k);
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      const toon::Projector& projector = this->Projectors[static_cast<std::size_t>(c)];
+      position->SetTypedTuple(c, projector.Position.data());
+      look->SetTypedTuple(c, projector.Look.data());
+      up->SetTypedTuple(c, projector.Up.data());
+      right->SetTypedTuple(c, projector.Right.data());
+      matrix->SetTypedTuple(c, projector.Matrix.data());
+      depth->SetTypedTuple(c, projector.DepthRange.data());
+      extent->SetValue(c, projector.Extent);
+      opacity->SetValue(c, this->Opacity[static_cast<std::size_t>(c)]);
+      source->SetValue(c, static_cast<unsigned char>(projector.Source));
+      track->SetValue(c, this->Tracks[static_cast<std::size_t>(c)]);
+    }
+    for (vtkDataArray* array :
+      { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
+        static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
+        static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
+        static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source),
+        static_cast<vtkDataArray*>(opacity), static_cast<vtkDataArray*>(track) })
     {
       fieldData->AddArray(array);
     }
-    fieldData->AddArray(this->Source);
-    fieldData->AddArray(this->Opacity);
-    fieldData->AddArray(this->TrackId);
   }
-
-  vtkSmartPointer<vtkDoubleArray> Position, Look, Up, Right, Matrix, Depth, Extent;
-  vtkNew<vtkUnsignedCharArray> Source;
-  vtkNew<vtkDoubleArray> Opacity;
-  vtkNew<vtkIntArray> TrackId;
 };
 }
 
@@ -344,6 +372,40 @@ struct MeshState
       this->LocatorPoints = points;
       this->LocatorTime = points->GetMTime();
     }
+  }
+
+  /**
+   * The construction's projector of a cluster (the paper's, no temporal coherence), in OBB
+   * mode with the box history of its vertex set or track: reused, refined (a tracked
+   * cluster's previous box, or a cluster born after the first execution's principal axes,
+   * when `reuse` < 1), or computed by CGAL's optimizer; the box is kept for the next
+   * execution. `reused` counts the boxes reused.
+   */
+  toon::Projector Construct(const toon::ClusterGeometry& cluster,
+    const std::vector<std::int64_t>& ids, int track, const toon::ProjectorParameters& parameters,
+    double reuse, vtkIdType& reused)
+  {
+    if (parameters.UpMode != toon::UpVectorMode::OBB)
+    {
+      return toon::ComputeProjector(cluster, parameters);
+    }
+    const toon::AxisCache::Hit box = this->Boxes.Find(ids, track, reuse);
+    reused += box.Axis ? 1 : 0;
+    toon::BoxAxes principal{};
+    const toon::BoxAxes* seed = box.Seed;
+    if (!seed && !box.Axis && reuse < 1.0 && this->Coherence.HasHistory() &&
+      toon::PrincipalBox(cluster, principal))
+    {
+      seed = &principal;
+    }
+    toon::Vector3 axis{ 0, 0, 0 };
+    toon::BoxAxes computed{};
+    const toon::Projector projector =
+      toon::ComputeProjector(cluster, parameters, box.Axis, &axis, seed, &computed);
+    // A reused axis keeps the box it came with; a new or refined box is this set's.
+    this->Boxes.Keep(box.Basis ? *box.Basis : ids, axis, track,
+      box.Axis ? (box.Box ? *box.Box : toon::BoxAxes{}) : computed);
+    return projector;
   }
 
   /// What the core needs of cluster `c`: its points, P_m, N_m, the spacing at its peak and,
@@ -500,74 +562,38 @@ int vtkHighlightProjectorFilter::RequestData(
   vtkPoints* points = input->GetPoints();
   cache.Boxes.Begin(points, points->GetMTime(), parameters);
   const int neighbors = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 0;
-  std::vector<toon::Projector> projectors;
-  std::vector<double> opacity(static_cast<std::size_t>(table.NumberOfClusters), 1.0);
-  std::vector<int> tracks(static_cast<std::size_t>(table.NumberOfClusters), -1);
+  ProjectorTable placed;
   vtkNew<vtkIdList> nearest;
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
-    const auto slot = static_cast<std::size_t>(c);
-    const std::vector<std::int64_t>& ids = members[slot];
+    const std::vector<std::int64_t>& ids = members[static_cast<std::size_t>(c)];
     const toon::ClusterGeometry cluster =
       cache.GeometryOf(table, c, ids, points, neighbors, nearest);
-    tracks[slot] = table.TrackIds ? static_cast<int>(table.TrackIds->GetTuple1(c)) : -1;
-    const toon::AxisCache::Hit box = this->UpVectorMode == OBB
-      ? cache.Boxes.Find(ids, tracks[slot], reuse)
-      : toon::AxisCache::Hit{};
-    this->NumberOfReusedBoxes += box.Axis ? 1 : 0;
-    toon::Vector3 axis{ 0, 0, 0 };
-    toon::BoxAxes computed{};
-    // A cluster born while tracks are followed starts from its principal axes, refined
-    // (CGAL's optimizer serves the first execution, and everything without coherence).
-    toon::BoxAxes principal{};
-    const toon::BoxAxes* seed = box.Seed;
-    if (!seed && !box.Axis && reuse < 1.0 && this->UpVectorMode == OBB &&
-      cache.Coherence.HasHistory() && toon::PrincipalBox(cluster, principal))
-    {
-      seed = &principal;
-    }
-    projectors.push_back(
-      toon::ComputeProjector(cluster, parameters, box.Axis, &axis, seed, &computed));
-    if (this->UpVectorMode == OBB)
-    {
-      // A reused axis keeps the box it came with; a new or refined box is this set's.
-      cache.Boxes.Keep(box.Basis ? *box.Basis : ids, axis, tracks[slot],
-        box.Axis ? (box.Box ? *box.Box : toon::BoxAxes{}) : computed);
-    }
+    const int track = table.TrackOf(c);
+    toon::Projector projector =
+      cache.Construct(cluster, ids, track, parameters, reuse, this->NumberOfReusedBoxes);
+    double opacity = 1.0;
     if (coherent)
     {
-      const auto age = static_cast<std::int32_t>(table.TrackAges->GetTuple1(c));
-      projectors.back() = cache.Coherence.Follow(
-        tracks[slot], age, projectors.back(), cluster, ids, parameters, coherence, opacity[slot]);
+      projector = cache.Coherence.Follow(
+        track, table.AgeOf(c), projector, cluster, ids, parameters, coherence, opacity);
     }
+    placed.Add(projector, opacity, track);
     if (c % 64 == 0)
     {
       this->UpdateProgress(static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
     }
   }
   cache.Boxes.End();
-  std::vector<toon::FadingProjector> fading;
+  const std::size_t live = members.size();
   if (coherent)
   {
-    cache.Coherence.End(coherence, fading);
-  }
-  const std::size_t live = members.size();
-  for (toon::FadingProjector& faded : fading)
-  {
-    projectors.push_back(faded.Last);
-    opacity.push_back(faded.Opacity);
-    tracks.push_back(faded.Track);
-    members.push_back(std::move(faded.Members));
+    placed.AddFading(cache.Coherence, coherence, members);
   }
 
   output->ShallowCopy(input);
   output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live));
-  ProjectorArrays arrays(static_cast<vtkIdType>(projectors.size()));
-  for (std::size_t j = 0; j < projectors.size(); ++j)
-  {
-    arrays.Set(static_cast<vtkIdType>(j), projectors[j], opacity[j], tracks[j]);
-  }
-  arrays.AddTo(output->GetFieldData());
+  placed.AddTo(output->GetFieldData());
   return 1;
 }
 

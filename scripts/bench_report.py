@@ -120,7 +120,7 @@ def table(header, rows, align=None):
 
 
 def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y_range=None,
-              legend="top-right"):
+              legend="top-right", x_range=None):
     """series: list of (label, xs, ys, 'line'|'points', (r, g, b)). Writes a PNG; `legend`
     is the corner the legend goes in (where the data leaves room)."""
     from vtkmodules.vtkChartsCore import vtkAxis, vtkChart, vtkChartLegend, vtkChartXY
@@ -157,6 +157,9 @@ def chart_png(path, title, x_title, y_title, series, log_x=False, log_y=False, y
     if y_range:
         left.SetBehavior(vtkAxis.FIXED)
         left.SetRange(*y_range)
+    if x_range:
+        bottom.SetBehavior(vtkAxis.FIXED)
+        bottom.SetRange(*x_range)
     keep = []
     for label, xs, ys, kind, colour in series:
         points = [(x, y) for x, y in zip(xs, ys)
@@ -562,30 +565,42 @@ def temporal_section(results, images):
         o = runs.get(("orbit1", "OBB", "coherent", mesh))
         if not (t and u and f):
             continue
+        after = "projector_ms_after_first"
         rows.append([mesh, fmt_int(t["points"]), "%.1f" % t["clusters_per_frame"],
                      fmt_ms(u["cluster_ms"]), fmt_ms(t["cluster_ms"]),
                      fmt_ms(f["projector_ms"]), fmt_ms(t["projector_ms"]),
-                     fmt_ms(o["projector_ms"]) if o else "—",
-                     fmt_ratio(o["projector_ms"], t["projector_ms"]) if o else "—",
+                     "%s (%s)" % (fmt_ms(o["projector_ms"]), fmt_ms(o[after])) if o else "—",
+                     "%s (%s)" % (fmt_ratio(o["projector_ms"], t["projector_ms"]),
+                                  fmt_ratio(o[after], t[after])) if o else "—",
                      "%.0f%%" % (100 * o["reused_share"]) if o else "—"])
     if rows:
         md.append("### What following costs per frame (orbit1)\n")
+        md.append("Tracking is the difference between the two cluster columns; smoothing and "
+                  "fades between the two MinRectangle columns. OBB with coherence: the mean "
+                  "over the path (in brackets: after the first frame, whose clusters are all "
+                  "new and each runs CGAL's optimizer once).\n")
         md.append(table(["mesh", "points", "clusters", "cluster ms untracked",
                          "cluster ms tracked", "MinRect ms fresh", "MinRect ms coherent",
                          "OBB ms coherent", "OBB / MinRect", "OBB boxes reused"], rows,
                         ["---"] + ["---:"] * 9))
     rows = []
     for r in reuse:
-        rows.append([r.parts[1], r.parts[2], fmt_ms(r["reusing_ms"]), fmt_ms(r["recomputing_ms"]),
+        rows.append([r.parts[1], r.parts[2],
+                     "%s (%s)" % (fmt_ms(r["reusing_ms"]), fmt_ms(r["reusing_ms_after_first"])),
+                     "%s (%s)" % (fmt_ms(r["recomputing_ms"]),
+                                  fmt_ms(r["recomputing_ms_after_first"])),
                      "%.2f" % r["angle_mean"], "%.2f" % r["angle_p95"]])
     if rows:
-        md.append("### OBB boxes of tracked clusters: reused against recomputed\n")
-        md.append("Both with temporal coherence; *reused*: a tracked cluster keeps its box "
-                  "while its vertices overlap the box's by 0.8 (intersection over union), "
-                  "*recomputed*: CGAL's optimizer for every changed vertex set. The angle is "
-                  "between the two runs' drawn up vectors, per cluster and frame.\n")
-        md.append(table(["path", "mesh", "ms reused", "ms recomputed", "angle mean °",
-                         "angle p95 °"], rows, ["---", "---"] + ["---:"] * 4))
+        md.append("### OBB boxes of tracked clusters: reused and refined against recomputed\n")
+        md.append("Both with temporal coherence. *reused and refined* (the default, "
+                  "ObbReuseOverlap 0.8): a tracked cluster keeps its box while its vertices "
+                  "overlap the box's by 0.8 (intersection over union), refines it locally "
+                  "below that, and a cluster born after the first frame refines its principal "
+                  "axes; *recomputed* (ObbReuseOverlap 1): CGAL's optimizer for every changed "
+                  "vertex set. In brackets: after the first frame. The angle is between the "
+                  "two runs' drawn up vectors, per cluster and frame.\n")
+        md.append(table(["path", "mesh", "ms reused and refined", "ms recomputed",
+                         "angle mean °", "angle p95 °"], rows, ["---", "---"] + ["---:"] * 4))
     # A chart: the turn's p95 per mesh at 1 degree per frame, coherent against fresh.
     series = []
     for i, (mode, variant) in enumerate([(m, v) for m in ("OBB", "MinRectangle")
@@ -601,7 +616,8 @@ def temporal_section(results, images):
         chart_png(os.path.join(images, "bench-temporal-turn.png"),
                   "Up-vector turn per frame, p95, 1° camera orbit",
                   "mesh (" + ", ".join("%d %s" % (j + 1, m) for j, m in enumerate(meshes)) + ")",
-                  "degrees (log)", series, log_y=True, legend="top-left")
+                  "degrees (log)", series, log_y=True, legend="bottom-left",
+                  x_range=(0.5, len(meshes) + 0.5))
         md.append("\n![turn p95 per mesh](images/bench-temporal-turn.png)\n")
     return "\n".join(md)
 

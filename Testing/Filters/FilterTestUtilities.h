@@ -4,6 +4,12 @@
 #define ToonHighlights_FilterTestUtilities_h
 
 #include "ToonScene.h" // for toonscene::EventRecorder
+#include "vtkCamera.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
 #include <initializer_list>
@@ -63,6 +69,37 @@ struct ToonView
 
 /// Counts an object's errors (and keeps their messages) or an algorithm's executions.
 using EventCounter = toonscene::EventRecorder;
+
+/**
+ * Cluster filter + projector filter on `mesh`, seen from MakeCamera(mesh, azimuth,
+ * elevation) under the key light with specular power 15 and specular threshold 0.85; both
+ * filters' errors counted in Errors.
+ */
+struct FilterPipeline
+{
+  vtkNew<vtkHighlightClusterFilter> Clusters;
+  vtkNew<vtkHighlightProjectorFilter> Projectors;
+  vtkNew<EventCounter> Errors;
+  vtkSmartPointer<vtkCamera> Camera;
+  ToonView View;
+
+  explicit FilterPipeline(vtkPolyData* mesh, double azimuth = 0.0, double elevation = 0.0)
+    : Camera(toonscene::MakeCamera(mesh, azimuth, elevation))
+    , View(this->Clusters, this->Camera, { toonscene::MakeKeyLight().Get() }, 15.0)
+  {
+    this->Clusters->SetInputData(mesh);
+    this->Clusters->SetSpecularThreshold(0.85);
+    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
+    this->Clusters->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+    this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
+  }
+
+  vtkPolyData* Run()
+  {
+    this->Projectors->Update();
+    return this->Projectors->GetOutput();
+  }
+};
 }
 
 #endif

@@ -35,31 +35,7 @@ const char* const ProjectorArrays[] = { "HighlightProjectorPosition", "Highlight
   "HighlightProjectorUp", "HighlightProjectorRight", "HighlightProjectorMatrix",
   "HighlightDepthRange", "HighlightProjectorExtent" };
 
-/// Cluster filter + projector filter on one mesh and view.
-struct Pipeline
-{
-  vtkNew<vtkHighlightClusterFilter> Clusters;
-  vtkNew<vtkHighlightProjectorFilter> Projectors;
-  vtkNew<toontest::EventCounter> Errors;
-  vtkSmartPointer<vtkCamera> Camera;
-  toontest::ToonView View;
-
-  Pipeline(vtkPolyData* mesh, double azimuth = 0.0, double elevation = 0.0)
-    : Camera(toonscene::MakeCamera(mesh, azimuth, elevation))
-    , View(this->Clusters, this->Camera, { toonscene::MakeKeyLight().Get() }, 15.0)
-  {
-    this->Clusters->SetInputData(mesh);
-    this->Clusters->SetSpecularThreshold(0.85);
-    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
-    this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
-  }
-
-  vtkPolyData* Run()
-  {
-    this->Projectors->Update();
-    return this->Projectors->GetOutput();
-  }
-};
+using Pipeline = toontest::FilterPipeline;
 
 /// Every projector of `output` is finite and orthonormal to 1e-9.
 void ExpectValidProjectors(vtkPolyData* output, const std::string& label)

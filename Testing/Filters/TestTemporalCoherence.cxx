@@ -33,32 +33,20 @@ const char* const ProjectorArrays[] = { "HighlightProjectorPosition", "Highlight
   "HighlightProjectorRight", "HighlightProjectorMatrix", "HighlightDepthRange",
   "HighlightProjectorExtent" };
 
-struct Pipeline
+/// The shared pipeline with an up-vector mode, stepped along a camera orbit.
+struct Pipeline : toontest::FilterPipeline
 {
-  vtkNew<vtkHighlightClusterFilter> Clusters;
-  vtkNew<vtkHighlightProjectorFilter> Projectors;
-  vtkNew<toontest::EventCounter> Errors;
-  vtkSmartPointer<vtkCamera> Camera;
-  toontest::ToonView View;
-
   explicit Pipeline(vtkPolyData* mesh, int mode = vtkHighlightProjectorFilter::OBB)
-    : Camera(toonscene::MakeCamera(mesh))
-    , View(this->Clusters, this->Camera, { toonscene::MakeKeyLight().Get() }, 15.0)
+    : FilterPipeline(mesh)
   {
-    this->Clusters->SetInputData(mesh);
-    this->Clusters->SetSpecularThreshold(0.85);
-    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
     this->Projectors->SetUpVectorMode(mode);
-    this->Clusters->AddObserver(vtkCommand::ErrorEvent, this->Errors);
-    this->Projectors->AddObserver(vtkCommand::ErrorEvent, this->Errors);
   }
 
   vtkPolyData* Step(double azimuth)
   {
     this->Camera->Azimuth(azimuth);
     this->Camera->OrthogonalizeViewUp();
-    this->Projectors->Update();
-    return this->Projectors->GetOutput();
+    return this->Run();
   }
 };
 
