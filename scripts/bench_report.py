@@ -567,7 +567,7 @@ def temporal_section(results, images):
             continue
         after = "projector_ms_after_first"
         rows.append([mesh, fmt_int(t["points"]), "%.1f" % t["clusters_per_frame"],
-                     fmt_ms(u["cluster_ms"]), fmt_ms(t["cluster_ms"]),
+                     fmt_ms(u["cluster_ms_after_first"]), fmt_ms(t["cluster_ms_after_first"]),
                      fmt_ms(f["projector_ms"]), fmt_ms(t["projector_ms"]),
                      "%s (%s)" % (fmt_ms(o["projector_ms"]), fmt_ms(o[after])) if o else "—",
                      "%s (%s)" % (fmt_ratio(o["projector_ms"], t["projector_ms"]),
@@ -575,7 +575,8 @@ def temporal_section(results, images):
                      "%.0f%%" % (100 * o["reused_share"]) if o else "—"])
     if rows:
         md.append("### What following costs per frame (orbit1)\n")
-        md.append("Tracking is the difference between the two cluster columns; smoothing and "
+        md.append("Tracking is the difference between the two cluster columns (after the first "
+                  "frame, which builds the mesh's graph); smoothing and "
                   "fades between the two MinRectangle columns. OBB with coherence: the mean "
                   "over the path (in brackets: after the first frame, whose clusters are all "
                   "new and each runs CGAL's optimizer once).\n")

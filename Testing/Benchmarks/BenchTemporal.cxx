@@ -208,6 +208,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   std::vector<double> turns;
   std::map<int, int> born, last; // track -> first and last frame seen
   double clusterSeconds = 0.0, projectorSeconds = 0.0, firstProjectorSeconds = 0.0;
+  double firstClusterSeconds = 0.0;
   std::int64_t clusters = 0, reused = 0, births = 0, deaths = 0;
   double ratio = 0.0;
   for (auto _ : state)
@@ -229,6 +230,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
       projectorSeconds += Seconds(start);
       if (f == 0)
       {
+        firstClusterSeconds = clusterSeconds;
         firstProjectorSeconds = projectorSeconds;
       }
       const vtkIdType k = scene.Clusters->GetNumberOfClusters();
@@ -287,6 +289,9 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   state.counters["clusters_per_frame"] = static_cast<double>(clusters) / frames;
   state.counters["cluster_ms"] = 1e3 * clusterSeconds / frames;
   state.counters["projector_ms"] = 1e3 * projectorSeconds / frames;
+  // After the first frame, which builds the mesh's graph and normals.
+  state.counters["cluster_ms_after_first"] =
+    1e3 * (clusterSeconds - firstClusterSeconds) / (frames - 1);
   // After the first frame, whose projectors are all new (OBB: one CGAL optimization each).
   state.counters["projector_ms_after_first"] =
     1e3 * (projectorSeconds - firstProjectorSeconds) / (frames - 1);
@@ -391,10 +396,11 @@ int main(int argc, char** argv)
       }
       if (path.Name == "orbit1")
       {
-        // The cost of tracking itself: the same orbit with no tracks at all.
+        // The cost of tracking itself: the same orbit with no tracks at all (rendered as
+        // the others are, so that the filters run with the same caches around them).
         benchmark::RegisterBenchmark(
           ("Temporal/" + path.Name + "/MinRectangle/untracked/" + bench::MeshLabel(mesh)).c_str(),
-          Temporal, mesh, path, 2, Variant{ "untracked", false, false }, false)
+          Temporal, mesh, path, 2, Variant{ "untracked", false, false }, true)
           ->Iterations(1)
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);

@@ -13,6 +13,7 @@ json=(--benchmark_out_format=json --benchmark_min_time=0.001)
 "$bin/BenchAccuracy" --smoke "${json[@]}" --benchmark_out="$work/json/bench-accuracy.json" > /dev/null
 "$bin/BenchProjectors" --benchmark_filter='/10$' "${json[@]}" --benchmark_out="$work/json/bench-projectors.json" > /dev/null
 "$bin/BenchRender" --smoke "${json[@]}" --benchmark_out="$work/json/bench-render.json" > /dev/null
+"$bin/BenchTemporal" --smoke "${json[@]}" --benchmark_out="$work/json/bench-temporal.json" > /dev/null
 /usr/bin/python3 "$report" "$work/json" "$work/out" --elapsed 12
 
 fail() { echo "test_report: $*" >&2; exit 1; }
@@ -22,7 +23,9 @@ for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers o
   "## Accuracy against time: the search" "## Accuracy against time: the up vector" \
   "### The OBB point cap" "## Up-vector constructions per cluster size" \
   "## Rendering on this machine's software renderer" \
-  "### The highlight mask against an image-space ground truth"; do
+  "### The highlight mask against an image-space ground truth" \
+  "## Highlights in motion: tracking and temporal coherence" "### What following costs per frame" \
+  "### OBB boxes of tracked clusters"; do
   grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
 done
 # Table rows of the smoke meshes, with numbers in them.
@@ -30,7 +33,9 @@ grep -qE '^\| sphere\.1000 \| 901 \| [0-9.]+ \|' "$md" || fail "no stage row for
 grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "$md" ||
   fail "no Exact accuracy row with recall and precision 1"
 grep -qF "in 0.2 minutes" "$md" || fail "the elapsed time is not reported"
-for png in bench-accuracy-elephant-L0.png bench-upvector.png bench-mask.png; do
+grep -qE '^\| bunny00\.L0 \| OBB \| [0-9.]+ / [0-9.]+ \|' "$md" || fail "no motion row for bunny00"
+for png in bench-accuracy-elephant-L0.png bench-upvector.png bench-mask.png \
+  bench-temporal-turn.png; do
   file="$work/out/images/$png"
   [ -s "$file" ] || fail "no $png"
   [ "$(head -c 8 "$file" | od -An -tx1 | tr -d ' \n')" = "89504e470d0a1a0a" ] || fail "$png is not a PNG"
