@@ -462,7 +462,8 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
       }
       count += taken;
     }
-    texels.resize(ProjectorTexels * 4 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
+    texels.resize(
+      std::size_t{ ProjectorTexels } * 4 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
     UploadFloatTexture(resources.ProjectorTexture, window, ProjectorTexels,
       static_cast<unsigned int>(std::max(count, 1)), texels);
     resources.ProjectorCount = count;

@@ -305,8 +305,9 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
     return out;
   };
   double best = BoxMeasure(relativePoints, axes);
-  for (double step = 4.0; step >= 0.125; step /= 2.0)
+  for (int level = 0; level < 6; ++level) // 4, 2, 1, ... 1/8 degrees
   {
+    const double step = 4.0 / static_cast<double>(1 << level);
     for (int round = 0; round < 16; ++round)
     {
       bool improved = false;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <numeric>
 
@@ -227,8 +228,9 @@ double MeshGraph::MeanEdgeLength(const double* points) const
     {
       if (*q > p)
       {
-        const double d[3] = { points[3 * *q] - points[3 * p],
-          points[3 * *q + 1] - points[3 * p + 1], points[3 * *q + 2] - points[3 * p + 2] };
+        const double* a = points + 3 * static_cast<std::ptrdiff_t>(p);
+        const double* b = points + 3 * static_cast<std::ptrdiff_t>(*q);
+        const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
         const double length = Length(d);
         if (std::isfinite(length))
         {

@@ -800,6 +800,7 @@ TEST(Projector, RefineBoxNeverGrowsTheBox)
   for (int trial = 0; trial < 20; ++trial)
   {
     std::vector<Vector3> points;
+    points.reserve(40);
     for (int i = 0; i < 40; ++i)
     {
       points.push_back({ 2.0 * gauss(random), gauss(random), 0.3 * gauss(random) });

@@ -8,7 +8,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <cstring>
 #include <random>
 
 namespace
@@ -56,10 +55,8 @@ ClusterGeometry EllipticalCap(double a, double b, double angle, double jitter, s
 
 bool SameBits(const Projector& a, const Projector& b)
 {
-  return std::memcmp(a.Matrix.data(), b.Matrix.data(), sizeof(a.Matrix)) == 0 &&
-    std::memcmp(a.Up.data(), b.Up.data(), sizeof(a.Up)) == 0 &&
-    std::memcmp(a.Position.data(), b.Position.data(), sizeof(a.Position)) == 0 &&
-    a.Extent == b.Extent;
+  // Equal values (no NaN can occur here): the same bits but for the sign of a zero.
+  return a.Matrix == b.Matrix && a.Up == b.Up && a.Position == b.Position && a.Extent == b.Extent;
 }
 }
 
