@@ -43,10 +43,10 @@
  * with the cluster filter's HighlightTrackId / HighlightTrackAge (TrackClusters), a tracked
  * cluster's projector starts from its previous one: the up vector keeps its sign and axis
  * where the cluster's shape does not clearly say otherwise (a near-isotropic cluster, a
- * reference-axis fallback), is carried along as the mean normal turns, and turns toward the
- * fresh construction by 1 - exp(-1 / SmoothingTime) of the angle per execution, at most
- * MaximumTurn degrees; P_m, N_m and the frustum size are smoothed the same way (N_m by at
- * most MaximumTurn too, with a bounded lag). A new
+ * reference-axis fallback, a jump not yet confirmed), is carried along as the mean normal
+ * turns, and turns toward the fresh construction by 1 - exp(-1 / SmoothingTime) of the
+ * angle per execution, at most MaximumTurn degrees; P_m, N_m and the frustum size are
+ * smoothed the same way (N_m by at most MaximumTurn too, with a bounded lag). A new
  * cluster's pattern fades in over FadeFrames executions, and a vanished cluster's projector
  * stays where it was while its pattern fades out: those projectors follow the clusters' in
  * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
@@ -54,8 +54,8 @@
  * union); past that, its previous box is refined locally (toon::RefineBox), and a cluster
  * born after the first execution refines its principal axes, instead of running CGAL's
  * optimizer (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer for every
- * changed vertex set. The first execution, and TemporalCoherence off, give the projectors of the
- * construction alone, bit for bit.
+ * changed vertex set. The first execution, and TemporalCoherence off, give the projectors
+ * of the construction alone, bit for bit. docs/temporal.md has the rules and the figures.
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
  * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.
