@@ -71,6 +71,23 @@ method:
   --search exhaustive|randomized|exact   cluster search (default: {search})
   --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: {fraction})
   --up obb|pca|minrect|curvature   projector up vector (default: {up})
+  --fit contain|cover|screen|world   how the pattern is sized: inside the highlight on its
+                              minor extent, covering the whole cluster (the paper), a size
+                              in pixels or in world units (default: {fit})
+  --pattern-size S            --fit screen: pixels across; --fit world: units across, > 0
+                              (default: {patternsize})
+  --clip-pattern              clip the pattern to the highlight mask (the paper; default:
+                              the whole pattern is drawn over the highlight)
+  --min-pattern-size PX       contain, cover: at least PX pixels across, >= 0
+                              (default: {minpattern})
+  --view-facing F             turn the projectors from the highlights' normals (0, the
+                              paper) toward the view (1), in [0, 1] (default: {facing})
+  --min-cluster N             no pattern on highlights of fewer than N vertices, >= 1
+                              (default: {mincluster})
+  --max-patterns N            at most N patterns, the strongest highlights' (default: no
+                              limit)
+  --pattern-spacing S         no pattern closer to a stronger one than S times their
+                              half-sizes, >= 0; 0: patterns may overlap (default: {spacing})
 animation (frame coherence stays on from frame to frame):
   --orbit N                   N frames of a camera orbit
   --light-orbit N             N frames of the light(s) circling the view axis
@@ -89,6 +106,7 @@ animation (frame coherence stays on from frame to frame):
 const char* const SearchNames[] = { "exhaustive", "randomized", "exact" };
 const char* const UpNames[] = { "obb", "pca", "minrect", "curvature" };
 const char* const MaskNames[] = { "vertex", "fragment" };
+const char* const FitNames[] = { "cover", "contain", "screen", "world" };
 
 int Fail(const std::string& message)
 {
@@ -144,6 +162,14 @@ struct Options
   int Search = vtkNew<vtkHighlightClusterFilter>()->GetSearchMode();
   double SampleFraction = vtkNew<vtkHighlightClusterFilter>()->GetSampleFraction();
   int Up = vtkNew<vtkHighlightProjectorFilter>()->GetUpVectorMode();
+  int Fit = vtkNew<vtkHighlightProjectorFilter>()->GetPatternFit();
+  double PatternSize = vtkNew<vtkHighlightProjectorFilter>()->GetPatternSize();
+  bool ClipPattern = vtkNew<vtkHighlightProjectorFilter>()->GetClipPatternToHighlight();
+  double MinimumPatternSize = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumPatternSize();
+  double ViewFacing = vtkNew<vtkHighlightProjectorFilter>()->GetViewFacing();
+  int MinimumCluster = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumClusterSize();
+  int MaximumPatterns = vtkNew<vtkHighlightProjectorFilter>()->GetMaximumPatterns();
+  double PatternSpacing = vtkNew<vtkHighlightProjectorFilter>()->GetPatternSpacing();
   int Orbit = 0;
   int LightOrbit = 0;
   std::string OutDir = "toon-frames";
@@ -179,7 +205,10 @@ std::string UsageText()
       Number(o.Material[0]) + "," + Number(o.Material[1]) + "," + Number(o.Material[2]) + "," +
         Number(o.Material[3]) },
     { "{mask}", MaskNames[o.Mask] }, { "{search}", SearchNames[o.Search] },
-    { "{fraction}", Number(o.SampleFraction) }, { "{up}", UpNames[o.Up] } };
+    { "{fraction}", Number(o.SampleFraction) }, { "{up}", UpNames[o.Up] },
+    { "{fit}", FitNames[o.Fit] }, { "{patternsize}", Number(o.PatternSize) },
+    { "{minpattern}", Number(o.MinimumPatternSize) }, { "{facing}", Number(o.ViewFacing) },
+    { "{mincluster}", Number(o.MinimumCluster) }, { "{spacing}", Number(o.PatternSpacing) } };
   for (const auto& value : values)
   {
     const std::size_t at = text.find(value.first);
@@ -210,8 +239,10 @@ std::string Parse(int argc, char* argv[], Options& o)
   std::string problem = toonscene::ParseCommandLine(argc, argv,
     { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
-      "--out-dir", "--video", "--step" },
-    { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare" }, line);
+      "--out-dir", "--video", "--step", "--fit", "--pattern-size", "--min-pattern-size",
+      "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing" },
+    { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare", "--clip-pattern" },
+    line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
   {
     return "help";
@@ -232,6 +263,7 @@ std::string Parse(int argc, char* argv[], Options& o)
   o.Outline = line.Flags.count("--outline") > 0;
   o.Tracking = o.Tracking && line.Flags.count("--no-tracking") == 0;
   o.Compare = line.Flags.count("--compare") > 0;
+  o.ClipPattern = o.ClipPattern || line.Flags.count("--clip-pattern") > 0;
   std::vector<double> numbers;
   if (const std::string* text = line.Last("--out"))
   {
@@ -314,6 +346,46 @@ std::string Parse(int argc, char* argv[], Options& o)
   {
     if ((o.Up = Pick(text, { "obb", "pca", "minrect", "curvature" })) < 0)
       return "--up must be obb, pca, minrect or curvature";
+  }
+  if (const std::string* text = line.Last("--fit"))
+  {
+    if ((o.Fit = Pick(text, { "cover", "contain", "screen", "world" })) < 0)
+      return "--fit must be contain, cover, screen or world";
+  }
+  if (const std::string* text = line.Last("--pattern-size"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] > 0.0))
+      return "--pattern-size must be a number > 0";
+    o.PatternSize = numbers[0];
+  }
+  if (const std::string* text = line.Last("--min-pattern-size"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
+      return "--min-pattern-size must be a number of pixels >= 0";
+    o.MinimumPatternSize = numbers[0];
+  }
+  if (const std::string* text = line.Last("--view-facing"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0 && numbers[0] <= 1.0))
+      return "--view-facing must be a number in [0, 1]";
+    o.ViewFacing = numbers[0];
+  }
+  for (const char* option : { "--min-cluster", "--max-patterns" })
+  {
+    if (const std::string* text = line.Last(option))
+    {
+      const bool minimum = std::string(option) == "--min-cluster";
+      if (!ParseNumbers(*text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+        numbers[0] < (minimum ? 1 : 0) || numbers[0] > 1e9)
+        return std::string(option) + (minimum ? " must be an integer >= 1" : " must be an integer >= 0");
+      (minimum ? o.MinimumCluster : o.MaximumPatterns) = static_cast<int>(numbers[0]);
+    }
+  }
+  if (const std::string* text = line.Last("--pattern-spacing"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
+      return "--pattern-spacing must be a number >= 0";
+    o.PatternSpacing = numbers[0];
   }
   for (const char* option : { "--orbit", "--light-orbit" })
   {
@@ -520,6 +592,14 @@ int main(int argc, char* argv[])
   projectors->AddObserver(vtkCommand::ErrorEvent, errors);
   projectors->SetInputConnection(clusters->GetOutputPort());
   projectors->SetUpVectorMode(o.Up);
+  projectors->SetPatternFit(o.Fit);
+  projectors->SetPatternSize(o.PatternSize);
+  projectors->SetClipPatternToHighlight(o.ClipPattern);
+  projectors->SetMinimumPatternSize(o.MinimumPatternSize);
+  projectors->SetViewFacing(o.ViewFacing);
+  projectors->SetMinimumClusterSize(o.MinimumCluster);
+  projectors->SetMaximumPatterns(o.MaximumPatterns);
+  projectors->SetPatternSpacing(o.PatternSpacing);
   clusters->SetTrackClusters(o.Tracking);
   projectors->SetTemporalCoherence(o.Tracking);
   mapper->SetInputConnection(projectors->GetOutputPort());

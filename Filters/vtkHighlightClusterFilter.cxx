@@ -615,7 +615,77 @@ struct FoundClusters
   std::vector<std::int64_t> Offsets;
   std::vector<toon::TrackState> Tracks; ///< one per cluster when tracked
   bool Tracked = false;
+  std::vector<double> PixelSizes; ///< one per cluster when the view's size is known
+  std::vector<std::array<double, 3>> ToViewer; ///< one per cluster
 };
+
+/**
+ * What the projectors need of the view at each cluster's centre, in the input's units (the
+ * actor's matrix undone): the unit vector toward the eye (the reversed direction of
+ * projection for a parallel camera), and the world size of one screen pixel,
+ * 2 tan(view angle / 2) depth / height in perspective, 2 parallel scale / height in
+ * parallel projection. No pixel sizes without a renderer that has a size (a camera alone
+ * has none).
+ */
+void ViewAtClusters(vtkRenderer* renderer, vtkCamera* camera, const ModelTransform& transform,
+  FoundClusters& found)
+{
+  const int* size = renderer && renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
+  const double height = size && size[1] > 0 ? size[1] : 0.0;
+  const double* model = transform.ModelOrNull();
+  const double* inverse = transform.NormalOrNull(); // its transpose takes world directions back
+  double scale = 1.0;
+  if (model)
+  {
+    const double linear[9] = { model[0], model[1], model[2], model[4], model[5], model[6],
+      model[8], model[9], model[10] };
+    scale = std::cbrt(std::abs(vtkMatrix3x3::Determinant(linear)));
+  }
+  const double* eye = camera->GetPosition();
+  const double* direction = camera->GetDirectionOfProjection();
+  const bool parallel = camera->GetParallelProjection() != 0;
+  const double slope = 2.0 * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0);
+  for (const toon::HighlightCluster& cluster : found.Clusters)
+  {
+    double world[3] = { cluster.Center[0], cluster.Center[1], cluster.Center[2] };
+    if (model)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        world[i] = model[4 * i] * cluster.Center[0] + model[4 * i + 1] * cluster.Center[1] +
+          model[4 * i + 2] * cluster.Center[2] + model[4 * i + 3];
+      }
+    }
+    double toEye[3];
+    vtkMath::Subtract(eye, world, toEye);
+    if (parallel)
+    {
+      toEye[0] = -direction[0];
+      toEye[1] = -direction[1];
+      toEye[2] = -direction[2];
+    }
+    std::array<double, 3> viewer{ toEye[0], toEye[1], toEye[2] };
+    if (inverse)
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        viewer[i] =
+          inverse[i] * toEye[0] + inverse[3 + i] * toEye[1] + inverse[6 + i] * toEye[2];
+      }
+    }
+    if (!toon::Normalize3(viewer))
+    {
+      viewer = { 0.0, 0.0, 0.0 };
+    }
+    found.ToViewer.push_back(viewer);
+    if (height > 0.0)
+    {
+      const double extent = parallel ? 2.0 * camera->GetParallelScale()
+                                     : slope * std::abs(vtkMath::Dot(toEye, direction));
+      found.PixelSizes.push_back(scale > 0.0 ? extent / height / scale : 0.0);
+    }
+  }
+}
 
 /// The track of each cluster in `found` (Filters/Core/ClusterTracking.h), when `track`.
 void AssignTracks(MeshState& cache, FoundClusters& found, bool track)
@@ -745,6 +815,21 @@ void AddClusterTable(vtkFieldData* fieldData, const FoundClusters& found, double
       trackAge->SetValue(c, found.Tracks[c].Age);
     }
   }
+  if (found.PixelSizes.size() == clusters.size())
+  {
+    vtkNew<vtkDoubleArray> pixelSize;
+    add(pixelSize, "HighlightPixelSize", 1);
+    std::copy(found.PixelSizes.begin(), found.PixelSizes.end(), pixelSize->GetPointer(0));
+  }
+  if (found.ToViewer.size() == clusters.size())
+  {
+    vtkNew<vtkDoubleArray> viewDirection;
+    add(viewDirection, "HighlightViewDirection", 3);
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      viewDirection->SetTypedTuple(c, found.ToViewer[static_cast<std::size_t>(c)].data());
+    }
+  }
   vtkNew<vtkDoubleArray> thresholdArray;
   thresholdArray->SetName("ToonSpecularThreshold");
   thresholdArray->InsertNextValue(threshold);
@@ -815,6 +900,7 @@ int vtkHighlightClusterFilter::RequestData(
     fields, found, this->NumberOfShadedPoints);
   cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
   AssignTracks(cache, found, this->TrackClusters);
+  ViewAtClusters(this->Renderer, camera, transform, found);
   this->NumberOfClusters = static_cast<vtkIdType>(found.Clusters.size());
 
   output->ShallowCopy(input);

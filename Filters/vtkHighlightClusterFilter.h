@@ -39,6 +39,13 @@
  *   `HighlightLightIndex` (int: which light the highlight belongs to),
  *   `HighlightMemberOffset` (vtkIdType: where the cluster's points start in
  *   `HighlightMemberIds`);
+ * - `HighlightPixelSize` (double, one tuple per cluster) when the renderer has a size: the
+ *   world size of one screen pixel at the cluster's centre, in the input's units
+ *   (vtkHighlightProjectorFilter's ScreenSize fit). It follows the camera; a window resized
+ *   without another change reaches it at the next execution;
+ * - `HighlightViewDirection` (3 doubles, one tuple per cluster): the unit vector from the
+ *   cluster's centre toward the eye (parallel projection: against the direction of
+ *   projection), in the input's coordinates (vtkHighlightProjectorFilter's ViewFacing);
  * - `ToonSpecularThreshold` (double, one tuple): the threshold the labels were made with
  *   (SpecularThreshold times the brightest light's intensity), so the toon mapper's
  *   fragment mask uses the same one;

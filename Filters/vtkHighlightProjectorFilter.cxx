@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHighlightProjectorFilter.h"
 
+#include "Geometry.h"
 #include "HighlightProjector.h"
+#include "PatternSelection.h"
 #include "ProjectorCoherence.h"
 #include "ProjectorLabels.h"
 
@@ -29,6 +31,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkHighlightProjectorFilter);
@@ -54,6 +57,9 @@ struct ClusterTable
   vtkDataArray* Peaks = nullptr;
   vtkDataArray* TrackIds = nullptr; ///< null when the clusters are not tracked
   vtkDataArray* TrackAges = nullptr;
+  vtkDataArray* PixelSizes = nullptr; ///< null when the cluster filter knew no view size
+  vtkDataArray* ToViewer = nullptr;   ///< null without HighlightViewDirection
+  vtkDataArray* PeakIntensities = nullptr; ///< null without HighlightPeakIntensity
   vtkIdType NumberOfClusters = 0;
 
   int TrackOf(vtkIdType c) const
@@ -101,6 +107,24 @@ struct ClusterTable
       this->TrackAges->GetNumberOfTuples() != this->NumberOfClusters)
     {
       this->TrackIds = this->TrackAges = nullptr;
+    }
+    this->PixelSizes = fieldData->GetArray("HighlightPixelSize");
+    if (this->PixelSizes && this->PixelSizes->GetNumberOfTuples() != this->NumberOfClusters)
+    {
+      this->PixelSizes = nullptr;
+    }
+    this->PeakIntensities = fieldData->GetArray("HighlightPeakIntensity");
+    if (this->PeakIntensities &&
+      this->PeakIntensities->GetNumberOfTuples() != this->NumberOfClusters)
+    {
+      this->PeakIntensities = nullptr;
+    }
+    this->ToViewer = fieldData->GetArray("HighlightViewDirection");
+    if (this->ToViewer &&
+      (this->ToViewer->GetNumberOfTuples() != this->NumberOfClusters ||
+        this->ToViewer->GetNumberOfComponents() != 3))
+    {
+      this->ToViewer = nullptr;
     }
     return true;
   }
@@ -230,6 +254,49 @@ struct ProjectorTable
     this->Tracks.push_back(track);
   }
 
+  /// What pattern selection weighs of each cluster's projector.
+  std::vector<toon::PatternCandidate> Candidates(const ClusterTable& table,
+    const MemberLists& members, const toon::ProjectorCoherence* coherence) const
+  {
+    std::vector<toon::PatternCandidate> candidates(this->Projectors.size());
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+    {
+      candidates[c].Center = this->Projectors[c].Center;
+      candidates[c].HalfSize = this->Projectors[c].Extent;
+      candidates[c].PeakIntensity =
+        table.PeakIntensities ? table.PeakIntensities->GetTuple1(static_cast<vtkIdType>(c)) : 1.0;
+      candidates[c].Vertices = static_cast<std::int64_t>(members[c].size());
+      candidates[c].Shown = coherence && coherence->WasShown(this->Tracks[c]);
+    }
+    return candidates;
+  }
+
+  /**
+   * The shown clusters' projectors followed from the last frame (with `coherence`) and
+   * their fades; the others get no pattern: opacity 0 and no points (a shown pattern that
+   * is no longer shown fades out where it was, as a vanished cluster's does).
+   */
+  void Show(const std::vector<bool>& shown, const ClusterTable& table,
+    const std::vector<toon::ClusterGeometry>& clusters, MemberLists& members,
+    toon::ProjectorCoherence* coherence, const toon::ProjectorParameters& parameters,
+    const toon::CoherenceParameters& smoothing)
+  {
+    for (std::size_t c = 0; c < this->Projectors.size(); ++c)
+    {
+      if (!shown[c])
+      {
+        this->Opacity[c] = 0.0;
+        members[c].clear();
+      }
+      else if (coherence)
+      {
+        this->Projectors[c] = coherence->Follow(this->Tracks[c],
+          table.AgeOf(static_cast<vtkIdType>(c)), this->Projectors[c], clusters[c], members[c],
+          parameters, smoothing, this->Opacity[c]);
+      }
+    }
+  }
+
   /// The projectors of vanished clusters still fading out, after the clusters' (their
   /// points appended to `members`).
   void AddFading(toon::ProjectorCoherence& coherence, const toon::CoherenceParameters& parameters,
@@ -244,7 +311,7 @@ struct ProjectorTable
     }
   }
 
-  void AddTo(vtkFieldData* fieldData) const
+  void AddTo(vtkFieldData* fieldData, bool clip) const
   {
     const auto k = static_cast<vtkIdType>(this->Projectors.size());
     auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
@@ -284,6 +351,10 @@ struct ProjectorTable
     {
       fieldData->AddArray(array);
     }
+    vtkNew<vtkIntArray> clipArray;
+    clipArray->SetName("HighlightPatternClip");
+    clipArray->InsertNextValue(clip ? 1 : 0);
+    fieldData->AddArray(clipArray);
   }
 };
 }
@@ -308,6 +379,7 @@ struct MeshState
 
   toon::AxisCache Boxes;              ///< OBB axes of the previous execution
   toon::ProjectorCoherence Coherence; ///< the tracked clusters' previous projectors
+  vtkMTimeType InputTime = 0;         ///< the input's modification time at the last execution
 
   // Polygons around each point (polys and strips), rebuilt when the cells change, and the
   // HighlightProjectorId array, reused while the point count stays.
@@ -317,6 +389,7 @@ struct MeshState
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
+  std::vector<char> Visited; ///< FrustumPoints' marks, all 0 between calls
 
   void UpdateLinks(vtkPolyData* mesh)
   {
@@ -338,10 +411,67 @@ struct MeshState
     this->LinkedTime = time;
   }
 
+  /**
+   * The mesh points in each shown projector's frustum and depth range that the surface
+   * connects to its cluster (for a pattern drawn whole, beyond its highlight): a flood fill
+   * from the cluster's points across the polygons, staying in the frustum, so that another
+   * part of the mesh in the frustum (the next tube of a knot, a leg behind) receives none.
+   * Time proportional to the patterns' footprints.
+   */
+  MemberLists FrustumPoints(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
+    const std::vector<double>& opacity, const MemberLists& members)
+  {
+    this->UpdateLinks(mesh);
+    vtkPoints* points = mesh->GetPoints();
+    MemberLists reach(projectors.size());
+    std::vector<char>& visited = this->Visited; // all 0 between calls
+    visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
+    {
+      if (!(opacity[c] > 0.0))
+      {
+        continue; // a hidden pattern
+      }
+      std::vector<std::int64_t> front = members[c];
+      for (std::int64_t p : front)
+      {
+        visited[static_cast<std::size_t>(p)] = 1;
+      }
+      std::vector<std::int64_t>& found = reach[c];
+      while (!front.empty())
+      {
+        const std::int64_t p = front.back();
+        front.pop_back();
+        this->Links.ForEachPointAround(p,
+          [&](std::int64_t q)
+          {
+            if (!visited[static_cast<std::size_t>(q)] &&
+              toon::InsideFrustum(projectors[c], PointOf(points, q)))
+            {
+              visited[static_cast<std::size_t>(q)] = 1;
+              found.push_back(q);
+              front.push_back(q);
+            }
+          });
+      }
+      for (std::int64_t p : members[c])
+      {
+        visited[static_cast<std::size_t>(p)] = 0;
+      }
+      for (std::int64_t p : found)
+      {
+        visited[static_cast<std::size_t>(p)] = 0;
+      }
+      std::sort(found.begin(), found.end());
+    }
+    return reach;
+  }
+
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
-  /// the lists after the first `live` (fading projectors) take only what those leave.
+  /// the lists after the first `live` (fading projectors) take only what those leave;
+  /// `reach` (when not empty) adds each projector's frustum points after the rings.
   vtkFloatArray* DilatedProjectorIds(
-    vtkPolyData* mesh, const MemberLists& members, std::size_t live)
+    vtkPolyData* mesh, const MemberLists& members, std::size_t live, const MemberLists& reach)
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
@@ -353,7 +483,7 @@ struct MeshState
       this->ProjectorIds->FillValue(-1.0F);
       this->Labels.Forget();
     }
-    this->Labels.Assign(this->Links, members, this->ProjectorIds->GetPointer(0), live);
+    this->Labels.Assign(this->Links, members, reach, this->ProjectorIds->GetPointer(0), live);
     this->ProjectorIds->Modified();
     return this->ProjectorIds;
   }
@@ -416,6 +546,11 @@ struct MeshState
     toon::ClusterGeometry cluster;
     table.Centers->GetTuple(c, cluster.Center.data());
     table.MeanNormals->GetTuple(c, cluster.MeanNormal.data());
+    cluster.PixelSize = table.PixelSizes ? table.PixelSizes->GetTuple1(c) : 0.0;
+    if (table.ToViewer)
+    {
+      table.ToViewer->GetTuple(c, cluster.ToViewer.data());
+    }
     cluster.Points.reserve(ids.size());
     for (std::int64_t p : ids)
     {
@@ -475,8 +610,35 @@ bool vtkHighlightProjectorFilter::CheckParameters()
     vtkErrorMacro("DistanceMode must be Relative (0) or Absolute (1), got " << this->DistanceMode);
     return false;
   }
+  if (this->MinimumClusterSize < 1)
+  {
+    vtkErrorMacro("MinimumClusterSize must be at least 1 vertex, got " << this->MinimumClusterSize);
+    return false;
+  }
+  if (!(this->PatternSpacing >= 0.0) || !std::isfinite(this->PatternSpacing))
+  {
+    vtkErrorMacro("PatternSpacing must be a finite value >= 0, got " << this->PatternSpacing);
+    return false;
+  }
+  if (!(this->ViewFacing >= 0.0 && this->ViewFacing <= 1.0))
+  {
+    vtkErrorMacro("ViewFacing must be in [0, 1], got " << this->ViewFacing);
+    return false;
+  }
+  if (!(this->MinimumPatternSize >= 0.0) || !std::isfinite(this->MinimumPatternSize))
+  {
+    vtkErrorMacro("MinimumPatternSize must be a finite value >= 0, got " << this->MinimumPatternSize);
+    return false;
+  }
+  if (this->PatternFit < Cover || this->PatternFit > WorldSize)
+  {
+    vtkErrorMacro("PatternFit must be Cover (0), Contain (1), ScreenSize (2) or WorldSize (3), got "
+      << this->PatternFit);
+    return false;
+  }
   const std::pair<const char*, double> positive[] = { { "Distance", this->Distance },
-    { "Margin", this->Margin }, { "PatternScale", this->PatternScale } };
+    { "Margin", this->Margin }, { "PatternScale", this->PatternScale },
+    { "PatternSize", this->PatternSize } };
   for (const auto& parameter : positive)
   {
     if (!(parameter.second > 0.0) || !std::isfinite(parameter.second))
@@ -557,33 +719,32 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     cache.Coherence.Reset();
   }
+  // The same input again (only a parameter here changed) replaces the last frame.
+  cache.Coherence.Begin(input->GetMTime() == std::exchange(cache.InputTime, input->GetMTime()));
   const toon::CoherenceParameters coherence = this->Coherence();
   const double reuse = coherent ? this->ObbReuseOverlap : 1.0;
   vtkPoints* points = input->GetPoints();
   cache.Boxes.Begin(points, points->GetMTime(), parameters);
   const int neighbors = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 0;
   ProjectorTable placed;
+  std::vector<toon::ClusterGeometry> clusters;
   vtkNew<vtkIdList> nearest;
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
     const std::vector<std::int64_t>& ids = members[static_cast<std::size_t>(c)];
-    const toon::ClusterGeometry cluster =
-      cache.GeometryOf(table, c, ids, points, neighbors, nearest);
+    clusters.push_back(cache.GeometryOf(table, c, ids, points, neighbors, nearest));
     const int track = table.TrackOf(c);
-    toon::Projector projector =
-      cache.Construct(cluster, ids, track, parameters, reuse, this->NumberOfReusedBoxes);
-    double opacity = 1.0;
-    if (coherent)
-    {
-      projector = cache.Coherence.Follow(
-        track, table.AgeOf(c), projector, cluster, ids, parameters, coherence, opacity);
-    }
-    placed.Add(projector, opacity, track);
+    placed.Add(
+      cache.Construct(clusters.back(), ids, track, parameters, reuse, this->NumberOfReusedBoxes),
+      1.0, track);
     if (c % 64 == 0)
     {
       this->UpdateProgress(static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
     }
   }
+  toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
+  placed.Show(toon::SelectPatterns(placed.Candidates(table, members, history), this->Selection()),
+    table, clusters, members, history, parameters, coherence);
   cache.Boxes.End();
   const std::size_t live = members.size();
   if (coherent)
@@ -592,8 +753,11 @@ int vtkHighlightProjectorFilter::RequestData(
   }
 
   output->ShallowCopy(input);
-  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live));
-  placed.AddTo(output->GetFieldData());
+  const MemberLists reach = this->ClipPatternToHighlight
+    ? MemberLists{}
+    : cache.FrustumPoints(input, placed.Projectors, placed.Opacity, members);
+  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach));
+  placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   return 1;
 }
 
@@ -606,10 +770,23 @@ toon::ProjectorParameters vtkHighlightProjectorFilter::Parameters() const
   parameters.Distance = this->Distance;
   parameters.Margin = this->Margin;
   parameters.PatternScale = this->PatternScale;
+  parameters.Fit = static_cast<toon::PatternFit>(this->PatternFit);
+  parameters.PatternSize = this->PatternSize;
+  parameters.MinimumPatternSize = this->MinimumPatternSize;
+  parameters.ViewFacing = this->ViewFacing;
   parameters.IsotropyTolerance = this->IsotropyTolerance;
   parameters.ObbPointCap = static_cast<std::size_t>(this->ObbPointCap);
   parameters.ObbSeed = static_cast<unsigned int>(this->ObbSeed);
   return parameters;
+}
+
+toon::SelectionParameters vtkHighlightProjectorFilter::Selection() const
+{
+  toon::SelectionParameters selection;
+  selection.MinimumVertices = this->MinimumClusterSize;
+  selection.MaximumPatterns = this->MaximumPatterns;
+  selection.Spacing = this->PatternSpacing;
+  return selection;
 }
 
 toon::CoherenceParameters vtkHighlightProjectorFilter::Coherence() const
@@ -643,6 +820,19 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Distance: " << this->Distance << "\n";
   os << indent << "Margin: " << this->Margin << "\n";
   os << indent << "PatternScale: " << this->PatternScale << "\n";
+  static const char* const fits[] = { "Cover", "Contain", "ScreenSize", "WorldSize" };
+  os << indent << "PatternFit: "
+     << (this->PatternFit >= Cover && this->PatternFit <= WorldSize ? fits[this->PatternFit]
+                                                                   : "invalid")
+     << "\n";
+  os << indent << "PatternSize: " << this->PatternSize << "\n";
+  os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";
+  os << indent << "ViewFacing: " << this->ViewFacing << "\n";
+  os << indent << "MinimumClusterSize: " << this->MinimumClusterSize << "\n";
+  os << indent << "MaximumPatterns: " << this->MaximumPatterns << "\n";
+  os << indent << "PatternSpacing: " << this->PatternSpacing << "\n";
+  os << indent << "ClipPatternToHighlight: " << (this->ClipPatternToHighlight ? "On" : "Off")
+     << "\n";
   os << indent << "IsotropyTolerance: " << this->IsotropyTolerance << "\n";
   os << indent << "ObbPointCap: " << this->ObbPointCap << "\n";
   os << indent << "ObbSeed: " << this->ObbSeed << "\n";

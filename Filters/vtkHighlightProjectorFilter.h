@@ -72,6 +72,7 @@ namespace toon
 {
 struct CoherenceParameters;
 struct ProjectorParameters;
+struct SelectionParameters;
 }
 
 class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
@@ -97,6 +98,13 @@ public:
   {
     Relative = 0,
     Absolute = 1
+  };
+  enum PatternFits
+  {
+    Cover = 0,
+    Contain = 1,
+    ScreenSize = 2,
+    WorldSize = 3
   };
 
   ///@{
@@ -128,12 +136,92 @@ public:
   ///@}
 
   ///@{
-  /// Margin around the cluster in the frustum and in depth, relative to its extent (> 0,
-  /// default 0.25); PatternScale scales the frustum (> 0, default 1).
+  /// Margin around the cluster in the frustum (Cover) and in depth, relative to its extent
+  /// (> 0, default 0.25); PatternScale scales the frustum in every fit (> 0, default 1).
   vtkSetMacro(Margin, double);
   vtkGetMacro(Margin, double);
   vtkSetMacro(PatternScale, double);
   vtkGetMacro(PatternScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * How the pattern is sized (default Contain); it keeps its own aspect ratio in every fit.
+   * - Contain: the whole pattern inside the highlight, sized on the cluster's minor extent
+   *   about P_m (its nearest reach along the projector's up and right axes);
+   * - Cover: the frustum covers the whole cluster plus the margin (the paper): on a long,
+   *   thin highlight the pattern is as long as the highlight and the mask clips it to a
+   *   blob;
+   * - ScreenSize: PatternSize pixels across at the cluster's centre (the cluster filter's
+   *   HighlightPixelSize, from its renderer; Contain without one);
+   * - WorldSize: PatternSize across, in the input's units.
+   * Contain is the default because the pattern then reads as a whole shape on the long,
+   * thin highlights of real meshes (docs/patterns.md has the measurements).
+   */
+  vtkSetMacro(PatternFit, int);
+  vtkGetMacro(PatternFit, int);
+  void SetPatternFitToCover() { this->SetPatternFit(Cover); }
+  void SetPatternFitToContain() { this->SetPatternFit(Contain); }
+  void SetPatternFitToScreenSize() { this->SetPatternFit(ScreenSize); }
+  void SetPatternFitToWorldSize() { this->SetPatternFit(WorldSize); }
+  /// ScreenSize: pixels across; WorldSize: units across (> 0, default 32).
+  vtkSetMacro(PatternSize, double);
+  vtkGetMacro(PatternSize, double);
+  /**
+   * Contain and Cover: the pattern is never fewer than this many pixels across (>= 0,
+   * default 24; 0: no floor) where the cluster filter knows the view's size, so that a small
+   * highlight's pattern still shows its shape (a star of a dozen pixels reads as a blob).
+   * With ClipPatternToHighlight off it is drawn whole over the highlight and around it.
+   */
+  vtkSetMacro(MinimumPatternSize, double);
+  vtkGetMacro(MinimumPatternSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * Abstraction (Filters/Core/PatternSelection.h): which highlights get a pattern. Clusters
+   * are taken strongest first (peak intensity times vertex count); one keeps its pattern
+   * when it has at least MinimumClusterSize vertices (default 1), fewer than
+   * MaximumPatterns are kept (< 0, the default: no limit), and its centre is at least
+   * PatternSpacing times the sum of the two half-sizes from every kept pattern's (default
+   * 1: patterns never overlap, the stronger highlight keeps its own; 0: off). A cluster
+   * without a pattern gets opacity 0 and no HighlightProjectorId; a pattern that stops
+   * being shown fades out, as a vanished cluster's does. The projector arrays keep one
+   * projector per cluster.
+   */
+  vtkSetMacro(MinimumClusterSize, int);
+  vtkGetMacro(MinimumClusterSize, int);
+  vtkSetMacro(MaximumPatterns, int);
+  vtkGetMacro(MaximumPatterns, int);
+  vtkSetMacro(PatternSpacing, double);
+  vtkGetMacro(PatternSpacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * Turns each projector's axis from the cluster's mean normal N_m (0, the paper) toward
+   * the view direction at its centre (1), read from the cluster filter's
+   * HighlightViewDirection: on a highlight seen at a grazing angle (near a silhouette) the
+   * pattern is then foreshortened less, so it keeps its shape on screen. In [0, 1],
+   * default 0.5 (halfway: the pattern still lies along the surface, and the share of whole
+   * patterns over an orbit is highest there, docs/patterns.md).
+   */
+  vtkSetMacro(ViewFacing, double);
+  vtkGetMacro(ViewFacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * On: the pattern shows only inside the highlight mask (the paper). Off (default): the
+   * whole pattern is drawn over the highlight and the surface around it, wherever the
+   * surface lies in the projector's frustum and depth range, so a pattern a little larger
+   * than its highlight is never cut to the highlight's outline. The filter gives the
+   * projector's id to the mesh points in its frustum (HighlightProjectorId) and writes
+   * `HighlightPatternClip` (int, one tuple), which the toon mappers read.
+   */
+  vtkSetMacro(ClipPatternToHighlight, bool);
+  vtkGetMacro(ClipPatternToHighlight, bool);
+  vtkBooleanMacro(ClipPatternToHighlight, bool);
   ///@}
 
   ///@{
@@ -207,6 +295,14 @@ protected:
   double Distance = 2.0;
   double Margin = 0.25;
   double PatternScale = 1.0;
+  int PatternFit = Contain;
+  double PatternSize = 32.0;
+  double MinimumPatternSize = 24.0;
+  double ViewFacing = 0.5;
+  int MinimumClusterSize = 1;
+  int MaximumPatterns = -1;
+  double PatternSpacing = 1.0;
+  bool ClipPatternToHighlight = false;
   double IsotropyTolerance = 0.1;
   int ObbPointCap = 64;
   int ObbSeed = 0;
@@ -225,6 +321,7 @@ private:
   bool CheckParameters();
   toon::ProjectorParameters Parameters() const;
   toon::CoherenceParameters Coherence() const;
+  toon::SelectionParameters Selection() const;
   struct Internals;
   std::unique_ptr<Internals> Internal;
 };

@@ -17,7 +17,9 @@ vtk_module_build(
 # surface; the exposed properties are listed once.
 set(toon_exposed_properties
   ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
-  ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonOutline
+  ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonPatternFit
+  ToonPatternSize ToonClipPattern ToonMinimumPatternSize ToonViewFacing
+  ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
   ToonUpVectorMode ToonProjectionMode)

@@ -92,6 +92,14 @@ vtkDataArray* PatternOpacity(vtkPolyData* piece, int projectors)
     : nullptr;
 }
 
+/// 1 where the piece's patterns are clipped to the highlight mask (HighlightPatternClip,
+/// the default without the array), 0 where they are drawn whole.
+float PatternClip(vtkPolyData* piece)
+{
+  vtkDataArray* clip = piece->GetFieldData()->GetArray("HighlightPatternClip");
+  return clip && clip->GetNumberOfTuples() > 0 && clip->GetTuple1(0) == 0.0 ? 0.0F : 1.0F;
+}
+
 vtkDataArray* ProjectorMatrices(vtkPolyData* piece)
 {
   vtkDataArray* matrices =
@@ -451,14 +459,16 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
                         << ": the others get plain highlights");
       }
       vtkDataArray* opacity = PatternOpacity(piece, available);
+      const float clip = piece ? PatternClip(piece) : 1.0F;
       for (int c = 0; c < taken; ++c)
       {
         double m[16];
         matrices->GetTuple(c, m);
         texels.insert(texels.end(), m, m + 16);
-        // The fifth texel: the pattern's opacity (fades), 1 without the array.
+        // The fifth texel: the pattern's opacity (fades), 1 without the array, and whether
+        // it is clipped to the highlight mask.
         const double alpha = opacity ? std::clamp(opacity->GetTuple1(c), 0.0, 1.0) : 1.0;
-        texels.insert(texels.end(), { static_cast<float>(alpha), 0.0F, 0.0F, 0.0F });
+        texels.insert(texels.end(), { static_cast<float>(alpha), clip, 0.0F, 0.0F });
       }
       count += taken;
     }
@@ -593,6 +603,16 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
     program->SetUniformi("toonPattern", resources.PatternTexture->GetTextureUnit());
     program->SetUniformi("toonProjectorCount", resources.ProjectorCount);
     program->SetUniformi("toonProjectorOffset", 0);
+    // The pattern keeps its aspect ratio: its longer side spans the square frustum.
+    int dims[3] = { 1, 1, 1 };
+    if (this->Internal->PatternImage)
+    {
+      this->Internal->PatternImage->GetDimensions(dims);
+    }
+    const float width = static_cast<float>(std::max(dims[0], 1));
+    const float height = static_cast<float>(std::max(dims[1], 1));
+    const float aspect[2] = { std::max(height / width, 1.0F), std::max(width / height, 1.0F) };
+    program->SetUniform2f("toonPatternAspect", aspect);
   }
   if (program->IsUniformUsed("toonOutlineWidth"))
   {

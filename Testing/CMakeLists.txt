@@ -18,7 +18,8 @@ add_executable(TestCore
   Core/TestNormalConePatches.cxx
   Core/TestProjectorLabels.cxx
   Core/TestClusterTracking.cxx
-  Core/TestProjectorCoherence.cxx)
+  Core/TestProjectorCoherence.cxx
+  Core/TestPatternSelection.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 

@@ -457,10 +457,16 @@ Projector ComputeProjector(const ClusterGeometry& cluster, const ProjectorParame
   }
   ClusterGeometry unit;
   unit.MeanNormal = cluster.MeanNormal;
+  unit.ToViewer = cluster.ToViewer;
   unit.Points = ScaledAbout(cluster.Points, cluster.Center, magnitude);
   unit.Neighborhood = ScaledAbout(cluster.Neighborhood, cluster.Center, magnitude);
   unit.Spacing = std::isfinite(cluster.Spacing) ? cluster.Spacing / magnitude : 0.0;
+  unit.PixelSize = std::isfinite(cluster.PixelSize) ? cluster.PixelSize / magnitude : 0.0;
   ProjectorParameters unitParameters = parameters;
+  if (parameters.Fit == PatternFit::WorldSize)
+  {
+    unitParameters.PatternSize = parameters.PatternSize / magnitude;
+  }
   if (parameters.AbsoluteDistance)
   {
     unitParameters.Distance = parameters.Distance / magnitude;
@@ -504,6 +510,16 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   const double normalLength = Length(normal);
   normal = normalLength > 0.0 && std::isfinite(normalLength) ? Scaled(normal, 1.0 / normalLength)
                                                              : Vector3{ 0.0, 0.0, 1.0 };
+  // Toward the viewer: the pattern faces the eye more, foreshortened less.
+  if (parameters.ViewFacing > 0.0 && IsFinite3(cluster.ToViewer))
+  {
+    Vector3 facing = Add(Scaled(normal, 1.0 - parameters.ViewFacing),
+      Scaled(cluster.ToViewer, parameters.ViewFacing));
+    if (Normalize3(facing))
+    {
+      normal = facing;
+    }
+  }
   const Vector3 look = Scaled(normal, -1.0);
   // The cluster's size, for tolerances and for clusters of a single point.
   double size = std::max(radius, cluster.Spacing);
@@ -597,13 +613,13 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   const Vector3 right = Normalized(Cross(look, up));
   up = Normalized(Cross(right, look));
 
-  // The frustum: square, fitting the cluster's in-plane extent, at least the vertex spacing.
+  // The frustum: square, sized for the pattern fit, at least the vertex spacing.
   ProjectorFrame frame;
   frame.Center = center;
   frame.Normal = normal;
   frame.Up = up;
   frame.Right = right;
-  frame.HalfSize = FrameHalfSize(relative, up, right, cluster.Spacing, size);
+  frame.HalfSize = PatternHalfSize(relative, up, right, cluster, parameters, size);
   Projector projector = FramedProjector(frame, relative, radius, parameters);
   projector.Source = source;
   projector.Anisotropy = anisotropy;
@@ -623,13 +639,56 @@ double FrameHalfSize(const std::vector<Vector3>& relative, const Vector3& up, co
   return halfSize > 0.0 ? halfSize : fallback;
 }
 
+double PatternHalfSize(const std::vector<Vector3>& relative, const Vector3& up,
+  const Vector3& right, const ClusterGeometry& cluster, const ProjectorParameters& parameters,
+  double fallback)
+{
+  const bool pixels = cluster.PixelSize > 0.0 && std::isfinite(cluster.PixelSize);
+  // The floor of Cover and Contain, and what their margin must not undo.
+  const double floor = pixels ? 0.5 * parameters.MinimumPatternSize * cluster.PixelSize : 0.0;
+  double halfSize = 0.0;
+  switch (parameters.Fit)
+  {
+    case PatternFit::Cover:
+      halfSize = FrameHalfSize(relative, up, right, cluster.Spacing, fallback);
+      return std::max(halfSize, floor / (1.0 + parameters.Margin));
+    case PatternFit::ScreenSize:
+      if (pixels)
+      {
+        halfSize = 0.5 * parameters.PatternSize * cluster.PixelSize;
+        break;
+      }
+      [[fallthrough]]; // no view: as Contain
+    case PatternFit::Contain:
+    {
+      // The reach from P_m along each of +-up, +-right; the pattern fits the nearest.
+      std::array<double, 4> reach{};
+      for (const Vector3& q : relative)
+      {
+        const double u = Dot(q, up);
+        const double r = Dot(q, right);
+        reach = { std::max(reach[0], u), std::max(reach[1], -u), std::max(reach[2], r),
+          std::max(reach[3], -r) };
+      }
+      halfSize =
+        std::max({ *std::min_element(reach.begin(), reach.end()), cluster.Spacing, floor });
+      break;
+    }
+    case PatternFit::WorldSize:
+      halfSize = 0.5 * parameters.PatternSize;
+      break;
+  }
+  return halfSize > 0.0 && std::isfinite(halfSize) ? halfSize : fallback;
+}
+
 Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3>& relative,
   double radius, const ProjectorParameters& parameters)
 {
   const Vector3& center = frame.Center;
   const Vector3& normal = frame.Normal;
   const Vector3& up = frame.Up;
-  const double extent = frame.HalfSize * (1.0 + parameters.Margin) * parameters.PatternScale;
+  const double margin = parameters.Fit == PatternFit::Cover ? parameters.Margin : 0.0;
+  const double extent = frame.HalfSize * (1.0 + margin) * parameters.PatternScale;
   const double distance = parameters.AbsoluteDistance
     ? parameters.Distance
     : parameters.Distance * std::max(radius, extent);
@@ -681,6 +740,15 @@ std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, cons
   const Vector3 q = Sub(point, projector.Center);
   const glm::dvec4 clip = m * glm::dvec4(q[0], q[1], q[2], 1.0);
   return { 0.5 * (clip.x / clip.w + 1.0), 0.5 * (clip.y / clip.w + 1.0) };
+}
+
+bool InsideFrustum(const Projector& projector, const Vector3& point)
+{
+  const glm::dmat4 m = ToGlm(projector.RelativeMatrix);
+  const Vector3 q = Sub(point, projector.Center);
+  const glm::dvec4 clip = m * glm::dvec4(q[0], q[1], q[2], 1.0);
+  return clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w &&
+    std::abs(clip.z) <= clip.w;
 }
 
 }

@@ -4,6 +4,8 @@
  * @brief One texture projector per highlight cluster (Eqs. 2-4 of the paper).
  *
  *   P_proj = P_m + d N_m,   V_look = normalize(P_m - P_proj) = -N_m,
+ *   (with ViewFacing f > 0, N_m is replaced by normalize((1 - f) N_m + f V) for the unit
+ *   vector V from P_m toward the eye, when the cluster has one)
  *   V_up = normalize(V_p - (V_p . V_look) V_look),   V_right = V_look x V_up
  *
  * V_p, the axis the pattern is aligned with, comes from one of four constructions:
@@ -61,6 +63,29 @@ enum class ProjectionMode : std::uint8_t
   Perspective = 1
 };
 
+/**
+ * How the pattern is sized in its square frustum (it keeps its own aspect ratio in every
+ * mode: the frustum is square and the mappers letterbox a non-square pattern):
+ * - Cover: the square holds the whole cluster, plus the margin (the paper). On a long thin
+ *   highlight the pattern is as large as the highlight is long, and the mask clips it to a
+ *   blob;
+ * - Contain: the largest square about P_m that stays inside the cluster's reach along
+ *   V_up and V_right (the nearer side of each, at least the vertex spacing): the whole
+ *   pattern lies on the highlight, sized on its minor extent;
+ * - ScreenSize: PatternSize pixels across (ClusterGeometry::PixelSize, the world size of a
+ *   pixel at P_m; Contain where no view is known);
+ * - WorldSize: PatternSize across, in the input's units.
+ * Cover and Contain are at least MinimumPatternSize pixels across where the pixel size is
+ * known. PatternScale multiplies every mode's size.
+ */
+enum class PatternFit : std::uint8_t
+{
+  Cover = 0,
+  Contain = 1,
+  ScreenSize = 2,
+  WorldSize = 3
+};
+
 /// Which construction gave V_up.
 enum class UpSource : std::uint8_t
 {
@@ -82,6 +107,14 @@ struct ProjectorParameters
   double Distance = 2.0;          ///< d: times the cluster radius, or absolute
   double Margin = 0.25;           ///< frustum and depth margin, relative to the extent (> 0)
   double PatternScale = 1.0;      ///< the pattern's size relative to the cluster (> 0)
+  PatternFit Fit = PatternFit::Cover;
+  double PatternSize = 32.0;      ///< ScreenSize: pixels across; WorldSize: units across (> 0)
+  /// The projector's axis from N_m (0, the paper) toward the view direction at P_m (1): a
+  /// pattern on a surface seen at a grazing angle is foreshortened less, up to not at all.
+  double ViewFacing = 0.0;
+  /// Cover and Contain: never fewer pixels across than this where the pixel size is known
+  /// (0: no floor), so a small highlight's pattern still shows its shape.
+  double MinimumPatternSize = 0.0;
   double IsotropyTolerance = 0.1; ///< below this anisotropy the axis is ill-defined
   std::size_t ObbPointCap = 64;   ///< hull vertices handed to CGAL's OBB optimizer
   unsigned int ObbSeed = 0;       ///< seed of CGAL's OBB optimizer (reproducible results)
@@ -97,6 +130,10 @@ struct ClusterGeometry
   std::vector<Vector3> Neighborhood;
   /// The mesh's local vertex spacing: the smallest extent a projector gets.
   double Spacing = 0.0;
+  /// The world size of one screen pixel at P_m, in the input's units (0: no view known).
+  double PixelSize = 0.0;
+  /// Unit vector from P_m toward the eye (zero: no view known), for ViewFacing.
+  Vector3 ToViewer{ 0, 0, 0 };
 };
 
 struct Projector
@@ -279,8 +316,20 @@ double FrameHalfSize(const std::vector<Vector3>& relative, const Vector3& up, co
   double spacing, double fallback);
 
 /**
+ * The half-size of the square that holds the whole pattern in the frame (`up`, `right`),
+ * for `parameters.Fit` (before the pattern scale): FrameHalfSize for Cover; for Contain, the
+ * smallest of the cluster's reaches from P_m along +-up and +-right, at least the spacing;
+ * both at least half of MinimumPatternSize pixels; half of PatternSize pixels (Contain
+ * without a pixel size) or units for the other two.
+ * `fallback` when the result would be 0.
+ */
+double PatternHalfSize(const std::vector<Vector3>& relative, const Vector3& up,
+  const Vector3& right, const ClusterGeometry& cluster, const ProjectorParameters& parameters,
+  double fallback);
+
+/**
  * The projector of a frame (Eqs. 2-3 and the frustum): the extent is the frame's half-size
- * with the margin and the pattern scale, the distance d relative to the larger of `radius`
+ * with the margin (Cover only) and the pattern scale, the distance d relative to the larger of `radius`
  * (the cluster's) and the extent unless absolute, and the depth range covers `relative`
  * (the cluster's points minus the frame's centre) plus the margin. Source and Anisotropy
  * are left at their defaults.
@@ -290,6 +339,10 @@ Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3
 
 /// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);
+
+/// Whether a point lies in the projector's frustum and depth range (clip w > 0 and every
+/// normalized device coordinate in [-1, 1]): where the shader may draw the pattern.
+bool InsideFrustum(const Projector& projector, const Vector3& point);
 
 }
 

@@ -63,9 +63,10 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   const auto found = this->States.find(track);
   if (found == this->States.end() || age == 0)
   {
-    // A new track fades in; one known from the first execution, or older than what this
-    // object saw (coherence switched on), is simply there.
-    opacity = this->History && age == 0 ? fadeStep : 1.0;
+    // A new track fades in, and so does one that had no pattern (a pattern selection
+    // hid it, or its fade-out ended); one known from the first execution, or older than
+    // what this object saw (coherence switched on), is simply there.
+    opacity = this->History && (age == 0 || found == this->States.end()) ? fadeStep : 1.0;
     State& state = this->States[track];
     state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up };
     return fresh;
@@ -144,7 +145,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     radius = std::max(radius, Length(relative.back()));
   }
   const double size =
-    FrameHalfSize(relative, frame.Up, frame.Right, cluster.Spacing, fresh.HalfSize);
+    PatternHalfSize(relative, frame.Up, frame.Right, cluster, parameters, fresh.HalfSize);
   frame.HalfSize = before.HalfSize + alpha * (size - before.HalfSize);
 
   Projector projector = FramedProjector(frame, relative, radius, parameters);
@@ -167,6 +168,7 @@ void ProjectorCoherence::End(
   for (auto it = this->States.begin(); it != this->States.end();)
   {
     State& state = it->second;
+    state.Shown = state.Seen;
     if (!state.Seen)
     {
       state.Opacity -= fadeStep;
@@ -183,10 +185,26 @@ void ProjectorCoherence::End(
   this->History = true;
 }
 
+void ProjectorCoherence::Begin(bool repeat)
+{
+  if (repeat)
+  {
+    this->States = this->Before;
+    this->History = this->HistoryBefore;
+  }
+  else
+  {
+    this->Before = this->States;
+    this->HistoryBefore = this->History;
+  }
+}
+
 void ProjectorCoherence::Reset()
 {
   this->States.clear();
   this->History = false;
+  this->Before.clear();
+  this->HistoryBefore = false;
 }
 
 }

@@ -68,6 +68,14 @@ class ProjectorCoherence
 {
 public:
   /**
+   * Starts an execution. `repeat`: the same frame again (the caller's input did not change,
+   * only a parameter of the projectors did), so the execution replaces the last one instead
+   * of following it: every track starts from where it was before the last execution (no
+   * smoothing step taken twice, no pattern fading in again).
+   */
+  void Begin(bool repeat);
+
+  /**
    * The projector to draw for the cluster of track `track` (age `age`: 0 when it is new),
    * given today's construction `fresh` for it, and the pattern's opacity.
    */
@@ -85,6 +93,13 @@ public:
   /// Whether an execution has ended since the last Reset().
   bool HasHistory() const { return this->History; }
 
+  /// Whether track `track`'s pattern was followed (shown) in the last execution.
+  bool WasShown(std::int32_t track) const
+  {
+    const auto found = this->States.find(track);
+    return found != this->States.end() && found->second.Shown;
+  }
+
 private:
   struct State
   {
@@ -94,9 +109,13 @@ private:
     bool Seen = false;
     std::vector<std::int64_t> Members;
     Vector3 Goal{ 0, 1, 0 }; ///< the construction's up vector in the last execution
+    bool Shown = true;       ///< followed in the last execution (not fading out)
   };
   std::map<std::int32_t, State> States;
   bool History = false;
+  // What Begin(false) saw: the state a repeated frame starts from.
+  std::map<std::int32_t, State> Before;
+  bool HistoryBefore = false;
 };
 
 }

@@ -44,6 +44,13 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
 void ProjectorLabels::Assign(const PointPolygons& links,
   const std::vector<std::vector<std::int64_t>>& members, float* labels, std::size_t live)
 {
+  this->Assign(links, members, {}, labels, live);
+}
+
+void ProjectorLabels::Assign(const PointPolygons& links,
+  const std::vector<std::vector<std::int64_t>>& members,
+  const std::vector<std::vector<std::int64_t>>& reach, float* labels, std::size_t live)
+{
   for (std::int64_t p : this->Assigned)
   {
     labels[p] = -1.0F;
@@ -74,6 +81,14 @@ void ProjectorLabels::Assign(const PointPolygons& links,
     {
       for (std::int64_t p : members[c])
       {
+        links.ForEachPointAround(p, [&](std::int64_t q) { claim(q, c); });
+      }
+    }
+    for (std::size_t c = group.first; c < std::min(group.second, reach.size()); ++c)
+    {
+      for (std::int64_t p : reach[c])
+      {
+        claim(p, c);
         links.ForEachPointAround(p, [&](std::int64_t q) { claim(q, c); });
       }
     }

@@ -74,6 +74,15 @@ public:
    */
   void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
     float* labels, std::size_t live = static_cast<std::size_t>(-1));
+  /**
+   * The same, and then, group by group after the rings, the points of `reach[c]` (the
+   * points in projector c's frustum, when the pattern is drawn whole beyond its highlight)
+   * and their rings, where no cluster point or ring claimed them. `reach` is as long as
+   * `members`.
+   */
+  void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
+    const std::vector<std::vector<std::int64_t>>& reach, float* labels,
+    std::size_t live = static_cast<std::size_t>(-1));
 
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
   void Forget() { this->Assigned.clear(); }

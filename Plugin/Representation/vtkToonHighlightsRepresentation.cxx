@@ -202,6 +202,46 @@ void vtkToonHighlightsRepresentation::SetPatternScale(double scale)
   this->ForEachPath([&](Path& path) { path.Projectors->SetPatternScale(scale); });
 }
 
+void vtkToonHighlightsRepresentation::SetPatternFit(int fit)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternFit(fit); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternSize(double size)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternSize(size); });
+}
+
+void vtkToonHighlightsRepresentation::SetClipPatternToHighlight(bool clip)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetClipPatternToHighlight(clip); });
+}
+
+void vtkToonHighlightsRepresentation::SetMinimumPatternSize(double pixels)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumPatternSize(pixels); });
+}
+
+void vtkToonHighlightsRepresentation::SetViewFacing(double facing)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetViewFacing(facing); });
+}
+
+void vtkToonHighlightsRepresentation::SetMinimumClusterSize(int vertices)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumClusterSize(vertices); });
+}
+
+void vtkToonHighlightsRepresentation::SetMaximumPatterns(int patterns)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMaximumPatterns(patterns); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternSpacing(double spacing)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternSpacing(spacing); });
+}
+
 void vtkToonHighlightsRepresentation::SetOutline(bool outline)
 {
   this->Internal->Shading->SetOutline(outline);

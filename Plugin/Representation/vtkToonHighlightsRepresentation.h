@@ -63,6 +63,14 @@ public:
   void SetPatternFile(const char* file);
   void SetMaskMode(int mode);
   void SetPatternScale(double scale);
+  void SetPatternFit(int fit);
+  void SetPatternSize(double size);
+  void SetClipPatternToHighlight(bool clip);
+  void SetMinimumPatternSize(double pixels);
+  void SetViewFacing(double facing);
+  void SetMinimumClusterSize(int vertices);
+  void SetMaximumPatterns(int patterns);
+  void SetPatternSpacing(double spacing);
   ///@}
 
   ///@{

@@ -33,6 +33,23 @@ expect_png(look.png 320 240)
 run_tool(method 0 "clusters" "${MESH_DIR}/elephant.off" --out method.png --size 200x200
   --search randomized --sample-fraction 0.1 --up curvature --stats)
 run_tool(stats 0 "last frame: clusters" --stats --out stats.png --size 100x100)
+# The pattern fits: the paper's (cover, clipped) and the default (contain, whole) differ on
+# a real mesh's thin highlights; the screen and world sizes run.
+run_tool(fit-cover 0 "wrote" "${MESH_DIR}/elephant.off" --fit cover --clip-pattern
+  --out fit-cover.png --size 200x200)
+run_tool(fit-contain 0 "wrote" "${MESH_DIR}/elephant.off" --out fit-contain.png --size 200x200)
+file(SHA256 "${WORK_DIR}/fit-cover.png" hash_cover)
+file(SHA256 "${WORK_DIR}/fit-contain.png" hash_contain)
+if (hash_cover STREQUAL hash_contain)
+  message(FATAL_ERROR "--fit cover --clip-pattern changed nothing")
+endif ()
+run_tool(fit-screen 0 "wrote" --fit screen --pattern-size 20 --out fit-screen.png
+  --size 100x100)
+run_tool(fit-world 0 "wrote" --fit world --pattern-size 0.3 --out fit-world.png --size 100x100)
+# Abstraction: one pattern at most, from the strongest highlight.
+run_tool(abstraction 0 "wrote" "${MESH_DIR}/cow.off" --max-patterns 1 --min-cluster 3
+  --pattern-spacing 2 --min-pattern-size 30 --view-facing 0.5 --out abstraction.png
+  --size 160x160)
 run_tool(exact 0 "wrote exact.png" "${MESH_DIR}/fandisk.off" --search exact --out exact.png
   --size 100x100)
 
@@ -93,6 +110,13 @@ run_tool(bad-mask 2 "--mask must be" --mask pixel)
 run_tool(bad-search 2 "--search must be" --search quick)
 run_tool(bad-fraction 2 "--sample-fraction must be" --sample-fraction 2)
 run_tool(bad-up 2 "--up must be" --up down)
+run_tool(bad-fit 2 "--fit must be" --fit stretch)
+run_tool(bad-pattern-size 2 "--pattern-size must be" --pattern-size -3)
+run_tool(bad-min-pattern 2 "--min-pattern-size must be" --min-pattern-size -1)
+run_tool(bad-facing 2 "--view-facing must be" --view-facing 2)
+run_tool(bad-min-cluster 2 "--min-cluster must be" --min-cluster 0)
+run_tool(bad-max-patterns 2 "--max-patterns must be" --max-patterns 1.5)
+run_tool(bad-spacing 2 "--pattern-spacing must be" --pattern-spacing -1)
 run_tool(bad-orbit 2 "--orbit must be" --orbit 0)
 run_tool(bad-pattern 2 "--pattern 'nope'" --pattern nope --out nope.png)
 run_tool(video-alone 2 "--video needs --orbit" --video v.mp4)

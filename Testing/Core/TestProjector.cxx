@@ -837,3 +837,145 @@ TEST(Projector, SeedBoxIsRefinedNotRecomputed)
   EXPECT_EQ(second.Source, UpSource::Refined);
   EXPECT_GT(std::abs(Dot(second.Up, first.Up)), std::cos(1.0 * M_PI / 180.0));
 }
+
+namespace
+{
+toon::ProjectorParameters Fitted(toon::PatternFit fit, double size = 32.0)
+{
+  toon::ProjectorParameters parameters;
+  parameters.UpMode = UpVectorMode::PCA;
+  parameters.Fit = fit;
+  parameters.PatternSize = size;
+  return parameters;
+}
+}
+
+TEST(Projector, ContainKeepsTheAspectAndFitsTheMinorAxis)
+{
+  // A 3 x 1 rectangle turned by 30 degrees: the long axis is V_up, the short one V_right.
+  const ClusterGeometry cluster = Make(Rectangle(3.0, 1.0, M_PI / 6.0, 31, 11));
+  for (toon::ProjectionMode projection : Projections)
+  {
+    toon::ProjectorParameters parameters = Fitted(toon::PatternFit::Contain);
+    parameters.Projection = projection;
+    const Projector p = toon::ComputeProjector(cluster, parameters);
+    ExpectValid(p, "contain");
+    // Half the minor extent (0.5), no margin.
+    EXPECT_NEAR(p.Extent, 0.5, 1e-12);
+    // Aspect 1 in the projector's texture coordinates: the same offset along V_up and
+    // V_right (in the plane of P_m) moves (s, t) by the same amount.
+    for (double a : { 0.1, 0.25, 0.5 })
+    {
+      const auto right = toon::ProjectTextureCoordinates(
+        p, { cluster.Center[0] + a * p.Right[0], cluster.Center[1] + a * p.Right[1], 0.0 });
+      const auto up = toon::ProjectTextureCoordinates(
+        p, { cluster.Center[0] + a * p.Up[0], cluster.Center[1] + a * p.Up[1], 0.0 });
+      EXPECT_NEAR(right[0] - 0.5, up[1] - 0.5, 1e-12) << a;
+      EXPECT_NEAR(right[1], 0.5, 1e-12);
+      EXPECT_NEAR(up[0], 0.5, 1e-12);
+    }
+    // The pattern spans the minor axis exactly: s over the cluster's points fills [0, 1];
+    // t leaves it (the cluster is longer than the pattern).
+    double sMin = 1.0;
+    double sMax = 0.0;
+    double tMax = 0.0;
+    for (const Vector3& q : cluster.Points)
+    {
+      const auto st = toon::ProjectTextureCoordinates(p, q);
+      sMin = std::min(sMin, st[0]);
+      sMax = std::max(sMax, st[0]);
+      tMax = std::max(tMax, st[1]);
+    }
+    EXPECT_NEAR(sMin, 0.0, 1e-9);
+    EXPECT_NEAR(sMax, 1.0, 1e-9);
+    EXPECT_NEAR(tMax, 0.5 + 0.5 * 1.5 / 0.5, 1e-9);
+  }
+}
+
+TEST(Projector, ContainTakesTheNearerSideAndAtLeastTheSpacing)
+{
+  // Points at x = -1 .. 3 and y = -0.5 .. 0.5 around a centre set at the origin: the
+  // reaches are 1 (toward -x) and 0.5 (along y); the nearer is 0.5.
+  ClusterGeometry cluster = Make(Rectangle(4.0, 1.0, 0.0, 41, 11));
+  for (Vector3& q : cluster.Points)
+  {
+    q[0] += 1.0;
+  }
+  cluster.Center = { 0, 0, 0 };
+  EXPECT_NEAR(toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.5,
+    1e-12);
+  for (Vector3& q : cluster.Points)
+  {
+    q[1] *= 0.01; // 0.005 from the centre: below the spacing (0.05)
+  }
+  EXPECT_NEAR(toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.05,
+    1e-12);
+}
+
+TEST(Projector, CoverIsThePapersFrustum)
+{
+  // Cover: the square that holds the cluster in the frame, plus the margin, bit for bit the
+  // frame's half-size times 1.25 (what every projector was before the fits).
+  const ClusterGeometry cluster = Make(Rectangle(3.0, 1.0, M_PI / 6.0, 31, 11));
+  const Projector p = toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Cover));
+  std::vector<Vector3> relative;
+  for (const Vector3& q : cluster.Points)
+  {
+    relative.push_back({ q[0] - cluster.Center[0], q[1] - cluster.Center[1], q[2] });
+  }
+  const double halfSize = toon::FrameHalfSize(relative, p.Up, p.Right, 0.05, 1.0);
+  EXPECT_EQ(p.Extent, halfSize * 1.25 * 1.0);
+  EXPECT_NEAR(halfSize, 1.5, 1e-9);
+  EXPECT_TRUE(SameBits(p, toon::ComputeProjector(cluster, [] {
+    toon::ProjectorParameters parameters;
+    parameters.UpMode = UpVectorMode::PCA;
+    return parameters; // the core's default fit is Cover
+  }())));
+}
+
+TEST(Projector, ScreenAndWorldSizes)
+{
+  ClusterGeometry cluster = Make(Rectangle(3.0, 1.0, 0.0, 31, 11));
+  // WorldSize: PatternSize across, times the pattern scale.
+  toon::ProjectorParameters world = Fitted(toon::PatternFit::WorldSize, 2.0);
+  world.PatternScale = 1.5;
+  EXPECT_NEAR(toon::ComputeProjector(cluster, world).Extent, 1.5, 1e-12);
+  // ScreenSize: 32 pixels of 0.01 across; without a pixel size, Contain's.
+  const toon::ProjectorParameters screen = Fitted(toon::PatternFit::ScreenSize, 32.0);
+  EXPECT_NEAR(toon::ComputeProjector(cluster, screen).Extent, 0.5, 1e-12);
+  cluster.PixelSize = 0.01;
+  EXPECT_NEAR(toon::ComputeProjector(cluster, screen).Extent, 0.16, 1e-12);
+  // A cluster 1e120 times larger (solved at unit size and scaled back) keeps the sizes.
+  ClusterGeometry huge = cluster;
+  for (Vector3& q : huge.Points)
+  {
+    for (double& x : q)
+    {
+      x *= 1e120;
+    }
+  }
+  huge.Center = { 0, 0, 0 };
+  huge.Spacing *= 1e120;
+  huge.PixelSize *= 1e120;
+  EXPECT_NEAR(toon::ComputeProjector(huge, screen).Extent, 0.16e120, 1e108);
+  world.PatternSize = 2e120;
+  EXPECT_NEAR(toon::ComputeProjector(huge, world).Extent, 1.5e120, 1e108);
+}
+
+TEST(Projector, InsideFrustumIsTheShadersTest)
+{
+  const ClusterGeometry cluster = Make(Rectangle(2.0, 2.0, 0.0, 11, 11));
+  for (toon::ProjectionMode projection : Projections)
+  {
+    toon::ProjectorParameters parameters = Fitted(toon::PatternFit::WorldSize, 1.0);
+    parameters.Projection = projection;
+    const Projector p = toon::ComputeProjector(cluster, parameters);
+    EXPECT_TRUE(toon::InsideFrustum(p, { 0, 0, 0 }));
+    EXPECT_TRUE(toon::InsideFrustum(p, { 0.49 * p.Right[0], 0.49 * p.Right[1], 0 }));
+    EXPECT_FALSE(toon::InsideFrustum(p, { 0.51 * p.Right[0], 0.51 * p.Right[1], 0 }));
+    EXPECT_FALSE(toon::InsideFrustum(p, { 0.51 * p.Up[0], 0.51 * p.Up[1], 0 }));
+    // Behind the cluster by more than the depth margin, and beyond the projector.
+    EXPECT_FALSE(toon::InsideFrustum(p, { 0, 0, -1.0 }));
+    EXPECT_FALSE(toon::InsideFrustum(p, { 0, 0, 10.0 }));
+  }
+}

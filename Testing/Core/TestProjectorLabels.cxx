@@ -81,3 +81,23 @@ TEST(ProjectorLabels, ForgetLeavesANewArrayAlone)
   EXPECT_EQ(second[4], 0.0F);
   EXPECT_EQ(second[10], 0.0F);
 }
+
+TEST(ProjectorLabels, ReachAfterEveryRing)
+{
+  const Strip strip;
+  toon::PointPolygons links;
+  links.Build(strip.List(), 11);
+  toon::ProjectorLabels writer;
+  std::vector<float> labels(11, -1.0F);
+  // Cluster 0 = {0} reaches point 3 (a pattern drawn whole beyond its highlight); cluster
+  // 1 = {4}. 0's ring is 1, 5, 6; 1's ring (q3, the triangle) is 3, 8, 9, 10: the rings
+  // come first, so 0's reach takes 2 and 7 (around 3) but not 3 itself.
+  writer.Assign(links, { { 0 }, { 4 } }, { { 3 }, {} }, labels.data());
+  EXPECT_EQ(labels,
+    Labels({ { { 0, 1, 2, 5, 6, 7 }, 0.0F }, { { 3, 4, 8, 9, 10 }, 1.0F } }, 11));
+  // Without the second cluster the reach and its ring are 0's; the next frame resets them.
+  writer.Assign(links, { { 0 } }, { { 3 } }, labels.data());
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }, 0.0F } }, 11));
+  writer.Assign(links, { { 0 } }, labels.data());
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 5, 6 }, 0.0F } }, 11));
+}

@@ -11,6 +11,7 @@
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
+#include "vtkIdList.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -19,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkProjectedTexture.h"
 #include "vtkProperty.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
@@ -28,6 +30,8 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <string>
+#include <vector>
 
 namespace
 {
@@ -90,6 +94,7 @@ TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
     ASSERT_TRUE(mesh);
     Pipeline pipeline(mesh, 30.0, 15.0);
     pipeline.Projectors->SetProjectionModeToPerspective();
+    pipeline.Projectors->SetPatternFitToCover(); // the frustum holds the whole cluster
     vtkPolyData* out = pipeline.Run();
     vtkFieldData* fd = out->GetFieldData();
     const vtkIdType k = fd->GetArray("HighlightProjectorMatrix")->GetNumberOfTuples();
@@ -348,6 +353,13 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
     { "MaximumTurn", [](vtkHighlightProjectorFilter* f) { f->SetMaximumTurn(0.0); } },
     { "FadeFrames", [](vtkHighlightProjectorFilter* f) { f->SetFadeFrames(-1); } },
     { "ObbReuseOverlap", [](vtkHighlightProjectorFilter* f) { f->SetObbReuseOverlap(1.5); } },
+    { "PatternFit", [](vtkHighlightProjectorFilter* f) { f->SetPatternFit(7); } },
+    { "PatternSize", [](vtkHighlightProjectorFilter* f) { f->SetPatternSize(0.0); } },
+    { "MinimumPatternSize",
+      [](vtkHighlightProjectorFilter* f) { f->SetMinimumPatternSize(-1.0); } },
+    { "ViewFacing", [](vtkHighlightProjectorFilter* f) { f->SetViewFacing(1.5); } },
+    { "MinimumClusterSize", [](vtkHighlightProjectorFilter* f) { f->SetMinimumClusterSize(0); } },
+    { "PatternSpacing", [](vtkHighlightProjectorFilter* f) { f->SetPatternSpacing(-1.0); } },
   };
   for (const Case& c : cases)
   {
@@ -437,4 +449,260 @@ TEST(ProjectorFilter, TriangleSoupGivesTheIndexedMeshsProjectors)
         << label;
     }
   }
+}
+
+namespace
+{
+/// Whether `p` is in the frustum of the row-major world -> clip matrix `m` (|ndc| <= 1).
+bool InFrustum(const double m[16], const double p[3])
+{
+  double clip[4];
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+  }
+  return clip[3] > 0.0 && std::abs(clip[0]) <= clip[3] && std::abs(clip[1]) <= clip[3] &&
+    std::abs(clip[2]) <= clip[3];
+}
+
+std::vector<double> Extents(vtkPolyData* output)
+{
+  vtkDataArray* extent = output->GetFieldData()->GetArray("HighlightProjectorExtent");
+  std::vector<double> values;
+  for (vtkIdType c = 0; c < extent->GetNumberOfTuples(); ++c)
+  {
+    values.push_back(extent->GetTuple1(c));
+  }
+  return values;
+}
+}
+
+TEST(ProjectorFilter, PatternFitsSizeThePatternAsDocumented)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, 30.0, 10.0);
+  // A window of 400 x 300 pixels gives the cluster filter the pixel size at each centre.
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(400, 300);
+  window->AddRenderer(pipeline.View.Renderer);
+  pipeline.Projectors->SetTemporalCoherence(false);
+  pipeline.Projectors->SetMinimumPatternSize(0.0); // the sizes of the fits alone first
+  pipeline.Projectors->SetPatternFitToCover();
+  const std::vector<double> cover = Extents(pipeline.Run());
+  ASSERT_GT(cover.size(), 2U);
+  vtkFieldData* clusters = pipeline.Clusters->GetOutput()->GetFieldData();
+  vtkDataArray* pixel = clusters->GetArray("HighlightPixelSize");
+  ASSERT_NE(pixel, nullptr);
+  ASSERT_EQ(pixel->GetNumberOfTuples(), static_cast<vtkIdType>(cover.size()));
+  // By hand: 2 tan(view angle / 2) times the depth along the view direction, over 300.
+  vtkCamera* camera = pipeline.Camera;
+  for (vtkIdType c = 0; c < pixel->GetNumberOfTuples(); ++c)
+  {
+    double center[3];
+    clusters->GetArray("HighlightCenter")->GetTuple(c, center);
+    double toCenter[3];
+    vtkMath::Subtract(center, camera->GetPosition(), toCenter);
+    const double depth = vtkMath::Dot(toCenter, camera->GetDirectionOfProjection());
+    const double expected =
+      2.0 * std::tan(vtkMath::RadiansFromDegrees(camera->GetViewAngle()) / 2.0) * depth / 300.0;
+    EXPECT_NEAR(pixel->GetTuple1(c), expected, 1e-12 * expected) << c;
+  }
+
+  // Contain: never larger than the square that holds the cluster (Cover without its margin).
+  pipeline.Projectors->SetPatternFitToContain();
+  const std::vector<double> contain = Extents(pipeline.Run());
+  ASSERT_EQ(contain.size(), cover.size());
+  int smaller = 0;
+  for (std::size_t c = 0; c < cover.size(); ++c)
+  {
+    EXPECT_LE(contain[c], cover[c] / 1.25 * (1.0 + 1e-12)) << c;
+    smaller += contain[c] < 0.75 * cover[c] / 1.25 ? 1 : 0;
+  }
+  EXPECT_GT(smaller, 0) << "no cluster of a real mesh is elongated";
+
+  // The floor: Contain and Cover at least 40 pixels across (20 each side of the centre).
+  pipeline.Projectors->SetMinimumPatternSize(40.0);
+  for (int fit : { vtkHighlightProjectorFilter::Contain, vtkHighlightProjectorFilter::Cover })
+  {
+    pipeline.Projectors->SetPatternFit(fit);
+    const std::vector<double> floored = Extents(pipeline.Run());
+    for (std::size_t c = 0; c < floored.size(); ++c)
+    {
+      const double least = 20.0 * pixel->GetTuple1(static_cast<vtkIdType>(c));
+      EXPECT_GE(floored[c], least * (1.0 - 1e-12)) << c;
+      EXPECT_EQ(floored[c], std::max(fit == vtkHighlightProjectorFilter::Cover ? cover[c]
+                                                                              : contain[c],
+                              least))
+        << c;
+    }
+  }
+  pipeline.Projectors->SetMinimumPatternSize(0.0);
+
+  // ScreenSize: 24 pixels across at each centre, times the pattern scale.
+  pipeline.Projectors->SetPatternFitToScreenSize();
+  pipeline.Projectors->SetPatternSize(24.0);
+  pipeline.Projectors->SetPatternScale(1.5);
+  const std::vector<double> screen = Extents(pipeline.Run());
+  for (std::size_t c = 0; c < screen.size(); ++c)
+  {
+    const double expected = 12.0 * 1.5 * pixel->GetTuple1(static_cast<vtkIdType>(c));
+    EXPECT_NEAR(screen[c], expected, 1e-12 * expected) << c;
+  }
+  // WorldSize: 0.1 across.
+  pipeline.Projectors->SetPatternFitToWorldSize();
+  pipeline.Projectors->SetPatternSize(0.1);
+  pipeline.Projectors->SetPatternScale(1.0);
+  for (double extent : Extents(pipeline.Run()))
+  {
+    EXPECT_NEAR(extent, 0.05, 1e-15);
+  }
+  // No window: no pixel size, and ScreenSize falls back to Contain.
+  window->RemoveRenderer(pipeline.View.Renderer);
+  pipeline.Projectors->SetPatternFitToScreenSize();
+  pipeline.Clusters->Modified();
+  EXPECT_EQ(Extents(pipeline.Run()), contain);
+  EXPECT_EQ(pipeline.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightPixelSize"),
+    nullptr);
+  EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+}
+
+// Drawn whole (ClipPatternToHighlight off), a pattern reaches the surface around its
+// highlight inside its frustum: every point that the mesh's cells connect to the cluster
+// without leaving the frustum (found here with VTK's own point-cell links) names a shown
+// projector; clipped, only the clusters and their rings do.
+TEST(ProjectorFilter, UnclippedPatternsReachTheSurfaceAroundTheirHighlight)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  for (int fit : { vtkHighlightProjectorFilter::Cover, vtkHighlightProjectorFilter::Contain })
+  {
+    Pipeline pipeline(mesh, 30.0, 10.0);
+    pipeline.Projectors->SetPatternFit(fit);
+    std::array<vtkIdType, 2> labelled{};
+    for (bool clip : { true, false })
+    {
+      pipeline.Projectors->SetClipPatternToHighlight(clip);
+      vtkPolyData* out = pipeline.Run();
+      vtkFieldData* fd = out->GetFieldData();
+      vtkDataArray* flag = fd->GetArray("HighlightPatternClip");
+      ASSERT_NE(flag, nullptr);
+      EXPECT_EQ(flag->GetTuple1(0), clip ? 1.0 : 0.0);
+      vtkDataArray* ids = out->GetPointData()->GetArray("HighlightProjectorId");
+      vtkDataArray* clusters = out->GetPointData()->GetArray("HighlightClusterId");
+      vtkDataArray* matrices = fd->GetArray("HighlightProjectorMatrix");
+      vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
+      for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+      {
+        labelled[clip ? 0 : 1] += ids->GetTuple1(p) >= 0.0 ? 1 : 0;
+      }
+      if (clip)
+      {
+        continue;
+      }
+      vtkNew<vtkPolyData> links;
+      links->ShallowCopy(out);
+      links->BuildLinks();
+      vtkIdType reached = 0;
+      for (vtkIdType c = 0; c < pipeline.Clusters->GetNumberOfClusters(); ++c)
+      {
+        if (!(opacity->GetTuple1(c) > 0.0))
+        {
+          continue;
+        }
+        double m[16];
+        matrices->GetTuple(c, m);
+        std::vector<vtkIdType> front;
+        std::vector<char> seen(static_cast<std::size_t>(out->GetNumberOfPoints()), 0);
+        for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+        {
+          if (clusters->GetTuple1(p) == static_cast<double>(c))
+          {
+            front.push_back(p);
+            seen[static_cast<std::size_t>(p)] = 1;
+          }
+        }
+        vtkNew<vtkIdList> cells;
+        while (!front.empty())
+        {
+          const vtkIdType p = front.back();
+          front.pop_back();
+          links->GetPointCells(p, cells);
+          for (vtkIdType j = 0; j < cells->GetNumberOfIds(); ++j)
+          {
+            vtkIdType count = 0;
+            const vtkIdType* cellPoints = nullptr;
+            links->GetCellPoints(cells->GetId(j), count, cellPoints);
+            for (vtkIdType i = 0; i < count; ++i)
+            {
+              const vtkIdType q = cellPoints[i];
+              if (!seen[static_cast<std::size_t>(q)] && InFrustum(m, out->GetPoint(q)))
+              {
+                seen[static_cast<std::size_t>(q)] = 1;
+                front.push_back(q);
+                ++reached;
+                EXPECT_GE(ids->GetTuple1(q), 0.0) << "fit " << fit << " cluster " << c;
+              }
+            }
+          }
+        }
+      }
+      EXPECT_GT(reached, 0) << "fit " << fit;
+    }
+    // Clipped: only the clusters and their rings; whole: the surface around them too.
+    EXPECT_LT(labelled[0], labelled[1]) << "fit " << fit;
+    EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+  }
+}
+
+TEST(ProjectorFilter, PatternSelectionIsObeyedExactly)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, 30.0, 10.0);
+  pipeline.Projectors->SetPatternSpacing(0.0);
+  vtkPolyData* all = pipeline.Run();
+  const vtkIdType k = pipeline.Clusters->GetNumberOfClusters();
+  ASSERT_GT(k, 4);
+  vtkDataArray* counts = all->GetFieldData()->GetArray("HighlightVertexCount");
+  struct Case
+  {
+    int Minimum;
+    int Maximum;
+  };
+  for (const Case& c : { Case{ 1, 3 }, Case{ 5, -1 }, Case{ 5, 2 }, Case{ 1, 0 } })
+  {
+    pipeline.Projectors->SetMinimumClusterSize(c.Minimum);
+    pipeline.Projectors->SetMaximumPatterns(c.Maximum);
+    vtkPolyData* out = pipeline.Run();
+    vtkDataArray* opacity = out->GetFieldData()->GetArray("HighlightPatternOpacity");
+    vtkDataArray* ids = out->GetPointData()->GetArray("HighlightProjectorId");
+    vtkDataArray* clusters = out->GetPointData()->GetArray("HighlightClusterId");
+    vtkIdType eligible = 0;
+    vtkIdType shown = 0;
+    for (vtkIdType j = 0; j < k; ++j)
+    {
+      const bool big = counts->GetTuple1(j) >= c.Minimum;
+      eligible += big ? 1 : 0;
+      if (opacity->GetTuple1(j) > 0.0)
+      {
+        ++shown;
+        EXPECT_TRUE(big) << "cluster " << j << " has " << counts->GetTuple1(j) << " vertices";
+      }
+    }
+    const vtkIdType expected = c.Maximum < 0 ? eligible : std::min<vtkIdType>(eligible, c.Maximum);
+    EXPECT_EQ(shown, expected) << c.Minimum << " " << c.Maximum;
+    // A hidden cluster's points draw no pattern (the first frame: nothing fades out).
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      const auto cluster = static_cast<vtkIdType>(clusters->GetTuple1(p));
+      if (cluster >= 0 && !(opacity->GetTuple1(cluster) > 0.0))
+      {
+        const auto id = static_cast<vtkIdType>(ids->GetTuple1(p));
+        EXPECT_TRUE(id < 0 || opacity->GetTuple1(id) > 0.0) << "point " << p;
+      }
+    }
+    pipeline.Projectors->SetTemporalCoherence(false); // every case from the first frame
+  }
+  EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }

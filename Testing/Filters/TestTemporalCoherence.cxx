@@ -61,14 +61,20 @@ std::vector<int> Ints(vtkPolyData* output, const char* name)
   return values;
 }
 
-/// Each live projector's up vector by track id (the first NumberOfClusters projectors).
+/// Each live projector's up vector by track id (the first NumberOfClusters projectors),
+/// those whose pattern is shown (opacity > 0: the pattern selection hides the others).
 std::map<int, std::array<double, 3>> UpByTrack(vtkPolyData* output, vtkIdType clusters)
 {
   std::map<int, std::array<double, 3>> ups;
   vtkDataArray* tracks = output->GetFieldData()->GetArray("HighlightProjectorTrackId");
   vtkDataArray* up = output->GetFieldData()->GetArray("HighlightProjectorUp");
+  vtkDataArray* opacity = output->GetFieldData()->GetArray("HighlightPatternOpacity");
   for (vtkIdType c = 0; c < clusters; ++c)
   {
+    if (!(opacity->GetTuple1(c) > 0.0))
+    {
+      continue;
+    }
     std::array<double, 3> u;
     up->GetTuple(c, u.data());
     ups[static_cast<int>(tracks->GetTuple1(c))] = u;
@@ -272,13 +278,21 @@ TEST(TemporalCoherence, FadesAreMonotonic)
     {
       const double o = opacity->GetTuple1(static_cast<vtkIdType>(j));
       const int track = tracks[j];
+      const bool fading = j >= live;
+      if (!fading && o == 0.0)
+      {
+        continue; // a cluster the pattern selection gives no pattern
+      }
       EXPECT_GT(o, 0.0);
       EXPECT_LE(o, 1.0);
-      const bool fading = j >= live;
       if (fading)
       {
         ++faded;
-        EXPECT_EQ(std::count(tracks.begin(), tracks.begin() + static_cast<long>(live), track), 0);
+        // No shown cluster has its track (a hidden one may: its pattern fades out).
+        for (std::size_t i = 0; i < live; ++i)
+        {
+          EXPECT_FALSE(tracks[i] == track && opacity->GetTuple1(static_cast<vtkIdType>(i)) > 0.0);
+        }
       }
       const auto previous = last.find(track);
       if (previous != last.end())
@@ -341,4 +355,44 @@ TEST(TemporalCoherence, ObbRefinesBoxesOnlyWhileFollowingTracks)
     EXPECT_TRUE(refined == plain.end() || refined->second == 0);
     EXPECT_GT(plain.count(0) ? plain.at(0) : 0, 0) << "CGAL's optimizer on changed sets";
   }
+}
+
+// A parameter of the projector filter changed with the input as it was (a ParaView user
+// changing the projector's distance or the pattern's fit between two frames): the execution replaces the last
+// frame instead of following it, so no pattern fades in again and no smoothing step is
+// taken twice; changing the parameter back gives the last frame's projectors bit for bit.
+TEST(TemporalCoherence, AParameterChangeReplacesTheFrame)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  pipeline.Step(0.0);
+  pipeline.Step(3.0);
+  vtkNew<vtkPolyData> last;
+  last->DeepCopy(pipeline.Step(3.0));
+  const vtkIdType clusters = pipeline.Clusters->GetNumberOfClusters();
+  ASSERT_GT(clusters, 0);
+  for (int repeat = 0; repeat < 3; ++repeat)
+  {
+    pipeline.Projectors->SetDistance(3.0 + repeat);
+    vtkPolyData* out = pipeline.Run();
+    EXPECT_EQ(Ints(out, "HighlightProjectorTrackId"), Ints(last, "HighlightProjectorTrackId"));
+    vtkDataArray* before = last->GetFieldData()->GetArray("HighlightPatternOpacity");
+    vtkDataArray* after = out->GetFieldData()->GetArray("HighlightPatternOpacity");
+    for (vtkIdType j = 0; j < before->GetNumberOfTuples(); ++j)
+    {
+      EXPECT_EQ(after->GetTuple1(j), before->GetTuple1(j)) << j;
+    }
+  }
+  pipeline.Projectors->SetDistance(2.0);
+  vtkPolyData* back = pipeline.Run();
+  for (const char* name : ProjectorArrays)
+  {
+    EXPECT_TRUE(toontest::SameBytes(
+      back->GetFieldData()->GetArray(name), last->GetFieldData()->GetArray(name)))
+      << name;
+  }
+  // The next camera move is a frame again: the smoothing goes on from the last frame.
+  pipeline.Step(3.0);
+  EXPECT_EQ(pipeline.Errors->Count, 0);
 }

@@ -28,6 +28,7 @@ SEARCH = ["exhaustive", "randomized", "exact"]
 UP = ["obb", "pca", "minrect", "curvature"]
 MASK = ["vertex", "fragment"]
 PROJECTION = ["orthographic", "perspective"]
+FIT = ["cover", "contain", "screen", "world"]
 
 
 def same(a, b):
@@ -57,6 +58,12 @@ expected = {
     "--search": SEARCH[clusters.GetSearchMode()],
     "--sample-fraction": f"{clusters.GetSampleFraction():g}",
     "--up": UP[projectors.GetUpVectorMode()],
+    "--fit": FIT[projectors.GetPatternFit()],
+    "--pattern-size": f"{projectors.GetPatternSize():g}",
+    "--min-pattern-size": f"{projectors.GetMinimumPatternSize():g}",
+    "--view-facing": f"{projectors.GetViewFacing():g}",
+    "--min-cluster": f"{projectors.GetMinimumClusterSize():g}",
+    "--pattern-spacing": f"{projectors.GetPatternSpacing():g}",
 }
 for option, value in expected.items():
     check(render.get(option) == value,
@@ -90,7 +97,9 @@ targets = {
         for name in ("UpVectorMode", "ProjectionMode", "DistanceMode", "Distance", "Margin",
                      "PatternScale", "IsotropyTolerance", "ObbPointCap", "ObbSeed",
                      "CurvatureNeighbors", "TemporalCoherence", "SmoothingTime", "MaximumTurn",
-                     "FadeFrames", "ObbReuseOverlap")
+                     "FadeFrames", "ObbReuseOverlap", "PatternFit", "PatternSize",
+                     "ClipPatternToHighlight", "MinimumPatternSize", "ViewFacing",
+                     "MinimumClusterSize", "MaximumPatterns", "PatternSpacing")
     },
     "ToonHighlightsRepresentation": {
         "SetNumberOfTones": shading.GetNumberOfTones(),
@@ -102,6 +111,14 @@ targets = {
         "SetAutomaticHighlightColor": int(shading.GetAutomaticHighlightColor()),
         "SetHighlightColor": list(shading.GetHighlightColor()),
         "SetPatternScale": projectors.GetPatternScale(),
+        "SetPatternFit": projectors.GetPatternFit(),
+        "SetPatternSize": projectors.GetPatternSize(),
+        "SetClipPatternToHighlight": int(projectors.GetClipPatternToHighlight()),
+        "SetMinimumPatternSize": projectors.GetMinimumPatternSize(),
+        "SetViewFacing": projectors.GetViewFacing(),
+        "SetMinimumClusterSize": projectors.GetMinimumClusterSize(),
+        "SetMaximumPatterns": projectors.GetMaximumPatterns(),
+        "SetPatternSpacing": projectors.GetPatternSpacing(),
         "SetBrightThreshold": clusters.GetBrightThreshold(),
         "SetSpecularThreshold": clusters.GetSpecularThreshold(),
         "SetSearchMode": 2,

@@ -18,6 +18,7 @@
 #include "vtkDataArray.h"
 #include "vtkElevationFilter.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
@@ -34,6 +35,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkPoints.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -46,7 +48,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <set>
 #include <vector>
@@ -224,7 +228,8 @@ bool IsHighlight(const std::array<int, 3>& c)
   return c[0] > 235 && c[1] > 235 && c[2] > 235;
 }
 
-/// Screen boxes (x0, y0, x1, y1) of each cluster's vertices, widened by `pad` pixels.
+/// Screen boxes (x0, y0, x1, y1) of each cluster's vertices and of its projector's square
+/// at P_m (a pattern drawn whole reaches past its highlight), widened by `pad` pixels.
 std::vector<std::array<double, 4>> ClusterFootprints(Scene& scene, double pad)
 {
   vtkPolyData* out = scene.Projectors->GetOutput();
@@ -234,23 +239,50 @@ std::vector<std::array<double, 4>> ClusterFootprints(Scene& scene, double pad)
     static_cast<std::size_t>(k), std::array<double, 4>{ 1e9, 1e9, -1e9, -1e9 });
   vtkNew<vtkCoordinate> coordinate;
   coordinate->SetCoordinateSystemToWorld();
-  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  const auto widen = [&](vtkIdType c, const double* world)
   {
-    const auto c = static_cast<vtkIdType>(ids->GetTuple1(p));
-    if (c < 0)
-    {
-      continue;
-    }
-    coordinate->SetValue(out->GetPoint(p));
+    coordinate->SetValue(world);
     const double* display = coordinate->GetComputedDoubleDisplayValue(scene.Renderer);
     auto& box = boxes[static_cast<std::size_t>(c)];
     box = { std::min(box[0], display[0] - pad), std::min(box[1], display[1] - pad),
       std::max(box[2], display[0] + pad), std::max(box[3], display[1] + pad) };
+  };
+  for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+  {
+    const auto c = static_cast<vtkIdType>(ids->GetTuple1(p));
+    if (c >= 0)
+    {
+      widen(c, out->GetPoint(p));
+    }
+  }
+  vtkFieldData* fd = out->GetFieldData();
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    double center[3];
+    double up[3];
+    double right[3];
+    fd->GetArray("HighlightCenter")->GetTuple(c, center);
+    fd->GetArray("HighlightProjectorUp")->GetTuple(c, up);
+    fd->GetArray("HighlightProjectorRight")->GetTuple(c, right);
+    const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+    for (const double su : { -1.0, 1.0 })
+    {
+      for (const double sr : { -1.0, 1.0 })
+      {
+        double corner[3];
+        for (int i = 0; i < 3; ++i)
+        {
+          corner[i] = center[i] + extent * (su * up[i] + sr * right[i]);
+        }
+        widen(c, corner);
+      }
+    }
   }
   return boxes;
 }
 
-/// Highlight pixels outside every cluster's footprint, and clusters with none inside.
+/// Highlight pixels outside every cluster's footprint (its vertices and its projector's
+/// square), and clusters with none inside.
 void CheckPatternInsideFootprints(Scene& scene, vtkImageData* image, const std::string& label)
 {
   const auto boxes = ClusterFootprints(scene, 6.0);
@@ -368,6 +400,8 @@ TEST(ToonRendering, RealMeshesWithPatterns)
   }
 }
 
+// The paper's projectors (Cover, clipped, no floor, along N_m, every cluster) reproduce the
+// pictures from before the pattern fits existed: these baselines did not change.
 TEST(ToonRendering, StreakFollowsEachUpVectorMode)
 {
   const char* const names[] = { "obb", "pca", "minrect", "curvature" };
@@ -381,6 +415,13 @@ TEST(ToonRendering, StreakFollowsEachUpVectorMode)
     options.SpecularPower = 15.0;
     options.PatternScale = 1.3;
     Scene scene(options);
+    // A streak runs along its highlight: the paper's fit (Cover, clipped to the mask), the
+    // baselines of before the fits, unchanged.
+    scene.Projectors->SetPatternFitToCover();
+    scene.Projectors->SetClipPatternToHighlight(true);
+    scene.Projectors->SetMinimumPatternSize(0.0);
+    scene.Projectors->SetViewFacing(0.0);
+    scene.Projectors->SetPatternSpacing(0.0);
     vtkSmartPointer<vtkImageData> image = scene.Render();
     CheckPatternInsideFootprints(scene, image, names[mode]);
     scene.CompareWithBaseline(std::string("knot-streak-") + names[mode]);
@@ -1020,4 +1061,155 @@ TEST(ToonRendering, NineLightsAreAnErrorOnceAndTheFirstEightAreDrawn)
     << scene.Errors->LastMessage;
   EXPECT_GE(filterErrors->Count, 1);
   EXPECT_NE(filterErrors->LastMessage.find("at most 8"), std::string::npos);
+}
+
+namespace
+{
+/// A gently curved cylindrical patch (radius 4, height 3, 40 degrees around), its axis along
+/// y, facing +z: under the key light its highlight is a band along the axis, long and thin.
+vtkSmartPointer<vtkPolyData> CylinderPatch()
+{
+  constexpr int Around = 72;
+  constexpr int Along = 120;
+  constexpr double Radius = 4.0;
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  for (int j = 0; j <= Along; ++j)
+  {
+    for (int i = 0; i <= Around; ++i)
+    {
+      const double theta = vtkMath::RadiansFromDegrees(-20.0 + 40.0 * i / Around);
+      points->InsertNextPoint(Radius * std::sin(theta), -1.5 + 3.0 * j / Along,
+        Radius * (std::cos(theta) - 1.0));
+      normals->InsertNextTuple3(std::sin(theta), 0.0, std::cos(theta));
+    }
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (int j = 0; j < Along; ++j)
+  {
+    for (int i = 0; i < Around; ++i)
+    {
+      const vtkIdType a = j * (Around + 1) + i;
+      const vtkIdType b = a + 1;
+      const vtkIdType c = a + Around + 1;
+      const vtkIdType d = c + 1;
+      const vtkIdType first[3] = { a, b, d };
+      const vtkIdType second[3] = { a, d, c };
+      triangles->InsertNextCell(3, first);
+      triangles->InsertNextCell(3, second);
+    }
+  }
+  auto patch = vtkSmartPointer<vtkPolyData>::New();
+  patch->SetPoints(points);
+  patch->SetPolys(triangles);
+  patch->GetPointData()->SetNormals(normals);
+  return patch;
+}
+
+/// How many of the star's five arm tips (at 0.33 of the texture from its centre, the first
+/// arm along the projector's up vector) show the highlight colour, each looked for in the
+/// 3 x 3 pixels around the tip's screen position; the projector of the largest cluster.
+int VisibleStarTips(Scene& scene, vtkImageData* image)
+{
+  vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
+  vtkDataArray* counts = fd->GetArray("HighlightVertexCount");
+  vtkIdType biggest = 0;
+  for (vtkIdType c = 1; c < counts->GetNumberOfTuples(); ++c)
+  {
+    biggest = counts->GetTuple1(c) > counts->GetTuple1(biggest) ? c : biggest;
+  }
+  double center[3];
+  double up[3];
+  double right[3];
+  fd->GetArray("HighlightCenter")->GetTuple(biggest, center);
+  fd->GetArray("HighlightProjectorUp")->GetTuple(biggest, up);
+  fd->GetArray("HighlightProjectorRight")->GetTuple(biggest, right);
+  const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(biggest);
+  vtkNew<vtkCoordinate> coordinate;
+  coordinate->SetCoordinateSystemToWorld();
+  int visible = 0;
+  for (int arm = 0; arm < 5; ++arm)
+  {
+    const double angle = vtkMath::Pi() / 2.0 + arm * 2.0 * vtkMath::Pi() / 5.0;
+    // Texture offset 0.33 of the whole width: 0.66 of the half-size.
+    const double s = 0.66 * extent * std::cos(angle);
+    const double t = 0.66 * extent * std::sin(angle);
+    double tip[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      tip[k] = center[k] + s * right[k] + t * up[k];
+    }
+    coordinate->SetValue(tip);
+    const int* display = coordinate->GetComputedDisplayValue(scene.Renderer);
+    bool found = false;
+    for (int dy = -1; dy <= 1 && !found; ++dy)
+    {
+      for (int dx = -1; dx <= 1 && !found; ++dx)
+      {
+        const int x = std::clamp(display[0] + dx, 0, Width - 1);
+        const int y = std::clamp(display[1] + dy, 0, Height - 1);
+        found = IsHighlight(Pixel(image, x, y));
+      }
+    }
+    visible += found ? 1 : 0;
+  }
+  return visible;
+}
+}
+
+TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
+{
+  // Contain (the default) and Cover, each with the pattern clipped to the highlight mask
+  // (the paper) and drawn whole: a thin band along the patch shows all five arms of the star
+  // except when a star as large as the band is long (Cover) is clipped to it.
+  struct Case
+  {
+    int Fit;
+    bool Clip;
+    double Scale;
+    int Tips; // how many of the five tips show; -1: at most two (the mask cuts the others)
+    const char* Name;
+  };
+  // Cover's star is scaled down to stay on the patch.
+  const Case cases[] = { { vtkHighlightProjectorFilter::Contain, false, 1.0, 5, "contain" },
+    { vtkHighlightProjectorFilter::Cover, false, 0.5, 5, "cover" },
+    { vtkHighlightProjectorFilter::Cover, true, 0.5, -1, "cover-clip" } };
+  SceneOptions options;
+  options.SpecularThreshold = 1.1; // the shiny peak of a specular power of 200 only
+  options.SpecularPower = 200.0;
+  for (const Case& c : cases)
+  {
+    Scene scene(options, CylinderPatch());
+    // A parallel view and a light from the front: the highlight runs down the middle of the
+    // patch, its whole height.
+    scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+    scene.Renderer->GetActiveCamera()->SetParallelScale(1.7);
+    scene.Light->SetPosition(-0.2, 0.0, 2.0);
+    // A still: the projector where the construction puts it, not smoothed from the
+    // perspective view the scene was made with.
+    scene.Projectors->SetTemporalCoherence(false);
+    scene.Projectors->SetPatternFit(c.Fit);
+    scene.Projectors->SetClipPatternToHighlight(c.Clip);
+    scene.Projectors->SetPatternScale(c.Scale);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    const std::string file =
+      std::string(TOONHIGHLIGHTS_TEST_OUTPUT_DIR) + "/elongated-" + c.Name + ".png";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(file.c_str());
+    writer->Write();
+    ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 1) << c.Name << " (picture: " << file << ")";
+   // The band is elongated: its projector's anisotropy is far from round.
+    const int tips = VisibleStarTips(scene, image);
+    if (c.Tips >= 0)
+    {
+      EXPECT_EQ(tips, c.Tips) << c.Name << " (picture: " << file << ")";
+    }
+    else
+    {
+      EXPECT_LE(tips, 2) << c.Name << ": the mask should cut the arms across the band ("
+                         << file << ")";
+    }
+  }
 }

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PatternSelection.h
+ * @brief Which highlights get a pattern: abstraction for bumpy and noisy surfaces.
+ *
+ * An illustrator places a few clean, whole shapes, not one per speck of light. The
+ * candidates (one per cluster) are taken strongest first, by peak intensity times vertex
+ * count (ties: the lower cluster id first), those whose pattern was shown in the last frame
+ * before the others (so that the choice does not flicker as the highlights move); a candidate is dropped when it has fewer than
+ * MinimumVertices vertices, when MaximumPatterns are already kept, or when its centre lies
+ * closer to a kept one's than Spacing times the sum of their pattern half-sizes (Spacing 1:
+ * no two patterns overlap; the stronger highlight keeps its pattern, the weaker shows none).
+ * Time O(K log K + K * kept).
+ */
+#ifndef ToonHighlights_PatternSelection_h
+#define ToonHighlights_PatternSelection_h
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace toon
+{
+
+struct PatternCandidate
+{
+  std::array<double, 3> Center{ 0, 0, 0 }; ///< the pattern's centre
+  double HalfSize = 0.0;                   ///< the pattern's half-size (its extent)
+  double PeakIntensity = 0.0;
+  std::int64_t Vertices = 0;
+  bool Shown = false; ///< its pattern was shown in the last frame
+};
+
+struct SelectionParameters
+{
+  std::int64_t MinimumVertices = 1;
+  std::int64_t MaximumPatterns = -1; ///< < 0: no limit
+  double Spacing = 0.0;              ///< 0: patterns may overlap
+};
+
+/// Whether each candidate keeps its pattern (in the candidates' order).
+std::vector<bool> SelectPatterns(
+  const std::vector<PatternCandidate>& candidates, const SelectionParameters& parameters);
+
+}
+
+#endif

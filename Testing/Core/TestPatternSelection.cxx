@@ -1,0 +1,78 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Pattern selection by hand: the strongest first, each limit exactly, spacing between kept
+// patterns only.
+#include "PatternSelection.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+toon::PatternCandidate At(double x, double halfSize, double peak, std::int64_t vertices)
+{
+  toon::PatternCandidate candidate;
+  candidate.Center = { x, 0.0, 0.0 };
+  candidate.HalfSize = halfSize;
+  candidate.PeakIntensity = peak;
+  candidate.Vertices = vertices;
+  return candidate;
+}
+}
+
+TEST(PatternSelection, EveryLimitExactly)
+{
+  // Scores (peak x vertices): 10, 40, 5, 40, 1.
+  const std::vector<toon::PatternCandidate> candidates = { At(0, 1, 1.0, 10), At(10, 1, 2.0, 20),
+    At(20, 1, 1.0, 5), At(30, 1, 1.0, 40), At(40, 1, 1.0, 1) };
+  toon::SelectionParameters parameters;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters),
+    std::vector<bool>({ true, true, true, true, true }));
+  // The two strongest (a tie of 40: the lower id first, then the other).
+  parameters.MaximumPatterns = 2;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters),
+    std::vector<bool>({ false, true, false, true, false }));
+  parameters.MaximumPatterns = 3;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters),
+    std::vector<bool>({ true, true, false, true, false }));
+  parameters.MaximumPatterns = 0;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>(5, false));
+  // At least 10 vertices, no limit.
+  parameters.MaximumPatterns = -1;
+  parameters.MinimumVertices = 10;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters),
+    std::vector<bool>({ true, true, false, true, false }));
+}
+
+TEST(PatternSelection, SpacingKeepsTheStrongerOfTwoOverlappingPatterns)
+{
+  // 0 and 1 overlap (distance 1.5 < 1 + 1); 2 is far. 1 is stronger.
+  const std::vector<toon::PatternCandidate> candidates = { At(0, 1, 1.0, 10), At(1.5, 1, 1.0, 20),
+    At(9, 1, 1.0, 1) };
+  toon::SelectionParameters parameters;
+  parameters.Spacing = 1.0;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ false, true, true }));
+  // Spacing 0.5: 1.5 >= 0.5 x 2, both stay.
+  parameters.Spacing = 0.5;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ true, true, true }));
+  // A dropped candidate does not push others away: 0 is crowded by 1, and 3 (near 0 only)
+  // stays.
+  const std::vector<toon::PatternCandidate> chain = { At(0, 1, 1.0, 10), At(1.5, 1, 1.0, 20),
+    At(-1.6, 1, 1.0, 5) };
+  parameters.Spacing = 1.0;
+  EXPECT_EQ(toon::SelectPatterns(chain, parameters), std::vector<bool>({ false, true, true }));
+}
+
+TEST(PatternSelection, PatternsShownLastFrameComeFirst)
+{
+  // 1 is stronger, but 0 was shown in the last frame: 0 keeps its pattern.
+  std::vector<toon::PatternCandidate> candidates = { At(0, 1, 1.0, 10), At(1.5, 1, 1.0, 20) };
+  candidates[0].Shown = true;
+  toon::SelectionParameters parameters;
+  parameters.Spacing = 1.0;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ true, false }));
+  parameters.Spacing = 0.0;
+  parameters.MaximumPatterns = 1;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ true, false }));
+  // Both shown: the score decides.
+  candidates[1].Shown = true;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ false, true }));
+}
