@@ -377,7 +377,8 @@ std::string Parse(int argc, char* argv[], Options& o)
       const bool minimum = std::string(option) == "--min-cluster";
       if (!ParseNumbers(*text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
         numbers[0] < (minimum ? 1 : 0) || numbers[0] > 1e9)
-        return std::string(option) + (minimum ? " must be an integer >= 1" : " must be an integer >= 0");
+        return std::string(option) +
+          (minimum ? " must be an integer >= 1" : " must be an integer >= 0");
       (minimum ? o.MinimumCluster : o.MaximumPatterns) = static_cast<int>(numbers[0]);
     }
   }

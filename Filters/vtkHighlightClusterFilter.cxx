@@ -615,7 +615,7 @@ struct FoundClusters
   std::vector<std::int64_t> Offsets;
   std::vector<toon::TrackState> Tracks; ///< one per cluster when tracked
   bool Tracked = false;
-  std::vector<double> PixelSizes; ///< one per cluster when the view's size is known
+  std::vector<double> PixelSizes;              ///< one per cluster when the view's size is known
   std::vector<std::array<double, 3>> ToViewer; ///< one per cluster
 };
 
@@ -627,8 +627,8 @@ struct FoundClusters
  * parallel projection. No pixel sizes without a renderer that has a size (a camera alone
  * has none).
  */
-void ViewAtClusters(vtkRenderer* renderer, vtkCamera* camera, const ModelTransform& transform,
-  FoundClusters& found)
+void ViewAtClusters(
+  vtkRenderer* renderer, vtkCamera* camera, const ModelTransform& transform, FoundClusters& found)
 {
   const int* size = renderer && renderer->GetRenderWindow() ? renderer->GetSize() : nullptr;
   const double height = size && size[1] > 0 ? size[1] : 0.0;
@@ -637,8 +637,8 @@ void ViewAtClusters(vtkRenderer* renderer, vtkCamera* camera, const ModelTransfo
   double scale = 1.0;
   if (model)
   {
-    const double linear[9] = { model[0], model[1], model[2], model[4], model[5], model[6],
-      model[8], model[9], model[10] };
+    const double linear[9] = { model[0], model[1], model[2], model[4], model[5], model[6], model[8],
+      model[9], model[10] };
     scale = std::cbrt(std::abs(vtkMatrix3x3::Determinant(linear)));
   }
   const double* eye = camera->GetPosition();
@@ -669,8 +669,7 @@ void ViewAtClusters(vtkRenderer* renderer, vtkCamera* camera, const ModelTransfo
     {
       for (int i = 0; i < 3; ++i)
       {
-        viewer[i] =
-          inverse[i] * toEye[0] + inverse[3 + i] * toEye[1] + inverse[6 + i] * toEye[2];
+        viewer[i] = inverse[i] * toEye[0] + inverse[3 + i] * toEye[1] + inverse[6 + i] * toEye[2];
       }
     }
     if (!toon::Normalize3(viewer))

@@ -57,8 +57,8 @@ struct ClusterTable
   vtkDataArray* Peaks = nullptr;
   vtkDataArray* TrackIds = nullptr; ///< null when the clusters are not tracked
   vtkDataArray* TrackAges = nullptr;
-  vtkDataArray* PixelSizes = nullptr; ///< null when the cluster filter knew no view size
-  vtkDataArray* ToViewer = nullptr;   ///< null without HighlightViewDirection
+  vtkDataArray* PixelSizes = nullptr;      ///< null when the cluster filter knew no view size
+  vtkDataArray* ToViewer = nullptr;        ///< null without HighlightViewDirection
   vtkDataArray* PeakIntensities = nullptr; ///< null without HighlightPeakIntensity
   vtkIdType NumberOfClusters = 0;
 
@@ -290,9 +290,9 @@ struct ProjectorTable
       }
       else if (coherence)
       {
-        this->Projectors[c] = coherence->Follow(this->Tracks[c],
-          table.AgeOf(static_cast<vtkIdType>(c)), this->Projectors[c], clusters[c], members[c],
-          parameters, smoothing, this->Opacity[c]);
+        this->Projectors[c] =
+          coherence->Follow(this->Tracks[c], table.AgeOf(static_cast<vtkIdType>(c)),
+            this->Projectors[c], clusters[c], members[c], parameters, smoothing, this->Opacity[c]);
       }
     }
   }
@@ -627,7 +627,8 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   }
   if (!(this->MinimumPatternSize >= 0.0) || !std::isfinite(this->MinimumPatternSize))
   {
-    vtkErrorMacro("MinimumPatternSize must be a finite value >= 0, got " << this->MinimumPatternSize);
+    vtkErrorMacro(
+      "MinimumPatternSize must be a finite value >= 0, got " << this->MinimumPatternSize);
     return false;
   }
   if (this->PatternFit < Cover || this->PatternFit > WorldSize)
@@ -823,7 +824,7 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   static const char* const fits[] = { "Cover", "Contain", "ScreenSize", "WorldSize" };
   os << indent << "PatternFit: "
      << (this->PatternFit >= Cover && this->PatternFit <= WorldSize ? fits[this->PatternFit]
-                                                                   : "invalid")
+                                                                    : "invalid")
      << "\n";
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";

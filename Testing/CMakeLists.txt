@@ -120,6 +120,12 @@ if (TOONHIGHLIGHTS_SANITIZE)
     OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
   list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
 endif ()
+# The legibility benchmark (Testing/Benchmarks/legibility.py, docs/patterns.md) on two
+# frames of one mesh, the paper's fit against the default.
+add_test(NAME Benchmarks.LegibilitySmoke
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/legibility.py"
+    "${TOONHIGHLIGHTS_MESH_DIR}" --frames 2 --size 240 --meshes bunny00 --modes 0,3 --check)
+set_tests_properties(Benchmarks.LegibilitySmoke PROPERTIES ENVIRONMENT "${python_env}")
 add_test(NAME Python.ClusterPipeline
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Python/test_cluster_pipeline.py")
 find_program(TOONHIGHLIGHTS_PVPYTHON pvpython REQUIRED)

@@ -513,8 +513,8 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   // Toward the viewer: the pattern faces the eye more, foreshortened less.
   if (parameters.ViewFacing > 0.0 && IsFinite3(cluster.ToViewer))
   {
-    Vector3 facing = Add(Scaled(normal, 1.0 - parameters.ViewFacing),
-      Scaled(cluster.ToViewer, parameters.ViewFacing));
+    Vector3 facing = Add(
+      Scaled(normal, 1.0 - parameters.ViewFacing), Scaled(cluster.ToViewer, parameters.ViewFacing));
     if (Normalize3(facing))
     {
       normal = facing;
@@ -702,7 +702,9 @@ Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3
     nearest = std::min(nearest, depth);
     farthest = std::max(farthest, depth);
   }
-  const double depthMargin = parameters.Margin * extent;
+  // At least a millionth of d: a pattern far smaller than its cluster (Contain on a cluster
+  // spanning 1e154) would otherwise get near == far in double, a singular projection.
+  const double depthMargin = std::max(parameters.Margin * extent, 1e-6 * distance);
   nearest -= depthMargin;
   farthest += depthMargin;
   if (parameters.Projection == ProjectionMode::Perspective)

@@ -104,11 +104,11 @@ struct ProjectorParameters
   UpVectorMode UpMode = UpVectorMode::OBB;
   ProjectionMode Projection = ProjectionMode::Orthographic;
   bool AbsoluteDistance = false;
-  double Distance = 2.0;          ///< d: times the cluster radius, or absolute
-  double Margin = 0.25;           ///< frustum and depth margin, relative to the extent (> 0)
-  double PatternScale = 1.0;      ///< the pattern's size relative to the cluster (> 0)
+  double Distance = 2.0;     ///< d: times the cluster radius, or absolute
+  double Margin = 0.25;      ///< frustum and depth margin, relative to the extent (> 0)
+  double PatternScale = 1.0; ///< the pattern's size relative to the cluster (> 0)
   PatternFit Fit = PatternFit::Cover;
-  double PatternSize = 32.0;      ///< ScreenSize: pixels across; WorldSize: units across (> 0)
+  double PatternSize = 32.0; ///< ScreenSize: pixels across; WorldSize: units across (> 0)
   /// The projector's axis from N_m (0, the paper) toward the view direction at P_m (1): a
   /// pattern on a surface seen at a grazing angle is foreshortened less, up to not at all.
   double ViewFacing = 0.0;
@@ -329,8 +329,8 @@ double PatternHalfSize(const std::vector<Vector3>& relative, const Vector3& up,
 
 /**
  * The projector of a frame (Eqs. 2-3 and the frustum): the extent is the frame's half-size
- * with the margin (Cover only) and the pattern scale, the distance d relative to the larger of `radius`
- * (the cluster's) and the extent unless absolute, and the depth range covers `relative`
+ * with the margin (Cover only) and the pattern scale, the distance d relative to the larger of
+ * `radius` (the cluster's) and the extent unless absolute, and the depth range covers `relative`
  * (the cluster's points minus the frame's centre) plus the margin. Source and Anisotropy
  * are left at their defaults.
  */

@@ -40,8 +40,7 @@ std::vector<bool> SelectPatterns(
         [&](std::size_t k)
         {
           const PatternCandidate& other = candidates[k];
-          const double reach =
-            parameters.Spacing * (candidate.HalfSize + other.HalfSize);
+          const double reach = parameters.Spacing * (candidate.HalfSize + other.HalfSize);
           const double dx = candidate.Center[0] - other.Center[0];
           const double dy = candidate.Center[1] - other.Center[1];
           const double dz = candidate.Center[2] - other.Center[2];

@@ -6,11 +6,11 @@
  * An illustrator places a few clean, whole shapes, not one per speck of light. The
  * candidates (one per cluster) are taken strongest first, by peak intensity times vertex
  * count (ties: the lower cluster id first), those whose pattern was shown in the last frame
- * before the others (so that the choice does not flicker as the highlights move); a candidate is dropped when it has fewer than
- * MinimumVertices vertices, when MaximumPatterns are already kept, or when its centre lies
- * closer to a kept one's than Spacing times the sum of their pattern half-sizes (Spacing 1:
- * no two patterns overlap; the stronger highlight keeps its pattern, the weaker shows none).
- * Time O(K log K + K * kept).
+ * before the others (so that the choice does not flicker as the highlights move); a candidate is
+ * dropped when it has fewer than MinimumVertices vertices, when MaximumPatterns are already kept,
+ * or when its centre lies closer to a kept one's than Spacing times the sum of their pattern
+ * half-sizes (Spacing 1: no two patterns overlap; the stronger highlight keeps its pattern, the
+ * weaker shows none). Time O(K log K + K * kept).
  */
 #ifndef ToonHighlights_PatternSelection_h
 #define ToonHighlights_PatternSelection_h

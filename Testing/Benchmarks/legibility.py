@@ -10,7 +10,7 @@ star cut by the highlight mask into a blob of the highlight's outline is nearly 
 1). A blob is legible when its solidity is within TOLERANCE of the pattern's own and it has at
 least MIN_PIXELS pixels.
 
-usage: legibility.py MESH_DIR [OUT.json] [--frames N] [--size S] [--meshes a,b,c]
+usage: legibility.py MESH_DIR [OUT.json] [--frames N] [--size S] [--meshes a,b,c] [--check]
 Prints a table (mesh x fit mode: legible share still / over the orbit, blobs per frame).
 Runs with /usr/bin/python3 after `source scripts/env.sh`; the scene is toon-render's defaults
 (one camera light from -1,1,2, VTK's vtkProperty, OBB up vectors, tracking on).
@@ -199,6 +199,68 @@ def measure(mesh, fit, clip, frames, size, own, pattern, save=None, floor=None, 
             "render_ms_per_frame": 1000.0 * seconds / frames}
 
 
+def jittered(path, sigma, seed=1):
+    """The mesh with its normals turned by about `sigma` radians at random (a noisy scan)."""
+    from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
+    from vtkmodules.util.numpy_support import numpy_to_vtk as to_vtk
+    reader = vtkToonMeshReader()
+    reader.SetFileName(path)
+    normals = vtkPolyDataNormals()
+    normals.SetInputConnection(reader.GetOutputPort())
+    normals.SplittingOff()
+    normals.Update()
+    mesh = normals.GetOutput()
+    n = vtk_to_numpy(mesh.GetPointData().GetNormals()).astype(float)
+    n += numpy.random.default_rng(seed).normal(0.0, sigma, n.shape)
+    n /= numpy.linalg.norm(n, axis=1, keepdims=True)
+    array = to_vtk(n.astype(numpy.float32), deep=1)
+    array.SetName("Normals")
+    mesh.GetPointData().SetNormals(array)
+    return mesh
+
+
+def abstraction(path, size):
+    """Clusters, shown patterns and their mean size in pixels on the clean mesh and on the
+    same mesh with jittered normals, with the abstraction controls off, the defaults, and
+    the defaults with MinimumClusterSize 3 and MaximumPatterns 12."""
+    rows = []
+    settings = [("off", dict(PatternSpacing=0.0, MinimumPatternSize=0.0)), ("defaults", {}),
+                ("min 3, max 12", dict(MinimumClusterSize=3, MaximumPatterns=12))]
+    for surface, mesh in (("clean", jittered(path, 0.0)), ("jittered", jittered(path, 0.15))):
+        for label, options in settings:
+            renderer = vtkRenderer()
+            light = vtkLight()
+            light.SetLightTypeToCameraLight()
+            light.SetPosition(-1.0, 1.0, 2.0)
+            renderer.AddLight(light)
+            window = vtkRenderWindow()
+            window.SetOffScreenRendering(1)
+            window.SetSize(size, size)
+            window.AddRenderer(renderer)
+            actor = vtkActor()
+            clusters = vtkHighlightClusterFilter()
+            clusters.SetInputData(mesh)
+            clusters.SetRenderer(renderer)
+            clusters.SetProp3D(actor)
+            projectors = vtkHighlightProjectorFilter()
+            projectors.SetInputConnection(clusters.GetOutputPort())
+            for name, value in options.items():
+                getattr(projectors, "Set" + name)(value)
+            renderer.ResetCamera(mesh.GetBounds())
+            projectors.Update()
+            fd = projectors.GetOutput().GetFieldData()
+            k = clusters.GetNumberOfClusters()
+            opacity = [fd.GetArray("HighlightPatternOpacity").GetTuple1(c) for c in range(k)]
+            extent = [fd.GetArray("HighlightProjectorExtent").GetTuple1(c) for c in range(k)]
+            pixel = fd.GetArray("HighlightPixelSize")
+            shown = [c for c in range(k) if opacity[c] > 0.0]
+            sizes = [2.0 * extent[c] / pixel.GetTuple1(c) for c in shown]
+            rows.append({"surface": surface, "controls": label, "clusters": k,
+                         "patterns": len(shown),
+                         "mean_pattern_pixels": sum(sizes) / len(sizes) if sizes else 0.0})
+    return rows
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("mesh_dir")
@@ -211,6 +273,9 @@ def main():
     parser.add_argument("--facing", type=float, help="ViewFacing (default: the filter's)")
     parser.add_argument("--modes", help="comma-separated mode numbers (default: all)")
     parser.add_argument("--spacing", type=float, help="PatternSpacing (default: the filter's)")
+    parser.add_argument("--check", action="store_true",
+                        help="fail unless the default keeps more whole patterns than the "
+                             "paper's fit on every mesh's still (the smoke test)")
     parser.add_argument("--save", help="write every frame as SAVE/<mesh>-<mode>-<frame>.png")
     args = parser.parse_args()
     own = own_solidity(args.pattern)
@@ -236,10 +301,26 @@ def main():
                 return "-" if v is None else f"{100 * v:.0f}%"
             print(f"{name:10} {mode:20} {share(r['still']):>7} {share(r['orbit']):>7} "
                   f"{r['blobs_per_frame']:12.1f}", flush=True)
+    name = args.meshes.split(",")[0]
+    results["abstraction"] = {"mesh": name, "rows": abstraction(
+        os.path.join(args.mesh_dir, name + ".off"), args.size)}
+    print(f"abstraction on {name} (normals jittered by N(0, 0.15) per component):")
+    print(f"{'surface':10} {'controls':15} {'clusters':>9} {'patterns':>9} {'px across':>10}")
+    for row in results["abstraction"]["rows"]:
+        print(f"{row['surface']:10} {row['controls']:15} {row['clusters']:9d} "
+              f"{row['patterns']:9d} {row['mean_pattern_pixels']:10.1f}")
     if args.out:
         with open(args.out, "w") as f:
             json.dump(results, f, indent=1)
             f.write("\n")
+    if args.check:
+        for name, modes in results["meshes"].items():
+            paper = modes.get(MODES[0][0], {}).get("still") or 0.0
+            default = modes.get(MODES[3][0], {}).get("still") or 0.0
+            if not default > paper:
+                sys.exit(f"legibility.py: {name}: the default fit keeps {default:.0%} whole "
+                         f"patterns, the paper's {paper:.0%}")
+        print("check: the default fit is more legible than the paper's on every mesh")
 
 
 if __name__ == "__main__":

@@ -902,14 +902,14 @@ TEST(Projector, ContainTakesTheNearerSideAndAtLeastTheSpacing)
     q[0] += 1.0;
   }
   cluster.Center = { 0, 0, 0 };
-  EXPECT_NEAR(toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.5,
-    1e-12);
+  EXPECT_NEAR(
+    toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.5, 1e-12);
   for (Vector3& q : cluster.Points)
   {
     q[1] *= 0.01; // 0.005 from the centre: below the spacing (0.05)
   }
-  EXPECT_NEAR(toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.05,
-    1e-12);
+  EXPECT_NEAR(
+    toon::ComputeProjector(cluster, Fitted(toon::PatternFit::Contain)).Extent, 0.05, 1e-12);
 }
 
 TEST(Projector, CoverIsThePapersFrustum)
@@ -926,11 +926,14 @@ TEST(Projector, CoverIsThePapersFrustum)
   const double halfSize = toon::FrameHalfSize(relative, p.Up, p.Right, 0.05, 1.0);
   EXPECT_EQ(p.Extent, halfSize * 1.25 * 1.0);
   EXPECT_NEAR(halfSize, 1.5, 1e-9);
-  EXPECT_TRUE(SameBits(p, toon::ComputeProjector(cluster, [] {
-    toon::ProjectorParameters parameters;
-    parameters.UpMode = UpVectorMode::PCA;
-    return parameters; // the core's default fit is Cover
-  }())));
+  EXPECT_TRUE(SameBits(p,
+    toon::ComputeProjector(cluster,
+      []
+      {
+        toon::ProjectorParameters parameters;
+        parameters.UpMode = UpVectorMode::PCA;
+        return parameters; // the core's default fit is Cover
+      }())));
 }
 
 TEST(Projector, ScreenAndWorldSizes)
@@ -977,5 +980,21 @@ TEST(Projector, InsideFrustumIsTheShadersTest)
     // Behind the cluster by more than the depth margin, and beyond the projector.
     EXPECT_FALSE(toon::InsideFrustum(p, { 0, 0, -1.0 }));
     EXPECT_FALSE(toon::InsideFrustum(p, { 0, 0, 10.0 }));
+  }
+}
+
+TEST(Projector, ContainOnAHugeThinClusterIsFinite)
+{
+  // Two points 1e154 apart (what the fuzzer found): Contain's pattern is the spacing, far
+  // smaller than the distance d; the depth range must still be a range (near < far).
+  ClusterGeometry cluster = Make({ { 0.0, 0.0, 0.0 }, { 5e153, 1e154, 1.0 } });
+  cluster.Spacing = 1e9;
+  for (toon::ProjectionMode projection : Projections)
+  {
+    toon::ProjectorParameters parameters = Fitted(toon::PatternFit::Contain);
+    parameters.Projection = projection;
+    const Projector p = toon::ComputeProjector(cluster, parameters);
+    ExpectValid(p, "huge thin");
+    EXPECT_TRUE(Finite(p.Matrix.data(), 16));
   }
 }

@@ -93,8 +93,7 @@ TEST(ProjectorLabels, ReachAfterEveryRing)
   // 1 = {4}. 0's ring is 1, 5, 6; 1's ring (q3, the triangle) is 3, 8, 9, 10: the rings
   // come first, so 0's reach takes 2 and 7 (around 3) but not 3 itself.
   writer.Assign(links, { { 0 }, { 4 } }, { { 3 }, {} }, labels.data());
-  EXPECT_EQ(labels,
-    Labels({ { { 0, 1, 2, 5, 6, 7 }, 0.0F }, { { 3, 4, 8, 9, 10 }, 1.0F } }, 11));
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 2, 5, 6, 7 }, 0.0F }, { { 3, 4, 8, 9, 10 }, 1.0F } }, 11));
   // Without the second cluster the reach and its ring are 0's; the next frame resets them.
   writer.Assign(links, { { 0 } }, { { 3 } }, labels.data());
   EXPECT_EQ(labels, Labels({ { { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }, 0.0F } }, 11));

@@ -531,9 +531,8 @@ TEST(ProjectorFilter, PatternFitsSizeThePatternAsDocumented)
     {
       const double least = 20.0 * pixel->GetTuple1(static_cast<vtkIdType>(c));
       EXPECT_GE(floored[c], least * (1.0 - 1e-12)) << c;
-      EXPECT_EQ(floored[c], std::max(fit == vtkHighlightProjectorFilter::Cover ? cover[c]
-                                                                              : contain[c],
-                              least))
+      EXPECT_EQ(floored[c],
+        std::max(fit == vtkHighlightProjectorFilter::Cover ? cover[c] : contain[c], least))
         << c;
     }
   }
@@ -562,8 +561,8 @@ TEST(ProjectorFilter, PatternFitsSizeThePatternAsDocumented)
   pipeline.Projectors->SetPatternFitToScreenSize();
   pipeline.Clusters->Modified();
   EXPECT_EQ(Extents(pipeline.Run()), contain);
-  EXPECT_EQ(pipeline.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightPixelSize"),
-    nullptr);
+  EXPECT_EQ(
+    pipeline.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightPixelSize"), nullptr);
   EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }
 

@@ -358,9 +358,9 @@ TEST(TemporalCoherence, ObbRefinesBoxesOnlyWhileFollowingTracks)
 }
 
 // A parameter of the projector filter changed with the input as it was (a ParaView user
-// changing the projector's distance or the pattern's fit between two frames): the execution replaces the last
-// frame instead of following it, so no pattern fades in again and no smoothing step is
-// taken twice; changing the parameter back gives the last frame's projectors bit for bit.
+// changing the projector's distance or the pattern's fit between two frames): the execution
+// replaces the last frame instead of following it, so no pattern fades in again and no smoothing
+// step is taken twice; changing the parameter back gives the last frame's projectors bit for bit.
 TEST(TemporalCoherence, AParameterChangeReplacesTheFrame)
 {
   vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");

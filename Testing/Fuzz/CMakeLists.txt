@@ -12,12 +12,13 @@ find_package(CGAL REQUIRED)
 include(CGAL_Eigen3_support)
 set(core "${CMAKE_CURRENT_SOURCE_DIR}/../../Filters/Core")
 
+# Every source of the core (a list kept here would miss the next new file: the fuzz build
+# then fails to link only in ./scripts/test's last step).
+file(GLOB core_sources CONFIGURE_DEPENDS "${core}/*.cxx")
+
 # A target of the fuzz sources plus the core's, compiled with coverage and the sanitizers.
 function(toon_add_fuzz_target name)
-  add_executable(${name} ${ARGN}
-    "${core}/HighlightClusterSearch.cxx" "${core}/HighlightProjector.cxx"
-    "${core}/HighlightProjectorCGAL.cxx" "${core}/MeshGraph.cxx"
-    "${core}/NormalConePatches.cxx" "${core}/ReflectionModel.cxx")
+  add_executable(${name} ${ARGN} ${core_sources})
   target_include_directories(${name} PRIVATE "${core}")
   target_compile_options(${name} PRIVATE -g -O1 -fsanitize=fuzzer,address,undefined
     -fno-sanitize-recover=undefined)
@@ -25,7 +26,7 @@ function(toon_add_fuzz_target name)
   target_link_libraries(${name} PRIVATE CGAL::CGAL CGAL::Eigen3_support Eigen3::Eigen)
 endfunction()
 
-toon_add_fuzz_target(fuzz_mesh FuzzMesh.cxx "${core}/OffFormat.cxx")
+toon_add_fuzz_target(fuzz_mesh FuzzMesh.cxx)
 
 # The VTK layer: vtkHighlightClusterFilter and vtkHighlightProjectorFilter compiled here
 # with coverage, against ParaView's VTK (not instrumented).
@@ -38,7 +39,8 @@ set(filters "${CMAKE_CURRENT_SOURCE_DIR}/../../Filters")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/module/ToonHighlightsFiltersModule.h"
   "#define TOONHIGHLIGHTSFILTERS_EXPORT\n")
 toon_add_fuzz_target(fuzz_vtk_filters FuzzVtkFilters.cxx
-  "${filters}/vtkHighlightClusterFilter.cxx" "${filters}/vtkHighlightProjectorFilter.cxx")
+  "${filters}/vtkHighlightClusterFilter.cxx" "${filters}/vtkHighlightProjectorFilter.cxx"
+  "${filters}/vtkToonPolygons.cxx")
 target_include_directories(fuzz_vtk_filters PRIVATE "${filters}"
   "${CMAKE_CURRENT_BINARY_DIR}/module")
 target_link_libraries(fuzz_vtk_filters PRIVATE

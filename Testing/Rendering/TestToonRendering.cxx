@@ -32,10 +32,10 @@
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPointDataToCellData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkPolyDataNormals.h"
-#include "vtkPoints.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -1080,8 +1080,8 @@ vtkSmartPointer<vtkPolyData> CylinderPatch()
     for (int i = 0; i <= Around; ++i)
     {
       const double theta = vtkMath::RadiansFromDegrees(-20.0 + 40.0 * i / Around);
-      points->InsertNextPoint(Radius * std::sin(theta), -1.5 + 3.0 * j / Along,
-        Radius * (std::cos(theta) - 1.0));
+      points->InsertNextPoint(
+        Radius * std::sin(theta), -1.5 + 3.0 * j / Along, Radius * (std::cos(theta) - 1.0));
       normals->InsertNextTuple3(std::sin(theta), 0.0, std::cos(theta));
     }
   }
@@ -1200,7 +1200,7 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
     writer->SetFileName(file.c_str());
     writer->Write();
     ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 1) << c.Name << " (picture: " << file << ")";
-   // The band is elongated: its projector's anisotropy is far from round.
+    // The band is elongated: its projector's anisotropy is far from round.
     const int tips = VisibleStarTips(scene, image);
     if (c.Tips >= 0)
     {
@@ -1208,8 +1208,8 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
     }
     else
     {
-      EXPECT_LE(tips, 2) << c.Name << ": the mask should cut the arms across the band ("
-                         << file << ")";
+      EXPECT_LE(tips, 2) << c.Name << ": the mask should cut the arms across the band (" << file
+                         << ")";
     }
   }
 }
