@@ -67,6 +67,8 @@ look:
   --mask vertex|fragment      highlight mask: per-vertex labels (the paper) or Eq. (1) per
                               fragment (default: {mask})
   --outline                   draw silhouettes
+  --softness S                the highlight's and the tones' edges from hard (0) to a soft
+                              ramp (1), antialiased above 0 (default: {softness})
 method:
   --search exhaustive|randomized|exact   cluster search (default: {search})
   --sample-fraction F         randomized: share of vertices sampled, (0, 1] (default: {fraction})
@@ -159,6 +161,7 @@ struct Options
   double Material[4];
   int Mask = vtkNew<vtkToonPolyDataMapper>()->GetMaskMode();
   bool Outline = false;
+  double Softness = vtkNew<vtkToonPolyDataMapper>()->GetSoftness();
   int Search = vtkNew<vtkHighlightClusterFilter>()->GetSearchMode();
   double SampleFraction = vtkNew<vtkHighlightClusterFilter>()->GetSampleFraction();
   int Up = vtkNew<vtkHighlightProjectorFilter>()->GetUpVectorMode();
@@ -207,8 +210,9 @@ std::string UsageText()
     { "{mask}", MaskNames[o.Mask] }, { "{search}", SearchNames[o.Search] },
     { "{fraction}", Number(o.SampleFraction) }, { "{up}", UpNames[o.Up] },
     { "{fit}", FitNames[o.Fit] }, { "{patternsize}", Number(o.PatternSize) },
-    { "{minpattern}", Number(o.MinimumPatternSize) }, { "{facing}", Number(o.ViewFacing) },
-    { "{mincluster}", Number(o.MinimumCluster) }, { "{spacing}", Number(o.PatternSpacing) } };
+    { "{softness}", Number(o.Softness) }, { "{minpattern}", Number(o.MinimumPatternSize) },
+    { "{facing}", Number(o.ViewFacing) }, { "{mincluster}", Number(o.MinimumCluster) },
+    { "{spacing}", Number(o.PatternSpacing) } };
   for (const auto& value : values)
   {
     const std::size_t at = text.find(value.first);
@@ -240,7 +244,7 @@ std::string Parse(int argc, char* argv[], Options& o)
     { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
       "--out-dir", "--video", "--step", "--fit", "--pattern-size", "--min-pattern-size",
-      "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing" },
+      "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing", "--softness" },
     { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare", "--clip-pattern" },
     line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
@@ -363,6 +367,12 @@ std::string Parse(int argc, char* argv[], Options& o)
     if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
       return "--min-pattern-size must be a number of pixels >= 0";
     o.MinimumPatternSize = numbers[0];
+  }
+  if (const std::string* text = line.Last("--softness"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0 && numbers[0] <= 1.0))
+      return "--softness must be a number in [0, 1]";
+    o.Softness = numbers[0];
   }
   if (const std::string* text = line.Last("--view-facing"))
   {
@@ -607,6 +617,7 @@ int main(int argc, char* argv[])
   mapper->SetNumberOfTones(o.Tones);
   mapper->SetMaskMode(o.Mask);
   mapper->SetOutline(o.Outline);
+  mapper->SetSoftness(o.Softness);
 
   renderer->SetBackground(0.16, 0.18, 0.25);
   vtkNew<vtkRenderWindow> window;

@@ -650,7 +650,7 @@ void ViewAtClusters(
     double world[3] = { cluster.Center[0], cluster.Center[1], cluster.Center[2] };
     if (model)
     {
-      for (int i = 0; i < 3; ++i)
+      for (std::size_t i = 0; i < 3; ++i)
       {
         world[i] = model[4 * i] * cluster.Center[0] + model[4 * i + 1] * cluster.Center[1] +
           model[4 * i + 2] * cluster.Center[2] + model[4 * i + 3];

@@ -19,7 +19,7 @@ set(toon_exposed_properties
   ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
   ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonPatternFit
   ToonPatternSize ToonClipPattern ToonMinimumPatternSize ToonViewFacing
-  ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonOutline
+  ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonSoftness ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
   ToonUpVectorMode ToonProjectionMode)

@@ -22,6 +22,22 @@ uniform int toonToneCount;
 uniform vec3 toonHighlightColor;
 uniform int toonHighlightAutomatic;
 uniform float toonSpecularThreshold;
+// Softness 0..1: 0 the hard edges of the paper; above 0 the highlight mask's edge and the
+// tone bands' edges ramp over a pixel (antialiased) plus Softness times a share of the
+// range (toonSoftEdge).
+uniform float toonSoftness;
+// Coverage of the edge at `edge` of a quantity `value`: a step at Softness 0; a smoothstep
+// over half a pixel of `value` (fwidth, passed in: derivatives need uniform control flow)
+// plus `soft` each side otherwise.
+float toonSoftEdge(float value, float edge, float pixel, float soft)
+{
+  if (toonSoftness <= 0.0)
+  {
+    return value >= edge ? 1.0 : 0.0;
+  }
+  float width = 0.5 * pixel + toonSoftness * soft;
+  return smoothstep(edge - width, edge + width, value);
+}
 float toonLuminance(vec3 color)
 {
   return dot(color, vec3(0.2126, 0.7152, 0.0722));

@@ -2,6 +2,7 @@
   // border when an automatic colour does not stand out against the tone).
   if (toonIsSpecular)
   {
-    toonColor = toonMaskBorder && toonNeedsKeyline(toonColor) > 0.5 ? toonKeylineColor(toonColor)
-                                                                     : toonHighlightColor;
+    vec3 toonTop = toonMaskBorder && toonNeedsKeyline(toonColor) > 0.5 ? toonKeylineColor(toonColor)
+                                                                        : toonHighlightColor;
+    toonColor = mix(toonColor, toonTop, toonMaskCoverage);
   }

@@ -20,6 +20,11 @@
       // The pattern fades in and out with its projector (temporal coherence).
       float toonOpacity = texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).r;
       toonTexel.a *= toonOpacity;
+      // Clipped to a soft mask: the pattern fades across the mask's edge.
+      if (texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).g >= 0.5)
+      {
+        toonTexel.a *= toonMaskCoverage;
+      }
       // Keyline: where the pattern's alpha grows within a small radius but not here, a
       // dark shade of the tone, when the automatic colour would not read against it.
       float toonKeyline = toonNeedsKeyline(toonColor);

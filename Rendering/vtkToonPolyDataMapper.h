@@ -79,6 +79,8 @@ public:
   void SetOutline(bool enabled) { this->Shading->SetOutline(enabled); }
   bool GetOutline() const { return this->Shading->GetOutline(); }
   void SetOutlineWidth(double width) { this->Shading->SetOutlineWidth(width); }
+  void SetSoftness(double softness) { this->Shading->SetSoftness(softness); }
+  double GetSoftness() const { return this->Shading->GetSoftness(); }
   double GetOutlineWidth() const { return this->Shading->GetOutlineWidth(); }
   void SetOutlineColor(double r, double g, double b) { this->Shading->SetOutlineColor(r, g, b); }
   void SetPattern(const std::string& nameOrFile) { this->Shading->SetPattern(nameOrFile); }

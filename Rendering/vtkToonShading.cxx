@@ -206,6 +206,20 @@ void vtkToonShading::SetOutlineWidth(double width)
   this->Modified();
 }
 
+void vtkToonShading::SetSoftness(double softness)
+{
+  if (!(softness >= 0.0 && softness <= 1.0))
+  {
+    vtkErrorMacro("Softness must be in [0, 1], got " << softness);
+    return;
+  }
+  if (softness != this->Softness)
+  {
+    this->Softness = softness;
+    this->Modified();
+  }
+}
+
 void vtkToonShading::SetHighlights(bool enabled)
 {
   if (enabled != this->Highlights)
@@ -597,6 +611,7 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
   program->SetUniform3f("toonHighlightColor", highlight);
   program->SetUniformi("toonHighlightAutomatic", this->AutomaticHighlightColor ? 1 : 0);
   program->SetUniformf("toonSpecularThreshold", static_cast<float>(resources.SpecularThreshold));
+  program->SetUniformf("toonSoftness", static_cast<float>(this->Softness));
   if (program->IsUniformUsed("toonProjectors"))
   {
     program->SetUniformi("toonProjectors", resources.ProjectorTexture->GetTextureUnit());
@@ -641,6 +656,7 @@ void vtkToonShading::PrintSelf(ostream& os, vtkIndent indent)
      << " " << this->HighlightColor[2] << "\n";
   os << indent << "Highlights: " << (this->Highlights ? "On" : "Off") << "\n";
   os << indent << "MaskMode: " << (this->MaskMode == FragmentMask ? "Fragment" : "Vertex") << "\n";
+  os << indent << "Softness: " << this->Softness << "\n";
   os << indent << "Outline: " << (this->Outline ? "On" : "Off") << " width " << this->OutlineWidth
      << "\n";
   os << indent << "Pattern: " << this->Pattern << (this->GetPatternLoaded() ? "" : " (not loaded)")

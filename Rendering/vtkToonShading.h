@@ -119,6 +119,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Softness of the highlight mask's and the tone bands' edges, in [0, 1] (default 0: the
+   * paper's hard edges, every picture as before). Above 0 each edge ramps over half a pixel
+   * each side (antialiased, from the derivative of the masked quantity) plus Softness times
+   * a quarter of the specular threshold (the mask) or half a band (the tones); a clipped
+   * pattern fades with the mask. Like Unity Toon Shader's Hard/Soft or Blender's Toon BSDF
+   * Smooth. A value outside [0, 1] is an error and is not applied.
+   */
+  void SetSoftness(double softness);
+  double GetSoftness() const { return this->Softness; }
+  ///@}
+
+  ///@{
   /// Optional outline (default off), its width in |N.V| and its colour.
   void SetOutline(bool enabled);
   bool GetOutline() const { return this->Outline; }
@@ -213,6 +226,7 @@ protected:
   int MaskMode = VertexMask;
   bool Outline = false;
   double OutlineWidth = 0.2;
+  double Softness = 0.0;
   double OutlineColor[3] = { 0.05, 0.05, 0.05 };
   std::string Pattern;
   int ShaderBuildCount = 0;

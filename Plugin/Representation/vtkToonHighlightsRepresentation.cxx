@@ -247,6 +247,11 @@ void vtkToonHighlightsRepresentation::SetOutline(bool outline)
   this->Internal->Shading->SetOutline(outline);
 }
 
+void vtkToonHighlightsRepresentation::SetSoftness(double softness)
+{
+  this->Internal->Shading->SetSoftness(softness);
+}
+
 void vtkToonHighlightsRepresentation::SetOutlineWidth(double width)
 {
   this->Internal->Shading->SetOutlineWidth(width);

@@ -77,6 +77,7 @@ public:
   /// Outline where the surface turns away from the view.
   void SetOutline(bool outline);
   void SetOutlineWidth(double width);
+  void SetSoftness(double softness);
   void SetOutlineColor(double r, double g, double b);
   ///@}
 

@@ -48,7 +48,7 @@ run_tool(fit-screen 0 "wrote" --fit screen --pattern-size 20 --out fit-screen.pn
 run_tool(fit-world 0 "wrote" --fit world --pattern-size 0.3 --out fit-world.png --size 100x100)
 # Abstraction: one pattern at most, from the strongest highlight.
 run_tool(abstraction 0 "wrote" "${MESH_DIR}/cow.off" --max-patterns 1 --min-cluster 3
-  --pattern-spacing 2 --min-pattern-size 30 --view-facing 0.5 --out abstraction.png
+  --pattern-spacing 2 --min-pattern-size 30 --view-facing 0.5 --softness 0.5 --out abstraction.png
   --size 160x160)
 run_tool(exact 0 "wrote exact.png" "${MESH_DIR}/fandisk.off" --search exact --out exact.png
   --size 100x100)
@@ -117,6 +117,7 @@ run_tool(bad-facing 2 "--view-facing must be" --view-facing 2)
 run_tool(bad-min-cluster 2 "--min-cluster must be" --min-cluster 0)
 run_tool(bad-max-patterns 2 "--max-patterns must be" --max-patterns 1.5)
 run_tool(bad-spacing 2 "--pattern-spacing must be" --pattern-spacing -1)
+run_tool(bad-softness 2 "--softness must be" --softness 1.5)
 run_tool(bad-orbit 2 "--orbit must be" --orbit 0)
 run_tool(bad-pattern 2 "--pattern 'nope'" --pattern nope --out nope.png)
 run_tool(video-alone 2 "--video needs --orbit" --video v.mp4)

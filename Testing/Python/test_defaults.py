@@ -55,6 +55,7 @@ expected = {
     "--material": f"{material.GetAmbient():g},{material.GetDiffuse():g},"
                   f"{material.GetSpecular():g},{material.GetSpecularPower():g}",
     "--mask": MASK[shading.GetMaskMode()],
+    "--softness": f"{shading.GetSoftness():g}",
     "--search": SEARCH[clusters.GetSearchMode()],
     "--sample-fraction": f"{clusters.GetSampleFraction():g}",
     "--up": UP[projectors.GetUpVectorMode()],
@@ -107,6 +108,7 @@ targets = {
         "SetMaskMode": shading.GetMaskMode(),
         "SetOutline": int(shading.GetOutline()),
         "SetOutlineWidth": shading.GetOutlineWidth(),
+        "SetSoftness": shading.GetSoftness(),
         "SetOutlineColor": list(shading.GetOutlineColor()),
         "SetAutomaticHighlightColor": int(shading.GetAutomaticHighlightColor()),
         "SetHighlightColor": list(shading.GetHighlightColor()),

@@ -1213,3 +1213,137 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
     }
   }
 }
+
+namespace
+{
+/// Pixels of `image` farther than 2 in some channel from every colour of `palette`'s
+/// pixels (the flat colours of a hard-edged picture of the same scene).
+int PixelsOffThePalette(vtkImageData* palette, vtkImageData* image)
+{
+  std::set<std::array<int, 3>> colours;
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      colours.insert(Pixel(palette, x, y));
+    }
+  }
+  int off = 0;
+  for (int y = 0; y < Height; ++y)
+  {
+    for (int x = 0; x < Width; ++x)
+    {
+      const std::array<int, 3> c = Pixel(image, x, y);
+      const bool near = std::any_of(colours.begin(), colours.end(),
+        [&](const std::array<int, 3>& p) {
+          return std::abs(p[0] - c[0]) <= 2 && std::abs(p[1] - c[1]) <= 2 &&
+            std::abs(p[2] - c[2]) <= 2;
+        });
+      off += near ? 0 : 1;
+    }
+  }
+  return off;
+}
+
+/// Mean absolute difference per channel between `image` (Width x Height) and `large`
+/// (4 Width x 4 Height) averaged down over 4 x 4 blocks, the supersampled reference, over
+/// the pixels inside the surface (no background in the block or next to it: the mesh's own
+/// silhouette is not antialiased by the toon shader).
+double DistanceToSupersampled(vtkImageData* image, vtkImageData* large)
+{
+  double sum = 0.0;
+  int counted = 0;
+  for (int y = 1; y + 1 < Height; ++y)
+  {
+    for (int x = 1; x + 1 < Width; ++x)
+    {
+      bool inside = true;
+      for (int dy = -4; dy < 8 && inside; ++dy)
+      {
+        for (int dx = -4; dx < 8 && inside; ++dx)
+        {
+          inside = !IsBackground(Pixel(large, 4 * x + dx, 4 * y + dy));
+        }
+      }
+      if (!inside)
+      {
+        continue;
+      }
+      ++counted;
+      const std::array<int, 3> c = Pixel(image, x, y);
+      for (int k = 0; k < 3; ++k)
+      {
+        double mean = 0.0;
+        for (int dy = 0; dy < 4; ++dy)
+        {
+          for (int dx = 0; dx < 4; ++dx)
+          {
+            mean += Pixel(large, 4 * x + dx, 4 * y + dy)[static_cast<std::size_t>(k)];
+          }
+        }
+        sum += std::abs(mean / 16.0 - c[static_cast<std::size_t>(k)]);
+      }
+    }
+  }
+  return counted > 0 ? sum / (3.0 * counted) : 0.0;
+}
+}
+
+TEST(ToonRendering, SoftEdgesRampWithSoftnessAndAntialias)
+{
+  // Plain highlights on the sphere, both masks: Softness 0 is the hard picture (the
+  // baselines above); above 0 the mask's and the tones' edges take colours between the
+  // flat ones, over a width that grows with the softness.
+  for (int mask : { vtkToonPolyDataMapper::VertexMask, vtkToonPolyDataMapper::FragmentMask })
+  {
+    SceneOptions options;
+    options.Pattern = "";
+    options.MaskMode = mask;
+    Scene scene(options);
+    vtkSmartPointer<vtkImageData> hard = scene.Render();
+    std::vector<int> off;
+    for (double softness : { 0.0, 0.2, 1.0 })
+    {
+      scene.Mapper->SetSoftness(softness);
+      vtkSmartPointer<vtkImageData> image = scene.Render();
+      off.push_back(PixelsOffThePalette(hard, image));
+    }
+    EXPECT_EQ(off[0], 0) << "mask " << mask;
+    EXPECT_GT(off[1], 0) << "mask " << mask;
+    EXPECT_GT(off[2], 2 * off[1]) << "mask " << mask << ": the ramp does not widen";
+    EXPECT_EQ(scene.Errors->Count, 0) << scene.Errors->LastMessage;
+  }
+
+  // Antialiasing on a thin slanted band (the patch's highlight, the view rolled by 20
+  // degrees): the smallest softness brings the picture closer to the 4 x 4 supersampled hard
+  // picture than the hard one is (the stairs are gone).
+  SceneOptions options;
+  options.Pattern = "";
+  options.MaskMode = vtkToonPolyDataMapper::FragmentMask;
+  options.SpecularThreshold = 1.1;
+  options.SpecularPower = 200.0;
+  Scene scene(options, CylinderPatch());
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->ParallelProjectionOn();
+  camera->SetParallelScale(1.7);
+  camera->Roll(20.0);
+  scene.Light->SetPosition(-0.2, 0.0, 2.0);
+  vtkSmartPointer<vtkImageData> hard = scene.Render();
+  scene.Mapper->SetSoftness(1e-4); // the antialiasing ramp alone: about a pixel
+  vtkSmartPointer<vtkImageData> soft = scene.Render();
+  scene.Mapper->SetSoftness(0.0);
+  scene.Window->SetSize(4 * Width, 4 * Height);
+  scene.Render(); // the first frame after a resize may read back a stale framebuffer
+  vtkSmartPointer<vtkImageData> large = scene.Render();
+  scene.Window->SetSize(Width, Height);
+  scene.Mapper->SetSoftness(1e-4);
+  const double hardDistance = DistanceToSupersampled(hard, large);
+  const double softDistance = DistanceToSupersampled(soft, large);
+  EXPECT_LT(softDistance, 0.8 * hardDistance)
+    << "soft " << softDistance << " hard " << hardDistance;
+  // A value outside [0, 1] is an error and leaves the softness as it was.
+  scene.Mapper->SetSoftness(2.0);
+  EXPECT_EQ(scene.Mapper->GetSoftness(), 1e-4);
+  EXPECT_GE(scene.Errors->Count, 1);
+  EXPECT_NE(scene.Errors->LastMessage.find("Softness"), std::string::npos);
+}
