@@ -108,24 +108,18 @@ struct ClusterTable
     {
       this->TrackIds = this->TrackAges = nullptr;
     }
-    this->PixelSizes = fieldData->GetArray("HighlightPixelSize");
-    if (this->PixelSizes && this->PixelSizes->GetNumberOfTuples() != this->NumberOfClusters)
+    // Optional per-cluster arrays: used only with one tuple per cluster.
+    const auto optional = [&](const char* name, int components) -> vtkDataArray*
     {
-      this->PixelSizes = nullptr;
-    }
-    this->PeakIntensities = fieldData->GetArray("HighlightPeakIntensity");
-    if (this->PeakIntensities &&
-      this->PeakIntensities->GetNumberOfTuples() != this->NumberOfClusters)
-    {
-      this->PeakIntensities = nullptr;
-    }
-    this->ToViewer = fieldData->GetArray("HighlightViewDirection");
-    if (this->ToViewer &&
-      (this->ToViewer->GetNumberOfTuples() != this->NumberOfClusters ||
-        this->ToViewer->GetNumberOfComponents() != 3))
-    {
-      this->ToViewer = nullptr;
-    }
+      vtkDataArray* array = fieldData->GetArray(name);
+      return array && array->GetNumberOfTuples() == this->NumberOfClusters &&
+          array->GetNumberOfComponents() == components
+        ? array
+        : nullptr;
+    };
+    this->PixelSizes = optional("HighlightPixelSize", 1);
+    this->PeakIntensities = optional("HighlightPeakIntensity", 1);
+    this->ToViewer = optional("HighlightViewDirection", 3);
     return true;
   }
 };

@@ -228,6 +228,44 @@ bool IsHighlight(const std::array<int, 3>& c)
   return c[0] > 235 && c[1] > 235 && c[2] > 235;
 }
 
+/// A projector's square at P_m, read from the projector filter's field data.
+struct ProjectorSquare
+{
+  ProjectorSquare(vtkFieldData* fd, vtkIdType c)
+    : Extent(fd->GetArray("HighlightProjectorExtent")->GetTuple1(c))
+  {
+    fd->GetArray("HighlightCenter")->GetTuple(c, this->Center);
+    fd->GetArray("HighlightProjectorUp")->GetTuple(c, this->Up);
+    fd->GetArray("HighlightProjectorRight")->GetTuple(c, this->Right);
+  }
+  /// The world point `s` half-sizes along the right axis and `t` along the up axis.
+  std::array<double, 3> At(double s, double t) const
+  {
+    std::array<double, 3> point{};
+    for (std::size_t i = 0; i < 3; ++i)
+    {
+      point[i] = this->Center[i] + this->Extent * (s * this->Right[i] + t * this->Up[i]);
+    }
+    return point;
+  }
+  double Center[3];
+  double Up[3];
+  double Right[3];
+  double Extent;
+};
+
+/// The cluster with the most vertices (the first of them).
+vtkIdType LargestCluster(vtkFieldData* fd)
+{
+  vtkDataArray* counts = fd->GetArray("HighlightVertexCount");
+  vtkIdType largest = 0;
+  for (vtkIdType c = 1; c < counts->GetNumberOfTuples(); ++c)
+  {
+    largest = counts->GetTuple1(c) > counts->GetTuple1(largest) ? c : largest;
+  }
+  return largest;
+}
+
 /// Screen boxes (x0, y0, x1, y1) of each cluster's vertices and of its projector's square
 /// at P_m (a pattern drawn whole reaches past its highlight), widened by `pad` pixels.
 std::vector<std::array<double, 4>> ClusterFootprints(Scene& scene, double pad)
@@ -255,26 +293,14 @@ std::vector<std::array<double, 4>> ClusterFootprints(Scene& scene, double pad)
       widen(c, out->GetPoint(p));
     }
   }
-  vtkFieldData* fd = out->GetFieldData();
   for (vtkIdType c = 0; c < k; ++c)
   {
-    double center[3];
-    double up[3];
-    double right[3];
-    fd->GetArray("HighlightCenter")->GetTuple(c, center);
-    fd->GetArray("HighlightProjectorUp")->GetTuple(c, up);
-    fd->GetArray("HighlightProjectorRight")->GetTuple(c, right);
-    const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+    const ProjectorSquare square(out->GetFieldData(), c);
     for (const double su : { -1.0, 1.0 })
     {
       for (const double sr : { -1.0, 1.0 })
       {
-        double corner[3];
-        for (int i = 0; i < 3; ++i)
-        {
-          corner[i] = center[i] + extent * (su * up[i] + sr * right[i]);
-        }
-        widen(c, corner);
+        widen(c, square.At(sr, su).data());
       }
     }
   }
@@ -313,13 +339,7 @@ void CheckPatternInsideFootprints(Scene& scene, vtkImageData* image, const std::
   EXPECT_GT(total, 0) << label << ": no pattern pixels at all";
   EXPECT_EQ(outside, 0) << label << ": pattern pixels outside every highlight";
   // The biggest cluster (the one facing the viewer most surely) shows its pattern.
-  vtkDataArray* counts =
-    scene.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightVertexCount");
-  vtkIdType biggest = 0;
-  for (vtkIdType c = 1; c < counts->GetNumberOfTuples(); ++c)
-  {
-    biggest = counts->GetTuple1(c) > counts->GetTuple1(biggest) ? c : biggest;
-  }
+  const vtkIdType biggest = LargestCluster(scene.Clusters->GetOutput()->GetFieldData());
   ASSERT_FALSE(inside.empty()) << label;
   EXPECT_GT(inside[static_cast<std::size_t>(biggest)], 0)
     << label << ": largest cluster has no pattern";
@@ -1113,19 +1133,7 @@ vtkSmartPointer<vtkPolyData> CylinderPatch()
 int VisibleStarTips(Scene& scene, vtkImageData* image)
 {
   vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
-  vtkDataArray* counts = fd->GetArray("HighlightVertexCount");
-  vtkIdType biggest = 0;
-  for (vtkIdType c = 1; c < counts->GetNumberOfTuples(); ++c)
-  {
-    biggest = counts->GetTuple1(c) > counts->GetTuple1(biggest) ? c : biggest;
-  }
-  double center[3];
-  double up[3];
-  double right[3];
-  fd->GetArray("HighlightCenter")->GetTuple(biggest, center);
-  fd->GetArray("HighlightProjectorUp")->GetTuple(biggest, up);
-  fd->GetArray("HighlightProjectorRight")->GetTuple(biggest, right);
-  const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(biggest);
+  const ProjectorSquare square(fd, LargestCluster(fd));
   vtkNew<vtkCoordinate> coordinate;
   coordinate->SetCoordinateSystemToWorld();
   int visible = 0;
@@ -1133,14 +1141,8 @@ int VisibleStarTips(Scene& scene, vtkImageData* image)
   {
     const double angle = vtkMath::Pi() / 2.0 + arm * 2.0 * vtkMath::Pi() / 5.0;
     // Texture offset 0.33 of the whole width: 0.66 of the half-size.
-    const double s = 0.66 * extent * std::cos(angle);
-    const double t = 0.66 * extent * std::sin(angle);
-    double tip[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      tip[k] = center[k] + s * right[k] + t * up[k];
-    }
-    coordinate->SetValue(tip);
+    const std::array<double, 3> tip = square.At(0.66 * std::cos(angle), 0.66 * std::sin(angle));
+    coordinate->SetValue(tip.data());
     const int* display = coordinate->GetComputedDisplayValue(scene.Renderer);
     bool found = false;
     for (int dy = -1; dy <= 1 && !found; ++dy)
