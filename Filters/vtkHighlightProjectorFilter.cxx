@@ -266,9 +266,10 @@ struct ProjectorTable
   }
 
   /**
-   * The shown clusters' projectors followed from the last frame (with `coherence`) and
-   * their fades; the others get no pattern: opacity 0 and no points (a shown pattern that
-   * is no longer shown fades out where it was, as a vanished cluster's does).
+   * The clusters' projectors followed from the last frame (with `coherence`) and their
+   * fades: a cluster the selection does not show fades out where it is (still followed),
+   * and fades in again when shown. A pattern at opacity 0 names no points. Without
+   * coherence a hidden cluster's pattern is simply absent.
    */
   void Show(const std::vector<bool>& shown, const ClusterTable& table,
     const std::vector<toon::ClusterGeometry>& clusters, MemberLists& members,
@@ -277,16 +278,19 @@ struct ProjectorTable
   {
     for (std::size_t c = 0; c < this->Projectors.size(); ++c)
     {
-      if (!shown[c])
+      if (coherence)
+      {
+        this->Projectors[c] = coherence->Follow(this->Tracks[c],
+          table.AgeOf(static_cast<vtkIdType>(c)), this->Projectors[c], clusters[c], members[c],
+          parameters, smoothing, this->Opacity[c], shown[c]);
+      }
+      else if (!shown[c])
       {
         this->Opacity[c] = 0.0;
-        members[c].clear();
       }
-      else if (coherence)
+      if (!(this->Opacity[c] > 0.0))
       {
-        this->Projectors[c] =
-          coherence->Follow(this->Tracks[c], table.AgeOf(static_cast<vtkIdType>(c)),
-            this->Projectors[c], clusters[c], members[c], parameters, smoothing, this->Opacity[c]);
+        members[c].clear();
       }
     }
   }

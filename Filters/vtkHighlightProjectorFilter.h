@@ -185,9 +185,9 @@ public:
    * MaximumPatterns are kept (< 0, the default: no limit), and its centre is at least
    * PatternSpacing times the sum of the two half-sizes from every kept pattern's (default
    * 1: patterns never overlap, the stronger highlight keeps its own; 0: off). A cluster
-   * without a pattern gets opacity 0 and no HighlightProjectorId; a pattern that stops
-   * being shown fades out, as a vanished cluster's does. The projector arrays keep one
-   * projector per cluster.
+   * without a pattern gets opacity 0 and no HighlightProjectorId; with TemporalCoherence a
+   * pattern the selection stops showing is still followed while it fades out, and fades in
+   * from there when shown again. The projector arrays keep one projector per cluster.
    */
   vtkSetMacro(MinimumClusterSize, int);
   vtkGetMacro(MinimumClusterSize, int);

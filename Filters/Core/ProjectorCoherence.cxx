@@ -57,7 +57,8 @@ ProjectorFrame FrameOf(const Projector& p)
 
 Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const Projector& fresh,
   const ClusterGeometry& cluster, const std::vector<std::int64_t>& members,
-  const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity)
+  const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity,
+  bool shown)
 {
   const double fadeStep = coherence.FadeFrames > 0 ? 1.0 / coherence.FadeFrames : 1.0;
   const auto found = this->States.find(track);
@@ -67,8 +68,9 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     // hid it, or its fade-out ended); one known from the first execution, or older than
     // what this object saw (coherence switched on), is simply there.
     opacity = this->History && (age == 0 || found == this->States.end()) ? fadeStep : 1.0;
+    opacity = shown ? opacity : 0.0;
     State& state = this->States[track];
-    state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up };
+    state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up, shown };
     return fresh;
   }
   State& state = found->second;
@@ -156,8 +158,9 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     projector = fresh; // beyond what smoothing can represent (coordinates near overflow)
     frame = target;
   }
-  opacity = std::min(1.0, state.Opacity + fadeStep);
-  state = State{ projector, frame, opacity, true, members, target.Up };
+  opacity =
+    shown ? std::min(1.0, state.Opacity + fadeStep) : std::max(0.0, state.Opacity - fadeStep);
+  state = State{ projector, frame, opacity, true, members, target.Up, shown };
   return projector;
 }
 
@@ -168,7 +171,7 @@ void ProjectorCoherence::End(
   for (auto it = this->States.begin(); it != this->States.end();)
   {
     State& state = it->second;
-    state.Shown = state.Seen;
+    state.Shown = state.Seen && state.Shown;
     if (!state.Seen)
     {
       state.Opacity -= fadeStep;

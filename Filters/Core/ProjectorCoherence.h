@@ -77,11 +77,15 @@ public:
 
   /**
    * The projector to draw for the cluster of track `track` (age `age`: 0 when it is new),
-   * given today's construction `fresh` for it, and the pattern's opacity.
+   * given today's construction `fresh` for it, and the pattern's opacity. `shown` false (a
+   * pattern selection hides the cluster's pattern): the projector is followed all the same
+   * and the opacity falls toward 0 by the fade step, so a pattern hidden and shown again
+   * fades out and in where it is, without turning.
    */
   Projector Follow(std::int32_t track, std::int32_t age, const Projector& fresh,
     const ClusterGeometry& cluster, const std::vector<std::int64_t>& members,
-    const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity);
+    const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity,
+    bool shown = true);
 
   /// Ends an execution: the tracks not followed in it fade out, and those still visible
   /// are appended to `fading` in increasing track order.
@@ -93,7 +97,7 @@ public:
   /// Whether an execution has ended since the last Reset().
   bool HasHistory() const { return this->History; }
 
-  /// Whether track `track`'s pattern was followed (shown) in the last execution.
+  /// Whether track `track`'s pattern was followed and shown in the last execution.
   bool WasShown(std::int32_t track) const
   {
     const auto found = this->States.find(track);

@@ -247,9 +247,10 @@ TEST(TemporalCoherence, TheUpVectorTurnsLittleAlongARealOrbit)
   }
 }
 
-// Along a light orbit clusters appear and vanish: each track's opacity rises while it
-// lives and falls once it has vanished, never leaving (0, 1], and a fading projector is one
-// whose track no cluster has.
+// Along a light orbit clusters appear and vanish: each track's opacity changes by at most
+// one fade step per frame while it lives (in, or out while the pattern selection hides it)
+// and falls once it has vanished, never leaving (0, 1], and a fading projector is one whose
+// track no cluster has.
 TEST(TemporalCoherence, FadesAreMonotonic)
 {
   vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
@@ -288,11 +289,7 @@ TEST(TemporalCoherence, FadesAreMonotonic)
       if (fading)
       {
         ++faded;
-        // No shown cluster has its track (a hidden one may: its pattern fades out).
-        for (std::size_t i = 0; i < live; ++i)
-        {
-          EXPECT_FALSE(tracks[i] == track && opacity->GetTuple1(static_cast<vtkIdType>(i)) > 0.0);
-        }
+        EXPECT_EQ(std::count(tracks.begin(), tracks.begin() + static_cast<long>(live), track), 0);
       }
       const auto previous = last.find(track);
       if (previous != last.end())
@@ -303,7 +300,10 @@ TEST(TemporalCoherence, FadesAreMonotonic)
         }
         else if (!wasFading[track])
         {
-          EXPECT_GE(o, previous->second) << "track " << track << " frame " << f;
+          // A live cluster's pattern fades in, or out while the selection hides it: never
+          // by more than one fade step (FadeFrames 4) per frame.
+          EXPECT_LE(std::abs(o - previous->second), 0.25 + 1e-12)
+            << "track " << track << " frame " << f;
         }
       }
       if (o < 1.0 && !fading)
