@@ -167,6 +167,10 @@ def measure(mesh, fit, clip, frames, size, own, pattern, save=None, floor=None, 
     window.SetSize(size, size)
     window.AddRenderer(renderer)
     renderer.ResetCamera()
+    # ResetCamera ran the pipeline for the camera before it: start the tracks afresh, so
+    # the still is a first execution and the orbit's coherence starts from it.
+    clusters.ResetTracking()
+    projectors.ResetCoherence()
     still = None
     legible = total = blob_count = 0
     seconds = 0.0
