@@ -103,6 +103,9 @@ struct MeshState
   bool PatchesBuilt = false;
   std::vector<double> Points;
   std::vector<double> Normals;
+  /// NormalSmoothing: the normals averaged over SmoothingRings rings (empty when 0).
+  std::vector<double> SmoothedNormals;
+  int SmoothingRings = 0;
   vtkSmartPointer<vtkFloatArray> ComputedNormals;     ///< set when the input had no normals
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
   toon::ClusterTracker Tracker;
@@ -162,6 +165,8 @@ struct MeshState
     }
     this->NumberOfPoints = -1;
     this->ArraysHoldLastRun = false;
+    this->SmoothedNormals.clear();
+    this->SmoothingRings = 0;
     this->Intensity = nullptr;
     this->PatchesBuilt = false;
     for (toon::HighlightClusterSearch& search : this->Searches)
@@ -205,6 +210,33 @@ struct MeshState
     return true;
   }
 
+  /**
+   * The normals the search classifies with: the true ones, or (NormalSmoothing) those
+   * averaged over `rings` rings, made once per mesh and ring count. Changing the count
+   * rebuilds the exact search's patches (their cones bound these normals) and restarts the
+   * searches' frame coherence.
+   */
+  const double* ClassifyingNormals(int rings)
+  {
+    if (rings != this->SmoothingRings)
+    {
+      this->SmoothingRings = rings;
+      this->SmoothedNormals.clear();
+      if (rings > 0)
+      {
+        this->SmoothedNormals.resize(this->Normals.size());
+        this->Graph.SmoothNormals(this->Normals.data(), rings, this->SmoothedNormals.data());
+      }
+      this->PatchesBuilt = false;
+      this->ArraysHoldLastRun = false;
+      for (toon::HighlightClusterSearch& search : this->Searches)
+      {
+        search.ResetCoherence();
+      }
+    }
+    return rings > 0 ? this->SmoothedNormals.data() : this->Normals.data();
+  }
+
   toon::PointFields PrepareArrays(vtkIdType numberOfPoints)
   {
     if (!this->Intensity || this->Intensity->GetNumberOfTuples() != numberOfPoints)
@@ -235,6 +267,7 @@ struct SearchSettings
   double SampleFraction;
   vtkTypeUInt64 Seed;
   bool FrameCoherence;
+  int NormalSmoothing;
 };
 
 /// One light's search in the filter's mode: its clusters in `found`, its labels in `target`.
@@ -260,7 +293,9 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
       // Small patches on coarse meshes (their normals turn fast between neighbours, so
       // large patches bound poorly), up to 64 points on fine ones.
       const auto patchSize = static_cast<std::int32_t>(std::clamp<vtkIdType>(n / 2048, 8, 64));
-      cache.Patches.Build(cache.Graph, cache.Points.data(), cache.Normals.data(), patchSize);
+      // The cones bound the normals the search classifies with (NormalSmoothing's or the
+      // true ones): those the shading reads.
+      cache.Patches.Build(cache.Graph, cache.Points.data(), shading.Normal(0), patchSize);
       cache.PatchesBuilt = true;
     }
     parameters.Mode = toon::SearchMode::Exact;
@@ -538,6 +573,11 @@ bool vtkHighlightClusterFilter::CheckParameters(vtkProperty* material)
     vtkErrorMacro("SampleFraction must be in (0, 1], got " << this->SampleFraction);
     return false;
   }
+  if (this->NormalSmoothing < 0 || this->NormalSmoothing > 32)
+  {
+    vtkErrorMacro("NormalSmoothing must be 0..32 rings, got " << this->NormalSmoothing);
+    return false;
+  }
   if (!this->GetViewCamera())
   {
     vtkErrorMacro("no view: call SetRenderer() or SetCamera() before updating");
@@ -728,6 +768,7 @@ bool SearchLights(MeshState& cache,
     std::fill_n(fields.ClusterId, n, -1);
   }
   cache.Searches.resize(lights.size());
+  const double* normals = cache.ClassifyingNormals(settings.NormalSmoothing);
   bool sparse = true;
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
@@ -736,8 +777,8 @@ bool SearchLights(MeshState& cache,
     view.LightPositional = lights[l].Positional;
     toon::Material lit = material;
     lit.LightIntensity = lights[l].Intensity;
-    const toon::VertexShading shading(cache.Points.data(), cache.Normals.data(), lit, view,
-      transform.ModelOrNull(), transform.NormalOrNull());
+    const toon::VertexShading shading(
+      cache.Points.data(), normals, lit, view, transform.ModelOrNull(), transform.NormalOrNull());
     std::vector<toon::HighlightCluster> found;
     sparse = SearchLight(cache, l, settings, shading, lit, view, transform.ModelOrNull(),
                thresholds, target, found, shaded) &&
@@ -893,7 +934,7 @@ int vtkHighlightClusterFilter::RequestData(
   }
   const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
   const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
-    this->FrameCoherence };
+    this->FrameCoherence, this->NormalSmoothing };
   FoundClusters found;
   const bool sparse = SearchLights(cache, lights, settings, material, view, transform, thresholds,
     fields, found, this->NumberOfShadedPoints);
@@ -929,6 +970,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SampleFraction: " << this->SampleFraction << "\n";
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";
+  os << indent << "NormalSmoothing: " << this->NormalSmoothing << "\n";
   os << indent << "TrackClusters: " << (this->TrackClusters ? "On" : "Off") << "\n";
   os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
   os << indent << "NumberOfShadedPoints: " << this->NumberOfShadedPoints << "\n";

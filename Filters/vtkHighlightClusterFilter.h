@@ -192,6 +192,20 @@ public:
   vtkBooleanMacro(FrameCoherence, bool);
   ///@}
 
+  ///@{
+  /**
+   * Abstraction for bumpy and noisy surfaces (X-Toon's abstracted normals): the vertices
+   * are classified and grouped on their normals averaged over this many rings of welded
+   * neighbours (0..32, default 0: the true normals; toon::MeshGraph::SmoothNormals), so
+   * that a noisy scan's highlight is one cluster instead of speckle. The rendering keeps
+   * the true normals for the toon tones; ToonIntensity, ToonLabel, the clusters and their
+   * mean normals follow the smoothed field. Made once per mesh and count; a value outside
+   * 0..32 is an error at update.
+   */
+  vtkSetMacro(NormalSmoothing, int);
+  vtkGetMacro(NormalSmoothing, int);
+  ///@}
+
   /// Forgets the previous execution, so the next Randomized one starts cold.
   void ResetCoherence();
 
@@ -265,6 +279,7 @@ protected:
   double SampleFraction = 0.05;
   vtkTypeUInt64 RandomSeed = 0;
   bool FrameCoherence = true;
+  int NormalSmoothing = 0;
   bool TrackClusters = true;
   vtkIdType NumberOfClusters = 0;
   vtkIdType NumberOfShadedPoints = 0;

@@ -30,6 +30,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -60,11 +61,16 @@ struct ClusterTable
   vtkDataArray* PixelSizes = nullptr;      ///< null when the cluster filter knew no view size
   vtkDataArray* ToViewer = nullptr;        ///< null without HighlightViewDirection
   vtkDataArray* PeakIntensities = nullptr; ///< null without HighlightPeakIntensity
+  vtkDataArray* Lights = nullptr;          ///< null without HighlightLightIndex
   vtkIdType NumberOfClusters = 0;
 
   int TrackOf(vtkIdType c) const
   {
     return this->TrackIds ? static_cast<int>(this->TrackIds->GetTuple1(c)) : -1;
+  }
+  int LightOf(vtkIdType c) const
+  {
+    return this->Lights ? static_cast<int>(this->Lights->GetTuple1(c)) : 0;
   }
   int AgeOf(vtkIdType c) const
   {
@@ -120,6 +126,7 @@ struct ClusterTable
     this->PixelSizes = optional("HighlightPixelSize", 1);
     this->PeakIntensities = optional("HighlightPeakIntensity", 1);
     this->ToViewer = optional("HighlightViewDirection", 3);
+    this->Lights = optional("HighlightLightIndex", 1);
     return true;
   }
 };
@@ -240,21 +247,90 @@ struct ProjectorTable
   std::vector<toon::Projector> Projectors;
   std::vector<double> Opacity;
   std::vector<int> Tracks;
+  std::vector<int> Lights;
+  std::vector<int> Parents; ///< the projector each was split from (itself when not split)
 
-  void Add(const toon::Projector& projector, double opacity, int track)
+  void Add(const toon::Projector& projector, double opacity, int track, int light)
   {
+    this->Parents.push_back(static_cast<int>(this->Projectors.size()));
     this->Projectors.push_back(projector);
     this->Opacity.push_back(opacity);
     this->Tracks.push_back(track);
+    this->Lights.push_back(light);
+  }
+
+  /**
+   * SplitElongated: each shown projector of a long cluster becomes its pieces
+   * (toon::SplitProjector), the first in its place and the others appended, each with the
+   * points of its segment; `counts` holds each track's piece count of the last execution
+   * and receives this one's.
+   */
+  void Split(MemberLists& members, vtkPoints* points, const toon::SplitParameters& split,
+    toon::ProjectionMode projection, std::map<int, int>& counts)
+  {
+    std::map<int, int> next;
+    const std::size_t n = this->Projectors.size();
+    for (std::size_t p = 0; p < n; ++p)
+    {
+      if (!(this->Opacity[p] > 0.0) || members[p].empty())
+      {
+        continue;
+      }
+      const int track = this->Tracks[p];
+      const auto last = track >= 0 ? counts.find(track) : counts.end();
+      std::vector<toon::Vector3> xyz;
+      xyz.reserve(members[p].size());
+      for (std::int64_t id : members[p])
+      {
+        xyz.push_back(PointOf(points, id));
+      }
+      const toon::ProjectorPieces pieces = toon::SplitProjector(
+        this->Projectors[p], xyz, split, last != counts.end() ? last->second : 0, projection);
+      if (track >= 0)
+      {
+        next[track] = static_cast<int>(pieces.Projectors.size());
+      }
+      if (pieces.Projectors.size() < 2)
+      {
+        continue;
+      }
+      MemberLists lists(pieces.Projectors.size());
+      for (std::size_t i = 0; i < members[p].size(); ++i)
+      {
+        lists[static_cast<std::size_t>(pieces.Piece[i])].push_back(members[p][i]);
+      }
+      this->Projectors[p] = pieces.Projectors[0];
+      members[p] = std::move(lists[0]);
+      for (std::size_t k = 1; k < pieces.Projectors.size(); ++k)
+      {
+        this->Add(pieces.Projectors[k], this->Opacity[p], track, this->Lights[p]);
+        this->Parents.back() = static_cast<int>(p);
+        members.push_back(std::move(lists[k]));
+      }
+    }
+    counts = std::move(next);
   }
 
   /// What pattern selection weighs of each cluster's projector.
   std::vector<toon::PatternCandidate> Candidates(const ClusterTable& table,
-    const MemberLists& members, const toon::ProjectorCoherence* coherence) const
+    const MemberLists& members, const std::vector<toon::ClusterGeometry>& clusters,
+    const toon::ProjectorCoherence* coherence) const
   {
     std::vector<toon::PatternCandidate> candidates(this->Projectors.size());
     for (std::size_t c = 0; c < candidates.size(); ++c)
     {
+      const toon::ClusterGeometry& cluster = clusters[c];
+      if (cluster.PixelSize > 0.0 && std::isfinite(cluster.PixelSize))
+      {
+        // Each vertex holds about the area of the equilateral triangles of the local
+        // spacing around it (sqrt(3)/2 s^2), foreshortened by the angle to the view.
+        const double facing = toon::Length(cluster.ToViewer) > 0.0
+          ? std::abs(toon::Dot(cluster.ToViewer, cluster.MeanNormal))
+          : 1.0;
+        const double side = cluster.Spacing / cluster.PixelSize;
+        candidates[c].PixelArea =
+          0.866 * side * side * facing * static_cast<double>(members[c].size());
+      }
       candidates[c].Center = this->Projectors[c].Center;
       candidates[c].HalfSize = this->Projectors[c].Extent;
       candidates[c].PeakIntensity =
@@ -298,13 +374,14 @@ struct ProjectorTable
   /// The projectors of vanished clusters still fading out, after the clusters' (their
   /// points appended to `members`).
   void AddFading(toon::ProjectorCoherence& coherence, const toon::CoherenceParameters& parameters,
-    MemberLists& members)
+    MemberLists& members, const std::map<int, int>& lights)
   {
     std::vector<toon::FadingProjector> fading;
     coherence.End(parameters, fading);
     for (toon::FadingProjector& faded : fading)
     {
-      this->Add(faded.Last, faded.Opacity, faded.Track);
+      const auto light = lights.find(faded.Track);
+      this->Add(faded.Last, faded.Opacity, faded.Track, light != lights.end() ? light->second : 0);
       members.push_back(std::move(faded.Members));
     }
   }
@@ -313,6 +390,7 @@ struct ProjectorTable
   {
     const auto k = static_cast<vtkIdType>(this->Projectors.size());
     auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
+    auto center = NewClusterArray("HighlightProjectorCenter", 3, k);
     auto look = NewClusterArray("HighlightProjectorLook", 3, k);
     auto up = NewClusterArray("HighlightProjectorUp", 3, k);
     auto right = NewClusterArray("HighlightProjectorRight", 3, k);
@@ -326,10 +404,14 @@ struct ProjectorTable
     vtkNew<vtkIntArray> track;
     track->SetName("HighlightProjectorTrackId");
     track->SetNumberOfTuples(k);
+    vtkNew<vtkIntArray> parent;
+    parent->SetName("HighlightProjectorParent");
+    parent->SetNumberOfTuples(k);
     for (vtkIdType c = 0; c < k; ++c)
     {
       const toon::Projector& projector = this->Projectors[static_cast<std::size_t>(c)];
       position->SetTypedTuple(c, projector.Position.data());
+      center->SetTypedTuple(c, projector.Center.data());
       look->SetTypedTuple(c, projector.Look.data());
       up->SetTypedTuple(c, projector.Up.data());
       right->SetTypedTuple(c, projector.Right.data());
@@ -339,13 +421,15 @@ struct ProjectorTable
       opacity->SetValue(c, this->Opacity[static_cast<std::size_t>(c)]);
       source->SetValue(c, static_cast<unsigned char>(projector.Source));
       track->SetValue(c, this->Tracks[static_cast<std::size_t>(c)]);
+      parent->SetValue(c, this->Parents[static_cast<std::size_t>(c)]);
     }
     for (vtkDataArray* array :
-      { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(look),
-        static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(right),
-        static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
-        static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source),
-        static_cast<vtkDataArray*>(opacity), static_cast<vtkDataArray*>(track) })
+      { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(center),
+        static_cast<vtkDataArray*>(look), static_cast<vtkDataArray*>(up),
+        static_cast<vtkDataArray*>(right), static_cast<vtkDataArray*>(matrix),
+        static_cast<vtkDataArray*>(depth), static_cast<vtkDataArray*>(extent),
+        static_cast<vtkDataArray*>(source), static_cast<vtkDataArray*>(opacity),
+        static_cast<vtkDataArray*>(track), static_cast<vtkDataArray*>(parent) })
     {
       fieldData->AddArray(array);
     }
@@ -378,6 +462,8 @@ struct MeshState
   toon::AxisCache Boxes;              ///< OBB axes of the previous execution
   toon::ProjectorCoherence Coherence; ///< the tracked clusters' previous projectors
   vtkMTimeType InputTime = 0;         ///< the input's modification time at the last execution
+  std::map<int, int> TrackLights;     ///< the light of each track with a projector
+  std::map<int, int> SplitCounts;     ///< SplitElongated: each track's pieces
 
   // Polygons around each point (polys and strips), rebuilt when the cells change, and the
   // HighlightProjectorId array, reused while the point count stays.
@@ -580,7 +666,90 @@ struct vtkHighlightProjectorFilter::Internals
 {
   /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
   vtkToonMeshCache<MeshState> Meshes;
+  std::map<int, toon::PatternTransform> LightTransforms;
+  std::map<int, toon::PatternTransform> TrackTransforms;
+
+  /// The global transform, then the light's, then the track's.
+  toon::PatternTransform TransformOf(
+    const toon::PatternTransform& global, int light, int track) const
+  {
+    toon::PatternTransform transform = global;
+    const auto lit = this->LightTransforms.find(light);
+    if (lit != this->LightTransforms.end())
+    {
+      transform = transform.Then(lit->second);
+    }
+    const auto tracked =
+      track < 0 ? this->TrackTransforms.end() : this->TrackTransforms.find(track);
+    if (tracked != this->TrackTransforms.end())
+    {
+      transform = transform.Then(tracked->second);
+    }
+    return transform;
+  }
 };
+
+namespace
+{
+toon::PatternTransform MakeTransform(
+  double offsetRight, double offsetUp, double rotation, double scaleX, double scaleY, double squash)
+{
+  toon::PatternTransform transform;
+  transform.Offset = { offsetRight, offsetUp };
+  transform.Rotation = rotation;
+  transform.Scale = { scaleX, scaleY };
+  transform.Squash = squash;
+  return transform;
+}
+}
+
+void vtkHighlightProjectorFilter::SetLightPatternTransform(int light, double offsetRight,
+  double offsetUp, double rotation, double scaleX, double scaleY, double squash)
+{
+  this->Internal->LightTransforms[light] =
+    MakeTransform(offsetRight, offsetUp, rotation, scaleX, scaleY, squash);
+  this->Modified();
+}
+
+void vtkHighlightProjectorFilter::RemoveLightPatternTransform(int light)
+{
+  if (this->Internal->LightTransforms.erase(light) > 0)
+  {
+    this->Modified();
+  }
+}
+
+void vtkHighlightProjectorFilter::SetTrackPatternTransform(int track, double offsetRight,
+  double offsetUp, double rotation, double scaleX, double scaleY, double squash)
+{
+  this->Internal->TrackTransforms[track] =
+    MakeTransform(offsetRight, offsetUp, rotation, scaleX, scaleY, squash);
+  this->Modified();
+}
+
+void vtkHighlightProjectorFilter::RemoveTrackPatternTransform(int track)
+{
+  if (this->Internal->TrackTransforms.erase(track) > 0)
+  {
+    this->Modified();
+  }
+}
+
+void vtkHighlightProjectorFilter::RemoveAllPatternTransforms()
+{
+  if (!this->Internal->LightTransforms.empty() || !this->Internal->TrackTransforms.empty())
+  {
+    this->Internal->LightTransforms.clear();
+    this->Internal->TrackTransforms.clear();
+    this->Modified();
+  }
+}
+
+toon::PatternTransform vtkHighlightProjectorFilter::GlobalTransform() const
+{
+  return MakeTransform(this->PatternOffset[0], this->PatternOffset[1], this->PatternRotation,
+    this->PatternAxisScale[0], this->PatternAxisScale[1], this->PatternSquash);
+}
 
 vtkHighlightProjectorFilter::vtkHighlightProjectorFilter()
   : Internal(new Internals)
@@ -611,6 +780,12 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   if (this->MinimumClusterSize < 1)
   {
     vtkErrorMacro("MinimumClusterSize must be at least 1 vertex, got " << this->MinimumClusterSize);
+    return false;
+  }
+  if (!(this->MinimumClusterArea >= 0.0) || !std::isfinite(this->MinimumClusterArea))
+  {
+    vtkErrorMacro("MinimumClusterArea must be a finite number of pixels >= 0, got "
+      << this->MinimumClusterArea);
     return false;
   }
   if (!(this->PatternSpacing >= 0.0) || !std::isfinite(this->PatternSpacing))
@@ -681,7 +856,17 @@ bool vtkHighlightProjectorFilter::CheckParameters()
     vtkErrorMacro("CurvatureNeighbors must be at least 6, got " << this->CurvatureNeighbors);
     return false;
   }
-  return true;
+  if (!(this->SplitAspect >= 1.0) || !std::isfinite(this->SplitAspect))
+  {
+    vtkErrorMacro("SplitAspect must be a finite value >= 1, got " << this->SplitAspect);
+    return false;
+  }
+  if (this->MaximumSplit < 1 || this->MaximumSplit > 64)
+  {
+    vtkErrorMacro("MaximumSplit must be in 1..64, got " << this->MaximumSplit);
+    return false;
+  }
+  return this->CheckTransforms();
 }
 
 int vtkHighlightProjectorFilter::RequestData(
@@ -721,6 +906,7 @@ int vtkHighlightProjectorFilter::RequestData(
   // The same input again (only a parameter here changed) replaces the last frame.
   cache.Coherence.Begin(input->GetMTime() == std::exchange(cache.InputTime, input->GetMTime()));
   const toon::CoherenceParameters coherence = this->Coherence();
+  const toon::PatternTransform global = this->GlobalTransform();
   const double reuse = coherent ? this->ObbReuseOverlap : 1.0;
   vtkPoints* points = input->GetPoints();
   cache.Boxes.Begin(points, points->GetMTime(), parameters);
@@ -735,20 +921,45 @@ int vtkHighlightProjectorFilter::RequestData(
     const int track = table.TrackOf(c);
     placed.Add(
       cache.Construct(clusters.back(), ids, track, parameters, reuse, this->NumberOfReusedBoxes),
-      1.0, track);
+      1.0, track, table.LightOf(c));
     if (c % 64 == 0)
     {
       this->UpdateProgress(static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
     }
   }
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
-  placed.Show(toon::SelectPatterns(placed.Candidates(table, members, history), this->Selection()),
+  placed.Show(
+    toon::SelectPatterns(placed.Candidates(table, members, clusters, history), this->Selection()),
     table, clusters, members, history, parameters, coherence);
   cache.Boxes.End();
   const std::size_t live = members.size();
   if (coherent)
   {
-    placed.AddFading(cache.Coherence, coherence, members);
+    placed.AddFading(cache.Coherence, coherence, members, cache.TrackLights);
+  }
+  if (this->SplitElongated)
+  {
+    toon::SplitParameters split;
+    split.Aspect = this->SplitAspect;
+    split.MaximumPieces = this->MaximumSplit;
+    placed.Split(members, points, split, parameters.Projection, cache.SplitCounts);
+  }
+  else
+  {
+    cache.SplitCounts.clear();
+  }
+  // The artist's transforms on what coherence followed (its history keeps the frames
+  // before them).
+  cache.TrackLights.clear();
+  for (std::size_t p = 0; p < placed.Projectors.size(); ++p)
+  {
+    const int track = placed.Tracks[p];
+    if (track >= 0)
+    {
+      cache.TrackLights[track] = placed.Lights[p];
+    }
+    placed.Projectors[p] = toon::TransformedProjector(placed.Projectors[p],
+      this->Internal->TransformOf(global, placed.Lights[p], track), parameters.Projection);
   }
 
   output->ShallowCopy(input);
@@ -758,6 +969,44 @@ int vtkHighlightProjectorFilter::RequestData(
   output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   return 1;
+}
+
+bool vtkHighlightProjectorFilter::CheckTransforms()
+{
+  const auto check = [this](const toon::PatternTransform& transform, const std::string& whose)
+  {
+    if (!transform.IsValid())
+    {
+      vtkErrorMacro(<< whose
+                    << ": the offsets and the rotation must be finite, the scales finite and > 0"
+                       " and the squash in (-1, 1), got offset "
+                    << transform.Offset[0] << ", " << transform.Offset[1] << ", rotation "
+                    << transform.Rotation << ", scale " << transform.Scale[0] << ", "
+                    << transform.Scale[1] << ", squash " << transform.Squash);
+      return false;
+    }
+    return true;
+  };
+  if (!check(
+        this->GlobalTransform(), "PatternOffset, PatternRotation, PatternAxisScale, PatternSquash"))
+  {
+    return false;
+  }
+  for (const auto& light : this->Internal->LightTransforms)
+  {
+    if (!check(light.second, "the pattern transform of light " + std::to_string(light.first)))
+    {
+      return false;
+    }
+  }
+  for (const auto& track : this->Internal->TrackTransforms)
+  {
+    if (!check(track.second, "the pattern transform of track " + std::to_string(track.first)))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 toon::ProjectorParameters vtkHighlightProjectorFilter::Parameters() const
@@ -783,6 +1032,7 @@ toon::SelectionParameters vtkHighlightProjectorFilter::Selection() const
 {
   toon::SelectionParameters selection;
   selection.MinimumVertices = this->MinimumClusterSize;
+  selection.MinimumPixelArea = this->MinimumClusterArea;
   selection.MaximumPatterns = this->MaximumPatterns;
   selection.Spacing = this->PatternSpacing;
   return selection;
@@ -827,6 +1077,18 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";
   os << indent << "ViewFacing: " << this->ViewFacing << "\n";
+  os << indent << "MinimumClusterArea: " << this->MinimumClusterArea << "\n";
+  os << indent << "SplitElongated: " << this->SplitElongated << "\n";
+  os << indent << "SplitAspect: " << this->SplitAspect << "\n";
+  os << indent << "MaximumSplit: " << this->MaximumSplit << "\n";
+  os << indent << "PatternOffset: " << this->PatternOffset[0] << ", " << this->PatternOffset[1]
+     << "\n";
+  os << indent << "PatternRotation: " << this->PatternRotation << "\n";
+  os << indent << "PatternAxisScale: " << this->PatternAxisScale[0] << ", "
+     << this->PatternAxisScale[1] << "\n";
+  os << indent << "PatternSquash: " << this->PatternSquash << "\n";
+  os << indent << "LightPatternTransforms: " << this->Internal->LightTransforms.size() << "\n";
+  os << indent << "TrackPatternTransforms: " << this->Internal->TrackTransforms.size() << "\n";
   os << indent << "MinimumClusterSize: " << this->MinimumClusterSize << "\n";
   os << indent << "MaximumPatterns: " << this->MaximumPatterns << "\n";
   os << indent << "PatternSpacing: " << this->PatternSpacing << "\n";

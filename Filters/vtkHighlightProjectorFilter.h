@@ -13,8 +13,10 @@
  * surfaces behind the highlight. Everything is computed in double relative to P_m.
  *
  * Output: the input shallow-copied plus field data, one tuple per projector (one per
- * cluster, in cluster order, then the fading projectors of vanished clusters):
- * `HighlightProjectorPosition`, `HighlightProjectorLook`, `HighlightProjectorUp`,
+ * cluster, in cluster order, then the fading projectors of vanished clusters, then the
+ * further pieces of split clusters):
+ * `HighlightProjectorPosition`, `HighlightProjectorCenter` (where the pattern's centre
+ * lies: P_m as smoothed, split and moved), `HighlightProjectorLook`, `HighlightProjectorUp`,
  * `HighlightProjectorRight` (3 components, unit, orthonormal), `HighlightProjectorMatrix`
  * (16, row-major like vtkMatrix4x4: input coordinates -> projector clip space),
  * `HighlightDepthRange` (2: near and far distance along Look from Position),
@@ -22,8 +24,9 @@
  * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
  * axis fallback, 3 an OBB reused from the previous execution, 4 an OBB refined from the
  * track's previous box or the cluster's principal axes), `HighlightPatternOpacity`
- * (the pattern's opacity, 0..1: below 1 while it fades) and `HighlightProjectorTrackId`
- * (its cluster's track, -1 untracked), and the point array
+ * (the pattern's opacity, 0..1: below 1 while it fades), `HighlightProjectorTrackId`
+ * (its cluster's track, -1 untracked) and `HighlightProjectorParent` (SplitElongated: the
+ * projector it was split from, itself when not split), and the point array
  * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
  * cluster the cluster of a polygon it shares with one (-1 elsewhere), so that the renderer
  * picks one projector for every vertex of a highlight's border triangles.
@@ -71,6 +74,7 @@
 namespace toon
 {
 struct CoherenceParameters;
+struct PatternTransform;
 struct ProjectorParameters;
 struct SelectionParameters;
 }
@@ -181,7 +185,10 @@ public:
   /**
    * Abstraction (Filters/Core/PatternSelection.h): which highlights get a pattern. Clusters
    * are taken strongest first (peak intensity times vertex count); one keeps its pattern
-   * when it has at least MinimumClusterSize vertices (default 1), fewer than
+   * when it has at least MinimumClusterSize vertices (default 1) and covers at least
+   * MinimumClusterArea pixels on screen (default 0: off; estimated from its vertex count,
+   * the mesh's spacing, the cluster filter's HighlightPixelSize and the angle to the view,
+   * and not applied without a view), fewer than
    * MaximumPatterns are kept (< 0, the default: no limit), and its centre is at least
    * PatternSpacing times the sum of the two half-sizes from every kept pattern's (default
    * 1: patterns never overlap, the stronger highlight keeps its own; 0: off). A cluster
@@ -191,6 +198,8 @@ public:
    */
   vtkSetMacro(MinimumClusterSize, int);
   vtkGetMacro(MinimumClusterSize, int);
+  vtkSetMacro(MinimumClusterArea, double);
+  vtkGetMacro(MinimumClusterArea, double);
   vtkSetMacro(MaximumPatterns, int);
   vtkGetMacro(MaximumPatterns, int);
   vtkSetMacro(PatternSpacing, double);
@@ -208,6 +217,65 @@ public:
    */
   vtkSetMacro(ViewFacing, double);
   vtkGetMacro(ViewFacing, double);
+  ///@}
+
+  ///@{
+  /**
+   * SplitElongated (default off; Anjyo and Hiramitsu 2003): a highlight long enough to hold
+   * SplitAspect or more of its pattern end to end (>= 1, default 3) along the longer of its
+   * projector's axes gets one pattern per pattern length, at most MaximumSplit (1..64,
+   * default 4), evenly spaced along it, each a projector of its own over its segment of the
+   * cluster (toon::SplitProjector). The first piece keeps the cluster's projector index,
+   * the others follow every other projector, each with its cluster's track and opacity;
+   * `HighlightProjectorParent` names the projector each was split from (itself for one not
+   * split). The pieces move with their cluster's followed projector, and a track keeps its
+   * piece count while its length stays within a quarter pattern of it.
+   */
+  vtkSetMacro(SplitElongated, bool);
+  vtkGetMacro(SplitElongated, bool);
+  vtkBooleanMacro(SplitElongated, bool);
+  vtkSetMacro(SplitAspect, double);
+  vtkGetMacro(SplitAspect, double);
+  vtkSetMacro(MaximumSplit, int);
+  vtkGetMacro(MaximumSplit, int);
+  ///@}
+
+  ///@{
+  /**
+   * Artist controls (Anjyo, Wemler and Baxter 2006), applied to each projector after its
+   * construction and temporal coherence (Filters/Core/HighlightProjector.h,
+   * toon::PatternTransform): PatternOffset moves the pattern along the projector's right
+   * and up axes, in units of its extent (default 0, 0); PatternRotation turns it about the
+   * projector's axis, counter-clockwise as the projector sees the surface, in degrees
+   * (default 0); PatternAxisScale scales its width and height (> 0, default 1, 1);
+   * PatternSquash in (-1, 1) widens it by 1 + PatternSquash and flattens it as much, its
+   * area kept (default 0; negative values stretch it along up). These apply to every
+   * pattern; a light's (by HighlightLightIndex) and a tracked cluster's (by
+   * HighlightTrackId) own transforms apply after them: offsets and rotations add, scales
+   * multiply. Pattern selection and coherence see the projectors before any transform, so a
+   * change here moves the patterns at once and restarts nothing. An out-of-range value is
+   * an error at update.
+   */
+  vtkSetVector2Macro(PatternOffset, double);
+  vtkGetVector2Macro(PatternOffset, double);
+  vtkSetMacro(PatternRotation, double);
+  vtkGetMacro(PatternRotation, double);
+  vtkSetVector2Macro(PatternAxisScale, double);
+  vtkGetVector2Macro(PatternAxisScale, double);
+  vtkSetMacro(PatternSquash, double);
+  vtkGetMacro(PatternSquash, double);
+  /// The transform of the patterns of light `light` (0 .. MaximumLights - 1 of the cluster
+  /// filter), after the global one.
+  void SetLightPatternTransform(int light, double offsetRight, double offsetUp, double rotation,
+    double scaleX, double scaleY, double squash);
+  void RemoveLightPatternTransform(int light);
+  /// The transform of the pattern of tracked cluster `track` (its HighlightTrackId), after
+  /// the global and the light's; it follows the highlight while the track lives.
+  void SetTrackPatternTransform(int track, double offsetRight, double offsetUp, double rotation,
+    double scaleX, double scaleY, double squash);
+  void RemoveTrackPatternTransform(int track);
+  /// Removes every light's and track's transform (the global controls stay).
+  void RemoveAllPatternTransforms();
   ///@}
 
   ///@{
@@ -299,8 +367,16 @@ protected:
   double PatternSize = 32.0;
   double MinimumPatternSize = 24.0;
   double ViewFacing = 0.5;
+  bool SplitElongated = false;
+  double SplitAspect = 3.0;
+  int MaximumSplit = 4;
+  double PatternOffset[2] = { 0.0, 0.0 };
+  double PatternRotation = 0.0;
+  double PatternAxisScale[2] = { 1.0, 1.0 };
+  double PatternSquash = 0.0;
   int MinimumClusterSize = 1;
   int MaximumPatterns = -1;
+  double MinimumClusterArea = 0.0;
   double PatternSpacing = 1.0;
   bool ClipPatternToHighlight = false;
   double IsotropyTolerance = 0.1;
@@ -319,6 +395,8 @@ private:
   void operator=(const vtkHighlightProjectorFilter&) = delete;
 
   bool CheckParameters();
+  bool CheckTransforms();
+  toon::PatternTransform GlobalTransform() const;
   toon::ProjectorParameters Parameters() const;
   toon::CoherenceParameters Coherence() const;
   toon::SelectionParameters Selection() const;

@@ -736,6 +736,162 @@ Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3
   return projector;
 }
 
+bool PatternTransform::IsIdentity() const
+{
+  return this->Offset[0] == 0.0 && this->Offset[1] == 0.0 && this->Rotation == 0.0 &&
+    this->Scale[0] == 1.0 && this->Scale[1] == 1.0 && this->Squash == 0.0;
+}
+
+PatternTransform PatternTransform::Then(const PatternTransform& other) const
+{
+  PatternTransform sum;
+  sum.Offset = { this->Offset[0] + other.Offset[0], this->Offset[1] + other.Offset[1] };
+  sum.Rotation = this->Rotation + other.Rotation;
+  sum.Scale = { this->Scale[0] * other.Scale[0], this->Scale[1] * other.Scale[1] };
+  sum.Squash = (1.0 + this->Squash) * (1.0 + other.Squash) - 1.0;
+  return sum;
+}
+
+bool PatternTransform::IsValid() const
+{
+  const auto finite = [](double v) { return std::isfinite(v); };
+  return finite(this->Offset[0]) && finite(this->Offset[1]) && finite(this->Rotation) &&
+    this->Scale[0] > 0.0 && this->Scale[1] > 0.0 && finite(this->Scale[0]) &&
+    finite(this->Scale[1]) && this->Squash > -1.0 && this->Squash < 1.0;
+}
+
+namespace
+{
+/// `projector` with the frame (Center, Position, Up, Right) and depth range already set in
+/// `out`: its matrices rebuilt for a frustum of half-sizes `halfWidth` x `halfHeight`.
+void Reframe(Projector& out, double halfWidth, double halfHeight, ProjectionMode projection)
+{
+  const Vector3 eye = Sub(out.Position, out.Center);
+  const double distance = Length(eye);
+  const double nearest = out.DepthRange[0];
+  const double farthest = out.DepthRange[1];
+  const glm::dmat4 view = glm::lookAt(glm::dvec3(eye[0], eye[1], eye[2]), glm::dvec3(0.0),
+    glm::dvec3(out.Up[0], out.Up[1], out.Up[2]));
+  const glm::dmat4 frustum = projection == ProjectionMode::Orthographic
+    ? glm::ortho(-halfWidth, halfWidth, -halfHeight, halfHeight, nearest, farthest)
+    : glm::perspective(
+        2.0 * std::atan(halfHeight / distance), halfWidth / halfHeight, nearest, farthest);
+  const glm::dmat4 relativeMatrix = frustum * view;
+  out.RelativeMatrix = ToRowMajor(relativeMatrix);
+  out.Matrix = ToRowMajor(relativeMatrix *
+    glm::translate(glm::dmat4(1.0), glm::dvec3(-out.Center[0], -out.Center[1], -out.Center[2])));
+  out.Extent = std::max(halfWidth, halfHeight);
+}
+}
+
+Projector TransformedProjector(
+  const Projector& projector, const PatternTransform& transform, ProjectionMode projection)
+{
+  if (transform.IsIdentity())
+  {
+    return projector;
+  }
+  Projector out = projector;
+  const double extent = projector.Extent;
+  const Vector3 shift = Add(Scaled(projector.Right, transform.Offset[0] * extent),
+    Scaled(projector.Up, transform.Offset[1] * extent));
+  out.Center = Add(projector.Center, shift);
+  out.Position = Add(projector.Position, shift);
+  const double angle = transform.Rotation * std::acos(-1.0) / 180.0;
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  out.Up = Add(Scaled(projector.Up, c), Scaled(projector.Right, -s));
+  out.Right = Add(Scaled(projector.Right, c), Scaled(projector.Up, s));
+  Reframe(out, extent * transform.Scale[0] * (1.0 + transform.Squash),
+    extent * transform.Scale[1] / (1.0 + transform.Squash), projection);
+  return out;
+}
+
+ProjectorPieces SplitProjector(const Projector& projector, const std::vector<Vector3>& points,
+  const SplitParameters& parameters, int previous, ProjectionMode projection)
+{
+  ProjectorPieces pieces;
+  pieces.Piece.assign(points.size(), 0);
+  pieces.Projectors.push_back(projector);
+  const double extent = projector.Extent;
+  if (points.empty() || !(extent > 0.0) || parameters.MaximumPieces < 2)
+  {
+    return pieces;
+  }
+  // The longer of the frame's two axes, and the cluster's span along it.
+  std::array<double, 4> span{ 0, 0, 0, 0 }; // min and max along up, then right
+  for (const Vector3& point : points)
+  {
+    const Vector3 q = Sub(point, projector.Center);
+    const double u = Dot(q, projector.Up);
+    const double r = Dot(q, projector.Right);
+    span = { std::min(span[0], u), std::max(span[1], u), std::min(span[2], r),
+      std::max(span[3], r) };
+  }
+  const bool alongUp = span[1] - span[0] >= span[3] - span[2];
+  const Vector3& axis = alongUp ? projector.Up : projector.Right;
+  const double low = alongUp ? span[0] : span[2];
+  const double length = alongUp ? span[1] - span[0] : span[3] - span[2];
+  // Patterns that fit along it, with a quarter pattern of hysteresis around the last count.
+  const double fits = length / (2.0 * extent);
+  int count = fits >= parameters.Aspect ? static_cast<int>(std::floor(fits)) : 1;
+  if (previous > 1 && fits >= parameters.Aspect - 0.25 && fits >= previous - 0.25 &&
+    fits < previous + 1.25)
+  {
+    count = previous;
+  }
+  count = std::min(count, parameters.MaximumPieces);
+  if (!(count > 1) || !std::isfinite(fits))
+  {
+    return pieces;
+  }
+  // Each point's piece along the axis; each piece's centre evenly spaced along it, the
+  // mean of its points across it.
+  std::vector<Vector3> across(static_cast<std::size_t>(count), Vector3{ 0, 0, 0 });
+  std::vector<double> members(static_cast<std::size_t>(count), 0.0);
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    const Vector3 q = Sub(points[i], projector.Center);
+    const double t = (Dot(q, axis) - low) / length * count;
+    const int k = std::clamp(static_cast<int>(std::floor(t)), 0, count - 1);
+    pieces.Piece[i] = k;
+    across[static_cast<std::size_t>(k)] =
+      Add(across[static_cast<std::size_t>(k)], Sub(q, Scaled(axis, Dot(q, axis))));
+    members[static_cast<std::size_t>(k)] += 1.0;
+  }
+  pieces.Projectors.assign(static_cast<std::size_t>(count), projector);
+  const double width = projector.Extent;
+  for (int k = 0; k < count; ++k)
+  {
+    const auto kk = static_cast<std::size_t>(k);
+    const Vector3 side =
+      members[kk] > 0.0 ? Scaled(across[kk], 1.0 / members[kk]) : Vector3{ 0, 0, 0 };
+    const Vector3 shift = Add(Scaled(axis, low + (k + 0.5) * length / count), side);
+    Projector& piece = pieces.Projectors[kk];
+    piece.Center = Add(projector.Center, shift);
+    piece.Position = Add(projector.Position, shift);
+    // The depth range moves with the piece and still holds its points.
+    const double along = Dot(shift, projector.Look);
+    piece.DepthRange = { projector.DepthRange[0] - along, projector.DepthRange[1] - along };
+    for (std::size_t i = 0; i < points.size(); ++i)
+    {
+      if (pieces.Piece[i] == k)
+      {
+        const double depth = Dot(Sub(points[i], piece.Position), projector.Look);
+        piece.DepthRange = { std::min(piece.DepthRange[0], depth - 0.25 * width),
+          std::max(piece.DepthRange[1], depth + 0.25 * width) };
+      }
+    }
+    if (projection == ProjectionMode::Perspective)
+    {
+      piece.DepthRange[0] =
+        std::max(piece.DepthRange[0], 1e-3 * Length(Sub(piece.Position, piece.Center)));
+    }
+    Reframe(piece, width, width, projection);
+  }
+  return pieces;
+}
+
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point)
 {
   const glm::dmat4 m = ToGlm(projector.RelativeMatrix);

@@ -337,6 +337,64 @@ double PatternHalfSize(const std::vector<Vector3>& relative, const Vector3& up,
 Projector FramedProjector(const ProjectorFrame& frame, const std::vector<Vector3>& relative,
   double radius, const ProjectorParameters& parameters);
 
+/**
+ * An artist's adjustment of a projector (Anjyo, Wemler and Baxter 2006), applied on top of
+ * the construction and of temporal coherence: the pattern moves by Offset times the extent
+ * along the projector's own right and up axes, turns by Rotation degrees about its axis
+ * (counter-clockwise as the projector sees the surface), and its frustum's half-width and
+ * half-height are scaled by Scale[0] (1 + Squash) and Scale[1] / (1 + Squash): Squash
+ * widens the pattern and flattens it by the same factor (its area kept; negative values
+ * stretch it along up).
+ */
+struct PatternTransform
+{
+  std::array<double, 2> Offset{ 0, 0 }; ///< along right, along up, in units of the extent
+  double Rotation = 0.0;                ///< degrees about the projector's axis
+  std::array<double, 2> Scale{ 1, 1 };  ///< half-width and half-height factors (> 0)
+  double Squash = 0.0;                  ///< in (-1, 1): 1 + Squash wider, as much flatter
+
+  bool IsIdentity() const;
+  /// This transform followed by `other`: offsets and rotations add, scales multiply, the
+  /// squash factors (1 + Squash) multiply.
+  PatternTransform Then(const PatternTransform& other) const;
+  /// Whether every member is finite and in range (Scale > 0, |Squash| < 1).
+  bool IsValid() const;
+};
+
+/// `projector` adjusted by `transform` (the same projector for the identity): Position and
+/// Center moved, Up and Right turned, the matrices rebuilt with the scaled half-sizes (depth
+/// range and distance kept); Extent becomes the larger half-size.
+Projector TransformedProjector(
+  const Projector& projector, const PatternTransform& transform, ProjectionMode projection);
+
+/// SplitElongated's rule.
+struct SplitParameters
+{
+  double Aspect = 3.0;   ///< split a cluster this many patterns long or longer (>= 1)
+  int MaximumPieces = 1; ///< at most this many patterns per cluster (1: no split)
+};
+
+/// A projector split along its cluster, and each of the cluster's points' piece.
+struct ProjectorPieces
+{
+  std::vector<Projector> Projectors; ///< one, the projector itself, when not split
+  std::vector<int> Piece;            ///< per point: the index of its piece
+};
+
+/**
+ * SplitElongated (Anjyo and Hiramitsu 2003): a cluster that holds `parameters.Aspect` or
+ * more of its pattern end to end along the longer of the frame's axes (up or right) gets
+ * n = floor(length / (2 Extent)) patterns, at most MaximumPieces, their centres evenly
+ * spaced along that axis at the middles of n equal segments of the cluster's span, and
+ * across it at the mean of each segment's points; every piece keeps the frame, the pattern
+ * size and the projection, its depth range moved with it and widened to hold its points.
+ * `previous` (the count of the last execution, 0 when none) is kept while the length stays
+ * within a quarter pattern of it, so that a piece does not pop in and out at the threshold.
+ * Each point goes to the piece of its segment. Time O(points).
+ */
+ProjectorPieces SplitProjector(const Projector& projector, const std::vector<Vector3>& points,
+  const SplitParameters& parameters, int previous, ProjectionMode projection);
+
 /// Projected texture coordinates (s, t) of a point: the CPU reference of the shader.
 std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, const Vector3& point);
 

@@ -4,6 +4,7 @@
 #include "Geometry.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -241,6 +242,44 @@ double MeshGraph::MeanEdgeLength(const double* points) const
     }
   }
   return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+void MeshGraph::SmoothNormals(const double* normals, int rings, double* out) const
+{
+  const auto n = static_cast<std::size_t>(this->PointCount);
+  std::copy(normals, normals + 3 * n, out);
+  std::vector<double> previous;
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    previous.assign(out, out + 3 * n);
+    for (VertexId g = 0; g < this->WeldCount; ++g)
+    {
+      const VertexId* begin = this->WeldMembers.data() + this->WeldOffsets[g];
+      const VertexId* end = this->WeldMembers.data() + this->WeldOffsets[g + 1];
+      std::array<double, 3> sum{ 0, 0, 0 };
+      const auto add = [&](VertexId q)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const double v = previous[3 * static_cast<std::size_t>(q) + k];
+          sum[k] += std::isfinite(v) ? v : 0.0;
+        }
+      };
+      for (const VertexId* p = begin; p != end; ++p)
+      {
+        add(*p);
+        std::for_each(this->NeighborsBegin(*p), this->NeighborsEnd(*p), add);
+      }
+      if (!Normalize3(sum))
+      {
+        continue; // the previous round's normals stay
+      }
+      for (const VertexId* p = begin; p != end; ++p)
+      {
+        std::copy(sum.begin(), sum.end(), out + 3 * static_cast<std::size_t>(*p));
+      }
+    }
+  }
 }
 
 }

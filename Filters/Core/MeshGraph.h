@@ -85,6 +85,16 @@ public:
   void ComputeWeldedNormals(
     const double* points, const PolygonList& polygons, double* normals) const;
 
+  /**
+   * NormalSmoothing (X-Toon's abstracted normals): `rings` rounds of averaging over the
+   * welded one-ring. Each round gives every weld group the normalized sum of its points'
+   * normals and of their edge neighbours' (the input's zero normals count as nothing); a
+   * group whose sum vanishes keeps its points' normals. Rings of 0 copy `normals`.
+   * `normals` and `out` hold 3 * NumberOfPoints() and may not overlap. Time
+   * O(rings (points + polygon corners)).
+   */
+  void SmoothNormals(const double* normals, int rings, double* out) const;
+
   /// The mean length of the polygon edges (each edge once; 0 without edges): the mesh's
   /// typical spacing. Edges with a non-finite length are left out.
   double MeanEdgeLength(const double* points) const;

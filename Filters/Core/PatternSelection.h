@@ -7,7 +7,8 @@
  * candidates (one per cluster) are taken strongest first, by peak intensity times vertex
  * count (ties: the lower cluster id first), those whose pattern was shown in the last frame
  * before the others (so that the choice does not flicker as the highlights move); a candidate is
- * dropped when it has fewer than MinimumVertices vertices, when MaximumPatterns are already kept,
+ * dropped when it has fewer than MinimumVertices vertices or covers fewer than
+ * MinimumPixelArea pixels on screen (where that is known), when MaximumPatterns are already kept,
  * or when its centre lies closer to a kept one's than Spacing times the sum of their pattern
  * half-sizes (Spacing 1: no two patterns overlap; the stronger highlight keeps its pattern, the
  * weaker shows none). Time O(K log K + K * kept).
@@ -28,12 +29,15 @@ struct PatternCandidate
   double HalfSize = 0.0;                   ///< the pattern's half-size (its extent)
   double PeakIntensity = 0.0;
   std::int64_t Vertices = 0;
+  /// The highlight's area on screen in pixels (< 0: no view known, never dropped by it).
+  double PixelArea = -1.0;
   bool Shown = false; ///< its pattern was shown in the last frame
 };
 
 struct SelectionParameters
 {
   std::int64_t MinimumVertices = 1;
+  double MinimumPixelArea = 0.0;     ///< drop highlights smaller than this on screen (0: off)
   std::int64_t MaximumPatterns = -1; ///< < 0: no limit
   double Spacing = 0.0;              ///< 0: patterns may overlap
 };

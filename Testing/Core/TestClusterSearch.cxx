@@ -10,6 +10,7 @@
 #include <limits>
 #include <numeric>
 #include <set>
+#include <string>
 #include <vector>
 
 namespace
@@ -486,4 +487,44 @@ TEST(ClusterSearch, MemberListsFollowTheMergedIds)
   EXPECT_EQ(members,
     (std::vector<std::int64_t>{ 42, grid.Id(1, 1), grid.Id(2, 1), grid.Id(3, 1), grid.Id(6, 6),
       grid.Id(7, 6), grid.Id(6, 7) }));
+}
+
+// NormalSmoothing's averaging by hand: a triangle soup of two triangles on a square (six
+// points, four positions, welded along the diagonal), each point with its own normal.
+TEST(MeshGraph, SmoothNormalsAveragesTheWeldedOneRing)
+{
+  // Triangles (0, 1, 2) and (3, 4, 5); 3 sits on 2 and 5 on 0: the shared diagonal.
+  const std::vector<double> points = { 0, 0, 0, 1, 0, 0, 1, 1, 0, 1, 1, 0, 0, 1, 0, 0, 0, 0 };
+  const std::vector<std::int64_t> offsets = { 0, 3, 6 };
+  const std::vector<std::int64_t> connectivity = { 0, 1, 2, 3, 4, 5 };
+  toon::PolygonList polygons;
+  polygons.Offsets = offsets.data();
+  polygons.Connectivity = connectivity.data();
+  polygons.NumberOfCells = 2;
+  toon::MeshGraph graph;
+  std::string error;
+  ASSERT_TRUE(graph.Build(points.data(), 6, polygons, &error)) << error;
+  const std::vector<double> normals = { 1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 0 };
+  std::vector<double> out(18);
+  graph.SmoothNormals(normals.data(), 0, out.data());
+  EXPECT_EQ(out, normals);
+  graph.SmoothNormals(normals.data(), 1, out.data());
+  // Point 1 (alone at its position): itself and its two neighbours 0 and 2.
+  const double third = 1.0 / std::sqrt(3.0);
+  EXPECT_NEAR(out[3], third, 1e-15);
+  EXPECT_NEAR(out[4], third, 1e-15);
+  EXPECT_NEAR(out[5], third, 1e-15);
+  // Points 2 and 3 (one weld group): 2, 3 and their edge neighbours 0, 1 and 4, 5 (5's
+  // normal is zero and counts as nothing): (1, 1, 3); points 0 and 5 the same.
+  const double norm = std::sqrt(11.0);
+  for (int p : { 0, 2, 3, 5 })
+  {
+    EXPECT_NEAR(out[3 * p], 1.0 / norm, 1e-15) << p;
+    EXPECT_NEAR(out[3 * p + 1], 1.0 / norm, 1e-15) << p;
+    EXPECT_NEAR(out[3 * p + 2], 3.0 / norm, 1e-15) << p;
+  }
+  // A constant field stays as it is over any number of rings.
+  const std::vector<double> up = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
+  graph.SmoothNormals(up.data(), 5, out.data());
+  EXPECT_EQ(out, up);
 }

@@ -76,3 +76,17 @@ TEST(PatternSelection, PatternsShownLastFrameComeFirst)
   candidates[1].Shown = true;
   EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ false, true }));
 }
+
+TEST(PatternSelection, MinimumPixelAreaOnlyWhereTheAreaIsKnown)
+{
+  std::vector<toon::PatternCandidate> candidates = { At(0, 1, 1.0, 10), At(10, 1, 1.0, 10),
+    At(20, 1, 1.0, 10) };
+  candidates[0].PixelArea = 50.0;
+  candidates[1].PixelArea = 49.0; // just below
+  // candidates[2]: no view known (-1), never dropped by the area.
+  toon::SelectionParameters parameters;
+  parameters.MinimumPixelArea = 50.0;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>({ true, false, true }));
+  parameters.MinimumPixelArea = 0.0;
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>(3, true));
+}

@@ -998,3 +998,150 @@ TEST(Projector, ContainOnAHugeThinClusterIsFinite)
     EXPECT_TRUE(Finite(p.Matrix.data(), 16));
   }
 }
+
+// The artist's controls against hand computation: the texture coordinates of points in the
+// plane of P_m after each transform, in both projections.
+TEST(Projector, PatternTransformMovesTurnsAndScalesThePattern)
+{
+  const ClusterGeometry cluster = Make(Rectangle(3.0, 1.0, M_PI / 6.0, 31, 11));
+  for (toon::ProjectionMode projection : Projections)
+  {
+    toon::ProjectorParameters parameters = Fitted(toon::PatternFit::Contain);
+    parameters.Projection = projection;
+    const Projector p = toon::ComputeProjector(cluster, parameters);
+    const double e = p.Extent;
+    // A point at P_m + a V_right + b V_up of the untransformed projector.
+    const auto at = [&](double a, double b)
+    {
+      Vector3 q = p.Center;
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] += a * p.Right[k] + b * p.Up[k];
+      }
+      return q;
+    };
+    const auto expectSt =
+      [&](const Projector& t, const Vector3& q, double s, double tt, const char* what)
+    {
+      const auto st = toon::ProjectTextureCoordinates(t, q);
+      EXPECT_NEAR(st[0], s, 1e-9) << what;
+      EXPECT_NEAR(st[1], tt, 1e-9) << what;
+    };
+    toon::PatternTransform identity;
+    EXPECT_TRUE(identity.IsIdentity());
+    const Projector same = toon::TransformedProjector(p, identity, projection);
+    EXPECT_EQ(std::memcmp(same.Matrix.data(), p.Matrix.data(), sizeof(p.Matrix)), 0);
+
+    toon::PatternTransform offset;
+    offset.Offset = { 1.0, -0.5 }; // the centre moves to P_m + e V_right - e/2 V_up
+    const Projector moved = toon::TransformedProjector(p, offset, projection);
+    ExpectValid(moved, "offset");
+    expectSt(moved, at(e, -0.5 * e), 0.5, 0.5, "the new centre");
+    expectSt(moved, p.Center, 0.0, 0.75, "the old centre");
+
+    toon::PatternTransform turn;
+    turn.Rotation = 90.0; // counter-clockwise: the old up axis becomes the new right axis
+    const Projector turned = toon::TransformedProjector(p, turn, projection);
+    ExpectValid(turned, "rotation");
+    expectSt(turned, at(0.0, 0.5 * e), 0.75, 0.5, "the old up axis");
+    expectSt(turned, at(0.5 * e, 0.0), 0.5, 0.25, "the old right axis");
+
+    toon::PatternTransform scale;
+    scale.Scale = { 2.0, 0.5 };
+    const Projector scaled = toon::TransformedProjector(p, scale, projection);
+    ExpectValid(scaled, "scale");
+    expectSt(scaled, at(e, 0.0), 0.75, 0.5, "twice as wide");
+    expectSt(scaled, at(0.0, 0.25 * e), 0.5, 0.75, "half as high");
+    EXPECT_NEAR(scaled.Extent, 2.0 * e, 1e-12);
+
+    toon::PatternTransform squash;
+    squash.Squash = 0.5; // 1.5 times as wide, 1.5 times flatter
+    const Projector squashed = toon::TransformedProjector(p, squash, projection);
+    expectSt(squashed, at(1.5 * e, e / 1.5), 1.0, 1.0, "the corner");
+    EXPECT_NEAR(squashed.Extent, 1.5 * e, 1e-12);
+    EXPECT_EQ(squashed.DepthRange, p.DepthRange);
+  }
+  // Composition, and what is out of range.
+  toon::PatternTransform a;
+  a.Offset = { 1.0, 2.0 };
+  a.Rotation = 10.0;
+  a.Scale = { 2.0, 3.0 };
+  a.Squash = 0.5;
+  toon::PatternTransform b;
+  b.Offset = { -0.5, 1.0 };
+  b.Rotation = 20.0;
+  b.Scale = { 0.5, 2.0 };
+  b.Squash = -0.5;
+  const toon::PatternTransform ab = a.Then(b);
+  EXPECT_EQ(ab.Offset, (std::array<double, 2>{ 0.5, 3.0 }));
+  EXPECT_EQ(ab.Rotation, 30.0);
+  EXPECT_EQ(ab.Scale, (std::array<double, 2>{ 1.0, 6.0 }));
+  EXPECT_NEAR(ab.Squash, -0.25, 1e-15); // 1.5 x 0.5 = 0.75
+  EXPECT_TRUE(ab.IsValid());
+  for (const auto& bad : { std::make_pair(0, 0.0), std::make_pair(1, 1.0), std::make_pair(1, -1.0),
+         std::make_pair(2, std::numeric_limits<double>::quiet_NaN()),
+         std::make_pair(0, std::numeric_limits<double>::infinity()) })
+  {
+    toon::PatternTransform t;
+    (bad.first == 0 ? t.Scale[1] : bad.first == 1 ? t.Squash : t.Rotation) = bad.second;
+    EXPECT_FALSE(t.IsValid()) << bad.first << " " << bad.second;
+  }
+}
+
+// SplitElongated against hand computation: a 12 x 1 band holds 12 patterns of its minor
+// extent; four pieces at most, centred on the middles of four equal segments.
+TEST(Projector, SplitPlacesEvenlySpacedPiecesOnALongCluster)
+{
+  const ClusterGeometry band = Make(Rectangle(12.0, 1.0, 0.0, 121, 11));
+  const Projector p = toon::ComputeProjector(band, Fitted(toon::PatternFit::Contain));
+  ASSERT_NEAR(p.Extent, 0.5, 1e-12);
+  ASSERT_GT(std::abs(p.Up[0]), 0.99); // the long axis is x
+  toon::SplitParameters split;
+  split.MaximumPieces = 4;
+  for (toon::ProjectionMode projection : Projections)
+  {
+    const toon::ProjectorPieces pieces = toon::SplitProjector(p, band.Points, split, 0, projection);
+    ASSERT_EQ(pieces.Projectors.size(), 4u);
+    ASSERT_EQ(pieces.Piece.size(), band.Points.size());
+    for (std::size_t k = 0; k < 4; ++k)
+    {
+      const Projector& piece = pieces.Projectors[k];
+      ExpectValid(piece, "piece");
+      EXPECT_NEAR(piece.Extent, 0.5, 1e-12);
+      EXPECT_NEAR(Dot(piece.Up, p.Up), 1.0, 1e-12);
+      // Centres at -4.5, -1.5, 1.5, 4.5 along the band (the sign of V_up decides the order).
+      const double along = Dot(
+        toon::Vector3{ piece.Center[0] - band.Center[0], piece.Center[1] - band.Center[1], 0.0 },
+        p.Up);
+      EXPECT_NEAR(along, -4.5 + 3.0 * static_cast<double>(k), 1e-9) << k;
+      EXPECT_NEAR(toon::ProjectTextureCoordinates(piece, piece.Center)[0], 0.5, 1e-12);
+    }
+    // Each point is in its own segment's piece: the nearest centre along the band.
+    for (std::size_t i = 0; i < band.Points.size(); ++i)
+    {
+      const double u = Dot(band.Points[i], p.Up) - Dot(band.Center, p.Up);
+      const double t = (u + 6.0) / 3.0;
+      if (std::abs(t - std::round(t)) < 1e-6)
+      {
+        continue; // on a boundary between two segments: either piece
+      }
+      const int expected = std::clamp(static_cast<int>(std::floor(t)), 0, 3);
+      EXPECT_EQ(pieces.Piece[i], expected) << u;
+    }
+  }
+  // Shorter than the aspect: one piece, the projector itself; hysteresis around a count.
+  const ClusterGeometry shorter = Make(Rectangle(2.8, 1.0, 0.0, 29, 11)); // 2.8 patterns
+  const Projector q = toon::ComputeProjector(shorter, Fitted(toon::PatternFit::Contain));
+  const auto count = [&](int previous)
+  {
+    return toon::SplitProjector(
+      q, shorter.Points, split, previous, toon::ProjectionMode::Orthographic)
+      .Projectors.size();
+  };
+  EXPECT_EQ(count(0), 1u);
+  EXPECT_EQ(count(3), 3u); // within a quarter pattern of the last count: kept
+  split.Aspect = 2.0;
+  EXPECT_EQ(count(0), 2u);
+  split.MaximumPieces = 1;
+  EXPECT_EQ(count(0), 1u);
+}

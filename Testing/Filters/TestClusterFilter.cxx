@@ -29,6 +29,7 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
 #include <sstream>
 
 namespace
@@ -413,6 +414,7 @@ TEST(ClusterFilter, BadParametersAreNamedAndGiveNoOutput)
         f->SetRenderer(nullptr);
         f->SetCamera(nullptr);
       } },
+    { "NormalSmoothing", [](vtkHighlightClusterFilter* f) { f->SetNormalSmoothing(33); } },
   };
   for (const Case& c : cases)
   {
@@ -584,4 +586,71 @@ TEST(ClusterFilter, MissingNormalsAreComputedOnTheWeldedMesh)
   }
   EXPECT_LT(vtkMath::DegreesFromRadians(worst), 3.0);
   EXPECT_EQ(run.Filter->GetNumberOfClusters(), 1);
+}
+
+// NormalSmoothing on a noisy sphere (its normals jittered): the clean sphere's one highlight
+// shatters into specks on the true normals and is one cluster again on the smoothed field,
+// in every search mode, the exact search giving Exhaustive's labels (its patches bound the
+// smoothed normals).
+TEST(ClusterFilter, NormalSmoothingGathersANoisyHighlight)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(5);
+  FilterRun clean(sphere);
+  clean.Output();
+  ASSERT_EQ(clean.Filter->GetNumberOfClusters(), 1);
+  auto noisy = vtkSmartPointer<vtkPolyData>::New();
+  noisy->DeepCopy(sphere);
+  vtkDataArray* normals = noisy->GetPointData()->GetNormals();
+  std::mt19937 random(3);
+  std::uniform_real_distribution<double> jitter(-0.12, 0.12);
+  for (vtkIdType p = 0; p < normals->GetNumberOfTuples(); ++p)
+  {
+    double n[3];
+    normals->GetTuple(p, n);
+    for (double& v : n)
+    {
+      v += jitter(random);
+    }
+    vtkMath::Normalize(n);
+    normals->SetTuple(p, n);
+  }
+  FilterRun run(noisy);
+  run.Output();
+  const vtkIdType specks = run.Filter->GetNumberOfClusters();
+  EXPECT_GT(specks, 5);
+  std::vector<unsigned char> exhaustive;
+  for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact,
+         vtkHighlightClusterFilter::Randomized })
+  {
+    run.Filter->SetSearchMode(mode);
+    run.Filter->SetNormalSmoothing(4);
+    run.Filter->SetSampleFraction(0.2);
+    vtkPolyData* out = run.Output();
+    EXPECT_EQ(run.Filter->GetNumberOfClusters(), 1)
+      << "mode " << mode << ", " << specks << " clusters without smoothing";
+    vtkDataArray* labels = PointArray(out, "ToonLabel");
+    if (mode == vtkHighlightClusterFilter::Exhaustive)
+    {
+      for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+      {
+        exhaustive.push_back(static_cast<unsigned char>(labels->GetTuple1(p)));
+      }
+    }
+    else if (mode == vtkHighlightClusterFilter::Exact)
+    {
+      for (vtkIdType p = 0; p < labels->GetNumberOfTuples(); ++p)
+      {
+        const auto label = static_cast<unsigned char>(labels->GetTuple1(p));
+        ASSERT_TRUE(label == exhaustive[static_cast<std::size_t>(p)] ||
+          (label != 2 && exhaustive[static_cast<std::size_t>(p)] != 2))
+          << "point " << p; // the exact search labels specular points exactly
+      }
+    }
+  }
+  // Back to the true normals: the specks again.
+  run.Filter->SetSearchModeToExhaustive();
+  run.Filter->SetNormalSmoothing(0);
+  run.Output();
+  EXPECT_EQ(run.Filter->GetNumberOfClusters(), specks);
+  EXPECT_EQ(run.Errors->Count, 0) << run.Errors->LastMessage;
 }

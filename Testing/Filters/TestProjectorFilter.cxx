@@ -30,6 +30,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -360,6 +361,22 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
     { "ViewFacing", [](vtkHighlightProjectorFilter* f) { f->SetViewFacing(1.5); } },
     { "MinimumClusterSize", [](vtkHighlightProjectorFilter* f) { f->SetMinimumClusterSize(0); } },
     { "PatternSpacing", [](vtkHighlightProjectorFilter* f) { f->SetPatternSpacing(-1.0); } },
+    { "MinimumClusterArea",
+      [](vtkHighlightProjectorFilter* f) { f->SetMinimumClusterArea(-1.0); } },
+    { "SplitAspect", [](vtkHighlightProjectorFilter* f) { f->SetSplitAspect(0.5); } },
+    { "MaximumSplit", [](vtkHighlightProjectorFilter* f) { f->SetMaximumSplit(0); } },
+    { "PatternAxisScale",
+      [](vtkHighlightProjectorFilter* f) { f->SetPatternAxisScale(1.0, 0.0); } },
+    { "PatternSquash", [](vtkHighlightProjectorFilter* f) { f->SetPatternSquash(1.0); } },
+    { "PatternRotation",
+      [](vtkHighlightProjectorFilter* f)
+      { f->SetPatternRotation(std::numeric_limits<double>::infinity()); } },
+    { "light 2",
+      [](vtkHighlightProjectorFilter* f)
+      { f->SetLightPatternTransform(2, 0.0, 0.0, 0.0, -1.0, 1.0, 0.0); } },
+    { "track 5",
+      [](vtkHighlightProjectorFilter* f)
+      { f->SetTrackPatternTransform(5, std::nan(""), 0.0, 0.0, 1.0, 1.0, 0.0); } },
   };
   for (const Case& c : cases)
   {
@@ -703,5 +720,65 @@ TEST(ProjectorFilter, PatternSelectionIsObeyedExactly)
     }
     pipeline.Projectors->SetTemporalCoherence(false); // every case from the first frame
   }
+  EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+}
+
+// The artist's controls on the filter: global, per light and per track, composed in that
+// order, against the untransformed projectors (the core test checks the construction).
+TEST(ProjectorFilter, PatternTransformsApplyGloballyPerLightAndPerTrack)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  Pipeline pipeline(sphere);
+  pipeline.Projectors->SetTemporalCoherence(false);
+  const auto frame = [&]()
+  {
+    vtkFieldData* fd = pipeline.Run()->GetFieldData();
+    std::array<double, 13> f{};
+    fd->GetArray("HighlightProjectorPosition")->GetTuple(0, f.data());
+    fd->GetArray("HighlightProjectorUp")->GetTuple(0, f.data() + 3);
+    fd->GetArray("HighlightProjectorRight")->GetTuple(0, f.data() + 6);
+    fd->GetArray("HighlightProjectorLook")->GetTuple(0, f.data() + 9);
+    f[12] = fd->GetArray("HighlightProjectorExtent")->GetTuple1(0);
+    return f;
+  };
+  const std::array<double, 13> plain = frame();
+  ASSERT_EQ(pipeline.Clusters->GetNumberOfClusters(), 1);
+  const double e = plain[12];
+  const auto expectNear = [](const double* a, const double* b, double scale, const char* what)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_NEAR(a[k], scale * b[k], 1e-9) << what;
+    }
+  };
+  // Global: a quarter turn, twice as wide.
+  pipeline.Projectors->SetPatternRotation(90.0);
+  pipeline.Projectors->SetPatternAxisScale(2.0, 1.0);
+  std::array<double, 13> f = frame();
+  expectNear(f.data() + 3, plain.data() + 6, -1.0, "up = -old right");
+  expectNear(f.data() + 6, plain.data() + 3, 1.0, "right = old up");
+  expectNear(f.data() + 9, plain.data() + 9, 1.0, "the look is kept");
+  EXPECT_NEAR(f[12], 2.0 * e, 1e-9);
+  // The key light's (light 0) turns it back; the track's moves it by one extent along the
+  // old up axis (the right axis after the global and the light's turns: +90 - 90).
+  pipeline.Projectors->SetLightPatternTransform(0, 0.0, 0.0, -90.0, 0.5, 1.0, 0.0);
+  pipeline.Projectors->SetTrackPatternTransform(0, 1.0, 0.0, 0.0, 1.0, 1.0, 0.0);
+  f = frame();
+  expectNear(f.data() + 3, plain.data() + 3, 1.0, "up back");
+  EXPECT_NEAR(f[12], e, 1e-9);
+  for (int k = 0; k < 3; ++k)
+  {
+    EXPECT_NEAR(f[k], plain[k] + e * plain[6 + k], 1e-9) << "moved along right";
+  }
+  // Another light's or track's transform leaves this one alone; removing them all leaves
+  // the global one.
+  pipeline.Projectors->RemoveTrackPatternTransform(0);
+  pipeline.Projectors->SetTrackPatternTransform(7, 5.0, 5.0, 45.0, 3.0, 3.0, 0.5);
+  pipeline.Projectors->SetLightPatternTransform(3, 5.0, 5.0, 45.0, 3.0, 3.0, 0.5);
+  f = frame();
+  expectNear(f.data(), plain.data(), 1.0, "back in place");
+  pipeline.Projectors->RemoveAllPatternTransforms();
+  f = frame();
+  expectNear(f.data() + 3, plain.data() + 6, -1.0, "the global quarter turn");
   EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }

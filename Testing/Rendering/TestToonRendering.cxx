@@ -234,7 +234,7 @@ struct ProjectorSquare
   ProjectorSquare(vtkFieldData* fd, vtkIdType c)
     : Extent(fd->GetArray("HighlightProjectorExtent")->GetTuple1(c))
   {
-    fd->GetArray("HighlightCenter")->GetTuple(c, this->Center);
+    fd->GetArray("HighlightProjectorCenter")->GetTuple(c, this->Center);
     fd->GetArray("HighlightProjectorUp")->GetTuple(c, this->Up);
     fd->GetArray("HighlightProjectorRight")->GetTuple(c, this->Right);
   }
@@ -1129,11 +1129,12 @@ vtkSmartPointer<vtkPolyData> CylinderPatch()
 
 /// How many of the star's five arm tips (at 0.33 of the texture from its centre, the first
 /// arm along the projector's up vector) show the highlight colour, each looked for in the
-/// 3 x 3 pixels around the tip's screen position; the projector of the largest cluster.
-int VisibleStarTips(Scene& scene, vtkImageData* image)
+/// 3 x 3 pixels around the tip's screen position; the projector of the largest cluster by
+/// default.
+int VisibleStarTips(Scene& scene, vtkImageData* image, vtkIdType projector = -1)
 {
   vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
-  const ProjectorSquare square(fd, LargestCluster(fd));
+  const ProjectorSquare square(fd, projector >= 0 ? projector : LargestCluster(fd));
   vtkNew<vtkCoordinate> coordinate;
   coordinate->SetCoordinateSystemToWorld();
   int visible = 0;
@@ -1212,6 +1213,60 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
     {
       EXPECT_LE(tips, 2) << c.Name << ": the mask should cut the arms across the band (" << file
                          << ")";
+    }
+  }
+}
+
+// SplitElongated and the artist's rotation, in image space: on the band along the cylinder
+// patch, split, every piece shows a whole star (all five tips where its own projector puts
+// them); turned by 36 degrees, the tips move to where the unturned star had its gaps.
+TEST(ToonRendering, SplitBandShowsAWholeStarPerPieceAndRotationTurnsIt)
+{
+  SceneOptions options;
+  options.SpecularThreshold = 1.1;
+  options.SpecularPower = 200.0;
+  struct Case
+  {
+    bool Split;
+    double Rotation;
+    const char* Name;
+  };
+  for (const Case& c : { Case{ true, 0.0, "split" }, Case{ false, 36.0, "rotated" } })
+  {
+    Scene scene(options, CylinderPatch());
+    scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+    scene.Renderer->GetActiveCamera()->SetParallelScale(1.7);
+    scene.Light->SetPosition(-0.2, 0.0, 2.0);
+    scene.Projectors->SetTemporalCoherence(false);
+    scene.Projectors->SetSplitElongated(c.Split);
+    scene.Projectors->SetMaximumSplit(3);
+    scene.Projectors->SetPatternRotation(c.Rotation);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    const std::string file =
+      std::string(TOONHIGHLIGHTS_TEST_OUTPUT_DIR) + "/elongated-" + c.Name + ".png";
+    vtkNew<vtkPNGWriter> writer;
+    writer->SetInputData(image);
+    writer->SetFileName(file.c_str());
+    writer->Write();
+    ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 1) << c.Name;
+    vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
+    vtkDataArray* parents = fd->GetArray("HighlightProjectorParent");
+    ASSERT_NE(parents, nullptr);
+    const vtkIdType projectors = parents->GetNumberOfTuples();
+    EXPECT_EQ(projectors, c.Split ? 3 : 1) << c.Name << " (picture: " << file << ")";
+    for (vtkIdType p = 0; p < projectors; ++p)
+    {
+      EXPECT_EQ(parents->GetTuple1(p), 0.0);
+      EXPECT_EQ(VisibleStarTips(scene, image, p), 5)
+        << c.Name << ": piece " << p << " (picture: " << file << ")";
+    }
+    if (!c.Split)
+    {
+      // Where the unturned star's tips would be, half-way between the turned one's arms:
+      // the star's gaps (at most one tip's 3 x 3 search may graze an arm's edge).
+      scene.Projectors->SetPatternRotation(0.0);
+      scene.Projectors->Update();
+      EXPECT_LE(VisibleStarTips(scene, image, 0), 1) << "the turned star's gaps (" << file << ")";
     }
   }
 }
