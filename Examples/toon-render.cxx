@@ -90,6 +90,20 @@ method:
                               limit)
   --pattern-spacing S         no pattern closer to a stronger one than S times their
                               half-sizes, >= 0; 0: patterns may overlap (default: {spacing})
+  --min-cluster-area PX       no pattern on highlights smaller than PX pixels on screen,
+                              >= 0 (default: {minarea})
+  --merge D                   one pattern for highlights whose centres are closer than D
+                              (world units, chained), >= 0; 0: off (default: {merge})
+  --smooth-normals K          group the highlights on normals averaged over K rings, 0..32
+                              (a noisy scan's specks become one highlight; default: {smooth})
+  --split N[,A]               up to N patterns along a highlight at least A patterns long
+                              (A >= 1, default {aspect}), N in 1..64; 1: one pattern per
+                              highlight (default: {split})
+artist controls (on every pattern, after placement and smoothing):
+  --pattern-offset DX,DY      move along the projector's right and up, in pattern half-sizes
+  --pattern-rotate DEG        turn counter-clockwise about the projector's axis
+  --pattern-scale SX[,SY]     scale the width and height, > 0
+  --pattern-squash S          1 + S wider and as much flatter (area kept), in (-1, 1)
 animation (frame coherence stays on from frame to frame):
   --orbit N                   N frames of a camera orbit
   --light-orbit N             N frames of the light(s) circling the view axis
@@ -173,6 +187,15 @@ struct Options
   int MinimumCluster = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumClusterSize();
   int MaximumPatterns = vtkNew<vtkHighlightProjectorFilter>()->GetMaximumPatterns();
   double PatternSpacing = vtkNew<vtkHighlightProjectorFilter>()->GetPatternSpacing();
+  double MinimumClusterArea = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumClusterArea();
+  double MergeDistance = vtkNew<vtkHighlightProjectorFilter>()->GetMergeDistance();
+  int NormalSmoothing = vtkNew<vtkHighlightClusterFilter>()->GetNormalSmoothing();
+  int Split = 1; ///< MaximumSplit; 1: SplitElongated off
+  double SplitAspect = vtkNew<vtkHighlightProjectorFilter>()->GetSplitAspect();
+  std::array<double, 2> PatternOffset{ 0.0, 0.0 };
+  double PatternRotation = 0.0;
+  std::array<double, 2> PatternAxisScale{ 1.0, 1.0 };
+  double PatternSquash = 0.0;
   int Orbit = 0;
   int LightOrbit = 0;
   std::string OutDir = "toon-frames";
@@ -212,7 +235,9 @@ std::string UsageText()
     { "{fit}", FitNames[o.Fit] }, { "{patternsize}", Number(o.PatternSize) },
     { "{softness}", Number(o.Softness) }, { "{minpattern}", Number(o.MinimumPatternSize) },
     { "{facing}", Number(o.ViewFacing) }, { "{mincluster}", Number(o.MinimumCluster) },
-    { "{spacing}", Number(o.PatternSpacing) } };
+    { "{spacing}", Number(o.PatternSpacing) }, { "{minarea}", Number(o.MinimumClusterArea) },
+    { "{merge}", Number(o.MergeDistance) }, { "{smooth}", Number(o.NormalSmoothing) },
+    { "{split}", Number(o.Split) }, { "{aspect}", Number(o.SplitAspect) } };
   for (const auto& value : values)
   {
     const std::size_t at = text.find(value.first);
@@ -244,7 +269,9 @@ std::string Parse(int argc, char* argv[], Options& o)
     { "--out", "--size", "--pattern", "--tones", "--light", "--camera", "--thresholds",
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
       "--out-dir", "--video", "--step", "--fit", "--pattern-size", "--min-pattern-size",
-      "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing", "--softness" },
+      "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing", "--softness",
+      "--min-cluster-area", "--merge", "--smooth-normals", "--split", "--pattern-offset",
+      "--pattern-rotate", "--pattern-scale", "--pattern-squash" },
     { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare", "--clip-pattern" },
     line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
@@ -397,6 +424,57 @@ std::string Parse(int argc, char* argv[], Options& o)
     if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
       return "--pattern-spacing must be a number >= 0";
     o.PatternSpacing = numbers[0];
+  }
+  if (const std::string* text = line.Last("--min-cluster-area"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
+      return "--min-cluster-area must be a number of pixels >= 0";
+    o.MinimumClusterArea = numbers[0];
+  }
+  if (const std::string* text = line.Last("--merge"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
+      return "--merge must be a distance >= 0";
+    o.MergeDistance = numbers[0];
+  }
+  if (const std::string* text = line.Last("--smooth-normals"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || numbers[0] != std::floor(numbers[0]) ||
+      numbers[0] < 0 || numbers[0] > 32)
+      return "--smooth-normals must be an integer in 0..32";
+    o.NormalSmoothing = static_cast<int>(numbers[0]);
+  }
+  if (const std::string* text = line.Last("--split"))
+  {
+    if (!ParseNumbers(*text, 1, numbers, 1) || numbers[0] != std::floor(numbers[0]) ||
+      numbers[0] < 1 || numbers[0] > 64 || !(numbers.back() >= 1.0 || numbers.size() == 1))
+      return "--split must be N or N,A with N an integer in 1..64 and A >= 1";
+    o.Split = static_cast<int>(numbers[0]);
+    o.SplitAspect = numbers.size() > 1 ? numbers[1] : o.SplitAspect;
+  }
+  if (const std::string* text = line.Last("--pattern-offset"))
+  {
+    if (!ParseNumbers(*text, 2, numbers))
+      return "--pattern-offset must be DX,DY";
+    o.PatternOffset = { numbers[0], numbers[1] };
+  }
+  if (const std::string* text = line.Last("--pattern-rotate"))
+  {
+    if (!ParseNumbers(*text, 1, numbers))
+      return "--pattern-rotate must be a number of degrees";
+    o.PatternRotation = numbers[0];
+  }
+  if (const std::string* text = line.Last("--pattern-scale"))
+  {
+    if (!ParseNumbers(*text, 1, numbers, 1) || !(numbers[0] > 0.0) || !(numbers.back() > 0.0))
+      return "--pattern-scale must be SX or SX,SY, each > 0";
+    o.PatternAxisScale = { numbers[0], numbers.back() };
+  }
+  if (const std::string* text = line.Last("--pattern-squash"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] > -1.0 && numbers[0] < 1.0))
+      return "--pattern-squash must be a number in (-1, 1)";
+    o.PatternSquash = numbers[0];
   }
   for (const char* option : { "--orbit", "--light-orbit" })
   {
@@ -611,6 +689,16 @@ int main(int argc, char* argv[])
   projectors->SetMinimumClusterSize(o.MinimumCluster);
   projectors->SetMaximumPatterns(o.MaximumPatterns);
   projectors->SetPatternSpacing(o.PatternSpacing);
+  projectors->SetMinimumClusterArea(o.MinimumClusterArea);
+  projectors->SetMergeDistance(o.MergeDistance);
+  clusters->SetNormalSmoothing(o.NormalSmoothing);
+  projectors->SetSplitElongated(o.Split > 1);
+  projectors->SetMaximumSplit(o.Split);
+  projectors->SetSplitAspect(o.SplitAspect);
+  projectors->SetPatternOffset(o.PatternOffset.data());
+  projectors->SetPatternRotation(o.PatternRotation);
+  projectors->SetPatternAxisScale(o.PatternAxisScale.data());
+  projectors->SetPatternSquash(o.PatternSquash);
   clusters->SetTrackClusters(o.Tracking);
   projectors->SetTemporalCoherence(o.Tracking);
   mapper->SetInputConnection(projectors->GetOutputPort());

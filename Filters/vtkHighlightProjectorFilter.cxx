@@ -17,6 +17,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -30,7 +31,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <map>
+#include <numeric>
 #include <string>
 #include <utility>
 #include <vector>
@@ -662,6 +665,107 @@ struct MeshState
   }
 };
 }
+namespace
+{
+/**
+ * MergeDistance: clusters whose centres lie closer than `distance` (chained: a union-find
+ * over every pair closer than it) become one highlight with one pattern. Each group's
+ * representative is its cluster with the most points (ties: the lower id) and takes the
+ * group's points (in increasing id order); the others' lists are emptied. Returns each
+ * cluster's representative (itself when alone). O(K^2) over the K clusters' centres.
+ */
+std::vector<vtkIdType> MergeClusters(
+  const ClusterTable& table, double distance, MemberLists& members)
+{
+  const vtkIdType k = table.NumberOfClusters;
+  std::vector<vtkIdType> root(static_cast<std::size_t>(k));
+  std::iota(root.begin(), root.end(), vtkIdType{ 0 });
+  const auto find = [&](vtkIdType c)
+  {
+    while (root[static_cast<std::size_t>(c)] != c)
+    {
+      c = root[static_cast<std::size_t>(c)];
+    }
+    return c;
+  };
+  const auto size = [&](vtkIdType c) { return members[static_cast<std::size_t>(c)].size(); };
+  for (vtkIdType a = 0; a < k; ++a)
+  {
+    double pa[3];
+    table.Centers->GetTuple(a, pa);
+    for (vtkIdType b = a + 1; b < k; ++b)
+    {
+      double pb[3];
+      table.Centers->GetTuple(b, pb);
+      if (vtkMath::Distance2BetweenPoints(pa, pb) < distance * distance)
+      {
+        vtkIdType ra = find(a);
+        vtkIdType rb = find(b);
+        if (ra != rb)
+        {
+          // The larger keeps the group (ties: the lower id).
+          if (size(rb) > size(ra) || (size(rb) == size(ra) && rb < ra))
+          {
+            std::swap(ra, rb);
+          }
+          root[static_cast<std::size_t>(rb)] = ra;
+        }
+      }
+    }
+  }
+  std::vector<vtkIdType> representative(static_cast<std::size_t>(k));
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    representative[static_cast<std::size_t>(c)] = find(c);
+  }
+  for (vtkIdType c = 0; c < k; ++c)
+  {
+    const vtkIdType r = representative[static_cast<std::size_t>(c)];
+    if (r != c)
+    {
+      std::vector<std::int64_t>& into = members[static_cast<std::size_t>(r)];
+      std::vector<std::int64_t>& from = members[static_cast<std::size_t>(c)];
+      std::vector<std::int64_t> both;
+      both.reserve(into.size() + from.size());
+      std::merge(into.begin(), into.end(), from.begin(), from.end(), std::back_inserter(both));
+      into = std::move(both);
+      from.clear();
+    }
+  }
+  return representative;
+}
+
+/// A merged group's frame: P_m the mean of all its points, N_m the clusters' mean normals
+/// weighted by their point counts (`own`: each cluster's points before the merge).
+void MergedFrame(toon::ClusterGeometry& cluster, const ClusterTable& table,
+  const std::vector<vtkIdType>& representative, const MemberLists& own, vtkIdType r)
+{
+  toon::Vector3 center{ 0, 0, 0 };
+  for (const toon::Vector3& q : cluster.Points)
+  {
+    center = toon::Add(center, q);
+  }
+  toon::Vector3 normal{ 0, 0, 0 };
+  for (std::size_t c = 0; c < representative.size(); ++c)
+  {
+    if (representative[c] == r)
+    {
+      toon::Vector3 n;
+      table.MeanNormals->GetTuple(static_cast<vtkIdType>(c), n.data());
+      normal = toon::Add(normal, toon::Scaled(n, static_cast<double>(own[c].size())));
+    }
+  }
+  if (!cluster.Points.empty())
+  {
+    cluster.Center = toon::Scaled(center, 1.0 / static_cast<double>(cluster.Points.size()));
+  }
+  if (toon::Normalize3(normal))
+  {
+    cluster.MeanNormal = normal;
+  }
+}
+}
+
 struct vtkHighlightProjectorFilter::Internals
 {
   /// One state per mesh: the blocks of composite input keep theirs from frame to frame.
@@ -780,6 +884,11 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   if (this->MinimumClusterSize < 1)
   {
     vtkErrorMacro("MinimumClusterSize must be at least 1 vertex, got " << this->MinimumClusterSize);
+    return false;
+  }
+  if (!(this->MergeDistance >= 0.0) || !std::isfinite(this->MergeDistance))
+  {
+    vtkErrorMacro("MergeDistance must be a finite distance >= 0, got " << this->MergeDistance);
     return false;
   }
   if (!(this->MinimumClusterArea >= 0.0) || !std::isfinite(this->MinimumClusterArea))
@@ -914,10 +1023,25 @@ int vtkHighlightProjectorFilter::RequestData(
   ProjectorTable placed;
   std::vector<toon::ClusterGeometry> clusters;
   vtkNew<vtkIdList> nearest;
+  // MergeDistance: a merged group's points go to its representative; the others show
+  // nothing (their own projectors kept at opacity 0, so that their tracks fade out).
+  std::vector<vtkIdType> merged;
+  MemberLists own;
+  if (this->MergeDistance > 0.0)
+  {
+    own = members;
+    merged = MergeClusters(table, this->MergeDistance, members);
+  }
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
-    const std::vector<std::int64_t>& ids = members[static_cast<std::size_t>(c)];
+    const auto cc = static_cast<std::size_t>(c);
+    const bool absorbed = !merged.empty() && merged[cc] != c;
+    const std::vector<std::int64_t>& ids = absorbed ? own[cc] : members[cc];
     clusters.push_back(cache.GeometryOf(table, c, ids, points, neighbors, nearest));
+    if (!merged.empty() && !absorbed && members[cc].size() != own[cc].size())
+    {
+      MergedFrame(clusters.back(), table, merged, own, c);
+    }
     const int track = table.TrackOf(c);
     placed.Add(
       cache.Construct(clusters.back(), ids, track, parameters, reuse, this->NumberOfReusedBoxes),
@@ -928,9 +1052,13 @@ int vtkHighlightProjectorFilter::RequestData(
     }
   }
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
-  placed.Show(
-    toon::SelectPatterns(placed.Candidates(table, members, clusters, history), this->Selection()),
-    table, clusters, members, history, parameters, coherence);
+  std::vector<bool> shown =
+    toon::SelectPatterns(placed.Candidates(table, members, clusters, history), this->Selection());
+  for (std::size_t c = 0; c < merged.size(); ++c)
+  {
+    shown[c] = shown[c] && merged[c] == static_cast<vtkIdType>(c);
+  }
+  placed.Show(shown, table, clusters, members, history, parameters, coherence);
   cache.Boxes.End();
   const std::size_t live = members.size();
   if (coherent)
@@ -1077,6 +1205,7 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";
   os << indent << "ViewFacing: " << this->ViewFacing << "\n";
+  os << indent << "MergeDistance: " << this->MergeDistance << "\n";
   os << indent << "MinimumClusterArea: " << this->MinimumClusterArea << "\n";
   os << indent << "SplitElongated: " << this->SplitElongated << "\n";
   os << indent << "SplitAspect: " << this->SplitAspect << "\n";

@@ -196,6 +196,15 @@ public:
    * pattern the selection stops showing is still followed while it fades out, and fades in
    * from there when shown again. The projector arrays keep one projector per cluster.
    */
+  /**
+   * Clusters whose centres lie closer than MergeDistance (in the input's units, >= 0,
+   * default 0: off), chained, become one highlight with one pattern: the group's largest
+   * cluster takes all its points, P_m their mean and N_m the clusters' mean normals
+   * weighted by their sizes; the others show no pattern (their tracks fade out). Applied
+   * before the selection below. O(K^2) in the clusters.
+   */
+  vtkSetMacro(MergeDistance, double);
+  vtkGetMacro(MergeDistance, double);
   vtkSetMacro(MinimumClusterSize, int);
   vtkGetMacro(MinimumClusterSize, int);
   vtkSetMacro(MinimumClusterArea, double);
@@ -377,6 +386,7 @@ protected:
   int MinimumClusterSize = 1;
   int MaximumPatterns = -1;
   double MinimumClusterArea = 0.0;
+  double MergeDistance = 0.0;
   double PatternSpacing = 1.0;
   bool ClipPatternToHighlight = false;
   double IsotropyTolerance = 0.1;

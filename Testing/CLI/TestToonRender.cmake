@@ -50,6 +50,26 @@ run_tool(fit-world 0 "wrote" --fit world --pattern-size 0.3 --out fit-world.png 
 run_tool(abstraction 0 "wrote" "${MESH_DIR}/cow.off" --max-patterns 1 --min-cluster 3
   --pattern-spacing 2 --min-pattern-size 30 --view-facing 0.5 --softness 0.5 --out abstraction.png
   --size 160x160)
+# The rest of the abstraction and the artist's controls: each changes the picture.
+# (The split on the knot: the cow's highlights are too short for it at this size.)
+run_tool(controls-plain-cow 0 "wrote" "${MESH_DIR}/cow.off" --out controls-plain-cow.png
+  --size 160x160)
+run_tool(controls-plain-knot1 0 "wrote" "${MESH_DIR}/knot1.off" --out controls-plain-knot1.png
+  --size 160x160)
+foreach (control IN ITEMS "knot1;split;4,1.5" "cow;smooth-normals;3" "cow;merge;0.3"
+    "cow;min-cluster-area;40" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
+    "cow;pattern-scale;1.5,0.7" "cow;pattern-squash;0.4")
+  list(GET control 0 mesh)
+  list(GET control 1 name)
+  list(GET control 2 value)
+  run_tool(controls-${name} 0 "wrote" "${MESH_DIR}/${mesh}.off" --${name} ${value}
+    --out controls-${name}.png --size 160x160)
+  file(SHA256 "${WORK_DIR}/controls-plain-${mesh}.png" hash_plain)
+  file(SHA256 "${WORK_DIR}/controls-${name}.png" hash_control)
+  if (hash_plain STREQUAL hash_control)
+    message(FATAL_ERROR "--${name} ${value} changed nothing")
+  endif ()
+endforeach ()
 run_tool(exact 0 "wrote exact.png" "${MESH_DIR}/fandisk.off" --search exact --out exact.png
   --size 100x100)
 
@@ -118,6 +138,15 @@ run_tool(bad-min-cluster 2 "--min-cluster must be" --min-cluster 0)
 run_tool(bad-max-patterns 2 "--max-patterns must be" --max-patterns 1.5)
 run_tool(bad-spacing 2 "--pattern-spacing must be" --pattern-spacing -1)
 run_tool(bad-softness 2 "--softness must be" --softness 1.5)
+run_tool(bad-min-area 2 "--min-cluster-area must be" --min-cluster-area -2)
+run_tool(bad-merge 2 "--merge must be" --merge x)
+run_tool(bad-smooth 2 "--smooth-normals must be" --smooth-normals 33)
+run_tool(bad-split 2 "--split must be" --split 0)
+run_tool(bad-split-aspect 2 "--split must be" --split 3,0.5)
+run_tool(bad-offset 2 "--pattern-offset must be" --pattern-offset 1)
+run_tool(bad-rotate 2 "--pattern-rotate must be" --pattern-rotate inf)
+run_tool(bad-scale 2 "--pattern-scale must be" --pattern-scale 1,0)
+run_tool(bad-squash 2 "--pattern-squash must be" --pattern-squash 1)
 run_tool(bad-orbit 2 "--orbit must be" --orbit 0)
 run_tool(bad-pattern 2 "--pattern 'nope'" --pattern nope --out nope.png)
 run_tool(video-alone 2 "--video needs --orbit" --video v.mp4)

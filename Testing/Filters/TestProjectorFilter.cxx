@@ -361,6 +361,7 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
     { "ViewFacing", [](vtkHighlightProjectorFilter* f) { f->SetViewFacing(1.5); } },
     { "MinimumClusterSize", [](vtkHighlightProjectorFilter* f) { f->SetMinimumClusterSize(0); } },
     { "PatternSpacing", [](vtkHighlightProjectorFilter* f) { f->SetPatternSpacing(-1.0); } },
+    { "MergeDistance", [](vtkHighlightProjectorFilter* f) { f->SetMergeDistance(-1.0); } },
     { "MinimumClusterArea",
       [](vtkHighlightProjectorFilter* f) { f->SetMinimumClusterArea(-1.0); } },
     { "SplitAspect", [](vtkHighlightProjectorFilter* f) { f->SetSplitAspect(0.5); } },
@@ -780,5 +781,102 @@ TEST(ProjectorFilter, PatternTransformsApplyGloballyPerLightAndPerTrack)
   pipeline.Projectors->RemoveAllPatternTransforms();
   f = frame();
   expectNear(f.data() + 3, plain.data() + 6, -1.0, "the global quarter turn");
+  EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+}
+
+// MergeDistance on a real mesh's many highlights: one pattern per group of clusters chained
+// closer than the distance (the groups found here by a breadth-first search over the
+// centres), on the group's largest cluster, whose projector id covers the whole group.
+TEST(ProjectorFilter, MergeDistanceGivesOnePatternPerGroup)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, 30.0, 10.0);
+  pipeline.Projectors->SetPatternSpacing(0.0);
+  vtkPolyData* out = pipeline.Run();
+  const vtkIdType k = pipeline.Clusters->GetNumberOfClusters();
+  ASSERT_GT(k, 4);
+  vtkDataArray* centers = out->GetFieldData()->GetArray("HighlightCenter");
+  vtkDataArray* counts = out->GetFieldData()->GetArray("HighlightVertexCount");
+  double bounds[6];
+  mesh->GetBounds(bounds);
+  const double diagonal = std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4]));
+  for (double fraction : { 0.0, 0.05, 0.15, 10.0 })
+  {
+    const double distance = fraction * diagonal;
+    // The groups: connected components of "centres closer than the distance".
+    std::vector<int> group(static_cast<std::size_t>(k), -1);
+    int groups = 0;
+    for (vtkIdType seed = 0; seed < k; ++seed)
+    {
+      if (group[static_cast<std::size_t>(seed)] >= 0)
+      {
+        continue;
+      }
+      std::vector<vtkIdType> front = { seed };
+      group[static_cast<std::size_t>(seed)] = groups;
+      while (!front.empty())
+      {
+        const vtkIdType a = front.back();
+        front.pop_back();
+        for (vtkIdType b = 0; b < k; ++b)
+        {
+          double pa[3], pb[3];
+          centers->GetTuple(a, pa);
+          centers->GetTuple(b, pb);
+          if (group[static_cast<std::size_t>(b)] < 0 &&
+            std::sqrt(vtkMath::Distance2BetweenPoints(pa, pb)) < distance)
+          {
+            group[static_cast<std::size_t>(b)] = groups;
+            front.push_back(b);
+          }
+        }
+      }
+      ++groups;
+    }
+    if (fraction == 0.0 || fraction == 10.0)
+    {
+      EXPECT_EQ(groups, fraction == 0.0 ? k : 1); // off, and everything in one group
+    }
+    else
+    {
+      EXPECT_LT(groups, k) << "the case merges some clusters";
+    }
+    pipeline.Projectors->SetMergeDistance(distance);
+    out = pipeline.Run();
+    vtkDataArray* opacity = out->GetFieldData()->GetArray("HighlightPatternOpacity");
+    vtkDataArray* ids = out->GetPointData()->GetArray("HighlightProjectorId");
+    vtkDataArray* clusterIds = out->GetPointData()->GetArray("HighlightClusterId");
+    std::vector<vtkIdType> shownIn(static_cast<std::size_t>(groups), -1);
+    int shown = 0;
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      if (opacity->GetTuple1(c) > 0.0)
+      {
+        ++shown;
+        shownIn[static_cast<std::size_t>(group[static_cast<std::size_t>(c)])] = c;
+      }
+    }
+    EXPECT_EQ(shown, groups) << "distance " << distance;
+    for (vtkIdType c = 0; c < k; ++c)
+    {
+      const vtkIdType r = shownIn[static_cast<std::size_t>(group[static_cast<std::size_t>(c)])];
+      ASSERT_GE(r, 0);
+      EXPECT_GE(counts->GetTuple1(r), counts->GetTuple1(c)) << "the largest keeps the pattern";
+    }
+    for (vtkIdType p = 0; p < out->GetNumberOfPoints(); ++p)
+    {
+      const auto c = static_cast<vtkIdType>(clusterIds->GetTuple1(p));
+      if (c >= 0)
+      {
+        EXPECT_EQ(static_cast<vtkIdType>(ids->GetTuple1(p)),
+          shownIn[static_cast<std::size_t>(group[static_cast<std::size_t>(c)])])
+          << "point " << p << " at distance " << distance;
+      }
+    }
+    pipeline.Projectors->SetTemporalCoherence(false); // every case from the first frame
+  }
   EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }
