@@ -94,8 +94,8 @@ method:
                               >= 0 (default: {minarea})
   --merge D                   one pattern for highlights whose centres are closer than D
                               (world units, chained), >= 0; 0: off (default: {merge})
-  --smooth-normals K          group the highlights on normals averaged over K rings, 0..32
-                              (a noisy scan's specks become one highlight; default: {smooth})
+  --smooth-normals K          group the highlights on normals averaged over K rings, 0..32:
+                              a noisy scan's specks become one highlight (default: {smooth})
   --split N[,A]               up to N patterns along a highlight at least A patterns long
                               (A >= 1, default {aspect}), N in 1..64; 1: one pattern per
                               highlight (default: {split})

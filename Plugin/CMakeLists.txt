@@ -19,7 +19,9 @@ set(toon_exposed_properties
   ToonNumberOfTones ToonToneColors ToonShowHighlights ToonPattern ToonPatternFile
   ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonPatternFit
   ToonPatternSize ToonClipPattern ToonMinimumPatternSize ToonViewFacing
-  ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonSoftness ToonOutline
+  ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonMinimumClusterArea
+  ToonMergeDistance ToonNormalSmoothing ToonSplitElongated ToonSplitAspect ToonMaximumSplit
+  ToonPatternOffset ToonPatternRotation ToonPatternAxisScale ToonPatternSquash ToonSoftness ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
   ToonUpVectorMode ToonProjectionMode)

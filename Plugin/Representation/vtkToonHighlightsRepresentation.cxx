@@ -242,6 +242,56 @@ void vtkToonHighlightsRepresentation::SetPatternSpacing(double spacing)
   this->ForEachPath([&](Path& path) { path.Projectors->SetPatternSpacing(spacing); });
 }
 
+void vtkToonHighlightsRepresentation::SetMinimumClusterArea(double pixels)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumClusterArea(pixels); });
+}
+
+void vtkToonHighlightsRepresentation::SetMergeDistance(double distance)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMergeDistance(distance); });
+}
+
+void vtkToonHighlightsRepresentation::SetNormalSmoothing(int rings)
+{
+  this->ForEachPath([&](Path& path) { path.Clusters->SetNormalSmoothing(rings); });
+}
+
+void vtkToonHighlightsRepresentation::SetSplitElongated(bool split)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetSplitElongated(split); });
+}
+
+void vtkToonHighlightsRepresentation::SetSplitAspect(double aspect)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetSplitAspect(aspect); });
+}
+
+void vtkToonHighlightsRepresentation::SetMaximumSplit(int pieces)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMaximumSplit(pieces); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternOffset(double right, double up)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternOffset(right, up); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternRotation(double degrees)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternRotation(degrees); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternAxisScale(double x, double y)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternAxisScale(x, y); });
+}
+
+void vtkToonHighlightsRepresentation::SetPatternSquash(double squash)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetPatternSquash(squash); });
+}
+
 void vtkToonHighlightsRepresentation::SetOutline(bool outline)
 {
   this->Internal->Shading->SetOutline(outline);
@@ -320,6 +370,12 @@ vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetClusterFilter() c
 vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetLevelOfDetailClusterFilter() const
 {
   return this->Internal->LevelOfDetail.Clusters;
+}
+
+vtkHighlightProjectorFilter* vtkToonHighlightsRepresentation::GetLevelOfDetailProjectorFilter()
+  const
+{
+  return this->Internal->LevelOfDetail.Projectors;
 }
 
 vtkHighlightProjectorFilter* vtkToonHighlightsRepresentation::GetProjectorFilter() const

@@ -71,6 +71,21 @@ public:
   void SetMinimumClusterSize(int vertices);
   void SetMaximumPatterns(int patterns);
   void SetPatternSpacing(double spacing);
+  void SetMinimumClusterArea(double pixels);
+  void SetMergeDistance(double distance);
+  void SetNormalSmoothing(int rings);
+  void SetSplitElongated(bool split);
+  void SetSplitAspect(double aspect);
+  void SetMaximumSplit(int pieces);
+  ///@}
+
+  ///@{
+  /// The artist's controls on every pattern (vtkHighlightProjectorFilter's PatternOffset,
+  /// PatternRotation, PatternAxisScale, PatternSquash).
+  void SetPatternOffset(double right, double up);
+  void SetPatternRotation(double degrees);
+  void SetPatternAxisScale(double x, double y);
+  void SetPatternSquash(double squash);
   ///@}
 
   ///@{
@@ -112,6 +127,7 @@ public:
   vtkHighlightClusterFilter* GetClusterFilter() const;
   vtkHighlightClusterFilter* GetLevelOfDetailClusterFilter() const;
   vtkHighlightProjectorFilter* GetProjectorFilter() const;
+  vtkHighlightProjectorFilter* GetLevelOfDetailProjectorFilter() const;
   vtkToonShading* GetShading() const;
   ///@}
 

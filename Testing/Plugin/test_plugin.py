@@ -255,6 +255,34 @@ def main():
     display.ToonTrackHighlights = 1
     display.ToonSmoothProjectors = 1
     display.ToonFadeFrames = 4
+    # The abstraction and the artist's controls reach both paths' filters.
+    display.ToonNormalSmoothing = 3
+    display.ToonMergeDistance = 0.25
+    display.ToonMinimumClusterArea = 12.0
+    display.ToonSplitElongated = 1
+    display.ToonSplitAspect = 2.5
+    display.ToonMaximumSplit = 5
+    display.ToonPatternOffset = [0.5, -0.25]
+    display.ToonPatternRotation = 30.0
+    display.ToonPatternAxisScale = [1.5, 0.75]
+    display.ToonPatternSquash = 0.2
+    Render(view)
+    lod_projectors = representation.GetLevelOfDetailProjectorFilter()
+    for which, (c, p) in (("full", (clusters, projectors)), ("level of detail", (lod, lod_projectors))):
+        check(c.GetNormalSmoothing() == 3 and p.GetMergeDistance() == 0.25 and
+              p.GetMinimumClusterArea() == 12.0 and p.GetSplitElongated() and
+              p.GetSplitAspect() == 2.5 and p.GetMaximumSplit() == 5 and
+              tuple(p.GetPatternOffset()) == (0.5, -0.25) and p.GetPatternRotation() == 30.0 and
+              tuple(p.GetPatternAxisScale()) == (1.5, 0.75) and p.GetPatternSquash() == 0.2,
+              f"the abstraction and artist properties reach the {which} path's filters")
+    display.ToonNormalSmoothing = 0
+    display.ToonMergeDistance = 0.0
+    display.ToonMinimumClusterArea = 0.0
+    display.ToonSplitElongated = 0
+    display.ToonPatternOffset = [0.0, 0.0]
+    display.ToonPatternRotation = 0.0
+    display.ToonPatternAxisScale = [1.0, 1.0]
+    display.ToonPatternSquash = 0.0
 
     # While the view turns ParaView may draw decimated geometry: it has its own highlights.
     view.LODThreshold = 0.0

@@ -65,6 +65,9 @@ expected = {
     "--view-facing": f"{projectors.GetViewFacing():g}",
     "--min-cluster": f"{projectors.GetMinimumClusterSize():g}",
     "--pattern-spacing": f"{projectors.GetPatternSpacing():g}",
+    "--min-cluster-area": f"{projectors.GetMinimumClusterArea():g}",
+    "--merge": f"{projectors.GetMergeDistance():g}",
+    "--smooth-normals": f"{clusters.GetNormalSmoothing():g}",
 }
 for option, value in expected.items():
     check(render.get(option) == value,
@@ -86,6 +89,7 @@ targets = {
         "SetSampleFraction": clusters.GetSampleFraction(),
         "SetSeed": clusters.GetRandomSeed(),
         "SetFrameCoherence": int(clusters.GetFrameCoherence()),
+        "SetNormalSmoothing": clusters.GetNormalSmoothing(),
         "SetTrackClusters": int(clusters.GetTrackClusters()),
         "SetAmbient": material.GetAmbient(),
         "SetDiffuse": material.GetDiffuse(),
@@ -100,7 +104,10 @@ targets = {
                      "CurvatureNeighbors", "TemporalCoherence", "SmoothingTime", "MaximumTurn",
                      "FadeFrames", "ObbReuseOverlap", "PatternFit", "PatternSize",
                      "ClipPatternToHighlight", "MinimumPatternSize", "ViewFacing",
-                     "MinimumClusterSize", "MaximumPatterns", "PatternSpacing")
+                     "MinimumClusterSize", "MaximumPatterns", "PatternSpacing",
+                     "MinimumClusterArea", "MergeDistance", "SplitElongated", "SplitAspect",
+                     "MaximumSplit", "PatternOffset", "PatternRotation", "PatternAxisScale",
+                     "PatternSquash")
     },
     "ToonHighlightsRepresentation": {
         "SetNumberOfTones": shading.GetNumberOfTones(),
@@ -121,6 +128,16 @@ targets = {
         "SetMinimumClusterSize": projectors.GetMinimumClusterSize(),
         "SetMaximumPatterns": projectors.GetMaximumPatterns(),
         "SetPatternSpacing": projectors.GetPatternSpacing(),
+        "SetMinimumClusterArea": projectors.GetMinimumClusterArea(),
+        "SetMergeDistance": projectors.GetMergeDistance(),
+        "SetNormalSmoothing": clusters.GetNormalSmoothing(),
+        "SetSplitElongated": int(projectors.GetSplitElongated()),
+        "SetSplitAspect": projectors.GetSplitAspect(),
+        "SetMaximumSplit": projectors.GetMaximumSplit(),
+        "SetPatternOffset": list(projectors.GetPatternOffset()),
+        "SetPatternRotation": projectors.GetPatternRotation(),
+        "SetPatternAxisScale": list(projectors.GetPatternAxisScale()),
+        "SetPatternSquash": projectors.GetPatternSquash(),
         "SetBrightThreshold": clusters.GetBrightThreshold(),
         "SetSpecularThreshold": clusters.GetSpecularThreshold(),
         "SetSearchMode": 2,
