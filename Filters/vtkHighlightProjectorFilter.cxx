@@ -30,6 +30,7 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <iterator>
 #include <map>
@@ -554,6 +555,38 @@ struct MeshState
     return reach;
   }
 
+  /**
+   * MinimumPatternSupport: how far the surface connected to each cluster inside its
+   * projector's frustum (and the cluster itself) reaches from the pattern's centre, in the
+   * least of the four directions of the projector's frame, in units of the pattern's
+   * half-width (1: to the frustum's edge), so that a whole pattern drawn there does not hang
+   * off a thin leg, a horn or an edge. O(footprint) per cluster.
+   */
+  std::vector<double> Support(
+    vtkPolyData* mesh, const std::vector<toon::Projector>& projectors, const MemberLists& members)
+  {
+    const MemberLists reach =
+      this->FrustumPoints(mesh, projectors, std::vector<double>(projectors.size(), 1.0), members);
+    vtkPoints* points = mesh->GetPoints();
+    std::vector<double> support(projectors.size(), 0.0);
+    for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
+    {
+      std::array<double, 4> span{ 0.5, 0.5, 0.5, 0.5 }; // s min, s max, t min, t max
+      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
+      {
+        for (std::int64_t p : *list)
+        {
+          const std::array<double, 2> st =
+            toon::ProjectTextureCoordinates(projectors[c], PointOf(points, p));
+          span = { std::min(span[0], st[0]), std::max(span[1], st[0]), std::min(span[2], st[1]),
+            std::max(span[3], st[1]) };
+        }
+      }
+      support[c] = 2.0 * std::min({ 0.5 - span[0], span[1] - 0.5, 0.5 - span[2], span[3] - 0.5 });
+    }
+    return support;
+  }
+
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
   /// the lists after the first `live` (fading projectors) take only what those leave;
   /// `reach` (when not empty) adds each projector's frustum points after the rings.
@@ -886,6 +919,11 @@ bool vtkHighlightProjectorFilter::CheckParameters()
     vtkErrorMacro("MinimumClusterSize must be at least 1 vertex, got " << this->MinimumClusterSize);
     return false;
   }
+  if (!(this->MinimumPatternSupport >= 0.0 && this->MinimumPatternSupport <= 1.0))
+  {
+    vtkErrorMacro("MinimumPatternSupport must be in [0, 1], got " << this->MinimumPatternSupport);
+    return false;
+  }
   if (!(this->MergeDistance >= 0.0) || !std::isfinite(this->MergeDistance))
   {
     vtkErrorMacro("MergeDistance must be a finite distance >= 0, got " << this->MergeDistance);
@@ -1052,8 +1090,20 @@ int vtkHighlightProjectorFilter::RequestData(
     }
   }
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
-  std::vector<bool> shown =
-    toon::SelectPatterns(placed.Candidates(table, members, clusters, history), this->Selection());
+  std::vector<toon::PatternCandidate> candidates =
+    placed.Candidates(table, members, clusters, history);
+  if (!this->ClipPatternToHighlight && this->MinimumPatternSupport > 0.0)
+  {
+    // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so
+    // that it does not blink as its support wavers about it.
+    const std::vector<double> support = cache.Support(input, placed.Projectors, members);
+    for (std::size_t c = 0; c < candidates.size(); ++c)
+    {
+      candidates[c].Eligible =
+        support[c] >= (candidates[c].Shown ? 0.8 : 1.0) * this->MinimumPatternSupport;
+    }
+  }
+  std::vector<bool> shown = toon::SelectPatterns(candidates, this->Selection());
   for (std::size_t c = 0; c < merged.size(); ++c)
   {
     shown[c] = shown[c] && merged[c] == static_cast<vtkIdType>(c);
@@ -1205,6 +1255,7 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "PatternSize: " << this->PatternSize << "\n";
   os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";
   os << indent << "ViewFacing: " << this->ViewFacing << "\n";
+  os << indent << "MinimumPatternSupport: " << this->MinimumPatternSupport << "\n";
   os << indent << "MergeDistance: " << this->MergeDistance << "\n";
   os << indent << "MinimumClusterArea: " << this->MinimumClusterArea << "\n";
   os << indent << "SplitElongated: " << this->SplitElongated << "\n";

@@ -29,7 +29,7 @@ std::vector<bool> SelectPatterns(
   for (std::size_t c : order)
   {
     const PatternCandidate& candidate = candidates[c];
-    if (candidate.Vertices < parameters.MinimumVertices ||
+    if (!candidate.Eligible || candidate.Vertices < parameters.MinimumVertices ||
       (candidate.PixelArea >= 0.0 && candidate.PixelArea < parameters.MinimumPixelArea) ||
       (parameters.MaximumPatterns >= 0 &&
         static_cast<std::int64_t>(chosen.size()) >= parameters.MaximumPatterns))

@@ -7,7 +7,7 @@
  * candidates (one per cluster) are taken strongest first, by peak intensity times vertex
  * count (ties: the lower cluster id first), those whose pattern was shown in the last frame
  * before the others (so that the choice does not flicker as the highlights move); a candidate is
- * dropped when it has fewer than MinimumVertices vertices or covers fewer than
+ * dropped when it is not Eligible, has fewer than MinimumVertices vertices or covers fewer than
  * MinimumPixelArea pixels on screen (where that is known), when MaximumPatterns are already kept,
  * or when its centre lies closer to a kept one's than Spacing times the sum of their pattern
  * half-sizes (Spacing 1: no two patterns overlap; the stronger highlight keeps its pattern, the
@@ -31,7 +31,8 @@ struct PatternCandidate
   std::int64_t Vertices = 0;
   /// The highlight's area on screen in pixels (< 0: no view known, never dropped by it).
   double PixelArea = -1.0;
-  bool Shown = false; ///< its pattern was shown in the last frame
+  bool Shown = false;   ///< its pattern was shown in the last frame
+  bool Eligible = true; ///< false: never kept (the caller's own reason: no room for it)
 };
 
 struct SelectionParameters

@@ -36,7 +36,10 @@ TOLERANCE = 0.15
 MIN_PIXELS = 12
 # (name, PatternFit, ClipPatternToHighlight): the paper's, the fits, and the default last.
 MODES = [("cover-clip (paper)", 0, True), ("cover", 0, False), ("contain-clip", 1, True),
-         ("contain (default)", 1, False), ("screen 32 px", 2, False)]
+         ("contain (default)", 1, False), ("screen 32 px", 2, False),
+         ("contain + split 4", 1, False)]
+# The modes' extra projector settings.
+MODE_OPTIONS = {"contain + split 4": dict(SplitElongated=True, MaximumSplit=4)}
 
 
 def hull_area(points):
@@ -126,7 +129,7 @@ def pattern_mask(window):
 
 
 def measure(mesh, fit, clip, frames, size, own, pattern, save=None, floor=None, facing=None,
-            spacing=None):
+            spacing=None, options=None, support=None):
     reader = vtkToonMeshReader()
     reader.SetFileName(mesh)
     reader.Update()
@@ -154,6 +157,10 @@ def measure(mesh, fit, clip, frames, size, own, pattern, save=None, floor=None, 
         projectors.SetViewFacing(facing)
     if spacing is not None:
         projectors.SetPatternSpacing(spacing)
+    if support is not None:
+        projectors.SetMinimumPatternSupport(support)
+    for name, value in (options or {}).items():
+        getattr(projectors, "Set" + name)(value)
     mapper = vtkToonPolyDataMapper()
     mapper.SetInputConnection(projectors.GetOutputPort())
     mapper.SetPattern(pattern)
@@ -223,13 +230,79 @@ def jittered(path, sigma, seed=1):
     return mesh
 
 
+def apply_options(clusters, projectors, options, mesh):
+    """Sets `options` ("clusters.Name" on the cluster filter, else on the projector filter;
+    a value "N%" is N percent of the mesh's bounding-box diagonal)."""
+    diagonal = mesh.GetLength()
+    for name, value in options.items():
+        if isinstance(value, str) and value.endswith("%"):
+            value = float(value[:-1]) / 100.0 * diagonal
+        target = clusters if name.startswith("clusters.") else projectors
+        getattr(target, "Set" + name.split(".")[-1])(value)
+
+
+CONTROLS = [("defaults", {}), ("split 4", dict(SplitElongated=True, MaximumSplit=4)),
+            ("merge 5%", dict(MergeDistance="5%")), ("min area 30 px", dict(MinimumClusterArea=30.0)),
+            ("smooth 4 rings", {"clusters.NormalSmoothing": 4}),
+            ("rotate, scale, squash", dict(PatternRotation=20.0, PatternAxisScale=(1.2, 0.8),
+                                           PatternSquash=0.2, PatternOffset=(0.1, 0.0))),
+            ("max 5 patterns", dict(MaximumPatterns=5))]
+
+
+def costs(path, size, frames):
+    """Milliseconds per frame of the cluster and projector filters along an orbit (the
+    first frame left out), with each control on its own."""
+    reader = vtkToonMeshReader()
+    reader.SetFileName(path)
+    reader.Update()
+    mesh = reader.GetOutput()
+    rows = []
+    for label, options in CONTROLS:
+        renderer = vtkRenderer()
+        light = vtkLight()
+        light.SetLightTypeToCameraLight()
+        light.SetPosition(-1.0, 1.0, 2.0)
+        renderer.AddLight(light)
+        window = vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetSize(size, size)
+        window.AddRenderer(renderer)
+        actor = vtkActor()
+        clusters = vtkHighlightClusterFilter()
+        clusters.SetInputData(mesh)
+        clusters.SetRenderer(renderer)
+        clusters.SetProp3D(actor)
+        projectors = vtkHighlightProjectorFilter()
+        projectors.SetInputConnection(clusters.GetOutputPort())
+        apply_options(clusters, projectors, options, mesh)
+        renderer.ResetCamera(mesh.GetBounds())
+        projectors.Update()
+        cluster_ms = projector_ms = 0.0
+        for _ in range(frames):
+            renderer.GetActiveCamera().Azimuth(360.0 / frames)
+            start = time.perf_counter()
+            clusters.Update()
+            middle = time.perf_counter()
+            projectors.Update()
+            end = time.perf_counter()
+            cluster_ms += 1000.0 * (middle - start)
+            projector_ms += 1000.0 * (end - middle)
+        rows.append({"control": label, "clusters_ms": cluster_ms / frames,
+                     "projectors_ms": projector_ms / frames})
+    return rows
+
+
 def abstraction(path, size):
     """Clusters, shown patterns and their mean size in pixels on the clean mesh and on the
     same mesh with jittered normals, with the abstraction controls off, the defaults, and
     the defaults with MinimumClusterSize 3 and MaximumPatterns 12."""
     rows = []
     settings = [("off", dict(PatternSpacing=0.0, MinimumPatternSize=0.0)), ("defaults", {}),
-                ("min 3, max 12", dict(MinimumClusterSize=3, MaximumPatterns=12))]
+                ("min 3, max 12", dict(MinimumClusterSize=3, MaximumPatterns=12)),
+                ("min area 30 px", dict(MinimumClusterArea=30.0)),
+                ("smooth 2 rings", {"clusters.NormalSmoothing": 2}),
+                ("smooth 4 rings", {"clusters.NormalSmoothing": 4}),
+                ("smooth 4, merge", {"clusters.NormalSmoothing": 4, "MergeDistance": "5%"})]
     for surface, mesh in (("clean", jittered(path, 0.0)), ("jittered", jittered(path, 0.15))):
         for label, options in settings:
             renderer = vtkRenderer()
@@ -248,8 +321,7 @@ def abstraction(path, size):
             clusters.SetProp3D(actor)
             projectors = vtkHighlightProjectorFilter()
             projectors.SetInputConnection(clusters.GetOutputPort())
-            for name, value in options.items():
-                getattr(projectors, "Set" + name)(value)
+            apply_options(clusters, projectors, options, mesh)
             renderer.ResetCamera(mesh.GetBounds())
             projectors.Update()
             fd = projectors.GetOutput().GetFieldData()
@@ -277,6 +349,8 @@ def main():
     parser.add_argument("--facing", type=float, help="ViewFacing (default: the filter's)")
     parser.add_argument("--modes", help="comma-separated mode numbers (default: all)")
     parser.add_argument("--spacing", type=float, help="PatternSpacing (default: the filter's)")
+    parser.add_argument("--support", type=float,
+                        help="MinimumPatternSupport (default: the filter's)")
     parser.add_argument("--check", action="store_true",
                         help="fail unless the default keeps more whole patterns than the "
                              "paper's fit on every mesh's still (the smoke test)")
@@ -298,7 +372,7 @@ def main():
                 os.makedirs(args.save, exist_ok=True)
                 save = os.path.join(args.save, f"{name}-{mode.split()[0]}")
             r = measure(path, fit, clip, args.frames, args.size, own, args.pattern, save, args.floor,
-                        args.facing, args.spacing)
+                        args.facing, args.spacing, MODE_OPTIONS.get(mode), args.support)
             results["meshes"][name][mode] = r
 
             def share(v):
@@ -313,6 +387,11 @@ def main():
     for row in results["abstraction"]["rows"]:
         print(f"{row['surface']:10} {row['controls']:15} {row['clusters']:9d} "
               f"{row['patterns']:9d} {row['mean_pattern_pixels']:10.1f}")
+    results["costs"] = {"mesh": name, "rows": costs(
+        os.path.join(args.mesh_dir, name + ".off"), args.size, max(args.frames, 12))}
+    print(f"cost per frame on {name} (cluster and projector filters, ms):")
+    for row in results["costs"]["rows"]:
+        print(f"{row['control']:22} {row['clusters_ms']:8.2f} {row['projectors_ms']:8.2f}")
     if args.out:
         with open(args.out, "w") as f:
             json.dump(results, f, indent=1)

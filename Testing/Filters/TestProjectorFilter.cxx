@@ -678,6 +678,7 @@ TEST(ProjectorFilter, PatternSelectionIsObeyedExactly)
   ASSERT_TRUE(mesh);
   Pipeline pipeline(mesh, 30.0, 10.0);
   pipeline.Projectors->SetPatternSpacing(0.0);
+  pipeline.Projectors->SetMinimumPatternSupport(0.0); // every cluster eligible
   vtkPolyData* all = pipeline.Run();
   const vtkIdType k = pipeline.Clusters->GetNumberOfClusters();
   ASSERT_GT(k, 4);
@@ -793,6 +794,7 @@ TEST(ProjectorFilter, MergeDistanceGivesOnePatternPerGroup)
   ASSERT_TRUE(mesh);
   Pipeline pipeline(mesh, 30.0, 10.0);
   pipeline.Projectors->SetPatternSpacing(0.0);
+  pipeline.Projectors->SetMinimumPatternSupport(0.0); // every cluster eligible
   vtkPolyData* out = pipeline.Run();
   const vtkIdType k = pipeline.Clusters->GetNumberOfClusters();
   ASSERT_GT(k, 4);

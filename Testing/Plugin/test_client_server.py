@@ -94,8 +94,10 @@ def run_client(port, plugin, mesh_file, baseline, output_dir):
         error = image_error(picture, baseline)
         check(error < 0.5, f"rendered on the {where}: matches the builtin baseline "
               f"({error:.2f}% of the pixels differ)")
-    GetActiveCamera().Azimuth(40.0)
-    Render(view)
+    # Turned in steps, as a user turns it: a pattern new at the last step is still fading in.
+    for _ in range(8):
+        GetActiveCamera().Azimuth(5.0)
+        Render(view)
     turned = os.path.join(output_dir, "client-server-turned.png")
     SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
     check(pattern_pixels(turned) > 40, "turned on the server: the pattern highlights are there")

@@ -162,9 +162,10 @@ def check_filters(reader):
     check(projected.GetFieldData().GetArray("HighlightTrackId") is None,
           "Highlight Clusters: Track Clusters off, no track ids")
     opacity = projected.GetFieldData().GetArray("HighlightPatternOpacity")
-    check(opacity is not None and all(opacity.GetValue(c) == 1.0
-                                      for c in range(opacity.GetNumberOfTuples())),
-          "Highlight Projectors: without tracking every pattern is opaque")
+    check(opacity is not None and all(opacity.GetValue(c) in (0.0, 1.0)
+                                      for c in range(opacity.GetNumberOfTuples())) and
+          any(opacity.GetValue(c) == 1.0 for c in range(opacity.GetNumberOfTuples())),
+          "Highlight Projectors: without tracking no pattern fades (each shown or not)")
 
 
 def main():

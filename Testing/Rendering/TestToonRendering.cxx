@@ -1217,6 +1217,49 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
   }
 }
 
+// MinimumPatternSupport by hand: the patch spans 2 x 4 sin(20 deg) = 2.74 across and 3 along,
+// its highlight centred; a pattern drawn whole needs 0.6 of its half-width of surface on each
+// side of its centre: 0.3 P for a pattern P across, so P = 4 fits (1.2 < 1.37) and P = 5 does
+// not (1.5 > 1.37), unless the check is off. The picture agrees: no highlight colour in the
+// pattern's square when it is hidden.
+TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
+{
+  SceneOptions options;
+  options.SpecularThreshold = 1.1;
+  options.SpecularPower = 200.0;
+  struct Case
+  {
+    double Size;
+    double Support;
+    bool Shown;
+  };
+  for (const Case& c : { Case{ 4.0, 0.6, true }, Case{ 5.0, 0.6, false }, Case{ 5.0, 0.0, true } })
+  {
+    Scene scene(options, CylinderPatch());
+    scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+    scene.Renderer->GetActiveCamera()->SetParallelScale(3.0);
+    scene.Light->SetPosition(0.0, 0.0, 2.0);
+    scene.Projectors->SetTemporalCoherence(false);
+    scene.Projectors->SetPatternFitToWorldSize();
+    scene.Projectors->SetPatternSize(c.Size);
+    scene.Projectors->SetMinimumPatternSupport(c.Support);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 1);
+    vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
+    EXPECT_EQ(fd->GetArray("HighlightPatternOpacity")->GetTuple1(0) > 0.0, c.Shown)
+      << "size " << c.Size << ", support " << c.Support;
+    int lit = 0;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        lit += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(lit > 0, c.Shown) << lit << " highlight pixels, size " << c.Size;
+  }
+}
+
 // SplitElongated and the artist's rotation, in image space: on the band along the cylinder
 // patch, split, every piece shows a whole star (all five tips where its own projector puts
 // them); turned by 36 degrees, the tips move to where the unturned star had its gaps.
