@@ -556,35 +556,98 @@ struct MeshState
   }
 
   /**
-   * MinimumPatternSupport: how far the surface connected to each cluster inside its
-   * projector's frustum (and the cluster itself) reaches from the pattern's centre, in the
-   * least of the four directions of the projector's frame, in units of the pattern's
-   * half-width (1: to the frustum's edge), so that a whole pattern drawn there does not hang
-   * off a thin leg, a horn or an edge. O(footprint) per cluster.
+   * MinimumPatternSupport: the share of each pattern's central disc (radius 0.35 of the
+   * texture, past a star's arm tips at 0.33) that the surface connected to its cluster
+   * inside the frustum covers, seen from the projector: the polygons around those points
+   * and the cluster's are rasterized into a 16 x 16 grid over the texture, and the disc's
+   * cells counted. A pattern drawn whole there then does not hang off a thin leg, a horn,
+   * an edge, or lie at a grazing angle across the far side of a tube. O(footprint) per
+   * cluster.
    */
   std::vector<double> Support(
     vtkPolyData* mesh, const std::vector<toon::Projector>& projectors, const MemberLists& members)
   {
+    constexpr int Grid = 16;
+    constexpr double Radius = 0.35;
     const MemberLists reach =
       this->FrustumPoints(mesh, projectors, std::vector<double>(projectors.size(), 1.0), members);
     vtkPoints* points = mesh->GetPoints();
     std::vector<double> support(projectors.size(), 0.0);
+    std::vector<char> covered(Grid * Grid);
+    std::vector<std::array<double, 2>> corners;
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
-      std::array<double, 4> span{ 0.5, 0.5, 0.5, 0.5 }; // s min, s max, t min, t max
+      std::fill(covered.begin(), covered.end(), 0);
+      const auto fill = [&](const std::int64_t* begin, const std::int64_t* end)
+      {
+        corners.clear();
+        for (const std::int64_t* q = begin; q != end; ++q)
+        {
+          corners.push_back(toon::ProjectTextureCoordinates(projectors[c], PointOf(points, *q)));
+        }
+        for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
+        {
+          Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered);
+        }
+      };
       for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
       {
         for (std::int64_t p : *list)
         {
-          const std::array<double, 2> st =
-            toon::ProjectTextureCoordinates(projectors[c], PointOf(points, p));
-          span = { std::min(span[0], st[0]), std::max(span[1], st[0]), std::min(span[2], st[1]),
-            std::max(span[3], st[1]) };
+          this->Links.ForEachPolygonAround(p, fill);
         }
       }
-      support[c] = 2.0 * std::min({ 0.5 - span[0], span[1] - 0.5, 0.5 - span[2], span[3] - 0.5 });
+      int inside = 0;
+      int hit = 0;
+      for (int y = 0; y < Grid; ++y)
+      {
+        for (int x = 0; x < Grid; ++x)
+        {
+          const double dx = (x + 0.5) / Grid - 0.5;
+          const double dy = (y + 0.5) / Grid - 0.5;
+          if (dx * dx + dy * dy <= Radius * Radius)
+          {
+            ++inside;
+            hit += covered[static_cast<std::size_t>(y * Grid + x)];
+          }
+        }
+      }
+      support[c] = static_cast<double>(hit) / inside;
     }
     return support;
+  }
+
+  /// Marks the cells of a `grid` x `grid` raster over [0, 1]^2 whose centres lie in the
+  /// triangle (a, b, c) (either orientation; a degenerate one marks nothing).
+  static void Rasterize(const std::array<double, 2>& a, const std::array<double, 2>& b,
+    const std::array<double, 2>& c, int grid, std::vector<char>& cells)
+  {
+    const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+    if (!(std::abs(area) > 0.0) || !std::isfinite(area))
+    {
+      return;
+    }
+    const auto cell = [grid](double v)
+    { return std::clamp(static_cast<int>(std::floor(v * grid)), -1, grid); };
+    const int x0 = std::max(cell(std::min({ a[0], b[0], c[0] })), 0);
+    const int x1 = std::min(cell(std::max({ a[0], b[0], c[0] })), grid - 1);
+    const int y0 = std::max(cell(std::min({ a[1], b[1], c[1] })), 0);
+    const int y1 = std::min(cell(std::max({ a[1], b[1], c[1] })), grid - 1);
+    for (int y = y0; y <= y1; ++y)
+    {
+      for (int x = x0; x <= x1; ++x)
+      {
+        const double px = (x + 0.5) / grid;
+        const double py = (y + 0.5) / grid;
+        const double w0 = ((b[0] - px) * (c[1] - py) - (c[0] - px) * (b[1] - py)) / area;
+        const double w1 = ((c[0] - px) * (a[1] - py) - (a[0] - px) * (c[1] - py)) / area;
+        const double w2 = 1.0 - w0 - w1;
+        if (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0)
+        {
+          cells[static_cast<std::size_t>(y * grid + x)] = 1;
+        }
+      }
+    }
   }
 
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;

@@ -298,13 +298,14 @@ public:
    */
   /**
    * With ClipPatternToHighlight off, a pattern is shown only where the surface around its
-   * highlight can hold it whole: the surface connected to the cluster inside the frustum
-   * must reach MinimumPatternSupport of the pattern's half-width from its centre in each
-   * of the four directions of the projector's frame (in [0, 1], default 0.6: past a star's
-   * arm tips; 0: off). A star is then never hung off a thin leg, a horn or a sharp edge,
-   * where only a part of it would show; the selection below skips such a highlight (and
-   * with coherence its pattern fades out; one shown in the last frame stays down to 0.8 of
-   * the threshold, so that it does not blink). O(footprint) per cluster.
+   * highlight can hold it whole: seen from its projector, the surface connected to the
+   * cluster inside the frustum must cover at least MinimumPatternSupport of the pattern's
+   * central disc (radius 0.35 of the texture: a star's arms reach 0.33), in [0, 1],
+   * default 0.9 (0: off). A star is then never hung off a thin leg, a horn or a sharp
+   * edge, nor laid at a grazing angle across the far side of a tube, where only a part of
+   * it would show; the selection below skips such a highlight (with coherence its pattern
+   * fades out; one shown in the last frame stays down to 0.8 of the threshold, so that it
+   * does not blink). O(footprint) per cluster.
    */
   vtkSetMacro(MinimumPatternSupport, double);
   vtkGetMacro(MinimumPatternSupport, double);
@@ -401,7 +402,7 @@ protected:
   double MergeDistance = 0.0;
   double PatternSpacing = 1.0;
   bool ClipPatternToHighlight = false;
-  double MinimumPatternSupport = 0.6;
+  double MinimumPatternSupport = 0.9;
   double IsotropyTolerance = 0.1;
   int ObbPointCap = 64;
   int ObbSeed = 0;

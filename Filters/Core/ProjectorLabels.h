@@ -50,6 +50,18 @@ public:
     }
   }
 
+  /// Calls `visit(begin, end)` with the points of every polygon around `p` (those in range).
+  template <typename Visitor>
+  void ForEachPolygonAround(std::int64_t p, Visitor&& visit) const
+  {
+    for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
+    {
+      const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
+      visit(this->CellPoints.data() + this->CellOffsets[cell],
+        this->CellPoints.data() + this->CellOffsets[cell + 1]);
+    }
+  }
+
 private:
   std::vector<std::int64_t> CellOffsets;  ///< polygon c: CellPoints[CellOffsets[c]..[c+1])
   std::vector<std::int64_t> CellPoints;   ///< only indices in range

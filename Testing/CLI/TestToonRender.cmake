@@ -57,7 +57,7 @@ run_tool(controls-plain-cow 0 "wrote" "${MESH_DIR}/cow.off" --out controls-plain
 run_tool(controls-plain-knot1 0 "wrote" "${MESH_DIR}/knot1.off" --out controls-plain-knot1.png
   --size 160x160)
 foreach (control IN ITEMS "knot1;split;4,1.5" "cow;smooth-normals;3" "cow;merge;0.3"
-    "cow;min-cluster-area;40" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
+    "cow;min-cluster-area;200" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
     "cow;pattern-scale;1.5,0.7" "cow;pattern-squash;0.4")
   list(GET control 0 mesh)
   list(GET control 1 name)

@@ -1218,10 +1218,10 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
 }
 
 // MinimumPatternSupport by hand: the patch spans 2 x 4 sin(20 deg) = 2.74 across and 3 along,
-// its highlight centred; a pattern drawn whole needs 0.6 of its half-width of surface on each
-// side of its centre: 0.3 P for a pattern P across, so P = 4 fits (1.2 < 1.37) and P = 5 does
-// not (1.5 > 1.37), unless the check is off. The picture agrees: no highlight colour in the
-// pattern's square when it is hidden.
+// its highlight centred; a pattern P across drawn whole needs 90% of its central disc of
+// radius 0.35 P on the surface: P = 4 (radius 1.4, a sliver past the sides) fits, P = 5
+// (radius 1.75: the disc holds 9.6, the patch at most 8.2 of it, 85%) does not, unless the
+// check is off. The picture agrees: no highlight colour when the pattern is hidden.
 TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
 {
   SceneOptions options;
@@ -1233,7 +1233,7 @@ TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
     double Support;
     bool Shown;
   };
-  for (const Case& c : { Case{ 4.0, 0.6, true }, Case{ 5.0, 0.6, false }, Case{ 5.0, 0.0, true } })
+  for (const Case& c : { Case{ 4.0, 0.9, true }, Case{ 5.0, 0.9, false }, Case{ 5.0, 0.0, true } })
   {
     Scene scene(options, CylinderPatch());
     scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
