@@ -82,6 +82,8 @@ method:
                               the whole pattern is drawn over the highlight)
   --min-pattern-size PX       contain, cover: at least PX pixels across, >= 0
                               (default: {minpattern})
+  --min-support S             a pattern drawn whole only where the surface covers S of its
+                              central disc, in [0, 1]; 0: everywhere (default: {support})
   --view-facing F             turn the projectors from the highlights' normals (0, the
                               paper) toward the view (1), in [0, 1] (default: {facing})
   --min-cluster N             no pattern on highlights of fewer than N vertices, >= 1
@@ -184,6 +186,7 @@ struct Options
   bool ClipPattern = vtkNew<vtkHighlightProjectorFilter>()->GetClipPatternToHighlight();
   double MinimumPatternSize = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumPatternSize();
   double ViewFacing = vtkNew<vtkHighlightProjectorFilter>()->GetViewFacing();
+  double MinimumPatternSupport = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumPatternSupport();
   int MinimumCluster = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumClusterSize();
   int MaximumPatterns = vtkNew<vtkHighlightProjectorFilter>()->GetMaximumPatterns();
   double PatternSpacing = vtkNew<vtkHighlightProjectorFilter>()->GetPatternSpacing();
@@ -234,10 +237,11 @@ std::string UsageText()
     { "{fraction}", Number(o.SampleFraction) }, { "{up}", UpNames[o.Up] },
     { "{fit}", FitNames[o.Fit] }, { "{patternsize}", Number(o.PatternSize) },
     { "{softness}", Number(o.Softness) }, { "{minpattern}", Number(o.MinimumPatternSize) },
-    { "{facing}", Number(o.ViewFacing) }, { "{mincluster}", Number(o.MinimumCluster) },
-    { "{spacing}", Number(o.PatternSpacing) }, { "{minarea}", Number(o.MinimumClusterArea) },
-    { "{merge}", Number(o.MergeDistance) }, { "{smooth}", Number(o.NormalSmoothing) },
-    { "{split}", Number(o.Split) }, { "{aspect}", Number(o.SplitAspect) } };
+    { "{facing}", Number(o.ViewFacing) }, { "{support}", Number(o.MinimumPatternSupport) },
+    { "{mincluster}", Number(o.MinimumCluster) }, { "{spacing}", Number(o.PatternSpacing) },
+    { "{minarea}", Number(o.MinimumClusterArea) }, { "{merge}", Number(o.MergeDistance) },
+    { "{smooth}", Number(o.NormalSmoothing) }, { "{split}", Number(o.Split) },
+    { "{aspect}", Number(o.SplitAspect) } };
   for (const auto& value : values)
   {
     const std::size_t at = text.find(value.first);
@@ -270,8 +274,8 @@ std::string Parse(int argc, char* argv[], Options& o)
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
       "--out-dir", "--video", "--step", "--fit", "--pattern-size", "--min-pattern-size",
       "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing", "--softness",
-      "--min-cluster-area", "--merge", "--smooth-normals", "--split", "--pattern-offset",
-      "--pattern-rotate", "--pattern-scale", "--pattern-squash" },
+      "--min-cluster-area", "--min-support", "--merge", "--smooth-normals", "--split",
+      "--pattern-offset", "--pattern-rotate", "--pattern-scale", "--pattern-squash" },
     { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare", "--clip-pattern" },
     line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
@@ -424,6 +428,12 @@ std::string Parse(int argc, char* argv[], Options& o)
     if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0))
       return "--pattern-spacing must be a number >= 0";
     o.PatternSpacing = numbers[0];
+  }
+  if (const std::string* text = line.Last("--min-support"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0 && numbers[0] <= 1.0))
+      return "--min-support must be a number in [0, 1]";
+    o.MinimumPatternSupport = numbers[0];
   }
   if (const std::string* text = line.Last("--min-cluster-area"))
   {
@@ -690,6 +700,7 @@ int main(int argc, char* argv[])
   projectors->SetMaximumPatterns(o.MaximumPatterns);
   projectors->SetPatternSpacing(o.PatternSpacing);
   projectors->SetMinimumClusterArea(o.MinimumClusterArea);
+  projectors->SetMinimumPatternSupport(o.MinimumPatternSupport);
   projectors->SetMergeDistance(o.MergeDistance);
   clusters->SetNormalSmoothing(o.NormalSmoothing);
   projectors->SetSplitElongated(o.Split > 1);

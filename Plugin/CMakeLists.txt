@@ -20,6 +20,7 @@ set(toon_exposed_properties
   ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonPatternFit
   ToonPatternSize ToonClipPattern ToonMinimumPatternSize ToonViewFacing
   ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonMinimumClusterArea
+  ToonMinimumPatternSupport
   ToonMergeDistance ToonNormalSmoothing ToonSplitElongated ToonSplitAspect ToonMaximumSplit
   ToonPatternOffset ToonPatternRotation ToonPatternAxisScale ToonPatternSquash ToonSoftness ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode

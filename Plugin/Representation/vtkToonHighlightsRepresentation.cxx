@@ -247,6 +247,11 @@ void vtkToonHighlightsRepresentation::SetMinimumClusterArea(double pixels)
   this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumClusterArea(pixels); });
 }
 
+void vtkToonHighlightsRepresentation::SetMinimumPatternSupport(double share)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumPatternSupport(share); });
+}
+
 void vtkToonHighlightsRepresentation::SetMergeDistance(double distance)
 {
   this->ForEachPath([&](Path& path) { path.Projectors->SetMergeDistance(distance); });

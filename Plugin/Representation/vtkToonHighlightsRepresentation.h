@@ -72,6 +72,7 @@ public:
   void SetMaximumPatterns(int patterns);
   void SetPatternSpacing(double spacing);
   void SetMinimumClusterArea(double pixels);
+  void SetMinimumPatternSupport(double share);
   void SetMergeDistance(double distance);
   void SetNormalSmoothing(int rings);
   void SetSplitElongated(bool split);

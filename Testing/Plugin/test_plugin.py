@@ -260,6 +260,7 @@ def main():
     display.ToonNormalSmoothing = 3
     display.ToonMergeDistance = 0.25
     display.ToonMinimumClusterArea = 12.0
+    display.ToonMinimumPatternSupport = 0.5
     display.ToonSplitElongated = 1
     display.ToonSplitAspect = 2.5
     display.ToonMaximumSplit = 5
@@ -271,7 +272,8 @@ def main():
     lod_projectors = representation.GetLevelOfDetailProjectorFilter()
     for which, (c, p) in (("full", (clusters, projectors)), ("level of detail", (lod, lod_projectors))):
         check(c.GetNormalSmoothing() == 3 and p.GetMergeDistance() == 0.25 and
-              p.GetMinimumClusterArea() == 12.0 and p.GetSplitElongated() and
+              p.GetMinimumClusterArea() == 12.0 and p.GetMinimumPatternSupport() == 0.5 and
+              p.GetSplitElongated() and
               p.GetSplitAspect() == 2.5 and p.GetMaximumSplit() == 5 and
               tuple(p.GetPatternOffset()) == (0.5, -0.25) and p.GetPatternRotation() == 30.0 and
               tuple(p.GetPatternAxisScale()) == (1.5, 0.75) and p.GetPatternSquash() == 0.2,
@@ -279,6 +281,7 @@ def main():
     display.ToonNormalSmoothing = 0
     display.ToonMergeDistance = 0.0
     display.ToonMinimumClusterArea = 0.0
+    display.ToonMinimumPatternSupport = 0.9
     display.ToonSplitElongated = 0
     display.ToonPatternOffset = [0.0, 0.0]
     display.ToonPatternRotation = 0.0

@@ -66,6 +66,7 @@ expected = {
     "--min-cluster": f"{projectors.GetMinimumClusterSize():g}",
     "--pattern-spacing": f"{projectors.GetPatternSpacing():g}",
     "--min-cluster-area": f"{projectors.GetMinimumClusterArea():g}",
+    "--min-support": f"{projectors.GetMinimumPatternSupport():g}",
     "--merge": f"{projectors.GetMergeDistance():g}",
     "--smooth-normals": f"{clusters.GetNormalSmoothing():g}",
 }
@@ -105,7 +106,7 @@ targets = {
                      "FadeFrames", "ObbReuseOverlap", "PatternFit", "PatternSize",
                      "ClipPatternToHighlight", "MinimumPatternSize", "ViewFacing",
                      "MinimumClusterSize", "MaximumPatterns", "PatternSpacing",
-                     "MinimumClusterArea", "MergeDistance", "SplitElongated", "SplitAspect",
+                     "MinimumClusterArea", "MinimumPatternSupport", "MergeDistance", "SplitElongated", "SplitAspect",
                      "MaximumSplit", "PatternOffset", "PatternRotation", "PatternAxisScale",
                      "PatternSquash")
     },
@@ -129,6 +130,7 @@ targets = {
         "SetMaximumPatterns": projectors.GetMaximumPatterns(),
         "SetPatternSpacing": projectors.GetPatternSpacing(),
         "SetMinimumClusterArea": projectors.GetMinimumClusterArea(),
+        "SetMinimumPatternSupport": projectors.GetMinimumPatternSupport(),
         "SetMergeDistance": projectors.GetMergeDistance(),
         "SetNormalSmoothing": clusters.GetNormalSmoothing(),
         "SetSplitElongated": int(projectors.GetSplitElongated()),
