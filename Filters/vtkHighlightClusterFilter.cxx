@@ -33,6 +33,7 @@
 #include "vtkPolyData.h"
 #include "vtkProp3D.h"
 #include "vtkProperty.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
 #include "vtkToonMeshCache.h"
@@ -954,6 +955,18 @@ int vtkHighlightClusterFilter::RequestData(
     pointData->SetNormals(cache.ComputedNormals);
   }
   AddClusterTable(output->GetFieldData(), found, thresholds[1]);
+  if (this->Renderer && this->Renderer->GetRenderWindow())
+  {
+    // Whether the view has drawn a frame yet: vtkRenderer::ResetCamera runs the pipeline
+    // for the bounds before the first frame, with the camera of before the reset; the
+    // projector filter does not count such executions as frames (see its
+    // TemporalCoherence). A renderer in no window (a pipeline that only filters) draws
+    // nothing: no flag.
+    vtkNew<vtkUnsignedCharArray> rendered;
+    rendered->SetName("HighlightViewRendered");
+    rendered->InsertNextValue(this->Renderer->GetLastRenderTimeInSeconds() >= 0.0 ? 1 : 0);
+    output->GetFieldData()->AddArray(rendered);
+  }
   return 1;
 }
 

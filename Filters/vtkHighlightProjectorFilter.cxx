@@ -467,7 +467,9 @@ struct MeshState
   toon::ProjectorCoherence Coherence; ///< the tracked clusters' previous projectors
   vtkMTimeType InputTime = 0;         ///< the input's modification time at the last execution
   std::map<int, int> TrackLights;     ///< the light of each track with a projector
-  std::map<int, int> SplitCounts;     ///< SplitElongated: each track's pieces
+  /// The last execution came before its view's first frame (HighlightViewRendered 0).
+  bool LastUnseen = false;
+  std::map<int, int> SplitCounts; ///< SplitElongated: each track's pieces
 
   // Polygons around each point (polys and strips), rebuilt when the cells change, and the
   // HighlightProjectorId array, reused while the point count stays.
@@ -1113,8 +1115,16 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     cache.Coherence.Reset();
   }
-  // The same input again (only a parameter here changed) replaces the last frame.
-  cache.Coherence.Begin(input->GetMTime() == std::exchange(cache.InputTime, input->GetMTime()));
+  // The same input again (only a parameter here changed) replaces the last frame, and so
+  // does every execution before the view's first frame after the first one: those ran for
+  // vtkRenderer::ResetCamera's bounds (with the camera of before the reset) and the like,
+  // and were never seen; projectors smoothed from them or patterns faded in from them
+  // would make the first picture wrong.
+  vtkDataArray* rendered = input->GetFieldData()->GetArray("HighlightViewRendered");
+  const bool unseen = rendered && rendered->GetNumberOfTuples() == 1 && rendered->GetTuple1(0) == 0;
+  const bool previous = std::exchange(cache.LastUnseen, unseen);
+  cache.Coherence.Begin(
+    input->GetMTime() == std::exchange(cache.InputTime, input->GetMTime()) || (unseen && previous));
   const toon::CoherenceParameters coherence = this->Coherence();
   const toon::PatternTransform global = this->GlobalTransform();
   const double reuse = coherent ? this->ObbReuseOverlap : 1.0;

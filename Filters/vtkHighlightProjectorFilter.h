@@ -388,7 +388,7 @@ protected:
   int PatternFit = Contain;
   double PatternSize = 32.0;
   double MinimumPatternSize = 24.0;
-  double ViewFacing = 0.5;
+  double ViewFacing = 1.0;
   bool SplitElongated = false;
   double SplitAspect = 3.0;
   int MaximumSplit = 4;

@@ -92,6 +92,12 @@ if frames:
         renderer.GetActiveCamera().Azimuth(15.0)
         key(None, "p" if frame % 2 == 0 else "l")
         print("frame %d: %d clusters" % (frame, clusters.GetNumberOfClusters()))
+    # A pattern fades in over the projector filter's FadeFrames executions: four more small
+    # camera steps let the highlights of the last light settle before the screenshot (a
+    # frame drawn again without a change executes nothing, and does not advance a fade).
+    for _ in range(projectors.GetFadeFrames()):
+        renderer.GetActiveCamera().Azimuth(1.0)
+        window.Render()
     if screenshot:
         from vtkmodules.vtkIOImage import vtkPNGWriter
         from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter

@@ -51,19 +51,23 @@ run_tool(abstraction 0 "wrote" "${MESH_DIR}/cow.off" --max-patterns 1 --min-clus
   --pattern-spacing 2 --min-pattern-size 30 --view-facing 0.5 --softness 0.5 --out abstraction.png
   --size 160x160)
 # The rest of the abstraction and the artist's controls: each changes the picture.
-# (The split on the knot: the cow's highlights are too short for it at this size.)
+# (The split on the knot: the cow's highlights are too short for it.)
 run_tool(controls-plain-cow 0 "wrote" "${MESH_DIR}/cow.off" --out controls-plain-cow.png
   --size 160x160)
 run_tool(controls-plain-knot1 0 "wrote" "${MESH_DIR}/knot1.off" --out controls-plain-knot1.png
-  --size 160x160)
+  --size 240x240)
 foreach (control IN ITEMS "knot1;split;4,1.5" "cow;smooth-normals;3" "cow;merge;0.3"
-    "cow;min-cluster-area;200" "cow;min-support;0" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
+    "cow;min-cluster-area;800" "cow;min-support;0" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
     "cow;pattern-scale;1.5,0.7" "cow;pattern-squash;0.4")
   list(GET control 0 mesh)
   list(GET control 1 name)
   list(GET control 2 value)
+  set(size 160x160)
+  if (mesh STREQUAL "knot1")
+    set(size 240x240) # the knot's highlights hold a split pattern from this size on
+  endif ()
   run_tool(controls-${name} 0 "wrote" "${MESH_DIR}/${mesh}.off" --${name} ${value}
-    --out controls-${name}.png --size 160x160)
+    --out controls-${name}.png --size ${size})
   file(SHA256 "${WORK_DIR}/controls-plain-${mesh}.png" hash_plain)
   file(SHA256 "${WORK_DIR}/controls-${name}.png" hash_control)
   if (hash_plain STREQUAL hash_control)
