@@ -1217,6 +1217,73 @@ TEST(ToonRendering, WholeStarOnAnElongatedHighlightUnlessClipped)
   }
 }
 
+// A script's first picture after vtkRenderer::ResetCamera (which runs the pipeline for the
+// bounds, with the camera of before): the executions before the view's first frame do not
+// count as frames, so the first picture's projectors are those of its own view: the
+// construction alone (to 1e-9: the camera turned away and back differs in its last bits),
+// every pattern opaque (they were smoothed from the other camera and faded in from it). After the
+// first frame, the executions are frames again.
+TEST(ToonRendering, ExecutionsBeforeTheFirstFrameAreNotFrames)
+{
+  SceneOptions options;
+  options.Mesh = "cow";
+  // (OBB would reuse or refine the unseen executions' boxes: an up vector within a degree
+  // of the optimizer's, not the same bits.)
+  options.UpMode = vtkHighlightProjectorFilter::MinRectangle;
+  Scene scene(options);
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  camera->Azimuth(-50.0); // the camera the pipeline sees first
+  scene.Projectors->Update();
+  camera->Azimuth(50.0);
+  scene.Projectors->Update(); // ResetCameraClippingRange and the like: another unseen one
+  camera->Azimuth(3.0);
+  scene.Render();
+  vtkFieldData* shown = scene.Projectors->GetOutput()->GetFieldData();
+  ASSERT_NE(shown->GetArray("HighlightViewRendered"), nullptr);
+  EXPECT_EQ(shown->GetArray("HighlightViewRendered")->GetTuple1(0), 0.0);
+  // The same view from a fresh pipeline, without coherence: the construction alone.
+  Scene fresh(options);
+  fresh.Renderer->GetActiveCamera()->Azimuth(3.0);
+  fresh.Projectors->SetTemporalCoherence(false);
+  fresh.Render();
+  vtkFieldData* alone = fresh.Projectors->GetOutput()->GetFieldData();
+  vtkDataArray* opacity = shown->GetArray("HighlightPatternOpacity");
+  ASSERT_EQ(
+    opacity->GetNumberOfTuples(), alone->GetArray("HighlightPatternOpacity")->GetNumberOfTuples());
+  ASSERT_GT(opacity->GetNumberOfTuples(), 0);
+  for (const char* name : { "HighlightProjectorMatrix", "HighlightPatternOpacity" })
+  {
+    vtkDataArray* a = shown->GetArray(name);
+    vtkDataArray* b = alone->GetArray(name);
+    for (vtkIdType i = 0; i < a->GetNumberOfValues(); ++i)
+    {
+      ASSERT_NEAR(a->GetComponent(i / a->GetNumberOfComponents(),
+                    static_cast<int>(i % a->GetNumberOfComponents())),
+        b->GetComponent(
+          i / b->GetNumberOfComponents(), static_cast<int>(i % b->GetNumberOfComponents())),
+        1e-9)
+        << name << " " << i;
+    }
+  }
+  for (vtkIdType c = 0; c < opacity->GetNumberOfTuples(); ++c)
+  {
+    EXPECT_TRUE(opacity->GetTuple1(c) == 0.0 || opacity->GetTuple1(c) == 1.0) << c;
+  }
+  // The next frames follow the first: a camera step smooths from it (no jump to the
+  // construction), and the view now counts as rendered.
+  camera->Azimuth(10.0);
+  scene.Render();
+  vtkFieldData* next = scene.Projectors->GetOutput()->GetFieldData();
+  EXPECT_EQ(next->GetArray("HighlightViewRendered")->GetTuple1(0), 1.0);
+  bool fading = false;
+  vtkDataArray* after = next->GetArray("HighlightPatternOpacity");
+  for (vtkIdType c = 0; c < after->GetNumberOfTuples(); ++c)
+  {
+    fading = fading || (after->GetTuple1(c) > 0.0 && after->GetTuple1(c) < 1.0);
+  }
+  EXPECT_TRUE(fading) << "a 10 degree step starts some fade: the frames are followed again";
+}
+
 // MinimumPatternSupport by hand: the patch spans 2 x 4 sin(20 deg) = 2.74 across and 3 along,
 // its highlight centred; a pattern P across drawn whole needs 90% of its central disc of
 // radius 0.35 P on the surface: P = 4 (radius 1.4, a sliver past the sides) fits, P = 5
