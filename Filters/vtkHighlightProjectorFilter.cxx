@@ -577,26 +577,60 @@ struct MeshState
     std::vector<double> support(projectors.size(), 0.0);
     std::vector<char> covered(Grid * Grid);
     std::vector<std::array<double, 2>> corners;
+    std::vector<char>& marked = this->Visited; // all 0 between calls
+    marked.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
       std::fill(covered.begin(), covered.end(), 0);
-      const auto fill = [&](const std::int64_t* begin, const std::int64_t* end)
+      // Texture coordinates by the relative matrix's first, second and fourth rows.
+      const std::array<double, 16>& m = projectors[c].RelativeMatrix;
+      const toon::Vector3& center = projectors[c].Center;
+      const auto project = [&](std::int64_t q)
       {
-        corners.clear();
-        for (const std::int64_t* q = begin; q != end; ++q)
-        {
-          corners.push_back(toon::ProjectTextureCoordinates(projectors[c], PointOf(points, *q)));
-        }
-        for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
-        {
-          Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered);
-        }
+        const toon::Vector3 x = toon::Sub(PointOf(points, q), center);
+        const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
+        return std::array<double, 2>{ 0.5 *
+            ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),
+          0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0) };
       };
       for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
       {
         for (std::int64_t p : *list)
         {
-          this->Links.ForEachPolygonAround(p, fill);
+          marked[static_cast<std::size_t>(p)] = 1;
+        }
+      }
+      // Each polygon once: from the first of its points in the footprint.
+      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
+      {
+        for (std::int64_t p : *list)
+        {
+          this->Links.ForEachPolygonAround(p,
+            [&](const std::int64_t* begin, const std::int64_t* end)
+            {
+              const std::int64_t* first = std::find_if(begin, end,
+                [&](std::int64_t q) { return marked[static_cast<std::size_t>(q)] != 0; });
+              if (first == end || *first != p)
+              {
+                return;
+              }
+              corners.clear();
+              for (const std::int64_t* q = begin; q != end; ++q)
+              {
+                corners.push_back(project(*q));
+              }
+              for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
+              {
+                Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered);
+              }
+            });
+        }
+      }
+      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
+      {
+        for (std::int64_t p : *list)
+        {
+          marked[static_cast<std::size_t>(p)] = 0;
         }
       }
       int inside = 0;
