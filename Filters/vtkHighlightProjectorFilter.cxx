@@ -575,7 +575,7 @@ struct MeshState
       this->FrustumPoints(mesh, projectors, std::vector<double>(projectors.size(), 1.0), members);
     vtkPoints* points = mesh->GetPoints();
     std::vector<double> support(projectors.size(), 0.0);
-    std::vector<char> covered(Grid * Grid);
+    std::vector<char> covered(static_cast<std::size_t>(Grid) * Grid);
     std::vector<std::array<double, 2>> corners;
     std::vector<char>& marked = this->Visited; // all 0 between calls
     marked.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
@@ -644,7 +644,7 @@ struct MeshState
           if (dx * dx + dy * dy <= Radius * Radius)
           {
             ++inside;
-            hit += covered[static_cast<std::size_t>(y * Grid + x)];
+            hit += covered[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)];
           }
         }
       }
@@ -680,7 +680,8 @@ struct MeshState
         const double w2 = 1.0 - w0 - w1;
         if (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0)
         {
-          cells[static_cast<std::size_t>(y * grid + x)] = 1;
+          cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
+            static_cast<std::size_t>(x)] = 1;
         }
       }
     }

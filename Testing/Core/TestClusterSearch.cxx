@@ -517,7 +517,7 @@ TEST(MeshGraph, SmoothNormalsAveragesTheWeldedOneRing)
   // Points 2 and 3 (one weld group): 2, 3 and their edge neighbours 0, 1 and 4, 5 (5's
   // normal is zero and counts as nothing): (1, 1, 3); points 0 and 5 the same.
   const double norm = std::sqrt(11.0);
-  for (int p : { 0, 2, 3, 5 })
+  for (std::size_t p : { 0U, 2U, 3U, 5U })
   {
     EXPECT_NEAR(out[3 * p], 1.0 / norm, 1e-15) << p;
     EXPECT_NEAR(out[3 * p + 1], 1.0 / norm, 1e-15) << p;

@@ -1030,7 +1030,7 @@ TEST(Projector, PatternTransformMovesTurnsAndScalesThePattern)
     toon::PatternTransform identity;
     EXPECT_TRUE(identity.IsIdentity());
     const Projector same = toon::TransformedProjector(p, identity, projection);
-    EXPECT_EQ(std::memcmp(same.Matrix.data(), p.Matrix.data(), sizeof(p.Matrix)), 0);
+    EXPECT_EQ(same.Matrix, p.Matrix);
 
     toon::PatternTransform offset;
     offset.Offset = { 1.0, -0.5 }; // the centre moves to P_m + e V_right - e/2 V_up
