@@ -246,6 +246,13 @@ std::vector<toon::Vector3> NearestDistinctPoints(vtkStaticPointLocator* locator,
 }
 
 /// The projectors of one execution, in output order, and their field arrays.
+/// SplitElongated's memory of one track: its pieces' centres in its projector's frame
+/// (right, up, look components about P_m; as many as pieces).
+struct SplitState
+{
+  std::vector<toon::Vector3> Places;
+};
+
 struct ProjectorTable
 {
   std::vector<toon::Projector> Projectors;
@@ -266,13 +273,16 @@ struct ProjectorTable
   /**
    * SplitElongated: each shown projector of a long cluster becomes its pieces
    * (toon::SplitProjector), the first in its place and the others appended, each with the
-   * points of its segment; `counts` holds each track's piece count of the last execution
-   * and receives this one's.
+   * points of its segment. `last` holds each track's pieces of the last execution (their
+   * count and their centres in the cluster projector's frame): while the count holds, each
+   * piece's place in that frame moves toward today's by `follow` (1 - exp(-1 / the
+   * smoothing time)), so that the pieces ride on the cluster's smoothed projector instead
+   * of jumping with the ends of its vertex set.
    */
   void Split(MemberLists& members, vtkPoints* points, const toon::SplitParameters& split,
-    toon::ProjectionMode projection, std::map<int, int>& counts)
+    toon::ProjectionMode projection, double follow, std::map<int, SplitState>& last)
   {
-    std::map<int, int> next;
+    std::map<int, SplitState> next;
     const std::size_t n = this->Projectors.size();
     for (std::size_t p = 0; p < n; ++p)
     {
@@ -281,38 +291,60 @@ struct ProjectorTable
         continue;
       }
       const int track = this->Tracks[p];
-      const auto last = track >= 0 ? counts.find(track) : counts.end();
+      const auto before = track >= 0 ? last.find(track) : last.end();
       std::vector<toon::Vector3> xyz;
       xyz.reserve(members[p].size());
       for (std::int64_t id : members[p])
       {
         xyz.push_back(PointOf(points, id));
       }
-      const toon::ProjectorPieces pieces = toon::SplitProjector(
-        this->Projectors[p], xyz, split, last != counts.end() ? last->second : 0, projection);
+      const toon::Projector whole = this->Projectors[p];
+      toon::ProjectorPieces pieces = toon::SplitProjector(whole, xyz, split,
+        before != last.end() ? static_cast<int>(before->second.Places.size()) : 0, projection);
+      const std::size_t count = pieces.Projectors.size();
+      SplitState state;
+      for (std::size_t k = 0; k < count && count > 1; ++k)
+      {
+        toon::Projector& piece = pieces.Projectors[k];
+        const toon::Vector3 offset = toon::Sub(piece.Center, whole.Center);
+        toon::Vector3 place{ toon::Dot(offset, whole.Right), toon::Dot(offset, whole.Up),
+          toon::Dot(offset, whole.Look) };
+        if (before != last.end() && before->second.Places.size() == count)
+        {
+          const toon::Vector3& old = before->second.Places[k];
+          place = toon::Add(old, toon::Scaled(toon::Sub(place, old), follow));
+          const toon::Vector3 target = toon::Add(whole.Center,
+            toon::Add(
+              toon::Add(toon::Scaled(whole.Right, place[0]), toon::Scaled(whole.Up, place[1])),
+              toon::Scaled(whole.Look, place[2])));
+          piece = toon::MovedProjector(piece, toon::Sub(target, piece.Center));
+        }
+        state.Places.push_back(place);
+      }
       if (track >= 0)
       {
-        next[track] = static_cast<int>(pieces.Projectors.size());
+        state.Places.resize(count); // one place (unused) when not split
+        next[track] = std::move(state);
       }
-      if (pieces.Projectors.size() < 2)
+      if (count < 2)
       {
         continue;
       }
-      MemberLists lists(pieces.Projectors.size());
+      MemberLists lists(count);
       for (std::size_t i = 0; i < members[p].size(); ++i)
       {
         lists[static_cast<std::size_t>(pieces.Piece[i])].push_back(members[p][i]);
       }
       this->Projectors[p] = pieces.Projectors[0];
       members[p] = std::move(lists[0]);
-      for (std::size_t k = 1; k < pieces.Projectors.size(); ++k)
+      for (std::size_t k = 1; k < count; ++k)
       {
         this->Add(pieces.Projectors[k], this->Opacity[p], track, this->Lights[p]);
         this->Parents.back() = static_cast<int>(p);
         members.push_back(std::move(lists[k]));
       }
     }
-    counts = std::move(next);
+    last = std::move(next);
   }
 
   /// What pattern selection weighs of each cluster's projector.
@@ -469,7 +501,7 @@ struct MeshState
   std::map<int, int> TrackLights;     ///< the light of each track with a projector
   /// The last execution came before its view's first frame (HighlightViewRendered 0).
   bool LastUnseen = false;
-  std::map<int, int> SplitCounts; ///< SplitElongated: each track's pieces
+  std::map<int, SplitState> Splits; ///< SplitElongated: each track's pieces
 
   // Polygons around each point (polys and strips), rebuilt when the cells change, and the
   // HighlightProjectorId array, reused while the point count stays.
@@ -1228,11 +1260,14 @@ int vtkHighlightProjectorFilter::RequestData(
     toon::SplitParameters split;
     split.Aspect = this->SplitAspect;
     split.MaximumPieces = this->MaximumSplit;
-    placed.Split(members, points, split, parameters.Projection, cache.SplitCounts);
+    const double follow = coherent && coherence.TimeConstant > 0.0
+      ? 1.0 - std::exp(-1.0 / coherence.TimeConstant)
+      : 1.0;
+    placed.Split(members, points, split, parameters.Projection, follow, cache.Splits);
   }
   else
   {
-    cache.SplitCounts.clear();
+    cache.Splits.clear();
   }
   // The artist's transforms on what coherence followed (its history keeps the frames
   // before them).

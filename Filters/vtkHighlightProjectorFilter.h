@@ -237,8 +237,10 @@ public:
    * cluster (toon::SplitProjector). The first piece keeps the cluster's projector index,
    * the others follow every other projector, each with its cluster's track and opacity;
    * `HighlightProjectorParent` names the projector each was split from (itself for one not
-   * split). The pieces move with their cluster's followed projector, and a track keeps its
-   * piece count while its length stays within a quarter pattern of it.
+   * split). The pieces ride on their cluster's followed projector: with TemporalCoherence,
+   * while a track keeps its piece count (within a quarter pattern of its length), each
+   * piece's place in the projector's frame follows today's by the smoothing time, so the
+   * pieces do not jump with the ends of the cluster's vertex set.
    */
   vtkSetMacro(SplitElongated, bool);
   vtkGetMacro(SplitElongated, bool);

@@ -807,6 +807,16 @@ Projector TransformedProjector(
   return out;
 }
 
+Projector MovedProjector(const Projector& projector, const Vector3& shift)
+{
+  Projector out = projector;
+  out.Center = Add(projector.Center, shift);
+  out.Position = Add(projector.Position, shift);
+  out.Matrix = ToRowMajor(ToGlm(projector.RelativeMatrix) *
+    glm::translate(glm::dmat4(1.0), glm::dvec3(-out.Center[0], -out.Center[1], -out.Center[2])));
+  return out;
+}
+
 ProjectorPieces SplitProjector(const Projector& projector, const std::vector<Vector3>& points,
   const SplitParameters& parameters, int previous, ProjectionMode projection)
 {

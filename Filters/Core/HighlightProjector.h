@@ -367,6 +367,10 @@ struct PatternTransform
 Projector TransformedProjector(
   const Projector& projector, const PatternTransform& transform, ProjectionMode projection);
 
+/// `projector` moved by `shift` (its frame, frustum and depth range kept): Position and
+/// Center move, the matrices follow.
+Projector MovedProjector(const Projector& projector, const Vector3& shift);
+
 /// SplitElongated's rule.
 struct SplitParameters
 {

@@ -396,3 +396,94 @@ TEST(TemporalCoherence, AParameterChangeReplacesTheFrame)
   pipeline.Step(3.0);
   EXPECT_EQ(pipeline.Errors->Count, 0);
 }
+
+// SplitElongated under motion: along a 1-degree orbit of the knot (its tubes' highlights
+// hold several patterns), each piece of a tracked cluster (its track, its place among the
+// cluster's pieces) moves from frame to frame, while the piece count holds, no more than the
+// cluster's own unsplit pattern does (the same orbit, SplitElongated off) plus a fifth of
+// its pattern's half-width: the pieces ride on the cluster's smoothed projector. The count
+// holds in most frames (its hysteresis).
+TEST(TemporalCoherence, SplitPiecesFollowTheirCluster)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("knot1");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  Pipeline whole(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  for (Pipeline* p : { &pipeline, &whole })
+  {
+    p->Projectors->SetSplitElongated(p == &pipeline);
+    p->Projectors->SetSplitAspect(1.5);
+    p->Projectors->SetMaximumSplit(6);
+    p->Projectors->SetPatternSpacing(0.0);
+    p->Projectors->SetMinimumPatternSupport(0.0);
+  }
+  using Pieces = std::map<int, std::vector<std::array<double, 4>>>; // track -> centre, extent
+  const auto pieces = [](vtkPolyData* out)
+  {
+    Pieces found;
+    vtkFieldData* fd = out->GetFieldData();
+    const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
+    vtkDataArray* centers = fd->GetArray("HighlightProjectorCenter");
+    vtkDataArray* extents = fd->GetArray("HighlightProjectorExtent");
+    vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
+    for (std::size_t p = 0; p < tracks.size(); ++p)
+    {
+      const auto id = static_cast<vtkIdType>(p);
+      if (tracks[p] >= 0 && opacity->GetTuple1(id) >= 1.0)
+      {
+        std::array<double, 4> piece{};
+        centers->GetTuple(id, piece.data());
+        piece[3] = extents->GetTuple1(id);
+        found[tracks[p]].push_back(piece);
+      }
+    }
+    return found;
+  };
+  const auto distance = [](const std::array<double, 4>& a, const std::array<double, 4>& b)
+  {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+      (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  Pieces before = pieces(pipeline.Run());
+  Pieces wholeBefore = pieces(whole.Run());
+  int compared = 0;
+  int split = 0;
+  int held = 0;
+  int changed = 0;
+  for (int f = 0; f < 40; ++f)
+  {
+    Pieces now = pieces(pipeline.Step(1.0));
+    Pieces wholeNow = pieces(whole.Step(1.0));
+    for (const auto& entry : now)
+    {
+      const auto last = before.find(entry.first);
+      const auto cluster = wholeNow.find(entry.first);
+      const auto clusterBefore = wholeBefore.find(entry.first);
+      if (last == before.end() || cluster == wholeNow.end() || clusterBefore == wholeBefore.end())
+      {
+        continue;
+      }
+      if (last->second.size() != entry.second.size())
+      {
+        ++changed;
+        continue;
+      }
+      ++held;
+      split += entry.second.size() > 1 ? 1 : 0;
+      const double own = distance(cluster->second[0], clusterBefore->second[0]);
+      for (std::size_t k = 0; k < entry.second.size(); ++k)
+      {
+        const double moved = distance(last->second[k], entry.second[k]);
+        EXPECT_LE(moved, own + 0.2 * entry.second[k][3])
+          << "track " << entry.first << " piece " << k << " frame " << f;
+        ++compared;
+      }
+    }
+    before = std::move(now);
+    wholeBefore = std::move(wholeNow);
+  }
+  EXPECT_GT(split, 20) << "the orbit keeps split clusters";
+  EXPECT_GT(compared, 0);
+  EXPECT_LE(changed, held / 10) << "piece counts changed " << changed << " times, held " << held;
+  EXPECT_EQ(pipeline.Errors->Count + whole.Errors->Count, 0) << pipeline.Errors->LastMessage;
+}
