@@ -1004,6 +1004,24 @@ void vtkHighlightProjectorFilter::RemoveTrackPatternTransform(int track)
   }
 }
 
+void vtkHighlightProjectorFilter::RemoveAllLightPatternTransforms()
+{
+  if (!this->Internal->LightTransforms.empty())
+  {
+    this->Internal->LightTransforms.clear();
+    this->Modified();
+  }
+}
+
+void vtkHighlightProjectorFilter::RemoveAllTrackPatternTransforms()
+{
+  if (!this->Internal->TrackTransforms.empty())
+  {
+    this->Internal->TrackTransforms.clear();
+    this->Modified();
+  }
+}
+
 void vtkHighlightProjectorFilter::RemoveAllPatternTransforms()
 {
   if (!this->Internal->LightTransforms.empty() || !this->Internal->TrackTransforms.empty())

@@ -285,8 +285,11 @@ public:
   void SetTrackPatternTransform(int track, double offsetRight, double offsetUp, double rotation,
     double scaleX, double scaleY, double squash);
   void RemoveTrackPatternTransform(int track);
-  /// Removes every light's and track's transform (the global controls stay).
+  /// Removes every light's and track's transform (the global controls stay), or only the
+  /// lights' or the tracks'.
   void RemoveAllPatternTransforms();
+  void RemoveAllLightPatternTransforms();
+  void RemoveAllTrackPatternTransforms();
   ///@}
 
   ///@{

@@ -22,7 +22,8 @@ set(toon_exposed_properties
   ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonMinimumClusterArea
   ToonMinimumPatternSupport
   ToonMergeDistance ToonNormalSmoothing ToonSplitElongated ToonSplitAspect ToonMaximumSplit
-  ToonPatternOffset ToonPatternRotation ToonPatternAxisScale ToonPatternSquash ToonSoftness ToonOutline
+  ToonPatternOffset ToonPatternRotation ToonPatternAxisScale ToonPatternSquash
+  ToonLightPatternTransforms ToonTrackPatternTransforms ToonSoftness ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
   ToonUpVectorMode ToonProjectionMode)

@@ -17,6 +17,7 @@
 #include "vtkRenderer.h"
 
 #include <array>
+#include <cmath>
 
 vtkStandardNewMacro(vtkToonHighlightsRepresentation);
 
@@ -295,6 +296,38 @@ void vtkToonHighlightsRepresentation::SetPatternAxisScale(double x, double y)
 void vtkToonHighlightsRepresentation::SetPatternSquash(double squash)
 {
   this->ForEachPath([&](Path& path) { path.Projectors->SetPatternSquash(squash); });
+}
+
+void vtkToonHighlightsRepresentation::SetLightPatternTransform(double light, double offsetRight,
+  double offsetUp, double rotation, double scaleX, double scaleY, double squash)
+{
+  this->ForEachPath(
+    [&](Path& path)
+    {
+      path.Projectors->SetLightPatternTransform(static_cast<int>(std::lround(light)), offsetRight,
+        offsetUp, rotation, scaleX, scaleY, squash);
+    });
+}
+
+void vtkToonHighlightsRepresentation::RemoveAllLightPatternTransforms()
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->RemoveAllLightPatternTransforms(); });
+}
+
+void vtkToonHighlightsRepresentation::SetTrackPatternTransform(double track, double offsetRight,
+  double offsetUp, double rotation, double scaleX, double scaleY, double squash)
+{
+  this->ForEachPath(
+    [&](Path& path)
+    {
+      path.Projectors->SetTrackPatternTransform(static_cast<int>(std::lround(track)), offsetRight,
+        offsetUp, rotation, scaleX, scaleY, squash);
+    });
+}
+
+void vtkToonHighlightsRepresentation::RemoveAllTrackPatternTransforms()
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->RemoveAllTrackPatternTransforms(); });
 }
 
 void vtkToonHighlightsRepresentation::SetOutline(bool outline)

@@ -87,6 +87,15 @@ public:
   void SetPatternRotation(double degrees);
   void SetPatternAxisScale(double x, double y);
   void SetPatternSquash(double squash);
+  /// Per light and per tracked highlight (ParaView's repeated properties: seven values
+  /// each, the light index or track id first, a whole number passed as a double like the
+  /// rest; see vtkHighlightProjectorFilter).
+  void SetLightPatternTransform(double light, double offsetRight, double offsetUp, double rotation,
+    double scaleX, double scaleY, double squash);
+  void RemoveAllLightPatternTransforms();
+  void SetTrackPatternTransform(double track, double offsetRight, double offsetUp, double rotation,
+    double scaleX, double scaleY, double squash);
+  void RemoveAllTrackPatternTransforms();
   ///@}
 
   ///@{

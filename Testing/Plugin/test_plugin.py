@@ -278,6 +278,21 @@ def main():
               tuple(p.GetPatternOffset()) == (0.5, -0.25) and p.GetPatternRotation() == 30.0 and
               tuple(p.GetPatternAxisScale()) == (1.5, 0.75) and p.GetPatternSquash() == 0.2,
               f"the abstraction and artist properties reach the {which} path's filters")
+    # The per-light and per-track transforms: repeated properties of seven values.
+    display.ToonLightPatternTransforms = [0, 0.0, 0.0, 90.0, 1.0, 1.0, 0.0]
+    display.ToonTrackPatternTransforms = [0, 0.5, 0.0, 0.0, 1.0, 1.0, 0.0,
+                                          1, 0.0, 0.5, 0.0, 1.0, 1.0, 0.0]
+    Render(view)
+    printed = str(projectors)
+    check("LightPatternTransforms: 1" in printed and "TrackPatternTransforms: 2" in printed,
+          "Light and Track Pattern Transforms reach the projector filter (one light's, two "
+          "tracks')")
+    display.ToonLightPatternTransforms = []
+    display.ToonTrackPatternTransforms = []
+    Render(view)
+    printed = str(projectors)
+    check("LightPatternTransforms: 0" in printed and "TrackPatternTransforms: 0" in printed,
+          "emptied, they are removed")
     display.ToonNormalSmoothing = 0
     display.ToonMergeDistance = 0.0
     display.ToonMinimumClusterArea = 0.0
