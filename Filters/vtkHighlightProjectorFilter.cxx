@@ -691,12 +691,15 @@ struct MeshState
     const std::array<double, 2>& c, int grid, std::vector<char>& cells)
   {
     const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    if (!(std::abs(area) > 0.0) || !std::isfinite(area))
+    if (!(std::abs(area) > 0.0) || !std::isfinite(area) ||
+      !std::isfinite(a[0] + a[1] + b[0] + b[1] + c[0] + c[1]))
     {
       return;
     }
+    // Clamped in double before the cast: a corner far outside the texture (a cluster
+    // spanning 1e154) would overflow an int.
     const auto cell = [grid](double v)
-    { return std::clamp(static_cast<int>(std::floor(v * grid)), -1, grid); };
+    { return static_cast<int>(std::clamp(std::floor(v * grid), -1.0, static_cast<double>(grid))); };
     const int x0 = std::max(cell(std::min({ a[0], b[0], c[0] })), 0);
     const int x1 = std::min(cell(std::max({ a[0], b[0], c[0] })), grid - 1);
     const int y0 = std::max(cell(std::min({ a[1], b[1], c[1] })), 0);

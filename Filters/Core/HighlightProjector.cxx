@@ -844,7 +844,14 @@ ProjectorPieces SplitProjector(const Projector& projector, const std::vector<Vec
   const double length = alongUp ? span[1] - span[0] : span[3] - span[2];
   // Patterns that fit along it, with a quarter pattern of hysteresis around the last count.
   const double fits = length / (2.0 * extent);
-  int count = fits >= parameters.Aspect ? static_cast<int>(std::floor(fits)) : 1;
+  if (!std::isfinite(fits))
+  {
+    return pieces;
+  }
+  // Capped in double before the cast (a cluster spanning 1e154 holds more than an int).
+  int count = fits >= parameters.Aspect
+    ? static_cast<int>(std::min(std::floor(fits), static_cast<double>(parameters.MaximumPieces)))
+    : 1;
   if (previous > 1 && fits >= parameters.Aspect - 0.25 && fits >= previous - 0.25 &&
     fits < previous + 1.25)
   {
@@ -863,7 +870,9 @@ ProjectorPieces SplitProjector(const Projector& projector, const std::vector<Vec
   {
     const Vector3 q = Sub(points[i], projector.Center);
     const double t = (Dot(q, axis) - low) / length * count;
-    const int k = std::clamp(static_cast<int>(std::floor(t)), 0, count - 1);
+    const int k = std::isfinite(t)
+      ? static_cast<int>(std::clamp(std::floor(t), 0.0, static_cast<double>(count - 1)))
+      : 0;
     pieces.Piece[i] = k;
     across[static_cast<std::size_t>(k)] =
       Add(across[static_cast<std::size_t>(k)], Sub(q, Scaled(axis, Dot(q, axis))));
