@@ -221,8 +221,9 @@ public:
    * the view direction at its centre (1), read from the cluster filter's
    * HighlightViewDirection: on a highlight seen at a grazing angle (near a silhouette) the
    * pattern is then foreshortened less, so it keeps its shape on screen. In [0, 1],
-   * default 0.5 (halfway: the pattern still lies along the surface, and the share of whole
-   * patterns over an orbit is highest there, docs/patterns.md).
+   * default 1 (the pattern is projected onto the surface as the viewer sees it: of 0, 0.5
+   * and 1 only 1 keeps 90% or more of the pattern pixels in whole patterns on every
+   * libcgal-demo mesh, still and along an orbit, docs/patterns.md).
    */
   vtkSetMacro(ViewFacing, double);
   vtkGetMacro(ViewFacing, double);
