@@ -12,15 +12,12 @@ import subprocess
 import sys
 import tempfile
 
-import numpy
-from vtkmodules.vtkFiltersCore import vtkPolyDataNormals
 from vtkmodules.vtkImagingCore import vtkImageConstantPad
 from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
 from vtkmodules.vtkIOXML import vtkXMLPolyDataWriter
 from vtkmodules.vtkFiltersCore import vtkImageAppend
-from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-from toonhighlights import vtkToonMeshReader
+from legibility import jittered
 
 SIZE = "260x260"
 VIEW = ["--camera", "20,15,1.3"]
@@ -69,22 +66,10 @@ CONTROLS = [
 
 
 def noisy(path, out, sigma=0.15, seed=1):
-    """The mesh with its normals jittered by N(0, sigma) per component (a noisy scan)."""
-    reader = vtkToonMeshReader()
-    reader.SetFileName(path)
-    normals = vtkPolyDataNormals()
-    normals.SetInputConnection(reader.GetOutputPort())
-    normals.SplittingOff()
-    normals.Update()
-    mesh = normals.GetOutput()
-    n = vtk_to_numpy(mesh.GetPointData().GetNormals()).astype(float)
-    n += numpy.random.default_rng(seed).normal(0.0, sigma, n.shape)
-    n /= numpy.linalg.norm(n, axis=1, keepdims=True)
-    array = numpy_to_vtk(n.astype(numpy.float32), deep=1)
-    array.SetName("Normals")
-    mesh.GetPointData().SetNormals(array)
+    """The mesh with its normals jittered by N(0, sigma) per component (a noisy scan), as
+    the legibility benchmark makes it, written to `out`."""
     writer = vtkXMLPolyDataWriter()
-    writer.SetInputData(mesh)
+    writer.SetInputData(jittered(path, sigma, seed))
     writer.SetFileName(out)
     writer.Write()
 

@@ -241,6 +241,35 @@ def apply_options(clusters, projectors, options, mesh):
         getattr(target, "Set" + name.split(".")[-1])(value)
 
 
+def filter_view(mesh, size, options):
+    """The two filters on `mesh` under toon-render's camera light, in an offscreen window of
+    `size` pixels (the pixel size the filters read), with `options`, after a first
+    execution. The window draws one empty frame first: the projector filter does not count
+    executions before a view's first frame as frames (with no frame, an orbit would never
+    advance its coherence)."""
+    renderer = vtkRenderer()
+    light = vtkLight()
+    light.SetLightTypeToCameraLight()
+    light.SetPosition(-1.0, 1.0, 2.0)
+    renderer.AddLight(light)
+    window = vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetSize(size, size)
+    window.AddRenderer(renderer)
+    actor = vtkActor()
+    clusters = vtkHighlightClusterFilter()
+    clusters.SetInputData(mesh)
+    clusters.SetRenderer(renderer)
+    clusters.SetProp3D(actor)
+    projectors = vtkHighlightProjectorFilter()
+    projectors.SetInputConnection(clusters.GetOutputPort())
+    apply_options(clusters, projectors, options, mesh)
+    renderer.ResetCamera(mesh.GetBounds())
+    window.Render()
+    projectors.Update()
+    return renderer, window, clusters, projectors
+
+
 CONTROLS = [("defaults", {}), ("split 4", dict(SplitElongated=True, MaximumSplit=4)),
             ("merge 5%", dict(MergeDistance="5%")), ("min area 30 px", dict(MinimumClusterArea=30.0)),
             ("smooth 4 rings", {"clusters.NormalSmoothing": 4}),
@@ -258,25 +287,7 @@ def costs(path, size, frames):
     mesh = reader.GetOutput()
     rows = []
     for label, options in CONTROLS:
-        renderer = vtkRenderer()
-        light = vtkLight()
-        light.SetLightTypeToCameraLight()
-        light.SetPosition(-1.0, 1.0, 2.0)
-        renderer.AddLight(light)
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetSize(size, size)
-        window.AddRenderer(renderer)
-        actor = vtkActor()
-        clusters = vtkHighlightClusterFilter()
-        clusters.SetInputData(mesh)
-        clusters.SetRenderer(renderer)
-        clusters.SetProp3D(actor)
-        projectors = vtkHighlightProjectorFilter()
-        projectors.SetInputConnection(clusters.GetOutputPort())
-        apply_options(clusters, projectors, options, mesh)
-        renderer.ResetCamera(mesh.GetBounds())
-        projectors.Update()
+        renderer, window, clusters, projectors = filter_view(mesh, size, options)
         cluster_ms = projector_ms = 0.0
         for _ in range(frames):
             renderer.GetActiveCamera().Azimuth(360.0 / frames)
@@ -305,25 +316,7 @@ def abstraction(path, size):
                 ("smooth 4, merge", {"clusters.NormalSmoothing": 4, "MergeDistance": "5%"})]
     for surface, mesh in (("clean", jittered(path, 0.0)), ("jittered", jittered(path, 0.15))):
         for label, options in settings:
-            renderer = vtkRenderer()
-            light = vtkLight()
-            light.SetLightTypeToCameraLight()
-            light.SetPosition(-1.0, 1.0, 2.0)
-            renderer.AddLight(light)
-            window = vtkRenderWindow()
-            window.SetOffScreenRendering(1)
-            window.SetSize(size, size)
-            window.AddRenderer(renderer)
-            actor = vtkActor()
-            clusters = vtkHighlightClusterFilter()
-            clusters.SetInputData(mesh)
-            clusters.SetRenderer(renderer)
-            clusters.SetProp3D(actor)
-            projectors = vtkHighlightProjectorFilter()
-            projectors.SetInputConnection(clusters.GetOutputPort())
-            apply_options(clusters, projectors, options, mesh)
-            renderer.ResetCamera(mesh.GetBounds())
-            projectors.Update()
+            renderer, window, clusters, projectors = filter_view(mesh, size, options)
             fd = projectors.GetOutput().GetFieldData()
             k = clusters.GetNumberOfClusters()
             opacity = [fd.GetArray("HighlightPatternOpacity").GetTuple1(c) for c in range(k)]
