@@ -94,8 +94,10 @@ struct MeshState
 {
   // What the data below was built from.
   vtkMTimeType PointsTime = 0;
+  vtkWeakPointer<vtkCellArray> Polys;
   vtkWeakPointer<vtkCellArray> Strips;
   vtkMTimeType CellsTime = 0;
+  std::uint64_t CellsFingerprint = 0; ///< vtkToonPolygons::Fingerprint of the cells
   vtkWeakPointer<vtkDataArray> InputNormals;
   vtkMTimeType NormalsTime = 0;
   vtkIdType NumberOfPoints = -1;
@@ -145,10 +147,16 @@ struct MeshState
   {
     vtkDataArray* normals = input->GetPointData()->GetNormals();
     return this->NumberOfPoints == input->GetNumberOfPoints() &&
-      this->PointsTime == input->GetPoints()->GetMTime() &&
-      this->Strips.Get() == input->GetStrips() && this->CellsTime == CellsTimeOf(input) &&
+      this->PointsTime == input->GetPoints()->GetMTime() && this->SameCellArrays(input) &&
       this->InputNormals.Get() == normals &&
       this->NormalsTime == (normals ? normals->GetMTime() : 0);
+  }
+
+  /// The same cell arrays, unmodified, as at the last build.
+  bool SameCellArrays(vtkPolyData* input) const
+  {
+    return this->Polys.Get() == input->GetPolys() && this->Strips.Get() == input->GetStrips() &&
+      this->CellsTime == CellsTimeOf(input);
   }
 
   static vtkMTimeType CellsTimeOf(vtkPolyData* input)
@@ -156,12 +164,76 @@ struct MeshState
     return std::max(input->GetPolys()->GetMTime(), input->GetStrips()->GetMTime());
   }
 
-  /// Rebuilds the graph and normals when the mesh changed; false (and `error`) when its
-  /// connectivity is unusable. `built` counts the rebuilds.
-  bool Update(vtkPolyData* input, std::string* error, vtkIdType& built)
+  /// Remembers what the state now describes.
+  void RecordInput(vtkPolyData* input, std::uint64_t fingerprint)
+  {
+    vtkDataArray* normals = input->GetPointData()->GetNormals();
+    this->NumberOfPoints = input->GetNumberOfPoints();
+    this->PointsTime = input->GetPoints()->GetMTime();
+    this->Polys = input->GetPolys();
+    this->Strips = input->GetStrips();
+    this->CellsTime = CellsTimeOf(input);
+    this->CellsFingerprint = fingerprint;
+    this->InputNormals = normals;
+    this->NormalsTime = normals ? normals->GetMTime() : 0;
+  }
+
+  /// The input's normals if usable (3 components, one per point), else null.
+  static vtkDataArray* UsableNormals(vtkPolyData* input)
+  {
+    vtkDataArray* normals = input->GetPointData()->GetNormals();
+    return normals && normals->GetNumberOfComponents() == 3 &&
+        normals->GetNumberOfTuples() == input->GetNumberOfPoints()
+      ? normals
+      : nullptr;
+  }
+
+  /// The normals: the input's, or (none usable) the welded mesh's, also kept as the
+  /// ComputedNormals array (the one of the last build, rewritten, when it has the size).
+  void UpdateNormals(vtkPolyData* input, const toon::PolygonList& polygons)
+  {
+    if (vtkDataArray* normals = UsableNormals(input))
+    {
+      CopyToDouble(normals, this->Normals);
+      this->ComputedNormals = nullptr;
+      return;
+    }
+    this->Normals.assign(this->Points.size(), 0.0);
+    this->Graph.ComputeWeldedNormals(this->Points.data(), polygons, this->Normals.data());
+    if (!this->ComputedNormals ||
+      this->ComputedNormals->GetNumberOfTuples() != input->GetNumberOfPoints())
+    {
+      this->ComputedNormals = vtkSmartPointer<vtkFloatArray>::New();
+      this->ComputedNormals->SetName("Normals");
+      this->ComputedNormals->SetNumberOfComponents(3);
+      this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
+    }
+    std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
+    this->ComputedNormals->Modified();
+  }
+
+  /**
+   * Brings the state to `input`: nothing when it is the same mesh; when only its points or
+   * normals changed over the same cells (a time step: the same cell arrays, or others with
+   * the same fingerprint), keeps the graph's adjacency, the patch partition and the frame to
+   * frame state (coherence, tracks) and refits the rest, as a fresh build would make it;
+   * otherwise rebuilds everything. False (and `error`) when the connectivity is unusable.
+   * `built` and `refitted` count the two.
+   */
+  bool Update(vtkPolyData* input, std::string* error, vtkIdType& built, vtkIdType& refitted)
   {
     if (this->Holds(input))
     {
+      return true;
+    }
+    const bool counted = this->NumberOfPoints == input->GetNumberOfPoints();
+    const bool sameArrays = counted && this->SameCellArrays(input);
+    const std::uint64_t fingerprint =
+      sameArrays ? this->CellsFingerprint : vtkToonPolygons::Fingerprint(input);
+    if (counted && fingerprint == this->CellsFingerprint)
+    {
+      this->Refit(input, fingerprint);
+      ++refitted;
       return true;
     }
     this->NumberOfPoints = -1;
@@ -184,31 +256,39 @@ struct MeshState
     {
       return false;
     }
-    vtkDataArray* normals = input->GetPointData()->GetNormals();
-    if (normals && normals->GetNumberOfComponents() == 3 &&
-      normals->GetNumberOfTuples() == input->GetNumberOfPoints())
-    {
-      CopyToDouble(normals, this->Normals);
-      this->ComputedNormals = nullptr;
-    }
-    else
-    {
-      this->Normals.assign(this->Points.size(), 0.0);
-      this->Graph.ComputeWeldedNormals(this->Points.data(), polygons, this->Normals.data());
-      this->ComputedNormals = vtkSmartPointer<vtkFloatArray>::New();
-      this->ComputedNormals->SetName("Normals");
-      this->ComputedNormals->SetNumberOfComponents(3);
-      this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
-      std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
-    }
+    this->UpdateNormals(input, polygons);
     this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
-    this->NumberOfPoints = input->GetNumberOfPoints();
-    this->PointsTime = input->GetPoints()->GetMTime();
-    this->Strips = input->GetStrips();
-    this->CellsTime = CellsTimeOf(input);
-    this->InputNormals = normals;
-    this->NormalsTime = normals ? normals->GetMTime() : 0;
+    this->RecordInput(input, fingerprint);
     return true;
+  }
+
+  /// Update's time step: new points or normals on the same graph.
+  void Refit(vtkPolyData* input, std::uint64_t fingerprint)
+  {
+    CopyToDouble(input->GetPoints()->GetData(), this->Points);
+    const bool regrouped = this->Graph.UpdatePoints(this->Points.data());
+    vtkToonPolygons collected;
+    if (!UsableNormals(input))
+    {
+      collected.Collect(input);
+    }
+    this->UpdateNormals(input, collected.List());
+    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
+    if (this->SmoothingRings > 0)
+    {
+      this->Graph.SmoothNormals(
+        this->Normals.data(), this->SmoothingRings, this->SmoothedNormals.data());
+    }
+    if (regrouped)
+    {
+      this->PatchesBuilt = false; // welds changed: the partition follows the new graph
+    }
+    else if (this->PatchesBuilt)
+    {
+      this->Patches.Refit(this->Points.data(),
+        this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
+    }
+    this->RecordInput(input, fingerprint);
   }
 
   /**
@@ -927,8 +1007,8 @@ int vtkHighlightClusterFilter::RequestData(
   const double scale = ThresholdScale(lights);
   const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
 
-  MeshState& cache = this->Internal->Meshes.Find(input);
-  if (!cache.Update(input, &error, this->MeshBuildCount))
+  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonRequestedTimeStep(outputVector));
+  if (!cache.Update(input, &error, this->MeshBuildCount, this->MeshRefitCount))
   {
     vtkErrorMacro(<< error);
     return 0;

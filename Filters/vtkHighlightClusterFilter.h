@@ -251,13 +251,27 @@ public:
 
   /**
    * How many times the filter built its per-mesh data (the welded point graph, the normals,
-   * the exact search's patches): once per mesh, and again when its points, cells or normals
-   * change; a moving camera or light never does. Composite input keeps one such state per
+   * the exact search's patches): once per mesh, and again when its cells change (new
+   * points or normals over the same cells are refitted, see GetMeshRefitCount); a moving
+   * camera or light never does. Composite input keeps one such state per
    * block (up to 16 blocks; beyond that the least recently used is rebuilt when it returns).
    */
   vtkIdType GetMeshBuildCount() const
   {
     return this->MeshBuildCount;
+  }
+
+  /**
+   * How many times the filter refitted its per-mesh data instead of building it: a time
+   * step, new point coordinates or normals over the same cells (the same cell arrays, or
+   * new ones with the same connectivity, as a reader delivers each step). The graph's
+   * adjacency and the exact search's patch partition are kept, the welds, normals and
+   * bounds made again, and the frame to frame state (coherence, tracks) carries on: the
+   * labels and clusters are those a fresh filter finds on that step.
+   */
+  vtkIdType GetMeshRefitCount() const
+  {
+    return this->MeshRefitCount;
   }
 
   /// Includes the lights, and the camera and prop where Eq. (1) depends on them (position,
@@ -284,6 +298,7 @@ protected:
   vtkIdType NumberOfClusters = 0;
   vtkIdType NumberOfShadedPoints = 0;
   vtkIdType MeshBuildCount = 0;
+  vtkIdType MeshRefitCount = 0;
 
 private:
   vtkHighlightClusterFilter(const vtkHighlightClusterFilter&) = delete;

@@ -4,6 +4,7 @@
 #include "Geometry.h"
 #include "HighlightProjector.h"
 #include "PatternSelection.h"
+#include "PointGrid.h"
 #include "ProjectorCoherence.h"
 #include "ProjectorLabels.h"
 
@@ -12,7 +13,6 @@
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
-#include "vtkIdList.h"
 #include "vtkIdTypeArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -24,7 +24,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
-#include "vtkStaticPointLocator.h"
 #include "vtkToonMeshCache.h"
 #include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
@@ -212,27 +211,96 @@ toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
 }
 
 /**
+ * Nearest-point queries on a mesh's points (toon::PointGrid), rebuilt when they change. It
+ * holds the points it was built on: the grid reads their coordinates in place (float or
+ * double; other types through a copy).
+ */
+class PointQueries
+{
+public:
+  /// Rebuilds the grid when `points` are other points or were modified since.
+  void Update(vtkPoints* points)
+  {
+    if (points == this->Points.Get() && points->GetMTime() == this->Time)
+    {
+      return;
+    }
+    this->Points = points;
+    this->Time = points->GetMTime();
+    this->Copy.clear();
+    const vtkIdType n = points->GetNumberOfPoints();
+    vtkDataArray* data = points->GetData();
+    this->Floats = nullptr;
+    this->Doubles = nullptr;
+    if (auto* floats = vtkFloatArray::FastDownCast(data))
+    {
+      this->Floats = floats->GetPointer(0);
+      this->Grid.Build(this->Floats, n);
+      return;
+    }
+    if (auto* doubles = vtkDoubleArray::FastDownCast(data))
+    {
+      this->Doubles = doubles->GetPointer(0);
+    }
+    else
+    {
+      this->Copy.resize(3 * static_cast<std::size_t>(n));
+      for (vtkIdType p = 0; p < n; ++p)
+      {
+        points->GetPoint(p, this->Copy.data() + 3 * p);
+      }
+      this->Doubles = this->Copy.data();
+    }
+    this->Grid.Build(this->Doubles, n);
+  }
+
+  /// The `k` mesh points nearest `at`, nearest first.
+  void Nearest(const toon::Vector3& at, int k, std::vector<std::int64_t>& nearest) const
+  {
+    if (this->Floats)
+    {
+      this->Grid.Nearest(this->Floats, at.data(), k, nearest);
+    }
+    else
+    {
+      this->Grid.Nearest(this->Doubles, at.data(), k, nearest);
+    }
+  }
+
+  /// Held by nobody else, the points belong to no mesh any more.
+  bool Orphaned() const { return this->Points && this->Points->GetReferenceCount() == 1; }
+
+private:
+  toon::PointGrid Grid;
+  vtkSmartPointer<vtkPoints> Points;
+  vtkMTimeType Time = 0;
+  const float* Floats = nullptr;
+  const double* Doubles = nullptr;
+  std::vector<double> Copy;
+};
+
+/**
  * The `wanted` nearest points of `at` with distinct positions, nearest first (the first is
  * at `at`'s position when that is a mesh point): welded meshes (STL soups, split normals)
  * and float32 meshes collapsed far from the origin repeat positions, and coincident points
- * tell a jet nothing. Asks the locator for up to 16 times as many points; fewer come back
- * where the mesh has no more distinct positions near by.
+ * tell a jet nothing. Asks for up to 16 times as many points; fewer come back where the
+ * mesh has no more distinct positions near by.
  */
-std::vector<toon::Vector3> NearestDistinctPoints(vtkStaticPointLocator* locator, vtkPoints* points,
-  const toon::Vector3& at, int wanted, vtkIdList* nearest)
+std::vector<toon::Vector3> NearestDistinctPoints(const PointQueries& queries, vtkPoints* points,
+  const toon::Vector3& at, int wanted, std::vector<std::int64_t>& nearest)
 {
   std::vector<toon::Vector3> distinct;
   for (int asked = wanted;; asked *= 2)
   {
-    locator->FindClosestNPoints(asked, at.data(), nearest);
+    queries.Nearest(at, asked, nearest);
     std::vector<toon::Vector3> found;
-    found.reserve(static_cast<std::size_t>(nearest->GetNumberOfIds()));
-    for (vtkIdType j = 0; j < nearest->GetNumberOfIds(); ++j)
+    found.reserve(nearest.size());
+    for (const std::int64_t id : nearest)
     {
-      found.push_back(PointOf(points, nearest->GetId(j)));
+      found.push_back(PointOf(points, id));
     }
     distinct = toon::DistinctPoints(found);
-    if (static_cast<int>(distinct.size()) >= wanted || nearest->GetNumberOfIds() < asked ||
+    if (static_cast<int>(distinct.size()) >= wanted || static_cast<int>(nearest.size()) < asked ||
       asked >= 16 * wanted)
     {
       break;
@@ -482,18 +550,9 @@ namespace
 /// What the filter keeps of one mesh between executions.
 struct MeshState
 {
-  /// The locator holds the points: held by nobody else, they belong to no mesh any more.
-  bool Orphaned() const
-  {
-    vtkPoints* points = this->LocatorMesh->GetPoints();
-    return points && points->GetReferenceCount() == 1;
-  }
+  bool Orphaned() const { return this->Nearby.Orphaned(); }
 
-  // Nearest-point queries on the mesh, rebuilt only when its points change.
-  vtkNew<vtkStaticPointLocator> Locator;
-  vtkNew<vtkPolyData> LocatorMesh;
-  vtkPoints* LocatorPoints = nullptr;
-  vtkMTimeType LocatorTime = 0;
+  PointQueries Nearby; ///< nearest-point queries, rebuilt only when the points change
 
   toon::AxisCache Boxes;              ///< OBB axes of the previous execution
   toon::ProjectorCoherence Coherence; ///< the tracked clusters' previous projectors
@@ -508,6 +567,7 @@ struct MeshState
   vtkCellArray* LinkedPolys = nullptr;
   vtkCellArray* LinkedStrips = nullptr;
   vtkMTimeType LinkedTime = 0;
+  std::uint64_t LinkedFingerprint = 0; ///< vtkToonPolygons::Fingerprint of those cells
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
@@ -518,19 +578,26 @@ struct MeshState
     vtkCellArray* polys = mesh->GetPolys();
     vtkCellArray* strips = mesh->GetStrips();
     const vtkMTimeType time = std::max(polys->GetMTime(), strips->GetMTime());
-    if (polys == this->LinkedPolys && strips == this->LinkedStrips && time == this->LinkedTime &&
-      this->Links.NumberOfPoints() == mesh->GetNumberOfPoints())
+    const bool counted = this->Links.NumberOfPoints() == mesh->GetNumberOfPoints();
+    if (counted && polys == this->LinkedPolys && strips == this->LinkedStrips &&
+      time == this->LinkedTime)
     {
       return;
     }
-    // Another mesh: its projector ids must not overwrite the previous output's.
-    this->ProjectorIds = nullptr;
-    vtkToonPolygons polygons;
-    polygons.Collect(mesh);
-    this->Links.Build(polygons.List(), mesh->GetNumberOfPoints());
+    // Other cell arrays with the same connectivity (a time step) keep the links.
+    const std::uint64_t fingerprint = vtkToonPolygons::Fingerprint(mesh);
+    if (!counted || fingerprint != this->LinkedFingerprint)
+    {
+      // Another mesh: its projector ids must not overwrite the previous output's.
+      this->ProjectorIds = nullptr;
+      vtkToonPolygons polygons;
+      polygons.Collect(mesh);
+      this->Links.Build(polygons.List(), mesh->GetNumberOfPoints());
+    }
     this->LinkedPolys = polys;
     this->LinkedStrips = strips;
     this->LinkedTime = time;
+    this->LinkedFingerprint = fingerprint;
   }
 
   /**
@@ -743,22 +810,6 @@ struct MeshState
     return this->ProjectorIds;
   }
 
-  void UpdateLocator(vtkPolyData* mesh)
-  {
-    vtkPoints* points = mesh->GetPoints();
-    if (points != this->LocatorPoints || points->GetMTime() != this->LocatorTime)
-    {
-      // The locator sees only the points: the input's own modification time changes on
-      // every frame (new arrays), which would make the locator rebuild itself each time.
-      this->LocatorMesh->Initialize();
-      this->LocatorMesh->SetPoints(points);
-      this->Locator->SetDataSet(this->LocatorMesh);
-      this->Locator->BuildLocator();
-      this->LocatorPoints = points;
-      this->LocatorTime = points->GetMTime();
-    }
-  }
-
   /**
    * The construction's projector of a cluster (the paper's, no temporal coherence), in OBB
    * mode with the box history of its vertex set or track: reused, refined (a tracked
@@ -796,7 +847,8 @@ struct MeshState
   /// What the core needs of cluster `c`: its points, P_m, N_m, the spacing at its peak and,
   /// for Curvature mode, the mesh points around the peak.
   toon::ClusterGeometry GeometryOf(const ClusterTable& table, vtkIdType c,
-    const std::vector<std::int64_t>& ids, vtkPoints* points, int neighbors, vtkIdList* nearest)
+    const std::vector<std::int64_t>& ids, vtkPoints* points, int neighbors,
+    std::vector<std::int64_t>& nearest)
   {
     toon::ClusterGeometry cluster;
     table.Centers->GetTuple(c, cluster.Center.data());
@@ -822,7 +874,7 @@ struct MeshState
     }
     // The spacing is the mean distance to the six nearest distinct points.
     std::vector<toon::Vector3> around = NearestDistinctPoints(
-      this->Locator, points, PointOf(points, peak), std::max(neighbors, 7), nearest);
+      this->Nearby, points, PointOf(points, peak), std::max(neighbors, 7), nearest);
     cluster.Spacing = toon::MeanSpacing(around, 6);
     if (neighbors > 0)
     {
@@ -1195,8 +1247,8 @@ int vtkHighlightProjectorFilter::RequestData(
     return 0;
   }
 
-  MeshState& cache = this->Internal->Meshes.Find(input);
-  cache.UpdateLocator(input);
+  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonRequestedTimeStep(outputVector));
+  cache.Nearby.Update(input->GetPoints());
   const toon::ProjectorParameters parameters = this->Parameters();
   const bool coherent = this->TemporalCoherence && table.TrackIds;
   if (!coherent)
@@ -1221,7 +1273,7 @@ int vtkHighlightProjectorFilter::RequestData(
   const int neighbors = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 0;
   ProjectorTable placed;
   std::vector<toon::ClusterGeometry> clusters;
-  vtkNew<vtkIdList> nearest;
+  std::vector<std::int64_t> nearest;
   // MergeDistance: a merged group's points go to its representative; the others show
   // nothing (their own projectors kept at opacity 0, so that their tracks fade out).
   std::vector<vtkIdType> merged;

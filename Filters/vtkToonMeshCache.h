@@ -9,7 +9,16 @@
  * block keeps its entry. A mesh is known by its vtkPoints and polygon vtkCellArray (what a
  * shallow copy passes on: the blocks a composite pipeline hands downstream are new
  * vtkPolyData objects every execution, their points and cells are not). Each entry checks
- * for itself whether its mesh changed since (modification times).
+ * for itself whether its mesh changed since (modification times, its connectivity).
+ *
+ * A mesh that is not known takes over the entry of the mesh it follows in time, so that the
+ * entry can keep what does not change (the graph of the same cells) and its frame to frame
+ * state: the least recently used entry with the same number of points that belongs to
+ * another time step (the UPDATE_TIME_STEP asked for; a reader delivers new arrays at each
+ * step) or whose mesh was deleted. An entry used at this time step is never taken, so the
+ * blocks of one composite step keep theirs (in block order, each takes its own). Without
+ * time steps a new vtkPoints on the same mesh is another mesh; new values written into the
+ * same vtkPoints (and Modified()) are the same mesh's next step.
  *
  * Entries whose points or polygons were deleted are dropped, and so are those that report
  * themselves Orphaned() (an entry holding the mesh's points itself, as a point locator
@@ -20,15 +29,28 @@
 #define vtkToonMeshCache_h
 
 #include "vtkCellArray.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <vector>
+
+/// The time step a RequestData was asked for (UPDATE_TIME_STEP of its output), NaN if none.
+inline double vtkToonRequestedTimeStep(vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  return info && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
+    : std::nan("");
+}
 
 template <typename Entry>
 class vtkToonMeshCache
@@ -37,30 +59,53 @@ public:
   /// How many meshes keep their entry (the blocks of one composite data set, typically).
   static constexpr std::size_t Capacity = 16;
 
-  /// The entry of `mesh` (which must have points), a new one when it has none.
-  Entry& Find(vtkPolyData* mesh)
+  /**
+   * The entry of `mesh` (which must have points): its own, the one of the mesh it follows
+   * (see above), or a new one. `timeStep` is the time the pipeline asked for (NaN: none).
+   */
+  Entry& Find(vtkPolyData* mesh, double timeStep)
   {
     ++this->Clock;
     vtkPoints* points = mesh->GetPoints();
     vtkCellArray* polys = mesh->GetPolys();
+    const vtkIdType count = mesh->GetNumberOfPoints();
+    for (Slot& slot : this->Slots)
+    {
+      if (slot.Points && slot.Points.Get() == points && slot.Polys.Get() == polys)
+      {
+        slot.LastUse = this->Clock;
+        slot.TimeStep = timeStep;
+        return *slot.Value;
+      }
+    }
+    Slot* follows = nullptr;
+    for (Slot& slot : this->Slots)
+    {
+      const bool anotherStep =
+        !std::isnan(timeStep) && !std::isnan(slot.TimeStep) && slot.TimeStep != timeStep;
+      const bool gone = !slot.Points || !slot.Polys || slot.Value->Orphaned();
+      if (slot.NumberOfPoints == count && (anotherStep || gone) &&
+        (!follows || slot.LastUse < follows->LastUse))
+      {
+        follows = &slot;
+      }
+    }
+    if (follows)
+    {
+      *follows = Slot{ points, polys, count, timeStep, this->Clock, std::move(follows->Value) };
+      return *follows->Value;
+    }
     this->Slots.erase(
       std::remove_if(this->Slots.begin(), this->Slots.end(),
         [](const Slot& slot) { return !slot.Points || !slot.Polys || slot.Value->Orphaned(); }),
       this->Slots.end());
-    for (Slot& slot : this->Slots)
-    {
-      if (slot.Points.Get() == points && slot.Polys.Get() == polys)
-      {
-        slot.LastUse = this->Clock;
-        return *slot.Value;
-      }
-    }
     if (this->Slots.size() >= Capacity)
     {
       this->Slots.erase(std::min_element(this->Slots.begin(), this->Slots.end(),
         [](const Slot& a, const Slot& b) { return a.LastUse < b.LastUse; }));
     }
-    this->Slots.push_back(Slot{ points, polys, this->Clock, std::make_unique<Entry>() });
+    this->Slots.push_back(
+      Slot{ points, polys, count, timeStep, this->Clock, std::make_unique<Entry>() });
     return *this->Slots.back().Value;
   }
 
@@ -80,6 +125,8 @@ private:
   {
     vtkWeakPointer<vtkPoints> Points;
     vtkWeakPointer<vtkCellArray> Polys;
+    vtkIdType NumberOfPoints;
+    double TimeStep; ///< the last time step asked for (NaN: none)
     std::uint64_t LastUse;
     std::unique_ptr<Entry> Value;
   };

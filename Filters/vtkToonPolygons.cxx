@@ -2,36 +2,130 @@
 #include "vtkToonPolygons.h"
 
 #include "vtkCellArray.h"
-#include "vtkCellArrayIterator.h"
 #include "vtkPolyData.h"
-#include "vtkSmartPointer.h"
+
+namespace
+{
+/// Calls `visit(cellSize, ids)` for every cell of `cells`, in order, from its raw arrays
+/// (32- or 64-bit): the cell iterator copies each cell, this reads in place.
+template <typename Visitor>
+void ForEachCell(vtkCellArray* cells, Visitor&& visit)
+{
+  auto walk = [&](auto* offsets, auto* connectivity)
+  {
+    const auto* o = offsets->GetPointer(0);
+    const auto* c = connectivity->GetPointer(0);
+    const vtkIdType count = offsets->GetNumberOfValues() - 1;
+    for (vtkIdType cell = 0; cell < count; ++cell)
+    {
+      visit(o[cell + 1] - o[cell], c + o[cell]);
+    }
+  };
+  if (cells->IsStorage64Bit())
+  {
+    walk(cells->GetOffsetsArray64(), cells->GetConnectivityArray64());
+  }
+  else
+  {
+    walk(cells->GetOffsetsArray32(), cells->GetConnectivityArray32());
+  }
+}
+
+/// Folds 64-bit words into a hash (splitmix64's multiply-xorshift mixing), four
+/// interleaved lanes so that the multiplications of neighbouring words overlap.
+struct WordHash
+{
+  std::uint64_t State = 0x9e3779b97f4a7c15ULL;
+
+  static std::uint64_t Mix(std::uint64_t state, std::uint64_t word)
+  {
+    std::uint64_t z = (state ^ word) * 0xbf58476d1ce4e5b9ULL;
+    z ^= z >> 31;
+    return z * 0x94d049bb133111ebULL + 0x9e3779b97f4a7c15ULL;
+  }
+
+  void Add(std::uint64_t word) { this->State = Mix(this->State, word); }
+
+  template <typename Array>
+  void AddValues(Array* array)
+  {
+    const auto* values = array->GetPointer(0);
+    const vtkIdType count = array->GetNumberOfValues();
+    std::uint64_t lanes[4] = { this->State, this->State + 1, this->State + 2, this->State + 3 };
+    vtkIdType k = 0;
+    for (; k + 4 <= count; k += 4)
+    {
+      for (int lane = 0; lane < 4; ++lane)
+      {
+        lanes[lane] = Mix(lanes[lane], static_cast<std::uint64_t>(values[k + lane]));
+      }
+    }
+    for (; k < count; ++k)
+    {
+      lanes[0] = Mix(lanes[0], static_cast<std::uint64_t>(values[k]));
+    }
+    this->Add(static_cast<std::uint64_t>(count));
+    for (std::uint64_t lane : lanes)
+    {
+      this->Add(lane);
+    }
+  }
+
+  void AddCells(vtkCellArray* cells)
+  {
+    if (cells->IsStorage64Bit())
+    {
+      this->AddValues(cells->GetOffsetsArray64());
+      this->AddValues(cells->GetConnectivityArray64());
+    }
+    else
+    {
+      this->AddValues(cells->GetOffsetsArray32());
+      this->AddValues(cells->GetConnectivityArray32());
+    }
+  }
+};
+}
 
 void vtkToonPolygons::Collect(vtkPolyData* mesh)
 {
   this->Offsets.assign(1, 0);
   this->Connectivity.clear();
-  auto polys = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+  this->Viewed = nullptr;
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkCellArray* strips = mesh->GetStrips();
+  if (polys->IsStorage64Bit() && strips->GetNumberOfCells() == 0)
   {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCurrentCell(size, ids);
-    this->Connectivity.insert(this->Connectivity.end(), ids, ids + size);
-    this->Offsets.push_back(static_cast<std::int64_t>(this->Connectivity.size()));
+    this->Viewed = polys;
+    return;
   }
-  auto strips = vtk::TakeSmartPointer(mesh->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
+  this->Offsets.reserve(static_cast<std::size_t>(polys->GetNumberOfCells()) + 1);
+  this->Connectivity.reserve(static_cast<std::size_t>(polys->GetNumberOfConnectivityIds()));
+  ForEachCell(polys,
+    [this](vtkIdType size, const auto* ids)
     {
-      const bool odd = (k % 2) != 0;
-      this->Connectivity.push_back(ids[k]);
-      this->Connectivity.push_back(ids[odd ? k + 2 : k + 1]);
-      this->Connectivity.push_back(ids[odd ? k + 1 : k + 2]);
+      this->Connectivity.insert(this->Connectivity.end(), ids, ids + size);
       this->Offsets.push_back(static_cast<std::int64_t>(this->Connectivity.size()));
-    }
-  }
+    });
+  ForEachCell(strips,
+    [this](vtkIdType size, const auto* ids)
+    {
+      for (vtkIdType k = 0; k + 2 < size; ++k)
+      {
+        const bool odd = (k % 2) != 0;
+        this->Connectivity.push_back(ids[k]);
+        this->Connectivity.push_back(ids[odd ? k + 2 : k + 1]);
+        this->Connectivity.push_back(ids[odd ? k + 1 : k + 2]);
+        this->Offsets.push_back(static_cast<std::int64_t>(this->Connectivity.size()));
+      }
+    });
+}
+
+std::uint64_t vtkToonPolygons::Fingerprint(vtkPolyData* mesh)
+{
+  WordHash hash;
+  hash.Add(static_cast<std::uint64_t>(mesh->GetNumberOfPoints()));
+  hash.AddCells(mesh->GetPolys());
+  hash.AddCells(mesh->GetStrips());
+  return hash.State;
 }

@@ -19,7 +19,8 @@ add_executable(TestCore
   Core/TestProjectorLabels.cxx
   Core/TestClusterTracking.cxx
   Core/TestProjectorCoherence.cxx
-  Core/TestPatternSelection.cxx)
+  Core/TestPatternSelection.cxx
+  Core/TestPointGrid.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 
@@ -33,6 +34,7 @@ add_executable(TestFilters
   Filters/TestExactSearch.cxx
   Filters/TestCompositeInput.cxx
   Filters/TestTemporalCoherence.cxx
+  Filters/TestTimeSteps.cxx
   Filters/FilterTestUtilities.cxx)
 target_link_libraries(TestFilters PRIVATE
   ToonHighlights::Filters ToonHighlightsScene GTest::gtest_main

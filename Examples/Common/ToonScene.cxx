@@ -7,13 +7,17 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
 #include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkPNGWriter.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkXMLPolyDataWriter.h"
 #include "vtksys/CommandLineArguments.hxx"
 #include "vtksys/SystemTools.hxx"
@@ -255,6 +259,57 @@ std::string EventRecorder::FirstLine() const
   const std::string trimmed =
     this->FirstMessage.substr(0, this->FirstMessage.find_last_not_of("\n ") + 1);
   return trimmed.substr(trimmed.rfind('\n') + 1);
+}
+
+vtkStandardNewMacro(TimeSeriesSource);
+
+TimeSeriesSource::TimeSeriesSource()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+void TimeSeriesSource::AddStep(vtkPolyData* mesh)
+{
+  this->Steps.emplace_back(mesh);
+  this->Modified();
+}
+
+int TimeSeriesSource::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  std::vector<double> times(this->Steps.size());
+  for (std::size_t k = 0; k < times.size(); ++k)
+  {
+    times[k] = static_cast<double>(k);
+  }
+  info->Set(
+    vtkStreamingDemandDrivenPipeline::TIME_STEPS(), times.data(), static_cast<int>(times.size()));
+  const double range[2] = { 0.0, times.empty() ? 0.0 : times.back() };
+  info->Set(vtkStreamingDemandDrivenPipeline::TIME_RANGE(), range, 2);
+  return 1;
+}
+
+int TimeSeriesSource::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  if (this->Steps.empty())
+  {
+    vtkErrorMacro("no time steps");
+    return 0;
+  }
+  double time = 0.0;
+  if (info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP()))
+  {
+    time = info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP());
+  }
+  const auto last = static_cast<double>(this->Steps.size() - 1);
+  const auto step = static_cast<std::size_t>(std::lround(std::clamp(time, 0.0, last)));
+  output->ShallowCopy(this->Steps[step]);
+  output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), static_cast<double>(step));
+  return 1;
 }
 
 }

@@ -8,6 +8,7 @@
 #define ToonHighlights_ToonScene_h
 
 #include "vtkCommand.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkSmartPointer.h"
 
 #include <functional>
@@ -98,6 +99,29 @@ public:
   int Count = 0;
   std::string FirstMessage;
   std::string LastMessage;
+};
+
+/**
+ * A time series as a reader delivers it: step k (time k) is the k-th mesh given, passed on
+ * by a shallow copy (the pipeline's UPDATE_TIME_STEP picks it, as in ParaView's animation).
+ * For the tests and benchmarks of deforming meshes.
+ */
+class TimeSeriesSource : public vtkPolyDataAlgorithm
+{
+public:
+  static TimeSeriesSource* New();
+  vtkTypeMacro(TimeSeriesSource, vtkPolyDataAlgorithm);
+
+  /// Appends a step (time = its index).
+  void AddStep(vtkPolyData* mesh);
+
+protected:
+  TimeSeriesSource();
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+private:
+  std::vector<vtkSmartPointer<vtkPolyData>> Steps;
 };
 
 }

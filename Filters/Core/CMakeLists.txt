@@ -6,6 +6,7 @@ add_library(ToonHighlightsCore STATIC
   MeshGraph.cxx
   NormalConePatches.cxx
   OffFormat.cxx
+  PointGrid.cxx
   PatternSelection.cxx
   ProjectorCoherence.cxx
   ProjectorLabels.cxx

@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstring>
 #include <limits>
 #include <numeric>
 
@@ -101,54 +102,74 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   directed.shrink_to_fit();
   this->Neighbors = std::move(directed);
 
-  // Weld groups: sort the finite points lexicographically, equal runs form a group.
-  // Non-finite points stay alone (NaN would also break the sort's ordering).
-  std::vector<VertexId> order;
-  order.reserve(static_cast<std::size_t>(n));
-  for (VertexId p = 0; p < n; ++p)
+  this->Weld(points);
+  return true;
+}
+
+namespace
+{
+/// A coordinate's bits for hashing, with -0 read as +0 (they compare equal).
+std::uint64_t CoordinateBits(double x)
+{
+  const double canonical = x == 0.0 ? 0.0 : x;
+  std::uint64_t bits;
+  std::memcpy(&bits, &canonical, sizeof(bits));
+  return bits;
+}
+
+std::uint64_t HashPoint(const double* x)
+{
+  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+  for (int k = 0; k < 3; ++k)
   {
-    if (IsFinite3(points + 3 * static_cast<std::int64_t>(p)))
-    {
-      order.push_back(p);
-    }
+    h = (h ^ CoordinateBits(x[k])) * 0xbf58476d1ce4e5b9ULL;
+    h ^= h >> 29;
   }
-  auto lessPoint = [points](VertexId a, VertexId b)
+  return h;
+}
+}
+
+void MeshGraph::Weld(const double* points)
+{
+  // Weld groups: equal finite coordinates form a group, numbered in order of each group's
+  // smallest point id. One pass in id order over an open-addressing table of the first
+  // point at each position: O(points) expected. Non-finite points stay alone (NaN equals
+  // nothing).
+  const VertexId n = this->PointCount;
+  std::size_t capacity = 16;
+  while (capacity < 2 * static_cast<std::size_t>(n))
   {
-    const double* pa = points + 3 * static_cast<std::int64_t>(a);
-    const double* pb = points + 3 * static_cast<std::int64_t>(b);
-    if (pa[0] != pb[0])
-    {
-      return pa[0] < pb[0];
-    }
-    if (pa[1] != pb[1])
-    {
-      return pa[1] < pb[1];
-    }
-    if (pa[2] != pb[2])
-    {
-      return pa[2] < pb[2];
-    }
-    return a < b;
-  };
-  std::sort(order.begin(), order.end(), lessPoint);
-  // Representative of each point: the smallest id with the same coordinates.
-  std::vector<VertexId> representative(static_cast<std::size_t>(n));
-  std::iota(representative.begin(), representative.end(), 0);
-  for (std::size_t k = 1; k < order.size(); ++k)
-  {
-    const double* prev = points + 3 * static_cast<std::int64_t>(order[k - 1]);
-    const double* cur = points + 3 * static_cast<std::int64_t>(order[k]);
-    if (prev[0] == cur[0] && prev[1] == cur[1] && prev[2] == cur[2])
-    {
-      representative[order[k]] = representative[order[k - 1]];
-    }
+    capacity *= 2;
   }
-  // Group ids in order of each group's smallest point id, so they do not depend on the sort.
-  this->WeldGroupOf.assign(static_cast<std::size_t>(n), 0);
+  std::vector<VertexId> table(capacity, -1);
+  this->WeldGroupOf.resize(static_cast<std::size_t>(n));
   VertexId groups = 0;
   for (VertexId p = 0; p < n; ++p)
   {
-    this->WeldGroupOf[p] = representative[p] == p ? groups++ : this->WeldGroupOf[representative[p]];
+    const double* x = points + 3 * static_cast<std::int64_t>(p);
+    if (!IsFinite3(x))
+    {
+      this->WeldGroupOf[p] = groups++;
+      continue;
+    }
+    std::size_t slot = HashPoint(x) & (capacity - 1);
+    for (;;)
+    {
+      const VertexId first = table[slot];
+      if (first < 0)
+      {
+        table[slot] = p;
+        this->WeldGroupOf[p] = groups++;
+        break;
+      }
+      const double* y = points + 3 * static_cast<std::int64_t>(first);
+      if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+      {
+        this->WeldGroupOf[p] = this->WeldGroupOf[first];
+        break;
+      }
+      slot = (slot + 1) & (capacity - 1);
+    }
   }
   this->WeldCount = groups;
   this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
@@ -163,7 +184,13 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   {
     this->WeldMembers[fill[this->WeldGroupOf[p]]++] = p;
   }
-  return true;
+}
+
+bool MeshGraph::UpdatePoints(const double* points)
+{
+  const std::vector<VertexId> previous = this->WeldGroupOf;
+  this->Weld(points);
+  return this->WeldGroupOf != previous;
 }
 
 void MeshGraph::ComputeWeldedNormals(

@@ -45,6 +45,14 @@ public:
   bool Build(const double* points, std::int64_t numberOfPoints, const PolygonList& polygons,
     std::string* error);
 
+  /**
+   * The same polygons with their points moved (a time step of a deforming mesh): the edge
+   * adjacency stays, the weld groups are made again from `points`. Returns true when the
+   * groups changed (points came together or apart), false when the whole graph is as a
+   * fresh Build on `points` would make it. O(points).
+   */
+  bool UpdatePoints(const double* points);
+
   VertexId NumberOfPoints() const { return this->PointCount; }
   VertexId NumberOfWeldedVertices() const { return this->WeldCount; }
   std::int64_t SkippedPolygons() const { return this->Skipped; }
@@ -101,6 +109,7 @@ public:
 
 private:
   friend class LinkWalk;
+  void Weld(const double* points);
   VertexId PointCount = 0;
   VertexId WeldCount = 0;
   std::int64_t Skipped = 0;

@@ -110,7 +110,6 @@ void NormalConePatches::Build(
   this->Offsets.assign(1, 0);
   this->Members.clear();
   this->Members.reserve(static_cast<std::size_t>(n));
-  this->Bounds.clear();
   std::vector<VertexId> queue;
   // Two walks over the graph, each through every weld group once (LinkWalk): the growth,
   // and the border that collects the next seeds (points a full patch left out of the growth
@@ -183,75 +182,11 @@ void NormalConePatches::Build(
           }
         });
     }
-
-    // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
-    auto forEachValid = [&](auto&& visit)
-    {
-      for (std::size_t k = first; k < this->Members.size(); ++k)
-      {
-        const double* x = points + 3 * static_cast<std::int64_t>(this->Members[k]);
-        const double* m = normals + 3 * static_cast<std::int64_t>(this->Members[k]);
-        const double length = Length(m);
-        if (IsFinite3(x) && IsFinite3(m) && length > 0.0)
-        {
-          const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
-          visit(x, unit);
-        }
-      }
-    };
-    double center[3] = { 0.0, 0.0, 0.0 };
-    double axis[3] = { 0.0, 0.0, 0.0 };
-    int valid = 0;
-    forEachValid(
-      [&](const double* x, const double* unit)
-      {
-        for (int j = 0; j < 3; ++j)
-        {
-          center[j] += x[j];
-          axis[j] += unit[j];
-        }
-        ++valid;
-      });
-    double radius = 0.0;
-    double halfAngle = 0.0;
-    const double axisLength = Length(axis);
-    if (valid > 0)
-    {
-      for (double& c : center)
-      {
-        c /= valid;
-      }
-      for (double& a : axis)
-      {
-        a = axisLength > 0.0 ? a / axisLength : 0.0;
-      }
-      forEachValid(
-        [&](const double* x, const double* unit)
-        {
-          const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
-          radius = std::max(radius, Length(d));
-          halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
-        });
-      // Rounding: widen both bounds a little so no vertex escapes them.
-      radius = radius * (1.0 + 1e-9) + 1e-300;
-      halfAngle = std::min(Pi, halfAngle + 1e-9);
-    }
-    else
-    {
-      halfAngle = -1.0; // no valid point: nothing in this patch can be specular
-    }
-    this->Bounds.push_back(WithTrigonometry(Bound{
-      { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle }));
   }
-  this->MemberPoints.resize(3 * this->Members.size());
-  this->MemberNormals.resize(3 * this->Members.size());
   std::vector<std::int32_t> position(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < this->Members.size(); ++k)
   {
-    const std::int64_t p = this->Members[k];
-    std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
-    std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
-    position[static_cast<std::size_t>(p)] = static_cast<std::int32_t>(k);
+    position[static_cast<std::size_t>(this->Members[k])] = static_cast<std::int32_t>(k);
   }
   this->LinkOffsets.assign(1, 0);
   this->LinkOffsets.reserve(this->Members.size() + 1);
@@ -282,6 +217,93 @@ void NormalConePatches::Build(
       position[static_cast<std::size_t>(p)];
   }
   this->BuildGroups(graph, 16);
+  this->Refit(points, normals);
+}
+
+void NormalConePatches::Refit(const double* points, const double* normals)
+{
+  this->MemberPoints.resize(3 * this->Members.size());
+  this->MemberNormals.resize(3 * this->Members.size());
+  for (std::size_t k = 0; k < this->Members.size(); ++k)
+  {
+    const std::int64_t p = this->Members[k];
+    std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
+    std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
+  }
+  this->Bounds.resize(this->Offsets.size() - 1);
+  for (std::size_t patch = 0; patch + 1 < this->Offsets.size(); ++patch)
+  {
+    this->Bounds[patch] = this->FitPatch(static_cast<std::int32_t>(patch));
+  }
+  this->GroupBounds.resize(static_cast<std::size_t>(this->NumberOfGroups()));
+  for (std::int32_t group = 0; group < this->NumberOfGroups(); ++group)
+  {
+    this->GroupBounds[group] = this->FitGroup(group);
+  }
+}
+
+NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
+{
+  const std::int64_t first = this->Offsets[patch];
+  const std::int64_t last = this->Offsets[patch + 1];
+  // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
+  auto forEachValid = [&](auto&& visit)
+  {
+    for (std::int64_t k = first; k < last; ++k)
+    {
+      const double* x = this->MemberPoints.data() + 3 * k;
+      const double* m = this->MemberNormals.data() + 3 * k;
+      const double length = Length(m);
+      if (IsFinite3(x) && IsFinite3(m) && length > 0.0)
+      {
+        const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
+        visit(x, unit);
+      }
+    }
+  };
+  double center[3] = { 0.0, 0.0, 0.0 };
+  double axis[3] = { 0.0, 0.0, 0.0 };
+  int valid = 0;
+  forEachValid(
+    [&](const double* x, const double* unit)
+    {
+      for (int j = 0; j < 3; ++j)
+      {
+        center[j] += x[j];
+        axis[j] += unit[j];
+      }
+      ++valid;
+    });
+  double radius = 0.0;
+  double halfAngle = 0.0;
+  const double axisLength = Length(axis);
+  if (valid > 0)
+  {
+    for (double& c : center)
+    {
+      c /= valid;
+    }
+    for (double& a : axis)
+    {
+      a = axisLength > 0.0 ? a / axisLength : 0.0;
+    }
+    forEachValid(
+      [&](const double* x, const double* unit)
+      {
+        const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
+        radius = std::max(radius, Length(d));
+        halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
+      });
+    // Rounding: widen both bounds a little so no vertex escapes them.
+    radius = radius * (1.0 + 1e-9) + 1e-300;
+    halfAngle = std::min(Pi, halfAngle + 1e-9);
+  }
+  else
+  {
+    halfAngle = -1.0; // no valid point: nothing in this patch can be specular
+  }
+  return WithTrigonometry(
+    Bound{ { center[0], center[1], center[2] }, radius, { axis[0], axis[1], axis[2] }, halfAngle });
 }
 
 void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSize)
@@ -291,7 +313,6 @@ void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSi
   this->GroupOffsets.assign(1, 0);
   this->GroupPatches.clear();
   this->GroupPatches.reserve(static_cast<std::size_t>(count));
-  this->GroupBounds.clear();
   std::vector<std::int32_t> queue;
   LinkWalk walk; // each weld group once: which patches neighbour each other is a heuristic
   walk.Begin(graph);
@@ -325,52 +346,56 @@ void NormalConePatches::BuildGroups(const MeshGraph& graph, std::int32_t groupSi
     }
     this->GroupPatches.insert(this->GroupPatches.end(), queue.begin(), queue.end());
     this->GroupOffsets.push_back(static_cast<std::int32_t>(this->GroupPatches.size()));
+  }
+}
 
-    // A sphere around the patches' spheres, a cone around their cones (lit patches only).
-    Bound bound{ { 0.0, 0.0, 0.0 }, 0.0, { 0.0, 0.0, 0.0 }, -1.0 };
-    int valid = 0;
-    for (std::int32_t patch : queue)
+NormalConePatches::Bound NormalConePatches::FitGroup(std::int32_t group) const
+{
+  // A sphere around the patches' spheres, a cone around their cones (lit patches only).
+  Bound bound{ { 0.0, 0.0, 0.0 }, 0.0, { 0.0, 0.0, 0.0 }, -1.0 };
+  int valid = 0;
+  for (const std::int32_t* patch = this->GroupBegin(group); patch != this->GroupEnd(group); ++patch)
+  {
+    const Bound& b = this->Bounds[*patch];
+    if (b.HalfAngle < 0.0)
     {
-      const Bound& b = this->Bounds[patch];
+      continue;
+    }
+    for (int j = 0; j < 3; ++j)
+    {
+      bound.Center[j] += b.Center[j];
+      bound.Axis[j] += b.Axis[j];
+    }
+    ++valid;
+  }
+  if (valid > 0)
+  {
+    const double axisLength = Length(bound.Axis);
+    for (int j = 0; j < 3; ++j)
+    {
+      bound.Center[j] /= valid;
+      bound.Axis[j] = axisLength > 1e-12 ? bound.Axis[j] / axisLength : 0.0;
+    }
+    bound.HalfAngle = 0.0;
+    for (const std::int32_t* patch = this->GroupBegin(group); patch != this->GroupEnd(group);
+         ++patch)
+    {
+      const Bound& b = this->Bounds[*patch];
       if (b.HalfAngle < 0.0)
       {
         continue;
       }
-      for (int j = 0; j < 3; ++j)
-      {
-        bound.Center[j] += b.Center[j];
-        bound.Axis[j] += b.Axis[j];
-      }
-      ++valid;
+      const double d[3] = { b.Center[0] - bound.Center[0], b.Center[1] - bound.Center[1],
+        b.Center[2] - bound.Center[2] };
+      bound.Radius = std::max(bound.Radius, Length(d) + b.Radius);
+      const bool axesKnown = axisLength > 1e-12 && Length(b.Axis) > 0.0;
+      bound.HalfAngle =
+        axesKnown ? std::max(bound.HalfAngle, Angle(bound.Axis, b.Axis) + b.HalfAngle) : Pi;
     }
-    if (valid > 0)
-    {
-      const double axisLength = Length(bound.Axis);
-      for (int j = 0; j < 3; ++j)
-      {
-        bound.Center[j] /= valid;
-        bound.Axis[j] = axisLength > 1e-12 ? bound.Axis[j] / axisLength : 0.0;
-      }
-      bound.HalfAngle = 0.0;
-      for (std::int32_t patch : queue)
-      {
-        const Bound& b = this->Bounds[patch];
-        if (b.HalfAngle < 0.0)
-        {
-          continue;
-        }
-        const double d[3] = { b.Center[0] - bound.Center[0], b.Center[1] - bound.Center[1],
-          b.Center[2] - bound.Center[2] };
-        bound.Radius = std::max(bound.Radius, Length(d) + b.Radius);
-        const bool axesKnown = axisLength > 1e-12 && Length(b.Axis) > 0.0;
-        bound.HalfAngle =
-          axesKnown ? std::max(bound.HalfAngle, Angle(bound.Axis, b.Axis) + b.HalfAngle) : Pi;
-      }
-      bound.Radius = bound.Radius * (1.0 + 1e-9) + 1e-300;
-      bound.HalfAngle = std::min(Pi, bound.HalfAngle + 1e-9);
-    }
-    this->GroupBounds.push_back(WithTrigonometry(bound));
+    bound.Radius = bound.Radius * (1.0 + 1e-9) + 1e-300;
+    bound.HalfAngle = std::min(Pi, bound.HalfAngle + 1e-9);
   }
+  return WithTrigonometry(bound);
 }
 
 bool NormalConePatches::IsSimilarity(const double* m)

@@ -46,7 +46,17 @@ public:
   void Build(const MeshGraph& graph, const double* points, const double* normals,
     std::int32_t patchSize = 64);
 
-  std::int32_t NumberOfPatches() const { return static_cast<std::int32_t>(this->Bounds.size()); }
+  /**
+   * The same mesh with its points or normals changed (a time step over the same graph):
+   * the partition, the groups and the links stay, the copies in patch order and every
+   * bound are made again, as Build on the new values would make them. O(points).
+   */
+  void Refit(const double* points, const double* normals);
+
+  std::int32_t NumberOfPatches() const
+  {
+    return static_cast<std::int32_t>(this->Offsets.size()) - 1;
+  }
   const VertexId* PatchBegin(std::int32_t patch) const
   {
     return this->Members.data() + this->Offsets[patch];
@@ -151,6 +161,8 @@ private:
   static double BoundIntensity(const Bound& bound, const Material& material, const ViewSetup& view,
     const double* modelMatrix, HalfVectorBound* halfVector);
   void BuildGroups(const MeshGraph& graph, std::int32_t groupSize);
+  Bound FitPatch(std::int32_t patch) const;
+  Bound FitGroup(std::int32_t group) const;
 
   std::vector<std::int64_t> Offsets;
   std::vector<VertexId> Members;

@@ -54,3 +54,9 @@ add_dependencies(BenchTemporal ToonHighlightsPatterns)
 vtk_module_autoinit(TARGETS BenchTemporal MODULES VTK::RenderingOpenGL2 VTK::RenderingCore)
 add_test(NAME Benchmarks.TemporalSmoke COMMAND BenchTemporal --smoke --benchmark_min_time=0.001)
 set_tests_properties(Benchmarks.TemporalSmoke PROPERTIES ENVIRONMENT "${rendering_env}")
+
+# Time steps (new points over the same cells) against camera moves.
+add_executable(BenchTimeSteps BenchTimeSteps.cxx)
+target_link_libraries(BenchTimeSteps PRIVATE ToonHighlightsBench benchmark::benchmark)
+vtk_module_autoinit(TARGETS BenchTimeSteps MODULES VTK::RenderingCore)
+add_test(NAME Benchmarks.TimeStepsSmoke COMMAND BenchTimeSteps --smoke --benchmark_min_time=0.001)

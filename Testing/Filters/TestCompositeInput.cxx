@@ -8,6 +8,7 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkFieldData.h"
 #include "vtkLight.h"
 #include "vtkMultiBlockDataSet.h"
@@ -116,9 +117,23 @@ TEST(CompositeInput, EachBlockMatchesItsOwnPipelineAndKeepsItsMeshState)
   // The tiny move reused the last block's OBBs from its previous frame.
   EXPECT_GT(composite.Projectors->GetNumberOfReusedBoxes(), 0);
 
-  // Moving one block's points (and telling the pipeline, through the multiblock) rebuilds
-  // that block's state only.
+  // Moving one block's points (and telling the pipeline, through the multiblock) refits
+  // that block's state only (the same cells); new cells rebuild it.
   meshes[0]->GetPoints()->Modified();
+  blocks->Modified();
+  composite.Run();
+  EXPECT_EQ(composite.Clusters->GetMeshBuildCount(), 2);
+  EXPECT_EQ(composite.Clusters->GetMeshRefitCount(), 1);
+  vtkNew<vtkCellArray> reversed;
+  vtkCellArray* polys = meshes[0]->GetPolys();
+  for (vtkIdType c = polys->GetNumberOfCells() - 1; c >= 0; --c)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polys->GetCellAtId(c, size, ids);
+    reversed->InsertNextCell(size, ids);
+  }
+  meshes[0]->SetPolys(reversed);
   blocks->Modified();
   composite.Run();
   EXPECT_EQ(composite.Clusters->GetMeshBuildCount(), 3);

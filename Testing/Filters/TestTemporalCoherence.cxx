@@ -9,6 +9,7 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkLight.h"
@@ -170,9 +171,18 @@ TEST(TemporalCoherence, TrackIdsAreDeterministicAndResetStartsAfresh)
   {
     EXPECT_EQ(age, 0);
   }
-  // A changed mesh (its points moved) starts afresh too.
+  // A changed mesh (new cells) starts afresh too; moved points over the same cells are a
+  // time step, whose tracks go on (TestTimeSteps).
   second.Step(3.0);
-  mesh->GetPoints()->Modified();
+  vtkNew<vtkCellArray> reversed;
+  for (vtkIdType c = mesh->GetPolys()->GetNumberOfCells() - 1; c >= 0; --c)
+  {
+    vtkIdType size;
+    const vtkIdType* cell;
+    mesh->GetPolys()->GetCellAtId(c, size, cell);
+    reversed->InsertNextCell(size, cell);
+  }
+  mesh->SetPolys(reversed);
   out = second.Step(0.0);
   ids = Ints(out, "HighlightTrackId");
   std::sort(ids.begin(), ids.end());

@@ -1,0 +1,61 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @file PointGrid.h
+ * @brief Nearest-point queries on a mesh's points: a uniform grid of buckets, built in
+ *        linear time (a counting sort of the points by bucket), rebuilt at every time step.
+ *
+ * The projector filter asks for the few points nearest a cluster's peak (its spacing, the
+ * curvature fit's neighbourhood): a handful of queries per frame. vtkStaticPointLocator
+ * answers them as well but sorts every point by bucket to build (O(n log n), a quarter of a
+ * second at 10^6 points on one core), which a deforming mesh pays at every step; this grid
+ * builds in two passes over the points and holds 4 bytes per point and per bucket.
+ *
+ * Points with a non-finite coordinate are never returned. Ties in distance are broken by the
+ * smaller point id, so answers do not depend on the grid's layout.
+ */
+#ifndef ToonHighlights_PointGrid_h
+#define ToonHighlights_PointGrid_h
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace toon
+{
+
+class PointGrid
+{
+public:
+  /// Buckets the `count` points `xyz` (3 per point, float or double), about
+  /// `pointsPerBucket` per bucket. The points must stay in place for the queries.
+  template <typename Real>
+  void Build(const Real* xyz, std::int64_t count, double pointsPerBucket = 3.0);
+
+  /**
+   * The `k` points nearest `at` (fewer when the grid holds fewer), nearest first, into
+   * `nearest`. `xyz` is the array given to Build. Time proportional to the buckets the
+   * search visits: about the points within the k-th distance.
+   */
+  template <typename Real>
+  void Nearest(
+    const Real* xyz, const double at[3], int k, std::vector<std::int64_t>& nearest) const;
+
+  std::int64_t NumberOfPoints() const { return this->Count; }
+
+private:
+  std::int64_t BucketOf(const std::array<std::int64_t, 3>& cell) const
+  {
+    return cell[0] + this->Dimensions[0] * (cell[1] + this->Dimensions[1] * cell[2]);
+  }
+
+  std::int64_t Count = 0;
+  std::array<double, 3> Origin{ 0.0, 0.0, 0.0 };
+  std::array<double, 3> Spacing{ 1.0, 1.0, 1.0 };
+  std::array<std::int64_t, 3> Dimensions{ 0, 0, 0 };
+  std::vector<std::int64_t> Offsets; ///< per bucket, into Ids (one more at the end)
+  std::vector<std::int32_t> Ids;     ///< point ids bucket by bucket, increasing in each
+};
+
+}
+
+#endif

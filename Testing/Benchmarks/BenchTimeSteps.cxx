@@ -1,0 +1,237 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A time series against camera moves, side by side in one run: a mesh whose points move
+// every frame (a simulation's output; the same cells), in each search mode, clusters and
+// projectors (MinRectangle), one core. The time steps are made before the clock starts; the
+// normals are the filter's (the steps carry none, as a deforming simulation mesh rarely does).
+//
+//   CameraMove/<mode>/<mesh>        the still mesh, the camera one degree further each frame
+//   TimeStep/points/<mode>/<mesh>   new coordinates written into the mesh's vtkPoints each
+//                                   frame (a simulation in situ; the copy is not timed)
+//   TimeStep/reader/<mode>/<mesh>   a time series (toonscene::TimeSeriesSource, the pipeline's
+//                                   UPDATE_TIME_STEP): a new vtkPolyData each step with new
+//                                   points and new cell arrays, the same connectivity
+//   TimeStep/remesh/<mode>/<mesh>   the same series with the cells listed in another order at
+//                                   each step: the rebuild a new topology costs
+#include "BenchCommon.h"
+#include "ToonScene.h"
+
+#include "vtkCellArray.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace
+{
+constexpr int Steps = 8;
+
+/// The mesh without normals, and `Steps` time steps of it: each point moved along its
+/// distance from the centre by a travelling wave (up to 3% of the size).
+struct Series
+{
+  vtkSmartPointer<vtkPolyData> Base;
+  std::vector<vtkSmartPointer<vtkPoints>> Points;
+  vtkNew<toonscene::TimeSeriesSource> Read;     ///< new cells, same connectivity
+  vtkNew<toonscene::TimeSeriesSource> Remeshed; ///< cells in another order
+  std::unique_ptr<bench::Scene> Scene;
+};
+
+Series& SeriesFor(const bench::MeshCase& mesh)
+{
+  static std::string key;
+  static std::unique_ptr<Series> series;
+  const std::string label = bench::MeshLabel(mesh);
+  if (series && key == label)
+  {
+    return *series;
+  }
+  series.reset();
+  series = std::make_unique<Series>();
+  vtkPolyData* source = bench::LoadMesh(mesh);
+  series->Base = vtkSmartPointer<vtkPolyData>::New();
+  series->Base->DeepCopy(source);
+  series->Base->GetPointData()->SetNormals(nullptr);
+  double bounds[6];
+  series->Base->GetBounds(bounds);
+  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double size =
+    std::max({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] });
+  vtkPoints* base = series->Base->GetPoints();
+  const vtkIdType n = base->GetNumberOfPoints();
+  for (int step = 0; step < Steps; ++step)
+  {
+    auto points = vtkSmartPointer<vtkPoints>::New();
+    points->SetDataTypeToFloat();
+    points->SetNumberOfPoints(n);
+    const double phase = 2.0 * 3.14159265358979 * step / Steps;
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      double x[3];
+      base->GetPoint(p, x);
+      const double s = 1.0 + 0.03 * std::sin(phase + 8.0 * (x[1] - center[1]) / size);
+      points->SetPoint(p, center[0] + s * (x[0] - center[0]), center[1] + s * (x[1] - center[1]),
+        center[2] + s * (x[2] - center[2]));
+    }
+    series->Points.push_back(points);
+    auto read = vtkSmartPointer<vtkPolyData>::New();
+    read->SetPoints(points);
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(series->Base->GetPolys());
+    read->SetPolys(polys);
+    series->Read->AddStep(read);
+    // The same triangles listed from another one on: another connectivity.
+    auto remeshed = vtkSmartPointer<vtkPolyData>::New();
+    remeshed->SetPoints(points);
+    vtkNew<vtkCellArray> rotated;
+    vtkCellArray* cells = series->Base->GetPolys();
+    const vtkIdType count = cells->GetNumberOfCells();
+    rotated->AllocateEstimate(count, 3);
+    for (vtkIdType c = 0; c < count; ++c)
+    {
+      vtkIdType size;
+      const vtkIdType* ids;
+      cells->GetCellAtId((c + step + 1) % count, size, ids);
+      rotated->InsertNextCell(size, ids);
+    }
+    remeshed->SetPolys(rotated);
+    series->Remeshed->AddStep(remeshed);
+  }
+  series->Scene = std::make_unique<bench::Scene>(series->Base);
+  key = label;
+  return *series;
+}
+
+void SetSearch(bench::Scene& scene, const std::string& mode)
+{
+  if (mode == "Exhaustive")
+  {
+    scene.Clusters->SetSearchModeToExhaustive();
+  }
+  else if (mode == "Exact")
+  {
+    scene.Clusters->SetSearchModeToExact();
+  }
+  else
+  {
+    scene.Clusters->SetSearchModeToRandomized();
+    scene.Clusters->SetSampleFraction(0.01);
+    scene.Clusters->SetFrameCoherence(true);
+  }
+}
+
+void Counters(benchmark::State& state, bench::Scene& scene)
+{
+  state.counters["points"] = static_cast<double>(scene.Clusters->GetOutput()->GetNumberOfPoints());
+  state.counters["clusters"] = static_cast<double>(scene.Clusters->GetNumberOfClusters());
+  state.counters["builds"] = static_cast<double>(scene.Clusters->GetMeshBuildCount());
+  state.counters["refits"] = static_cast<double>(scene.Clusters->GetMeshRefitCount());
+}
+
+void CameraMove(benchmark::State& state, const bench::MeshCase& mesh, const std::string& mode)
+{
+  Series& series = SeriesFor(mesh);
+  bench::Scene& scene = *series.Scene;
+  scene.Clusters->SetInputData(series.Base);
+  SetSearch(scene, mode);
+  scene.SetSweepFrame(0);
+  scene.Projectors->Update();
+  std::int64_t frame = 0;
+  for (auto _ : state)
+  {
+    scene.SetSweepFrame(++frame);
+    scene.Projectors->Update();
+  }
+  Counters(state, scene);
+}
+
+void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::string& how,
+  const std::string& mode)
+{
+  Series& series = SeriesFor(mesh);
+  bench::Scene& scene = *series.Scene;
+  SetSearch(scene, mode);
+  scene.SetSweepFrame(0);
+  vtkPoints* own = series.Base->GetPoints();
+  auto apply = [&](int step, bool timed)
+  {
+    if (how == "points")
+    {
+      if (timed)
+      {
+        state.PauseTiming();
+      }
+      own->DeepCopy(series.Points[step]);
+      own->Modified();
+      if (timed)
+      {
+        state.ResumeTiming();
+      }
+      scene.Projectors->Update();
+    }
+    else
+    {
+      scene.Projectors->UpdateTimeStep(static_cast<double>(step));
+    }
+  };
+  if (how == "points")
+  {
+    scene.Clusters->SetInputData(series.Base);
+  }
+  else
+  {
+    scene.Clusters->SetInputConnection(
+      how == "reader" ? series.Read->GetOutputPort() : series.Remeshed->GetOutputPort());
+  }
+  apply(0, false);
+  int step = 0;
+  for (auto _ : state)
+  {
+    step = (step + 1) % Steps;
+    apply(step, true);
+  }
+  Counters(state, scene);
+}
+}
+
+int main(int argc, char** argv)
+{
+  const bench::Options options = bench::ParseOptions(argc, argv);
+  std::vector<bench::MeshCase> meshes;
+  if (options.Smoke)
+  {
+    meshes = { { "sphere", 0, 1000 }, { "elephant", 0, 0 } };
+  }
+  else
+  {
+    meshes = { { "sphere", 0, 1000000 }, { "elephant", 4, 0 } };
+  }
+  for (const bench::MeshCase& mesh : meshes)
+  {
+    const std::string label = bench::MeshLabel(mesh);
+    for (const char* mode : { "Exhaustive", "Exact", "Randomized1%+coherence" })
+    {
+      benchmark::RegisterBenchmark(("CameraMove/" + std::string(mode) + "/" + label).c_str(),
+        CameraMove, mesh, std::string(mode))
+        ->Unit(benchmark::kMillisecond);
+      for (const char* how : { "points", "reader", "remesh" })
+      {
+        auto* b = benchmark::RegisterBenchmark(
+          ("TimeStep/" + std::string(how) + "/" + mode + "/" + label).c_str(), TimeStep, mesh,
+          std::string(how), std::string(mode));
+        b->Unit(benchmark::kMillisecond);
+        if (std::string(how) == "remesh" && !options.Smoke)
+        {
+          b->Iterations(3);
+        }
+      }
+    }
+  }
+  return bench::RunBenchmarks(argc, argv);
+}

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// toon::PointGrid against brute force: the k nearest points (distance, then id) for queries
+// inside and outside the points' box, on clouds that are solid, flat, straight, a single
+// point, full of duplicates, with non-finite points, and in float and double.
+#include "PointGrid.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+namespace
+{
+template <typename Real>
+std::vector<std::int64_t> BruteForce(const std::vector<Real>& xyz, const double at[3], int k)
+{
+  std::vector<std::pair<double, std::int64_t>> all;
+  for (std::size_t p = 0; p < xyz.size() / 3; ++p)
+  {
+    const Real* x = xyz.data() + 3 * p;
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      continue;
+    }
+    const double d[3] = { x[0] - at[0], x[1] - at[1], x[2] - at[2] };
+    all.emplace_back(d[0] * d[0] + d[1] * d[1] + d[2] * d[2], static_cast<std::int64_t>(p));
+  }
+  std::sort(all.begin(), all.end());
+  all.resize(std::min(all.size(), static_cast<std::size_t>(k)));
+  std::vector<std::int64_t> ids;
+  for (const auto& e : all)
+  {
+    ids.push_back(e.second);
+  }
+  return ids;
+}
+
+template <typename Real>
+void ExpectLikeBruteForce(const std::vector<Real>& xyz, const char* what)
+{
+  toon::PointGrid grid;
+  const auto n = static_cast<std::int64_t>(xyz.size() / 3);
+  grid.Build(xyz.data(), n);
+  std::mt19937_64 random(11);
+  std::uniform_real_distribution<double> coordinate(-1.5, 1.5);
+  std::vector<std::int64_t> found;
+  for (int query = 0; query < 200; ++query)
+  {
+    double at[3] = { coordinate(random), coordinate(random), coordinate(random) };
+    if (query % 4 == 0 && n > 0)
+    {
+      const std::int64_t p = query % n; // on a mesh point, as the filter asks
+      for (int a = 0; a < 3; ++a)
+      {
+        at[a] = std::isfinite(xyz[3 * p + a]) ? xyz[3 * p + a] : 0.0;
+      }
+    }
+    for (int k : { 1, 7, 30 })
+    {
+      grid.Nearest(xyz.data(), at, k, found);
+      EXPECT_EQ(found, BruteForce(xyz, at, k)) << what << ", query " << query << ", k " << k;
+    }
+  }
+}
+}
+
+TEST(PointGrid, NearestPointsAreThoseOfBruteForce)
+{
+  std::mt19937_64 random(3);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  std::vector<double> solid;
+  std::vector<float> flat;
+  std::vector<double> straight;
+  std::vector<double> duplicated;
+  std::vector<double> hostile;
+  for (int p = 0; p < 3000; ++p)
+  {
+    const double x = unit(random), y = unit(random), z = unit(random);
+    solid.insert(solid.end(), { x, y, z });
+    flat.insert(flat.end(), { static_cast<float>(x), static_cast<float>(y), 0.25f });
+    straight.insert(straight.end(), { x, 2.0 * x, 0.0 });
+    // A grid of 10 positions per axis, each used several times: ties everywhere.
+    duplicated.insert(
+      duplicated.end(), { std::round(5 * x) / 5, std::round(5 * y) / 5, std::round(5 * z) / 5 });
+    const double bad = p % 7 == 0 ? std::numeric_limits<double>::quiet_NaN()
+                                  : (p % 11 == 0 ? std::numeric_limits<double>::infinity() : z);
+    hostile.insert(hostile.end(), { x, y, bad });
+  }
+  ExpectLikeBruteForce(solid, "solid");
+  ExpectLikeBruteForce(flat, "flat, float");
+  ExpectLikeBruteForce(straight, "straight");
+  ExpectLikeBruteForce(duplicated, "duplicated");
+  ExpectLikeBruteForce(hostile, "non-finite points");
+  ExpectLikeBruteForce(std::vector<double>{ 0.5, 0.5, 0.5 }, "one point");
+  ExpectLikeBruteForce(std::vector<double>{}, "no point");
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  ExpectLikeBruteForce(std::vector<double>{ nan, 0, 0, 0, nan, 0 }, "only non-finite points");
+}

@@ -1,0 +1,249 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// A time series (a deforming mesh: new points over the same cells, as a simulation or a
+// reader delivers them): the filters keep the graph and the patches and refit the rest, and
+// after every step their outputs are those of fresh filters on that step, bit for bit, in
+// every search mode; changed connectivity rebuilds, and so do points that come together.
+#include "FilterTestUtilities.h"
+#include "ToonScene.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+namespace
+{
+const char* const PointArrays[] = { "ToonIntensity", "ToonLabel", "HighlightClusterId",
+  "HighlightProjectorId", "Normals" };
+const char* const FieldArrays[] = { "HighlightCenter", "HighlightMeanNormal",
+  "HighlightVertexCount", "HighlightMemberIds", "HighlightProjectorMatrix", "HighlightProjectorUp",
+  "HighlightPatternOpacity" };
+
+enum class Delivery
+{
+  Points, ///< new coordinates written into the mesh's own vtkPoints (a simulation in situ)
+  Reader, ///< a time series: each step new points and new cell arrays, the same connectivity
+  Remesh  ///< a time series whose cells are listed in another order at each step
+};
+
+/// Step `step` of `base`: every point moved along its distance from the centre by a
+/// travelling wave (up to 4% of the size); no normals, so the filter computes them.
+vtkSmartPointer<vtkPoints> Deformed(vtkPolyData* base, int step)
+{
+  double bounds[6];
+  base->GetBounds(bounds);
+  const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
+    0.5 * (bounds[4] + bounds[5]) };
+  const double size = bounds[3] - bounds[2];
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->SetNumberOfPoints(base->GetNumberOfPoints());
+  for (vtkIdType p = 0; p < base->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    base->GetPoint(p, x);
+    const double s = 1.0 + 0.04 * std::sin(0.9 * step + 7.0 * (x[1] - center[1]) / size);
+    points->SetPoint(p, center[0] + s * (x[0] - center[0]), center[1] + s * (x[1] - center[1]),
+      center[2] + s * (x[2] - center[2]));
+  }
+  return points;
+}
+
+/// The polygons of `base`, copied (Reader) or listed from cell `shift` on (Remesh).
+vtkSmartPointer<vtkCellArray> CellsOf(vtkPolyData* base, Delivery delivery, int shift)
+{
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  vtkCellArray* polys = base->GetPolys();
+  if (delivery != Delivery::Remesh)
+  {
+    cells->DeepCopy(polys);
+    return cells;
+  }
+  const vtkIdType count = polys->GetNumberOfCells();
+  for (vtkIdType c = 0; c < count; ++c)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    polys->GetCellAtId((c + shift) % count, size, ids);
+    cells->InsertNextCell(size, ids);
+  }
+  return cells;
+}
+
+void SetMode(vtkHighlightClusterFilter* filter, int mode)
+{
+  filter->SetSearchMode(mode);
+  filter->SetSampleFraction(0.05);
+  filter->SetRandomSeed(7);
+  filter->SetFrameCoherence(false); // coherence carries across steps: not a fresh filter's
+}
+
+/// The persistent pipeline against fresh filters on every step (same camera and light).
+void ExpectStepsLikeFreshFilters(
+  vtkPolyData* base, Delivery delivery, int mode, const std::vector<vtkPoints*>& steps)
+{
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(base);
+  mesh->GetPointData()->SetNormals(nullptr);
+  toontest::FilterPipeline running(mesh, 20.0, 15.0);
+  SetMode(running.Clusters, mode);
+  running.Projectors->SetUpVectorModeToMinRectangle();
+  running.Projectors->SetTemporalCoherence(false);
+  // The time series: step 0 the mesh itself, then one step per point set.
+  std::vector<vtkSmartPointer<vtkPolyData>> series{ mesh.Get() };
+  vtkNew<toonscene::TimeSeriesSource> source;
+  if (delivery != Delivery::Points)
+  {
+    source->AddStep(mesh);
+    for (std::size_t step = 0; step < steps.size(); ++step)
+    {
+      auto input = vtkSmartPointer<vtkPolyData>::New();
+      input->SetPoints(steps[step]);
+      input->SetPolys(CellsOf(base, delivery, static_cast<int>(step) + 1));
+      source->AddStep(input);
+      series.push_back(input);
+    }
+    running.Clusters->SetInputConnection(source->GetOutputPort());
+  }
+  running.Projectors->UpdateTimeStep(0.0);
+  for (std::size_t step = 0; step < steps.size(); ++step)
+  {
+    const std::string label = "mode " + std::to_string(mode) + ", delivery " +
+      std::to_string(static_cast<int>(delivery)) + ", step " + std::to_string(step);
+    vtkPolyData* input = mesh;
+    if (delivery == Delivery::Points)
+    {
+      mesh->GetPoints()->DeepCopy(steps[step]);
+      mesh->GetPoints()->Modified();
+      running.Projectors->Update();
+    }
+    else
+    {
+      input = series[step + 1];
+      running.Projectors->UpdateTimeStep(static_cast<double>(step + 1));
+    }
+    vtkPolyData* output = running.Projectors->GetOutput();
+    toontest::FilterPipeline fresh(input);
+    fresh.Camera->DeepCopy(running.Camera);
+    SetMode(fresh.Clusters, mode);
+    fresh.Projectors->SetUpVectorModeToMinRectangle();
+    fresh.Projectors->SetTemporalCoherence(false);
+    vtkPolyData* expected = fresh.Run();
+    EXPECT_GT(fresh.Clusters->GetNumberOfClusters(), 0) << label;
+    for (const char* name : PointArrays)
+    {
+      EXPECT_TRUE(toontest::SameBytes(
+        output->GetPointData()->GetArray(name), expected->GetPointData()->GetArray(name)))
+        << label << ": " << name;
+    }
+    for (const char* name : FieldArrays)
+    {
+      EXPECT_TRUE(toontest::SameBytes(
+        output->GetFieldData()->GetArray(name), expected->GetFieldData()->GetArray(name)))
+        << label << ": " << name;
+    }
+    EXPECT_EQ(running.Errors->Count + fresh.Errors->Count, 0) << label;
+  }
+  const auto count = static_cast<vtkIdType>(steps.size());
+  if (delivery == Delivery::Remesh)
+  {
+    EXPECT_EQ(running.Clusters->GetMeshBuildCount(), 1 + count);
+    EXPECT_EQ(running.Clusters->GetMeshRefitCount(), 0);
+  }
+  else
+  {
+    EXPECT_EQ(running.Clusters->GetMeshBuildCount(), 1);
+    EXPECT_EQ(running.Clusters->GetMeshRefitCount(), count);
+  }
+}
+}
+
+TEST(TimeSteps, EveryStepEqualsFreshFiltersInEveryMode)
+{
+  for (const char* name : { "elephant", "fandisk" })
+  {
+    vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh(name);
+    ASSERT_TRUE(base) << name;
+    std::vector<vtkSmartPointer<vtkPoints>> kept;
+    std::vector<vtkPoints*> steps;
+    for (int step = 1; step <= 4; ++step)
+    {
+      kept.push_back(Deformed(base, step));
+      steps.push_back(kept.back());
+    }
+    for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact,
+           vtkHighlightClusterFilter::Randomized })
+    {
+      for (Delivery delivery : { Delivery::Points, Delivery::Reader, Delivery::Remesh })
+      {
+        SCOPED_TRACE(name);
+        ExpectStepsLikeFreshFilters(base, delivery, mode, steps);
+      }
+    }
+  }
+}
+
+TEST(TimeSteps, PointsThatComeTogetherOrApartReweldTheGraph)
+{
+  // A step that moves a point onto its neighbour welds the two (a fresh filter's graph
+  // joins them); the next step parts them again. Both are refits with the graph's welds
+  // made again, and the patches rebuilt on them.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(base);
+  vtkSmartPointer<vtkPoints> joined = Deformed(base, 2);
+  double onto[3];
+  joined->GetPoint(1, onto);
+  joined->SetPoint(0, onto);
+  vtkSmartPointer<vtkPoints> parted = Deformed(base, 3);
+  for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact })
+  {
+    ExpectStepsLikeFreshFilters(base, Delivery::Points, mode, { joined, parted, joined });
+  }
+}
+
+TEST(TimeSteps, TracksCarryOnAcrossSteps)
+{
+  // A small step keeps the highlights where they were: their tracks go on (a fresh filter
+  // would start new ones), so patterns do not pop at every step.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(base);
+  vtkNew<vtkPolyData> mesh;
+  mesh->ShallowCopy(base);
+  toontest::FilterPipeline running(mesh, 20.0, 15.0);
+  running.Clusters->SetSearchModeToExact();
+  running.Run();
+  vtkDataArray* first =
+    running.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightTrackAge");
+  ASSERT_NE(first, nullptr);
+  ASSERT_GT(first->GetNumberOfTuples(), 0);
+  vtkNew<vtkPoints> moved;
+  moved->DeepCopy(base->GetPoints());
+  mesh->SetPoints(moved);
+  running.Run();
+  EXPECT_EQ(running.Clusters->GetMeshBuildCount(), 2) << "new vtkPoints, no time: another mesh";
+  double x[3];
+  moved->GetPoint(0, x);
+  moved->SetPoint(0, x[0] * 1.001, x[1], x[2]);
+  moved->Modified();
+  running.Run();
+  EXPECT_EQ(running.Clusters->GetMeshRefitCount(), 1);
+  vtkDataArray* ages = running.Clusters->GetOutput()->GetFieldData()->GetArray("HighlightTrackAge");
+  ASSERT_NE(ages, nullptr);
+  double oldest = 0.0;
+  for (vtkIdType c = 0; c < ages->GetNumberOfTuples(); ++c)
+  {
+    oldest = std::max(oldest, ages->GetTuple1(c));
+  }
+  EXPECT_GE(oldest, 1.0) << "no track lived on through the step";
+}
