@@ -2,6 +2,7 @@
 #include "vtkHighlightClusterFilter.h"
 
 #include "ClusterTracking.h"
+#include "FastShading.h"
 #include "Geometry.h"
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
@@ -42,7 +43,11 @@
 #include "vtkWeakPointer.h"
 
 #include <array>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -70,18 +75,29 @@ void CopyToDouble(vtkDataArray* array, std::vector<double>& out)
   }
 }
 
-/// Shades every point in parallel (Exhaustive mode).
+/// Shades every point in parallel (Exhaustive mode): the float pass where it applies, else
+/// the double reference.
 struct ShadeFunctor
 {
   const toon::VertexShading& Shading;
+  const toon::FastShadingPass* Fast;
   double BrightThreshold;
   double SpecularThreshold;
   toon::PointFields Fields;
 
   void operator()(vtkIdType begin, vtkIdType end) const
   {
-    toon::ShadeRange(this->Shading, this->BrightThreshold, this->SpecularThreshold,
-      static_cast<toon::VertexId>(begin), static_cast<toon::VertexId>(end), this->Fields);
+    const auto first = static_cast<toon::VertexId>(begin);
+    const auto last = static_cast<toon::VertexId>(end);
+    if (this->Fast)
+    {
+      this->Fast->Shade(first, last, this->Fields);
+    }
+    else
+    {
+      toon::ShadeRange(
+        this->Shading, this->BrightThreshold, this->SpecularThreshold, first, last, this->Fields);
+    }
   }
 };
 }
@@ -109,6 +125,10 @@ struct MeshState
   /// NormalSmoothing: the normals averaged over SmoothingRings rings (empty when 0).
   std::vector<double> SmoothedNormals;
   int SmoothingRings = 0;
+  /// The float copy the Exhaustive pass reads (made on its first use for these points and
+  /// classifying normals).
+  toon::FloatShadingPoints FloatShading;
+  bool FloatShadingMade = false;
   vtkSmartPointer<vtkFloatArray> ComputedNormals;     ///< set when the input had no normals
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
   toon::ClusterTracker Tracker;
@@ -164,9 +184,22 @@ struct MeshState
     return std::max(input->GetPolys()->GetMTime(), input->GetStrips()->GetMTime());
   }
 
+  /// The float copy of the points and of `normals` (the classifying ones).
+  const toon::FloatShadingPoints& FloatPoints(const double* normals)
+  {
+    if (!this->FloatShadingMade)
+    {
+      this->FloatShading.Assign(
+        this->Points.data(), normals, static_cast<toon::VertexId>(this->Points.size() / 3));
+      this->FloatShadingMade = true;
+    }
+    return this->FloatShading;
+  }
+
   /// Remembers what the state now describes.
   void RecordInput(vtkPolyData* input, std::uint64_t fingerprint)
   {
+    this->FloatShadingMade = false; // new points or normals
     vtkDataArray* normals = input->GetPointData()->GetNormals();
     this->NumberOfPoints = input->GetNumberOfPoints();
     this->PointsTime = input->GetPoints()->GetMTime();
@@ -309,6 +342,7 @@ struct MeshState
         this->Graph.SmoothNormals(this->Normals.data(), rings, this->SmoothedNormals.data());
       }
       this->PatchesBuilt = false;
+      this->FloatShadingMade = false;
       this->ArraysHoldLastRun = false;
       for (toon::HighlightClusterSearch& search : this->Searches)
       {
@@ -385,7 +419,14 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
   }
   else if (settings.Mode != vtkHighlightClusterFilter::Randomized)
   {
-    vtkSMPTools::For(0, n, ShadeFunctor{ shading, thresholds[0], thresholds[1], target });
+    std::unique_ptr<toon::FastShadingPass> fast;
+    if (toon::FastShadingPass::Applies(material, model != nullptr))
+    {
+      fast = std::make_unique<toon::FastShadingPass>(cache.FloatPoints(shading.Normal(0)), shading,
+        material, view, thresholds[0], thresholds[1]);
+    }
+    vtkSMPTools::For(
+      0, n, ShadeFunctor{ shading, fast.get(), thresholds[0], thresholds[1], target });
     search.GroupExhaustive(cache.Graph, shading, target, found);
     wroteEveryPoint = true;
   }
@@ -958,9 +999,41 @@ void AddClusterTable(vtkFieldData* fieldData, const FoundClusters& found, double
 }
 }
 
+namespace
+{
+std::atomic<bool> AutomaticThreading{ true };
+std::once_flag ThreadingChosen;
+
+/// AutomaticThreading's switch to STDThread, once per process (see the header).
+void ChooseThreading()
+{
+  std::call_once(ThreadingChosen,
+    []
+    {
+      const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE");
+      if (AutomaticThreading && (!chosen || !*chosen) &&
+        std::string(vtkSMPTools::GetBackend()) == "Sequential")
+      {
+        vtkSMPTools::SetBackend("STDThread"); // stays Sequential where VTK lacks it
+      }
+    });
+}
+}
+
+void vtkHighlightClusterFilter::SetAutomaticThreading(bool on)
+{
+  AutomaticThreading = on;
+}
+
+bool vtkHighlightClusterFilter::GetAutomaticThreading()
+{
+  return AutomaticThreading;
+}
+
 int vtkHighlightClusterFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
+  ChooseThreading();
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();

@@ -243,6 +243,17 @@ public:
     vtkRenderer* renderer, vtkCamera* camera, std::vector<SceneLight>& lights, std::string& error);
 #endif
 
+  /**
+   * Threads (on by default, for every instance): the Exhaustive pass and VTK's own parallel
+   * loops run on all cores. VTK starts with vtkSMPTools' Sequential backend unless the
+   * application chose one (ParaView 5.11's VTK does); on its first execution the filter then
+   * switches vtkSMPTools to its STDThread backend, for the whole process, unless the
+   * environment names a backend (VTK_SMP_BACKEND_IN_USE) or this is off. Results do not
+   * depend on the number of threads. Off keeps whatever backend the application has.
+   */
+  static void SetAutomaticThreading(bool on);
+  static bool GetAutomaticThreading();
+
   /// Vertices shaded by the last execution (all of them in Exhaustive mode).
   vtkIdType GetNumberOfShadedPoints() const
   {

@@ -20,7 +20,8 @@ add_executable(TestCore
   Core/TestClusterTracking.cxx
   Core/TestProjectorCoherence.cxx
   Core/TestPatternSelection.cxx
-  Core/TestPointGrid.cxx)
+  Core/TestPointGrid.cxx
+  Core/TestFastShading.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 
@@ -84,6 +85,17 @@ target_compile_definitions(TestHostileInput PRIVATE
 vtk_module_autoinit(TARGETS TestHostileInput MODULES VTK::RenderingCore)
 add_test(NAME Hostile.Filters COMMAND TestHostileInput)
 set_tests_properties(Hostile.Filters PROPERTIES FIXTURES_REQUIRED hostile)
+
+# Threads: the automatic STDThread backend and the same bytes on one and two threads (one
+# process per test: each sees the process's first execution).
+add_executable(TestThreads Filters/TestThreads.cxx Filters/FilterTestUtilities.cxx)
+target_link_libraries(TestThreads PRIVATE ToonHighlights::Filters ToonHighlightsScene
+  GTest::gtest_main VTK::CommonCore VTK::RenderingCore)
+target_compile_definitions(TestThreads PRIVATE
+  "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
+add_dependencies(TestThreads ToonHighlightsMeshes)
+vtk_module_autoinit(TARGETS TestThreads MODULES VTK::RenderingCore)
+gtest_discover_tests(TestThreads DISCOVERY_TIMEOUT 60)
 
 # Stability under load.
 add_executable(TestSoak Filters/TestSoak.cxx Filters/FilterTestUtilities.cxx)

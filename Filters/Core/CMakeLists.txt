@@ -1,5 +1,6 @@
 add_library(ToonHighlightsCore STATIC
   ClusterTracking.cxx
+  FastShading.cxx
   HighlightClusterSearch.cxx
   HighlightProjector.cxx
   HighlightProjectorCGAL.cxx
@@ -7,11 +8,17 @@ add_library(ToonHighlightsCore STATIC
   NormalConePatches.cxx
   OffFormat.cxx
   PointGrid.cxx
+  PointGrid.cxx
   PatternSelection.cxx
   ProjectorCoherence.cxx
   ProjectorLabels.cxx
   ReflectionModel.cxx)
 add_library(ToonHighlights::Core ALIAS ToonHighlightsCore)
+# The float pass of Eq. (1) vectorizes without errno and without CGAL's -frounding-math (it
+# uses no CGAL), and forms no fused multiply-adds, so a point gets the same float result in a
+# full block as alone (FastShading.h).
+set_source_files_properties(FastShading.cxx PROPERTIES
+  COMPILE_OPTIONS "-fno-math-errno;-fno-rounding-math;-ffp-contract=off")
 target_include_directories(ToonHighlightsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ToonHighlightsCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(ToonHighlightsCore PUBLIC cxx_std_17)

@@ -287,13 +287,28 @@ NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
     {
       a = axisLength > 0.0 ? a / axisLength : 0.0;
     }
+    // The widest normal by comparing angles as (sin, cos) pairs, one atan2 at the end.
+    double widestSin = 0.0;
+    double widestCos = 1.0;
     forEachValid(
       [&](const double* x, const double* unit)
       {
         const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
         radius = std::max(radius, Length(d));
-        halfAngle = axisLength > 0.0 ? std::max(halfAngle, Angle(axis, unit)) : Pi;
+        const double cross[3] = { axis[1] * unit[2] - axis[2] * unit[1],
+          axis[2] * unit[0] - axis[0] * unit[2], axis[0] * unit[1] - axis[1] * unit[0] };
+        const double sine = Length(cross);
+        const double cosine = Dot(axis, unit);
+        // atan2(sine, cosine) is the wider angle (both in [0, pi]; two zero sines compare
+        // by their cosines: pi is wider than 0).
+        if (sine * widestCos > widestSin * cosine ||
+          (sine == 0.0 && widestSin == 0.0 && cosine < widestCos))
+        {
+          widestSin = sine;
+          widestCos = cosine;
+        }
       });
+    halfAngle = axisLength > 0.0 ? std::atan2(widestSin, widestCos) : Pi;
     // Rounding: widen both bounds a little so no vertex escapes them.
     radius = radius * (1.0 + 1e-9) + 1e-300;
     halfAngle = std::min(Pi, halfAngle + 1e-9);

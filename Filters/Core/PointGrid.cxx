@@ -76,7 +76,7 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
       : 1.0;
   }
   // Buckets beyond the points' count would only cost memory: coarsen the longest axes.
-  while (this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2] > 2 * finite + 1)
+  while (this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2] > finite)
   {
     const auto longest =
       static_cast<std::size_t>(std::max_element(this->Dimensions.begin(), this->Dimensions.end()) -
@@ -100,11 +100,13 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   };
   const std::int64_t buckets = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
   this->Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
+  std::vector<std::int32_t> bucket(static_cast<std::size_t>(count), -1); // -1: not finite
   for (std::int64_t p = 0; p < count; ++p)
   {
     if (FinitePoint(xyz + 3 * p))
     {
-      ++this->Offsets[static_cast<std::size_t>(bucketOf(xyz + 3 * p)) + 1];
+      bucket[p] = static_cast<std::int32_t>(bucketOf(xyz + 3 * p));
+      ++this->Offsets[static_cast<std::size_t>(bucket[p]) + 1];
     }
   }
   for (std::int64_t b = 0; b < buckets; ++b)
@@ -115,10 +117,9 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   std::vector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
   for (std::int64_t p = 0; p < count; ++p)
   {
-    if (FinitePoint(xyz + 3 * p))
+    if (bucket[p] >= 0)
     {
-      this->Ids[static_cast<std::size_t>(fill[bucketOf(xyz + 3 * p)]++)] =
-        static_cast<std::int32_t>(p);
+      this->Ids[static_cast<std::size_t>(fill[bucket[p]]++)] = static_cast<std::int32_t>(p);
     }
   }
 }

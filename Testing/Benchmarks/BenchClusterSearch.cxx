@@ -4,7 +4,9 @@
 // per frame (Scene::SetSweepFrame) so caches and frame coherence work as in an animation; VTK's
 // vtkPolyDataConnectivityFilter on the same specular mask as the peer.
 //
-//   Intensity/all/<mesh>/threads:N   Eq. (1) on every point (the Exhaustive pass)
+//   Intensity/all/<mesh>/threads:N   Eq. (1) on every point in double (the reference)
+//   Intensity/float/<mesh>/threads:N Eq. (1) on every point, the Exhaustive pass's float
+//                                    pass (FastShading.h; its double re-shading included)
 //   Search/<mode>/<mesh>/threads:N   the cluster filter's whole execution
 //   Projectors/<up>/<mesh>           the projector filter alone (manual time)
 //   Frame/<mode>+<up>/<mesh>         camera move + clusters + projectors
@@ -16,6 +18,7 @@
 //                                    nothing; this measures the same arithmetic)
 #include "BenchCommon.h"
 
+#include "FastShading.h"
 #include "HighlightClusterSearch.h"
 #include "ReflectionModel.h"
 
@@ -88,8 +91,9 @@ void Counters(benchmark::State& state, bench::Scene& scene)
   state.counters["shaded"] = static_cast<double>(scene.Clusters->GetNumberOfShadedPoints());
 }
 
-/// Eq. (1) on every point, as the Exhaustive pass runs it, without the grouping.
-void Intensity(benchmark::State& state, const MeshCase& mesh, int threads)
+/// Eq. (1) on every point, as the Exhaustive pass runs it (`fast`: its float pass, else the
+/// double reference), without the grouping.
+void Intensity(benchmark::State& state, const MeshCase& mesh, int threads, bool fast)
 {
   bench::Scene& scene = SceneFor(mesh);
   scene.SetSweepFrame(0);
@@ -124,14 +128,24 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads)
   const toon::PointFields fields{ intensity.data(), label.data(), cluster.data() };
   const double bright = scene.Clusters->GetBrightThreshold();
   const double specular = scene.Clusters->GetSpecularThreshold();
+  toon::FloatShadingPoints floats;
+  floats.Assign(points.data(), normals.data(), static_cast<toon::VertexId>(n));
+  const toon::FastShadingPass pass(floats, shading, material, view, bright, specular);
   bench::SetThreads(threads);
   for (auto _ : state)
   {
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
-        toon::ShadeRange(shading, bright, specular, static_cast<toon::VertexId>(begin),
-          static_cast<toon::VertexId>(end), fields);
+        if (fast)
+        {
+          pass.Shade(static_cast<toon::VertexId>(begin), static_cast<toon::VertexId>(end), fields);
+        }
+        else
+        {
+          toon::ShadeRange(shading, bright, specular, static_cast<toon::VertexId>(begin),
+            static_cast<toon::VertexId>(end), fields);
+        }
       });
     benchmark::DoNotOptimize(intensity.data());
   }
@@ -401,10 +415,14 @@ int main(int argc, char** argv)
     const bool paperMesh = mesh.Name == "sphere" || mesh.Name == "bunny00";
     for (int threads : { 1, cores })
     {
-      Tune(benchmark::RegisterBenchmark(
-             ("Intensity/all/" + label + "/threads:" + std::to_string(threads)).c_str(), Intensity,
-             mesh, threads),
-        points);
+      for (const bool fast : { false, true })
+      {
+        Tune(benchmark::RegisterBenchmark(("Intensity/" + std::string(fast ? "float" : "all") +
+                                            "/" + label + "/threads:" + std::to_string(threads))
+                                            .c_str(),
+               Intensity, mesh, threads, fast),
+          points);
+      }
       Tune(benchmark::RegisterBenchmark(
              ("Search/Exhaustive/" + label + "/threads:" + std::to_string(threads)).c_str(), Search,
              mesh, std::string("Exhaustive"), threads),

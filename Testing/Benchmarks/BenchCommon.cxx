@@ -66,6 +66,8 @@ int RunBenchmarks(int& argc, char** argv)
 
 Options ParseOptions(int& argc, char** argv)
 {
+  // The benchmarks choose the threads themselves (SetThreads): the filters must not.
+  vtkHighlightClusterFilter::SetAutomaticThreading(false);
   Options options;
   int kept = 1;
   for (int a = 1; a < argc; ++a)

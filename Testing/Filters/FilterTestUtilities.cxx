@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <map>
@@ -88,6 +89,26 @@ bool SameBytes(vtkDataArray* a, vtkDataArray* b)
   }
   const auto bytes = static_cast<std::size_t>(a->GetDataSize() * a->GetDataTypeSize());
   return bytes == 0 || std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), bytes) == 0;
+}
+
+bool SameIntensities(vtkDataArray* a, vtkDataArray* b, vtkDataArray* labels)
+{
+  if (!a || !b || !labels || a->GetNumberOfTuples() != b->GetNumberOfTuples() ||
+    labels->GetNumberOfTuples() != a->GetNumberOfTuples())
+  {
+    return false;
+  }
+  for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
+  {
+    const double x = a->GetTuple1(p);
+    const double y = b->GetTuple1(p);
+    const bool specular = labels->GetTuple1(p) == 2.0;
+    if (specular ? x != y : !(std::abs(x - y) <= 1e-5 * (1.0 + std::abs(x))))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 
 Partition ClusterPartition(vtkPolyData* output)

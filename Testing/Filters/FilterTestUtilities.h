@@ -49,6 +49,14 @@ Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
 /// True when both arrays exist and hold the same bytes (empty arrays included).
 bool SameBytes(vtkDataArray* a, vtkDataArray* b);
 
+/**
+ * True when two ToonIntensity arrays agree as Eq. (1) promises across search modes
+ * (FastShading.h): exactly on the points `labels` (ToonLabel) marks specular, within float
+ * precision (1e-5 relative) elsewhere; the Exhaustive pass computes in float what the
+ * sparse searches compute in double.
+ */
+bool SameIntensities(vtkDataArray* a, vtkDataArray* b, vtkDataArray* labels);
+
 /// Pixels of two RGB(A) images of the same size that differ by more than `tolerance` in a
 /// channel (-1 when the sizes differ).
 int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance);

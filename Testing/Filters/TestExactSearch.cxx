@@ -18,6 +18,8 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <cstdio>
 #include <cstring>
 
@@ -84,11 +86,14 @@ double CompareWithExhaustive(vtkPolyData* mesh, vtkCamera* camera, vtkLight* lig
   for (vtkIdType p = 0; p < a->GetNumberOfTuples(); ++p)
   {
     missed += a->GetTuple1(p) == 2.0 && b->GetTuple1(p) != 2.0 ? 1 : 0;
+    // Exhaustive's float pass (FastShading.h): specular points exactly, the others to float
+    // precision.
     const double shaded = intensitySome->GetTuple1(p);
-    differing +=
-      shaded != 0.0 && (shaded != intensityAll->GetTuple1(p) || b->GetTuple1(p) != a->GetTuple1(p))
-      ? 1
-      : 0;
+    const double reference = intensityAll->GetTuple1(p);
+    const bool sameIntensity = a->GetTuple1(p) == 2.0
+      ? shaded == reference
+      : std::abs(shaded - reference) <= 1e-5 * (1.0 + std::abs(reference));
+    differing += shaded != 0.0 && (!sameIntensity || b->GetTuple1(p) != a->GetTuple1(p)) ? 1 : 0;
   }
   EXPECT_EQ(missed, 0) << label << ": specular points missed";
   EXPECT_EQ(differing, 0) << label << ": shaded points unlike Exhaustive's";

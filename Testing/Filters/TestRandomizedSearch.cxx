@@ -129,12 +129,16 @@ TEST(RandomizedSearch, FractionOneEqualsExhaustiveBitForBit)
     vtkPolyData* a = exhaustive->GetOutput();
     vtkPolyData* b = randomized->GetOutput();
     ASSERT_GT(exhaustive->GetNumberOfClusters(), 0);
-    for (const char* array : { "ToonIntensity", "ToonLabel", "HighlightClusterId" })
+    for (const char* array : { "ToonLabel", "HighlightClusterId" })
     {
       vtkDataArray* x = a->GetPointData()->GetArray(array);
       vtkDataArray* y = b->GetPointData()->GetArray(array);
       EXPECT_TRUE(toontest::SameBytes(x, y)) << array;
     }
+    // Exhaustive's float pass: the same intensities to float precision, the specular
+    // points' exactly.
+    EXPECT_TRUE(toontest::SameIntensities(a->GetPointData()->GetArray("ToonIntensity"),
+      b->GetPointData()->GetArray("ToonIntensity"), a->GetPointData()->GetArray("ToonLabel")));
     for (const char* array : { "HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal",
            "HighlightPeakIntensity" })
     {

@@ -1,0 +1,278 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "FastShading.h"
+
+#include "Geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+// Built with -fno-math-errno (sqrtf vectorizes) and -ffp-contract=off (a lane computes the
+// same operations whatever the block's width): see Filters/Core/CMakeLists.txt.
+
+namespace toon
+{
+namespace
+{
+constexpr float Unit = 5.9604645e-08F; ///< float's unit roundoff, 2^-24
+constexpr int Block = 16;
+constexpr auto DarkLabel = static_cast<std::uint8_t>(ToonLabel::Dark);
+constexpr auto BrightLabel = static_cast<std::uint8_t>(ToonLabel::Bright);
+}
+
+void FloatShadingPoints::Assign(const double* points, const double* normals, VertexId count)
+{
+  const auto n = static_cast<std::size_t>(count);
+  double low[3] = { 0.0, 0.0, 0.0 };
+  double high[3] = { 0.0, 0.0, 0.0 };
+  bool any = false;
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    const double* x = points + 3 * p;
+    if (!IsFinite3(x))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = any ? std::min(low[k], x[k]) : x[k];
+      high[k] = any ? std::max(high[k], x[k]) : x[k];
+    }
+    any = true;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Center[k] = 0.5 * low[k] + 0.5 * high[k];
+  }
+  for (std::vector<float>* v : { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ })
+  {
+    v->assign(n, 0.0F);
+  }
+  this->Usable.assign(n, 0);
+  this->Radius = 0.0;
+  constexpr double Largest = 1e30; // well inside float's range, squares included
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    const double* x = points + 3 * p;
+    const double* m = normals + 3 * p;
+    const double d[3] = { x[0] - this->Center[0], x[1] - this->Center[1], x[2] - this->Center[2] };
+    const double length = Length(m);
+    const double distance = Length(d);
+    if (!IsFinite3(x) || !IsFinite3(m) || !(length > 0.0) || !std::isfinite(length) ||
+      !(distance < Largest))
+    {
+      continue; // the reference decides (Dark, 0)
+    }
+    this->X[p] = static_cast<float>(d[0]);
+    this->Y[p] = static_cast<float>(d[1]);
+    this->Z[p] = static_cast<float>(d[2]);
+    this->NX[p] = static_cast<float>(m[0] / length);
+    this->NY[p] = static_cast<float>(m[1] / length);
+    this->NZ[p] = static_cast<float>(m[2] / length);
+    this->Usable[p] = 1;
+    this->Radius = std::max(this->Radius, distance);
+  }
+}
+
+bool FastShadingPass::Applies(const Material& material, bool transformed)
+{
+  const double n = material.SpecularPower;
+  return !transformed && n >= 0.0 && n <= 1024.0 && n == std::trunc(n);
+}
+
+FastShadingPass::FastShadingPass(const FloatShadingPoints& points, const VertexShading& reference,
+  const Material& material, const ViewSetup& view, double brightThreshold, double specularThreshold)
+  : Points(points)
+  , Reference(reference)
+  , Bright(brightThreshold)
+  , Specular(specularThreshold)
+  , LightPositional(view.LightPositional)
+  , ViewPerspective(!view.ViewParallel)
+{
+  double light[3];
+  double eye[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    light[k] = this->LightPositional ? view.LightVector[k] - points.Center[k] : view.LightVector[k];
+    eye[k] = this->ViewPerspective ? view.EyeVector[k] - points.Center[k] : view.EyeVector[k];
+  }
+  // Directions as the reference takes them: unit vectors.
+  const double lightLength = Length(light);
+  const double eyeLength = Length(eye);
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Light[k] = static_cast<float>(
+      this->LightPositional || !(lightLength > 0.0) ? light[k] : light[k] / lightLength);
+    this->Eye[k] =
+      static_cast<float>(this->ViewPerspective || !(eyeLength > 0.0) ? eye[k] : eye[k] / eyeLength);
+  }
+  this->Ambient = static_cast<float>(material.AmbientIntensity * material.Ambient);
+  this->Diffuse = static_cast<float>(material.LightIntensity * material.Diffuse);
+  this->Shine = static_cast<float>(material.LightIntensity * material.Specular);
+  this->Power = static_cast<unsigned>(material.SpecularPower);
+  this->LightReach = static_cast<float>(this->LightPositional ? lightLength + points.Radius : 0.0);
+  this->EyeReach = static_cast<float>(this->ViewPerspective ? eyeLength + points.Radius : 0.0);
+  this->DiffuseError = std::abs(this->Diffuse);
+  const double largest = std::abs(this->Ambient) + std::abs(this->Diffuse) + std::abs(this->Shine);
+  this->Tolerance = static_cast<float>(4e-6 * largest);
+  this->FloorError = static_cast<float>(
+    16.0 * Unit * (largest + std::max(std::abs(brightThreshold), std::abs(specularThreshold))));
+}
+
+void FastShadingPass::ShadeExactly(VertexId p, const PointFields& fields) const
+{
+  ShadeRange(this->Reference, this->Bright, this->Specular, p, p + 1, fields);
+}
+
+template <int Lanes>
+inline __attribute__((always_inline)) void FastShadingPass::ShadeBlock(
+  VertexId first, const PointFields& fields) const
+{
+  const FloatShadingPoints& pts = this->Points;
+  const float* px = pts.X.data() + first;
+  const float* py = pts.Y.data() + first;
+  const float* pz = pts.Z.data() + first;
+  const float* nx = pts.NX.data() + first;
+  const float* ny = pts.NY.data() + first;
+  const float* nz = pts.NZ.data() + first;
+  float ln[Lanes];
+  float nh[Lanes];
+  float slack[Lanes]; // the error bound before the specular term's growth
+  float spread[Lanes];
+  // Uniform choices as factors, so that the lane loops hold no branch: a directional light
+  // or a parallel view subtracts nothing (their vectors are unit already).
+  const float fromLight = this->LightPositional ? 1.0F : 0.0F;
+  const float fromEye = this->ViewPerspective ? 1.0F : 0.0F;
+  const float light[3] = { this->Light[0], this->Light[1], this->Light[2] };
+  const float eye[3] = { this->Eye[0], this->Eye[1], this->Eye[2] };
+  const float lightReach = this->LightReach;
+  const float eyeReach = this->EyeReach;
+  for (int i = 0; i < Lanes; ++i)
+  {
+    float lx = light[0] - fromLight * px[i];
+    float ly = light[1] - fromLight * py[i];
+    float lz = light[2] - fromLight * pz[i];
+    const float toLight = 1.0F / std::sqrt(lx * lx + ly * ly + lz * lz);
+    lx *= toLight;
+    ly *= toLight;
+    lz *= toLight;
+    const float lightSlack = 6.0F * Unit + 2.0F * Unit * lightReach * toLight;
+    float vx = eye[0] - fromEye * px[i];
+    float vy = eye[1] - fromEye * py[i];
+    float vz = eye[2] - fromEye * pz[i];
+    const float toEye = 1.0F / std::sqrt(vx * vx + vy * vy + vz * vz);
+    vx *= toEye;
+    vy *= toEye;
+    vz *= toEye;
+    const float eyeSlack = 6.0F * Unit + 2.0F * Unit * eyeReach * toEye;
+    const float hx = lx + vx;
+    const float hy = ly + vy;
+    const float hz = lz + vz;
+    const float toHalf = 1.0F / std::sqrt(hx * hx + hy * hy + hz * hz);
+    ln[i] = lx * nx[i] + ly * ny[i] + lz * nz[i];
+    nh[i] = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * toHalf;
+    slack[i] = lightSlack;
+    spread[i] = (lightSlack + eyeSlack + 6.0F * Unit) * toHalf;
+  }
+  // nh^n by repeated squaring, the exponent's bits the same for every lane.
+  // Also (nh + spread)^n: nh^n grows monotonically, so the difference bounds what the error
+  // in nh does to the specular term (where it matters, near the highlight, and nowhere else).
+  float power[Lanes];
+  float square[Lanes];
+  float high[Lanes];
+  float highSquare[Lanes];
+  for (int i = 0; i < Lanes; ++i)
+  {
+    power[i] = 1.0F;
+    high[i] = 1.0F;
+    square[i] = nh[i] > 0.0F ? nh[i] : 0.0F;
+    highSquare[i] = square[i] + spread[i];
+  }
+  for (unsigned e = this->Power; e != 0; e >>= 1U)
+  {
+    if ((e & 1U) != 0)
+    {
+      for (int i = 0; i < Lanes; ++i)
+      {
+        power[i] *= square[i];
+        high[i] *= highSquare[i];
+      }
+    }
+    for (int i = 0; i < Lanes; ++i)
+    {
+      square[i] *= square[i];
+      highSquare[i] *= highSquare[i];
+    }
+  }
+  // Locals, not members: the stores to the output arrays below cannot then alias them.
+  const auto bright = static_cast<float>(this->Bright);
+  const auto specular = static_cast<float>(this->Specular);
+  const float ambient = this->Ambient;
+  const float diffuse = this->Diffuse;
+  const float shine = this->Shine;
+  const float shineError = std::abs(shine);
+  const float diffuseError = this->DiffuseError;
+  const float floorError = this->FloorError;
+  const float tolerance = this->Tolerance;
+  const float powerZero = this->Power == 0 ? 1.0F : 0.0F;
+  float usable[Lanes];
+  for (int i = 0; i < Lanes; ++i)
+  {
+    usable[i] = pts.Usable[first + i];
+  }
+  float intensity[Lanes];
+  std::int32_t decided[Lanes]; // 32-bit lanes like the floats', so the loop vectorizes
+  std::int32_t label[Lanes];
+  for (int i = 0; i < Lanes; ++i)
+  {
+    const float specularTerm = nh[i] > 0.0F ? shine * power[i] : 0.0F;
+    const float lit = ln[i] > 0.0F ? diffuse * ln[i] + specularTerm : 0.0F;
+    intensity[i] = ambient + lit;
+    const float margin = 4.0F *
+        (diffuseError * slack[i] + shineError * ((high[i] - power[i]) + 16.0F * Unit * high[i])) +
+      floorError;
+    // Decided in float: a usable point, known to 4e-6 of the largest intensity (a high
+    // power amplifies direction errors), clearly on one side of the terminator (where the
+    // specular term starts), of the zero of N.H for n = 0, and of both thresholds, and not
+    // specular (specular points take the reference's intensity, for the peaks).
+    const bool clear = (margin <= tolerance) & (std::abs(ln[i]) > 2.0F * slack[i]) &
+      (std::abs(nh[i]) > 2.0F * spread[i] * powerZero) &
+      (std::abs(intensity[i] - bright) > margin) & (intensity[i] < specular - margin) &
+      (usable[i] != 0.0F);
+    decided[i] = clear ? 1 : 0;
+    label[i] = intensity[i] >= bright ? BrightLabel : DarkLabel;
+  }
+  std::copy(intensity, intensity + Lanes, fields.Intensity + first);
+  for (int i = 0; i < Lanes; ++i)
+  {
+    fields.Label[first + i] = static_cast<std::uint8_t>(label[i]);
+  }
+  std::fill(fields.ClusterId + first, fields.ClusterId + first + Lanes, -1);
+  for (int i = 0; i < Lanes; ++i)
+  {
+    if (decided[i] == 0)
+    {
+      this->ShadeExactly(first + i, fields);
+    }
+  }
+}
+
+// Compiled twice, for AVX2 (8 lanes at a time) and for the x86-64 baseline (SSE2, 4), the
+// machine picking at load time; both do the same IEEE operations in the same order, so
+// their results are the same.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
+void FastShadingPass::Shade(VertexId begin, VertexId end, const PointFields& fields) const
+{
+  VertexId p = begin;
+  for (; p + Block <= end; p += Block)
+  {
+    this->ShadeBlock<Block>(p, fields);
+  }
+  for (; p < end; ++p)
+  {
+    this->ShadeBlock<1>(p, fields);
+  }
+}
+
+}

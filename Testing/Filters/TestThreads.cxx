@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: BSD-3-Clause
+// Threads: the filters switch VTK's Sequential default to STDThread unless told not to
+// (each test is its own process under ctest, so each sees the process's first execution),
+// and their outputs are the same bytes on one thread and on two, in every search mode.
+#include "FilterTestUtilities.h"
+#include "vtkHighlightClusterFilter.h"
+#include "vtkHighlightProjectorFilter.h"
+
+#include "vtkFieldData.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkSMPTools.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+namespace
+{
+/// Every array of `output` (point and field data), deep-copied.
+std::vector<vtkSmartPointer<vtkDataArray>> ArraysOf(vtkPolyData* output)
+{
+  std::vector<vtkSmartPointer<vtkDataArray>> arrays;
+  for (vtkFieldData* data :
+    { static_cast<vtkFieldData*>(output->GetPointData()), output->GetFieldData() })
+  {
+    for (int a = 0; a < data->GetNumberOfArrays(); ++a)
+    {
+      if (vtkDataArray* array = data->GetArray(a))
+      {
+        auto copy = vtk::TakeSmartPointer(array->NewInstance());
+        copy->DeepCopy(array);
+        arrays.emplace_back(copy);
+      }
+    }
+  }
+  return arrays;
+}
+
+std::vector<vtkSmartPointer<vtkDataArray>> Outputs(vtkPolyData* mesh, int mode)
+{
+  toontest::FilterPipeline pipeline(mesh, 20.0, 15.0);
+  pipeline.Clusters->SetSearchMode(mode);
+  pipeline.Clusters->SetSampleFraction(0.05);
+  std::vector<vtkSmartPointer<vtkDataArray>> all;
+  for (int frame = 0; frame < 3; ++frame)
+  {
+    pipeline.Camera->Azimuth(7.0);
+    for (const auto& array : ArraysOf(pipeline.Run()))
+    {
+      all.push_back(array);
+    }
+  }
+  EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+  return all;
+}
+}
+
+TEST(Threads, TheFirstExecutionSwitchesSequentialToThreads)
+{
+  if (const char* chosen = std::getenv("VTK_SMP_BACKEND_IN_USE"); chosen && *chosen)
+  {
+    GTEST_SKIP() << "the environment chose a backend";
+  }
+  ASSERT_TRUE(vtkSMPTools::SetBackend("Sequential"));
+  ASSERT_TRUE(vtkHighlightClusterFilter::GetAutomaticThreading());
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Outputs(mesh, vtkHighlightClusterFilter::Exact);
+  EXPECT_EQ(std::string(vtkSMPTools::GetBackend()), "STDThread");
+}
+
+TEST(Threads, OffKeepsTheApplicationsBackend)
+{
+  ASSERT_TRUE(vtkSMPTools::SetBackend("Sequential"));
+  vtkHighlightClusterFilter::SetAutomaticThreading(false);
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  Outputs(mesh, vtkHighlightClusterFilter::Exact);
+  EXPECT_EQ(std::string(vtkSMPTools::GetBackend()), "Sequential");
+}
+
+TEST(Threads, OneAndTwoThreadsGiveTheSameBytes)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(mesh);
+  for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact,
+         vtkHighlightClusterFilter::Randomized })
+  {
+    ASSERT_TRUE(vtkSMPTools::SetBackend("Sequential"));
+    const auto one = Outputs(mesh, mode);
+    ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+    vtkSMPTools::Initialize(2);
+    const auto two = Outputs(mesh, mode);
+    ASSERT_EQ(one.size(), two.size()) << "mode " << mode;
+    ASSERT_FALSE(one.empty());
+    for (std::size_t a = 0; a < one.size(); ++a)
+    {
+      EXPECT_TRUE(toontest::SameBytes(one[a], two[a]))
+        << "mode " << mode << ": " << (one[a]->GetName() ? one[a]->GetName() : "?");
+    }
+  }
+}
