@@ -144,15 +144,24 @@ void MeshGraph::Weld(const double* points)
   std::vector<VertexId> table(capacity, -1);
   this->WeldGroupOf.resize(static_cast<std::size_t>(n));
   VertexId groups = 0;
+  // Each point's slot is a cache miss: ask for the slot of a point a few ahead while
+  // placing this one.
+  constexpr VertexId Ahead = 16;
+  const auto slotOf = [&](VertexId p)
+  { return HashPoint(points + 3 * static_cast<std::int64_t>(p)) & (capacity - 1); };
   for (VertexId p = 0; p < n; ++p)
   {
+    if (p + Ahead < n)
+    {
+      __builtin_prefetch(table.data() + slotOf(p + Ahead));
+    }
     const double* x = points + 3 * static_cast<std::int64_t>(p);
     if (!IsFinite3(x))
     {
       this->WeldGroupOf[p] = groups++;
       continue;
     }
-    std::size_t slot = HashPoint(x) & (capacity - 1);
+    std::size_t slot = slotOf(p);
     for (;;)
     {
       const VertexId first = table[slot];

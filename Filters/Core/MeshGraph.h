@@ -54,6 +54,8 @@ public:
   bool UpdatePoints(const double* points);
 
   VertexId NumberOfPoints() const { return this->PointCount; }
+  /// The polygon-edge neighbours of all points together (each edge twice).
+  std::int64_t NumberOfLinks() const { return static_cast<std::int64_t>(this->Neighbors.size()); }
   VertexId NumberOfWeldedVertices() const { return this->WeldCount; }
   std::int64_t SkippedPolygons() const { return this->Skipped; }
 

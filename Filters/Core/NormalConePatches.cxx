@@ -191,6 +191,7 @@ void NormalConePatches::Build(
   this->LinkOffsets.assign(1, 0);
   this->LinkOffsets.reserve(this->Members.size() + 1);
   this->Links.clear();
+  this->Links.reserve(static_cast<std::size_t>(graph.NumberOfLinks()));
   for (const VertexId p : this->Members)
   {
     for (const VertexId* q = graph.NeighborsBegin(p); q != graph.NeighborsEnd(p); ++q)
