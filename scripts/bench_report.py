@@ -20,6 +20,8 @@ ACCURACY_FILE = "bench-accuracy.json"
 PROJECTORS_FILE = "bench-projectors.json"
 RENDER_FILE = "bench-render.json"
 TEMPORAL_FILE = "bench-temporal.json"
+TIMESTEPS_FILE = "bench-timesteps.json"
+INTENSITY_FILE = "bench-intensity.json"
 MACHINE_FILE = "bench-machine.json"
 UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
@@ -765,6 +767,60 @@ def machine_section(directory, context, elapsed):
     return "\n".join(lines)
 
 
+def timesteps_section(steps, intensity):
+    """Issue 18's measures: TimeStep/<how>/<mode>/<mesh> against CameraMove/<mode>/<mesh>, and
+    Intensity/<all|float>/<mesh>/threads:N (the Exhaustive pass, double against float)."""
+    md = ["## Time steps against camera moves\n"]
+    if not steps:
+        md.append("No `%s` in this run.\n" % TIMESTEPS_FILE)
+    else:
+        md.append("`build/bin/BenchTimeSteps`, one core: clusters and projectors (MinRectangle) "
+                  "per frame. *points*: new coordinates written into the mesh's own vtkPoints; "
+                  "*reader*: a time series (a new vtkPolyData with new points and new cell "
+                  "arrays of the same connectivity each step, chosen by the pipeline's "
+                  "UPDATE_TIME_STEP); *remesh*: the cells listed in another order each step (a "
+                  "new topology: the full rebuild). The steps carry no normals (the filter "
+                  "computes them). *ratio*: the time step over the camera move.\n")
+        rows = []
+        meshes = []
+        for r in steps:
+            if len(r.parts) >= 3 and r.parts[-1] not in meshes:
+                meshes.append(r.parts[-1])
+        for mesh in meshes:
+            for mode in ("Exhaustive", "Exact", "Randomized1%+coherence"):
+                camera = find(steps, "CameraMove", mode, mesh)
+                row = [mesh, mode, fmt_int(camera["points"]) if camera else "—", fmt_ms(ms(camera))]
+                for how in ("points", "reader", "remesh"):
+                    step = find(steps, "TimeStep", how, mode, mesh)
+                    row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera))))
+                rows.append(row)
+        md.append(table(["mesh", "search", "points", "camera move ms", "points ms (ratio)",
+                         "reader ms (ratio)", "remesh ms (ratio)"], rows,
+                        ["---", "---", "---:", "---:", "---:", "---:", "---:"]))
+    md.append("### Eq. (1) on every point: double against the float pass\n")
+    if not intensity:
+        md.append("No `%s` in this run.\n" % INTENSITY_FILE)
+    else:
+        md.append("`BenchClusterSearch` `Intensity/all` (the double reference) and "
+                  "`Intensity/float` (the Exhaustive pass: float, structure of arrays, "
+                  "vectorized; the points it cannot decide in float shaded again in double), "
+                  "STDThread backend for 2 threads.\n")
+        rows = []
+        for mesh in meshes_of(intensity, "Intensity"):
+            row = [mesh]
+            for how in ("all", "float"):
+                for threads in (1, 2):
+                    row.append(fmt_ms(ms(find(intensity, "Intensity", how, mesh, threads=threads))))
+            one = find(intensity, "Intensity", "float", mesh, threads=1)
+            two = find(intensity, "Intensity", "float", mesh, threads=2)
+            row.append(fmt_ratio(ms(one), ms(two)))
+            rows.append(row)
+        md.append(table(["mesh", "double, 1 thread", "double, 2", "float, 1 thread", "float, 2",
+                         "float: 2 threads' speed-up"], rows,
+                        ["---", "---:", "---:", "---:", "---:", "---:"]))
+    return "\n".join(md)
+
+
 def main(argv):
     args = list(argv[1:])
     elapsed = None
@@ -787,7 +843,9 @@ def main(argv):
     _, projectors = load(source, PROJECTORS_FILE)
     _, render = load(source, RENDER_FILE)
     _, temporal = load(source, TEMPORAL_FILE)
-    if not (stages or accuracy or projectors or render or temporal):
+    _, steps = load(source, TIMESTEPS_FILE)
+    _, intensity = load(source, INTENSITY_FILE)
+    if not (stages or accuracy or projectors or render or temporal or steps or intensity):
         fail("%s: no benchmark results in any of the JSON files" % source)
     parts = [
         "# Performance: what accuracy costs in time\n",
@@ -796,17 +854,19 @@ def main(argv):
         machine_section(source, context or {}, elapsed),
         targets_section(stages, accuracy),
         "### Threads\n\nParaView 5.11's VTK builds vtkSMPTools with the *Sequential* backend "
-        "as the default: `vtkSMPTools::Initialize(2)` alone changes nothing (the earlier "
-        "'2 threads slower than 1' at 10^6 points was that, plus noise). The benchmarks "
-        "select the STDThread backend for the multi-core columns "
-        "(`vtkSMPTools::SetBackend(\"STDThread\")`, or `VTK_SMP_BACKEND_IN_USE=STDThread` "
-        "for an application); only the Exhaustive intensity pass is parallel, the grouping "
+        "as the default: `vtkSMPTools::Initialize(2)` alone changes nothing. The filters now "
+        "switch it to STDThread on their first execution unless the application chose a "
+        "backend (`VTK_SMP_BACKEND_IN_USE`) or turned "
+        "`vtkHighlightClusterFilter::SetAutomaticThreading(false)`; the benchmarks turn it off "
+        "and select the backend per column themselves (`threads:1` Sequential, `threads:2` "
+        "STDThread). Only the Exhaustive intensity pass is parallel in our code, the grouping "
         "and the other searches are serial.\n",
         stage_sections(stages, images, out),
         accuracy_sections(accuracy, images),
         projector_section(projectors),
         render_section(render, images),
         temporal_section(temporal, images),
+        timesteps_section(steps, intensity),
     ]
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(p for p in parts if p))

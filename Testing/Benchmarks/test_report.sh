@@ -14,6 +14,9 @@ json=(--benchmark_out_format=json --benchmark_min_time=0.001)
 "$bin/BenchProjectors" --benchmark_filter='/10$' "${json[@]}" --benchmark_out="$work/json/bench-projectors.json" > /dev/null
 "$bin/BenchRender" --smoke "${json[@]}" --benchmark_out="$work/json/bench-render.json" > /dev/null
 "$bin/BenchTemporal" --smoke "${json[@]}" --benchmark_out="$work/json/bench-temporal.json" > /dev/null
+"$bin/BenchTimeSteps" --smoke "${json[@]}" --benchmark_out="$work/json/bench-timesteps.json" > /dev/null
+"$bin/BenchClusterSearch" --smoke "${json[@]}" --benchmark_filter='^Intensity/' \
+  --benchmark_out="$work/json/bench-intensity.json" > /dev/null
 /usr/bin/python3 "$report" "$work/json" "$work/out" --elapsed 12
 
 fail() { echo "test_report: $*" >&2; exit 1; }
@@ -25,7 +28,8 @@ for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers o
   "## Rendering on this machine's software renderer" \
   "### The highlight mask against an image-space ground truth" \
   "## Highlights in motion: tracking and temporal coherence" "### What following costs per frame" \
-  "### OBB boxes of tracked clusters"; do
+  "### OBB boxes of tracked clusters" "## Time steps against camera moves" \
+  "### Eq. (1) on every point: double against the float pass"; do
   grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
 done
 # Table rows of the smoke meshes, with numbers in them.
@@ -34,6 +38,10 @@ grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "
   fail "no Exact accuracy row with recall and precision 1"
 grep -qF "in 0.2 minutes" "$md" || fail "the elapsed time is not reported"
 grep -qE '^\| bunny00\.L0 \| OBB \| [0-9.]+ / [0-9.]+ \|' "$md" || fail "no motion row for bunny00"
+grep -qE '^\| elephant\.L0 \| Exact \| [0-9,]+ \| [0-9.]+ \| [0-9.]+ \(' "$md" ||
+  fail "no time-step row for elephant"
+grep -qE '^\| sphere\.1000 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|' "$md" ||
+  fail "no Eq. (1) pass row for sphere.1000"
 for png in bench-accuracy-elephant-L0.png bench-upvector.png bench-mask.png \
   bench-temporal-turn.png; do
   file="$work/out/images/$png"

@@ -50,9 +50,10 @@ void MakeCloud(std::mt19937_64& random, const double center[3], double radius, i
       normals.push_back(n[k] * (p % 3 + 1)); // not unit: the shading normalizes
     }
   }
-  normals[3 * 5] = normals[3 * 5 + 1] = normals[3 * 5 + 2] = 0.0;
-  points[3 * 7] = std::numeric_limits<double>::quiet_NaN();
-  normals[3 * 9 + 1] = std::numeric_limits<double>::infinity();
+  // Point 5 without a normal, point 7 not finite, point 9 with an infinite normal.
+  normals[15] = normals[16] = normals[17] = 0.0;
+  points[21] = std::numeric_limits<double>::quiet_NaN();
+  normals[28] = std::numeric_limits<double>::infinity();
 }
 
 struct Scenario

@@ -33,6 +33,7 @@ std::vector<std::int64_t> BruteForce(const std::vector<Real>& xyz, const double 
   std::sort(all.begin(), all.end());
   all.resize(std::min(all.size(), static_cast<std::size_t>(k)));
   std::vector<std::int64_t> ids;
+  ids.reserve(all.size());
   for (const auto& e : all)
   {
     ids.push_back(e.second);
