@@ -95,6 +95,22 @@ FastShadingPass::FastShadingPass(const FloatShadingPoints& points, const VertexS
     light[k] = this->LightPositional ? view.LightVector[k] - points.Center[k] : view.LightVector[k];
     eye[k] = this->ViewPerspective ? view.EyeVector[k] - points.Center[k] : view.EyeVector[k];
   }
+  // Everything in float's range (with room for squares), or the reference shades it all: a
+  // light or an eye at 1e300, a light of intensity 1e40 or a threshold of 1e39 would
+  // overflow the conversions.
+  constexpr double Largest = 1e15;
+  const double values[] = { Length(light), Length(eye), points.Radius,
+    material.AmbientIntensity * material.Ambient, material.LightIntensity * material.Diffuse,
+    material.LightIntensity * material.Specular, brightThreshold, specularThreshold };
+  this->InRange = true;
+  for (const double value : values)
+  {
+    this->InRange = this->InRange && std::abs(value) < Largest;
+  }
+  if (!this->InRange)
+  {
+    return;
+  }
   // Directions as the reference takes them: unit vectors.
   const double lightLength = Length(light);
   const double eyeLength = Length(eye);
@@ -264,6 +280,11 @@ __attribute__((target_clones("avx2", "default")))
 #endif
 void FastShadingPass::Shade(VertexId begin, VertexId end, const PointFields& fields) const
 {
+  if (!this->InRange)
+  {
+    ShadeRange(this->Reference, this->Bright, this->Specular, begin, end, fields);
+    return;
+  }
   VertexId p = begin;
   for (; p + Block <= end; p += Block)
   {

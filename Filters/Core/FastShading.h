@@ -73,6 +73,7 @@ private:
   const VertexShading& Reference;
   double Bright;
   double Specular;
+  bool InRange = false; ///< the scene's values fit float (else the reference shades)
   // Eq. (1)'s constants in float, the light and the eye relative to the points' centre.
   bool LightPositional;
   bool ViewPerspective;

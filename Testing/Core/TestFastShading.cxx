@@ -102,6 +102,11 @@ std::vector<Scenario> Scenarios()
   close.View.EyeVector[1] = 0.0;
   close.View.EyeVector[2] = 1.0000001;
   all.push_back(close);
+  // Beyond float's range: the reference shades everything (and no conversion overflows).
+  Scenario huge{ "a light at 1e300", { 0.0, 0.0, 0.0 }, 1.0, {}, 40.0 };
+  huge.View.LightPositional = true;
+  huge.View.LightVector[0] = 1e300;
+  all.push_back(huge);
   return all;
 }
 
@@ -154,7 +159,7 @@ TEST(FastShading, LabelsAreTheReferencesOnEveryScenario)
     std::vector<double> points;
     std::vector<double> normals;
     MakeCloud(random, s.Center, s.Radius, 4000, points, normals);
-    for (const double specular : { 0.75, 1.0, 1.2 })
+    for (const double specular : { 0.75, 1.0, 1.2, 1e39 })
     {
       ExpectLikeReference(points, normals, material, s.View, 0.3, specular, s.Name);
     }
