@@ -22,6 +22,7 @@ RENDER_FILE = "bench-render.json"
 TEMPORAL_FILE = "bench-temporal.json"
 TIMESTEPS_FILE = "bench-timesteps.json"
 INTENSITY_FILE = "bench-intensity.json"
+SETUP_FILE = "bench-setup.json"
 MACHINE_FILE = "bench-machine.json"
 UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
@@ -821,6 +822,41 @@ def timesteps_section(steps, intensity):
     return "\n".join(md)
 
 
+def setup_section(results):
+    """Set-up on a new mesh: SetUp/<filter>[/<mode>]/<mesh>, Build/<ours>/<mesh>, VTK/<class>/<mesh>."""
+    md = ["## Set-up on a new mesh against its size\n"]
+    if not results:
+        md.append("No `%s` in this run.\n" % SETUP_FILE)
+        return "\n".join(md)
+    md.append("`build/bin/BenchSetUp`, one core, a UV sphere without normals: the filters' "
+              "first execution on a new mesh, each of our builders, and VTK's own builders "
+              "on the same mesh (ms).\n")
+    meshes = []
+    for r in results:
+        if r.parts[-1] not in meshes:
+            meshes.append(r.parts[-1])
+    columns = [("clusters, Exhaustive", ("SetUp", "Clusters", "Exhaustive")),
+               ("clusters, Exact", ("SetUp", "Clusters", "Exact")),
+               ("projectors", ("SetUp", "Projectors")),
+               ("MeshGraph", ("Build", "MeshGraph")),
+               ("welded normals", ("Build", "WeldedNormals")),
+               ("patches", ("Build", "NormalConePatches")),
+               ("PointGrid", ("Build", "PointGrid")),
+               ("vtkStaticPointLocator", ("VTK", "vtkStaticPointLocator")),
+               ("vtkStaticCellLinks", ("VTK", "vtkStaticCellLinks")),
+               ("vtkTriangleMeshPointNormals", ("VTK", "vtkTriangleMeshPointNormals"))]
+    rows = []
+    for mesh in meshes:
+        first = next((r for r in results if r.parts[-1] == mesh), None)
+        row = [mesh, fmt_int(first["points"]) if first else "—"]
+        for _, parts in columns:
+            row.append(fmt_ms(ms(find(results, *(parts + (mesh,))))))
+        rows.append(row)
+    md.append(table(["mesh", "points"] + [c[0] for c in columns], rows,
+                    ["---"] + ["---:"] * (len(columns) + 1)))
+    return "\n".join(md)
+
+
 def main(argv):
     args = list(argv[1:])
     elapsed = None
@@ -845,7 +881,9 @@ def main(argv):
     _, temporal = load(source, TEMPORAL_FILE)
     _, steps = load(source, TIMESTEPS_FILE)
     _, intensity = load(source, INTENSITY_FILE)
-    if not (stages or accuracy or projectors or render or temporal or steps or intensity):
+    _, setup = load(source, SETUP_FILE)
+    if not (stages or accuracy or projectors or render or temporal or steps or intensity or
+            setup):
         fail("%s: no benchmark results in any of the JSON files" % source)
     parts = [
         "# Performance: what accuracy costs in time\n",
@@ -867,6 +905,7 @@ def main(argv):
         render_section(render, images),
         temporal_section(temporal, images),
         timesteps_section(steps, intensity),
+        setup_section(setup),
     ]
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(p for p in parts if p))

@@ -60,3 +60,11 @@ add_executable(BenchTimeSteps BenchTimeSteps.cxx)
 target_link_libraries(BenchTimeSteps PRIVATE ToonHighlightsBench benchmark::benchmark)
 vtk_module_autoinit(TARGETS BenchTimeSteps MODULES VTK::RenderingCore)
 add_test(NAME Benchmarks.TimeStepsSmoke COMMAND BenchTimeSteps --smoke --benchmark_min_time=0.001)
+
+# Set-up on a new mesh against its size, next to VTK's own builders.
+add_executable(BenchSetUp BenchSetUp.cxx)
+target_include_directories(BenchSetUp PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(BenchSetUp PRIVATE ToonHighlightsBench benchmark::benchmark
+  VTK::FiltersCore VTK::CommonDataModel)
+vtk_module_autoinit(TARGETS BenchSetUp MODULES VTK::RenderingCore)
+add_test(NAME Benchmarks.SetUpSmoke COMMAND BenchSetUp --smoke --benchmark_min_time=0.001)

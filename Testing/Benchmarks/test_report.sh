@@ -17,6 +17,7 @@ json=(--benchmark_out_format=json --benchmark_min_time=0.001)
 "$bin/BenchTimeSteps" --smoke "${json[@]}" --benchmark_out="$work/json/bench-timesteps.json" > /dev/null
 "$bin/BenchClusterSearch" --smoke "${json[@]}" --benchmark_filter='^Intensity/' \
   --benchmark_out="$work/json/bench-intensity.json" > /dev/null
+"$bin/BenchSetUp" --smoke "${json[@]}" --benchmark_out="$work/json/bench-setup.json" > /dev/null
 /usr/bin/python3 "$report" "$work/json" "$work/out" --elapsed 12
 
 fail() { echo "test_report: $*" >&2; exit 1; }
@@ -29,7 +30,8 @@ for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers o
   "### The highlight mask against an image-space ground truth" \
   "## Highlights in motion: tracking and temporal coherence" "### What following costs per frame" \
   "### OBB boxes of tracked clusters" "## Time steps against camera moves" \
-  "### Eq. (1) on every point: double against the float pass"; do
+  "### Eq. (1) on every point: double against the float pass" \
+  "## Set-up on a new mesh against its size"; do
   grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
 done
 # Table rows of the smoke meshes, with numbers in them.
