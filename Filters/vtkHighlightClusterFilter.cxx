@@ -1080,7 +1080,7 @@ int vtkHighlightClusterFilter::RequestData(
   const double scale = ThresholdScale(lights);
   const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
 
-  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonRequestedTimeStep(outputVector));
+  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
   if (!cache.Update(input, &error, this->MeshBuildCount, this->MeshRefitCount))
   {
     vtkErrorMacro(<< error);

@@ -1247,7 +1247,7 @@ int vtkHighlightProjectorFilter::RequestData(
     return 0;
   }
 
-  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonRequestedTimeStep(outputVector));
+  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
   cache.Nearby.Update(input->GetPoints());
   const toon::ProjectorParameters parameters = this->Parameters();
   const bool coherent = this->TemporalCoherence && table.TrackIds;

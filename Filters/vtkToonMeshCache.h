@@ -14,9 +14,10 @@
  * A mesh that is not known takes over the entry of the mesh it follows in time, so that the
  * entry can keep what does not change (the graph of the same cells) and its frame to frame
  * state: the least recently used entry with the same number of points that belongs to
- * another time step (the UPDATE_TIME_STEP asked for; a reader delivers new arrays at each
- * step) or whose mesh was deleted. An entry used at this time step is never taken, so the
- * blocks of one composite step keep theirs (in block order, each takes its own). Without
+ * another time step (the DATA_TIME_STEP the data carries, else the UPDATE_TIME_STEP asked
+ * for; a reader delivers new arrays at each step) or whose mesh was deleted. An entry
+ * used at this time step is never taken, so the blocks of one composite step keep theirs
+ * (in block order, each takes its own). Without
  * time steps a new vtkPoints on the same mesh is another mesh; new values written into the
  * same vtkPoints (and Modified()) are the same mesh's next step.
  *
@@ -43,9 +44,19 @@
 #include <memory>
 #include <vector>
 
-/// The time step a RequestData was asked for (UPDATE_TIME_STEP of its output), NaN if none.
-inline double vtkToonRequestedTimeStep(vtkInformationVector* outputVector)
+/**
+ * The time step of a RequestData's data: the DATA_TIME_STEP its input carries (readers and
+ * the pipeline set it; shallow copies keep it, so ParaView's representations, which hand
+ * their filters the delivered data without asking for a time, pass it on), else the
+ * UPDATE_TIME_STEP its output was asked for, NaN if neither.
+ */
+inline double vtkToonTimeStep(vtkInformationVector* outputVector, vtkDataObject* input)
 {
+  vtkInformation* data = input ? input->GetInformation() : nullptr;
+  if (data && data->Has(vtkDataObject::DATA_TIME_STEP()))
+  {
+    return data->Get(vtkDataObject::DATA_TIME_STEP());
+  }
   vtkInformation* info = outputVector->GetInformationObject(0);
   return info && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())

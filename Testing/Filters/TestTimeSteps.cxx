@@ -11,6 +11,7 @@
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkFieldData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
@@ -35,7 +36,9 @@ enum class Delivery
 {
   Points, ///< new coordinates written into the mesh's own vtkPoints (a simulation in situ)
   Reader, ///< a time series: each step new points and new cell arrays, the same connectivity
-  Remesh  ///< a time series whose cells are listed in another order at each step
+  Remesh, ///< a time series whose cells are listed in another order at each step
+  Stamped ///< new data sets carrying their DATA_TIME_STEP, set as input data: no request
+          ///< for a time (what ParaView's representations hand their filters)
 };
 
 /// Step `step` of `base`: every point moved along its distance from the centre by a
@@ -103,7 +106,7 @@ void ExpectStepsLikeFreshFilters(
   // The time series: step 0 the mesh itself, then one step per point set.
   std::vector<vtkSmartPointer<vtkPolyData>> series{ mesh.Get() };
   vtkNew<toonscene::TimeSeriesSource> source;
-  if (delivery != Delivery::Points)
+  if (delivery != Delivery::Points && delivery != Delivery::Stamped)
   {
     source->AddStep(mesh);
     for (std::size_t step = 0; step < steps.size(); ++step)
@@ -126,6 +129,17 @@ void ExpectStepsLikeFreshFilters(
     {
       mesh->GetPoints()->DeepCopy(steps[step]);
       mesh->GetPoints()->Modified();
+      running.Projectors->Update();
+    }
+    else if (delivery == Delivery::Stamped)
+    {
+      auto stamped = vtkSmartPointer<vtkPolyData>::New();
+      stamped->SetPoints(steps[step]);
+      stamped->SetPolys(CellsOf(base, Delivery::Reader, 0));
+      stamped->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), step + 1.0);
+      series.push_back(stamped);
+      input = stamped;
+      running.Clusters->SetInputData(stamped);
       running.Projectors->Update();
     }
     else
@@ -185,7 +199,8 @@ TEST(TimeSteps, EveryStepEqualsFreshFiltersInEveryMode)
     for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact,
            vtkHighlightClusterFilter::Randomized })
     {
-      for (Delivery delivery : { Delivery::Points, Delivery::Reader, Delivery::Remesh })
+      for (Delivery delivery :
+        { Delivery::Points, Delivery::Reader, Delivery::Remesh, Delivery::Stamped })
       {
         SCOPED_TRACE(name);
         ExpectStepsLikeFreshFilters(base, delivery, mode, steps);
