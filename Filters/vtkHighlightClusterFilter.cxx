@@ -4,6 +4,7 @@
 #include "ClusterTracking.h"
 #include "FastShading.h"
 #include "Geometry.h"
+#include "HeldBytes.h"
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
 #include "NormalConePatches.h"
@@ -182,6 +183,30 @@ struct MeshState
   static vtkMTimeType CellsTimeOf(vtkPolyData* input)
   {
     return std::max(input->GetPolys()->GetMTime(), input->GetStrips()->GetMTime());
+  }
+
+  /// Bytes held: the copies, the graph, the patches, the searches, the output arrays.
+  std::int64_t Bytes() const
+  {
+    std::int64_t bytes = toon::HeldBytes(this->Points, this->Normals, this->SmoothedNormals) +
+      this->FloatShading.Bytes() + this->Graph.Bytes() + this->Patches.Bytes();
+    for (const toon::HighlightClusterSearch& search : this->Searches)
+    {
+      bytes += search.Bytes();
+    }
+    for (std::size_t k = 0; k < this->ExtraIntensity.size(); ++k)
+    {
+      bytes +=
+        toon::HeldBytes(this->ExtraIntensity[k], this->ExtraLabel[k], this->ExtraClusterId[k]);
+    }
+    for (vtkDataArray* array : { static_cast<vtkDataArray*>(this->Intensity.Get()),
+           static_cast<vtkDataArray*>(this->Label.Get()),
+           static_cast<vtkDataArray*>(this->ClusterId.Get()),
+           static_cast<vtkDataArray*>(this->ComputedNormals.Get()) })
+    {
+      bytes += array ? static_cast<std::int64_t>(array->GetActualMemorySize()) * 1024 : 0;
+    }
+    return bytes;
   }
 
   /// The float copy of the points and of `normals` (the classifying ones).
@@ -1028,6 +1053,13 @@ void vtkHighlightClusterFilter::SetAutomaticThreading(bool on)
 bool vtkHighlightClusterFilter::GetAutomaticThreading()
 {
   return AutomaticThreading;
+}
+
+vtkTypeInt64 vtkHighlightClusterFilter::GetStateBytes()
+{
+  vtkTypeInt64 bytes = 0;
+  this->Internal->Meshes.ForEach([&bytes](MeshState& mesh) { bytes += mesh.Bytes(); });
+  return bytes;
 }
 
 int vtkHighlightClusterFilter::RequestData(

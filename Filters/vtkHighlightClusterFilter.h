@@ -254,6 +254,13 @@ public:
   static void SetAutomaticThreading(bool on);
   static bool GetAutomaticThreading();
 
+  /**
+   * The bytes the filter holds for its meshes between executions (copies of the points and
+   * normals, the graph, the exact search's patches, the searches' state, the output arrays
+   * it reuses), for the memory report; divide by the points for bytes per vertex.
+   */
+  vtkTypeInt64 GetStateBytes();
+
   /// Vertices shaded by the last execution (all of them in Exhaustive mode).
   vtkIdType GetNumberOfShadedPoints() const
   {

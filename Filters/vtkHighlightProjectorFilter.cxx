@@ -2,6 +2,7 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "Geometry.h"
+#include "HeldBytes.h"
 #include "HighlightProjector.h"
 #include "PatternSelection.h"
 #include "PointGrid.h"
@@ -269,6 +270,9 @@ public:
 
   /// Held by nobody else, the points belong to no mesh any more.
   bool Orphaned() const { return this->Points && this->Points->GetReferenceCount() == 1; }
+
+  /// Bytes held (the grid and any copy of the points).
+  std::int64_t Bytes() const { return this->Grid.Bytes() + toon::HeldBytes(this->Copy); }
 
 private:
   toon::PointGrid Grid;
@@ -551,6 +555,16 @@ namespace
 struct MeshState
 {
   bool Orphaned() const { return this->Nearby.Orphaned(); }
+
+  /// Bytes held between executions (the point grid, the polygon links, the reused arrays).
+  std::int64_t Bytes() const
+  {
+    return this->Nearby.Bytes() + this->Links.Bytes() + this->Labels.Bytes() +
+      toon::HeldBytes(this->Visited) +
+      (this->ProjectorIds
+          ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024
+          : 0);
+  }
 
   PointQueries Nearby; ///< nearest-point queries, rebuilt only when the points change
 
@@ -1440,6 +1454,13 @@ toon::CoherenceParameters vtkHighlightProjectorFilter::Coherence() const
   coherence.FadeFrames = this->FadeFrames;
   coherence.MaximumTilt = this->MaximumTurn;
   return coherence;
+}
+
+vtkTypeInt64 vtkHighlightProjectorFilter::GetStateBytes()
+{
+  vtkTypeInt64 bytes = 0;
+  this->Internal->Meshes.ForEach([&bytes](MeshState& mesh) { bytes += mesh.Bytes(); });
+  return bytes;
 }
 
 void vtkHighlightProjectorFilter::ResetCoherence()

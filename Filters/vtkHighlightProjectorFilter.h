@@ -379,6 +379,10 @@ public:
   /// Clusters of the last execution whose OBB was reused from the one before.
   vtkIdType GetNumberOfReusedBoxes() const { return this->NumberOfReusedBoxes; }
 
+  /// The bytes the filter holds for its meshes between executions (the nearest-point grid,
+  /// the polygon links, the reused per-point arrays), for the memory report.
+  vtkTypeInt64 GetStateBytes();
+
 protected:
   vtkHighlightProjectorFilter();
   ~vtkHighlightProjectorFilter() override;

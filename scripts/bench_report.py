@@ -854,6 +854,20 @@ def setup_section(results):
         rows.append(row)
     md.append(table(["mesh", "points"] + [c[0] for c in columns], rows,
                     ["---"] + ["---:"] * (len(columns) + 1)))
+    md.append("### Memory the filters hold between executions\n")
+    md.append("`GetStateBytes()` of each filter after its first execution, per point (the "
+              "mappers' buffers are not counted).\n")
+    rows = []
+    for mesh in meshes:
+        row = [mesh]
+        for parts in (("SetUp", "Clusters", "Exhaustive"), ("SetUp", "Clusters", "Exact"),
+                      ("SetUp", "Projectors")):
+            r = find(results, *(parts + (mesh,)))
+            row.append("%.0f" % r["bytes_per_point"] if r and "bytes_per_point" in r.counters
+                       else "—")
+        rows.append(row)
+    md.append(table(["mesh", "cluster filter, Exhaustive", "cluster filter, Exact",
+                     "projector filter"], rows, ["---", "---:", "---:", "---:"]))
     return "\n".join(md)
 
 

@@ -18,6 +18,7 @@
 #ifndef ToonHighlights_FastShading_h
 #define ToonHighlights_FastShading_h
 
+#include "HeldBytes.h"
 #include "HighlightClusterSearch.h"
 #include "ReflectionModel.h"
 
@@ -37,7 +38,10 @@ public:
 
   VertexId Size() const { return static_cast<VertexId>(this->Usable.size()); }
   /// Bytes held (6 floats and a flag a point).
-  std::int64_t Bytes() const { return static_cast<std::int64_t>(this->Usable.size()) * 25; }
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->X, this->Y, this->Z, this->NX, this->NY, this->NZ, this->Usable);
+  }
 
 private:
   friend class FastShadingPass;

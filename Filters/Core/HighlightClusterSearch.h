@@ -19,6 +19,7 @@
 #ifndef ToonHighlights_HighlightClusterSearch_h
 #define ToonHighlights_HighlightClusterSearch_h
 
+#include "HeldBytes.h"
 #include "MeshGraph.h"
 #include "ReflectionModel.h"
 
@@ -140,6 +141,13 @@ public:
     const VertexShading& shading, const Material& material, const ViewSetup& view,
     const double* modelMatrix, const ClusterSearchParameters& parameters, const PointFields& fields,
     bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
+
+  /// Bytes held (the runs' scratch and coherence state).
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->Members, this->MemberOffsets, this->Queue, this->Candidates, this->Marks,
+      this->ShadedStamp, this->Shaded, this->PreviousSpecular);
+  }
 
   /// Number of points shaded by the last run (all of them for Exhaustive).
   std::int64_t ShadedCount() const { return this->LastShadedCount; }

@@ -14,6 +14,8 @@
 #ifndef ToonHighlights_MeshGraph_h
 #define ToonHighlights_MeshGraph_h
 
+#include "HeldBytes.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <string>
@@ -54,6 +56,12 @@ public:
   bool UpdatePoints(const double* points);
 
   VertexId NumberOfPoints() const { return this->PointCount; }
+  /// Bytes held.
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->NeighborOffsets, this->Neighbors, this->WeldGroupOf, this->WeldOffsets,
+      this->WeldMembers, this->PolygonUsable);
+  }
   /// The polygon-edge neighbours of all points together (each edge twice).
   std::int64_t NumberOfLinks() const { return static_cast<std::int64_t>(this->Neighbors.size()); }
   VertexId NumberOfWeldedVertices() const { return this->WeldCount; }

@@ -25,6 +25,7 @@
 #ifndef ToonHighlights_NormalConePatches_h
 #define ToonHighlights_NormalConePatches_h
 
+#include "HeldBytes.h"
 #include "MeshGraph.h"
 #include "ReflectionModel.h"
 
@@ -52,6 +53,14 @@ public:
    * bound are made again, as Build on the new values would make them. O(points).
    */
   void Refit(const double* points, const double* normals);
+
+  /// Bytes held.
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->Offsets, this->Members, this->MemberPoints, this->MemberNormals,
+      this->Patch, this->LinkOffsets, this->Links, this->WeldPositionOffsets, this->WeldPositions,
+      this->Bounds, this->GroupOffsets, this->GroupPatches, this->GroupBounds);
+  }
 
   std::int32_t NumberOfPatches() const
   {

@@ -16,6 +16,8 @@
 #ifndef ToonHighlights_PointGrid_h
 #define ToonHighlights_PointGrid_h
 
+#include "HeldBytes.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -41,6 +43,8 @@ public:
     const Real* xyz, const double at[3], int k, std::vector<std::int64_t>& nearest) const;
 
   std::int64_t NumberOfPoints() const { return this->Count; }
+  /// Bytes held.
+  std::int64_t Bytes() const { return HeldBytes(this->Offsets, this->Ids); }
 
 private:
   std::int64_t BucketOf(const std::array<std::int64_t, 3>& cell) const

@@ -12,6 +12,7 @@
 #ifndef ToonHighlights_ProjectorLabels_h
 #define ToonHighlights_ProjectorLabels_h
 
+#include "HeldBytes.h"
 #include "MeshGraph.h"
 
 #include <cstdint>
@@ -33,6 +34,12 @@ public:
   std::int64_t NumberOfPoints() const
   {
     return static_cast<std::int64_t>(this->PointOffsets.size()) - 1;
+  }
+
+  /// Bytes held.
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->CellOffsets, this->CellPoints, this->PointOffsets, this->Cells);
   }
 
   /// Calls `visit(q)` for every point of every polygon around `p` (`p` itself included,
@@ -98,6 +105,9 @@ public:
 
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
   void Forget() { this->Assigned.clear(); }
+
+  /// Bytes held.
+  std::int64_t Bytes() const { return HeldBytes(this->Assigned); }
 
 private:
   std::vector<std::int64_t> Assigned; ///< entries written by the previous call

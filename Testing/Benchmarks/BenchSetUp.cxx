@@ -69,6 +69,7 @@ void Clusters(benchmark::State& state, const bench::MeshCase& mesh, const std::s
 {
   vtkSmartPointer<vtkPolyData> bare = Bare(mesh);
   bench::Scene scene(bare);
+  double bytes = 0.0;
   for (auto _ : state)
   {
     vtkNew<vtkHighlightClusterFilter> filter;
@@ -81,8 +82,10 @@ void Clusters(benchmark::State& state, const bench::MeshCase& mesh, const std::s
       filter->SetSearchModeToExact();
     }
     filter->Update();
+    bytes = static_cast<double>(filter->GetStateBytes());
   }
   Counters(state, bare);
+  state.counters["bytes_per_point"] = bytes / static_cast<double>(bare->GetNumberOfPoints());
 }
 
 void Projectors(benchmark::State& state, const bench::MeshCase& mesh)
@@ -91,14 +94,17 @@ void Projectors(benchmark::State& state, const bench::MeshCase& mesh)
   bench::Scene scene(bare);
   scene.Clusters->SetSearchModeToExact();
   scene.Clusters->Update();
+  double bytes = 0.0;
   for (auto _ : state)
   {
     vtkNew<vtkHighlightProjectorFilter> filter;
     filter->SetInputConnection(scene.Clusters->GetOutputPort());
     filter->SetUpVectorModeToMinRectangle();
     filter->Update();
+    bytes = static_cast<double>(filter->GetStateBytes());
   }
   Counters(state, bare);
+  state.counters["bytes_per_point"] = bytes / static_cast<double>(bare->GetNumberOfPoints());
 }
 
 void Ours(benchmark::State& state, const bench::MeshCase& mesh, const std::string& what)

@@ -31,7 +31,7 @@ for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers o
   "## Highlights in motion: tracking and temporal coherence" "### What following costs per frame" \
   "### OBB boxes of tracked clusters" "## Time steps against camera moves" \
   "### Eq. (1) on every point: double against the float pass" \
-  "## Set-up on a new mesh against its size"; do
+  "## Set-up on a new mesh against its size" "### Memory the filters hold between executions"; do
   grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
 done
 # Table rows of the smoke meshes, with numbers in them.

@@ -227,6 +227,35 @@ TEST(TimeSteps, PointsThatComeTogetherOrApartReweldTheGraph)
   }
 }
 
+TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
+{
+  // The memory report: at least the copies every mode keeps (points and normals in double,
+  // the graph's adjacency, the output arrays), more with the exact search's patches, and a
+  // refit holds no more than the build.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(base);
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(base);
+  toontest::FilterPipeline running(mesh, 20.0, 15.0);
+  running.Clusters->SetSearchModeToExhaustive();
+  running.Run();
+  const double n = static_cast<double>(mesh->GetNumberOfPoints());
+  const double exhaustive = static_cast<double>(running.Clusters->GetStateBytes()) / n;
+  // 48 (points and normals) + 9 (outputs) + 25 (float pass) + 4 (welds) + 6 x 4 (neighbours).
+  EXPECT_GE(exhaustive, 48.0 + 9.0 + 25.0 + 4.0 + 24.0);
+  EXPECT_LE(exhaustive, 400.0);
+  running.Clusters->SetSearchModeToExact();
+  running.Run();
+  const double exact = static_cast<double>(running.Clusters->GetStateBytes()) / n;
+  EXPECT_GE(exact, exhaustive + 48.0) << "the patches' copies of points and normals";
+  EXPECT_GT(running.Projectors->GetStateBytes(), 0);
+  mesh->GetPoints()->DeepCopy(Deformed(base, 1));
+  mesh->GetPoints()->Modified();
+  running.Run();
+  EXPECT_EQ(running.Clusters->GetMeshRefitCount(), 1);
+  EXPECT_LE(static_cast<double>(running.Clusters->GetStateBytes()) / n, exact * 1.01);
+}
+
 TEST(TimeSteps, TracksCarryOnAcrossSteps)
 {
   // A small step keeps the highlights where they were: their tracks go on (a fresh filter
