@@ -210,6 +210,7 @@ gtest_discover_tests(TestRendering DISCOVERY_TIMEOUT 60
 if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   find_program(TOONHIGHLIGHTS_PVBATCH pvbatch REQUIRED)
   file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview/time-series")
   add_test(NAME ParaView.Plugin
     COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py"
             "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}/elephant.off"
@@ -225,6 +226,15 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
             "$<TARGET_FILE:ToonHighlights>" "${CMAKE_CURRENT_SOURCE_DIR}/Baseline"
             "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   set_tests_properties(ParaView.Coloring PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
+  # A time series (ParaView's file series of VTP files) with Toon Highlights: each step
+  # refits the filters' mesh state, none rebuilds it.
+  add_test(NAME ParaView.TimeSeries
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_time_series.py"
+            "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}/elephant.off"
+            "${CMAKE_CURRENT_BINARY_DIR}/paraview/time-series")
+  set_tests_properties(ParaView.TimeSeries PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
   # The plugin's VTP/VTU readers: every XML data mode opens with any expat.
