@@ -23,6 +23,7 @@ TEMPORAL_FILE = "bench-temporal.json"
 TIMESTEPS_FILE = "bench-timesteps.json"
 INTENSITY_FILE = "bench-intensity.json"
 SETUP_FILE = "bench-setup.json"
+PARAVIEW_FILE = "bench-paraview.json"
 MACHINE_FILE = "bench-machine.json"
 UNIT_MS = {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}
 
@@ -871,6 +872,30 @@ def setup_section(results):
     return "\n".join(md)
 
 
+def paraview_section(directory):
+    """Testing/Benchmarks/paraview_orbit.py's JSON: Surface against Toon Highlights."""
+    md = ["## ParaView: Toon Highlights against Surface along an orbit\n"]
+    path = os.path.join(directory, PARAVIEW_FILE)
+    if not os.path.exists(path):
+        md.append("No `%s` in this run.\n" % PARAVIEW_FILE)
+        return "\n".join(md)
+    try:
+        with open(path) as f:
+            data = json.load(f)
+        results = data["results"]
+    except (OSError, ValueError, KeyError) as error:
+        fail("%s: not the ParaView orbit's JSON (%s)" % (path, error))
+    md.append("`Testing/Benchmarks/paraview_orbit.py` in pvbatch: stock ParaView defaults, a "
+              "400 × 400 view, %d frames of orbit, the median milliseconds per frame "
+              "(render included, llvmpipe).\n" % data.get("frames", 0))
+    rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
+             "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—"]
+            for r in results]
+    md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio"], rows,
+                    ["---", "---:", "---:", "---:", "---:"]))
+    return "\n".join(md)
+
+
 def main(argv):
     args = list(argv[1:])
     elapsed = None
@@ -920,6 +945,7 @@ def main(argv):
         temporal_section(temporal, images),
         timesteps_section(steps, intensity),
         setup_section(setup),
+        paraview_section(source),
     ]
     with open(os.path.join(out, "performance.md"), "w") as f:
         f.write("\n".join(p for p in parts if p))
