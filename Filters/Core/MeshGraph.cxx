@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <numeric>
 
 namespace toon
@@ -75,7 +76,9 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
       ++counts[b + 1];
     });
   std::partial_sum(counts.begin(), counts.end(), counts.begin());
-  std::vector<VertexId> directed(static_cast<std::size_t>(counts[n]));
+  // Not zero-filled first (every entry is written next): at 10^7 points that fill and its
+  // page faults cost more than the fill below.
+  const std::unique_ptr<VertexId[]> directed(new VertexId[static_cast<std::size_t>(counts[n])]);
   std::vector<std::int64_t> cursor(counts.begin(), counts.end() - 1);
   forEachEdge(
     [&](VertexId a, VertexId b)
@@ -87,20 +90,18 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   std::int64_t written = 0;
   for (VertexId p = 0; p < n; ++p)
   {
-    auto first = directed.begin() + counts[p];
-    auto last = directed.begin() + counts[p + 1];
+    VertexId* first = directed.get() + counts[p];
+    VertexId* last = directed.get() + counts[p + 1];
     std::sort(first, last);
     last = std::unique(first, last);
     this->NeighborOffsets[p] = written;
-    for (auto it = first; it != last; ++it)
+    for (const VertexId* it = first; it != last; ++it)
     {
       directed[written++] = *it;
     }
   }
   this->NeighborOffsets[n] = written;
-  directed.resize(static_cast<std::size_t>(written));
-  directed.shrink_to_fit();
-  this->Neighbors = std::move(directed);
+  this->Neighbors.assign(directed.get(), directed.get() + written);
 
   this->Weld(points);
   return true;
