@@ -17,6 +17,25 @@ constexpr float Unit = 5.9604645e-08F; ///< float's unit roundoff, 2^-24
 constexpr int Block = 16;
 constexpr auto DarkLabel = static_cast<std::uint8_t>(ToonLabel::Dark);
 constexpr auto BrightLabel = static_cast<std::uint8_t>(ToonLabel::Bright);
+
+/**
+ * The unit vector from (x, y, z) towards `target` (`fromPoint` 1: a position; 0: `target`
+ * is the direction itself) into `unit`; returns how far its direction may be off by
+ * rounding, which grows with `reach` (the target's distance from the centre plus the
+ * points' radius) over the distance.
+ */
+inline float UnitToward(
+  const float target[3], float fromPoint, float reach, float x, float y, float z, float unit[3])
+{
+  unit[0] = target[0] - fromPoint * x;
+  unit[1] = target[1] - fromPoint * y;
+  unit[2] = target[2] - fromPoint * z;
+  const float inverse = 1.0F / std::sqrt(unit[0] * unit[0] + unit[1] * unit[1] + unit[2] * unit[2]);
+  unit[0] *= inverse;
+  unit[1] *= inverse;
+  unit[2] *= inverse;
+  return 6.0F * Unit + 2.0F * Unit * reach * inverse;
+}
 }
 
 void FloatShadingPoints::Assign(const double* points, const double* normals, VertexId count)
@@ -164,27 +183,15 @@ inline __attribute__((always_inline)) void FastShadingPass::ShadeBlock(
   const float eyeReach = this->EyeReach;
   for (int i = 0; i < Lanes; ++i)
   {
-    float lx = light[0] - fromLight * px[i];
-    float ly = light[1] - fromLight * py[i];
-    float lz = light[2] - fromLight * pz[i];
-    const float toLight = 1.0F / std::sqrt(lx * lx + ly * ly + lz * lz);
-    lx *= toLight;
-    ly *= toLight;
-    lz *= toLight;
-    const float lightSlack = 6.0F * Unit + 2.0F * Unit * lightReach * toLight;
-    float vx = eye[0] - fromEye * px[i];
-    float vy = eye[1] - fromEye * py[i];
-    float vz = eye[2] - fromEye * pz[i];
-    const float toEye = 1.0F / std::sqrt(vx * vx + vy * vy + vz * vz);
-    vx *= toEye;
-    vy *= toEye;
-    vz *= toEye;
-    const float eyeSlack = 6.0F * Unit + 2.0F * Unit * eyeReach * toEye;
-    const float hx = lx + vx;
-    const float hy = ly + vy;
-    const float hz = lz + vz;
+    float l[3];
+    float v[3];
+    const float lightSlack = UnitToward(light, fromLight, lightReach, px[i], py[i], pz[i], l);
+    const float eyeSlack = UnitToward(eye, fromEye, eyeReach, px[i], py[i], pz[i], v);
+    const float hx = l[0] + v[0];
+    const float hy = l[1] + v[1];
+    const float hz = l[2] + v[2];
     const float toHalf = 1.0F / std::sqrt(hx * hx + hy * hy + hz * hz);
-    ln[i] = lx * nx[i] + ly * ny[i] + lz * nz[i];
+    ln[i] = l[0] * nx[i] + l[1] * ny[i] + l[2] * nz[i];
     nh[i] = (nx[i] * hx + ny[i] * hy + nz[i] * hz) * toHalf;
     slack[i] = lightSlack;
     spread[i] = (lightSlack + eyeSlack + 6.0F * Unit) * toHalf;

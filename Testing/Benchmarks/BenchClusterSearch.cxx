@@ -66,24 +66,6 @@ bench::Scene& SceneFor(const MeshCase& mesh)
   return *scene;
 }
 
-void SetSearch(bench::Scene& scene, const std::string& mode)
-{
-  if (mode == "Exhaustive")
-  {
-    scene.Clusters->SetSearchModeToExhaustive();
-  }
-  else if (mode == "Exact")
-  {
-    scene.Clusters->SetSearchModeToExact();
-  }
-  else
-  {
-    scene.Clusters->SetSearchModeToRandomized();
-    scene.Clusters->SetSampleFraction(0.01);
-    scene.Clusters->SetFrameCoherence(mode == "Randomized1%+coherence");
-  }
-}
-
 void Counters(benchmark::State& state, bench::Scene& scene)
 {
   state.counters["points"] = static_cast<double>(scene.Mesh->GetNumberOfPoints());
@@ -156,7 +138,7 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads, bool 
 void Search(benchmark::State& state, const MeshCase& mesh, const std::string& mode, int threads)
 {
   bench::Scene& scene = SceneFor(mesh);
-  SetSearch(scene, mode);
+  scene.SetSearch(mode);
   bench::SetThreads(threads);
   scene.SetSweepFrame(0);
   scene.Clusters->Update();
@@ -186,7 +168,7 @@ void SetUp(bench::Scene& scene, const std::string& up)
 void Projectors(benchmark::State& state, const MeshCase& mesh, const std::string& up)
 {
   bench::Scene& scene = SceneFor(mesh);
-  SetSearch(scene, "Exact");
+  scene.SetSearch("Exact");
   SetUp(scene, up);
   scene.SetSweepFrame(0);
   scene.Projectors->Update();
@@ -207,7 +189,7 @@ void Frame(benchmark::State& state, const MeshCase& mesh, const std::string& mod
   const std::string& up, int threads)
 {
   bench::Scene& scene = SceneFor(mesh);
-  SetSearch(scene, mode);
+  scene.SetSearch(mode);
   SetUp(scene, up);
   bench::SetThreads(threads);
   scene.SetSweepFrame(0);
@@ -227,7 +209,7 @@ void Frame(benchmark::State& state, const MeshCase& mesh, const std::string& mod
 void PeerScalarConnectivity(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
-  SetSearch(scene, "Exhaustive");
+  scene.SetSearch("Exhaustive");
   scene.SetSweepFrame(0);
   scene.Clusters->Update();
   vtkNew<vtkPolyData> labelled;
@@ -254,7 +236,7 @@ void PeerScalarConnectivity(benchmark::State& state, const MeshCase& mesh)
 void PeerEdgeConnectivity(benchmark::State& state, const MeshCase& mesh)
 {
   bench::Scene& scene = SceneFor(mesh);
-  SetSearch(scene, "Exhaustive");
+  scene.SetSearch("Exhaustive");
   scene.SetSweepFrame(0);
   scene.Clusters->Update();
   vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_WARNING);
@@ -315,7 +297,7 @@ struct LargestProjector
 
 LargestProjector FindLargestProjector(bench::Scene& scene)
 {
-  SetSearch(scene, "Exact");
+  scene.SetSearch("Exact");
   scene.Projectors->SetProjectionModeToPerspective();
   scene.SetSweepFrame(0);
   scene.Projectors->Update();

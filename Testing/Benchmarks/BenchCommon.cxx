@@ -266,6 +266,24 @@ void Scene::SetAzimuth(double degrees)
   this->Camera->Azimuth(degrees);
 }
 
+void Scene::SetSearch(const std::string& mode)
+{
+  if (mode == "Exhaustive")
+  {
+    this->Clusters->SetSearchModeToExhaustive();
+  }
+  else if (mode == "Exact")
+  {
+    this->Clusters->SetSearchModeToExact();
+  }
+  else
+  {
+    this->Clusters->SetSearchModeToRandomized();
+    this->Clusters->SetSampleFraction(0.01);
+    this->Clusters->SetFrameCoherence(mode == "Randomized1%+coherence");
+  }
+}
+
 void Scene::SetSweepFrame(std::int64_t frame)
 {
   const std::int64_t t = frame % 40;

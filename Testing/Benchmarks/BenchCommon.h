@@ -102,6 +102,9 @@ struct Scene
   /// in the same order however many iterations it runs, and coherence works as in an
   /// animation.
   void SetSweepFrame(std::int64_t frame);
+  /// The cluster filter's search by its benchmark name: `Exhaustive`, `Exact`,
+  /// `Randomized1%` or `Randomized1%+coherence` (sample fraction 0.01).
+  void SetSearch(const std::string& mode);
 
 private:
   double StartPosition[3];

@@ -108,24 +108,6 @@ Series& SeriesFor(const bench::MeshCase& mesh)
   return *series;
 }
 
-void SetSearch(bench::Scene& scene, const std::string& mode)
-{
-  if (mode == "Exhaustive")
-  {
-    scene.Clusters->SetSearchModeToExhaustive();
-  }
-  else if (mode == "Exact")
-  {
-    scene.Clusters->SetSearchModeToExact();
-  }
-  else
-  {
-    scene.Clusters->SetSearchModeToRandomized();
-    scene.Clusters->SetSampleFraction(0.01);
-    scene.Clusters->SetFrameCoherence(true);
-  }
-}
-
 void Counters(benchmark::State& state, bench::Scene& scene)
 {
   state.counters["points"] = static_cast<double>(scene.Clusters->GetOutput()->GetNumberOfPoints());
@@ -139,7 +121,7 @@ void CameraMove(benchmark::State& state, const bench::MeshCase& mesh, const std:
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
   scene.Clusters->SetInputData(series.Base);
-  SetSearch(scene, mode);
+  scene.SetSearch(mode);
   scene.SetSweepFrame(0);
   scene.Projectors->Update();
   std::int64_t frame = 0;
@@ -156,7 +138,7 @@ void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::s
 {
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
-  SetSearch(scene, mode);
+  scene.SetSearch(mode);
   scene.SetSweepFrame(0);
   vtkPoints* own = series.Base->GetPoints();
   auto apply = [&](int step, bool timed)

@@ -91,6 +91,20 @@ bool SameBytes(vtkDataArray* a, vtkDataArray* b)
   return bytes == 0 || std::memcmp(a->GetVoidPointer(0), b->GetVoidPointer(0), bytes) == 0;
 }
 
+vtkSmartPointer<vtkCellArray> ShiftedCells(vtkCellArray* cells, vtkIdType shift)
+{
+  auto shifted = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType count = cells->GetNumberOfCells();
+  for (vtkIdType c = 0; c < count; ++c)
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCellAtId((c + shift) % count, size, ids);
+    shifted->InsertNextCell(size, ids);
+  }
+  return shifted;
+}
+
 bool SameIntensities(vtkDataArray* a, vtkDataArray* b, vtkDataArray* labels)
 {
   if (!a || !b || !labels || a->GetNumberOfTuples() != b->GetNumberOfTuples() ||

@@ -19,6 +19,7 @@
 
 class vtkActor;
 class vtkCamera;
+class vtkCellArray;
 class vtkRenderer;
 class vtkDataArray;
 class vtkImageData;
@@ -45,6 +46,10 @@ Partition ClusterPartition(vtkPolyData* output);
  * for each specular point) and lets vtkPolyDataConnectivityFilter colour the regions.
  */
 Partition ConnectivityOraclePartition(vtkPolyData* labelledOutput);
+
+/// A new cell array of the cells of `cells` listed from cell `shift` on (wrapping round):
+/// another connectivity for the same surface, or (shift 0) a copy of the same one.
+vtkSmartPointer<vtkCellArray> ShiftedCells(vtkCellArray* cells, vtkIdType shift);
 
 /// True when both arrays exist and hold the same bytes (empty arrays included).
 bool SameBytes(vtkDataArray* a, vtkDataArray* b);

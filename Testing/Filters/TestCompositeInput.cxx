@@ -8,7 +8,6 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkFieldData.h"
 #include "vtkLight.h"
 #include "vtkMultiBlockDataSet.h"
@@ -124,16 +123,7 @@ TEST(CompositeInput, EachBlockMatchesItsOwnPipelineAndKeepsItsMeshState)
   composite.Run();
   EXPECT_EQ(composite.Clusters->GetMeshBuildCount(), 2);
   EXPECT_EQ(composite.Clusters->GetMeshRefitCount(), 1);
-  vtkNew<vtkCellArray> reversed;
-  vtkCellArray* polys = meshes[0]->GetPolys();
-  for (vtkIdType c = polys->GetNumberOfCells() - 1; c >= 0; --c)
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCellAtId(c, size, ids);
-    reversed->InsertNextCell(size, ids);
-  }
-  meshes[0]->SetPolys(reversed);
+  meshes[0]->SetPolys(toontest::ShiftedCells(meshes[0]->GetPolys(), 1));
   blocks->Modified();
   composite.Run();
   EXPECT_EQ(composite.Clusters->GetMeshBuildCount(), 3);

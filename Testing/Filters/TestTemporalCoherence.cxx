@@ -9,7 +9,6 @@
 #include "vtkHighlightProjectorFilter.h"
 
 #include "vtkCamera.h"
-#include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkLight.h"
@@ -174,15 +173,7 @@ TEST(TemporalCoherence, TrackIdsAreDeterministicAndResetStartsAfresh)
   // A changed mesh (new cells) starts afresh too; moved points over the same cells are a
   // time step, whose tracks go on (TestTimeSteps).
   second.Step(3.0);
-  vtkNew<vtkCellArray> reversed;
-  for (vtkIdType c = mesh->GetPolys()->GetNumberOfCells() - 1; c >= 0; --c)
-  {
-    vtkIdType size;
-    const vtkIdType* cell;
-    mesh->GetPolys()->GetCellAtId(c, size, cell);
-    reversed->InsertNextCell(size, cell);
-  }
-  mesh->SetPolys(reversed);
+  mesh->SetPolys(toontest::ShiftedCells(mesh->GetPolys(), 1));
   out = second.Step(0.0);
   ids = Ints(out, "HighlightTrackId");
   std::sort(ids.begin(), ids.end());

@@ -63,27 +63,6 @@ vtkSmartPointer<vtkPoints> Deformed(vtkPolyData* base, int step)
   return points;
 }
 
-/// The polygons of `base`, copied (Reader) or listed from cell `shift` on (Remesh).
-vtkSmartPointer<vtkCellArray> CellsOf(vtkPolyData* base, Delivery delivery, int shift)
-{
-  auto cells = vtkSmartPointer<vtkCellArray>::New();
-  vtkCellArray* polys = base->GetPolys();
-  if (delivery != Delivery::Remesh)
-  {
-    cells->DeepCopy(polys);
-    return cells;
-  }
-  const vtkIdType count = polys->GetNumberOfCells();
-  for (vtkIdType c = 0; c < count; ++c)
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    polys->GetCellAtId((c + shift) % count, size, ids);
-    cells->InsertNextCell(size, ids);
-  }
-  return cells;
-}
-
 void SetMode(vtkHighlightClusterFilter* filter, int mode)
 {
   filter->SetSearchMode(mode);
@@ -113,7 +92,8 @@ void ExpectStepsLikeFreshFilters(
     {
       auto input = vtkSmartPointer<vtkPolyData>::New();
       input->SetPoints(steps[step]);
-      input->SetPolys(CellsOf(base, delivery, static_cast<int>(step) + 1));
+      input->SetPolys(toontest::ShiftedCells(
+        base->GetPolys(), delivery == Delivery::Remesh ? static_cast<vtkIdType>(step) + 1 : 0));
       source->AddStep(input);
       series.push_back(input);
     }
@@ -135,7 +115,7 @@ void ExpectStepsLikeFreshFilters(
     {
       auto stamped = vtkSmartPointer<vtkPolyData>::New();
       stamped->SetPoints(steps[step]);
-      stamped->SetPolys(CellsOf(base, Delivery::Reader, 0));
+      stamped->SetPolys(toontest::ShiftedCells(base->GetPolys(), 0));
       stamped->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), step + 1.0);
       series.push_back(stamped);
       input = stamped;
