@@ -2,6 +2,7 @@ vtk_module_add_module(ToonHighlights::Filters
   CLASSES
     vtkHighlightClusterFilter
     vtkHighlightProjectorFilter
+    vtkToonArrayChanges
     vtkToonMeshReader
     vtkToonSphereSource
     vtkToonXMLPolyDataReader

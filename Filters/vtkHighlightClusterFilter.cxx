@@ -38,6 +38,7 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkSMPTools.h"
+#include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
 #include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
@@ -157,6 +158,7 @@ struct MeshState
   // camera costs no allocation proportional to the mesh.
   vtkSmartPointer<vtkFloatArray> Intensity;
   vtkSmartPointer<vtkUnsignedCharArray> Label;
+  vtkMTimeType LabelSince = 0; ///< Label's modification time before this execution wrote it
   vtkSmartPointer<vtkIntArray> ClusterId;
   bool ArraysHoldLastRun = false;
 
@@ -377,6 +379,26 @@ struct MeshState
     return rings > 0 ? this->SmoothedNormals.data() : this->Normals.data();
   }
 
+  /**
+   * Tells the mappers which labels this execution may have changed (vtkToonArrayChanges),
+   * once ArraysHoldLastRun says whether it was a single light's sparse search: that search
+   * knows what it shaded and reset; after any other run every label may have changed.
+   */
+  void RecordLabelChanges()
+  {
+    const toon::HighlightClusterSearch* search =
+      this->ArraysHoldLastRun && !this->Searches.empty() ? &this->Searches[0] : nullptr;
+    if (search && !search->ResetEveryPoint() && this->LabelSince != 0)
+    {
+      vtkToonArrayChanges::Record(
+        this->Label, this->LabelSince, { &search->ResetPoints(), &search->ShadedPoints() });
+    }
+    else
+    {
+      vtkToonArrayChanges::RecordEverything(this->Label);
+    }
+  }
+
   toon::PointFields PrepareArrays(vtkIdType numberOfPoints)
   {
     if (!this->Intensity || this->Intensity->GetNumberOfTuples() != numberOfPoints)
@@ -391,6 +413,11 @@ struct MeshState
       this->ClusterId->SetName("HighlightClusterId");
       this->ClusterId->SetNumberOfTuples(numberOfPoints);
       this->ArraysHoldLastRun = false;
+      this->LabelSince = 0;
+    }
+    else
+    {
+      this->LabelSince = this->Label->GetMTime();
     }
     this->Intensity->Modified();
     this->Label->Modified();
@@ -1125,6 +1152,7 @@ int vtkHighlightClusterFilter::RequestData(
   const bool sparse = SearchLights(cache, lights, settings, material, view, transform, thresholds,
     fields, found, this->NumberOfShadedPoints);
   cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
+  cache.RecordLabelChanges();
   AssignTracks(cache, found, this->TrackClusters);
   ViewAtClusters(this->Renderer, camera, transform, found);
   this->NumberOfClusters = static_cast<vtkIdType>(found.Clusters.size());

@@ -25,6 +25,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
 #include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
@@ -811,7 +812,8 @@ struct MeshState
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
-    if (!this->ProjectorIds || this->ProjectorIds->GetNumberOfTuples() != n)
+    const bool fresh = !this->ProjectorIds || this->ProjectorIds->GetNumberOfTuples() != n;
+    if (fresh)
     {
       this->ProjectorIds = vtkSmartPointer<vtkFloatArray>::New();
       this->ProjectorIds->SetName("HighlightProjectorId");
@@ -819,8 +821,18 @@ struct MeshState
       this->ProjectorIds->FillValue(-1.0F);
       this->Labels.Forget();
     }
+    const vtkMTimeType since = this->ProjectorIds->GetMTime();
     this->Labels.Assign(this->Links, members, reach, this->ProjectorIds->GetPointer(0), live);
-    this->ProjectorIds->Modified();
+    if (fresh)
+    {
+      vtkToonArrayChanges::RecordEverything(this->ProjectorIds);
+    }
+    else
+    {
+      // For the mappers' partial uploads: only these entries can have changed.
+      vtkToonArrayChanges::Record(
+        this->ProjectorIds, since, { &this->Labels.ResetEntries(), &this->Labels.Written() });
+    }
     return this->ProjectorIds;
   }
 

@@ -19,6 +19,8 @@ vtk_module_add_module(ToonHighlights::Rendering
     vtkToonPolyDataMapper
     vtkToonShading
   SOURCES ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+    vtkToonVertexAttributes.cxx
+  PRIVATE_HEADERS ${shader_headers}
+    vtkToonVertexAttributes.h)
 vtk_module_definitions(ToonHighlights::Rendering
   PRIVATE "TOONHIGHLIGHTS_TEXTURE_DIR=\"${TOONHIGHLIGHTS_TEXTURE_DIR}\"")

@@ -3,37 +3,30 @@
 
 #include "vtkToonShading.h"
 
+#include "vtkCellArray.h"
 #include "vtkDataArray.h"
-#include "vtkFloatArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLCellToVTKCellMap.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
+#include "vtkStateStorage.h"
+#include "vtkTimeStamp.h"
 
 // After vtkHardwareSelector.h (the helper's header uses it).
 #include "vtkCompositeMapperHelper2.h"
 
 #include <algorithm>
+#include <iterator>
+#include <map>
 #include <vector>
-
-namespace
-{
-/// The vertex attributes the toon shaders read, and the point arrays they come from.
-struct ToonAttribute
-{
-  const char* Attribute;
-  const char* Array;
-  float Missing; // the value when a block lacks the array
-};
-constexpr ToonAttribute ToonAttributes[] = { { "toonLabel", "ToonLabel", 0.0F },
-  { "toonProjector", "HighlightProjectorId", -1.0F } };
-}
 
 /// Draws a batch of blocks with the parent's vtkToonShading.
 class vtkToonCompositeMapperHelper : public vtkCompositeMapperHelper2
@@ -57,8 +50,14 @@ public:
     return this->Shading ? std::max(own, this->Shading->GetEffectTime()) : own;
   }
 
+  /// Sent to the GPU since the last StartFrame (see vtkToonPolyDataMapper::GetUploadedBytes).
+  vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
+  int GetBufferBuildCount() const { return this->BufferBuildCount; }
+  void StartFrame() { this->BufferBytes = 0; }
+
   void ReleaseGraphicsResources(vtkWindow* window) override
   {
+    this->DrawnState.Clear();
     if (this->Shading)
     {
       this->Shading->ReleaseGraphicsResources(*this->Resources, window);
@@ -104,32 +103,105 @@ protected:
     }
   }
 
-  void BuildBufferObjects(vtkRenderer* ren, vtkActor* actor) override
+  /**
+   * Only when what VTK draws changed (vtkToonShading::NeedToRebuildBuffers): VTK would
+   * rebuild every buffer of every block after each camera move. The composite pipeline
+   * delivers new block objects on every execution, so the helper gets new per-block records
+   * without their place in the buffers: it is restored from the last build, by flat index.
+   */
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override
   {
-    this->Superclass::BuildBufferObjects(ren, actor);
-    this->Fallbacks.clear(); // the VBOs are built: the placeholder arrays can go
+    const bool vtkRebuilds = this->Superclass::GetNeedToRebuildBufferObjects(ren, act);
+    std::vector<vtkCompositeMapperHelperData*> blocks;
+    blocks.reserve(this->Data.size());
+    for (const auto& entry : this->Data)
+    {
+      blocks.push_back(entry.second);
+    }
+    std::sort(blocks.begin(), blocks.end(),
+      [](const vtkCompositeMapperHelperData* a, const vtkCompositeMapperHelperData* b)
+      { return a->FlatIndex < b->FlatIndex; });
+    std::vector<vtkPolyData*> pieces;
+    pieces.reserve(blocks.size());
+    for (const vtkCompositeMapperHelperData* block : blocks)
+    {
+      pieces.push_back(block->Data);
+    }
+    // The parent's time, not the helper's: the helper is modified whenever blocks come and go.
+    if (vtkToonShading::NeedToRebuildBuffers(
+          vtkRebuilds, this->DrawnState, this->Parent, ren, act, pieces))
+    {
+      return true;
+    }
+    if (vtkRebuilds && !this->RestoreLayouts(ren, act, blocks))
+    {
+      this->DrawnState.Clear();
+      return true;
+    }
+    return false;
   }
 
-  void AppendOneBufferObject(vtkRenderer* ren, vtkActor* actor, vtkCompositeMapperHelperData* hdata,
-    vtkIdType& flatIndex, std::vector<unsigned char>& colors, std::vector<float>& normals) override
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* actor) override
   {
-    // Every block contributes every attribute, so the blocks stay aligned in the VBOs.
-    vtkPolyData* block = hdata->Data;
-    for (const ToonAttribute& attribute : ToonAttributes)
+    vtkTimeStamp start;
+    start.Modified();
+    this->Superclass::BuildBufferObjects(ren, actor);
+    this->BufferBytes += vtkToonShading::VertexBufferBytes(this->VBOs, start) +
+      vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd);
+    ++this->BufferBuildCount;
+    this->Layouts.clear();
+    for (const auto& entry : this->Data)
     {
-      vtkDataArray* array = block->GetPointData()->GetArray(attribute.Array);
-      if (!array || array->GetNumberOfTuples() != block->GetNumberOfPoints() ||
-        array->GetNumberOfComponents() != 1)
-      {
-        vtkNew<vtkFloatArray> missing;
-        missing->SetNumberOfTuples(block->GetNumberOfPoints());
-        missing->Fill(attribute.Missing);
-        this->Fallbacks.emplace_back(missing);
-        array = missing;
-      }
-      this->VBOs->AppendDataArray(attribute.Attribute, array, VTK_FLOAT);
+      const vtkCompositeMapperHelperData& block = *entry.second;
+      BlockLayout& layout = this->Layouts[block.FlatIndex];
+      layout.StartVertex = block.StartVertex;
+      layout.NextVertex = block.NextVertex;
+      std::copy(std::begin(block.StartIndex), std::end(block.StartIndex), layout.StartIndex);
+      std::copy(std::begin(block.NextIndex), std::end(block.NextIndex), layout.NextIndex);
+      layout.CellStart = block.CellCellMap->GetPrimitiveOffsets()[0];
     }
-    this->Superclass::AppendOneBufferObject(ren, actor, hdata, flatIndex, colors, normals);
+  }
+
+  /// Where a block's points and indices are in the buffers of the last build.
+  struct BlockLayout
+  {
+    unsigned int StartVertex = 0;
+    unsigned int NextVertex = 0;
+    unsigned int StartIndex[PrimitiveEnd] = {};
+    unsigned int NextIndex[PrimitiveEnd] = {};
+    vtkIdType CellStart = 0;
+  };
+
+  /// Gives `blocks` their layout of the last build; false when that is not enough (a block
+  /// the build did not have, cell scalars or normals, whose maps are rebuilt, or picking).
+  bool RestoreLayouts(
+    vtkRenderer* ren, vtkActor* act, const std::vector<vtkCompositeMapperHelperData*>& blocks)
+  {
+    if (this->HaveCellScalars || this->HaveCellNormals || ren->GetSelector() ||
+      blocks.size() != this->Layouts.size())
+    {
+      return false;
+    }
+    const int representation = act->GetProperty()->GetRepresentation();
+    for (vtkCompositeMapperHelperData* block : blocks)
+    {
+      const auto found = this->Layouts.find(block->FlatIndex);
+      if (found == this->Layouts.end())
+      {
+        return false;
+      }
+      const BlockLayout& layout = found->second;
+      block->StartVertex = layout.StartVertex;
+      block->NextVertex = layout.NextVertex;
+      std::copy(std::begin(layout.StartIndex), std::end(layout.StartIndex), block->StartIndex);
+      std::copy(std::begin(layout.NextIndex), std::end(layout.NextIndex), block->NextIndex);
+      vtkPolyData* poly = block->Data;
+      vtkCellArray* prims[4] = { poly->GetVerts(), poly->GetLines(), poly->GetPolys(),
+        poly->GetStrips() };
+      block->CellCellMap->SetStartOffset(layout.CellStart);
+      block->CellCellMap->BuildPrimitiveOffsetsIfNeeded(prims, representation, poly->GetPoints());
+    }
+    return true;
   }
 
   void RenderPieceStart(vtkRenderer* ren, vtkActor* actor) override
@@ -137,14 +209,15 @@ protected:
     // The pattern projection needs the model coordinates as given (see ToonPattern.glsl).
     this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
     this->Superclass::RenderPieceStart(ren, actor);
-    std::vector<vtkPolyData*> blocks;
+    std::vector<vtkToonShading::Piece> blocks;
     blocks.reserve(this->Data.size());
     for (const auto& entry : this->Data)
     {
-      blocks.push_back(entry.first);
+      blocks.push_back({ entry.first, entry.second->StartVertex });
     }
     this->Shading->StartRender(
       *this->Resources, vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), blocks);
+    this->BufferBytes += vtkToonShading::GetUploadedBytes(*this->Resources);
   }
 
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
@@ -157,6 +230,7 @@ protected:
     vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override
   {
     this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
+    this->Shading->BindAttributes(*this->Resources, cellBO);
     this->Shading->SetUniforms(*this->Resources, cellBO.Program, ren, actor);
   }
 
@@ -177,7 +251,10 @@ private:
 
   vtkToonShading* Shading = nullptr; // the parent's, which outlives its helpers
   vtkToonShading::ResourcesPointer Resources;
-  std::vector<vtkSmartPointer<vtkDataArray>> Fallbacks;
+  vtkStateStorage DrawnState;                  ///< what the vertex buffers were last built from
+  std::map<unsigned int, BlockLayout> Layouts; ///< each block's place in them, by flat index
+  vtkTypeInt64 BufferBytes = 0;
+  int BufferBuildCount = 0;
 };
 
 vtkStandardNewMacro(vtkToonCompositeMapperHelper);
@@ -202,6 +279,35 @@ void vtkToonCompositePolyDataMapper::SetShading(vtkToonShading* shading)
 vtkToonShading* vtkToonCompositePolyDataMapper::GetShading() const
 {
   return this->Shading;
+}
+
+void vtkToonCompositePolyDataMapper::Render(vtkRenderer* ren, vtkActor* actor)
+{
+  for (const auto& helper : this->Helpers)
+  {
+    static_cast<vtkToonCompositeMapperHelper*>(helper.second)->StartFrame();
+  }
+  this->Superclass::Render(ren, actor);
+}
+
+vtkTypeInt64 vtkToonCompositePolyDataMapper::GetUploadedBytes() const
+{
+  vtkTypeInt64 bytes = 0;
+  for (const auto& helper : this->Helpers)
+  {
+    bytes += static_cast<vtkToonCompositeMapperHelper*>(helper.second)->GetUploadedBytes();
+  }
+  return bytes;
+}
+
+int vtkToonCompositePolyDataMapper::GetBufferBuildCount() const
+{
+  int builds = 0;
+  for (const auto& helper : this->Helpers)
+  {
+    builds += static_cast<vtkToonCompositeMapperHelper*>(helper.second)->GetBufferBuildCount();
+  }
+  return builds;
 }
 
 vtkCompositeMapperHelper2* vtkToonCompositePolyDataMapper::CreateHelper()

@@ -10,6 +10,11 @@
  * block); the helper puts the projectors of all the blocks it draws into one texture, and
  * each block reads its own through an offset.
  *
+ * The toon attributes (label, projector id) of all the blocks live in buffers of the
+ * helper's own, updated only where they changed, and VTK's buffers are rebuilt only when
+ * what VTK draws changed (see vtkToonShading::NeedToRebuildBuffers): a camera move sends
+ * the changed ranges and the projectors, not every buffer of every block.
+ *
  * This is the mapper of ParaView's "Toon Highlights" representation; it works as well for a
  * plain VTK pipeline with a vtkMultiBlockDataSet.
  */
@@ -35,6 +40,15 @@ public:
   void SetShading(vtkToonShading* shading);
   vtkToonShading* GetShading() const;
   ///@}
+
+  /// Bytes the last render sent to the GPU, all helpers together (see
+  /// vtkToonPolyDataMapper::GetUploadedBytes: after a camera move, only the toon attributes'
+  /// changed ranges and the projectors; VTK's buffers only when what VTK draws changed).
+  vtkTypeInt64 GetUploadedBytes() const;
+  /// Times the helpers built VTK's vertex buffers.
+  int GetBufferBuildCount() const;
+
+  void Render(vtkRenderer* ren, vtkActor* actor) override;
 
 protected:
   vtkToonCompositePolyDataMapper();

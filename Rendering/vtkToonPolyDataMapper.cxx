@@ -15,6 +15,7 @@
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
+#include "vtkTimeStamp.h"
 
 #include <algorithm>
 
@@ -26,10 +27,6 @@ vtkToonPolyDataMapper::vtkToonPolyDataMapper()
 {
   // The pattern projection needs the model coordinates as given (see ToonPattern.glsl).
   this->SetVBOShiftScaleMethod(vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
-  this->MapDataArrayToVertexAttribute(
-    "toonLabel", "ToonLabel", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
-  this->MapDataArrayToVertexAttribute(
-    "toonProjector", "HighlightProjectorId", vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
 }
 
 vtkToonPolyDataMapper::~vtkToonPolyDataMapper() = default;
@@ -104,14 +101,33 @@ void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyDat
   {
     this->IndexBufferState = state;
     this->Superclass::BuildIBO(ren, act, poly);
+    this->BufferBytes += vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd);
   }
+}
+
+bool vtkToonPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  return vtkToonShading::NeedToRebuildBuffers(
+    this->Superclass::GetNeedToRebuildBufferObjects(ren, act), this->DrawnState, this, ren, act,
+    { this->CurrentInput });
+}
+
+void vtkToonPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  vtkTimeStamp start;
+  start.Modified();
+  this->Superclass::BuildBufferObjects(ren, act);
+  this->BufferBytes += vtkToonShading::VertexBufferBytes(this->VBOs, start);
+  ++this->BufferBuildCount;
 }
 
 void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
 {
+  this->BufferBytes = 0;
   this->Superclass::RenderPieceStart(ren, actor);
   this->Shading->StartRender(*this->Resources,
-    vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), { this->CurrentInput });
+    vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), { { this->CurrentInput, 0 } });
+  this->BufferBytes += vtkToonShading::GetUploadedBytes(*this->Resources);
 }
 
 void vtkToonPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
@@ -124,12 +140,14 @@ void vtkToonPolyDataMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, actor);
+  this->Shading->BindAttributes(*this->Resources, cellBO);
   this->Shading->SetUniforms(*this->Resources, cellBO.Program, ren, actor);
 }
 
 void vtkToonPolyDataMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->IndexBufferState.Clear(); // the index buffers go with the context
+  this->DrawnState.Clear();
   this->Shading->ReleaseGraphicsResources(*this->Resources, window);
   this->Superclass::ReleaseGraphicsResources(window);
 }

@@ -96,6 +96,15 @@ public:
   /// Includes the shading's effect time: a changed effect rebuilds the shader.
   vtkMTimeType GetMTime() override;
 
+  /**
+   * Bytes the last render sent to the GPU: VTK's vertex and index buffers when they were
+   * rebuilt (only when what VTK draws changed, see vtkToonShading::NeedToRebuildBuffers),
+   * the ranges of the toon attributes that changed, the projector texture when it did.
+   */
+  vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
+  /// Times VTK's vertex buffers were built.
+  int GetBufferBuildCount() const { return this->BufferBuildCount; }
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
@@ -121,6 +130,10 @@ protected:
    * and projector ids): rebuilding was half of a frame at a million points.
    */
   void BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly) override;
+  /// Only when what VTK draws changed (vtkToonShading::NeedToRebuildBuffers): the toon
+  /// attributes have buffers of their own, updated where they changed.
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
   vtkSmartPointer<vtkToonShading> Shading;
 
@@ -130,6 +143,9 @@ private:
 
   vtkToonShading::ResourcesPointer Resources;
   vtkStateStorage IndexBufferState; ///< what the index buffers were last built from
+  vtkStateStorage DrawnState;       ///< what the vertex buffers were last built from
+  vtkTypeInt64 BufferBytes = 0;     ///< sent by the last render
+  int BufferBuildCount = 0;
 };
 
 #endif

@@ -2,6 +2,7 @@
 #include "vtkToonShading.h"
 
 #include "vtkHighlightClusterFilter.h"
+#include "vtkToonVertexAttributes.h"
 
 #include "ToonDiffuse.h"
 #include "ToonFragmentDec.h"
@@ -19,21 +20,31 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkMapper.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPNGReader.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkSmartPointer.h"
+#include "vtkStateStorage.h"
+#include "vtkTexture.h"
 #include "vtkTextureObject.h"
 #include "vtkTimeStamp.h"
 #include "vtk_glew.h"
@@ -42,6 +53,8 @@
 #include <algorithm>
 #include <array>
 #include <cstdlib>
+#include <cstring>
+#include <iterator>
 #include <utility>
 
 #ifndef TOONHIGHLIGHTS_TEXTURE_DIR
@@ -63,6 +76,8 @@ struct vtkToonShadingResources
   double SpecularThreshold = 0.0;
   unsigned long PatternGeneration = 0;
   bool Active = false;
+  vtkToonVertexAttributes Attributes; ///< toonLabel and toonProjector
+  vtkTypeInt64 UploadedBytes = 0;     ///< by the last StartRender
 };
 
 namespace
@@ -430,29 +445,38 @@ void vtkToonShading::ResetShaderFallback()
 }
 
 void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
-  const std::vector<vtkPolyData*>& pieces) const
+  const std::vector<Piece>& drawn) const
 {
+  std::vector<Piece> present;
+  present.reserve(drawn.size());
+  std::copy_if(drawn.begin(), drawn.end(), std::back_inserter(present),
+    [](const Piece& piece) { return piece.Data != nullptr; });
+  resources.UploadedBytes = 0;
   resources.SpecularThreshold = this->Internal->DefaultSpecularThreshold;
-  for (vtkPolyData* piece : pieces)
+  for (const Piece& piece : present)
   {
-    vtkDataArray* threshold =
-      piece ? piece->GetFieldData()->GetArray("ToonSpecularThreshold") : nullptr;
+    vtkDataArray* threshold = piece.Data->GetFieldData()->GetArray("ToonSpecularThreshold");
     if (threshold && threshold->GetNumberOfTuples() > 0)
     {
       resources.SpecularThreshold = threshold->GetTuple1(0);
       break;
     }
   }
-  if (!this->Internal->PatternEffect(this) || !window)
+  if (!window)
+  {
+    return;
+  }
+  resources.UploadedBytes += resources.Attributes.Update(present);
+  if (!this->Internal->PatternEffect(this))
   {
     return;
   }
   // Projector matrices: re-uploaded when a piece changed (a new frame's projectors).
   std::vector<std::pair<vtkPolyData*, vtkMTimeType>> current;
-  current.reserve(pieces.size());
-  for (vtkPolyData* piece : pieces)
+  current.reserve(present.size());
+  for (const Piece& piece : present)
   {
-    current.emplace_back(piece, piece ? piece->GetMTime() : 0);
+    current.emplace_back(piece.Data, piece.Data->GetMTime());
   }
   if (current != resources.Uploaded || !resources.ProjectorTexture->GetHandle())
   {
@@ -461,8 +485,9 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
     std::vector<float> texels;
     resources.Offsets.clear();
     int count = 0;
-    for (vtkPolyData* piece : pieces)
+    for (const Piece& drawnPiece : present)
     {
+      vtkPolyData* piece = drawnPiece.Data;
       resources.Offsets[piece] = count;
       vtkDataArray* matrices = ProjectorMatrices(piece);
       const int available = matrices ? static_cast<int>(matrices->GetNumberOfTuples()) : 0;
@@ -473,7 +498,7 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
                         << ": the others get plain highlights");
       }
       vtkDataArray* opacity = PatternOpacity(piece, available);
-      const float clip = piece ? PatternClip(piece) : 1.0F;
+      const float clip = PatternClip(piece);
       for (int c = 0; c < taken; ++c)
       {
         double m[16];
@@ -490,6 +515,7 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
       std::size_t{ ProjectorTexels } * 4 * static_cast<std::size_t>(std::max(count, 1)), 0.0F);
     UploadFloatTexture(resources.ProjectorTexture, window, ProjectorTexels,
       static_cast<unsigned int>(std::max(count, 1)), texels);
+    resources.UploadedBytes += static_cast<vtkTypeInt64>(texels.size() * sizeof(float));
     resources.ProjectorCount = count;
     resources.Uploaded = std::move(current);
   }
@@ -519,6 +545,128 @@ int vtkToonShading::GetProjectorOffset(
 {
   const auto found = resources.Offsets.find(piece);
   return found != resources.Offsets.end() ? found->second : 0;
+}
+
+void vtkToonShading::BindAttributes(vtkToonShadingResources& resources, vtkOpenGLHelper& cell) const
+{
+  resources.Attributes.Bind(cell.Program, cell.VAO);
+}
+
+vtkTypeInt64 vtkToonShading::GetUploadedBytes(const vtkToonShadingResources& resources)
+{
+  return resources.UploadedBytes;
+}
+
+namespace
+{
+/// Whether VTK's buffers hold `array` of `attributes`: every array but the toon filters'
+/// own, and those too when the mapper colours by them.
+bool DrawnByVTK(vtkMapper* mapper, vtkDataSetAttributes* attributes, vtkAbstractArray* array)
+{
+  static const char* const toonArrays[] = { "ToonLabel", "HighlightProjectorId", "ToonIntensity",
+    "HighlightClusterId" };
+  const char* name = array->GetName();
+  const bool toon = name &&
+    std::any_of(std::begin(toonArrays), std::end(toonArrays),
+      [name](const char* toonName) { return std::strcmp(name, toonName) == 0; });
+  if (!toon)
+  {
+    return true;
+  }
+  const char* coloured = mapper->GetArrayName();
+  return mapper->GetScalarVisibility() &&
+    (array == attributes->GetScalars() || (coloured && std::strcmp(coloured, name) == 0));
+}
+
+void AppendArrays(vtkStateStorage& state, vtkMapper* mapper, vtkDataSetAttributes* attributes)
+{
+  int indices[vtkDataSetAttributes::NUM_ATTRIBUTES];
+  attributes->GetAttributeIndices(indices);
+  for (const int index : indices)
+  {
+    state.Append(index, "attribute");
+  }
+  for (int a = 0; a < attributes->GetNumberOfArrays(); ++a)
+  {
+    vtkAbstractArray* array = attributes->GetAbstractArray(a);
+    if (array && DrawnByVTK(mapper, attributes, array))
+    {
+      state.Append(array, "array");
+      state.Append(array->GetMTime(), "array mtime");
+    }
+  }
+}
+}
+
+bool vtkToonShading::NeedToRebuildBuffers(bool vtkRebuilds, vtkStateStorage& drawn,
+  vtkMapper* mapper, vtkRenderer* renderer, vtkActor* actor,
+  const std::vector<vtkPolyData*>& pieces)
+{
+  if (!vtkRebuilds)
+  {
+    return false;
+  }
+  vtkStateStorage state;
+  state.Append(mapper->GetMTime(), "mapper mtime");
+  state.Append(actor->GetProperty()->GetMTime(), "property mtime");
+  state.Append(actor->GetTexture() ? actor->GetTexture()->GetMTime() : 0, "texture mtime");
+  state.Append(renderer->GetSelector() != nullptr, "picking");
+  for (vtkPolyData* piece : pieces)
+  {
+    // Not the piece's own pointer: a composite pipeline makes new blocks around the same
+    // arrays on every execution.
+    state.Append(piece != nullptr, "piece");
+    if (!piece)
+    {
+      continue;
+    }
+    vtkPoints* points = piece->GetPoints();
+    state.Append(points, "points");
+    state.Append(points ? points->GetMTime() : 0, "points mtime");
+    for (vtkCellArray* cells :
+      { piece->GetVerts(), piece->GetLines(), piece->GetPolys(), piece->GetStrips() })
+    {
+      state.Append(cells, "cells");
+      state.Append(cells && cells->GetNumberOfCells() ? cells->GetMTime() : 0, "cells mtime");
+    }
+    AppendArrays(state, mapper, piece->GetPointData());
+    AppendArrays(state, mapper, piece->GetCellData());
+    if (mapper->GetScalarMode() == VTK_SCALAR_MODE_USE_FIELD_DATA)
+    {
+      state.Append(piece->GetFieldData()->GetMTime(), "field data mtime");
+    }
+  }
+  if (!(state != drawn))
+  {
+    return false;
+  }
+  drawn = state;
+  return true;
+}
+
+vtkTypeInt64 vtkToonShading::VertexBufferBytes(
+  vtkOpenGLVertexBufferObjectGroup* buffers, const vtkTimeStamp& since)
+{
+  vtkTypeInt64 bytes = 0;
+  for (const char* name : { "vertexMC", "normalMC", "tcoord", "scalarColor" })
+  {
+    vtkOpenGLVertexBufferObject* buffer = buffers->GetVBO(name);
+    if (buffer && buffer->GetUploadTime() > since)
+    {
+      bytes += vtkTypeInt64{ buffer->GetNumberOfTuples() } * buffer->GetStride();
+    }
+  }
+  return bytes;
+}
+
+vtkTypeInt64 vtkToonShading::IndexBufferBytes(const vtkOpenGLHelper* primitives, int count)
+{
+  vtkTypeInt64 bytes = 0;
+  for (int i = 0; i < count; ++i)
+  {
+    bytes += static_cast<vtkTypeInt64>(primitives[i].IBO->IndexCount * sizeof(unsigned int));
+  }
+  return bytes;
 }
 
 void vtkToonShading::FinishRender(vtkToonShadingResources& resources) const
@@ -643,6 +791,7 @@ void vtkToonShading::ReleaseGraphicsResources(
 {
   resources.ProjectorTexture->ReleaseGraphicsResources(window);
   resources.PatternTexture->ReleaseGraphicsResources(window);
+  resources.Attributes.ReleaseGraphicsResources(window);
   resources.PatternGeneration = 0;
   resources.Uploaded.clear();
 }

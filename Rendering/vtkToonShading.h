@@ -55,10 +55,15 @@
 #include <vector>     // for std::vector
 
 class vtkActor;
+class vtkMapper;
+class vtkOpenGLHelper;
 class vtkOpenGLRenderWindow;
+class vtkOpenGLVertexBufferObjectGroup;
 class vtkPolyData;
 class vtkRenderer;
 class vtkShaderProgram;
+class vtkStateStorage;
+class vtkTimeStamp;
 class vtkWindow;
 struct vtkToonShadingResources;
 
@@ -200,11 +205,45 @@ public:
    */
   bool CheckProgram(vtkRenderer* renderer,
     const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& build);
-  /// Before drawing: reads the fragment mask's threshold from `pieces`, uploads their
-  /// projectors (one texture, the pieces' projectors one after another, re-uploaded only
-  /// when a piece changed) and the pattern, and activates both textures.
+  /// A piece a mapper draws, and where its points start in the mapper's vertex buffers.
+  struct Piece
+  {
+    vtkPolyData* Data;
+    vtkIdType StartVertex;
+  };
+  /**
+   * Before drawing: reads the fragment mask's threshold from `pieces`; sends their toon
+   * vertex attributes (label, projector id) to buffers of the mapper's own, only the ranges
+   * that changed (see BindAttributes); uploads their projectors (one texture, the pieces'
+   * projectors one after another, re-uploaded only when a piece changed) and the pattern,
+   * and activates both textures.
+   */
   void StartRender(vtkToonShadingResources& resources, vtkOpenGLRenderWindow* window,
-    const std::vector<vtkPolyData*>& pieces) const;
+    const std::vector<Piece>& pieces) const;
+  /// Adds the toon vertex attributes to the vertex array object of `cell` (its program
+  /// bound: the mappers' SetMapperShaderParameters).
+  void BindAttributes(vtkToonShadingResources& resources, vtkOpenGLHelper& cell) const;
+  /// Bytes the last StartRender sent to the GPU: toon attributes and projector texture.
+  static vtkTypeInt64 GetUploadedBytes(const vtkToonShadingResources& resources);
+  /**
+   * For the mappers' GetNeedToRebuildBufferObjects. VTK rebuilds a mapper's vertex and index
+   * buffers whenever a piece's modification time changes, and the toon filters' outputs
+   * change on every frame in their own arrays alone (their toon attributes are not VTK's
+   * buffers). Given VTK's answer `vtkRebuilds`, true only when something VTK draws changed
+   * since the last call that returned true: a piece's points, cells, the other point and
+   * cell arrays (the toon arrays too when the mapper colours by one), the field data when
+   * it colours by field data, the mapper, the property, the texture or picking. `drawn`
+   * holds the mapper's state between calls; `pieces` come in the same order every time (a
+   * composite mapper's by flat index), and new piece objects around the same points, cells
+   * and arrays count as the same pieces.
+   */
+  static bool NeedToRebuildBuffers(bool vtkRebuilds, vtkStateStorage& drawn, vtkMapper* mapper,
+    vtkRenderer* renderer, vtkActor* actor, const std::vector<vtkPolyData*>& pieces);
+  /// Bytes of VTK's vertex buffers in `buffers` (vertexMC, normalMC, tcoord, scalarColor)
+  /// uploaded after `since`, and of the index buffers of `primitives` (count of them).
+  static vtkTypeInt64 VertexBufferBytes(
+    vtkOpenGLVertexBufferObjectGroup* buffers, const vtkTimeStamp& since);
+  static vtkTypeInt64 IndexBufferBytes(const vtkOpenGLHelper* primitives, int count);
   /// Where the projectors of `piece` start in the texture of the last StartRender.
   int GetProjectorOffset(const vtkToonShadingResources& resources, vtkPolyData* piece) const;
   void FinishRender(vtkToonShadingResources& resources) const;

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <utility>
 
 namespace toon
 {
@@ -240,7 +241,9 @@ std::vector<VertexId> HighlightClusterSearch::SampleVertices(
 void HighlightClusterSearch::BeginSparseRun(
   VertexId n, const PointFields& fields, bool fieldsHoldPreviousRun)
 {
-  if (fieldsHoldPreviousRun && this->ShadedStamp.size() == static_cast<std::size_t>(n))
+  this->ResetEverything =
+    !fieldsHoldPreviousRun || this->ShadedStamp.size() != static_cast<std::size_t>(n);
+  if (!this->ResetEverything)
   {
     for (VertexId p : this->Shaded)
     {
@@ -267,6 +270,7 @@ void HighlightClusterSearch::BeginSparseRun(
     std::fill(this->ShadedStamp.begin(), this->ShadedStamp.end(), 0);
     this->Epoch = 1;
   }
+  std::swap(this->Shaded, this->PreviouslyShaded);
   this->Shaded.clear();
   this->Members.clear();
   this->MemberOffsets.clear();

@@ -146,11 +146,23 @@ public:
   std::int64_t Bytes() const
   {
     return HeldBytes(this->Members, this->MemberOffsets, this->Queue, this->Candidates, this->Marks,
-      this->ShadedStamp, this->Shaded, this->PreviousSpecular);
+      this->ShadedStamp, this->Shaded, this->PreviouslyShaded, this->PreviousSpecular);
   }
 
   /// Number of points shaded by the last run (all of them for Exhaustive).
   std::int64_t ShadedCount() const { return this->LastShadedCount; }
+
+  ///@{
+  /**
+   * What the last sparse run (Randomized, Exact) may have changed in its fields: the points
+   * it shaded and those the run before it had shaded (reset to Dark, -1), unless it reset
+   * every point (ResetEveryPoint(): the fields did not hold the previous run, or the mesh
+   * changed size).
+   */
+  bool ResetEveryPoint() const { return this->ResetEverything; }
+  const std::vector<VertexId>& ShadedPoints() const { return this->Shaded; }
+  const std::vector<VertexId>& ResetPoints() const { return this->PreviouslyShaded; }
+  ///@}
 
   /// The points of cluster `c` of the last run, in increasing id order.
   const VertexId* ClusterBegin(std::int32_t c) const
@@ -190,7 +202,9 @@ private:
   std::vector<std::uint8_t> Marks;  ///< Exact: per position in patch order, 0 between runs
   std::vector<std::uint32_t> ShadedStamp; ///< Randomized: == Epoch when shaded this run
   std::uint32_t Epoch = 0;
-  std::vector<VertexId> Shaded;           ///< Randomized: points written this run
+  std::vector<VertexId> Shaded;           ///< sparse runs: points written this run
+  std::vector<VertexId> PreviouslyShaded; ///< those of the run before, reset by this one
+  bool ResetEverything = true;            ///< this sparse run reset every point
   std::vector<VertexId> PreviousSpecular; ///< clustered points of the previous run
   std::int64_t LastShadedCount = 0;
 };

@@ -55,6 +55,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   {
     labels[p] = -1.0F;
   }
+  std::swap(this->Assigned, this->Reset);
   this->Assigned.clear();
   const auto claim = [&](std::int64_t p, std::size_t c)
   {

@@ -104,13 +104,24 @@ public:
     std::size_t live = static_cast<std::size_t>(-1));
 
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
-  void Forget() { this->Assigned.clear(); }
+  void Forget()
+  {
+    this->Assigned.clear();
+    this->Reset.clear();
+  }
+
+  ///@{
+  /// The entries the last call may have changed: those it wrote and those it reset.
+  const std::vector<std::int64_t>& Written() const { return this->Assigned; }
+  const std::vector<std::int64_t>& ResetEntries() const { return this->Reset; }
+  ///@}
 
   /// Bytes held.
-  std::int64_t Bytes() const { return HeldBytes(this->Assigned); }
+  std::int64_t Bytes() const { return HeldBytes(this->Assigned, this->Reset); }
 
 private:
-  std::vector<std::int64_t> Assigned; ///< entries written by the previous call
+  std::vector<std::int64_t> Assigned; ///< entries written by the last call
+  std::vector<std::int64_t> Reset;    ///< entries the last call reset (the call before's)
 };
 
 }

@@ -426,6 +426,11 @@ vtkToonShading* vtkToonHighlightsRepresentation::GetShading() const
   return this->Internal->Shading;
 }
 
+vtkToonCompositePolyDataMapper* vtkToonHighlightsRepresentation::GetMapper() const
+{
+  return this->Internal->Full.Mapper;
+}
+
 void vtkToonHighlightsRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -139,6 +139,8 @@ public:
   vtkHighlightProjectorFilter* GetProjectorFilter() const;
   vtkHighlightProjectorFilter* GetLevelOfDetailProjectorFilter() const;
   vtkToonShading* GetShading() const;
+  /// The full-resolution mapper (vtkToonCompositePolyDataMapper::GetUploadedBytes, ...).
+  vtkToonCompositePolyDataMapper* GetMapper() const;
   ///@}
 
 protected:

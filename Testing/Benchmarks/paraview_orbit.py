@@ -14,19 +14,32 @@ from paraview.simple import (CreateView, Delete, GetActiveCamera, Hide, LoadPlug
                              OpenDataFile, Render, Show)
 
 
-def orbit(view, display, representation, frames):
-    """Milliseconds of each frame of a `frames`-step orbit, 360 / frames degrees a step."""
+def orbit(view, display, representation, frames, uploads=None):
+    """Milliseconds of each frame of a `frames`-step orbit, 360 / frames degrees a step.
+    For Toon Highlights, `uploads` (a dict) gets the bytes the mapper sent to the GPU per
+    frame (median, max) and how often it rebuilt VTK's buffers along the orbit."""
     display.SetRepresentationType(representation)
     view.ResetCamera()
     Render(view)  # the first frame builds everything: not timed
     Render(view)
+    mapper = None
+    if uploads is not None:
+        mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
+        builds = mapper.GetBufferBuildCount()
     camera = GetActiveCamera()
     times = []
+    sent = []
     for _ in range(frames):
         camera.Azimuth(360.0 / frames)
         start = time.perf_counter()
         Render(view)
         times.append(1e3 * (time.perf_counter() - start))
+        if mapper is not None:
+            sent.append(mapper.GetUploadedBytes())
+    if mapper is not None:
+        uploads["bytes per frame"] = statistics.median(sent)
+        uploads["max bytes per frame"] = max(sent)
+        uploads["buffer rebuilds"] = mapper.GetBufferBuildCount() - builds
     return times
 
 
@@ -51,13 +64,18 @@ def main():
         view.ViewSize = [400, 400]
         display = Show(reader, view)
         row = {"mesh": name, "points": reader.GetDataInformation().GetNumberOfPoints()}
+        uploads = {}
         for representation in ("Surface", "Toon Highlights", "Surface"):
-            times = orbit(view, display, representation, frames)
+            times = orbit(view, display, representation, frames,
+                          uploads if representation == "Toon Highlights" else None)
             row[representation] = statistics.median(times)
+        row.update(uploads)
         results.append(row)
-        print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx)" % (
-            name, row["points"], row["Surface"], row["Toon Highlights"],
-            row["Toon Highlights"] / row["Surface"]))
+        print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx); "
+              "%d bytes per frame (max %d), %d buffer rebuilds" % (
+                  name, row["points"], row["Surface"], row["Toon Highlights"],
+                  row["Toon Highlights"] / row["Surface"], row["bytes per frame"],
+                  row["max bytes per frame"], row["buffer rebuilds"]))
         Hide(reader, view)
         Delete(view)
         Delete(reader)

@@ -6,13 +6,16 @@
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
+#include "vtkToonArrayChanges.h"
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkIdList.h"
+#include "vtkIdTypeArray.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -881,4 +884,91 @@ TEST(ProjectorFilter, MergeDistanceGivesOnePatternPerGroup)
     pipeline.Projectors->SetTemporalCoherence(false); // every case from the first frame
   }
   EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+}
+
+// vtkToonArrayChanges, the mappers' partial uploads: after every execution along an orbit
+// (and a jump of the light), every entry of ToonLabel and HighlightProjectorId that differs
+// from the previous execution's is among the recorded indices. The oracle: the arrays'
+// previous contents, compared entry by entry. Exhaustive rewrites every label: no record.
+TEST(ProjectorFilter, RecordedChangesCoverEveryChangedEntry)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  for (const int mode : { vtkHighlightClusterFilter::Exhaustive,
+         vtkHighlightClusterFilter::Randomized, vtkHighlightClusterFilter::Exact })
+  {
+    Pipeline pipeline(mesh, 20.0, 10.0);
+    pipeline.Clusters->SetSearchMode(mode);
+    struct Held
+    {
+      const char* Name;
+      vtkDataArray* Array = nullptr;
+      vtkMTimeType Time = 0;
+      std::vector<double> Values;
+    };
+    Held held[] = { { "ToonLabel" }, { "HighlightProjectorId" } };
+    vtkIdType covered = 0;
+    for (int step = 0; step < 12; ++step)
+    {
+      pipeline.Camera->Azimuth(7.0);
+      if (step == 6)
+      {
+        auto* light =
+          vtkLight::SafeDownCast(pipeline.View.Renderer->GetLights()->GetItemAsObject(0));
+        ASSERT_NE(light, nullptr);
+        light->SetPosition(1.0, -1.0, 2.0);
+      }
+      vtkPolyData* output = pipeline.Run();
+      for (Held& entry : held)
+      {
+        vtkDataArray* array = output->GetPointData()->GetArray(entry.Name);
+        ASSERT_NE(array, nullptr) << entry.Name;
+        if (array == entry.Array)
+        {
+          vtkIdTypeArray* recorded = vtkToonArrayChanges::Since(array, entry.Time);
+          const bool everything = mode == vtkHighlightClusterFilter::Exhaustive &&
+            std::strcmp(entry.Name, "ToonLabel") == 0;
+          EXPECT_EQ(recorded == nullptr, everything) << entry.Name << " mode " << mode;
+          if (recorded)
+          {
+            std::vector<char> listed(static_cast<std::size_t>(array->GetNumberOfTuples()), 0);
+            for (vtkIdType j = 0; j < recorded->GetNumberOfValues(); ++j)
+            {
+              const vtkIdType index = recorded->GetValue(j);
+              ASSERT_GE(index, 0);
+              ASSERT_LT(index, array->GetNumberOfTuples());
+              listed[static_cast<std::size_t>(index)] = 1;
+            }
+            for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+            {
+              if (array->GetTuple1(i) != entry.Values[static_cast<std::size_t>(i)])
+              {
+                ASSERT_TRUE(listed[static_cast<std::size_t>(i)])
+                  << entry.Name << " entry " << i << " changed, not recorded; mode " << mode
+                  << " step " << step;
+                ++covered;
+              }
+            }
+            // A record that lists the whole mesh would pass the above and save nothing.
+            EXPECT_LT(recorded->GetNumberOfValues(), array->GetNumberOfTuples() / 2)
+              << entry.Name << " mode " << mode;
+          }
+        }
+        entry.Array = array;
+        entry.Time = array->GetMTime();
+        entry.Values.resize(static_cast<std::size_t>(array->GetNumberOfTuples()));
+        for (vtkIdType i = 0; i < array->GetNumberOfTuples(); ++i)
+        {
+          entry.Values[static_cast<std::size_t>(i)] = array->GetTuple1(i);
+        }
+      }
+    }
+    EXPECT_GT(covered, 0) << "nothing changed along the orbit, mode " << mode;
+    // Someone else's modification invalidates the record.
+    vtkDataArray* ids = pipeline.Run()->GetPointData()->GetArray("HighlightProjectorId");
+    const vtkMTimeType before = held[1].Time;
+    ids->Modified();
+    EXPECT_EQ(vtkToonArrayChanges::Since(ids, before), nullptr);
+    EXPECT_EQ(pipeline.Errors->Count, 0);
+  }
 }

@@ -21,6 +21,7 @@
 #include "vtkMultiBlockDataSet.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
@@ -190,4 +191,130 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
   EXPECT_GT(right, 20);
   EXPECT_GT(PatternPixels(reference, Size / 2, Size), 20);
   EXPECT_EQ(composite->GetShading()->GetShaderBuildCount(), 1);
+}
+
+namespace
+{
+/// A window that draws `input` with a toon composite mapper made for the one picture.
+vtkSmartPointer<vtkImageData> FreshCompositePicture(
+  vtkRenderWindow* window, vtkRenderer* renderer, vtkAlgorithm* input, vtkActor* like)
+{
+  vtkNew<vtkToonCompositePolyDataMapper> mapper;
+  mapper->SetShading(vtkToonCompositePolyDataMapper::SafeDownCast(like->GetMapper())->GetShading());
+  mapper->SetInputConnection(input->GetOutputPort());
+  vtkNew<vtkActor> actor;
+  actor->SetProperty(like->GetProperty());
+  actor->SetMapper(mapper);
+  renderer->AddActor(actor);
+  window->Render();
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->ShouldRerenderOff();
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  window->MakeCurrent(); // its buffers go with its own context
+  renderer->RemoveActor(actor);
+  return image;
+}
+
+vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer)
+{
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
+  window->SetSize(Size, Size);
+  window->SetMultiSamples(0);
+  window->SetOffScreenRendering(1);
+  window->AddRenderer(renderer);
+  renderer->SetBackground(0.16, 0.18, 0.25);
+  return window;
+}
+}
+
+TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
+{
+  // ParaView's path: VTK's composite helper rebuilt every buffer of every block whenever a
+  // block changed, i.e. after each camera move. Now a camera move sends only the toon
+  // attributes' changed ranges and the projectors, VTK's buffers stay, and the picture after
+  // every frame is a composite mapper's built fresh on the same filter output.
+  for (const char* pattern : { "", "star" })
+  {
+    const TwoSpheres scene;
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetNumberOfBlocks(2);
+    blocks->SetBlock(0, scene.Left);
+    blocks->SetBlock(1, scene.Right);
+    vtkNew<vtkActor> actor;
+    vtkNew<vtkRenderer> renderer;
+    vtkNew<vtkHighlightClusterFilter> clusters;
+    clusters->SetInputData(blocks);
+    clusters->SetSearchMode(vtkHighlightClusterFilter::Exact);
+    scene.Configure(clusters, actor, renderer);
+    vtkNew<vtkHighlightProjectorFilter> projectors;
+    projectors->SetInputConnection(clusters->GetOutputPort());
+    vtkNew<vtkToonCompositePolyDataMapper> composite;
+    composite->SetInputConnection(projectors->GetOutputPort());
+    composite->GetShading()->SetPattern(pattern);
+    actor->SetMapper(composite);
+    renderer->AddActor(actor);
+    vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
+    renderer->SetActiveCamera(scene.Camera);
+    renderer->AddLight(scene.Light);
+    renderer->ResetCameraClippingRange();
+    vtkNew<vtkRenderer> freshRenderer;
+    vtkSmartPointer<vtkRenderWindow> freshWindow = OffscreenWindow(freshRenderer);
+    freshRenderer->SetActiveCamera(scene.Camera);
+    freshRenderer->AddLight(scene.Light);
+
+    window->Render();
+    const int builds = composite->GetBufferBuildCount();
+    EXPECT_GE(builds, 1);
+    const vtkIdType points = scene.Left->GetNumberOfPoints() + scene.Right->GetNumberOfPoints();
+    for (int step = 1; step <= 8; ++step)
+    {
+      scene.Camera->Azimuth(6.0);
+      if (step == 4)
+      {
+        scene.Light->SetPosition(1.0, -1.0, 2.0); // the old highlights stay in view
+      }
+      window->Render();
+      EXPECT_EQ(composite->GetBufferBuildCount(), builds) << pattern << " " << step;
+      EXPECT_GT(composite->GetUploadedBytes(), 0) << pattern << " " << step;
+      EXPECT_LT(composite->GetUploadedBytes(), 4 * points) << pattern << " " << step;
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      grab->SetInputBufferTypeToRGB();
+      grab->ReadFrontBufferOff();
+      grab->ShouldRerenderOff();
+      grab->Update();
+      EXPECT_EQ(toontest::DifferingPixels(grab->GetOutput(),
+                  FreshCompositePicture(freshWindow, freshRenderer, projectors, actor), 0),
+        0)
+        << pattern << " " << step;
+    }
+    // New coordinates in one block: VTK's buffers follow.
+    vtkPoints* coordinates = scene.Right->GetPoints();
+    for (vtkIdType p = 0; p < coordinates->GetNumberOfPoints(); ++p)
+    {
+      double x[3];
+      coordinates->GetPoint(p, x);
+      coordinates->SetPoint(p, x[0], 1.2 * x[1], x[2]);
+    }
+    coordinates->Modified();
+    window->Render();
+    EXPECT_EQ(composite->GetBufferBuildCount(), builds + 1) << pattern;
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->ShouldRerenderOff();
+    grab->Update();
+    EXPECT_EQ(toontest::DifferingPixels(grab->GetOutput(),
+                FreshCompositePicture(freshWindow, freshRenderer, projectors, actor), 0),
+      0)
+      << pattern << " moved";
+    window->MakeCurrent();
+    renderer->ReleaseGraphicsResources(window);
+  }
 }

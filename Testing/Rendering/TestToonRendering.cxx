@@ -657,6 +657,145 @@ TEST(ToonRendering, IndexBuffersFollowTheCellsAndTheRepresentation)
   EXPECT_EQ(scene.Errors->Count, 0);
 }
 
+/// The scene's filter output drawn by a mapper built for this picture alone (sharing the
+/// scene's shading, property, camera and light) in a window of its own: the oracle of the
+/// mappers' partial uploads.
+class FreshMapperView
+{
+public:
+  explicit FreshMapperView(Scene& scene)
+    : Source(scene)
+  {
+    this->Window->SetSize(Width, Height);
+    this->Window->SetMultiSamples(0);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->SetBackground(Background[0], Background[1], Background[2]);
+    this->Renderer->SetActiveCamera(scene.Renderer->GetActiveCamera());
+    this->Renderer->AddLight(scene.Light);
+  }
+
+  vtkSmartPointer<vtkImageData> Render()
+  {
+    vtkNew<vtkToonPolyDataMapper> mapper;
+    mapper->SetShading(this->Source.Mapper->GetShading());
+    vtkToonPolyDataMapper* source = this->Source.Mapper;
+    mapper->SetScalarMode(source->GetScalarMode());
+    mapper->SetScalarVisibility(source->GetScalarVisibility());
+    mapper->SelectColorArray(source->GetArrayName());
+    mapper->SetLookupTable(source->GetLookupTable()); // made before the scene's first frame
+    mapper->SetInputConnection(this->Source.Projectors->GetOutputPort());
+    vtkNew<vtkActor> actor;
+    actor->SetProperty(this->Source.Actor->GetProperty());
+    actor->SetMapper(mapper);
+    this->Renderer->AddActor(actor);
+    this->Window->Render();
+    vtkNew<vtkWindowToImageFilter> grab;
+    grab->SetInput(this->Window);
+    grab->SetInputBufferTypeToRGB();
+    grab->ReadFrontBufferOff();
+    grab->Update();
+    auto image = vtkSmartPointer<vtkImageData>::New();
+    image->DeepCopy(grab->GetOutput());
+    // Its buffers go with its own context, not whichever is current when it is deleted.
+    this->Window->MakeCurrent();
+    this->Renderer->RemoveActor(actor);
+    return image;
+  }
+
+private:
+  Scene& Source;
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+};
+
+TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
+{
+  // A camera move sends the toon attributes only where they changed (the filters' records,
+  // vtkToonArrayChanges, in the sparse modes; a comparison with what the buffer holds in
+  // Exhaustive) and rebuilds none of VTK's buffers; new point coordinates, or colouring by a
+  // toon array, do rebuild them. The oracle after every frame: a mapper built fresh on the
+  // same filter output draws the same pixels.
+  // Plain highlights show a label left behind on the GPU, patterns a projector id.
+  struct Case
+  {
+    int Mode;
+    const char* Pattern;
+    bool ColouredByIntensity;
+  };
+  for (const Case& run : { Case{ vtkHighlightClusterFilter::Exhaustive, "", false },
+         Case{ vtkHighlightClusterFilter::Exhaustive, "star", false },
+         Case{ vtkHighlightClusterFilter::Randomized, "", false },
+         Case{ vtkHighlightClusterFilter::Randomized, "star", false },
+         Case{ vtkHighlightClusterFilter::Exact, "", false },
+         Case{ vtkHighlightClusterFilter::Exact, "star", false },
+         Case{ vtkHighlightClusterFilter::Exact, "star", true } })
+  {
+    {
+      const int mode = run.Mode;
+      const bool colouredByIntensity = run.ColouredByIntensity;
+      auto mesh = vtkSmartPointer<vtkPolyData>::New();
+      mesh->DeepCopy(toonscene::MakeSphere(5));
+      SceneOptions options;
+      options.Pattern = run.Pattern;
+      Scene scene(options, mesh);
+      scene.Clusters->SetSearchMode(mode);
+      if (colouredByIntensity)
+      {
+        scene.Mapper->SetScalarModeToUsePointFieldData();
+        scene.Mapper->SelectColorArray("ToonIntensity");
+        scene.Mapper->ScalarVisibilityOn();
+      }
+      scene.Mapper->GetLookupTable(); // made now: the oracle's mapper shares it
+      FreshMapperView fresh(scene);
+      scene.Render();
+      const int builds = scene.Mapper->GetBufferBuildCount();
+      const vtkIdType points = mesh->GetNumberOfPoints();
+      const std::string label =
+        std::to_string(mode) + " '" + run.Pattern + "'" + (colouredByIntensity ? " coloured" : "");
+      for (int step = 1; step <= 10; ++step)
+      {
+        vtkCamera* camera = scene.Renderer->GetActiveCamera();
+        camera->Azimuth(9.0);
+        camera->Elevation(step % 2 ? 4.0 : -3.0);
+        if (step == 5)
+        {
+          // A jump of the light from the upper left to the lower right: the old highlight
+          // stays in view, so a label or projector id left behind on the GPU would show.
+          scene.Light->SetPosition(1.0, -1.0, 2.0);
+        }
+        camera->OrthogonalizeViewUp();
+        scene.Window->Render();
+        const int expectedBuilds = builds + (colouredByIntensity ? step : 0);
+        EXPECT_EQ(scene.Mapper->GetBufferBuildCount(), expectedBuilds) << label << " " << step;
+        if (!colouredByIntensity)
+        {
+          // Less than one whole attribute (VTK's path sent both, 8 bytes per point).
+          EXPECT_GT(scene.Mapper->GetUploadedBytes(), 0) << label << " " << step;
+          EXPECT_LT(scene.Mapper->GetUploadedBytes(), 4 * points) << label << " " << step;
+        }
+        vtkSmartPointer<vtkImageData> image = scene.Render(); // draws the same frame again
+        EXPECT_EQ(scene.Mapper->GetUploadedBytes(), 0) << label << " " << step;
+        EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0) << label << " " << step;
+      }
+      // New coordinates in the same points object: VTK's buffers follow.
+      const int before = scene.Mapper->GetBufferBuildCount();
+      vtkPoints* coordinates = mesh->GetPoints();
+      for (vtkIdType p = 0; p < points; ++p)
+      {
+        double x[3];
+        coordinates->GetPoint(p, x);
+        coordinates->SetPoint(p, 1.1 * x[0], 0.9 * x[1], x[2]);
+      }
+      coordinates->Modified();
+      vtkSmartPointer<vtkImageData> image = scene.Render();
+      EXPECT_EQ(scene.Mapper->GetBufferBuildCount(), before + 1) << label;
+      EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0) << label << " moved";
+      EXPECT_EQ(scene.Errors->Count, 0);
+    }
+  }
+}
+
 TEST(ToonRendering, EveryEffectCombinationCompiles)
 {
   // Shader compile or link errors go through vtkOutputWindow (with the numbered source);

@@ -1,0 +1,81 @@
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkToonVertexAttributes
+ * @brief   The toon mappers' per-vertex attributes in vertex buffers of their own, sent to
+ *          the GPU only where they changed. Private to ToonHighlights::Rendering.
+ *
+ * The label (`ToonLabel` -> `toonLabel`) and the projector id (`HighlightProjectorId` ->
+ * `toonProjector`) change on every camera move, but only around the highlights. VTK's
+ * buffers would upload them whole (and the composite mapper every buffer of every block), so
+ * the mappers keep them here instead: one float buffer per attribute for all the pieces
+ * drawn, laid out as VTK lays out the pieces' points, and a copy of what the buffer holds.
+ * Update() compares the arrays with that copy where they may have changed (the indices the
+ * filter recorded with vtkToonArrayChanges, else every entry of an array whose modification
+ * time moved) and uploads the changed ranges with glBufferSubData. A piece without the array
+ * (or with one of the wrong size) reads the attribute's neutral value.
+ */
+#ifndef vtkToonVertexAttributes_h
+#define vtkToonVertexAttributes_h
+
+#include "vtkToonShading.h"
+
+#include "vtkNew.h"
+#include "vtkOpenGLBufferObject.h"
+#include "vtkType.h"
+
+#include <array>
+#include <vector>
+
+class vtkDataArray;
+class vtkOpenGLVertexArrayObject;
+class vtkPolyData;
+class vtkShaderProgram;
+class vtkWindow;
+
+class vtkToonVertexAttributes
+{
+public:
+  using Piece = vtkToonShading::Piece;
+
+  /// Brings the buffers up to date with `pieces` (the GL context current); returns the
+  /// bytes sent to the GPU.
+  vtkTypeInt64 Update(const std::vector<Piece>& pieces);
+
+  /// Adds the attributes the program reads to `vao` (the program bound).
+  void Bind(vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao);
+
+  void ReleaseGraphicsResources(vtkWindow* window);
+
+private:
+  struct Attribute
+  {
+    Attribute(const char* name, const char* array, float missing)
+      : Name(name)
+      , Array(array)
+      , Missing(missing)
+    {
+    }
+    const char* Name;  ///< in the shader
+    const char* Array; ///< the point array
+    float Missing;     ///< the value without the array
+    vtkNew<vtkOpenGLBufferObject> Buffer;
+    std::vector<float> Held; ///< what Buffer holds
+    /// Per piece: where it starts, its point count, the array and its time Held is of.
+    struct Source
+    {
+      vtkIdType Start;
+      vtkIdType Count;
+      vtkDataArray* Array;
+      vtkMTimeType Time;
+    };
+    std::vector<Source> Sources;
+    std::vector<vtkIdType> Changed; ///< scratch: indices into Held
+  };
+
+  vtkTypeInt64 Update(Attribute& attribute, const std::vector<Piece>& pieces);
+
+  std::array<Attribute, 2> Attributes{ { { "toonLabel", "ToonLabel", 0.0F },
+    { "toonProjector", "HighlightProjectorId", -1.0F } } };
+};
+
+#endif
