@@ -269,6 +269,15 @@ public:
     }
   }
 
+  /// The coordinates of point `id` of the points the grid was built on.
+  toon::Vector3 Point(std::int64_t id) const
+  {
+    const std::size_t i = 3 * static_cast<std::size_t>(id);
+    return this->Floats
+      ? toon::Vector3{ this->Floats[i], this->Floats[i + 1], this->Floats[i + 2] }
+      : toon::Vector3{ this->Doubles[i], this->Doubles[i + 1], this->Doubles[i + 2] };
+  }
+
   /// Held by nobody else, the points belong to no mesh any more.
   bool Orphaned() const { return this->Points && this->Points->GetReferenceCount() == 1; }
 
@@ -626,7 +635,7 @@ struct MeshState
     const std::vector<double>& opacity, const MemberLists& members)
   {
     this->UpdateLinks(mesh);
-    vtkPoints* points = mesh->GetPoints();
+    this->Nearby.Update(mesh->GetPoints());
     MemberLists reach(projectors.size());
     std::vector<char>& visited = this->Visited; // all 0 between calls
     visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
@@ -642,6 +651,7 @@ struct MeshState
         visited[static_cast<std::size_t>(p)] = 1;
       }
       std::vector<std::int64_t>& found = reach[c];
+      const toon::FrustumTest inside(projectors[c]);
       while (!front.empty())
       {
         const std::int64_t p = front.back();
@@ -649,8 +659,7 @@ struct MeshState
         this->Links.ForEachPointAround(p,
           [&](std::int64_t q)
           {
-            if (!visited[static_cast<std::size_t>(q)] &&
-              toon::InsideFrustum(projectors[c], PointOf(points, q)))
+            if (!visited[static_cast<std::size_t>(q)] && inside(this->Nearby.Point(q)))
             {
               visited[static_cast<std::size_t>(q)] = 1;
               found.push_back(q);
@@ -687,7 +696,6 @@ struct MeshState
     constexpr double Radius = 0.35;
     const MemberLists reach =
       this->FrustumPoints(mesh, projectors, std::vector<double>(projectors.size(), 1.0), members);
-    vtkPoints* points = mesh->GetPoints();
     std::vector<double> support(projectors.size(), 0.0);
     std::vector<char> covered(static_cast<std::size_t>(Grid) * Grid);
     std::vector<std::array<double, 2>> corners;
@@ -701,7 +709,7 @@ struct MeshState
       const toon::Vector3& center = projectors[c].Center;
       const auto project = [&](std::int64_t q)
       {
-        const toon::Vector3 x = toon::Sub(PointOf(points, q), center);
+        const toon::Vector3 x = toon::Sub(this->Nearby.Point(q), center);
         const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
         return std::array<double, 2>{ 0.5 *
             ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),

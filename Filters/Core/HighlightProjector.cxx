@@ -921,11 +921,7 @@ std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, cons
 
 bool InsideFrustum(const Projector& projector, const Vector3& point)
 {
-  const glm::dmat4 m = ToGlm(projector.RelativeMatrix);
-  const Vector3 q = Sub(point, projector.Center);
-  const glm::dvec4 clip = m * glm::dvec4(q[0], q[1], q[2], 1.0);
-  return clip.w > 0.0 && std::abs(clip.x) <= clip.w && std::abs(clip.y) <= clip.w &&
-    std::abs(clip.z) <= clip.w;
+  return FrustumTest(projector)(point);
 }
 
 }

@@ -40,6 +40,7 @@
 #define ToonHighlights_HighlightProjector_h
 
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -405,6 +406,36 @@ std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, cons
 /// Whether a point lies in the projector's frustum and depth range (clip w > 0 and every
 /// normalized device coordinate in [-1, 1]): where the shader may draw the pattern.
 bool InsideFrustum(const Projector& projector, const Vector3& point);
+
+/// InsideFrustum for many points of one projector (the matrix read once).
+class FrustumTest
+{
+public:
+  explicit FrustumTest(const Projector& projector)
+    : Matrix(projector.RelativeMatrix)
+    , Center(projector.Center)
+  {
+  }
+
+  bool operator()(const Vector3& point) const
+  {
+    const std::array<double, 16>& m = this->Matrix;
+    const double x = point[0] - this->Center[0];
+    const double y = point[1] - this->Center[1];
+    const double z = point[2] - this->Center[2];
+    const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
+    const auto within = [&](int row)
+    {
+      const double v = m[4 * row] * x + m[4 * row + 1] * y + m[4 * row + 2] * z + m[4 * row + 3];
+      return std::abs(v) <= w;
+    };
+    return w > 0.0 && within(0) && within(1) && within(2);
+  }
+
+private:
+  std::array<double, 16> Matrix;
+  Vector3 Center;
+};
 
 }
 

@@ -57,6 +57,8 @@ def main():
         del args[i:i + 2]
     plugin, mesh_dir, out = args
     LoadPlugin(plugin, remote=False, ns=globals())
+    import toonhighlights.ToonHighlightsParaView  # noqa: F401  (the representation's class)
+    import toonhighlights.ToonHighlightsRendering  # noqa: F401  (its mapper's)
     results = []
     for name in meshes:
         reader = OpenDataFile(os.path.join(mesh_dir, name + ".off"))
