@@ -4,6 +4,9 @@
 #include "vtkToonShading.h"
 
 #include "vtkCellArray.h"
+#include "vtkCompositeDataDisplayAttributes.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkHardwareSelector.h"
 #include "vtkObjectFactory.h"
@@ -40,20 +43,22 @@ public:
     if (shading != this->Shading)
     {
       this->Shading = shading;
+      this->ShadingTime.Modified();
       this->Modified();
     }
   }
 
   vtkMTimeType GetMTime() override
   {
-    const vtkMTimeType own = this->Superclass::GetMTime();
+    // While VTK decides on the shaders: the parent's settings (which CopyMapperValuesToHelper
+    // copies here) and the effects, not the helper's own time, which every execution of the
+    // filters moves (the composite pipeline delivers new block objects, and AddData marks
+    // the helper modified): the shaders were rebuilt on every camera move in ParaView.
+    const vtkMTimeType own = this->JudgingShaders && this->Parent
+      ? std::max(this->Parent->GetMTime(), this->ShadingTime.GetMTime())
+      : this->Superclass::GetMTime();
     return this->Shading ? std::max(own, this->Shading->GetEffectTime()) : own;
   }
-
-  /// Sent to the GPU since the last StartFrame (see vtkToonPolyDataMapper::GetUploadedBytes).
-  vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
-  int GetBufferBuildCount() const { return this->BufferBuildCount; }
-  void StartFrame() { this->BufferBytes = 0; }
 
   void ReleaseGraphicsResources(vtkWindow* window) override
   {
@@ -77,6 +82,14 @@ protected:
   {
     this->Shading->ReplaceShaderValues(shaders);
     this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+  }
+
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override
+  {
+    this->JudgingShaders = true; // see GetMTime
+    const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+    this->JudgingShaders = false;
+    return rebuild;
   }
 
   // As in vtkToonPolyDataMapper: the program is compiled before VTK uses it.
@@ -146,9 +159,9 @@ protected:
     vtkTimeStamp start;
     start.Modified();
     this->Superclass::BuildBufferObjects(ren, actor);
-    this->BufferBytes += vtkToonShading::VertexBufferBytes(this->VBOs, start) +
-      vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd);
-    ++this->BufferBuildCount;
+    this->Owner()->CountUpload(vtkToonShading::VertexBufferBytes(this->VBOs, start) +
+        vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd),
+      true);
     this->Layouts.clear();
     for (const auto& entry : this->Data)
     {
@@ -217,7 +230,7 @@ protected:
     }
     this->Shading->StartRender(
       *this->Resources, vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), blocks);
-    this->BufferBytes += vtkToonShading::GetUploadedBytes(*this->Resources);
+    this->Owner()->CountUpload(vtkToonShading::GetUploadedBytes(*this->Resources), false);
   }
 
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
@@ -250,11 +263,17 @@ private:
   void operator=(const vtkToonCompositeMapperHelper&) = delete;
 
   vtkToonShading* Shading = nullptr; // the parent's, which outlives its helpers
+  vtkTimeStamp ShadingTime;          ///< when Shading was set
+  bool JudgingShaders = false;       ///< inside GetNeedToRebuildShaders
   vtkToonShading::ResourcesPointer Resources;
   vtkStateStorage DrawnState;                  ///< what the vertex buffers were last built from
   std::map<unsigned int, BlockLayout> Layouts; ///< each block's place in them, by flat index
-  vtkTypeInt64 BufferBytes = 0;
-  int BufferBuildCount = 0;
+
+  /// The parent (CreateHelper made this helper for it).
+  vtkToonCompositePolyDataMapper* Owner() const
+  {
+    return static_cast<vtkToonCompositePolyDataMapper*>(this->Parent);
+  }
 };
 
 vtkStandardNewMacro(vtkToonCompositeMapperHelper);
@@ -281,33 +300,27 @@ vtkToonShading* vtkToonCompositePolyDataMapper::GetShading() const
   return this->Shading;
 }
 
-void vtkToonCompositePolyDataMapper::Render(vtkRenderer* ren, vtkActor* actor)
+void vtkToonCompositePolyDataMapper::ComputeBounds()
 {
-  for (const auto& helper : this->Helpers)
+  auto* input = vtkCompositeDataSet::SafeDownCast(this->GetInputDataObject(0, 0));
+  if (!input)
   {
-    static_cast<vtkToonCompositeMapperHelper*>(helper.second)->StartFrame();
+    this->Superclass::ComputeBounds();
+    return;
   }
-  this->Superclass::Render(ren, actor);
-}
-
-vtkTypeInt64 vtkToonCompositePolyDataMapper::GetUploadedBytes() const
-{
-  vtkTypeInt64 bytes = 0;
-  for (const auto& helper : this->Helpers)
+  std::vector<vtkPolyData*> blocks;
+  vtkSmartPointer<vtkCompositeDataIterator> iterator;
+  iterator.TakeReference(input->NewIterator());
+  for (iterator->InitTraversal(); !iterator->IsDoneWithTraversal(); iterator->GoToNextItem())
   {
-    bytes += static_cast<vtkToonCompositeMapperHelper*>(helper.second)->GetUploadedBytes();
+    blocks.push_back(vtkPolyData::SafeDownCast(iterator->GetCurrentDataObject()));
   }
-  return bytes;
-}
-
-int vtkToonCompositePolyDataMapper::GetBufferBuildCount() const
-{
-  int builds = 0;
-  for (const auto& helper : this->Helpers)
+  vtkCompositeDataDisplayAttributes* attributes = this->GetCompositeDataDisplayAttributes();
+  if (!vtkToonShading::SameGeometry(
+        this->BoundsState, blocks, attributes ? attributes->GetMTime() : 0))
   {
-    builds += static_cast<vtkToonCompositeMapperHelper*>(helper.second)->GetBufferBuildCount();
+    this->Superclass::ComputeBounds();
   }
-  return builds;
 }
 
 vtkCompositeMapperHelper2* vtkToonCompositePolyDataMapper::CreateHelper()

@@ -24,6 +24,7 @@
 #include "ToonHighlightsRenderingModule.h" // for export macro
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkSmartPointer.h" // for vtkSmartPointer
+#include "vtkStateStorage.h" // for vtkStateStorage
 
 class vtkToonShading;
 
@@ -41,20 +42,29 @@ public:
   vtkToonShading* GetShading() const;
   ///@}
 
-  /// Bytes the last render sent to the GPU, all helpers together (see
-  /// vtkToonPolyDataMapper::GetUploadedBytes: after a camera move, only the toon attributes'
-  /// changed ranges and the projectors; VTK's buffers only when what VTK draws changed).
-  vtkTypeInt64 GetUploadedBytes() const;
-  /// Times the helpers built VTK's vertex buffers.
-  int GetBufferBuildCount() const;
+  ///@{
+  /// Bytes sent to the GPU so far by all helpers (see vtkToonPolyDataMapper::GetUploadedBytes:
+  /// after a camera move, only the toon attributes' changed ranges and the projectors; VTK's
+  /// buffers only when what VTK draws changed), and the times they built VTK's buffers.
+  vtkTypeInt64 GetUploadedBytes() const { return this->UploadedBytes; }
+  int GetBufferBuildCount() const { return this->BufferBuildCount; }
+  ///@}
 
-  void Render(vtkRenderer* ren, vtkActor* actor) override;
+  /// For the helpers: what they sent and built.
+  void CountUpload(vtkTypeInt64 bytes, bool rebuilt)
+  {
+    this->UploadedBytes += bytes;
+    this->BufferBuildCount += rebuilt ? 1 : 0;
+  }
 
 protected:
   vtkToonCompositePolyDataMapper();
   ~vtkToonCompositePolyDataMapper() override;
 
   vtkCompositeMapperHelper2* CreateHelper() override;
+  /// Only when the blocks' points or cells or their visibility changed
+  /// (vtkToonShading::SameGeometry), not on every frame.
+  void ComputeBounds() override;
   void CopyMapperValuesToHelper(vtkCompositeMapperHelper2* helper) override;
 
 private:
@@ -62,6 +72,9 @@ private:
   void operator=(const vtkToonCompositePolyDataMapper&) = delete;
 
   vtkSmartPointer<vtkToonShading> Shading;
+  vtkTypeInt64 UploadedBytes = 0;
+  int BufferBuildCount = 0;
+  vtkStateStorage BoundsState; ///< the geometry the bounds were computed from
 };
 
 #endif

@@ -105,6 +105,14 @@ void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyDat
   }
 }
 
+void vtkToonPolyDataMapper::ComputeBounds()
+{
+  if (!vtkToonShading::SameGeometry(this->BoundsState, { this->GetInput() }, 0))
+  {
+    this->Superclass::ComputeBounds();
+  }
+}
+
 bool vtkToonPolyDataMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   return vtkToonShading::NeedToRebuildBuffers(
@@ -123,7 +131,6 @@ void vtkToonPolyDataMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 
 void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
 {
-  this->BufferBytes = 0;
   this->Superclass::RenderPieceStart(ren, actor);
   this->Shading->StartRender(*this->Resources,
     vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), { { this->CurrentInput, 0 } });

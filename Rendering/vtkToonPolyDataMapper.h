@@ -97,9 +97,10 @@ public:
   vtkMTimeType GetMTime() override;
 
   /**
-   * Bytes the last render sent to the GPU: VTK's vertex and index buffers when they were
-   * rebuilt (only when what VTK draws changed, see vtkToonShading::NeedToRebuildBuffers),
-   * the ranges of the toon attributes that changed, the projector texture when it did.
+   * Bytes sent to the GPU so far (take differences for a frame; a view may draw several
+   * times per frame): VTK's vertex and index buffers when they were rebuilt (only when what
+   * VTK draws changed, see vtkToonShading::NeedToRebuildBuffers), the ranges of the toon
+   * attributes that changed, the projector texture when it did.
    */
   vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
   /// Times VTK's vertex buffers were built.
@@ -133,6 +134,8 @@ protected:
   /// Only when what VTK draws changed (vtkToonShading::NeedToRebuildBuffers): the toon
   /// attributes have buffers of their own, updated where they changed.
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// Only when the points or cells changed (vtkToonShading::SameGeometry), not on every frame.
+  void ComputeBounds() override;
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
 
   vtkSmartPointer<vtkToonShading> Shading;
@@ -144,7 +147,8 @@ private:
   vtkToonShading::ResourcesPointer Resources;
   vtkStateStorage IndexBufferState; ///< what the index buffers were last built from
   vtkStateStorage DrawnState;       ///< what the vertex buffers were last built from
-  vtkTypeInt64 BufferBytes = 0;     ///< sent by the last render
+  vtkStateStorage BoundsState;      ///< the geometry the bounds were computed from
+  vtkTypeInt64 BufferBytes = 0;     ///< sent so far
   int BufferBuildCount = 0;
 };
 

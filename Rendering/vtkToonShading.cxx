@@ -578,6 +578,26 @@ bool DrawnByVTK(vtkMapper* mapper, vtkDataSetAttributes* attributes, vtkAbstract
     (array == attributes->GetScalars() || (coloured && std::strcmp(coloured, name) == 0));
 }
 
+/// A piece's points and cells (not the piece's own pointer: a composite pipeline makes new
+/// blocks around the same points and cells on every execution).
+void AppendGeometry(vtkStateStorage& state, vtkPolyData* piece)
+{
+  state.Append(piece != nullptr, "piece");
+  if (!piece)
+  {
+    return;
+  }
+  vtkPoints* points = piece->GetPoints();
+  state.Append(points, "points");
+  state.Append(points ? points->GetMTime() : 0, "points mtime");
+  for (vtkCellArray* cells :
+    { piece->GetVerts(), piece->GetLines(), piece->GetPolys(), piece->GetStrips() })
+  {
+    state.Append(cells, "cells");
+    state.Append(cells && cells->GetNumberOfCells() ? cells->GetMTime() : 0, "cells mtime");
+  }
+}
+
 void AppendArrays(vtkStateStorage& state, vtkMapper* mapper, vtkDataSetAttributes* attributes)
 {
   int indices[vtkDataSetAttributes::NUM_ATTRIBUTES];
@@ -615,19 +635,10 @@ bool vtkToonShading::NeedToRebuildBuffers(bool vtkRebuilds, vtkStateStorage& dra
   {
     // Not the piece's own pointer: a composite pipeline makes new blocks around the same
     // arrays on every execution.
-    state.Append(piece != nullptr, "piece");
+    AppendGeometry(state, piece);
     if (!piece)
     {
       continue;
-    }
-    vtkPoints* points = piece->GetPoints();
-    state.Append(points, "points");
-    state.Append(points ? points->GetMTime() : 0, "points mtime");
-    for (vtkCellArray* cells :
-      { piece->GetVerts(), piece->GetLines(), piece->GetPolys(), piece->GetStrips() })
-    {
-      state.Append(cells, "cells");
-      state.Append(cells && cells->GetNumberOfCells() ? cells->GetMTime() : 0, "cells mtime");
     }
     AppendArrays(state, mapper, piece->GetPointData());
     AppendArrays(state, mapper, piece->GetCellData());
@@ -642,6 +653,23 @@ bool vtkToonShading::NeedToRebuildBuffers(bool vtkRebuilds, vtkStateStorage& dra
   }
   drawn = state;
   return true;
+}
+
+bool vtkToonShading::SameGeometry(
+  vtkStateStorage& held, const std::vector<vtkPolyData*>& pieces, vtkMTimeType other)
+{
+  vtkStateStorage state;
+  state.Append(other, "other");
+  for (vtkPolyData* piece : pieces)
+  {
+    AppendGeometry(state, piece);
+  }
+  if (!(state != held))
+  {
+    return true;
+  }
+  held = state;
+  return false;
 }
 
 vtkTypeInt64 vtkToonShading::VertexBufferBytes(

@@ -239,6 +239,15 @@ public:
    */
   static bool NeedToRebuildBuffers(bool vtkRebuilds, vtkStateStorage& drawn, vtkMapper* mapper,
     vtkRenderer* renderer, vtkActor* actor, const std::vector<vtkPolyData*>& pieces);
+  /**
+   * For the mappers' ComputeBounds. VTK 9.2's OpenGL mappers compute the bounds of the
+   * points the cells use (a pass over the mesh, with an allocation) whenever the input's
+   * time changes: on every frame for the toon filters' output, whose points and cells do not
+   * change. True when `pieces` have the points and cells (and `other`, e.g. the block
+   * visibilities' time) of the last call that returned false; `held` keeps them.
+   */
+  static bool SameGeometry(
+    vtkStateStorage& held, const std::vector<vtkPolyData*>& pieces, vtkMTimeType other);
   /// Bytes of VTK's vertex buffers in `buffers` (vertexMC, normalMC, tcoord, scalarColor)
   /// uploaded after `since`, and of the index buffers of `primitives` (count of them).
   static vtkTypeInt64 VertexBufferBytes(

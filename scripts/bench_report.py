@@ -641,13 +641,23 @@ def render_section(results, images):
         phong = find(results, "Render", "Phong", mesh)
         toon = find(results, "Render", "Toon+star", mesh)
         fragment = find(results, "Render", "Toon+star+fragment", mesh)
+        sent = toon["bytes_per_frame"] if toon and "bytes_per_frame" in toon.counters else None
         rows.append([mesh, fmt_int(phong["points"] if phong else None), fmt_ms(ms(phong)),
                      fmt_ms(ms(toon)), fmt_ms(ms(fragment)),
                      "%.2f" % (toon.ms / phong.ms) if toon and phong else "—",
-                     "%.2f" % (fragment.ms / phong.ms) if fragment and phong else "—"])
+                     "%.2f" % (fragment.ms / phong.ms) if fragment and phong else "—",
+                     fmt_int(sent), fmt_int(8 * toon["points"]) if sent is not None else "—",
+                     fmt_int(toon["buffer_builds"]) if sent is not None else "—"])
     md.append(table(["mesh", "points", "Phong ms", "Toon ms", "Toon, fragment mask ms",
-                     "Toon ÷ Phong", "fragment ÷ Phong"], rows,
-                    ["---"] + ["---:"] * 6))
+                     "Toon ÷ Phong", "fragment ÷ Phong", "bytes sent / frame",
+                     "whole toon attributes", "VTK buffer rebuilds"], rows,
+                    ["---"] + ["---:"] * 9))
+    md.append("\n*Bytes sent / frame*: what the toon mapper sent to the GPU per frame along the "
+              "sweep (`vtkToonPolyDataMapper::GetUploadedBytes`): the changed ranges of the "
+              "label and projector-id attributes and the projector texture. Before, both "
+              "attributes went whole every frame (*whole toon attributes*, 8 bytes a point), "
+              "and the composite mapper (ParaView's) rebuilt every buffer of every block. "
+              "*VTK buffer rebuilds* counts the rebuilds of VTK's own buffers along the sweep.\n")
     md.append("\n### The highlight mask against an image-space ground truth\n")
     md.append(
         "Plain highlights (no pattern). Ground truth: a ray through each pixel centre "
@@ -889,10 +899,13 @@ def paraview_section(directory):
               "400 × 400 view, %d frames of orbit, the median milliseconds per frame "
               "(render included, llvmpipe).\n" % data.get("frames", 0))
     rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
-             "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—"]
+             "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—",
+             fmt_int(r.get("bytes per frame")), fmt_int(r.get("max bytes per frame")),
+             fmt_int(r.get("buffer rebuilds"))]
             for r in results]
-    md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio"], rows,
-                    ["---", "---:", "---:", "---:", "---:"]))
+    md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio",
+                     "bytes sent / frame (median)", "max", "VTK buffer rebuilds"], rows,
+                    ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
     return "\n".join(md)
 
 

@@ -12,7 +12,10 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
 {
   const auto n = static_cast<std::size_t>(numberOfPoints);
   this->CellOffsets.assign(1, 0);
+  this->CellOffsets.reserve(static_cast<std::size_t>(polygons.NumberOfCells) + 1);
   this->CellPoints.clear();
+  this->CellPoints.reserve(static_cast<std::size_t>(
+    polygons.NumberOfCells > 0 ? polygons.Offsets[polygons.NumberOfCells] : 0));
   this->PointOffsets.assign(n + 1, 0);
   for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
   {

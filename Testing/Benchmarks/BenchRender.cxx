@@ -32,6 +32,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -128,14 +129,26 @@ void RenderFrame(benchmark::State& state, const MeshCase& mesh, const std::strin
   }
   view.Scene.SetSweepFrame(0);
   view.Render(); // shaders compiled, buffers uploaded, mesh graph built: not per frame
+  const int builds = view.Toon->GetBufferBuildCount();
+  const vtkTypeInt64 uploaded = view.Toon->GetUploadedBytes();
   std::int64_t frame = 0;
   for (auto _ : state)
   {
     view.Scene.SetSweepFrame(++frame);
     view.Render();
   }
+  // Bytes the toon mapper sent to the GPU, all frames.
+  const auto sent = static_cast<double>(view.Toon->GetUploadedBytes() - uploaded);
   state.counters["points"] = static_cast<double>(view.Scene.Mesh->GetNumberOfPoints());
   state.counters["pixels"] = static_cast<double>(Size * Size);
+  if (mapper != "Phong")
+  {
+    // Per frame: the changed ranges of the toon attributes and the projectors; VTK's
+    // buffers are rebuilt only when what VTK draws changes (never along the sweep).
+    state.counters["bytes_per_frame"] =
+      sent / static_cast<double>(std::max<std::int64_t>(frame, 1));
+    state.counters["buffer_builds"] = view.Toon->GetBufferBuildCount() - builds;
+  }
 }
 
 /// Eq. (1) >= the specular threshold at the visible surface point of every pixel.

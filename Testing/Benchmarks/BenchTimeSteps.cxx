@@ -192,7 +192,9 @@ int main(int argc, char** argv)
   }
   else
   {
-    meshes = { { "sphere", 0, 1000000 }, { "elephant", 4, 0 } };
+    // A 1M sphere, a real mesh refined to ~700k, and two at the paper's model sizes.
+    meshes = { { "sphere", 0, 1000000 }, { "elephant", 4, 0 }, { "elephant", 0, 0 },
+      { "cow", 0, 0 } };
   }
   for (const bench::MeshCase& mesh : meshes)
   {

@@ -26,6 +26,7 @@ def orbit(view, display, representation, frames, uploads=None):
     if uploads is not None:
         mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
         builds = mapper.GetBufferBuildCount()
+        uploaded = mapper.GetUploadedBytes()
     camera = GetActiveCamera()
     times = []
     sent = []
@@ -35,7 +36,8 @@ def orbit(view, display, representation, frames, uploads=None):
         Render(view)
         times.append(1e3 * (time.perf_counter() - start))
         if mapper is not None:
-            sent.append(mapper.GetUploadedBytes())
+            sent.append(mapper.GetUploadedBytes() - uploaded)
+            uploaded = mapper.GetUploadedBytes()
     if mapper is not None:
         uploads["bytes per frame"] = statistics.median(sent)
         uploads["max bytes per frame"] = max(sent)
@@ -62,15 +64,24 @@ def main():
     results = []
     for name in meshes:
         reader = OpenDataFile(os.path.join(mesh_dir, name + ".off"))
-        view = CreateView("RenderView")
-        view.ViewSize = [400, 400]
-        display = Show(reader, view)
+        reader.UpdatePipeline()
         row = {"mesh": name, "points": reader.GetDataInformation().GetNumberOfPoints()}
         uploads = {}
-        for representation in ("Surface", "Toon Highlights", "Surface"):
-            times = orbit(view, display, representation, frames,
-                          uploads if representation == "Toon Highlights" else None)
-            row[representation] = statistics.median(times)
+        # Each orbit in a view of its own: in one view, whichever representation is shown
+        # second runs up to 1.7x slower on llvmpipe (Surface after Toon Highlights as much
+        # as Toon Highlights after Surface), which would make the ratio depend on the order.
+        times = {}
+        for representation in ("Surface", "Toon Highlights", "Surface", "Toon Highlights"):
+            view = CreateView("RenderView")
+            view.ViewSize = [400, 400]
+            display = Show(reader, view)
+            times.setdefault(representation, []).extend(
+                orbit(view, display, representation, frames,
+                      uploads if representation == "Toon Highlights" else None))
+            Hide(reader, view)
+            Delete(view)
+        for representation, frame_times in times.items():
+            row[representation] = statistics.median(frame_times)
         row.update(uploads)
         results.append(row)
         print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx); "
@@ -78,8 +89,6 @@ def main():
                   name, row["points"], row["Surface"], row["Toon Highlights"],
                   row["Toon Highlights"] / row["Surface"], row["bytes per frame"],
                   row["max bytes per frame"], row["buffer rebuilds"]))
-        Hide(reader, view)
-        Delete(view)
         Delete(reader)
     with open(out, "w") as f:
         json.dump({"frames": frames, "results": results}, f, indent=1)

@@ -278,10 +278,12 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
       {
         scene.Light->SetPosition(1.0, -1.0, 2.0); // the old highlights stay in view
       }
+      const vtkTypeInt64 before = composite->GetUploadedBytes();
       window->Render();
+      const vtkTypeInt64 sent = composite->GetUploadedBytes() - before;
       EXPECT_EQ(composite->GetBufferBuildCount(), builds) << pattern << " " << step;
-      EXPECT_GT(composite->GetUploadedBytes(), 0) << pattern << " " << step;
-      EXPECT_LT(composite->GetUploadedBytes(), 4 * points) << pattern << " " << step;
+      EXPECT_GT(sent, 0) << pattern << " " << step;
+      EXPECT_LT(sent, 4 * points) << pattern << " " << step;
       vtkNew<vtkWindowToImageFilter> grab;
       grab->SetInput(window);
       grab->SetInputBufferTypeToRGB();
@@ -304,6 +306,18 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
     coordinates->Modified();
     window->Render();
     EXPECT_EQ(composite->GetBufferBuildCount(), builds + 1) << pattern;
+    // The bounds follow (computed only when points, cells or block visibility change).
+    double left[6];
+    double right[6];
+    scene.Left->GetBounds(left);
+    scene.Right->GetBounds(right);
+    const double* bounds = composite->GetBounds();
+    for (int k = 0; k < 3; ++k)
+    {
+      EXPECT_DOUBLE_EQ(bounds[2 * k], std::min(left[2 * k], right[2 * k])) << pattern << " " << k;
+      EXPECT_DOUBLE_EQ(bounds[2 * k + 1], std::max(left[2 * k + 1], right[2 * k + 1]))
+        << pattern << " " << k;
+    }
     vtkNew<vtkWindowToImageFilter> grab;
     grab->SetInput(window);
     grab->SetInputBufferTypeToRGB();

@@ -765,21 +765,24 @@ TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
           scene.Light->SetPosition(1.0, -1.0, 2.0);
         }
         camera->OrthogonalizeViewUp();
+        const vtkTypeInt64 before = scene.Mapper->GetUploadedBytes();
         scene.Window->Render();
+        const vtkTypeInt64 sent = scene.Mapper->GetUploadedBytes() - before;
         const int expectedBuilds = builds + (colouredByIntensity ? step : 0);
         EXPECT_EQ(scene.Mapper->GetBufferBuildCount(), expectedBuilds) << label << " " << step;
         if (!colouredByIntensity)
         {
           // Less than one whole attribute (VTK's path sent both, 8 bytes per point).
-          EXPECT_GT(scene.Mapper->GetUploadedBytes(), 0) << label << " " << step;
-          EXPECT_LT(scene.Mapper->GetUploadedBytes(), 4 * points) << label << " " << step;
+          EXPECT_GT(sent, 0) << label << " " << step;
+          EXPECT_LT(sent, 4 * points) << label << " " << step;
         }
+        const vtkTypeInt64 drawn = scene.Mapper->GetUploadedBytes();
         vtkSmartPointer<vtkImageData> image = scene.Render(); // draws the same frame again
-        EXPECT_EQ(scene.Mapper->GetUploadedBytes(), 0) << label << " " << step;
+        EXPECT_EQ(scene.Mapper->GetUploadedBytes(), drawn) << label << " " << step;
         EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0) << label << " " << step;
       }
       // New coordinates in the same points object: VTK's buffers follow.
-      const int before = scene.Mapper->GetBufferBuildCount();
+      const int rebuilds = scene.Mapper->GetBufferBuildCount();
       vtkPoints* coordinates = mesh->GetPoints();
       for (vtkIdType p = 0; p < points; ++p)
       {
@@ -789,7 +792,15 @@ TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
       }
       coordinates->Modified();
       vtkSmartPointer<vtkImageData> image = scene.Render();
-      EXPECT_EQ(scene.Mapper->GetBufferBuildCount(), before + 1) << label;
+      EXPECT_EQ(scene.Mapper->GetBufferBuildCount(), rebuilds + 1) << label;
+      // The bounds too (computed only when the points or cells change).
+      double expected[6];
+      mesh->GetBounds(expected);
+      const double* bounds = scene.Mapper->GetBounds();
+      for (int k = 0; k < 6; ++k)
+      {
+        EXPECT_DOUBLE_EQ(bounds[k], expected[k]) << label << " bound " << k;
+      }
       EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0) << label << " moved";
       EXPECT_EQ(scene.Errors->Count, 0);
     }
