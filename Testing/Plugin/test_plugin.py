@@ -215,6 +215,27 @@ def main():
     SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
     check(pattern_pixels(turned) > 40, "the turned picture shows the pattern highlights")
 
+    # Along an orbit VTK's buffers are rebuilt at most once (ParaView sets the mapper up
+    # after its first frame), and a frame sends less than one toon attribute whole (the
+    # filters' new blocks made every buffer be rebuilt on every frame).
+    import toonhighlights.ToonHighlightsRendering  # noqa: F401  (the mapper's class)
+    mapper = representation.GetMapper()
+    buffers = mapper.GetBufferBuildCount()
+    points = first_block(clusters.GetOutputDataObject(0)).GetNumberOfPoints()
+    sent = []
+    for _ in range(8):
+        camera.Azimuth(5.0)
+        uploaded = mapper.GetUploadedBytes()
+        Render(view)
+        sent.append(mapper.GetUploadedBytes() - uploaded)
+    check(mapper.GetBufferBuildCount() - buffers <= 1,
+          f"VTK's buffers rebuilt at most once ({mapper.GetBufferBuildCount() - buffers})")
+    check(0 < sorted(sent)[len(sent) // 2] < 4 * points,
+          f"a frame sends the changed toon attributes only ({sorted(sent)} bytes, "
+          f"{points} points)")
+    camera.Azimuth(-40.0)  # back to the turned view
+    Render(view)
+
     # A representation property reaches the filters: a lower threshold, larger highlights.
     display.ToonSpecularThreshold = 0.6
     Render(view)
