@@ -897,7 +897,11 @@ def paraview_section(directory):
         fail("%s: not the ParaView orbit's JSON (%s)" % (path, error))
     md.append("`Testing/Benchmarks/paraview_orbit.py` in pvbatch: stock ParaView defaults, a "
               "400 × 400 view, %d frames of orbit, the median milliseconds per frame "
-              "(render included, llvmpipe).\n" % data.get("frames", 0))
+              "(render included, llvmpipe); Surface and Toon Highlights twice each, every "
+              "orbit in a view of its own (in one view the representation shown second runs "
+              "up to 1.7× slower, whichever it is). *Bytes sent / frame*: what the toon "
+              "mapper sent to the GPU per frame; *max* is the one rebuild of VTK's buffers "
+              "after ParaView set the mapper up (its first camera move).\n" % data.get("frames", 0))
     rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
              "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—",
              fmt_int(r.get("bytes per frame")), fmt_int(r.get("max bytes per frame")),
