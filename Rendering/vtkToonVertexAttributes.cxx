@@ -107,7 +107,7 @@ vtkTypeInt64 vtkToonVertexAttributes::Update(Attribute& attribute, const std::ve
       return 0;
     }
     attribute.Buffer->Upload(attribute.Held, vtkOpenGLBufferObject::ArrayBuffer);
-    return static_cast<vtkTypeInt64>(attribute.Held.size() * sizeof(float));
+    return static_cast<vtkTypeInt64>(attribute.Held.size()) * vtkTypeInt64{ sizeof(float) };
   }
 
   // The same layout: compare with what the buffer holds where the arrays may have changed.

@@ -424,7 +424,7 @@ public:
     const double y = point[1] - this->Center[1];
     const double z = point[2] - this->Center[2];
     const double w = m[12] * x + m[13] * y + m[14] * z + m[15];
-    const auto within = [&](int row)
+    const auto within = [&](std::size_t row)
     {
       const double v = m[4 * row] * x + m[4 * row + 1] * y + m[4 * row + 2] * z + m[4 * row + 3];
       return std::abs(v) <= w;

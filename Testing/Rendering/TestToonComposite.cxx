@@ -312,7 +312,7 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
     scene.Left->GetBounds(left);
     scene.Right->GetBounds(right);
     const double* bounds = composite->GetBounds();
-    for (int k = 0; k < 3; ++k)
+    for (std::size_t k = 0; k < 3; ++k)
     {
       EXPECT_DOUBLE_EQ(bounds[2 * k], std::min(left[2 * k], right[2 * k])) << pattern << " " << k;
       EXPECT_DOUBLE_EQ(bounds[2 * k + 1], std::max(left[2 * k + 1], right[2 * k + 1]))
