@@ -40,7 +40,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/module/ToonHighlightsFiltersModule.h"
   "#define TOONHIGHLIGHTSFILTERS_EXPORT\n")
 toon_add_fuzz_target(fuzz_vtk_filters FuzzVtkFilters.cxx
   "${filters}/vtkHighlightClusterFilter.cxx" "${filters}/vtkHighlightProjectorFilter.cxx"
-  "${filters}/vtkToonPolygons.cxx")
+  "${filters}/vtkToonPolygons.cxx" "${filters}/vtkToonArrayChanges.cxx")
 target_include_directories(fuzz_vtk_filters PRIVATE "${filters}"
   "${CMAKE_CURRENT_BINARY_DIR}/module")
 target_link_libraries(fuzz_vtk_filters PRIVATE
