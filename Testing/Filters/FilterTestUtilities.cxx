@@ -15,7 +15,9 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataConnectivityFilter.h"
+#include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
 
@@ -50,6 +52,19 @@ vtkSmartPointer<vtkPolyData> LoadRealMesh(const std::string& name)
     toonscene::ReadMesh(std::string(TOONHIGHLIGHTS_MESH_DIR) + "/" + name + ".off", &error);
   EXPECT_TRUE(mesh) << error;
   return mesh;
+}
+
+vtkSmartPointer<vtkImageData> WindowPixels(vtkRenderWindow* window, bool rerender)
+{
+  vtkNew<vtkWindowToImageFilter> grab;
+  grab->SetInput(window);
+  grab->SetInputBufferTypeToRGB();
+  grab->ReadFrontBufferOff();
+  grab->SetShouldRerender(rerender);
+  grab->Update();
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(grab->GetOutput());
+  return image;
 }
 
 int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance)

@@ -20,6 +20,7 @@
 class vtkActor;
 class vtkCamera;
 class vtkCellArray;
+class vtkRenderWindow;
 class vtkRenderer;
 class vtkDataArray;
 class vtkImageData;
@@ -65,6 +66,10 @@ bool SameIntensities(vtkDataArray* a, vtkDataArray* b, vtkDataArray* labels);
 /// Pixels of two RGB(A) images of the same size that differ by more than `tolerance` in a
 /// channel (-1 when the sizes differ).
 int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance);
+
+/// The window's RGB pixels from its back buffer (a copy), drawn again first unless
+/// `rerender` is false (the frame just rendered is the one wanted).
+vtkSmartPointer<vtkImageData> WindowPixels(vtkRenderWindow* window, bool rerender = true);
 
 /**
  * What a test gives a cluster filter in place of a rendered scene: a renderer whose active

@@ -28,7 +28,6 @@
 #include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <gtest/gtest.h>
 
@@ -93,13 +92,7 @@ vtkSmartPointer<vtkImageData> Render(vtkRenderer* renderer, const TwoSpheres& sc
   renderer->AddLight(scene.Light);
   renderer->ResetCameraClippingRange();
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  vtkSmartPointer<vtkImageData> image = toontest::WindowPixels(window);
   renderer->ReleaseGraphicsResources(window);
   return image;
 }
@@ -207,14 +200,7 @@ vtkSmartPointer<vtkImageData> FreshCompositePicture(
   actor->SetMapper(mapper);
   renderer->AddActor(actor);
   window->Render();
-  vtkNew<vtkWindowToImageFilter> grab;
-  grab->SetInput(window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->DeepCopy(grab->GetOutput());
+  vtkSmartPointer<vtkImageData> image = toontest::WindowPixels(window, false);
   window->MakeCurrent(); // its buffers go with its own context
   renderer->RemoveActor(actor);
   return image;
@@ -284,13 +270,7 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
       EXPECT_EQ(composite->GetBufferBuildCount(), builds) << pattern << " " << step;
       EXPECT_GT(sent, 0) << pattern << " " << step;
       EXPECT_LT(sent, 4 * points) << pattern << " " << step;
-      vtkNew<vtkWindowToImageFilter> grab;
-      grab->SetInput(window);
-      grab->SetInputBufferTypeToRGB();
-      grab->ReadFrontBufferOff();
-      grab->ShouldRerenderOff();
-      grab->Update();
-      EXPECT_EQ(toontest::DifferingPixels(grab->GetOutput(),
+      EXPECT_EQ(toontest::DifferingPixels(toontest::WindowPixels(window, false),
                   FreshCompositePicture(freshWindow, freshRenderer, projectors, actor), 0),
         0)
         << pattern << " " << step;
@@ -318,13 +298,7 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
       EXPECT_DOUBLE_EQ(bounds[2 * k + 1], std::max(left[2 * k + 1], right[2 * k + 1]))
         << pattern << " " << k;
     }
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->ShouldRerenderOff();
-    grab->Update();
-    EXPECT_EQ(toontest::DifferingPixels(grab->GetOutput(),
+    EXPECT_EQ(toontest::DifferingPixels(toontest::WindowPixels(window, false),
                 FreshCompositePicture(freshWindow, freshRenderer, projectors, actor), 0),
       0)
       << pattern << " moved";

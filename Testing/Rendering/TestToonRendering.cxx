@@ -153,14 +153,7 @@ struct Scene
   {
     this->Window->Render();
     EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->DeepCopy(grab->GetOutput());
-    return image;
+    return toontest::WindowPixels(this->Window);
   }
 
   /// Compares the window with Testing/Baseline/<name>.png (or writes it when
@@ -690,13 +683,7 @@ public:
     actor->SetMapper(mapper);
     this->Renderer->AddActor(actor);
     this->Window->Render();
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(this->Window);
-    grab->SetInputBufferTypeToRGB();
-    grab->ReadFrontBufferOff();
-    grab->Update();
-    auto image = vtkSmartPointer<vtkImageData>::New();
-    image->DeepCopy(grab->GetOutput());
+    vtkSmartPointer<vtkImageData> image = toontest::WindowPixels(this->Window);
     // Its buffers go with its own context, not whichever is current when it is deleted.
     this->Window->MakeCurrent();
     this->Renderer->RemoveActor(actor);
