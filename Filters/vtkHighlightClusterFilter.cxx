@@ -8,6 +8,7 @@
 #include "HighlightClusterSearch.h"
 #include "MeshGraph.h"
 #include "NormalConePatches.h"
+#include "PieceMerge.h"
 #include "ReflectionModel.h"
 
 #include "vtkActor.h"
@@ -28,6 +29,7 @@
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -40,6 +42,7 @@
 #include "vtkSMPTools.h"
 #include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
+#include "vtkToonPieces.h"
 #include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWeakPointer.h"
@@ -55,6 +58,7 @@
 
 vtkStandardNewMacro(vtkHighlightClusterFilter);
 vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Camera, vtkCamera);
+vtkCxxSetObjectMacro(vtkHighlightClusterFilter, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -122,6 +126,8 @@ struct MeshState
   toon::MeshGraph Graph;
   toon::NormalConePatches Patches; ///< built on the first Exact execution for this mesh
   bool PatchesBuilt = false;
+  bool Distributed = false;  ///< built for a piece of a distributed mesh (see SharedGroups)
+  bool NormalsFresh = false; ///< Update made new normals: FinishNormals() follows
   std::vector<double> Points;
   std::vector<double> Normals;
   /// NormalSmoothing: the normals averaged over SmoothingRings rings (empty when 0).
@@ -135,6 +141,12 @@ struct MeshState
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
   toon::ClusterTracker Tracker;
   double MeanEdgeLength = 0.0; ///< how far tracking lets a cluster slide, with its radius
+  // Distributed over several ranks (vtkToonPieces): the weld groups this piece may share
+  // with others (the boundary of the polygons it owns), a flag per weld group, and their
+  // normal sums over those polygons (when the normals are computed here).
+  std::vector<toon::VertexId> SharedGroups;
+  std::vector<std::uint8_t> IsShared;
+  std::vector<double> SharedSums;
   // Buffers of the lights after the first.
   std::vector<std::vector<float>> ExtraIntensity;
   std::vector<std::vector<std::uint8_t>> ExtraLabel;
@@ -248,18 +260,52 @@ struct MeshState
       : nullptr;
   }
 
-  /// The normals: the input's, or (none usable) the welded mesh's, also kept as the
-  /// ComputedNormals array (the one of the last build, rewritten, when it has the size).
-  void UpdateNormals(vtkPolyData* input, const toon::PolygonList& polygons)
+  /// Distributed: the weld groups on the boundary of the polygons this piece owns (not
+  /// `ghosts`), which other pieces may hold too.
+  void FindSharedGroups(const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
   {
+    this->SharedGroups.clear();
+    this->IsShared.assign(this->Distributed ? this->Graph.NumberOfWeldedVertices() : 0, 0);
+    if (!this->Distributed)
+    {
+      return;
+    }
+    this->SharedGroups =
+      this->Graph.BoundaryWeldGroups(polygons, ghosts.empty() ? nullptr : ghosts.data());
+    for (const toon::VertexId group : this->SharedGroups)
+    {
+      this->IsShared[group] = 1;
+    }
+  }
+
+  /**
+   * The normals: the input's, or (none usable) the welded mesh's, then also kept as the
+   * ComputedNormals array (the one of the last build, rewritten, when it has the size).
+   * Distributed, only the polygons this piece owns count (not `ghosts`): the normal sums of
+   * the shared groups are kept for the other pieces' (AddSharedSums), and points that only
+   * ghost cells use are left without a normal (dark: their owner labels them).
+   */
+  void UpdateNormals(
+    vtkPolyData* input, const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
+  {
+    this->NormalsFresh = true;
+    this->SharedSums.clear();
     if (vtkDataArray* normals = UsableNormals(input))
     {
       CopyToDouble(normals, this->Normals);
       this->ComputedNormals = nullptr;
+      this->ClearGhostOnlyNormals(polygons, ghosts);
       return;
     }
     this->Normals.assign(this->Points.size(), 0.0);
-    this->Graph.ComputeWeldedNormals(this->Points.data(), polygons, this->Normals.data());
+    const std::vector<double> sums = this->Graph.WeldedNormalSums(
+      this->Points.data(), polygons, ghosts.empty() ? nullptr : ghosts.data());
+    this->Graph.NormalsFromSums(sums.data(), this->Normals.data());
+    for (const toon::VertexId group : this->SharedGroups)
+    {
+      this->SharedSums.insert(this->SharedSums.end(), sums.begin() + 3 * std::size_t(group),
+        sums.begin() + 3 * std::size_t(group) + 3);
+    }
     if (!this->ComputedNormals ||
       this->ComputedNormals->GetNumberOfTuples() != input->GetNumberOfPoints())
     {
@@ -268,8 +314,93 @@ struct MeshState
       this->ComputedNormals->SetNumberOfComponents(3);
       this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
     }
-    std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
-    this->ComputedNormals->Modified();
+  }
+
+  /// The input's normals at points that only ghost cells use are another piece's to label.
+  void ClearGhostOnlyNormals(
+    const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
+  {
+    if (ghosts.empty())
+    {
+      return;
+    }
+    // 1: used by a ghost cell, 2: by an owned one.
+    std::vector<std::uint8_t> use(static_cast<std::size_t>(this->Graph.NumberOfPoints()), 0);
+    for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+    {
+      for (std::int64_t k = polygons.Offsets[c]; k < polygons.Offsets[c + 1]; ++k)
+      {
+        const std::int64_t p = polygons.Connectivity[k];
+        if (p >= 0 && p < this->Graph.NumberOfPoints())
+        {
+          use[p] |= ghosts[c] ? 1 : 2;
+        }
+      }
+    }
+    for (std::size_t p = 0; p < use.size(); ++p)
+    {
+      if (use[p] == 1)
+      {
+        std::fill_n(this->Normals.begin() + 3 * p, 3, 0.0);
+      }
+    }
+  }
+
+  /// Distributed: the shared groups as every piece names them.
+  std::vector<toon::PointKey> SharedKeys() const
+  {
+    std::vector<toon::PointKey> keys;
+    keys.reserve(this->SharedGroups.size());
+    for (const toon::VertexId group : this->SharedGroups)
+    {
+      keys.push_back(toon::PointKey::Of(
+        this->Points.data() + 3 * std::size_t(this->Graph.WeldGroupFirst(group))));
+    }
+    return keys;
+  }
+
+  /// Distributed: the shared groups' normals from their sums over every piece (3 per group).
+  void SetSharedNormals(const std::vector<double>& totals)
+  {
+    for (std::size_t k = 0; k < this->SharedGroups.size(); ++k)
+    {
+      double normal[3];
+      toon::MeshGraph::UnitNormal(totals.data() + 3 * k, normal);
+      const toon::VertexId first = this->Graph.WeldGroupFirst(this->SharedGroups[k]);
+      for (const toon::VertexId* p = this->Graph.WeldMembersBegin(first);
+           p != this->Graph.WeldMembersEnd(first); ++p)
+      {
+        std::copy(normal, normal + 3, this->Normals.begin() + 3 * std::size_t(*p));
+      }
+    }
+    this->NormalsFresh = true;
+  }
+
+  /// What follows new normals: the rendering copy, the smoothed normals, the exact search's
+  /// cones and the float copy.
+  void FinishNormals()
+  {
+    if (!this->NormalsFresh)
+    {
+      return;
+    }
+    this->NormalsFresh = false;
+    if (this->ComputedNormals)
+    {
+      std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
+      this->ComputedNormals->Modified();
+    }
+    if (this->SmoothingRings > 0)
+    {
+      this->Graph.SmoothNormals(
+        this->Normals.data(), this->SmoothingRings, this->SmoothedNormals.data());
+    }
+    if (this->PatchesBuilt)
+    {
+      this->Patches.Refit(this->Points.data(),
+        this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
+    }
+    this->FloatShadingMade = false;
   }
 
   /**
@@ -278,15 +409,18 @@ struct MeshState
    * the same fingerprint), keeps the graph's adjacency, the patch partition and the frame to
    * frame state (coherence, tracks) and refits the rest, as a fresh build would make it;
    * otherwise rebuilds everything. False (and `error`) when the connectivity is unusable.
-   * `built` and `refitted` count the two.
+   * `built` and `refitted` count the two. New normals are finished by FinishNormals()
+   * (distributed, after the pieces summed their shared points').
    */
-  bool Update(vtkPolyData* input, std::string* error, vtkIdType& built, vtkIdType& refitted)
+  bool Update(
+    vtkPolyData* input, bool distributed, std::string* error, vtkIdType& built, vtkIdType& refitted)
   {
-    if (this->Holds(input))
+    if (this->Holds(input) && this->Distributed == distributed)
     {
       return true;
     }
-    const bool counted = this->NumberOfPoints == input->GetNumberOfPoints();
+    const bool counted =
+      this->NumberOfPoints == input->GetNumberOfPoints() && this->Distributed == distributed;
     const bool sameArrays = counted && this->SameCellArrays(input);
     const std::uint64_t fingerprint =
       sameArrays ? this->CellsFingerprint : vtkToonPolygons::Fingerprint(input);
@@ -307,6 +441,7 @@ struct MeshState
       search.ResetCoherence();
     }
     this->Tracker.Reset();
+    this->Distributed = distributed;
     ++built;
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
     vtkToonPolygons collected;
@@ -316,7 +451,10 @@ struct MeshState
     {
       return false;
     }
-    this->UpdateNormals(input, polygons);
+    const std::vector<std::uint8_t> ghosts =
+      distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
+    this->FindSharedGroups(polygons, ghosts);
+    this->UpdateNormals(input, polygons, ghosts);
     this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
     this->RecordInput(input, fingerprint);
     return true;
@@ -328,25 +466,24 @@ struct MeshState
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
     const bool regrouped = this->Graph.UpdatePoints(this->Points.data());
     vtkToonPolygons collected;
-    if (!UsableNormals(input))
+    std::vector<std::uint8_t> ghosts;
+    if (!UsableNormals(input) || this->Distributed)
     {
       collected.Collect(input);
     }
-    this->UpdateNormals(input, collected.List());
-    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
-    if (this->SmoothingRings > 0)
+    if (this->Distributed)
     {
-      this->Graph.SmoothNormals(
-        this->Normals.data(), this->SmoothingRings, this->SmoothedNormals.data());
+      ghosts = vtkToonPolygons::GhostPolygons(input);
+      if (regrouped)
+      {
+        this->FindSharedGroups(collected.List(), ghosts);
+      }
     }
+    this->UpdateNormals(input, collected.List(), ghosts);
+    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
     if (regrouped)
     {
       this->PatchesBuilt = false; // welds changed: the partition follows the new graph
-    }
-    else if (this->PatchesBuilt)
-    {
-      this->Patches.Refit(this->Points.data(),
-        this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
     }
     this->RecordInput(input, fingerprint);
   }
@@ -511,11 +648,13 @@ struct vtkHighlightClusterFilter::Internals
 vtkHighlightClusterFilter::vtkHighlightClusterFilter()
   : Internal(new Internals)
 {
+  this->vtkHighlightClusterFilter::SetController(vtkMultiProcessController::GetGlobalController());
 }
 
 vtkHighlightClusterFilter::~vtkHighlightClusterFilter()
 {
   vtkHighlightClusterFilter::SetCamera(nullptr);
+  vtkHighlightClusterFilter::SetController(nullptr);
 }
 
 void vtkHighlightClusterFilter::SetRenderer(vtkRenderer* renderer)
@@ -1053,6 +1192,140 @@ void AddClusterTable(vtkFieldData* fieldData, const FoundClusters& found, double
 
 namespace
 {
+/**
+ * Distributed: the normals of the points the pieces share, summed over every piece
+ * (collective). Only when some piece made new normals; a piece without a mesh (`cache`
+ * null) or with the input's normals sends nothing.
+ */
+void SumNormalsAcrossPieces(MeshState* cache, const vtkToonPieces& pieces)
+{
+  const bool computed = cache && cache->ComputedNormals;
+  if (!pieces.Distributed() || !pieces.Any(computed && cache->NormalsFresh))
+  {
+    return;
+  }
+  const std::vector<std::vector<toon::PointKey>> keys =
+    pieces.Gather(computed ? cache->SharedKeys() : std::vector<toon::PointKey>());
+  const std::vector<std::vector<double>> sums =
+    pieces.Gather(computed ? cache->SharedSums : std::vector<double>());
+  if (computed)
+  {
+    cache->SetSharedNormals(toon::SumSharedNormals(keys, sums, pieces.Rank()));
+  }
+}
+
+/**
+ * Distributed: `found` (this piece's clusters) made the whole mesh's (collective, see
+ * toon::MergePieces): the table of every global cluster, this piece's points of each, and
+ * the global ids in `fields`. `cache` is null for a piece without points.
+ */
+void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkDataArray* globalIds,
+  const double* normals, const toon::PointFields& fields, FoundClusters& found)
+{
+  const int rank = pieces.Rank();
+  const auto orderOf = [&](std::int64_t p)
+  {
+    return globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
+                     : toon::RankOrderKey(rank, p);
+  };
+  const std::size_t local = found.Clusters.size();
+  const auto end = [&](std::size_t c) {
+    return c + 1 < local ? found.Offsets[c + 1] : static_cast<std::int64_t>(found.Members.size());
+  };
+  toon::PieceClusters mine;
+  for (std::size_t c = 0; c < local; ++c)
+  {
+    toon::ClusterPart part;
+    part.Light = found.Lights[c];
+    for (std::int64_t m = found.Offsets[c]; m < end(c); ++m)
+    {
+      const std::int64_t p = found.Members[m];
+      const double* x = cache->Points.data() + 3 * p;
+      double unit[3];
+      toon::MeshGraph::UnitNormal(normals + 3 * p, unit);
+      const double intensity = fields.Intensity[p];
+      const std::int64_t order = orderOf(p);
+      if (cache->IsShared[cache->Graph.WeldGroup(static_cast<toon::VertexId>(p))])
+      {
+        toon::SharedMember member;
+        member.Key = toon::PointKey::Of(x);
+        member.Cluster = static_cast<std::int32_t>(c);
+        member.Intensity = intensity;
+        std::copy(unit, unit + 3, member.Normal);
+        member.Order = order;
+        member.LocalId = p;
+        mine.Shared.push_back(member);
+        continue;
+      }
+      if (part.Count++ == 0)
+      {
+        std::copy(x, x + 3, part.Origin);
+        part.FirstOrder = order;
+      }
+      for (int j = 0; j < 3; ++j)
+      {
+        part.Offset[j] += x[j] - part.Origin[j];
+        part.NormalSum[j] += unit[j];
+      }
+      if (part.PeakOrder < 0 || intensity > part.PeakIntensity ||
+        (intensity == part.PeakIntensity && order < part.PeakOrder))
+      {
+        part.PeakIntensity = intensity;
+        part.PeakOrder = order;
+        part.PeakLocalId = p;
+        std::copy(unit, unit + 3, part.PeakNormal);
+      }
+      part.FirstOrder = std::min(part.FirstOrder, order);
+    }
+    mine.Parts.push_back(part);
+  }
+  const std::vector<std::vector<toon::ClusterPart>> parts = pieces.Gather(mine.Parts);
+  const std::vector<std::vector<toon::SharedMember>> shared = pieces.Gather(mine.Shared);
+  std::vector<toon::PieceClusters> all(parts.size());
+  for (std::size_t r = 0; r < all.size(); ++r)
+  {
+    all[r].Parts = parts[r];
+    all[r].Shared = shared[r];
+  }
+  const toon::MergedClusters merged = toon::MergePieces(all);
+
+  // This piece's points of each global cluster, in increasing id order.
+  const std::vector<std::int32_t>& globalOf = merged.GlobalOf[static_cast<std::size_t>(rank)];
+  std::vector<std::vector<std::int64_t>> lists(merged.Clusters.size());
+  for (std::size_t c = 0; c < local; ++c)
+  {
+    for (std::int64_t m = found.Offsets[c]; m < end(c); ++m)
+    {
+      const std::int64_t p = found.Members[m];
+      lists[globalOf[c]].push_back(p);
+      fields.ClusterId[p] = globalOf[c];
+    }
+  }
+  found.Members.clear();
+  found.Offsets.clear();
+  found.Clusters.clear();
+  found.Lights.clear();
+  for (std::size_t g = 0; g < lists.size(); ++g)
+  {
+    std::sort(lists[g].begin(), lists[g].end());
+    found.Offsets.push_back(static_cast<std::int64_t>(found.Members.size()));
+    found.Members.insert(found.Members.end(), lists[g].begin(), lists[g].end());
+    const toon::GlobalCluster& global = merged.Clusters[g];
+    toon::HighlightCluster cluster;
+    cluster.VertexCount = static_cast<std::int32_t>(global.VertexCount);
+    std::copy(global.Center, global.Center + 3, cluster.Center);
+    std::copy(global.MeanNormal, global.MeanNormal + 3, cluster.MeanNormal);
+    cluster.PeakIntensity = global.PeakIntensity;
+    cluster.PeakVertex =
+      global.PeakRank == rank ? static_cast<toon::VertexId>(global.PeakLocalId) : -1;
+    found.Clusters.push_back(cluster);
+    found.Lights.push_back(global.Light);
+  }
+}
+}
+
+namespace
+{
 std::atomic<bool> AutomaticThreading{ true };
 std::once_flag ThreadingChosen;
 
@@ -1103,8 +1376,10 @@ int vtkHighlightClusterFilter::RequestData(
   {
     return input ? 0 : 1;
   }
+  // Distributed, every rank goes through the collective steps below, with a piece or not.
+  const vtkToonPieces pieces(this->Controller);
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
-  if (numberOfPoints == 0)
+  if (numberOfPoints == 0 && !pieces.Distributed())
   {
     output->ShallowCopy(input);
     return 1;
@@ -1139,33 +1414,64 @@ int vtkHighlightClusterFilter::RequestData(
   const double scale = ThresholdScale(lights);
   const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
 
-  MeshState& cache = this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
-  if (!cache.Update(input, &error, this->MeshBuildCount, this->MeshRefitCount))
+  MeshState* cache = nullptr;
+  bool updated = true;
+  if (numberOfPoints > 0)
   {
-    vtkErrorMacro(<< error);
+    cache = &this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
+    updated = cache->Update(
+      input, pieces.Distributed(), &error, this->MeshBuildCount, this->MeshRefitCount);
+    if (!updated)
+    {
+      vtkErrorMacro(<< error);
+    }
+  }
+  if (pieces.Any(!updated))
+  {
+    if (updated)
+    {
+      vtkErrorMacro("another rank's piece of the mesh is unusable");
+    }
     return 0;
   }
-  const toon::PointFields fields = cache.PrepareArrays(numberOfPoints);
+  SumNormalsAcrossPieces(cache, pieces);
+  FoundClusters found;
   const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
     this->FrameCoherence, this->NormalSmoothing };
-  FoundClusters found;
-  const bool sparse = SearchLights(cache, lights, settings, material, view, transform, thresholds,
-    fields, found, this->NumberOfShadedPoints);
-  cache.ArraysHoldLastRun = lights.size() == 1 && sparse;
-  cache.RecordLabelChanges();
-  AssignTracks(cache, found, this->TrackClusters);
+  toon::PointFields fields{};
+  if (cache)
+  {
+    cache->FinishNormals();
+    fields = cache->PrepareArrays(numberOfPoints);
+    const bool sparse = SearchLights(*cache, lights, settings, material, view, transform,
+      thresholds, fields, found, this->NumberOfShadedPoints);
+    cache->ArraysHoldLastRun = lights.size() == 1 && sparse;
+    cache->RecordLabelChanges();
+  }
+  if (pieces.Distributed())
+  {
+    MergeAcrossPieces(cache, pieces, input->GetPointData()->GetGlobalIds(),
+      cache ? cache->ClassifyingNormals(settings.NormalSmoothing) : nullptr, fields, found);
+  }
+  else
+  {
+    AssignTracks(*cache, found, this->TrackClusters);
+  }
   ViewAtClusters(this->Renderer, camera, transform, found);
   this->NumberOfClusters = static_cast<vtkIdType>(found.Clusters.size());
 
   output->ShallowCopy(input);
   vtkPointData* pointData = output->GetPointData();
-  pointData->AddArray(cache.Intensity);
-  pointData->AddArray(cache.Label);
-  pointData->AddArray(cache.ClusterId);
-  if (cache.ComputedNormals)
+  if (cache)
   {
-    // The normals the labels were computed from, so a renderer shades the same surface.
-    pointData->SetNormals(cache.ComputedNormals);
+    pointData->AddArray(cache->Intensity);
+    pointData->AddArray(cache->Label);
+    pointData->AddArray(cache->ClusterId);
+    if (cache->ComputedNormals)
+    {
+      // The normals the labels were computed from, so a renderer shades the same surface.
+      pointData->SetNormals(cache->ComputedNormals);
+    }
   }
   AddClusterTable(output->GetFieldData(), found, thresholds[1]);
   if (this->Renderer && this->Renderer->GetRenderWindow())
@@ -1188,6 +1494,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Renderer: " << this->Renderer.Get() << "\n";
   os << indent << "Camera: " << this->Camera << "\n";
+  os << indent << "Controller: " << this->Controller << "\n";
   os << indent << "Prop3D: " << this->Prop3D.Get() << "\n";
   os << indent << "BrightThreshold: " << this->BrightThreshold << "\n";
   os << indent << "SpecularThreshold: " << this->SpecularThreshold << "\n";

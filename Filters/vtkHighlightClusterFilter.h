@@ -88,6 +88,27 @@
  *
  * Points with non-finite coordinates or normals are dark and in no cluster. Polygons,
  * quads and triangle strips are used; lines and vertex cells are ignored.
+ *
+ * Distributed (ParaView's MPI engine: a Controller with several processes, by default the
+ * global one): each rank holds a piece of the mesh, and the clusters are those of the whole
+ * mesh (Filters/Core/PieceMerge.h; docs/scale-out.md says what travels):
+ * - the pieces name a point by its coordinates. Cells that vtkGhostType marks as
+ *   DUPLICATECELL (ghost copies of another piece's cells) are left to their owner: the
+ *   points only they use are dark here;
+ * - computed normals at the points a piece shares with others (the boundary of the cells it
+ *   owns) are summed over every piece, so they are the whole mesh's normals;
+ * - a highlight that crosses a piece boundary is one cluster: the parts that share a point
+ *   are joined, a shared point counts once, and every rank gets the whole table (one tuple
+ *   per global cluster, in the order above with the mesh's global point ids, vtkGlobalIds,
+ *   when present, else by rank, then local id). HighlightClusterId holds the global ids;
+ *   HighlightMemberIds / HighlightMemberOffset list each global cluster's points in this
+ *   piece (none for a cluster elsewhere); HighlightPeakPointId is -1 except on the rank
+ *   holding the peak;
+ * - Exhaustive and Exact give one rank's clusters on the whole mesh (up to the rounding of
+ *   the sums). Randomized samples each piece on its own, so it can miss the part of a
+ *   highlight in a piece where no sample landed. NormalSmoothing averages within each
+ *   piece. Tracking is not yet distributed: TrackClusters is ignored (no track ids).
+ * Every rank must execute the filter together (the pipeline does in pvbatch and pvserver).
  */
 #ifndef vtkHighlightClusterFilter_h
 #define vtkHighlightClusterFilter_h
@@ -106,6 +127,7 @@
 class vtkCamera;
 class vtkFloatArray;
 class vtkIntArray;
+class vtkMultiProcessController;
 class vtkProperty;
 class vtkUnsignedCharArray;
 
@@ -219,6 +241,13 @@ public:
   /// Forgets every track: the next execution's clusters get new ids, from 0.
   void ResetTracking();
 
+  ///@{
+  /// The ranks the mesh is distributed over (default: the global controller; null or one
+  /// process: the input is the whole mesh).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
   /// Clusters found by the last execution.
   vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
 
@@ -303,6 +332,7 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   vtkCamera* Camera = nullptr;
+  vtkMultiProcessController* Controller = nullptr;
   vtkWeakPointer<vtkProp3D> Prop3D;
   vtkWeakPointer<vtkRenderer> Renderer;
   double BrightThreshold = 0.5;

@@ -2,7 +2,11 @@
 #include "vtkToonPolygons.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkPolyData.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
 
 namespace
 {
@@ -128,4 +132,31 @@ std::uint64_t vtkToonPolygons::Fingerprint(vtkPolyData* mesh)
   hash.AddCells(mesh->GetPolys());
   hash.AddCells(mesh->GetStrips());
   return hash.State;
+}
+
+std::vector<std::uint8_t> vtkToonPolygons::GhostPolygons(vtkPolyData* mesh)
+{
+  vtkUnsignedCharArray* ghosts = mesh->GetCellGhostArray();
+  std::vector<std::uint8_t> flags;
+  if (!ghosts)
+  {
+    return flags;
+  }
+  const auto ghost = [ghosts](vtkIdType cell)
+  { return (ghosts->GetValue(cell) & vtkDataSetAttributes::DUPLICATECELL) != 0 ? 1 : 0; };
+  const vtkIdType polysStart = mesh->GetNumberOfVerts() + mesh->GetNumberOfLines();
+  const vtkIdType polys = mesh->GetNumberOfPolys();
+  flags.reserve(static_cast<std::size_t>(polys));
+  for (vtkIdType c = 0; c < polys; ++c)
+  {
+    flags.push_back(ghost(polysStart + c));
+  }
+  vtkIdType strip = polysStart + polys;
+  ForEachCell(mesh->GetStrips(),
+    [&](vtkIdType size, const auto*)
+    {
+      flags.insert(
+        flags.end(), static_cast<std::size_t>(std::max<vtkIdType>(size - 2, 0)), ghost(strip++));
+    });
+  return flags;
 }

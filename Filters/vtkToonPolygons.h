@@ -55,6 +55,13 @@ struct vtkToonPolygons
    */
   static std::uint64_t Fingerprint(vtkPolyData* mesh);
 
+  /**
+   * One flag per polygon of List() (the polygons, then each strip's triangles): 1 for a
+   * cell that vtkGhostType marks DUPLICATECELL, a ghost copy of another piece's cell.
+   * Empty when the mesh has no ghost cells.
+   */
+  static std::vector<std::uint8_t> GhostPolygons(vtkPolyData* mesh);
+
   std::vector<std::int64_t> Offsets{ 0 };
   std::vector<std::int64_t> Connectivity;
   vtkSmartPointer<vtkCellArray> Viewed; ///< the polygons listed in place, when set

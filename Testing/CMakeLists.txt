@@ -21,7 +21,8 @@ add_executable(TestCore
   Core/TestProjectorCoherence.cxx
   Core/TestPatternSelection.cxx
   Core/TestPointGrid.cxx
-  Core/TestFastShading.cxx)
+  Core/TestFastShading.cxx
+  Core/TestPieceMerge.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 
@@ -267,6 +268,18 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
             "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   set_tests_properties(ParaView.ClientServer PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+
+  # ParaView's MPI engine: the cluster filter on a mesh split over 2 ranks, and over 3 (more
+  # ranks than cores, one of them with an empty piece), against the whole mesh on one.
+  foreach (ranks IN ITEMS 2 3)
+    add_test(NAME ParaView.DistributedClusters.${ranks}Ranks
+      COMMAND "${MPIEXEC_EXECUTABLE}" --allow-run-as-root --oversubscribe -np ${ranks}
+              "${TOONHIGHLIGHTS_PVBATCH}" --symmetric
+              "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/test_distributed_clusters.py"
+              "${TOONHIGHLIGHTS_MESH_DIR}")
+    set_tests_properties(ParaView.DistributedClusters.${ranks}Ranks PROPERTIES
+      ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
+  endforeach ()
 
   # ToonStudio starts, opens the default scene, runs a --script that records what it shows,
   # saves its window and quits; the pictures are then judged.

@@ -12,7 +12,7 @@ TH_PACKAGES=(
   paraview-dev python3-paraview python3-numpy libcgal-dev libglm-dev libeigen3-dev libcgal-demo
   xvfb xauth cmake g++ libgtest-dev libbenchmark-dev clang libclang-rt-14-dev
   qtbase5-dev libqt5svg5-dev qttools5-dev libqt5opengl5-dev
-  libxml2-dev libopenmpi-dev libhdf5-dev libnetcdf-dev libutfcpp-dev libtheora-dev
+  openmpi-bin libxml2-dev libopenmpi-dev libhdf5-dev libnetcdf-dev libutfcpp-dev libtheora-dev
   libavformat-dev libavcodec-dev libavutil-dev libswscale-dev libswresample-dev
   libgl2ps-dev libpng-dev libgdal-dev libglew-dev liblzma-dev liblz4-dev
   libdouble-conversion-dev libjpeg-dev libtiff-dev libfreetype-dev

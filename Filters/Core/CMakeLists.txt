@@ -7,9 +7,9 @@ add_library(ToonHighlightsCore STATIC
   MeshGraph.cxx
   NormalConePatches.cxx
   OffFormat.cxx
-  PointGrid.cxx
-  PointGrid.cxx
   PatternSelection.cxx
+  PieceMerge.cxx
+  PointGrid.cxx
   ProjectorCoherence.cxx
   ProjectorLabels.cxx
   ReflectionModel.cxx)

@@ -206,10 +206,17 @@ bool MeshGraph::UpdatePoints(const double* points)
 void MeshGraph::ComputeWeldedNormals(
   const double* points, const PolygonList& polygons, double* normals) const
 {
+  const std::vector<double> sums = this->WeldedNormalSums(points, polygons, nullptr);
+  this->NormalsFromSums(sums.data(), normals);
+}
+
+std::vector<double> MeshGraph::WeldedNormalSums(
+  const double* points, const PolygonList& polygons, const std::uint8_t* skip) const
+{
   std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
   for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
   {
-    if (!this->PolygonUsable[c])
+    if (!this->PolygonUsable[c] || (skip && skip[c]))
     {
       continue;
     }
@@ -244,16 +251,77 @@ void MeshGraph::ComputeWeldedNormals(
       sum[2] += area[2];
     }
   }
+  return sums;
+}
+
+void MeshGraph::NormalsFromSums(const double* sums, double* normals) const
+{
   for (VertexId p = 0; p < this->PointCount; ++p)
   {
-    const double* sum = sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[p]);
-    const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
-    double* out = normals + 3 * static_cast<std::int64_t>(p);
-    for (int k = 0; k < 3; ++k)
+    UnitNormal(sums + 3 * static_cast<std::size_t>(this->WeldGroupOf[p]),
+      normals + 3 * static_cast<std::int64_t>(p));
+  }
+}
+
+void MeshGraph::UnitNormal(const double* sum, double* out)
+{
+  const double length = std::sqrt(sum[0] * sum[0] + sum[1] * sum[1] + sum[2] * sum[2]);
+  for (int k = 0; k < 3; ++k)
+  {
+    out[k] = length > 0.0 && std::isfinite(length) ? sum[k] / length : 0.0;
+  }
+}
+
+std::vector<VertexId> MeshGraph::BoundaryWeldGroups(
+  const PolygonList& polygons, const std::uint8_t* skip) const
+{
+  // Each edge of the polygons kept, as the pair of its weld groups (smaller first); an edge
+  // listed an odd number of times bounds them.
+  std::vector<std::uint64_t> edges;
+  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  {
+    if (!this->PolygonUsable[c] || (skip && skip[c]))
     {
-      out[k] = length > 0.0 && std::isfinite(length) ? sum[k] / length : 0.0;
+      continue;
+    }
+    const std::int64_t begin = polygons.Offsets[c];
+    const std::int64_t size = polygons.Offsets[c + 1] - begin;
+    for (std::int64_t k = 0; k < size; ++k)
+    {
+      auto a = static_cast<std::uint64_t>(this->WeldGroupOf[polygons.Connectivity[begin + k]]);
+      auto b = static_cast<std::uint64_t>(
+        this->WeldGroupOf[polygons.Connectivity[begin + (k + 1) % size]]);
+      if (a != b)
+      {
+        edges.push_back((std::min(a, b) << 32) | std::max(a, b));
+      }
     }
   }
+  std::sort(edges.begin(), edges.end());
+  std::vector<std::uint8_t> boundary(static_cast<std::size_t>(this->WeldCount), 0);
+  for (std::size_t begin = 0; begin < edges.size();)
+  {
+    std::size_t end = begin;
+    while (end < edges.size() && edges[end] == edges[begin])
+    {
+      ++end;
+    }
+    if ((end - begin) % 2 == 1)
+    {
+      boundary[edges[begin] >> 32] = 1;
+      boundary[edges[begin] & 0xffffffffU] = 1;
+    }
+    begin = end;
+  }
+  std::vector<VertexId> groups;
+  for (VertexId g = 0; g < this->WeldCount; ++g)
+  {
+    if (boundary[g])
+    {
+      groups.push_back(g);
+    }
+  }
+  return groups;
 }
 
 double MeshGraph::MeanEdgeLength(const double* points) const

@@ -104,6 +104,29 @@ public:
     const double* points, const PolygonList& polygons, double* normals) const;
 
   /**
+   * ComputeWeldedNormals in two steps, for a mesh split into pieces whose shared points sum
+   * the pieces' polygons (PieceMerge.h): the Newell sums per weld group (3 per group) over
+   * the polygons not marked in `skip` (one flag per polygon, may be null: every polygon),
+   * and the unit normals of every point from such sums.
+   */
+  std::vector<double> WeldedNormalSums(
+    const double* points, const PolygonList& polygons, const std::uint8_t* skip) const;
+  void NormalsFromSums(const double* sums, double* normals) const;
+  /// A normal sum as a unit vector, (0, 0, 0) where it vanishes or is not finite.
+  static void UnitNormal(const double* sum, double* out);
+
+  /// The weld groups on the boundary of the polygons not marked in `skip` (may be null):
+  /// those of the edges that an odd number of them use. Increasing order.
+  std::vector<VertexId> BoundaryWeldGroups(
+    const PolygonList& polygons, const std::uint8_t* skip) const;
+
+  /// The first point of weld group `group`.
+  VertexId WeldGroupFirst(VertexId group) const
+  {
+    return this->WeldMembers[this->WeldOffsets[group]];
+  }
+
+  /**
    * NormalSmoothing (X-Toon's abstracted normals): `rings` rounds of averaging over the
    * welded one-ring. Each round gives every weld group the normalized sum of its points'
    * normals and of their edge neighbours' (the input's zero normals count as nothing); a

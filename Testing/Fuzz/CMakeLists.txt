@@ -33,17 +33,18 @@ toon_add_fuzz_target(fuzz_mesh FuzzMesh.cxx)
 find_package(MPI REQUIRED COMPONENTS C)
 find_package(VTK REQUIRED
   COMPONENTS CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
-    FiltersCore RenderingCore
+    FiltersCore ParallelCore RenderingCore
   PATHS /usr/lib/x86_64-linux-gnu/cmake/paraview-5.11/vtk)
 set(filters "${CMAKE_CURRENT_SOURCE_DIR}/../../Filters")
 file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/module/ToonHighlightsFiltersModule.h"
   "#define TOONHIGHLIGHTSFILTERS_EXPORT\n")
 toon_add_fuzz_target(fuzz_vtk_filters FuzzVtkFilters.cxx
   "${filters}/vtkHighlightClusterFilter.cxx" "${filters}/vtkHighlightProjectorFilter.cxx"
-  "${filters}/vtkToonPolygons.cxx" "${filters}/vtkToonArrayChanges.cxx")
+  "${filters}/vtkToonPolygons.cxx" "${filters}/vtkToonArrayChanges.cxx"
+  "${filters}/vtkToonPieces.cxx")
 target_include_directories(fuzz_vtk_filters PRIVATE "${filters}"
   "${CMAKE_CURRENT_BINARY_DIR}/module")
 target_link_libraries(fuzz_vtk_filters PRIVATE
   VTK::CommonCore VTK::CommonDataModel VTK::CommonExecutionModel VTK::CommonMath
-  VTK::CommonTransforms VTK::FiltersCore VTK::RenderingCore)
+  VTK::CommonTransforms VTK::FiltersCore VTK::ParallelCore VTK::RenderingCore)
 vtk_module_autoinit(TARGETS fuzz_vtk_filters MODULES VTK::RenderingCore)

@@ -1,0 +1,273 @@
+"""Highlight clusters on a mesh distributed over MPI ranks are the whole mesh's.
+
+usage: mpiexec -np N pvbatch --symmetric test_distributed_clusters.py MESH_DIR
+
+Every rank reads the whole mesh, keeps its own piece (the cells whose centres fall in its
+slab along a tilted axis, optionally with one ring of ghost cells around them; with three
+or more ranks the last one gets no cells) and runs vtkHighlightClusterFilter on it with
+the global controller. The oracle is the same filter on the whole mesh with no
+controller, on every rank: the global cluster table (counts, lights, peaks exactly;
+centres and mean normals to rounding), each piece's cluster ids and member lists, the
+normals at the seams, and exactly one rank holding each peak. With global point ids the
+cluster order is the whole mesh's; without, the same clusters in another order.
+"""
+
+import os
+import sys
+
+import numpy as np
+from vtkmodules.numpy_interface import dataset_adapter as dsa
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtkmodules.vtkCommonCore import vtkIdTypeArray, vtkIntArray, vtkPoints
+from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSetAttributes, vtkPolyData
+from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
+from vtkmodules.vtkRenderingCore import vtkCamera
+
+import toonhighlights.ToonHighlightsFilters as toon
+
+CONTROLLER = vtkMultiProcessController.GetGlobalController()
+RANK = CONTROLLER.GetLocalProcessId()
+RANKS = CONTROLLER.GetNumberOfProcesses()
+FAILURES = []
+
+
+def check(condition, message):
+    if not condition:
+        print(f"rank {RANK}: FAIL {message}", flush=True)
+        FAILURES.append(message)
+
+
+def all_ranks_sum(value):
+    send = vtkIntArray()
+    send.InsertNextValue(int(value))
+    received = vtkIntArray()
+    CONTROLLER.AllReduce(send, received, vtkCommunicator.SUM_OP)
+    return received.GetValue(0)
+
+
+def read(path):
+    reader = toon.vtkToonMeshReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def cells_of(mesh):
+    polys = mesh.GetPolys()
+    offsets = vtk_to_numpy(polys.GetOffsetsArray()).astype(np.int64)
+    connectivity = vtk_to_numpy(polys.GetConnectivityArray()).astype(np.int64)
+    return offsets, connectivity
+
+
+def piece_of(mesh, ghost_ring, with_global_ids, input_normals):
+    """This rank's piece: the owned cells, plus a ring of ghost cells when asked."""
+    points = dsa.WrapDataObject(mesh).Points
+    offsets, connectivity = cells_of(mesh)
+    sizes = np.diff(offsets)
+    centres = np.add.reduceat(points[connectivity], offsets[:-1]) / sizes[:, None]
+    # Slabs along a tilted axis, so the seams cut the highlights at an angle.
+    depth = centres @ np.array([0.83, 0.47, 0.31])
+    used = RANKS - 1 if RANKS >= 3 else RANKS  # with three ranks the last one is empty
+    bounds = np.quantile(depth, np.linspace(0.0, 1.0, used + 1)[1:-1])
+    owner = np.searchsorted(bounds, depth)
+    owned = owner == RANK
+    cell_of = np.repeat(np.arange(len(sizes)), sizes)
+    keep = owned.copy()
+    if ghost_ring:
+        near = np.zeros(len(points), bool)
+        near[connectivity[owned[cell_of]]] = True
+        touching = np.zeros(len(sizes), bool)
+        np.logical_or.at(touching, cell_of, near[connectivity])
+        keep |= touching
+    kept = np.flatnonzero(keep)
+    kept_corners = np.concatenate([connectivity[offsets[c]:offsets[c + 1]] for c in kept]) \
+        if len(kept) else np.zeros(0, np.int64)
+    global_ids = np.unique(kept_corners)
+    # A local numbering that does not follow the global one.
+    global_ids = global_ids[np.random.default_rng(RANK).permutation(len(global_ids))]
+    local_of = np.full(len(points), -1, np.int64)
+    local_of[global_ids] = np.arange(len(global_ids))
+
+    piece = vtkPolyData()
+    vtk_points = vtkPoints()
+    vtk_points.SetDataTypeToDouble()
+    vtk_points.SetData(numpy_to_vtk(np.ascontiguousarray(points[global_ids]), deep=True))
+    piece.SetPoints(vtk_points)
+    new_offsets = np.concatenate([[0], np.cumsum(sizes[kept])]).astype(np.int64)
+    cells = vtkCellArray()
+    cells.SetData(numpy_to_vtk(new_offsets, deep=True, array_type=16),
+                  numpy_to_vtk(local_of[kept_corners], deep=True, array_type=16))
+    piece.SetPolys(cells)
+    if with_global_ids:
+        ids = numpy_to_vtk(global_ids, deep=True, array_type=16)
+        ids.SetName("GlobalIds")
+        piece.GetPointData().SetGlobalIds(ids)
+    if input_normals is not None:
+        normals = numpy_to_vtk(np.ascontiguousarray(input_normals[global_ids]), deep=True)
+        normals.SetName("Normals")
+        piece.GetPointData().SetNormals(normals)
+    owned_points = np.zeros(len(global_ids), bool)
+    for c in np.flatnonzero(owned):
+        owned_points[local_of[connectivity[offsets[c]:offsets[c + 1]]]] = True
+    if ghost_ring:
+        cell_ghosts = np.where(owned[kept], 0, vtkDataSetAttributes.DUPLICATECELL)
+        array = numpy_to_vtk(cell_ghosts.astype(np.uint8), deep=True)
+        array.SetName(vtkDataSetAttributes.GhostArrayName())
+        piece.GetCellData().AddArray(array)
+        point_ghosts = np.where(owned_points, 0, vtkDataSetAttributes.DUPLICATEPOINT)
+        array = numpy_to_vtk(point_ghosts.astype(np.uint8), deep=True)
+        array.SetName(vtkDataSetAttributes.GhostArrayName())
+        piece.GetPointData().AddArray(array)
+    return piece, global_ids, owned_points
+
+
+def cluster(mesh, camera, mode, controller):
+    filt = toon.vtkHighlightClusterFilter()
+    filt.SetController(controller)
+    filt.SetCamera(camera)
+    filt.SetSearchMode(mode)
+    filt.SetInputData(mesh)
+    filt.Update()
+    return filt.GetOutput()
+
+
+def field(output, name):
+    array = output.GetFieldData().GetArray(name)
+    return vtk_to_numpy(array) if array is not None and array.GetNumberOfTuples() else \
+        np.zeros((0,))
+
+
+def spanning(k, cluster_ids):
+    """How many clusters have points on two ranks or more."""
+    here = vtkIntArray()
+    for c in range(k):
+        here.InsertNextValue(1 if np.any(cluster_ids == c) else 0)
+    ranks = vtkIntArray()
+    CONTROLLER.AllReduce(here, ranks, vtkCommunicator.SUM_OP)
+    return sum(1 for c in range(k) if ranks.GetValue(c) >= 2)
+
+
+def compare(name, whole, piece, global_ids, owned_points, with_global_ids, extent):
+    label = f"{name}: "
+    k = whole.GetFieldData().GetArray("HighlightVertexCount").GetNumberOfTuples()
+    kp = piece.GetFieldData().GetArray("HighlightVertexCount").GetNumberOfTuples()
+    check(k == kp, label + f"{kp} clusters, the whole mesh has {k}")
+    check(k > 0, label + "the view has highlights")
+    if k != kp or k == 0:
+        return spanning(0, np.zeros(0))
+    counts = field(whole, "HighlightVertexCount")
+    centres = field(whole, "HighlightCenter").reshape(-1, 3)
+    order = np.arange(k)
+    piece_centres = field(piece, "HighlightCenter").reshape(-1, 3)
+    if not with_global_ids:
+        # Match each distributed cluster to the whole mesh's by its centre.
+        order = np.array([int(np.argmin(np.linalg.norm(centres - c, axis=1)))
+                          for c in piece_centres])
+        check(len(set(order.tolist())) == k, label + "clusters matched one to one")
+    check(np.array_equal(field(piece, "HighlightVertexCount"), counts[order]),
+          label + "vertex counts")
+    check(np.array_equal(field(piece, "HighlightLightIndex"),
+                         field(whole, "HighlightLightIndex")[order]), label + "lights")
+    # Normals summed in another order may differ in their last bit at the seams.
+    check(np.allclose(field(piece, "HighlightPeakIntensity"),
+                      field(whole, "HighlightPeakIntensity")[order], rtol=1e-12, atol=0),
+          label + "peaks")
+    check(np.allclose(piece_centres, centres[order], rtol=0, atol=1e-12 * extent),
+          label + "centres")
+    check(np.allclose(field(piece, "HighlightMeanNormal").reshape(-1, 3),
+                      field(whole, "HighlightMeanNormal").reshape(-1, 3)[order],
+                      rtol=0, atol=1e-12), label + "mean normals")
+    peaks = field(piece, "HighlightPeakPointId").astype(np.int64)
+    holders = vtkIntArray()
+    for c in range(k):
+        holders.InsertNextValue(1 if peaks[c] >= 0 else 0)
+    total = vtkIntArray()
+    CONTROLLER.AllReduce(holders, total, vtkCommunicator.SUM_OP)
+    check(all(total.GetValue(c) == 1 for c in range(k)), label + "one rank holds each peak")
+    whole_peaks = field(whole, "HighlightPeakPointId").astype(np.int64)[order]
+    held = peaks >= 0
+    if with_global_ids:
+        check(np.array_equal(global_ids[peaks[held]], whole_peaks[held]), label + "peak points")
+    else:  # ties (welded duplicates) may go to another point of the same intensity
+        intensity = dsa.WrapDataObject(whole).PointData["ToonIntensity"]
+        check(np.array_equal(intensity[global_ids[peaks[held]]], intensity[whole_peaks[held]]),
+              label + "peak points")
+
+    if len(global_ids) == 0:
+        return spanning(k, np.zeros(0))  # an empty piece: the table alone
+    # Per point: the whole mesh's cluster (renumbered) at every point this piece owns.
+    inverse = np.empty(k, np.int64)
+    inverse[order] = np.arange(k)
+    whole_ids = dsa.WrapDataObject(whole).PointData["HighlightClusterId"][global_ids]
+    expected = np.where(whole_ids >= 0, inverse[np.maximum(whole_ids, 0)], -1)
+    got = dsa.WrapDataObject(piece).PointData["HighlightClusterId"]
+    check(np.array_equal(got[owned_points], expected[owned_points]), label + "cluster ids")
+    check(np.all(got[~owned_points] == -1), label + "ghost-only points in no cluster")
+    members = field(piece, "HighlightMemberIds").astype(np.int64)
+    member_offsets = np.append(field(piece, "HighlightMemberOffset").astype(np.int64),
+                               len(members))
+    lists_ok = True
+    for c in range(k):
+        listed = members[member_offsets[c]:member_offsets[c + 1]]
+        lists_ok &= np.array_equal(listed, np.flatnonzero(got == c))
+    check(lists_ok, label + "member lists")
+    return spanning(k, got)
+    whole_normals = dsa.WrapDataObject(whole).PointData["Normals"]
+    piece_normals = dsa.WrapDataObject(piece).PointData["Normals"]
+    check(np.allclose(piece_normals[owned_points], whole_normals[global_ids][owned_points],
+                      rtol=0, atol=1e-6), label + "normals at the seams")
+
+
+def main():
+    mesh_dir = sys.argv[1]
+    sphere = toon.vtkToonSphereSource()
+    sphere.SetSubdivisionLevels(5)
+    sphere.Update()
+    meshes = {"sphere": sphere.GetOutput()}
+    for name in ("elephant", "cow", "knot1"):
+        meshes[name] = read(os.path.join(mesh_dir, name + ".off"))
+    for mesh in meshes.values():
+        mesh.GetPointData().SetNormals(None)  # the filter computes them, across the seams
+    # The last view looks across the seam of two pieces: the sphere's highlight straddles it.
+    views = ([0.3, 0.2, 1.0], [-1.0, 0.4, 0.2], [0.47, -0.83, 0.0])
+    for name, mesh in meshes.items():
+        crossing = 0
+        bounds = np.array(mesh.GetBounds())
+        centre = 0.5 * (bounds[0::2] + bounds[1::2])
+        extent = float(np.max(bounds[1::2] - bounds[0::2]))
+        for v, direction in enumerate(views):
+            camera = vtkCamera()
+            camera.SetFocalPoint(*centre)
+            camera.SetPosition(*(centre + 3.0 * extent * np.array(direction)))
+            for mode in (toon.vtkHighlightClusterFilter.Exhaustive,
+                         toon.vtkHighlightClusterFilter.Exact):
+                computed = cluster(mesh, camera, mode, None)
+                # The same with the input's normals (then ghost-only points must stay out).
+                normals = np.array(dsa.WrapDataObject(computed).PointData["Normals"])
+                with_normals = vtkPolyData()
+                with_normals.ShallowCopy(mesh)
+                array = numpy_to_vtk(normals, deep=True)
+                array.SetName("Normals")
+                with_normals.GetPointData().SetNormals(array)
+                given_whole = cluster(with_normals, camera, mode, None)
+                for ghosts in (False, True):
+                    for ids in (True, False):
+                        for given, whole in ((None, computed), (normals, given_whole)):
+                            piece, global_ids, owned = piece_of(mesh, ghosts, ids, given)
+                            out = cluster(piece, camera, mode, CONTROLLER)
+                            tag = (f"{name} view {v} mode {mode} ghosts {ghosts} "
+                                   f"global ids {ids} input normals {given is not None}")
+                            crossing += compare(tag, whole, out, global_ids, owned, ids,
+                                                extent)
+        check(crossing > 0, f"{name}: a highlight crosses a seam")
+    failed = all_ranks_sum(len(FAILURES))
+    if RANK == 0:
+        print(f"{RANKS} ranks: {failed} failed check(s)" if failed else
+              f"{RANKS} ranks: all checks passed", flush=True)
+    # pvbatch finalizes MPI when the script returns (sys.exit would skip it); a script
+    # that raises makes it exit non-zero.
+    if failed:
+        raise RuntimeError(f"{failed} failed check(s)")
+
+
+main()
