@@ -1473,6 +1473,19 @@ int vtkHighlightClusterFilter::RequestData(
       pointData->SetNormals(cache->ComputedNormals);
     }
   }
+  else
+  {
+    // A rank without points: the same (empty) arrays as the others, for the filters after.
+    vtkNew<vtkFloatArray> intensity;
+    intensity->SetName("ToonIntensity");
+    pointData->AddArray(intensity);
+    vtkNew<vtkUnsignedCharArray> label;
+    label->SetName("ToonLabel");
+    pointData->AddArray(label);
+    vtkNew<vtkIntArray> clusterId;
+    clusterId->SetName("HighlightClusterId");
+    pointData->AddArray(clusterId);
+  }
   AddClusterTable(output->GetFieldData(), found, thresholds[1]);
   if (this->Renderer && this->Renderer->GetRenderWindow())
   {

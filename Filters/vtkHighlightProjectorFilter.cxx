@@ -5,6 +5,7 @@
 #include "HeldBytes.h"
 #include "HighlightProjector.h"
 #include "PatternSelection.h"
+#include "PieceMerge.h"
 #include "PointGrid.h"
 #include "ProjectorCoherence.h"
 #include "ProjectorLabels.h"
@@ -19,6 +20,7 @@
 #include "vtkInformationVector.h"
 #include "vtkIntArray.h"
 #include "vtkMath.h"
+#include "vtkMultiProcessController.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -27,12 +29,14 @@
 #include "vtkSmartPointer.h"
 #include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
+#include "vtkToonPieces.h"
 #include "vtkToonPolygons.h"
 #include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <numeric>
@@ -41,6 +45,7 @@
 #include <vector>
 
 vtkStandardNewMacro(vtkHighlightProjectorFilter);
+vtkCxxSetObjectMacro(vtkHighlightProjectorFilter, Controller, vtkMultiProcessController);
 
 namespace
 {
@@ -327,6 +332,32 @@ std::vector<toon::Vector3> NearestDistinctPoints(const PointQueries& queries, vt
   return distinct;
 }
 
+/// What the cluster table says of cluster `c`: P_m, N_m, the pixel size, the view direction.
+toon::ClusterGeometry TableGeometry(const ClusterTable& table, vtkIdType c)
+{
+  toon::ClusterGeometry cluster;
+  table.Centers->GetTuple(c, cluster.Center.data());
+  table.MeanNormals->GetTuple(c, cluster.MeanNormal.data());
+  cluster.PixelSize = table.PixelSizes ? table.PixelSizes->GetTuple1(c) : 0.0;
+  if (table.ToViewer)
+  {
+    table.ToViewer->GetTuple(c, cluster.ToViewer.data());
+  }
+  return cluster;
+}
+
+/// The spacing and Curvature's neighbourhood from the distinct points `around` a peak,
+/// nearest first.
+void FromNearest(std::vector<toon::Vector3> around, int neighbors, toon::ClusterGeometry& cluster)
+{
+  cluster.Spacing = toon::MeanSpacing(around, 6);
+  if (neighbors > 0)
+  {
+    around.resize(std::min(around.size(), static_cast<std::size_t>(neighbors)));
+    cluster.Neighborhood = std::move(around);
+  }
+}
+
 /// The projectors of one execution, in output order, and their field arrays.
 /// SplitElongated's memory of one track: its pieces' centres in its projector's frame
 /// (right, up, look components about P_m; as many as pieces).
@@ -431,7 +462,7 @@ struct ProjectorTable
 
   /// What pattern selection weighs of each cluster's projector.
   std::vector<toon::PatternCandidate> Candidates(const ClusterTable& table,
-    const MemberLists& members, const std::vector<toon::ClusterGeometry>& clusters,
+    const std::vector<std::size_t>& vertices, const std::vector<toon::ClusterGeometry>& clusters,
     const toon::ProjectorCoherence* coherence) const
   {
     std::vector<toon::PatternCandidate> candidates(this->Projectors.size());
@@ -446,14 +477,13 @@ struct ProjectorTable
           ? std::abs(toon::Dot(cluster.ToViewer, cluster.MeanNormal))
           : 1.0;
         const double side = cluster.Spacing / cluster.PixelSize;
-        candidates[c].PixelArea =
-          0.866 * side * side * facing * static_cast<double>(members[c].size());
+        candidates[c].PixelArea = 0.866 * side * side * facing * static_cast<double>(vertices[c]);
       }
       candidates[c].Center = this->Projectors[c].Center;
       candidates[c].HalfSize = this->Projectors[c].Extent;
       candidates[c].PeakIntensity =
         table.PeakIntensities ? table.PeakIntensities->GetTuple1(static_cast<vtkIdType>(c)) : 1.0;
-      candidates[c].Vertices = static_cast<std::int64_t>(members[c].size());
+      candidates[c].Vertices = static_cast<std::int64_t>(vertices[c]);
       candidates[c].Shown = coherence && coherence->WasShown(this->Tracks[c]);
     }
     return candidates;
@@ -561,6 +591,58 @@ struct ProjectorTable
 
 namespace
 {
+/// Distributed: a point of a cluster as every piece knows it.
+struct GatheredPoint
+{
+  std::int64_t Order; ///< the global point id, else rank * 2^40 + local id
+  toon::Vector3 X;
+};
+using GatheredLists = std::vector<std::vector<GatheredPoint>>;
+
+bool EarlierPoint(const GatheredPoint& a, const GatheredPoint& b)
+{
+  return a.Order < b.Order;
+}
+
+/// Distributed: every cluster's points from every piece, and what its peak's piece sees
+/// around the peak.
+struct GatheredClusters
+{
+  GatheredLists Points; ///< each position once (from the lowest rank holding it), by order
+  std::vector<toon::ClusterGeometry> AroundPeaks; ///< Spacing and Neighborhood only
+
+  /// Cluster `c`'s geometry from the table and `points` (its own, or its merged group's).
+  toon::ClusterGeometry Geometry(
+    const ClusterTable& table, vtkIdType c, const std::vector<GatheredPoint>& points) const
+  {
+    toon::ClusterGeometry cluster = TableGeometry(table, c);
+    for (const GatheredPoint& point : points)
+    {
+      cluster.Points.push_back(point.X);
+    }
+    if (cluster.Points.empty())
+    {
+      cluster.Points.push_back(cluster.Center);
+    }
+    const toon::ClusterGeometry& peak = this->AroundPeaks[static_cast<std::size_t>(c)];
+    cluster.Spacing = peak.Spacing;
+    cluster.Neighborhood = peak.Neighborhood;
+    return cluster;
+  }
+
+  /// The order keys of `points`: the identity of a vertex set, for the OBB history.
+  static std::vector<std::int64_t> Keys(const std::vector<GatheredPoint>& points)
+  {
+    std::vector<std::int64_t> keys;
+    keys.reserve(points.size());
+    for (const GatheredPoint& point : points)
+    {
+      keys.push_back(point.Order);
+    }
+    return keys;
+  }
+};
+
 /// What the filter keeps of one mesh between executions.
 struct MeshState
 {
@@ -595,7 +677,145 @@ struct MeshState
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
-  std::vector<char> Visited; ///< FrustumPoints' marks, all 0 between calls
+  std::vector<char> Visited;              ///< FrustumPoints' marks, all 0 between calls
+  std::vector<std::int64_t> Filled;       ///< FillAcrossPieces' points, reset the next time
+  std::vector<std::int64_t> FilledSorted; ///< the same, sorted, while filling
+
+  /**
+   * Distributed: every cluster's points, gathered from every piece, and the surroundings of
+   * its peak from the piece holding it (collective). A position several pieces hold (their
+   * boundaries) counts once, as in the cluster filter's table. What travels grows with the
+   * highlights.
+   */
+  GatheredClusters Gather(const vtkToonPieces& pieces, vtkPolyData* input,
+    const ClusterTable& table, const MemberLists& members, int neighbors)
+  {
+    struct Sent
+    {
+      std::int32_t Cluster;
+      std::int64_t Order;
+      double X[3];
+    };
+    vtkPoints* points = input->GetPoints();
+    vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
+    std::vector<Sent> mine;
+    for (std::size_t c = 0; c < members.size(); ++c)
+    {
+      for (const std::int64_t p : members[c])
+      {
+        const toon::Vector3 x = PointOf(points, p);
+        mine.push_back({ static_cast<std::int32_t>(c),
+          globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
+                    : toon::RankOrderKey(pieces.Rank(), p),
+          { x[0], x[1], x[2] } });
+      }
+    }
+    const std::vector<std::vector<Sent>> all = pieces.Gather(mine);
+    GatheredClusters gathered;
+    gathered.Points.resize(static_cast<std::size_t>(table.NumberOfClusters));
+    std::map<std::pair<std::int32_t, toon::PointKey>, std::size_t> holder; // lowest rank
+    for (std::size_t r = 0; r < all.size(); ++r)
+    {
+      for (const Sent& sent : all[r])
+      {
+        if (sent.Cluster < 0 || sent.Cluster >= table.NumberOfClusters)
+        {
+          continue;
+        }
+        const auto first =
+          holder.emplace(std::make_pair(sent.Cluster, toon::PointKey::Of(sent.X)), r);
+        if (first.second || first.first->second == r)
+        {
+          gathered.Points[static_cast<std::size_t>(sent.Cluster)].push_back(
+            { sent.Order, { sent.X[0], sent.X[1], sent.X[2] } });
+        }
+      }
+    }
+    for (std::vector<GatheredPoint>& list : gathered.Points)
+    {
+      std::stable_sort(list.begin(), list.end(), EarlierPoint);
+    }
+
+    // The nearest distinct points around each peak over every piece: each piece sends its
+    // own nearest around the peak's position (from the piece holding the peak), and the
+    // nearest of them all are the whole mesh's.
+    struct Near
+    {
+      std::int32_t Cluster;
+      double X[3];
+    };
+    std::vector<Near> peaks;
+    for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
+    {
+      const auto peak = static_cast<vtkIdType>(table.Peaks->GetTuple1(c));
+      if (peak >= 0 && peak < points->GetNumberOfPoints())
+      {
+        const toon::Vector3 x = PointOf(points, peak);
+        peaks.push_back({ static_cast<std::int32_t>(c), { x[0], x[1], x[2] } });
+      }
+    }
+    const auto known = [&](const Near& entry)
+    { return entry.Cluster >= 0 && entry.Cluster < table.NumberOfClusters; };
+    std::vector<std::pair<std::int32_t, toon::Vector3>> at;
+    for (const std::vector<Near>& piece : pieces.Gather(peaks))
+    {
+      for (const Near& peak : piece)
+      {
+        if (known(peak))
+        {
+          at.push_back({ peak.Cluster, { peak.X[0], peak.X[1], peak.X[2] } });
+        }
+      }
+    }
+    const int wanted = std::max(neighbors, 7);
+    std::vector<Near> near;
+    std::vector<std::int64_t> nearest;
+    for (const auto& peak : at)
+    {
+      if (points->GetNumberOfPoints() == 0)
+      {
+        break;
+      }
+      for (const toon::Vector3& x :
+        NearestDistinctPoints(this->Nearby, points, peak.second, wanted, nearest))
+      {
+        near.push_back({ peak.first, { x[0], x[1], x[2] } });
+      }
+    }
+    std::vector<std::vector<toon::Vector3>> candidates(gathered.Points.size());
+    for (const std::vector<Near>& piece : pieces.Gather(near))
+    {
+      for (const Near& entry : piece)
+      {
+        if (known(entry))
+        {
+          candidates[static_cast<std::size_t>(entry.Cluster)].push_back(
+            { entry.X[0], entry.X[1], entry.X[2] });
+        }
+      }
+    }
+    gathered.AroundPeaks.resize(gathered.Points.size());
+    for (const auto& peak : at)
+    {
+      std::vector<toon::Vector3>& around = candidates[static_cast<std::size_t>(peak.first)];
+      const toon::Vector3& center = peak.second;
+      std::sort(around.begin(), around.end(),
+        [&](const toon::Vector3& a, const toon::Vector3& b)
+        {
+          const double da = toon::Length(toon::Sub(a, center));
+          const double db = toon::Length(toon::Sub(b, center));
+          return da < db || (da == db && a < b);
+        });
+      std::vector<toon::Vector3> distinct = toon::DistinctPoints(around);
+      if (static_cast<int>(distinct.size()) > wanted)
+      {
+        distinct.resize(static_cast<std::size_t>(wanted));
+      }
+      FromNearest(
+        std::move(distinct), neighbors, gathered.AroundPeaks[static_cast<std::size_t>(peak.first)]);
+    }
+    return gathered;
+  }
 
   void UpdateLinks(vtkPolyData* mesh)
   {
@@ -646,38 +866,125 @@ struct MeshState
         continue; // a hidden pattern
       }
       std::vector<std::int64_t> front = members[c];
-      for (std::int64_t p : front)
-      {
-        visited[static_cast<std::size_t>(p)] = 1;
-      }
-      std::vector<std::int64_t>& found = reach[c];
-      const toon::FrustumTest inside(projectors[c]);
-      while (!front.empty())
-      {
-        const std::int64_t p = front.back();
-        front.pop_back();
-        this->Links.ForEachPointAround(p,
-          [&](std::int64_t q)
-          {
-            if (!visited[static_cast<std::size_t>(q)] && inside(this->Nearby.Point(q)))
-            {
-              visited[static_cast<std::size_t>(q)] = 1;
-              found.push_back(q);
-              front.push_back(q);
-            }
-          });
-      }
-      for (std::int64_t p : members[c])
-      {
-        visited[static_cast<std::size_t>(p)] = 0;
-      }
-      for (std::int64_t p : found)
-      {
-        visited[static_cast<std::size_t>(p)] = 0;
-      }
-      std::sort(found.begin(), found.end());
+      this->Mark(members[c], 1);
+      this->Flood(toon::FrustumTest(projectors[c]), front, reach[c]);
+      this->Mark(members[c], 0);
+      this->Mark(reach[c], 0);
+      std::sort(reach[c].begin(), reach[c].end());
     }
     return reach;
+  }
+
+  /// Sets Visited for `points`.
+  void Mark(const std::vector<std::int64_t>& points, char value)
+  {
+    for (std::int64_t p : points)
+    {
+      this->Visited[static_cast<std::size_t>(p)] = value;
+    }
+  }
+
+  /// FrustumPoints' flood fill from `front` (marked visited): every unvisited point the
+  /// polygons reach inside the frustum is marked and appended to `found`.
+  void Flood(const toon::FrustumTest& inside, std::vector<std::int64_t>& front,
+    std::vector<std::int64_t>& found)
+  {
+    std::vector<char>& visited = this->Visited;
+    while (!front.empty())
+    {
+      const std::int64_t p = front.back();
+      front.pop_back();
+      this->Links.ForEachPointAround(p,
+        [&](std::int64_t q)
+        {
+          if (!visited[static_cast<std::size_t>(q)] && inside(this->Nearby.Point(q)))
+          {
+            visited[static_cast<std::size_t>(q)] = 1;
+            found.push_back(q);
+            front.push_back(q);
+          }
+        });
+    }
+  }
+
+  /**
+   * Distributed: FrustumPoints' `reach` carried over the piece boundaries (collective). The
+   * pieces send the positions their floods reached; each piece floods on from its own
+   * points at those positions, in rounds, until no piece reaches more (at most one round
+   * per rank). What travels grows with the patterns' footprints.
+   */
+  void ReachAcrossPieces(const vtkToonPieces& pieces,
+    const std::vector<toon::Projector>& projectors, const std::vector<double>& opacity,
+    const MemberLists& members, MemberLists& reach)
+  {
+    struct Reached
+    {
+      std::int32_t Projector;
+      double X[3];
+    };
+    std::vector<std::size_t> sent(reach.size(), 0);
+    std::vector<std::int64_t> nearest;
+    for (int round = 0; round < pieces.NumberOfRanks(); ++round)
+    {
+      std::vector<Reached> mine;
+      for (std::size_t c = 0; c < reach.size(); ++c)
+      {
+        for (std::size_t k = sent[c]; k < reach[c].size(); ++k)
+        {
+          const toon::Vector3 x = this->Nearby.Point(reach[c][k]);
+          mine.push_back({ static_cast<std::int32_t>(c), { x[0], x[1], x[2] } });
+        }
+        sent[c] = reach[c].size();
+      }
+      const std::vector<std::vector<Reached>> all = pieces.Gather(mine);
+      bool grew = false;
+      for (std::size_t c = 0; c < reach.size() && c < members.size(); ++c)
+      {
+        if (!(opacity[c] > 0.0))
+        {
+          continue;
+        }
+        this->Mark(members[c], 1);
+        this->Mark(reach[c], 1);
+        std::vector<std::int64_t> front;
+        for (int r = 0; r < pieces.NumberOfRanks(); ++r)
+        {
+          for (const Reached& entry : all[static_cast<std::size_t>(r)])
+          {
+            if (r == pieces.Rank() || entry.Projector != static_cast<std::int32_t>(c))
+            {
+              continue;
+            }
+            // This piece's points at that position (a few when welded duplicates).
+            const toon::Vector3 at{ entry.X[0], entry.X[1], entry.X[2] };
+            this->Nearby.Nearest(at, 4, nearest);
+            for (const std::int64_t q : nearest)
+            {
+              if (this->Nearby.Point(q) == at && !this->Visited[static_cast<std::size_t>(q)])
+              {
+                this->Visited[static_cast<std::size_t>(q)] = 1;
+                reach[c].push_back(q);
+                front.push_back(q);
+              }
+            }
+          }
+        }
+        const std::size_t before = reach[c].size();
+        grew = grew || !front.empty();
+        this->Flood(toon::FrustumTest(projectors[c]), front, reach[c]);
+        grew = grew || reach[c].size() > before;
+        this->Mark(members[c], 0);
+        this->Mark(reach[c], 0);
+      }
+      if (!pieces.Any(grew))
+      {
+        break;
+      }
+    }
+    for (std::vector<std::int64_t>& list : reach)
+    {
+      std::sort(list.begin(), list.end());
+    }
   }
 
   /**
@@ -689,15 +996,17 @@ struct MeshState
    * an edge, or lie at a grazing angle across the far side of a tube. O(footprint) per
    * cluster.
    */
-  std::vector<double> Support(
-    vtkPolyData* mesh, const std::vector<toon::Projector>& projectors, const MemberLists& members)
+  static constexpr int SupportGrid = 16;
+
+  /// Support's raster of every projector (SupportGrid^2 cells each, 1 where covered) from
+  /// its cluster's points and `reach`.
+  std::vector<char> SupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
+    const MemberLists& members, const MemberLists& reach)
   {
-    constexpr int Grid = 16;
-    constexpr double Radius = 0.35;
-    const MemberLists reach =
-      this->FrustumPoints(mesh, projectors, std::vector<double>(projectors.size(), 1.0), members);
-    std::vector<double> support(projectors.size(), 0.0);
-    std::vector<char> covered(static_cast<std::size_t>(Grid) * Grid);
+    constexpr int Grid = SupportGrid;
+    constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
+    std::vector<char> all(projectors.size() * Cells, 0);
+    std::vector<char> covered(Cells);
     std::vector<std::array<double, 2>> corners;
     std::vector<char>& marked = this->Visited; // all 0 between calls
     marked.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
@@ -755,6 +1064,21 @@ struct MeshState
           marked[static_cast<std::size_t>(p)] = 0;
         }
       }
+      std::copy(
+        covered.begin(), covered.end(), all.begin() + static_cast<std::ptrdiff_t>(c * Cells));
+    }
+    return all;
+  }
+
+  /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
+  static std::vector<double> SupportShares(const std::vector<char>& cells, std::size_t count)
+  {
+    constexpr int Grid = SupportGrid;
+    constexpr double Radius = 0.35;
+    std::vector<double> support(count, 0.0);
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      const char* covered = cells.data() + c * static_cast<std::size_t>(Grid) * Grid;
       int inside = 0;
       int hit = 0;
       for (int y = 0; y < Grid; ++y)
@@ -815,8 +1139,8 @@ struct MeshState
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
   /// the lists after the first `live` (fading projectors) take only what those leave;
   /// `reach` (when not empty) adds each projector's frustum points after the rings.
-  vtkFloatArray* DilatedProjectorIds(
-    vtkPolyData* mesh, const MemberLists& members, std::size_t live, const MemberLists& reach)
+  vtkFloatArray* DilatedProjectorIds(vtkPolyData* mesh, const MemberLists& members,
+    std::size_t live, const MemberLists& reach, const vtkToonPieces& pieces)
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
@@ -830,7 +1154,19 @@ struct MeshState
       this->Labels.Forget();
     }
     const vtkMTimeType since = this->ProjectorIds->GetMTime();
-    this->Labels.Assign(this->Links, members, reach, this->ProjectorIds->GetPointer(0), live);
+    float* ids = this->ProjectorIds->GetPointer(0);
+    std::vector<std::int64_t> unfilled;
+    unfilled.swap(this->Filled);
+    for (const std::int64_t p : unfilled)
+    {
+      ids[p] = -1.0F;
+    }
+    this->Labels.Assign(this->Links, members, reach, ids, live);
+    if (pieces.Distributed())
+    {
+      this->FillAcrossPieces(pieces, ids);
+      this->ProjectorIds->Modified();
+    }
     if (fresh)
     {
       vtkToonArrayChanges::RecordEverything(this->ProjectorIds);
@@ -838,10 +1174,69 @@ struct MeshState
     else
     {
       // For the mappers' partial uploads: only these entries can have changed.
-      vtkToonArrayChanges::Record(
-        this->ProjectorIds, since, { &this->Labels.ResetEntries(), &this->Labels.Written() });
+      vtkToonArrayChanges::Record(this->ProjectorIds, since,
+        { &this->Labels.ResetEntries(), &this->Labels.Written(), &unfilled, &this->Filled });
     }
     return this->ProjectorIds;
+  }
+
+  /**
+   * Distributed: a point this piece leaves without a projector takes the lowest one another
+   * piece gives a point at its position (the boundaries: a polygon of the other piece's
+   * touched the pattern there), so that every polygon at a seam draws the pattern as on the
+   * whole mesh (collective). What travels: the labelled points, O(the patterns' footprints).
+   */
+  void FillAcrossPieces(const vtkToonPieces& pieces, float* ids)
+  {
+    struct Labelled
+    {
+      float Projector;
+      double X[3];
+    };
+    std::vector<Labelled> mine;
+    for (const std::int64_t p : this->Labels.Written())
+    {
+      if (ids[p] >= 0.0F)
+      {
+        const toon::Vector3 x = this->Nearby.Point(p);
+        mine.push_back({ ids[p], { x[0], x[1], x[2] } });
+      }
+    }
+    std::vector<std::int64_t> nearest;
+    const std::vector<std::vector<Labelled>> all = pieces.Gather(mine);
+    for (int r = 0; r < pieces.NumberOfRanks(); ++r)
+    {
+      if (r == pieces.Rank() || this->Links.NumberOfPoints() == 0)
+      {
+        continue;
+      }
+      for (const Labelled& entry : all[static_cast<std::size_t>(r)])
+      {
+        const toon::Vector3 at{ entry.X[0], entry.X[1], entry.X[2] };
+        this->Nearby.Nearest(at, 4, nearest);
+        for (const std::int64_t q : nearest)
+        {
+          if (!(this->Nearby.Point(q) == at))
+          {
+            continue;
+          }
+          const bool unset = ids[q] < 0.0F;
+          const bool filledLower =
+            !unset && std::binary_search(this->FilledSorted.begin(), this->FilledSorted.end(), q);
+          if (unset || (filledLower && entry.Projector < ids[q]))
+          {
+            if (unset)
+            {
+              this->Filled.push_back(q);
+              this->FilledSorted.insert(
+                std::upper_bound(this->FilledSorted.begin(), this->FilledSorted.end(), q), q);
+            }
+            ids[q] = entry.Projector;
+          }
+        }
+      }
+    }
+    this->FilledSorted.clear();
   }
 
   /**
@@ -884,14 +1279,7 @@ struct MeshState
     const std::vector<std::int64_t>& ids, vtkPoints* points, int neighbors,
     std::vector<std::int64_t>& nearest)
   {
-    toon::ClusterGeometry cluster;
-    table.Centers->GetTuple(c, cluster.Center.data());
-    table.MeanNormals->GetTuple(c, cluster.MeanNormal.data());
-    cluster.PixelSize = table.PixelSizes ? table.PixelSizes->GetTuple1(c) : 0.0;
-    if (table.ToViewer)
-    {
-      table.ToViewer->GetTuple(c, cluster.ToViewer.data());
-    }
+    toon::ClusterGeometry cluster = TableGeometry(table, c);
     cluster.Points.reserve(ids.size());
     for (std::int64_t p : ids)
     {
@@ -906,16 +1294,18 @@ struct MeshState
     {
       peak = ids.empty() ? 0 : ids.front();
     }
-    // The spacing is the mean distance to the six nearest distinct points.
-    std::vector<toon::Vector3> around = NearestDistinctPoints(
-      this->Nearby, points, PointOf(points, peak), std::max(neighbors, 7), nearest);
-    cluster.Spacing = toon::MeanSpacing(around, 6);
-    if (neighbors > 0)
-    {
-      around.resize(std::min(around.size(), static_cast<std::size_t>(neighbors)));
-      cluster.Neighborhood = std::move(around);
-    }
+    this->AroundPeak(points, peak, neighbors, nearest, cluster);
     return cluster;
+  }
+
+  /// The spacing at `peak` (the mean distance to its six nearest distinct points) and, for
+  /// Curvature mode (`neighbors` > 0), the mesh points around it.
+  void AroundPeak(vtkPoints* points, vtkIdType peak, int neighbors,
+    std::vector<std::int64_t>& nearest, toon::ClusterGeometry& cluster) const
+  {
+    FromNearest(NearestDistinctPoints(
+                  this->Nearby, points, PointOf(points, peak), std::max(neighbors, 7), nearest),
+      neighbors, cluster);
   }
 };
 }
@@ -924,12 +1314,12 @@ namespace
 /**
  * MergeDistance: clusters whose centres lie closer than `distance` (chained: a union-find
  * over every pair closer than it) become one highlight with one pattern. Each group's
- * representative is its cluster with the most points (ties: the lower id) and takes the
- * group's points (in increasing id order); the others' lists are emptied. Returns each
- * cluster's representative (itself when alone). O(K^2) over the K clusters' centres.
+ * representative is its cluster with the most points (`sizes`; ties: the lower id).
+ * Returns each cluster's representative (itself when alone). O(K^2) over the K clusters'
+ * centres.
  */
-std::vector<vtkIdType> MergeClusters(
-  const ClusterTable& table, double distance, MemberLists& members)
+std::vector<vtkIdType> MergeGroups(
+  const ClusterTable& table, double distance, const std::vector<std::size_t>& sizes)
 {
   const vtkIdType k = table.NumberOfClusters;
   std::vector<vtkIdType> root(static_cast<std::size_t>(k));
@@ -942,7 +1332,7 @@ std::vector<vtkIdType> MergeClusters(
     }
     return c;
   };
-  const auto size = [&](vtkIdType c) { return members[static_cast<std::size_t>(c)].size(); };
+  const auto size = [&](vtkIdType c) { return sizes[static_cast<std::size_t>(c)]; };
   for (vtkIdType a = 0; a < k; ++a)
   {
     double pa[3];
@@ -972,27 +1362,34 @@ std::vector<vtkIdType> MergeClusters(
   {
     representative[static_cast<std::size_t>(c)] = find(c);
   }
-  for (vtkIdType c = 0; c < k; ++c)
-  {
-    const vtkIdType r = representative[static_cast<std::size_t>(c)];
-    if (r != c)
-    {
-      std::vector<std::int64_t>& into = members[static_cast<std::size_t>(r)];
-      std::vector<std::int64_t>& from = members[static_cast<std::size_t>(c)];
-      std::vector<std::int64_t> both;
-      both.reserve(into.size() + from.size());
-      std::merge(into.begin(), into.end(), from.begin(), from.end(), std::back_inserter(both));
-      into = std::move(both);
-      from.clear();
-    }
-  }
   return representative;
 }
 
+/// MergeDistance: each group's representative takes the group's lists (each sorted by
+/// `less`, merged in that order); the others' are emptied.
+template <typename T, typename Less>
+void MergeLists(
+  const std::vector<vtkIdType>& representative, std::vector<std::vector<T>>& lists, Less less)
+{
+  for (std::size_t c = 0; c < representative.size(); ++c)
+  {
+    const auto r = static_cast<std::size_t>(representative[c]);
+    if (r != c)
+    {
+      std::vector<T> both;
+      both.reserve(lists[r].size() + lists[c].size());
+      std::merge(lists[r].begin(), lists[r].end(), lists[c].begin(), lists[c].end(),
+        std::back_inserter(both), less);
+      lists[r] = std::move(both);
+      lists[c].clear();
+    }
+  }
+}
+
 /// A merged group's frame: P_m the mean of all its points, N_m the clusters' mean normals
-/// weighted by their point counts (`own`: each cluster's points before the merge).
+/// weighted by their point counts (`sizes`: each cluster's before the merge).
 void MergedFrame(toon::ClusterGeometry& cluster, const ClusterTable& table,
-  const std::vector<vtkIdType>& representative, const MemberLists& own, vtkIdType r)
+  const std::vector<vtkIdType>& representative, const std::vector<std::size_t>& sizes, vtkIdType r)
 {
   toon::Vector3 center{ 0, 0, 0 };
   for (const toon::Vector3& q : cluster.Points)
@@ -1006,7 +1403,7 @@ void MergedFrame(toon::ClusterGeometry& cluster, const ClusterTable& table,
     {
       toon::Vector3 n;
       table.MeanNormals->GetTuple(static_cast<vtkIdType>(c), n.data());
-      normal = toon::Add(normal, toon::Scaled(n, static_cast<double>(own[c].size())));
+      normal = toon::Add(normal, toon::Scaled(n, static_cast<double>(sizes[c])));
     }
   }
   if (!cluster.Points.empty())
@@ -1017,6 +1414,23 @@ void MergedFrame(toon::ClusterGeometry& cluster, const ClusterTable& table,
   {
     cluster.MeanNormal = normal;
   }
+}
+}
+
+namespace
+{
+/// The points each projector's pattern covers beyond its cluster (FrustumPoints), across
+/// the pieces when distributed.
+MemberLists ReachOf(const vtkToonPieces& pieces, MeshState& cache, vtkPolyData* mesh,
+  const std::vector<toon::Projector>& projectors, const std::vector<double>& opacity,
+  const MemberLists& members)
+{
+  MemberLists reach = cache.FrustumPoints(mesh, projectors, opacity, members);
+  if (pieces.Distributed())
+  {
+    cache.ReachAcrossPieces(pieces, projectors, opacity, members, reach);
+  }
+  return reach;
 }
 }
 
@@ -1130,9 +1544,14 @@ toon::PatternTransform vtkHighlightProjectorFilter::GlobalTransform() const
 vtkHighlightProjectorFilter::vtkHighlightProjectorFilter()
   : Internal(new Internals)
 {
+  this->vtkHighlightProjectorFilter::SetController(
+    vtkMultiProcessController::GetGlobalController());
 }
 
-vtkHighlightProjectorFilter::~vtkHighlightProjectorFilter() = default;
+vtkHighlightProjectorFilter::~vtkHighlightProjectorFilter()
+{
+  this->vtkHighlightProjectorFilter::SetController(nullptr);
+}
 
 bool vtkHighlightProjectorFilter::CheckParameters()
 {
@@ -1266,7 +1685,9 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     return input ? 0 : 1;
   }
-  if (input->GetNumberOfPoints() == 0)
+  // Distributed, every rank goes through the collective steps below, with a piece or not.
+  const vtkToonPieces pieces(this->Controller);
+  if (input->GetNumberOfPoints() == 0 && !pieces.Distributed())
   {
     output->ShallowCopy(input);
     return 1;
@@ -1274,10 +1695,18 @@ int vtkHighlightProjectorFilter::RequestData(
   ClusterTable table;
   std::string error;
   MemberLists members; // each cluster's points, in increasing id order
-  if (!table.Fetch(input, error) ||
-    (!ListedMembers(input, table, members) && !ScannedMembers(input, table, members, error)))
+  const bool fetched = table.Fetch(input, error) &&
+    (ListedMembers(input, table, members) || ScannedMembers(input, table, members, error));
+  if (!fetched)
   {
     vtkErrorMacro(<< error);
+  }
+  if (pieces.Any(!fetched))
+  {
+    if (fetched)
+    {
+      vtkErrorMacro("another rank's piece has no usable cluster table");
+    }
     return 0;
   }
 
@@ -1308,28 +1737,61 @@ int vtkHighlightProjectorFilter::RequestData(
   ProjectorTable placed;
   std::vector<toon::ClusterGeometry> clusters;
   std::vector<std::int64_t> nearest;
+  // Distributed: the projectors are made from every piece's points of each cluster, the
+  // same on every rank.
+  GatheredClusters gathered;
+  if (pieces.Distributed())
+  {
+    gathered = cache.Gather(pieces, input, table, members, neighbors);
+  }
+  const auto sizes = [&]
+  {
+    std::vector<std::size_t> counts;
+    for (std::size_t c = 0; c < members.size(); ++c)
+    {
+      counts.push_back(pieces.Distributed() ? gathered.Points[c].size() : members[c].size());
+    }
+    return counts;
+  };
   // MergeDistance: a merged group's points go to its representative; the others show
   // nothing (their own projectors kept at opacity 0, so that their tracks fade out).
   std::vector<vtkIdType> merged;
   MemberLists own;
+  GatheredLists ownGathered;
+  const std::vector<std::size_t> ownSizes = sizes();
   if (this->MergeDistance > 0.0)
   {
     own = members;
-    merged = MergeClusters(table, this->MergeDistance, members);
+    ownGathered = gathered.Points;
+    merged = MergeGroups(table, this->MergeDistance, ownSizes);
+    MergeLists(merged, members, std::less<std::int64_t>());
+    if (pieces.Distributed())
+    {
+      MergeLists(merged, gathered.Points, EarlierPoint);
+    }
   }
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
     const auto cc = static_cast<std::size_t>(c);
     const bool absorbed = !merged.empty() && merged[cc] != c;
-    const std::vector<std::int64_t>& ids = absorbed ? own[cc] : members[cc];
-    clusters.push_back(cache.GeometryOf(table, c, ids, points, neighbors, nearest));
-    if (!merged.empty() && !absorbed && members[cc].size() != own[cc].size())
+    std::vector<std::int64_t> keys = absorbed ? own[cc] : members[cc];
+    if (pieces.Distributed())
     {
-      MergedFrame(clusters.back(), table, merged, own, c);
+      const std::vector<GatheredPoint>& group = absorbed ? ownGathered[cc] : gathered.Points[cc];
+      clusters.push_back(gathered.Geometry(table, c, group));
+      keys = GatheredClusters::Keys(group);
+    }
+    else
+    {
+      clusters.push_back(cache.GeometryOf(table, c, keys, points, neighbors, nearest));
+    }
+    if (!merged.empty() && !absorbed && sizes()[cc] != ownSizes[cc])
+    {
+      MergedFrame(clusters.back(), table, merged, ownSizes, c);
     }
     const int track = table.TrackOf(c);
     placed.Add(
-      cache.Construct(clusters.back(), ids, track, parameters, reuse, this->NumberOfReusedBoxes),
+      cache.Construct(clusters.back(), keys, track, parameters, reuse, this->NumberOfReusedBoxes),
       1.0, track, table.LightOf(c));
     if (c % 64 == 0)
     {
@@ -1338,12 +1800,26 @@ int vtkHighlightProjectorFilter::RequestData(
   }
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
   std::vector<toon::PatternCandidate> candidates =
-    placed.Candidates(table, members, clusters, history);
+    placed.Candidates(table, sizes(), clusters, history);
   if (!this->ClipPatternToHighlight && this->MinimumPatternSupport > 0.0)
   {
     // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so
     // that it does not blink as its support wavers about it.
-    const std::vector<double> support = cache.Support(input, placed.Projectors, members);
+    const std::vector<double> whole(placed.Projectors.size(), 1.0);
+    const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, whole, members);
+    std::vector<char> cells = cache.SupportCells(input, placed.Projectors, members, around);
+    if (pieces.Distributed())
+    {
+      // A raster cell any piece covers is covered.
+      for (const std::vector<char>& other : pieces.Gather(cells))
+      {
+        for (std::size_t k = 0; k < cells.size() && k < other.size(); ++k)
+        {
+          cells[k] = static_cast<char>(cells[k] | other[k]);
+        }
+      }
+    }
+    const std::vector<double> support = MeshState::SupportShares(cells, placed.Projectors.size());
     for (std::size_t c = 0; c < candidates.size(); ++c)
     {
       candidates[c].Eligible =
@@ -1362,7 +1838,12 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     placed.AddFading(cache.Coherence, coherence, members, cache.TrackLights);
   }
-  if (this->SplitElongated)
+  if (this->SplitElongated && pieces.Distributed() && !this->WarnedSplitDistributed)
+  {
+    vtkWarningMacro("SplitElongated is not distributed yet: the patterns are not split");
+    this->WarnedSplitDistributed = true;
+  }
+  if (this->SplitElongated && !pieces.Distributed())
   {
     toon::SplitParameters split;
     split.Aspect = this->SplitAspect;
@@ -1393,8 +1874,8 @@ int vtkHighlightProjectorFilter::RequestData(
   output->ShallowCopy(input);
   const MemberLists reach = this->ClipPatternToHighlight
     ? MemberLists{}
-    : cache.FrustumPoints(input, placed.Projectors, placed.Opacity, members);
-  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach));
+    : ReachOf(pieces, cache, input, placed.Projectors, placed.Opacity, members);
+  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach, pieces));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   return 1;
 }
@@ -1491,6 +1972,7 @@ void vtkHighlightProjectorFilter::ResetCoherence()
 void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Controller: " << this->Controller << "\n";
   static const char* const upModes[] = { "OBB", "PCA", "MinRectangle", "Curvature" };
   os << indent << "UpVectorMode: "
      << (this->UpVectorMode >= OBB && this->UpVectorMode <= Curvature ? upModes[this->UpVectorMode]

@@ -62,6 +62,16 @@
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
  * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.
+ *
+ * Distributed (a Controller with several processes, by default the global one; after
+ * vtkHighlightClusterFilter's global clusters): each cluster's points are gathered from
+ * every piece (a position on several pieces once), so every rank builds the same projector
+ * from the whole cluster, in every up-vector mode; the spacing and Curvature's neighbourhood
+ * come from the rank holding the peak. A pattern's reach (beyond its cluster) is carried
+ * across the piece boundaries, and MinimumPatternSupport counts what every piece covers, so
+ * the same patterns are shown and continue across the seams. SplitElongated is not
+ * distributed (a warning; the patterns are not split), and without the cluster filter's
+ * tracks there is no temporal coherence. docs/scale-out.md says what travels.
  */
 #ifndef vtkHighlightProjectorFilter_h
 #define vtkHighlightProjectorFilter_h
@@ -70,6 +80,8 @@
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // for std::unique_ptr
+
+class vtkMultiProcessController;
 
 namespace toon
 {
@@ -383,6 +395,13 @@ public:
   /// the polygon links, the reused per-point arrays), for the memory report.
   vtkTypeInt64 GetStateBytes();
 
+  ///@{
+  /// The ranks the mesh is distributed over (default: the global controller; null or one
+  /// process: the input is the whole mesh).
+  virtual void SetController(vtkMultiProcessController*);
+  vtkGetObjectMacro(Controller, vtkMultiProcessController);
+  ///@}
+
 protected:
   vtkHighlightProjectorFilter();
   ~vtkHighlightProjectorFilter() override;
@@ -412,6 +431,8 @@ protected:
   double MergeDistance = 0.0;
   double PatternSpacing = 1.0;
   bool ClipPatternToHighlight = false;
+  vtkMultiProcessController* Controller = nullptr;
+  bool WarnedSplitDistributed = false;
   double MinimumPatternSupport = 0.9;
   double IsotropyTolerance = 0.1;
   int ObbPointCap = 64;

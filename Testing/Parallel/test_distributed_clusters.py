@@ -218,6 +218,34 @@ def compare(name, whole, piece, global_ids, owned_points, with_global_ids, exten
                       rtol=0, atol=1e-6), label + "normals at the seams")
 
 
+PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
+                    "HighlightProjectorMatrix", "HighlightDepthRange", "HighlightPatternOpacity")
+
+
+def project(clusters, mode, controller):
+    filt = toon.vtkHighlightProjectorFilter()
+    filt.SetController(controller)
+    filt.SetUpVectorMode(mode)
+    filt.SetInputData(clusters)
+    filt.Update()
+    return filt.GetOutput()
+
+
+def compare_projectors(name, whole, piece, global_ids, owned_points, extent):
+    """The same projectors as on the whole mesh, and the same projector at every point."""
+    label = f"{name}: "
+    for array in PROJECTOR_ARRAYS:
+        a, b = field(whole, array), field(piece, array)
+        check(a.shape == b.shape and np.allclose(a, b, rtol=1e-9, atol=1e-9 * extent),
+              label + array)
+    if len(global_ids) == 0:
+        return
+    ids = dsa.WrapDataObject(piece).PointData["HighlightProjectorId"]
+    expected = dsa.WrapDataObject(whole).PointData["HighlightProjectorId"][global_ids]
+    check(np.array_equal(ids[owned_points], expected[owned_points]),
+          label + "projector of every point (patterns continue across the seams)")
+
+
 def main():
     mesh_dir = sys.argv[1]
     sphere = toon.vtkToonSphereSource()
@@ -260,6 +288,23 @@ def main():
                             crossing += compare(tag, whole, out, global_ids, owned, ids,
                                                 extent)
         check(crossing > 0, f"{name}: a highlight crosses a seam")
+        # Projectors from the whole clusters, in every up-vector mode (Curvature's jet
+        # needs the peak's neighbourhood whole: with ghost cells).
+        camera = vtkCamera()
+        camera.SetFocalPoint(*centre)
+        camera.SetPosition(*(centre + 3.0 * extent * np.array(views[-1])))
+        whole = cluster(mesh, camera, toon.vtkHighlightClusterFilter.Exhaustive, None)
+        for ghosts in (False, True):
+            piece, global_ids, owned = piece_of(mesh, ghosts, True, None)
+            clusters = cluster(piece, camera, toon.vtkHighlightClusterFilter.Exhaustive,
+                               CONTROLLER)
+            for mode in (0, 1, 2, 3):
+                if mode == 3 and not ghosts:
+                    continue
+                compare_projectors(f"{name} projectors mode {mode} ghosts {ghosts}",
+                                   project(whole, mode, None),
+                                   project(clusters, mode, CONTROLLER), global_ids, owned,
+                                   extent)
     failed = all_ranks_sum(len(FAILURES))
     if RANK == 0:
         print(f"{RANKS} ranks: {failed} failed check(s)" if failed else
