@@ -281,6 +281,17 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
       ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
   endforeach ()
 
+  # The Toon Highlights representation in parallel pvbatch (ParaView's own partitioned
+  # reader, IceT compositing) draws the one-rank picture, the pattern across the seam.
+  set(distributed "${CMAKE_CURRENT_BINARY_DIR}/paraview/distributed")
+  file(MAKE_DIRECTORY "${distributed}")
+  set(render_script "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/test_distributed_render.py")
+  set(render_args "'$<TARGET_FILE:ToonHighlights>' '${TOONHIGHLIGHTS_MESH_DIR}' '${distributed}'")
+  add_test(NAME ParaView.DistributedRender COMMAND sh -c
+    "rm -f '${distributed}'/* && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} write 2 && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render serial && '${MPIEXEC_EXECUTABLE}' --allow-run-as-root --oversubscribe -np 2 '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render parallel && /usr/bin/python3 '${render_script}' ${render_args} compare")
+  set_tests_properties(ParaView.DistributedRender PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS 2)
+
   # ToonStudio starts, opens the default scene, runs a --script that records what it shows,
   # saves its window and quits; the pictures are then judged.
   set(studio "${CMAKE_CURRENT_BINARY_DIR}/toonstudio")
