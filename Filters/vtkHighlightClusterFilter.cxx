@@ -1499,6 +1499,7 @@ int vtkHighlightClusterFilter::RequestData(
     rendered->InsertNextValue(this->Renderer->GetLastRenderTimeInSeconds() >= 0.0 ? 1 : 0);
     output->GetFieldData()->AddArray(rendered);
   }
+  this->SentBytes = pieces.GetSentBytes();
   return 1;
 }
 

@@ -248,6 +248,10 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// Bytes this rank sent to the others in the last execution (0 on one rank), for the
+  /// scale-out report.
+  vtkTypeInt64 GetSentBytes() const { return this->SentBytes; }
+
   /// Clusters found by the last execution.
   vtkIdType GetNumberOfClusters() const { return this->NumberOfClusters; }
 
@@ -333,6 +337,7 @@ protected:
 
   vtkCamera* Camera = nullptr;
   vtkMultiProcessController* Controller = nullptr;
+  vtkTypeInt64 SentBytes = 0;
   vtkWeakPointer<vtkProp3D> Prop3D;
   vtkWeakPointer<vtkRenderer> Renderer;
   double BrightThreshold = 0.5;

@@ -274,6 +274,19 @@ public:
     }
   }
 
+  /// The mesh points at exactly `at`, in increasing id order.
+  void At(const toon::Vector3& at, std::vector<std::int64_t>& found) const
+  {
+    if (this->Floats)
+    {
+      this->Grid.At(this->Floats, at.data(), found);
+    }
+    else
+    {
+      this->Grid.At(this->Doubles, at.data(), found);
+    }
+  }
+
   /// The coordinates of point `id` of the points the grid was built on.
   toon::Vector3 Point(std::int64_t id) const
   {
@@ -677,9 +690,8 @@ struct MeshState
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
-  std::vector<char> Visited;              ///< FrustumPoints' marks, all 0 between calls
-  std::vector<std::int64_t> Filled;       ///< FillAcrossPieces' points, reset the next time
-  std::vector<std::int64_t> FilledSorted; ///< the same, sorted, while filling
+  std::vector<char> Visited;        ///< FrustumPoints' marks, all 0 between calls
+  std::vector<std::int64_t> Filled; ///< FillAcrossPieces' points, reset the next time
 
   /**
    * Distributed: every cluster's points, gathered from every piece, and the surroundings of
@@ -956,11 +968,10 @@ struct MeshState
               continue;
             }
             // This piece's points at that position (a few when welded duplicates).
-            const toon::Vector3 at{ entry.X[0], entry.X[1], entry.X[2] };
-            this->Nearby.Nearest(at, 4, nearest);
+            this->Nearby.At({ entry.X[0], entry.X[1], entry.X[2] }, nearest);
             for (const std::int64_t q : nearest)
             {
-              if (this->Nearby.Point(q) == at && !this->Visited[static_cast<std::size_t>(q)])
+              if (!this->Visited[static_cast<std::size_t>(q)])
               {
                 this->Visited[static_cast<std::size_t>(q)] = 1;
                 reach[c].push_back(q);
@@ -1203,6 +1214,7 @@ struct MeshState
       }
     }
     std::vector<std::int64_t> nearest;
+    this->Visited.resize(static_cast<std::size_t>(this->Links.NumberOfPoints()), 0);
     const std::vector<std::vector<Labelled>> all = pieces.Gather(mine);
     for (int r = 0; r < pieces.NumberOfRanks(); ++r)
     {
@@ -1212,31 +1224,23 @@ struct MeshState
       }
       for (const Labelled& entry : all[static_cast<std::size_t>(r)])
       {
-        const toon::Vector3 at{ entry.X[0], entry.X[1], entry.X[2] };
-        this->Nearby.Nearest(at, 4, nearest);
+        this->Nearby.At({ entry.X[0], entry.X[1], entry.X[2] }, nearest);
         for (const std::int64_t q : nearest)
         {
-          if (!(this->Nearby.Point(q) == at))
+          char& filled = this->Visited[static_cast<std::size_t>(q)]; // all 0 between calls
+          if (ids[q] < 0.0F || (filled && entry.Projector < ids[q]))
           {
-            continue;
-          }
-          const bool unset = ids[q] < 0.0F;
-          const bool filledLower =
-            !unset && std::binary_search(this->FilledSorted.begin(), this->FilledSorted.end(), q);
-          if (unset || (filledLower && entry.Projector < ids[q]))
-          {
-            if (unset)
+            if (!filled)
             {
               this->Filled.push_back(q);
-              this->FilledSorted.insert(
-                std::upper_bound(this->FilledSorted.begin(), this->FilledSorted.end(), q), q);
+              filled = 1;
             }
             ids[q] = entry.Projector;
           }
         }
       }
     }
-    this->FilledSorted.clear();
+    this->Mark(this->Filled, 0);
   }
 
   /**
@@ -1877,6 +1881,7 @@ int vtkHighlightProjectorFilter::RequestData(
     : ReachOf(pieces, cache, input, placed.Projectors, placed.Opacity, members);
   output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach, pieces));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
+  this->SentBytes = pieces.GetSentBytes();
   return 1;
 }
 

@@ -402,6 +402,10 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  /// Bytes this rank sent to the others in the last execution (0 on one rank), for the
+  /// scale-out report.
+  vtkTypeInt64 GetSentBytes() const { return this->SentBytes; }
+
 protected:
   vtkHighlightProjectorFilter();
   ~vtkHighlightProjectorFilter() override;
@@ -432,6 +436,7 @@ protected:
   double PatternSpacing = 1.0;
   bool ClipPatternToHighlight = false;
   vtkMultiProcessController* Controller = nullptr;
+  vtkTypeInt64 SentBytes = 0;
   bool WarnedSplitDistributed = false;
   double MinimumPatternSupport = 0.9;
   double IsotropyTolerance = 0.1;

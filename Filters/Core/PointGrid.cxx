@@ -240,11 +240,44 @@ void PointGrid::Nearest(
   }
 }
 
+template <typename Real>
+void PointGrid::At(const Real* xyz, const double at[3], std::vector<std::int64_t>& found) const
+{
+  found.clear();
+  if (this->Ids.empty() || !std::isfinite(at[0]) || !std::isfinite(at[1]) || !std::isfinite(at[2]))
+  {
+    return;
+  }
+  // The bucket Build put such a point in.
+  std::array<std::int64_t, 3> cell{};
+  for (int k = 0; k < 3; ++k)
+  {
+    const double c = std::floor((at[k] - this->Origin[k]) / this->Spacing[k]);
+    cell[k] =
+      static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[k] - 1)));
+  }
+  const std::int64_t bucket = this->BucketOf(cell);
+  for (std::int64_t j = this->Offsets[bucket]; j < this->Offsets[bucket + 1]; ++j)
+  {
+    const std::int64_t p = this->Ids[static_cast<std::size_t>(j)];
+    const Real* x = xyz + 3 * p;
+    if (static_cast<double>(x[0]) == at[0] && static_cast<double>(x[1]) == at[1] &&
+      static_cast<double>(x[2]) == at[2])
+    {
+      found.push_back(p);
+    }
+  }
+}
+
 template void PointGrid::Build<float>(const float*, std::int64_t, double);
 template void PointGrid::Build<double>(const double*, std::int64_t, double);
 template void PointGrid::Nearest<float>(
   const float*, const double[3], int, std::vector<std::int64_t>&) const;
 template void PointGrid::Nearest<double>(
   const double*, const double[3], int, std::vector<std::int64_t>&) const;
+
+template void PointGrid::At<float>(const float*, const double[3], std::vector<std::int64_t>&) const;
+template void PointGrid::At<double>(
+  const double*, const double[3], std::vector<std::int64_t>&) const;
 
 }

@@ -42,6 +42,11 @@ public:
   void Nearest(
     const Real* xyz, const double at[3], int k, std::vector<std::int64_t>& nearest) const;
 
+  /// The points whose coordinates equal `at` exactly (welded duplicates), in increasing id
+  /// order, into `found`: one bucket's scan.
+  template <typename Real>
+  void At(const Real* xyz, const double at[3], std::vector<std::int64_t>& found) const;
+
   std::int64_t NumberOfPoints() const { return this->Count; }
   /// Bytes held.
   std::int64_t Bytes() const { return HeldBytes(this->Offsets, this->Ids); }
