@@ -102,3 +102,43 @@ TEST(PointGrid, NearestPointsAreThoseOfBruteForce)
   const double nan = std::numeric_limits<double>::quiet_NaN();
   ExpectLikeBruteForce(std::vector<double>{ nan, 0, 0, 0, nan, 0 }, "only non-finite points");
 }
+
+TEST(PointGrid, AtFindsExactlyThePointsAtAPosition)
+{
+  // A float cloud on a coarse lattice (many duplicates), with a non-finite point: At gives
+  // the ids a scan for equal coordinates gives, for every point and for positions between.
+  std::mt19937 random(7);
+  std::uniform_int_distribution<int> lattice(0, 9);
+  std::vector<float> xyz;
+  for (int p = 0; p < 3000; ++p)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      xyz.push_back(0.25F * static_cast<float>(lattice(random)) - 1.0F);
+    }
+  }
+  xyz[30] = std::numeric_limits<float>::quiet_NaN();
+  toon::PointGrid grid;
+  grid.Build(xyz.data(), static_cast<std::int64_t>(xyz.size() / 3));
+  std::vector<std::int64_t> found;
+  for (std::size_t q = 0; q < xyz.size() / 3; q += 7)
+  {
+    const double at[3] = { xyz[3 * q], xyz[3 * q + 1], xyz[3 * q + 2] };
+    std::vector<std::int64_t> expected;
+    for (std::size_t p = 0; p < xyz.size() / 3; ++p)
+    {
+      if (xyz[3 * p] == at[0] && xyz[3 * p + 1] == at[1] && xyz[3 * p + 2] == at[2])
+      {
+        expected.push_back(static_cast<std::int64_t>(p));
+      }
+    }
+    grid.At(xyz.data(), at, found);
+    ASSERT_EQ(found, expected) << "point " << q;
+  }
+  const double between[3] = { 0.1, 0.1, 0.1 };
+  grid.At(xyz.data(), between, found);
+  EXPECT_TRUE(found.empty());
+  const double outside[3] = { 5.0, -7.0, 0.0 };
+  grid.At(xyz.data(), outside, found);
+  EXPECT_TRUE(found.empty());
+}
