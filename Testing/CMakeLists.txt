@@ -281,14 +281,21 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
       ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
   endforeach ()
 
-  # The Toon Highlights representation in parallel pvbatch (ParaView's own partitioned
-  # reader, IceT compositing) draws the one-rank picture, the pattern across the seam.
   set(distributed "${CMAKE_CURRENT_BINARY_DIR}/paraview/distributed")
   file(MAKE_DIRECTORY "${distributed}")
+  # The scale-out benchmark on a small sphere, 2 ranks: one highlight across the seam.
+  add_test(NAME Benchmarks.ScaleOutSmoke COMMAND sh -c
+    "rm -f '${distributed}-bench.json' && '${MPIEXEC_EXECUTABLE}' --allow-run-as-root --oversubscribe -np 2 '${TOONHIGHLIGHTS_PVBATCH}' --symmetric '${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/distributed.py' 20000 '${distributed}-bench.json' 3 --check && cp '${PROJECT_SOURCE_DIR}/docs/scale-out.md' '${distributed}-table.md' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Benchmarks/scale_out_table.py' '${distributed}-bench.json' '${distributed}-table.md' && grep -q '| 2 |' '${distributed}-table.md'")
+  set_tests_properties(Benchmarks.ScaleOutSmoke PROPERTIES
+    ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS 2)
+
+  # The Toon Highlights representation in parallel pvbatch and on 2 pvserver ranks
+  # (ParaView's own partitioned reader, IceT compositing) draws the one-rank picture, the
+  # pattern across the seam.
   set(render_script "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/test_distributed_render.py")
   set(render_args "'$<TARGET_FILE:ToonHighlights>' '${TOONHIGHLIGHTS_MESH_DIR}' '${distributed}'")
   add_test(NAME ParaView.DistributedRender COMMAND sh -c
-    "rm -f '${distributed}'/* && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} write 2 && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render serial && '${MPIEXEC_EXECUTABLE}' --allow-run-as-root --oversubscribe -np 2 '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render parallel && /usr/bin/python3 '${render_script}' ${render_args} compare")
+    "rm -f '${distributed}'/* && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} write 2 && '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render serial && '${MPIEXEC_EXECUTABLE}' --allow-run-as-root --oversubscribe -np 2 '${TOONHIGHLIGHTS_PVBATCH}' '${render_script}' ${render_args} render parallel && '${TOONHIGHLIGHTS_PVPYTHON}' --force-offscreen-rendering '${render_script}' ${render_args} server server 2 && /usr/bin/python3 '${render_script}' ${render_args} compare")
   set_tests_properties(ParaView.DistributedRender PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS 2)
 

@@ -1,7 +1,7 @@
 """Scale-out benchmark: the cluster and projector filters on a sphere of POINTS points split
 over the MPI ranks (slabs of longitude), one core per rank.
 
-usage: [mpiexec -np N] pvbatch --symmetric distributed.py POINTS OUTPUT.json [FRAMES]
+usage: [mpiexec -np N] pvbatch --symmetric distributed.py POINTS OUTPUT.json [FRAMES] [--check]
 
 Times the first execution (set-up: graph, normals, patches, grids) and the frames of a
 camera turning 0.5 degree a frame (Exact search, MinRectangle projectors, no tracking:
@@ -9,7 +9,8 @@ tracking is not distributed yet, so it is off on one rank too), each as the
 slowest rank's, and the bytes each rank sends to the others per frame and at set-up
 (GetSentBytes: a rank's contribution to the all-gathers, which deliver it to every other
 rank). The highlight faces the camera across a seam between two pieces. Appends one
-record to OUTPUT.json (rank 0).
+record to OUTPUT.json (rank 0). --check (the smoke test): fails unless every frame found
+the sphere's one highlight, joined across the seam.
 """
 
 import json
@@ -89,6 +90,7 @@ def piece_of_sphere(points):
 def main():
     points, output = int(sys.argv[1]), sys.argv[2]
     frames = int(sys.argv[3]) if len(sys.argv) > 3 else 20
+    verify = "--check" in sys.argv[4:]
     toon.vtkHighlightClusterFilter.SetAutomaticThreading(False)  # one core per rank
     mesh = piece_of_sphere(points)
     total = reduce(mesh.GetNumberOfPoints(), vtkCommunicator.SUM_OP)
@@ -124,6 +126,9 @@ def main():
         found += clusters.GetNumberOfClusters()
     peak = reduce(resource.getrusage(resource.RUSAGE_SELF).ru_maxrss / 1024.0,
                   vtkCommunicator.MAX_OP)
+    if verify and found != frames:
+        # pvbatch finalizes MPI when the script returns or raises (not on sys.exit).
+        raise RuntimeError(f"{found} clusters in {frames} frames: the highlight is one cluster")
     if RANK != 0:
         return
     record = {

@@ -1,7 +1,7 @@
 """The Toon Highlights representation on ParaView's MPI engine draws the one-rank picture.
 
 usage: [mpiexec -np N] pvbatch test_distributed_render.py PLUGIN MESH_DIR OUTPUT_DIR
-           write RANKS | render NAME | compare
+           write RANKS | render NAME | server NAME RANKS | compare
 
 write:   splits a sphere and the elephant into RANKS pieces (slabs across the view, so
          the highlight facing the camera straddles a seam) as ParaView's partitioned
@@ -9,8 +9,10 @@ write:   splits a sphere and the elephant into RANKS pieces (slabs across the vi
 render:  shows each file with Toon Highlights and a headlight, 400 x 400 (tracking off:
          not distributed yet), and writes
          NAME-<mesh>.png, plus NAME-<mesh>-ranks.png coloured by process id;
-compare: the pictures of "parallel" against those of "serial" (the oracle: one rank
-         reading every piece), and the pattern on both sides of the seam.
+server:  (pvpython) starts `mpiexec -np RANKS pvserver`, connects to it and renders as
+         `render` does, on the server (IceT compositing there);
+compare: the pictures of "parallel" and "server" against those of "serial" (the oracle:
+         one rank reading the whole mesh), and the pattern on both sides of the seam.
 """
 
 import os
@@ -112,6 +114,33 @@ def write_pieces(output_dir, name, points, offsets, connectivity, owner, ranks):
 """)
 
 
+def serve(plugin, output_dir, name, ranks):
+    """Renders as `render` does, on `ranks` pvserver processes."""
+    import subprocess
+    from paraview.simple import Connect, Disconnect, GetSettingsProxy, LoadPlugin
+    from test_client_server import free_port, wait_for_server
+    port = free_port()
+    log_file = os.path.join(output_dir, f"{name}-pvserver.log")
+    with open(log_file, "w") as log:
+        server = subprocess.Popen(
+            ["mpiexec", "--allow-run-as-root", "--oversubscribe", "-np", str(ranks), "pvserver",
+             f"--server-port={port}", "--force-offscreen-rendering"],
+            stdout=log, stderr=subprocess.STDOUT,
+            # pvpython is an MPI singleton: its Open MPI variables would confuse mpiexec.
+            env={k: v for k, v in os.environ.items() if not k.startswith(("OMPI_", "PMIX_"))})
+    try:
+        check(wait_for_server(server, log_file), f"{ranks} pvserver ranks accept a connection")
+        Connect("127.0.0.1", port)
+        LoadPlugin(plugin, remote=True, ns=globals())
+        GetSettingsProxy("RenderViewSettings").RemoteRenderThreshold = 0.0  # on the server
+        render(plugin, output_dir, name)
+        Disconnect()
+    finally:
+        if server.poll() is None:
+            server.terminate()
+            server.wait(timeout=30)
+
+
 def render(plugin, output_dir, name):
     from paraview.simple import (AddLight, ColorBy, CreateView, Hide, LoadPlugin,
                                  ProcessIdScalars, Render, SaveScreenshot, Show,
@@ -152,9 +181,14 @@ def compare(output_dir):
     for mesh in MESHES:
         serial = os.path.join(output_dir, f"serial-{mesh}.png")
         parallel = os.path.join(output_dir, f"parallel-{mesh}.png")
-        error = image_error(parallel, serial)
-        check(error < 0.2, f"{mesh}: parallel picture against one rank's: {error:.3f}% of "
-                           "pixels differ")
+        for name in ("parallel", "server"):
+            error = image_error(os.path.join(output_dir, f"{name}-{mesh}.png"), serial)
+            check(error < 0.2, f"{mesh}: {name} picture against one rank's: {error:.3f}% of "
+                               "pixels differ")
+            ranks = pixels(os.path.join(output_dir, f"{name}-{mesh}-ranks.png"))
+            both = np.any(ranks[..., 2] > ranks[..., 0] + 40) and \
+                np.any(ranks[..., 0] > ranks[..., 2] + 40)
+            check(bool(both), f"{mesh}: {name}: the mesh lies on two ranks")
         star = np.all(pixels(parallel) > 230, axis=-1)  # the pattern's white
         # ProcessIdScalars' colours: rank 0 blue, rank 1 red.
         ranks = pixels(os.path.join(output_dir, f"parallel-{mesh}-ranks.png"))
@@ -179,6 +213,9 @@ def main():
         finish()
     elif step == "render":
         render(plugin, output_dir, sys.argv[5])
+    elif step == "server":
+        serve(plugin, output_dir, sys.argv[5], int(sys.argv[6]))
+        finish()
     else:
         compare(output_dir)
 
