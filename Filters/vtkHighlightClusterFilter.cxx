@@ -643,6 +643,8 @@ struct vtkHighlightClusterFilter::Internals
   // last changed.
   std::vector<double> ViewSignature;
   vtkTimeStamp ViewTime;
+  /// Distributed: the tracks of the whole mesh's clusters (every rank keeps the same).
+  toon::ClusterTracker PieceTracker;
 };
 
 vtkHighlightClusterFilter::vtkHighlightClusterFilter()
@@ -693,6 +695,7 @@ vtkProp3D* vtkHighlightClusterFilter::GetProp3D()
 void vtkHighlightClusterFilter::ResetTracking()
 {
   this->Internal->Meshes.ForEach([](MeshState& mesh) { mesh.Tracker.Reset(); });
+  this->Internal->PieceTracker.Reset();
 }
 
 void vtkHighlightClusterFilter::ResetCoherence()
@@ -1326,6 +1329,76 @@ void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkD
 
 namespace
 {
+/**
+ * Distributed tracking (collective): the tracker sees each global cluster's points from
+ * every piece, named by their order keys, and reaches from the whole clusters and the
+ * pieces' mean edge length, so every rank gives the same ids.
+ */
+void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
+  const vtkToonPieces& pieces, vtkDataArray* globalIds, FoundClusters& found)
+{
+  const std::size_t count = found.Clusters.size();
+  std::vector<toon::ClusterPoint> mine;
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    const std::int64_t end =
+      c + 1 < count ? found.Offsets[c + 1] : static_cast<std::int64_t>(found.Members.size());
+    for (std::int64_t m = found.Offsets[c]; m < end; ++m)
+    {
+      const std::int64_t p = found.Members[m];
+      const double* x = cache->Points.data() + 3 * p;
+      mine.push_back({ static_cast<std::int32_t>(c),
+        globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
+                  : toon::RankOrderKey(pieces.Rank(), p),
+        { x[0], x[1], x[2] } });
+    }
+  }
+  const std::vector<std::vector<toon::ClusterPoint>> whole =
+    toon::WholeClusters(pieces.Gather(mine), count);
+  struct Edges
+  {
+    double Sum;
+    std::int64_t Count;
+  };
+  std::vector<Edges> edges(1, Edges{ 0.0, 0 });
+  if (cache)
+  {
+    const std::pair<double, std::int64_t> local = cache->Graph.EdgeLengths(cache->Points.data());
+    edges[0] = { local.first, local.second };
+  }
+  Edges all{ 0.0, 0 };
+  for (const std::vector<Edges>& piece : pieces.Gather(edges))
+  {
+    all.Sum += piece.empty() ? 0.0 : piece[0].Sum;
+    all.Count += piece.empty() ? 0 : piece[0].Count;
+  }
+  const double spacing = all.Count ? all.Sum / static_cast<double>(all.Count) : 0.0;
+
+  std::vector<std::int64_t> keys;
+  std::vector<std::int64_t> offsets;
+  std::vector<double> xyz;
+  std::vector<std::int64_t> positions; // into xyz, for the reaches
+  toon::TrackingInput input;
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    offsets.push_back(static_cast<std::int64_t>(keys.size()));
+    for (const toon::ClusterPoint& point : whole[c])
+    {
+      positions.push_back(static_cast<std::int64_t>(keys.size()));
+      keys.push_back(point.Order);
+      xyz.insert(xyz.end(), point.X, point.X + 3);
+    }
+    const toon::HighlightCluster& cluster = found.Clusters[c];
+    input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
+  }
+  input.Members = &keys;
+  input.Offsets = &offsets;
+  input.Reach = toon::ClusterReach(xyz.data(), positions, offsets, input.Centers, 2.0 * spacing);
+  input.Lights = found.Lights;
+  found.Tracks = tracker.Update(input);
+  found.Tracked = true;
+}
+
 std::atomic<bool> AutomaticThreading{ true };
 std::once_flag ThreadingChosen;
 
@@ -1416,6 +1489,7 @@ int vtkHighlightClusterFilter::RequestData(
 
   MeshState* cache = nullptr;
   bool updated = true;
+  const vtkIdType builds = this->MeshBuildCount;
   if (numberOfPoints > 0)
   {
     cache = &this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
@@ -1450,8 +1524,18 @@ int vtkHighlightClusterFilter::RequestData(
   }
   if (pieces.Distributed())
   {
-    MergeAcrossPieces(cache, pieces, input->GetPointData()->GetGlobalIds(),
+    vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
+    MergeAcrossPieces(cache, pieces, globalIds,
       cache ? cache->ClassifyingNormals(settings.NormalSmoothing) : nullptr, fields, found);
+    // A piece's new mesh is a new mesh for every rank: the tracks start afresh.
+    if (pieces.Any(this->MeshBuildCount != builds) || !this->TrackClusters)
+    {
+      this->Internal->PieceTracker.Reset();
+    }
+    if (this->TrackClusters)
+    {
+      TrackAcrossPieces(this->Internal->PieceTracker, cache, pieces, globalIds, found);
+    }
   }
   else
   {

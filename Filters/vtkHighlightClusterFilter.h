@@ -107,7 +107,10 @@
  * - Exhaustive and Exact give one rank's clusters on the whole mesh (up to the rounding of
  *   the sums). Randomized samples each piece on its own, so it can miss the part of a
  *   highlight in a piece where no sample landed. NormalSmoothing averages within each
- *   piece. Tracking is not yet distributed: TrackClusters is ignored (no track ids).
+ *   piece;
+ * - tracking sees each global cluster's points from every piece (named by their global ids,
+ *   else by rank and local id) and the pieces' mean edge length, so every rank gives the
+ *   same track ids; a piece's new mesh starts every rank's tracks afresh.
  * Every rank must execute the filter together (the pipeline does in pvbatch and pvserver).
  */
 #ifndef vtkHighlightClusterFilter_h

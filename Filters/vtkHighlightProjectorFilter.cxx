@@ -702,15 +702,9 @@ struct MeshState
   GatheredClusters Gather(const vtkToonPieces& pieces, vtkPolyData* input,
     const ClusterTable& table, const MemberLists& members, int neighbors)
   {
-    struct Sent
-    {
-      std::int32_t Cluster;
-      std::int64_t Order;
-      double X[3];
-    };
     vtkPoints* points = input->GetPoints();
     vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
-    std::vector<Sent> mine;
+    std::vector<toon::ClusterPoint> mine;
     for (std::size_t c = 0; c < members.size(); ++c)
     {
       for (const std::int64_t p : members[c])
@@ -722,30 +716,15 @@ struct MeshState
           { x[0], x[1], x[2] } });
       }
     }
-    const std::vector<std::vector<Sent>> all = pieces.Gather(mine);
     GatheredClusters gathered;
-    gathered.Points.resize(static_cast<std::size_t>(table.NumberOfClusters));
-    std::map<std::pair<std::int32_t, toon::PointKey>, std::size_t> holder; // lowest rank
-    for (std::size_t r = 0; r < all.size(); ++r)
+    for (const std::vector<toon::ClusterPoint>& list :
+      toon::WholeClusters(pieces.Gather(mine), static_cast<std::size_t>(table.NumberOfClusters)))
     {
-      for (const Sent& sent : all[r])
+      gathered.Points.emplace_back();
+      for (const toon::ClusterPoint& point : list)
       {
-        if (sent.Cluster < 0 || sent.Cluster >= table.NumberOfClusters)
-        {
-          continue;
-        }
-        const auto first =
-          holder.emplace(std::make_pair(sent.Cluster, toon::PointKey::Of(sent.X)), r);
-        if (first.second || first.first->second == r)
-        {
-          gathered.Points[static_cast<std::size_t>(sent.Cluster)].push_back(
-            { sent.Order, { sent.X[0], sent.X[1], sent.X[2] } });
-        }
+        gathered.Points.back().push_back({ point.Order, { point.X[0], point.X[1], point.X[2] } });
       }
-    }
-    for (std::vector<GatheredPoint>& list : gathered.Points)
-    {
-      std::stable_sort(list.begin(), list.end(), EarlierPoint);
     }
 
     // The nearest distinct points around each peak over every piece: each piece sends its
@@ -1005,12 +984,13 @@ struct MeshState
    * and the cluster's are rasterized into a 16 x 16 grid over the texture, and the disc's
    * cells counted. A pattern drawn whole there then does not hang off a thin leg, a horn,
    * an edge, or lie at a grazing angle across the far side of a tube. O(footprint) per
-   * cluster.
+   * cluster. SupportCells makes the rasters (SupportGrid^2 cells per projector, 1 where
+   * covered; distributed, the pieces' rasters are OR-ed) and SupportShares counts them.
    */
   static constexpr int SupportGrid = 16;
 
-  /// Support's raster of every projector (SupportGrid^2 cells each, 1 where covered) from
-  /// its cluster's points and `reach`.
+  /// MinimumPatternSupport's raster of every projector from its cluster's points and
+  /// `reach`.
   std::vector<char> SupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
     const MemberLists& members, const MemberLists& reach)
   {
@@ -1192,29 +1172,34 @@ struct MeshState
   }
 
   /**
-   * Distributed: a point this piece leaves without a projector takes the lowest one another
-   * piece gives a point at its position (the boundaries: a polygon of the other piece's
-   * touched the pattern there), so that every polygon at a seam draws the pattern as on the
-   * whole mesh (collective). What travels: the labelled points, O(the patterns' footprints).
+   * Distributed: every point at a seam takes the claim that wins over all the pieces
+   * (toon::ProjectorLabels' order: a cluster's points, then rings, then reach, the clusters
+   * before the fading projectors, then the lower id), as on the whole mesh: a ring's polygon
+   * or a reach may lie on the other side (collective). What travels: the labelled points,
+   * O(the patterns' footprints).
    */
   void FillAcrossPieces(const vtkToonPieces& pieces, float* ids)
   {
     struct Labelled
     {
       float Projector;
+      std::uint8_t Stage;
       double X[3];
     };
+    // Each written point's claim here, kept in Visited (stage + 1; all 0 between calls).
+    std::vector<char>& claim = this->Visited;
+    claim.resize(static_cast<std::size_t>(this->Links.NumberOfPoints()), 0);
     std::vector<Labelled> mine;
-    for (const std::int64_t p : this->Labels.Written())
+    const std::vector<std::int64_t>& written = this->Labels.Written();
+    const std::vector<std::uint8_t>& stages = this->Labels.WrittenStages();
+    for (std::size_t k = 0; k < written.size(); ++k)
     {
-      if (ids[p] >= 0.0F)
-      {
-        const toon::Vector3 x = this->Nearby.Point(p);
-        mine.push_back({ ids[p], { x[0], x[1], x[2] } });
-      }
+      const std::int64_t p = written[k];
+      const toon::Vector3 x = this->Nearby.Point(p);
+      mine.push_back({ ids[p], stages[k], { x[0], x[1], x[2] } });
+      claim[static_cast<std::size_t>(p)] = static_cast<char>(stages[k] + 1);
     }
     std::vector<std::int64_t> nearest;
-    this->Visited.resize(static_cast<std::size_t>(this->Links.NumberOfPoints()), 0);
     const std::vector<std::vector<Labelled>> all = pieces.Gather(mine);
     for (int r = 0; r < pieces.NumberOfRanks(); ++r)
     {
@@ -1227,19 +1212,22 @@ struct MeshState
         this->Nearby.At({ entry.X[0], entry.X[1], entry.X[2] }, nearest);
         for (const std::int64_t q : nearest)
         {
-          char& filled = this->Visited[static_cast<std::size_t>(q)]; // all 0 between calls
-          if (ids[q] < 0.0F || (filled && entry.Projector < ids[q]))
+          char& here = claim[static_cast<std::size_t>(q)];
+          const int stage = here - 1; // -1: unclaimed here
+          if (stage < 0 || entry.Stage < stage ||
+            (entry.Stage == stage && entry.Projector < ids[q]))
           {
-            if (!filled)
+            if (stage < 0)
             {
-              this->Filled.push_back(q);
-              filled = 1;
+              this->Filled.push_back(q); // not written here: reset by the next call
             }
             ids[q] = entry.Projector;
+            here = static_cast<char>(entry.Stage + 1);
           }
         }
       }
     }
+    this->Mark(written, 0);
     this->Mark(this->Filled, 0);
   }
 
@@ -1774,28 +1762,31 @@ int vtkHighlightProjectorFilter::RequestData(
       MergeLists(merged, gathered.Points, EarlierPoint);
     }
   }
+  const std::vector<std::size_t> groupSizes = sizes(); // after the merge
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
     const auto cc = static_cast<std::size_t>(c);
     const bool absorbed = !merged.empty() && merged[cc] != c;
-    std::vector<std::int64_t> keys = absorbed ? own[cc] : members[cc];
+    const std::vector<std::int64_t>* ids = absorbed ? &own[cc] : &members[cc];
+    std::vector<std::int64_t> keys; // distributed: the gathered points' order keys
     if (pieces.Distributed())
     {
       const std::vector<GatheredPoint>& group = absorbed ? ownGathered[cc] : gathered.Points[cc];
       clusters.push_back(gathered.Geometry(table, c, group));
       keys = GatheredClusters::Keys(group);
+      ids = &keys;
     }
     else
     {
-      clusters.push_back(cache.GeometryOf(table, c, keys, points, neighbors, nearest));
+      clusters.push_back(cache.GeometryOf(table, c, *ids, points, neighbors, nearest));
     }
-    if (!merged.empty() && !absorbed && sizes()[cc] != ownSizes[cc])
+    if (!merged.empty() && !absorbed && groupSizes[cc] != ownSizes[cc])
     {
       MergedFrame(clusters.back(), table, merged, ownSizes, c);
     }
     const int track = table.TrackOf(c);
     placed.Add(
-      cache.Construct(clusters.back(), keys, track, parameters, reuse, this->NumberOfReusedBoxes),
+      cache.Construct(clusters.back(), *ids, track, parameters, reuse, this->NumberOfReusedBoxes),
       1.0, track, table.LightOf(c));
     if (c % 64 == 0)
     {
@@ -1804,7 +1795,7 @@ int vtkHighlightProjectorFilter::RequestData(
   }
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
   std::vector<toon::PatternCandidate> candidates =
-    placed.Candidates(table, sizes(), clusters, history);
+    placed.Candidates(table, groupSizes, clusters, history);
   if (!this->ClipPatternToHighlight && this->MinimumPatternSupport > 0.0)
   {
     // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so

@@ -326,6 +326,12 @@ std::vector<VertexId> MeshGraph::BoundaryWeldGroups(
 
 double MeshGraph::MeanEdgeLength(const double* points) const
 {
+  const std::pair<double, std::int64_t> edges = this->EdgeLengths(points);
+  return edges.second ? edges.first / static_cast<double>(edges.second) : 0.0;
+}
+
+std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) const
+{
   double sum = 0.0;
   std::int64_t count = 0;
   for (VertexId p = 0; p < this->PointCount; ++p)
@@ -346,7 +352,7 @@ double MeshGraph::MeanEdgeLength(const double* points) const
       }
     }
   }
-  return count ? sum / static_cast<double>(count) : 0.0;
+  return { sum, count };
 }
 
 void MeshGraph::SmoothNormals(const double* normals, int rings, double* out) const

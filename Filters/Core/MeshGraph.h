@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace toon
@@ -139,6 +140,8 @@ public:
   /// The mean length of the polygon edges (each edge once; 0 without edges): the mesh's
   /// typical spacing. Edges with a non-finite length are left out.
   double MeanEdgeLength(const double* points) const;
+  /// MeanEdgeLength's sum and count (pieces of a mesh add theirs).
+  std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
 
 private:
   friend class LinkWalk;

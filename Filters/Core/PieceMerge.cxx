@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <map>
 #include <numeric>
+#include <utility>
 
 namespace toon
 {
@@ -268,6 +270,34 @@ MergedClusters MergePieces(const std::vector<PieceClusters>& pieces)
     }
   }
   return merged;
+}
+
+std::vector<std::vector<ClusterPoint>> WholeClusters(
+  const std::vector<std::vector<ClusterPoint>>& pieces, std::size_t clusters)
+{
+  std::vector<std::vector<ClusterPoint>> whole(clusters);
+  std::map<std::pair<std::int32_t, PointKey>, std::size_t> holder; // the lowest rank
+  for (std::size_t r = 0; r < pieces.size(); ++r)
+  {
+    for (const ClusterPoint& point : pieces[r])
+    {
+      if (point.Cluster < 0 || static_cast<std::size_t>(point.Cluster) >= clusters)
+      {
+        continue;
+      }
+      const auto first = holder.emplace(std::make_pair(point.Cluster, PointKey::Of(point.X)), r);
+      if (first.second || first.first->second == r)
+      {
+        whole[static_cast<std::size_t>(point.Cluster)].push_back(point);
+      }
+    }
+  }
+  for (std::vector<ClusterPoint>& list : whole)
+  {
+    std::stable_sort(list.begin(), list.end(),
+      [](const ClusterPoint& a, const ClusterPoint& b) { return a.Order < b.Order; });
+  }
+  return whole;
 }
 
 std::vector<double> SumSharedNormals(const std::vector<std::vector<PointKey>>& keys,

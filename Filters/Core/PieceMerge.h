@@ -32,6 +32,7 @@
 #define ToonHighlights_PieceMerge_h
 
 #include <array>
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
@@ -108,6 +109,22 @@ struct MergedClusters
 
 /// The global clusters of `pieces` (one per rank, in rank order).
 MergedClusters MergePieces(const std::vector<PieceClusters>& pieces);
+
+/// A point of a cluster as a piece sends it, for the whole cluster's point list.
+struct ClusterPoint
+{
+  std::int32_t Cluster = 0;
+  std::int64_t Order = 0;
+  double X[3] = { 0.0, 0.0, 0.0 };
+};
+
+/**
+ * Each of `clusters` clusters' points from every piece's `pieces[r]` (rank order): a
+ * position of a cluster once, from the lowest rank sending it (the table's counting rule),
+ * ordered by order key (equal keys in rank order). The same on every rank.
+ */
+std::vector<std::vector<ClusterPoint>> WholeClusters(
+  const std::vector<std::vector<ClusterPoint>>& pieces, std::size_t clusters);
 
 /**
  * The normal sums of `rank`'s shared points over every piece: `keys[r]` and `sums[r]` (3

@@ -60,12 +60,15 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   }
   std::swap(this->Assigned, this->Reset);
   this->Assigned.clear();
+  this->Stages.clear();
+  std::uint8_t stage = 0;
   const auto claim = [&](std::int64_t p, std::size_t c)
   {
     if (labels[p] < 0.0F)
     {
       labels[p] = static_cast<float>(c);
       this->Assigned.push_back(p);
+      this->Stages.push_back(stage);
     }
   };
   // Points, then rings, in increasing order: a ring point between two clusters takes the
@@ -74,6 +77,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   for (const auto& group :
     { std::make_pair(std::size_t{ 0 }, split), std::make_pair(split, members.size()) })
   {
+    const std::uint8_t first = stage; // 0 for the clusters, 3 for the fading projectors
     for (std::size_t c = group.first; c < group.second; ++c)
     {
       for (std::int64_t p : members[c])
@@ -81,6 +85,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
         claim(p, c);
       }
     }
+    stage = static_cast<std::uint8_t>(first + 1);
     for (std::size_t c = group.first; c < group.second; ++c)
     {
       for (std::int64_t p : members[c])
@@ -88,6 +93,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
         links.ForEachPointAround(p, [&](std::int64_t q) { claim(q, c); });
       }
     }
+    stage = static_cast<std::uint8_t>(first + 2);
     for (std::size_t c = group.first; c < std::min(group.second, reach.size()); ++c)
     {
       for (std::int64_t p : reach[c])
@@ -96,6 +102,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
         links.ForEachPointAround(p, [&](std::int64_t q) { claim(q, c); });
       }
     }
+    stage = static_cast<std::uint8_t>(first + 3);
   }
 }
 

@@ -116,11 +116,19 @@ public:
   const std::vector<std::int64_t>& ResetEntries() const { return this->Reset; }
   ///@}
 
+  /**
+   * What claimed each Written() entry, in the order claims go (a lower stage wins, then a
+   * lower id): 0 a cluster's point, 1 its ring, 2 its reach, 3..5 the same for the fading
+   * projectors. Pieces of a distributed mesh compare claims at their seams with it.
+   */
+  const std::vector<std::uint8_t>& WrittenStages() const { return this->Stages; }
+
   /// Bytes held.
-  std::int64_t Bytes() const { return HeldBytes(this->Assigned, this->Reset); }
+  std::int64_t Bytes() const { return HeldBytes(this->Assigned, this->Reset, this->Stages); }
 
 private:
   std::vector<std::int64_t> Assigned; ///< entries written by the last call
+  std::vector<std::uint8_t> Stages;   ///< what claimed each of them
   std::vector<std::int64_t> Reset;    ///< entries the last call reset (the call before's)
 };
 

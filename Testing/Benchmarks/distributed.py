@@ -4,8 +4,8 @@ over the MPI ranks (slabs of longitude), one core per rank.
 usage: [mpiexec -np N] pvbatch --symmetric distributed.py POINTS OUTPUT.json [FRAMES] [--check]
 
 Times the first execution (set-up: graph, normals, patches, grids) and the frames of a
-camera turning 0.5 degree a frame (Exact search, MinRectangle projectors, no tracking:
-tracking is not distributed yet, so it is off on one rank too), each as the
+camera turning 0.5 degree a frame (Exact search, tracked clusters and smoothed
+projectors as by default, MinRectangle up vectors), each as the
 slowest rank's, and the bytes each rank sends to the others per frame and at set-up
 (GetSentBytes: a rank's contribution to the all-gathers, which deliver it to every other
 rank). The highlight faces the camera across a seam between two pieces. Appends one
@@ -100,10 +100,9 @@ def main():
     clusters = toon.vtkHighlightClusterFilter()
     clusters.SetCamera(camera)
     clusters.SetSearchModeToExact()
-    clusters.SetTrackClusters(False)  # tracking is not distributed yet: off on one rank too
     clusters.SetInputData(mesh)
     projectors = toon.vtkHighlightProjectorFilter()
-    projectors.SetUpVectorModeToMinRectangle()  # without tracking OBB runs CGAL every frame
+    projectors.SetUpVectorModeToMinRectangle()
     projectors.SetInputConnection(clusters.GetOutputPort())
 
     def look(azimuth):

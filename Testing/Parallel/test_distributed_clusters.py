@@ -9,7 +9,9 @@ the global controller. The oracle is the same filter on the whole mesh with no
 controller, on every rank: the global cluster table (counts, lights, peaks exactly;
 centres and mean normals to rounding), each piece's cluster ids and member lists, the
 normals at the seams, and exactly one rank holding each peak. With global point ids the
-cluster order is the whole mesh's; without, the same clusters in another order.
+cluster order is the whole mesh's; without, the same clusters in another order. Then the
+projectors in every up-vector mode, and along a camera orbit the track ids and ages and
+the coherent projectors and fades, frame after frame.
 """
 
 import os
@@ -219,7 +221,8 @@ def compare(name, whole, piece, global_ids, owned_points, with_global_ids, exten
 
 
 PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
-                    "HighlightProjectorMatrix", "HighlightDepthRange", "HighlightPatternOpacity")
+                    "HighlightProjectorMatrix", "HighlightDepthRange", "HighlightPatternOpacity",
+                    "HighlightProjectorTrackId")
 
 
 def project(clusters, mode, controller):
@@ -244,6 +247,40 @@ def compare_projectors(name, whole, piece, global_ids, owned_points, extent):
     expected = dsa.WrapDataObject(whole).PointData["HighlightProjectorId"][global_ids]
     check(np.array_equal(ids[owned_points], expected[owned_points]),
           label + "projector of every point (patterns continue across the seams)")
+
+
+def orbit(name, mesh, centre, extent, frames=8):
+    """Along a camera orbit, the distributed tracks, the coherent projectors and their fades
+    are the whole mesh's on one rank, frame after frame."""
+    piece, global_ids, owned = piece_of(mesh, False, True, None)
+    camera = vtkCamera()
+    chains = []
+    for data, controller in ((mesh, None), (piece, CONTROLLER)):
+        clusters = toon.vtkHighlightClusterFilter()
+        clusters.SetController(controller)
+        clusters.SetCamera(camera)
+        clusters.SetSearchModeToExact()
+        clusters.SetInputData(data)
+        projectors = toon.vtkHighlightProjectorFilter()
+        projectors.SetController(controller)
+        projectors.SetInputConnection(clusters.GetOutputPort())
+        chains.append(projectors)
+    tracked = 0
+    for frame in range(frames):
+        angle = np.radians(4.0 * frame)
+        direction = np.array([0.47 * np.cos(angle) - 0.3 * np.sin(angle), -0.83,
+                              0.47 * np.sin(angle) + 0.3 * np.cos(angle)])
+        camera.SetFocalPoint(*centre)
+        camera.SetPosition(*(centre + 3.0 * extent * direction))
+        for chain in chains:
+            chain.Update()
+        whole, out = (chain.GetOutput() for chain in chains)
+        label = f"{name} orbit frame {frame}: "
+        for array in ("HighlightTrackId", "HighlightTrackAge"):
+            check(np.array_equal(field(whole, array), field(out, array)), label + array)
+        compare_projectors(label + "coherent", whole, out, global_ids, owned, extent)
+        tracked += int(np.count_nonzero(field(out, "HighlightTrackAge") > 0))
+    check(tracked > 0, f"{name} orbit: tracks persist")
 
 
 def main():
@@ -288,6 +325,7 @@ def main():
                             crossing += compare(tag, whole, out, global_ids, owned, ids,
                                                 extent)
         check(crossing > 0, f"{name}: a highlight crosses a seam")
+        orbit(name, mesh, centre, extent)
         # Projectors from the whole clusters, in every up-vector mode (Curvature's jet
         # needs the peak's neighbourhood whole: with ghost cells).
         camera = vtkCamera()

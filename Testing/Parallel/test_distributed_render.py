@@ -6,8 +6,8 @@ usage: [mpiexec -np N] pvbatch test_distributed_render.py PLUGIN MESH_DIR OUTPUT
 write:   splits a sphere and the elephant into RANKS pieces (slabs across the view, so
          the highlight facing the camera straddles a seam) as ParaView's partitioned
          polydata files (.pvtp, ASCII pieces: Debian 12's expat reads those);
-render:  shows each file with Toon Highlights and a headlight, 400 x 400 (tracking off:
-         not distributed yet), and writes
+render:  shows each file with Toon Highlights (its defaults: tracked highlights, smoothed
+         projectors) and a headlight, 400 x 400, and writes
          NAME-<mesh>.png, plus NAME-<mesh>-ranks.png coloured by process id;
 server:  (pvpython) starts `mpiexec -np RANKS pvserver`, connects to it and renders as
          `render` does, on the server (IceT compositing there);
@@ -160,10 +160,6 @@ def render(plugin, output_dir, name):
         display.SetRepresentationType("Toon Highlights")
         display.DiffuseColor = [0.95, 0.45, 0.2]
         display.ToonPattern = "Star"
-        # Tracking is not distributed yet (the clusters are fresh on every rank): the one-rank
-        # oracle without it, so that both pictures come from the same construction.
-        display.ToonTrackHighlights = 0
-        display.ToonSmoothProjectors = 0
         view.CameraPosition = [0.0, 0.0, 1.0]
         view.CameraFocalPoint = [0.0, 0.0, 0.0]
         view.CameraViewUp = [0.0, 1.0, 0.0]
