@@ -69,9 +69,10 @@
  * from the whole cluster, in every up-vector mode; the spacing and Curvature's neighbourhood
  * come from the rank holding the peak. A pattern's reach (beyond its cluster) is carried
  * across the piece boundaries, and MinimumPatternSupport counts what every piece covers, so
- * the same patterns are shown and continue across the seams. SplitElongated is not
- * distributed (a warning; the patterns are not split), and without the cluster filter's
- * tracks there is no temporal coherence. docs/scale-out.md says what travels.
+ * the same patterns are shown and continue across the seams; the cluster filter's tracks
+ * are the same on every rank, and so are the coherent projectors and their fades.
+ * SplitElongated is not distributed (a warning; the patterns are not split).
+ * docs/scale-out.md says what travels.
  */
 #ifndef vtkHighlightProjectorFilter_h
 #define vtkHighlightProjectorFilter_h

@@ -4,7 +4,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <map>
 #include <numeric>
 #include <utility>
 
@@ -275,21 +274,51 @@ MergedClusters MergePieces(const std::vector<PieceClusters>& pieces)
 std::vector<std::vector<ClusterPoint>> WholeClusters(
   const std::vector<std::vector<ClusterPoint>>& pieces, std::size_t clusters)
 {
-  std::vector<std::vector<ClusterPoint>> whole(clusters);
-  std::map<std::pair<std::int32_t, PointKey>, std::size_t> holder; // the lowest rank
+  // Every point by cluster, position and rank: a position's entries from its lowest rank.
+  struct Entry
+  {
+    PointKey Key;
+    std::int32_t Cluster;
+    std::uint32_t Rank;
+    const ClusterPoint* Point;
+  };
+  std::vector<Entry> entries;
   for (std::size_t r = 0; r < pieces.size(); ++r)
   {
     for (const ClusterPoint& point : pieces[r])
     {
-      if (point.Cluster < 0 || static_cast<std::size_t>(point.Cluster) >= clusters)
+      if (point.Cluster >= 0 && static_cast<std::size_t>(point.Cluster) < clusters)
       {
-        continue;
+        entries.push_back(
+          { PointKey::Of(point.X), point.Cluster, static_cast<std::uint32_t>(r), &point });
       }
-      const auto first = holder.emplace(std::make_pair(point.Cluster, PointKey::Of(point.X)), r);
-      if (first.second || first.first->second == r)
-      {
-        whole[static_cast<std::size_t>(point.Cluster)].push_back(point);
-      }
+    }
+  }
+  const auto less = [](const Entry& a, const Entry& b)
+  {
+    if (a.Cluster != b.Cluster)
+    {
+      return a.Cluster < b.Cluster;
+    }
+    if (!(a.Key == b.Key))
+    {
+      return a.Key < b.Key;
+    }
+    return a.Rank != b.Rank ? a.Rank < b.Rank : a.Point < b.Point;
+  };
+  std::sort(entries.begin(), entries.end(), less);
+  std::vector<std::vector<ClusterPoint>> whole(clusters);
+  std::uint32_t lowest = 0; // the first rank of the current position's entries
+  for (std::size_t k = 0; k < entries.size(); ++k)
+  {
+    const Entry& entry = entries[k];
+    if (k == 0 || entries[k - 1].Cluster != entry.Cluster || !(entries[k - 1].Key == entry.Key))
+    {
+      lowest = entry.Rank;
+    }
+    if (entry.Rank == lowest)
+    {
+      whole[static_cast<std::size_t>(entry.Cluster)].push_back(*entry.Point);
     }
   }
   for (std::vector<ClusterPoint>& list : whole)

@@ -179,3 +179,29 @@ TEST(PieceMerge, SharedNormalSumsAddEveryPiecesPolygonsInRankOrder)
   EXPECT_EQ(back[0], 1.0);
   EXPECT_EQ(back[2], 3.0);
 }
+
+TEST(PieceMerge, WholeClustersTakeEachPositionOnceFromItsLowestRankInOrder)
+{
+  // Cluster 0: x = 1 on ranks 0 and 2 (twice on rank 2: welded duplicates there), x = 2 on
+  // rank 1 only; cluster 1: x = 1 on rank 2 only. Order keys give the order.
+  const auto point = [](std::int32_t cluster, std::int64_t order, double x)
+  {
+    toon::ClusterPoint p;
+    p.Cluster = cluster;
+    p.Order = order;
+    p.X[0] = x;
+    return p;
+  };
+  const std::vector<std::vector<toon::ClusterPoint>> pieces = {
+    { point(0, 7, 1.0) },
+    { point(0, 3, 2.0), point(5, 1, 0.0) }, // cluster 5 does not exist: left out
+    { point(0, 8, 1.0), point(0, 9, 1.0), point(1, 4, 1.0) },
+  };
+  const std::vector<std::vector<toon::ClusterPoint>> whole = toon::WholeClusters(pieces, 2);
+  ASSERT_EQ(whole.size(), 2U);
+  ASSERT_EQ(whole[0].size(), 2U);
+  EXPECT_EQ(whole[0][0].Order, 3);
+  EXPECT_EQ(whole[0][1].Order, 7); // rank 0's copy of x = 1, not rank 2's two
+  ASSERT_EQ(whole[1].size(), 1U);
+  EXPECT_EQ(whole[1][0].Order, 4);
+}

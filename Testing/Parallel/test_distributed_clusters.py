@@ -11,7 +11,8 @@ centres and mean normals to rounding), each piece's cluster ids and member lists
 normals at the seams, and exactly one rank holding each peak. With global point ids the
 cluster order is the whole mesh's; without, the same clusters in another order. Then the
 projectors in every up-vector mode, and along a camera orbit the track ids and ages and
-the coherent projectors and fades, frame after frame.
+the coherent projectors and fades, frame after frame. The hard cases must come up: a
+rank with points but no highlight, a highlight a rank holds only in its ghost cells.
 """
 
 import os
@@ -137,6 +138,23 @@ def field(output, name):
     array = output.GetFieldData().GetArray(name)
     return vtk_to_numpy(array) if array is not None and array.GetNumberOfTuples() else \
         np.zeros((0,))
+
+
+def cases(whole, piece, global_ids, owned_points):
+    """The hard cases this piece saw: points but no highlight of its own while the mesh has
+    some, and highlights it holds only as ghost points (their owner has them)."""
+    members = field(piece, "HighlightMemberIds")
+    k = len(field(whole, "HighlightVertexCount"))
+    lonely = int(len(global_ids) > 0 and len(members) == 0 and k > 0)
+    ghost_only = 0
+    if len(global_ids) and not owned_points.all():
+        ids = dsa.WrapDataObject(whole).PointData["HighlightClusterId"]
+        ghost = set(global_ids[~owned_points].tolist())
+        owned = set(global_ids[owned_points].tolist())
+        for c in range(k):
+            points = set(np.flatnonzero(ids == c).tolist())
+            ghost_only += int(points <= ghost and not points & owned)
+    return lonely, ghost_only
 
 
 def spanning(k, cluster_ids):
@@ -295,6 +313,7 @@ def main():
         mesh.GetPointData().SetNormals(None)  # the filter computes them, across the seams
     # The last view looks across the seam of two pieces: the sphere's highlight straddles it.
     views = ([0.3, 0.2, 1.0], [-1.0, 0.4, 0.2], [0.47, -0.83, 0.0])
+    lonely = ghost_only = 0
     for name, mesh in meshes.items():
         crossing = 0
         bounds = np.array(mesh.GetBounds())
@@ -324,6 +343,9 @@ def main():
                                    f"global ids {ids} input normals {given is not None}")
                             crossing += compare(tag, whole, out, global_ids, owned, ids,
                                                 extent)
+                            seen = cases(whole, out, global_ids, owned)
+                            lonely += seen[0]
+                            ghost_only += seen[1]
         check(crossing > 0, f"{name}: a highlight crosses a seam")
         orbit(name, mesh, centre, extent)
         # Projectors from the whole clusters, in every up-vector mode (Curvature's jet
@@ -343,6 +365,9 @@ def main():
                                    project(whole, mode, None),
                                    project(clusters, mode, CONTROLLER), global_ids, owned,
                                    extent)
+    # The hard cases came up (their tables were checked above with the rest).
+    check(all_ranks_sum(lonely) > 0, "a rank with points and no highlight of its own")
+    check(all_ranks_sum(ghost_only) > 0, "a highlight that a rank holds only in ghost cells")
     failed = all_ranks_sum(len(FAILURES))
     if RANK == 0:
         print(f"{RANKS} ranks: {failed} failed check(s)" if failed else
