@@ -1331,14 +1331,25 @@ namespace
 {
 /**
  * Distributed tracking (collective): the tracker sees each global cluster's points from
- * every piece, named by their order keys, and reaches from the whole clusters and the
- * pieces' mean edge length, so every rank gives the same ids.
+ * every piece, named by their order keys (12 bytes a point), its radius as the farthest of
+ * the pieces' and the pieces' mean edge length, so every rank gives the same ids.
  */
 void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
   const vtkToonPieces& pieces, vtkDataArray* globalIds, FoundClusters& found)
 {
   const std::size_t count = found.Clusters.size();
-  std::vector<toon::ClusterPoint> mine;
+  toon::TrackingInput input;
+  for (const toon::HighlightCluster& cluster : found.Clusters)
+  {
+    input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
+  }
+  struct Member
+  {
+    std::int32_t Cluster;
+    std::int64_t Order;
+  };
+  std::vector<Member> mine;
+  mine.reserve(found.Members.size());
   for (std::size_t c = 0; c < count; ++c)
   {
     const std::int64_t end =
@@ -1346,54 +1357,68 @@ void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
     for (std::int64_t m = found.Offsets[c]; m < end; ++m)
     {
       const std::int64_t p = found.Members[m];
-      const double* x = cache->Points.data() + 3 * p;
       mine.push_back({ static_cast<std::int32_t>(c),
         globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
-                  : toon::RankOrderKey(pieces.Rank(), p),
-        { x[0], x[1], x[2] } });
+                  : toon::RankOrderKey(pieces.Rank(), p) });
     }
   }
-  const std::vector<std::vector<toon::ClusterPoint>> whole =
-    toon::WholeClusters(pieces.Gather(mine), count);
-  struct Edges
+  // A point several pieces hold has one global id (without global ids it has one name per
+  // piece, the same on every rank and from frame to frame).
+  std::vector<Member> all;
+  for (const std::vector<Member>& piece : pieces.Gather(mine))
   {
-    double Sum;
-    std::int64_t Count;
-  };
-  std::vector<Edges> edges(1, Edges{ 0.0, 0 });
-  if (cache)
-  {
-    const std::pair<double, std::int64_t> local = cache->Graph.EdgeLengths(cache->Points.data());
-    edges[0] = { local.first, local.second };
+    all.insert(all.end(), piece.begin(), piece.end());
   }
-  Edges all{ 0.0, 0 };
-  for (const std::vector<Edges>& piece : pieces.Gather(edges))
-  {
-    all.Sum += piece.empty() ? 0.0 : piece[0].Sum;
-    all.Count += piece.empty() ? 0 : piece[0].Count;
-  }
-  const double spacing = all.Count ? all.Sum / static_cast<double>(all.Count) : 0.0;
-
+  const auto key = [](const Member& m) { return std::make_pair(m.Cluster, m.Order); };
+  std::sort(
+    all.begin(), all.end(), [&](const Member& a, const Member& b) { return key(a) < key(b); });
+  all.erase(std::unique(all.begin(), all.end(),
+              [&](const Member& a, const Member& b) { return key(a) == key(b); }),
+    all.end());
   std::vector<std::int64_t> keys;
   std::vector<std::int64_t> offsets;
-  std::vector<double> xyz;
-  std::vector<std::int64_t> positions; // into xyz, for the reaches
-  toon::TrackingInput input;
+  keys.reserve(all.size());
+  std::size_t next = 0;
   for (std::size_t c = 0; c < count; ++c)
   {
     offsets.push_back(static_cast<std::int64_t>(keys.size()));
-    for (const toon::ClusterPoint& point : whole[c])
+    for (; next < all.size() && all[next].Cluster == static_cast<std::int32_t>(c); ++next)
     {
-      positions.push_back(static_cast<std::int64_t>(keys.size()));
-      keys.push_back(point.Order);
-      xyz.insert(xyz.end(), point.X, point.X + 3);
+      keys.push_back(all[next].Order);
     }
-    const toon::HighlightCluster& cluster = found.Clusters[c];
-    input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
+  }
+
+  // Each cluster's radius: the farthest of the pieces'; the slide: twice the mean edge.
+  std::vector<double> radius(count, 0.0);
+  double edges[2] = { 0.0, 0.0 }; // the length sum and count
+  if (cache)
+  {
+    radius =
+      toon::ClusterReach(cache->Points.data(), found.Members, found.Offsets, input.Centers, 0.0);
+    const std::pair<double, std::int64_t> local = cache->Graph.EdgeLengths(cache->Points.data());
+    edges[0] = local.first;
+    edges[1] = static_cast<double>(local.second);
+  }
+  radius.push_back(edges[0]);
+  radius.push_back(edges[1]);
+  std::vector<double> farthest(count, 0.0);
+  double total[2] = { 0.0, 0.0 };
+  for (const std::vector<double>& piece : pieces.Gather(radius))
+  {
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      farthest[c] = std::max(farthest[c], piece[c]);
+    }
+    total[0] += piece[count];
+    total[1] += piece[count + 1];
+  }
+  const double slide = total[1] > 0.0 ? 2.0 * total[0] / total[1] : 0.0;
+  for (std::size_t c = 0; c < count; ++c)
+  {
+    input.Reach.push_back(farthest[c] + slide);
   }
   input.Members = &keys;
   input.Offsets = &offsets;
-  input.Reach = toon::ClusterReach(xyz.data(), positions, offsets, input.Centers, 2.0 * spacing);
   input.Lights = found.Lights;
   found.Tracks = tracker.Update(input);
   found.Tracked = true;

@@ -27,32 +27,25 @@ bool vtkToonPieces::Any(bool value) const
   return any != 0;
 }
 
-std::vector<std::vector<char>> vtkToonPieces::GatherBytes(const std::vector<char>& bytes) const
+std::unique_ptr<char[]> vtkToonPieces::GatherBytes(
+  const char* bytes, std::size_t length, std::vector<long long>& offsets) const
 {
-  if (!this->Distributed())
-  {
-    return { bytes };
-  }
   const auto ranks = static_cast<std::size_t>(this->Ranks);
-  vtkIdType length = static_cast<vtkIdType>(bytes.size());
+  const auto mine = static_cast<vtkIdType>(length);
   std::vector<vtkIdType> lengths(ranks, 0);
-  this->Controller->AllGather(&length, lengths.data(), 1);
-  std::vector<vtkIdType> offsets(ranks, 0);
-  vtkIdType total = 0;
+  this->Controller->AllGather(&mine, lengths.data(), 1);
+  std::vector<vtkIdType> starts(ranks, 0);
+  offsets.assign(ranks + 1, 0);
   for (std::size_t r = 0; r < ranks; ++r)
   {
-    offsets[r] = total;
-    total += lengths[r];
+    starts[r] = static_cast<vtkIdType>(offsets[r]);
+    offsets[r + 1] = offsets[r] + lengths[r];
   }
-  std::vector<char> all(static_cast<std::size_t>(total) + 1); // never empty: a valid pointer
+  // Not zero-filled: every byte is received (and one more, so the pointer is valid).
+  std::unique_ptr<char[]> all(new char[static_cast<std::size_t>(offsets[ranks]) + 1]);
   char unused = 0;
   this->Controller->AllGatherV(
-    bytes.empty() ? &unused : bytes.data(), all.data(), length, lengths.data(), offsets.data());
-  this->SentBytes += static_cast<long long>(sizeof(length)) + length;
-  std::vector<std::vector<char>> out(ranks);
-  for (std::size_t r = 0; r < ranks; ++r)
-  {
-    out[r].assign(all.begin() + offsets[r], all.begin() + offsets[r] + lengths[r]);
-  }
-  return out;
+    length ? bytes : &unused, all.get(), mine, lengths.data(), starts.data());
+  this->SentBytes += static_cast<long long>(sizeof(mine)) + mine;
+  return all;
 }

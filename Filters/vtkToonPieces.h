@@ -12,6 +12,7 @@
 #define vtkToonPieces_h
 
 #include <cstring>
+#include <memory>
 #include <type_traits>
 #include <vector>
 
@@ -35,19 +36,20 @@ public:
   std::vector<std::vector<T>> Gather(const std::vector<T>& values) const
   {
     static_assert(std::is_trivially_copyable<T>::value, "sent as bytes");
-    std::vector<char> bytes(values.size() * sizeof(T));
-    if (!bytes.empty())
+    if (!this->Distributed())
     {
-      std::memcpy(bytes.data(), values.data(), bytes.size());
+      return { values };
     }
-    const std::vector<std::vector<char>> gathered = this->GatherBytes(bytes);
-    std::vector<std::vector<T>> out(gathered.size());
-    for (std::size_t r = 0; r < gathered.size(); ++r)
+    std::vector<long long> offsets;
+    const std::unique_ptr<char[]> all = this->GatherBytes(
+      reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T), offsets);
+    std::vector<std::vector<T>> out(static_cast<std::size_t>(this->Ranks));
+    for (std::size_t r = 0; r < out.size(); ++r)
     {
-      out[r].resize(gathered[r].size() / sizeof(T));
+      out[r].resize(static_cast<std::size_t>(offsets[r + 1] - offsets[r]) / sizeof(T));
       if (!out[r].empty())
       {
-        std::memcpy(out[r].data(), gathered[r].data(), out[r].size() * sizeof(T));
+        std::memcpy(out[r].data(), all.get() + offsets[r], out[r].size() * sizeof(T));
       }
     }
     return out;
@@ -57,7 +59,9 @@ public:
   long long GetSentBytes() const { return this->SentBytes; }
 
 private:
-  std::vector<std::vector<char>> GatherBytes(const std::vector<char>& bytes) const;
+  /// Every rank's bytes one after the other; rank r's from offsets[r] to offsets[r + 1].
+  std::unique_ptr<char[]> GatherBytes(
+    const char* bytes, std::size_t length, std::vector<long long>& offsets) const;
 
   vtkMultiProcessController* Controller = nullptr;
   int LocalRank = 0;

@@ -283,6 +283,12 @@ std::vector<std::vector<ClusterPoint>> WholeClusters(
     const ClusterPoint* Point;
   };
   std::vector<Entry> entries;
+  std::size_t total = 0;
+  for (const std::vector<ClusterPoint>& piece : pieces)
+  {
+    total += piece.size();
+  }
+  entries.reserve(total);
   for (std::size_t r = 0; r < pieces.size(); ++r)
   {
     for (const ClusterPoint& point : pieces[r])
