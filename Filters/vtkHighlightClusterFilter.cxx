@@ -1226,11 +1226,7 @@ void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkD
   const double* normals, const toon::PointFields& fields, FoundClusters& found)
 {
   const int rank = pieces.Rank();
-  const auto orderOf = [&](std::int64_t p)
-  {
-    return globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
-                     : toon::RankOrderKey(rank, p);
-  };
+
   const std::size_t local = found.Clusters.size();
   const auto end = [&](std::size_t c) {
     return c + 1 < local ? found.Offsets[c + 1] : static_cast<std::int64_t>(found.Members.size());
@@ -1247,7 +1243,7 @@ void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkD
       double unit[3];
       toon::MeshGraph::UnitNormal(normals + 3 * p, unit);
       const double intensity = fields.Intensity[p];
-      const std::int64_t order = orderOf(p);
+      const std::int64_t order = pieces.OrderKey(globalIds, p);
       if (cache->IsShared[cache->Graph.WeldGroup(static_cast<toon::VertexId>(p))])
       {
         toon::SharedMember member;
@@ -1357,9 +1353,7 @@ void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
     for (std::int64_t m = found.Offsets[c]; m < end; ++m)
     {
       const std::int64_t p = found.Members[m];
-      mine.push_back({ static_cast<std::int32_t>(c),
-        globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
-                  : toon::RankOrderKey(pieces.Rank(), p) });
+      mine.push_back({ static_cast<std::int32_t>(c), pieces.OrderKey(globalIds, p) });
     }
   }
   // A point several pieces hold has one global id (without global ids it has one name per

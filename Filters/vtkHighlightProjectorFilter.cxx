@@ -617,8 +617,8 @@ bool EarlierPoint(const GatheredPoint& a, const GatheredPoint& b)
   return a.Order < b.Order;
 }
 
-/// Distributed: every cluster's points from every piece, and what its peak's piece sees
-/// around the peak.
+/// Distributed: every cluster's points from every piece, and the points around its peak
+/// over every piece.
 struct GatheredClusters
 {
   GatheredLists Points; ///< each position once (from the lowest rank holding it), by order
@@ -694,8 +694,8 @@ struct MeshState
   std::vector<std::int64_t> Filled; ///< FillAcrossPieces' points, reset the next time
 
   /**
-   * Distributed: every cluster's points, gathered from every piece, and the surroundings of
-   * its peak from the piece holding it (collective). A position several pieces hold (their
+   * Distributed: every cluster's points, gathered from every piece, and the nearest points
+   * around its peak over every piece (collective). A position several pieces hold (their
    * boundaries) counts once, as in the cluster filter's table. What travels grows with the
    * highlights.
    */
@@ -710,10 +710,8 @@ struct MeshState
       for (const std::int64_t p : members[c])
       {
         const toon::Vector3 x = PointOf(points, p);
-        mine.push_back({ static_cast<std::int32_t>(c),
-          globalIds ? static_cast<std::int64_t>(globalIds->GetTuple1(p))
-                    : toon::RankOrderKey(pieces.Rank(), p),
-          { x[0], x[1], x[2] } });
+        mine.push_back(
+          { static_cast<std::int32_t>(c), pieces.OrderKey(globalIds, p), { x[0], x[1], x[2] } });
       }
     }
     GatheredClusters gathered;

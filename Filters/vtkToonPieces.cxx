@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonPieces.h"
 
+#include "PieceMerge.h"
+
 #include "vtkCommunicator.h"
+#include "vtkDataArray.h"
 #include "vtkMultiProcessController.h"
 
 vtkToonPieces::vtkToonPieces(vtkMultiProcessController* controller)
@@ -12,6 +15,12 @@ vtkToonPieces::vtkToonPieces(vtkMultiProcessController* controller)
     this->LocalRank = controller->GetLocalProcessId();
     this->Ranks = controller->GetNumberOfProcesses();
   }
+}
+
+long long vtkToonPieces::OrderKey(vtkDataArray* globalIds, long long p) const
+{
+  return globalIds ? static_cast<long long>(globalIds->GetTuple1(p))
+                   : static_cast<long long>(toon::RankOrderKey(this->LocalRank, p));
 }
 
 bool vtkToonPieces::Any(bool value) const

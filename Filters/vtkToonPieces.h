@@ -16,6 +16,7 @@
 #include <type_traits>
 #include <vector>
 
+class vtkDataArray;
 class vtkMultiProcessController;
 
 class vtkToonPieces
@@ -27,6 +28,12 @@ public:
   bool Distributed() const { return this->Ranks > 1; }
   int Rank() const { return this->LocalRank; }
   int NumberOfRanks() const { return this->Ranks; }
+
+  /**
+   * The order key of point `p` (toon::PieceMerge.h): its global id when the mesh has
+   * `globalIds`, else this rank and `p` (rank * 2^40 + p).
+   */
+  long long OrderKey(vtkDataArray* globalIds, long long p) const;
 
   /// Whether `value` holds on any rank.
   bool Any(bool value) const;
