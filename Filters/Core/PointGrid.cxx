@@ -89,14 +89,9 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   // Counting sort of the finite points by bucket, in increasing id order within each.
   const auto bucketOf = [&](const Real* x)
   {
-    std::array<std::int64_t, 3> cell{};
-    for (int k = 0; k < 3; ++k)
-    {
-      const double c = std::floor((static_cast<double>(x[k]) - this->Origin[k]) / this->Spacing[k]);
-      cell[k] =
-        static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[k] - 1)));
-    }
-    return this->BucketOf(cell);
+    const double at[3] = { static_cast<double>(x[0]), static_cast<double>(x[1]),
+      static_cast<double>(x[2]) };
+    return this->BucketOf(this->CellOf(at));
   };
   const std::int64_t buckets = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
   this->Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
@@ -124,6 +119,18 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   }
 }
 
+std::array<std::int64_t, 3> PointGrid::CellOf(const double x[3]) const
+{
+  std::array<std::int64_t, 3> cell{};
+  for (int k = 0; k < 3; ++k)
+  {
+    const double c = std::floor((x[k] - this->Origin[k]) / this->Spacing[k]);
+    cell[k] =
+      static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[k] - 1)));
+  }
+  return cell;
+}
+
 template <typename Real>
 void PointGrid::Nearest(
   const Real* xyz, const double at[3], int k, std::vector<std::int64_t>& nearest) const
@@ -134,13 +141,7 @@ void PointGrid::Nearest(
   {
     return;
   }
-  std::array<std::int64_t, 3> center{};
-  for (int a = 0; a < 3; ++a)
-  {
-    const double c = std::floor((at[a] - this->Origin[a]) / this->Spacing[a]);
-    center[a] =
-      static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[a] - 1)));
-  }
+  const std::array<std::int64_t, 3> center = this->CellOf(at);
   double scale = 0.0; // the size of the coordinates, for rounding
   for (int a = 0; a < 3; ++a)
   {
@@ -248,15 +249,7 @@ void PointGrid::At(const Real* xyz, const double at[3], std::vector<std::int64_t
   {
     return;
   }
-  // The bucket Build put such a point in.
-  std::array<std::int64_t, 3> cell{};
-  for (int k = 0; k < 3; ++k)
-  {
-    const double c = std::floor((at[k] - this->Origin[k]) / this->Spacing[k]);
-    cell[k] =
-      static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[k] - 1)));
-  }
-  const std::int64_t bucket = this->BucketOf(cell);
+  const std::int64_t bucket = this->BucketOf(this->CellOf(at)); // where Build put such a point
   for (std::int64_t j = this->Offsets[bucket]; j < this->Offsets[bucket + 1]; ++j)
   {
     const std::int64_t p = this->Ids[static_cast<std::size_t>(j)];

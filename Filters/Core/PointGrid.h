@@ -52,6 +52,9 @@ public:
   std::int64_t Bytes() const { return HeldBytes(this->Offsets, this->Ids); }
 
 private:
+  /// The grid cell of position `x` (clamped to the grid): where Build puts such a point.
+  std::array<std::int64_t, 3> CellOf(const double x[3]) const;
+
   std::int64_t BucketOf(const std::array<std::int64_t, 3>& cell) const
   {
     return cell[0] + this->Dimensions[0] * (cell[1] + this->Dimensions[1] * cell[2]);
