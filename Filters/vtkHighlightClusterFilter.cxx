@@ -817,6 +817,11 @@ vtkProperty* vtkHighlightClusterFilter::GetMaterial()
 
 vtkMTimeType vtkHighlightClusterFilter::GetMTime()
 {
+  Internals& internal = *this->Internal;
+  if (this->HoldView)
+  {
+    return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
+  }
   // Only what Eq. (1) reads counts: the camera's position, focal point, view up (for camera
   // lights) and projection, the lights in world coordinates, the actor's matrix and the four
   // coefficients; not, say, the camera's clipping range or the actor's colour, which a
@@ -852,7 +857,6 @@ vtkMTimeType vtkHighlightClusterFilter::GetMTime()
   view.insert(view.end(),
     { material->GetAmbient(), material->GetDiffuse(), material->GetSpecular(),
       material->GetSpecularPower() });
-  Internals& internal = *this->Internal;
   if (view != internal.ViewSignature)
   {
     internal.ViewSignature = std::move(view);
@@ -1622,6 +1626,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";
   os << indent << "NormalSmoothing: " << this->NormalSmoothing << "\n";
   os << indent << "TrackClusters: " << (this->TrackClusters ? "On" : "Off") << "\n";
+  os << indent << "HoldView: " << (this->HoldView ? "On" : "Off") << "\n";
   os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
   os << indent << "NumberOfShadedPoints: " << this->NumberOfShadedPoints << "\n";
 }

@@ -251,6 +251,18 @@ public:
   vtkGetObjectMacro(Controller, vtkMultiProcessController);
   ///@}
 
+  ///@{
+  /**
+   * While on, the filter's modification time ignores the view (camera, lights, actor,
+   * material): a change there re-executes it only once this is off again (default off).
+   * Distributed, every rank must execute together, but ParaView's ranks see a moved camera
+   * at different times (the root before the render, the others when the render
+   * synchronizes the cameras): its representation holds the view outside its renders.
+   */
+  void SetHoldView(bool hold) { this->HoldView = hold; } // not a modification itself
+  bool GetHoldView() const { return this->HoldView; }
+  ///@}
+
   /// Bytes this rank sent to the others in the last execution (0 on one rank), for the
   /// scale-out report.
   vtkTypeInt64 GetSentBytes() const { return this->SentBytes; }
@@ -341,6 +353,7 @@ protected:
   vtkCamera* Camera = nullptr;
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 SentBytes = 0;
+  bool HoldView = false;
   vtkWeakPointer<vtkProp3D> Prop3D;
   vtkWeakPointer<vtkRenderer> Renderer;
   double BrightThreshold = 0.5;

@@ -6,6 +6,7 @@
 #include "vtkToonCompositePolyDataMapper.h"
 #include "vtkToonShading.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkCompositePolyDataMapper2.h"
 #include "vtkDataObject.h"
@@ -15,6 +16,7 @@
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
 #include "vtkRenderer.h"
+#include "vtkWeakPointer.h"
 
 #include <array>
 #include <cmath>
@@ -56,6 +58,9 @@ struct vtkToonHighlightsRepresentation::Internals
 {
   Path Full;
   Path LevelOfDetail;
+  vtkWeakPointer<vtkRenderer> Observed; ///< the renderer whose renders release the view
+  unsigned long StartTag = 0;
+  unsigned long EndTag = 0;
   vtkNew<vtkToonShading> Shading;
   bool AutomaticHighlightColor = true;
   int Pattern = 1;
@@ -96,6 +101,7 @@ vtkToonHighlightsRepresentation::vtkToonHighlightsRepresentation()
 
 vtkToonHighlightsRepresentation::~vtkToonHighlightsRepresentation()
 {
+  this->HoldViewOutsideRenders(nullptr); // the renderer may outlive the representation
   delete this->Internal;
 }
 
@@ -127,8 +133,54 @@ int vtkToonHighlightsRepresentation::ProcessViewRequest(
     internal.Full.Mapper->vtkMapper::ShallowCopy(this->Mapper);
     internal.LevelOfDetail.Mapper->vtkMapper::ShallowCopy(this->LODMapper);
     this->ForEachPath([&](Path& path) { path.Clusters->SetRenderer(renderer); });
+    this->HoldViewOutsideRenders(renderer);
   }
   return 1;
+}
+
+void vtkToonHighlightsRepresentation::HoldViewOutsideRenders(vtkRenderer* renderer)
+{
+  // The view reaches the filters only while `renderer` renders: after its start (ParaView's
+  // synchronized renderers give every rank the root's camera there, at a higher priority)
+  // and until its end. So on ParaView's MPI engine every rank's filters see a moved camera
+  // together, and their collective steps match (the view's bounds pass before the render
+  // would run them on the root alone).
+  Internals& internal = *this->Internal;
+  if (renderer == internal.Observed.Get())
+  {
+    return;
+  }
+  if (vtkRenderer* previous = internal.Observed)
+  {
+    previous->RemoveObserver(internal.StartTag);
+    previous->RemoveObserver(internal.EndTag);
+  }
+  internal.Observed = renderer;
+  const auto hold = [this](bool on)
+  { this->ForEachPath([on](Path& path) { path.Clusters->SetHoldView(on); }); };
+  hold(renderer != nullptr);
+  if (!renderer)
+  {
+    return;
+  }
+  vtkNew<vtkCallbackCommand> start;
+  start->SetClientData(this);
+  start->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*)
+    {
+      static_cast<vtkToonHighlightsRepresentation*>(self)->ForEachPath(
+        [](Path& path) { path.Clusters->SetHoldView(false); });
+    });
+  vtkNew<vtkCallbackCommand> end;
+  end->SetClientData(this);
+  end->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*)
+    {
+      static_cast<vtkToonHighlightsRepresentation*>(self)->ForEachPath(
+        [](Path& path) { path.Clusters->SetHoldView(true); });
+    });
+  internal.StartTag = renderer->AddObserver(vtkCommand::StartEvent, start, -10.0F);
+  internal.EndTag = renderer->AddObserver(vtkCommand::EndEvent, end, -10.0F);
 }
 
 void vtkToonHighlightsRepresentation::SetNumberOfTones(int tones)

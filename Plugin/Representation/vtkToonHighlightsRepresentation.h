@@ -31,6 +31,7 @@
 class vtkHighlightClusterFilter;
 class vtkHighlightProjectorFilter;
 class vtkToonCompositePolyDataMapper;
+class vtkRenderer;
 class vtkToonShading;
 
 class TOONHIGHLIGHTSPARAVIEW_EXPORT vtkToonHighlightsRepresentation
@@ -156,6 +157,7 @@ private:
   template <typename Function>
   void ForEachPath(Function function);
   void UpdatePattern();
+  void HoldViewOutsideRenders(vtkRenderer* renderer);
 
   struct Internals;
   Internals* Internal;

@@ -166,6 +166,12 @@ def render(plugin, output_dir, name):
         view.ResetCamera()
         Render(view)
         SaveScreenshot(os.path.join(output_dir, f"{name}-{mesh}.png"), view)
+        # The camera turned as a user turns it: the root sees each move before the other
+        # ranks do (a filter executing on the root alone hung here once).
+        for _ in range(4):
+            view.GetActiveCamera().Azimuth(3.0)
+            Render(view)
+        SaveScreenshot(os.path.join(output_dir, f"{name}-{mesh}-turned.png"), view)
         ranks = Show(ProcessIdScalars(Input=reader), view)
         ColorBy(ranks, ("POINTS", "ProcessId"))
         Hide(reader, view)
@@ -181,6 +187,10 @@ def compare(output_dir):
             error = image_error(os.path.join(output_dir, f"{name}-{mesh}.png"), serial)
             check(error < 0.2, f"{mesh}: {name} picture against one rank's: {error:.3f}% of "
                                "pixels differ")
+            error = image_error(os.path.join(output_dir, f"{name}-{mesh}-turned.png"),
+                                os.path.join(output_dir, f"serial-{mesh}-turned.png"))
+            check(error < 0.2, f"{mesh}: {name} after the camera turned, against one rank's: "
+                               f"{error:.3f}% of pixels differ")
             ranks = pixels(os.path.join(output_dir, f"{name}-{mesh}-ranks.png"))
             both = np.any(ranks[..., 2] > ranks[..., 0] + 40) and \
                 np.any(ranks[..., 0] > ranks[..., 2] + 40)
