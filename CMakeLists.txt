@@ -99,6 +99,7 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
     PLUGINS_FILE_NAME toonhighlights.plugins.xml
     TARGET ToonHighlights::plugins)
   set(TOONHIGHLIGHTS_PLUGIN_DIR "${CMAKE_BINARY_DIR}/lib/paraview-plugins/ToonHighlights")
+  add_subdirectory(Plugin/ExpatFix)
   add_subdirectory(Examples/ToonStudio)
 endif ()
 

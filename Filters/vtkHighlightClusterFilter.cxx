@@ -47,6 +47,7 @@
 #include "vtkUnsignedCharArray.h"
 #include "vtkWeakPointer.h"
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
@@ -54,6 +55,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkHighlightClusterFilter);
@@ -147,6 +149,15 @@ struct MeshState
   std::vector<toon::VertexId> SharedGroups;
   std::vector<std::uint8_t> IsShared;
   std::vector<double> SharedSums;
+  // Distributed Randomized: this piece's share of the whole mesh's sample, and what it was
+  // made from (the global ids array as of its time, the key space, fraction and seed).
+  std::vector<toon::VertexId> PieceSamples;
+  vtkWeakPointer<vtkDataArray> SampledIds;
+  vtkMTimeType SampledIdsTime = 0;
+  std::int64_t SampledKeySpace = -1;
+  double SampledFraction = -1.0;
+  vtkTypeUInt64 SampledSeed = 0;
+  std::int64_t LargestKey = -1; ///< the largest global id of SampledIds
   // Buffers of the lights after the first.
   std::vector<std::vector<float>> ExtraIntensity;
   std::vector<std::vector<std::uint8_t>> ExtraLabel;
@@ -574,13 +585,174 @@ struct SearchSettings
   int NormalSmoothing;
 };
 
+/**
+ * Distributed Randomized search (toon::PieceSampling), collective: every rank makes the
+ * same calls, with points or not. With global point ids on every piece that has points,
+ * each piece samples its points of the whole mesh's sample (the global ids are the keys),
+ * so the pieces together sample what one rank would; without, each piece samples its own.
+ * Either way a cluster reached in one piece is grown in every piece it crosses into: each
+ * round the pieces all-gather the shared points (by position) they newly clustered.
+ */
+class RandomizedAcrossPieces
+{
+public:
+  RandomizedAcrossPieces(MeshState* cache, const vtkToonPieces& pieces, vtkDataArray* globalIds,
+    const SearchSettings& settings)
+    : Cache(cache)
+    , Pieces(pieces)
+  {
+    const bool withIds = globalIds && globalIds->GetNumberOfComponents() == 1;
+    if (pieces.Any(cache && !withIds))
+    {
+      return; // some piece cannot name its points: each samples its own
+    }
+    if (cache)
+    {
+      this->UpdateLargestKey(globalIds);
+    }
+    long long largest = cache ? cache->LargestKey : -1;
+    for (const std::vector<long long>& other : pieces.Gather(std::vector<long long>{ largest }))
+    {
+      largest = std::max(largest, other.front());
+    }
+    if (cache)
+    {
+      this->UpdateSamples(globalIds, largest + 1, settings);
+      this->Sampling.Samples = &cache->PieceSamples;
+    }
+  }
+
+  /// The sampling of one light's search (the next one's: what was sent is forgotten).
+  const toon::PieceSampling* ForLight()
+  {
+    this->Sent.assign(this->Cache ? this->Cache->Graph.NumberOfWeldedVertices() : 0, 0);
+    this->Sampling.Exchange =
+      [this](const std::vector<toon::VertexId>& clustered, std::vector<toon::VertexId>& seeds)
+    { return this->Exchange(clustered, seeds); };
+    return &this->Sampling;
+  }
+
+  /// A rank without points: its part in the exchanges of one light's search.
+  void Drain()
+  {
+    this->ForLight();
+    std::vector<toon::VertexId> seeds;
+    while (this->Exchange({}, seeds))
+    {
+    }
+  }
+
+private:
+  void UpdateLargestKey(vtkDataArray* ids)
+  {
+    MeshState& cache = *this->Cache;
+    if (cache.SampledIds != ids || cache.SampledIdsTime != ids->GetMTime())
+    {
+      cache.LargestKey = -1;
+      for (vtkIdType p = 0; p < ids->GetNumberOfTuples(); ++p)
+      {
+        cache.LargestKey = std::max(cache.LargestKey, static_cast<std::int64_t>(ids->GetTuple1(p)));
+      }
+      cache.SampledKeySpace = -1; // the samples follow
+    }
+  }
+
+  void UpdateSamples(vtkDataArray* ids, std::int64_t keySpace, const SearchSettings& settings)
+  {
+    MeshState& cache = *this->Cache;
+    if (cache.SampledIds == ids && cache.SampledIdsTime == ids->GetMTime() &&
+      cache.SampledKeySpace == keySpace && cache.SampledFraction == settings.SampleFraction &&
+      cache.SampledSeed == settings.Seed)
+    {
+      return;
+    }
+    const vtkIdType n = ids->GetNumberOfTuples();
+    std::vector<std::int64_t> keys(static_cast<std::size_t>(n));
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      keys[p] = static_cast<std::int64_t>(ids->GetTuple1(p));
+    }
+    cache.PieceSamples = toon::HighlightClusterSearch::PieceSamples(keys.data(),
+      static_cast<toon::VertexId>(n), keySpace, settings.SampleFraction, settings.Seed);
+    cache.SampledIds = ids;
+    cache.SampledIdsTime = ids->GetMTime();
+    cache.SampledKeySpace = keySpace;
+    cache.SampledFraction = settings.SampleFraction;
+    cache.SampledSeed = settings.Seed;
+  }
+
+  /// One round: the shared weld groups this piece newly clustered go to every piece; the
+  /// groups the others sent that this piece holds come back as seeds.
+  bool Exchange(const std::vector<toon::VertexId>& clustered, std::vector<toon::VertexId>& seeds)
+  {
+    std::vector<toon::PointKey> send;
+    MeshState* cache = this->Cache;
+    if (cache)
+    {
+      for (const toon::VertexId p : clustered)
+      {
+        const toon::VertexId group = cache->Graph.WeldGroup(p);
+        if (cache->IsShared[group] && !this->Sent[group])
+        {
+          this->Sent[group] = 1;
+          send.push_back(toon::PointKey::Of(cache->Points.data() + 3 * std::size_t(p)));
+        }
+      }
+    }
+    const std::vector<std::vector<toon::PointKey>> all = this->Pieces.Gather(send);
+    bool any = false;
+    for (std::size_t r = 0; r < all.size(); ++r)
+    {
+      any = any || !all[r].empty();
+      if (!cache || static_cast<int>(r) == this->Pieces.Rank() || all[r].empty())
+      {
+        continue;
+      }
+      this->IndexSharedGroups();
+      for (const toon::PointKey& key : all[r])
+      {
+        const auto at = std::lower_bound(
+          this->Shared.begin(), this->Shared.end(), std::make_pair(key, toon::VertexId(0)));
+        if (at != this->Shared.end() && at->first == key && !this->Sent[at->second])
+        {
+          this->Sent[at->second] = 1; // the others know it
+          seeds.push_back(cache->Graph.WeldGroupFirst(at->second));
+        }
+      }
+    }
+    return any;
+  }
+
+  /// The shared groups by position (once per execution, when a piece sends some).
+  void IndexSharedGroups()
+  {
+    if (!this->Shared.empty() || this->Cache->SharedGroups.empty())
+    {
+      return;
+    }
+    const std::vector<toon::PointKey> keys = this->Cache->SharedKeys();
+    this->Shared.reserve(keys.size());
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+      this->Shared.emplace_back(keys[k], this->Cache->SharedGroups[k]);
+    }
+    std::sort(this->Shared.begin(), this->Shared.end());
+  }
+
+  MeshState* Cache;
+  const vtkToonPieces& Pieces;
+  toon::PieceSampling Sampling;
+  std::vector<std::uint8_t> Sent; ///< per weld group: every piece holding it knows it
+  std::vector<std::pair<toon::PointKey, toon::VertexId>> Shared;
+};
+
 /// One light's search in the filter's mode: its clusters in `found`, its labels in `target`.
 /// The exact search bounds patches under a similarity only; other matrices run Exhaustive.
 /// Returns false when the mode wrote every point (the next sparse run must reset them).
 bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& settings,
   const toon::VertexShading& shading, const toon::Material& material, const toon::ViewSetup& view,
   const double* model, const double thresholds[2], const toon::PointFields& target,
-  std::vector<toon::HighlightCluster>& found, vtkIdType& shaded)
+  std::vector<toon::HighlightCluster>& found, vtkIdType& shaded, RandomizedAcrossPieces* randomized)
 {
   toon::HighlightClusterSearch& search = cache.Searches[light];
   toon::ClusterSearchParameters parameters;
@@ -625,7 +797,8 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
     parameters.SampleFraction = settings.SampleFraction;
     parameters.Seed = settings.Seed;
     parameters.FrameCoherence = settings.FrameCoherence;
-    search.SearchRandomized(cache.Graph, shading, parameters, target, holdsLastRun, found);
+    search.SearchRandomized(cache.Graph, shading, parameters, target, holdsLastRun, found,
+      randomized ? randomized->ForLight() : nullptr);
   }
   shaded += search.ShadedCount();
   return !wroteEveryPoint;
@@ -1077,7 +1250,7 @@ bool SearchLights(MeshState& cache,
   const std::vector<vtkHighlightClusterFilter::SceneLight>& lights, const SearchSettings& settings,
   const toon::Material& material, toon::ViewSetup view, const ModelTransform& transform,
   const double thresholds[2], const toon::PointFields& fields, FoundClusters& result,
-  vtkIdType& shaded)
+  vtkIdType& shaded, RandomizedAcrossPieces* randomized)
 {
   const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
   if (lights.empty())
@@ -1101,7 +1274,7 @@ bool SearchLights(MeshState& cache,
       cache.Points.data(), normals, lit, view, transform.ModelOrNull(), transform.NormalOrNull());
     std::vector<toon::HighlightCluster> found;
     sparse = SearchLight(cache, l, settings, shading, lit, view, transform.ModelOrNull(),
-               thresholds, target, found, shaded) &&
+               thresholds, target, found, shaded, randomized) &&
       sparse;
     const auto clusterOffset = static_cast<std::int32_t>(result.Clusters.size());
     if (l > 0)
@@ -1536,18 +1709,30 @@ int vtkHighlightClusterFilter::RequestData(
   const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
     this->FrameCoherence, this->NormalSmoothing };
   toon::PointFields fields{};
+  vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
+  std::unique_ptr<RandomizedAcrossPieces> randomized;
+  if (pieces.Distributed() && this->SearchMode == Randomized)
+  {
+    randomized = std::make_unique<RandomizedAcrossPieces>(cache, pieces, globalIds, settings);
+  }
   if (cache)
   {
     cache->FinishNormals();
     fields = cache->PrepareArrays(numberOfPoints);
     const bool sparse = SearchLights(*cache, lights, settings, material, view, transform,
-      thresholds, fields, found, this->NumberOfShadedPoints);
+      thresholds, fields, found, this->NumberOfShadedPoints, randomized.get());
     cache->ArraysHoldLastRun = lights.size() == 1 && sparse;
     cache->RecordLabelChanges();
   }
+  else if (randomized)
+  {
+    for (std::size_t l = 0; l < lights.size(); ++l)
+    {
+      randomized->Drain();
+    }
+  }
   if (pieces.Distributed())
   {
-    vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
     MergeAcrossPieces(cache, pieces, globalIds,
       cache ? cache->ClassifyingNormals(settings.NormalSmoothing) : nullptr, fields, found);
     // A piece's new mesh is a new mesh for every rank: the tracks start afresh.

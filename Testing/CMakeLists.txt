@@ -217,6 +217,7 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   find_program(TOONHIGHLIGHTS_PVBATCH pvbatch REQUIRED)
   file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview/time-series")
+  file(MAKE_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}/paraview/expat-fix")
   add_test(NAME ParaView.Plugin
     COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_plugin.py"
             "$<TARGET_FILE:ToonHighlights>" "${TOONHIGHLIGHTS_MESH_DIR}/elephant.off"
@@ -243,12 +244,29 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.TimeSeries PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
 
-  # The plugin's VTP/VTU readers: every XML data mode opens with any expat.
+  # Preloaded: libToonExpatFix (Plugin/ExpatFix), ParaView's own XML readers work with Debian
+  # 12's expat, and so do RedistributeDataSet's transfers between ranks; after ASan's runtime
+  # when sanitized.
+  set(expat_fix_env ${python_env})
+  list(FILTER expat_fix_env EXCLUDE REGEX "^LD_PRELOAD=")
+  set(expat_fix_preload "$<TARGET_FILE:ToonExpatFix>")
+  if (TOONHIGHLIGHTS_SANITIZE)
+    set(expat_fix_preload "${asan_runtime}:${expat_fix_preload}")
+  endif ()
+  list(APPEND expat_fix_env "LD_PRELOAD=${expat_fix_preload}")
+  # The plugin's VTP/VTU readers: every XML data mode opens with any expat; and with the
+  # expat fix preloaded ParaView's own reader too.
   add_test(NAME ParaView.XmlReader
     COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_xml_reader.py"
             "$<TARGET_FILE:ToonHighlights>" "${CMAKE_CURRENT_BINARY_DIR}/paraview")
   set_tests_properties(ParaView.XmlReader PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300)
+  add_test(NAME ParaView.XmlReaderWithExpatFix
+    COMMAND "${TOONHIGHLIGHTS_PVBATCH}" "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_xml_reader.py"
+            "$<TARGET_FILE:ToonHighlights>" "${CMAKE_CURRENT_BINARY_DIR}/paraview/expat-fix"
+            stock-reads)
+  set_tests_properties(ParaView.XmlReaderWithExpatFix PROPERTIES
+    ENVIRONMENT "${expat_fix_env}" LABELS ParaView TIMEOUT 300)
 
   # The representation on collapsed and far-from-origin float32 meshes, in every mode.
   add_test(NAME ParaView.CollapsedMeshes
@@ -278,7 +296,7 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
               "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/test_distributed_clusters.py"
               "${TOONHIGHLIGHTS_MESH_DIR}")
     set_tests_properties(ParaView.DistributedClusters.${ranks}Ranks PROPERTIES
-      ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
+      ENVIRONMENT "${expat_fix_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
   endforeach ()
 
   set(distributed "${CMAKE_CURRENT_BINARY_DIR}/paraview/distributed")

@@ -214,6 +214,27 @@ void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph, const Verte
   this->Finish(shading, fields, clusters);
 }
 
+namespace
+{
+/// The number of strata (= samples) of a stratified sample of `n` keys.
+std::int64_t NumberOfStrata(std::int64_t n, double fraction)
+{
+  const auto wanted = static_cast<std::int64_t>(std::ceil(fraction * static_cast<double>(n)));
+  return std::clamp<std::int64_t>(wanted, 1, n);
+}
+
+/// Stratum i of k over n keys is [i*n/k, (i+1)*n/k): a jittered grid over the vertex order,
+/// which in meshes is usually spatially coherent, so the samples spread over the surface.
+std::int64_t StratumSample(std::int64_t i, std::int64_t k, std::int64_t n, std::uint64_t seed)
+{
+  // 128-bit products: global ids may pass 2^32 (VertexId bounds n for a whole mesh).
+  const auto lo = static_cast<std::int64_t>(static_cast<__int128>(i) * n / k);
+  const auto hi = static_cast<std::int64_t>(static_cast<__int128>(i + 1) * n / k);
+  const std::uint64_t r = Mix(seed ^ Mix(static_cast<std::uint64_t>(i)));
+  return lo + static_cast<std::int64_t>(r % static_cast<std::uint64_t>(hi - lo));
+}
+}
+
 std::vector<VertexId> HighlightClusterSearch::SampleVertices(
   VertexId n, double fraction, std::uint64_t seed)
 {
@@ -222,18 +243,48 @@ std::vector<VertexId> HighlightClusterSearch::SampleVertices(
   {
     return samples;
   }
-  const auto wanted = static_cast<std::int64_t>(std::ceil(fraction * static_cast<double>(n)));
-  const std::int64_t k = std::clamp<std::int64_t>(wanted, 1, n);
+  const std::int64_t k = NumberOfStrata(n, fraction);
   samples.reserve(static_cast<std::size_t>(k));
-  // Stratum i is [i*n/k, (i+1)*n/k): a jittered grid over the vertex order, which in
-  // meshes is usually spatially coherent, so the samples spread over the surface.
   for (std::int64_t i = 0; i < k; ++i)
   {
-    const std::int64_t lo = i * n / k;
-    const std::int64_t hi = (i + 1) * n / k;
-    const std::uint64_t r = Mix(seed ^ Mix(static_cast<std::uint64_t>(i)));
-    samples.push_back(static_cast<VertexId>(
-      lo + static_cast<std::int64_t>(r % static_cast<std::uint64_t>(hi - lo))));
+    samples.push_back(static_cast<VertexId>(StratumSample(i, k, n, seed)));
+  }
+  return samples;
+}
+
+bool HighlightClusterSearch::IsSampled(
+  std::int64_t key, std::int64_t keySpace, double fraction, std::uint64_t seed)
+{
+  if (key < 0 || key >= keySpace)
+  {
+    return false;
+  }
+  const std::int64_t k = NumberOfStrata(keySpace, fraction);
+  // The stratum holding `key`: the largest i with i*n/k <= key (k <= n, so strata are not
+  // empty).
+  const auto n = static_cast<__int128>(keySpace);
+  auto i = static_cast<std::int64_t>((static_cast<__int128>(key) * k + k - 1) / n);
+  while (i > 0 && static_cast<__int128>(i) * n / k > key)
+  {
+    --i;
+  }
+  while (i + 1 < k && static_cast<__int128>(i + 1) * n / k <= key)
+  {
+    ++i;
+  }
+  return StratumSample(i, k, keySpace, seed) == key;
+}
+
+std::vector<VertexId> HighlightClusterSearch::PieceSamples(
+  const std::int64_t* keys, VertexId n, std::int64_t keySpace, double fraction, std::uint64_t seed)
+{
+  std::vector<VertexId> samples;
+  for (VertexId p = 0; p < n; ++p)
+  {
+    if (IsSampled(keys[p], keySpace, fraction, seed))
+    {
+      samples.push_back(p);
+    }
   }
   return samples;
 }
@@ -290,7 +341,7 @@ bool HighlightClusterSearch::ShadeOnce(VertexId p, const VertexShading& shading,
 
 void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
   const ClusterSearchParameters& parameters, const PointFields& fields, bool fieldsHoldPreviousRun,
-  std::vector<HighlightCluster>& clusters)
+  std::vector<HighlightCluster>& clusters, const PieceSampling* piece)
 {
   const VertexId n = graph.NumberOfPoints();
   this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
@@ -315,9 +366,42 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
       trySeed(p);
     }
   }
-  for (VertexId p : SampleVertices(n, parameters.SampleFraction, parameters.Seed))
+  if (piece && piece->Samples)
   {
-    trySeed(p);
+    for (const VertexId p : *piece->Samples)
+    {
+      trySeed(p);
+    }
+  }
+  else
+  {
+    for (VertexId p : SampleVertices(n, parameters.SampleFraction, parameters.Seed))
+    {
+      trySeed(p);
+    }
+  }
+  if (piece && piece->Exchange)
+  {
+    // Rounds until no piece grows anything new: a cluster crossing several pieces reaches
+    // one more piece a round.
+    std::vector<VertexId> clustered;
+    std::vector<VertexId> seeds;
+    std::size_t sent = 0;
+    for (;;)
+    {
+      clustered.assign(
+        this->Members.begin() + static_cast<std::ptrdiff_t>(sent), this->Members.end());
+      sent = this->Members.size();
+      seeds.clear();
+      if (!piece->Exchange(clustered, seeds))
+      {
+        break;
+      }
+      for (const VertexId p : seeds)
+      {
+        trySeed(p);
+      }
+    }
   }
   this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
   this->Finish(shading, fields, clusters);

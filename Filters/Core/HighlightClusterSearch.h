@@ -24,6 +24,7 @@
 #include "ReflectionModel.h"
 
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace toon
@@ -86,6 +87,25 @@ struct ClusterSearchParameters
   bool FrameCoherence = true;   ///< Randomized: start from the previous run's clusters
 };
 
+/**
+ * A Randomized search on one piece of a mesh split over several processes (the caller's
+ * communication behind `Exchange`), so that the pieces together find what one search on
+ * the whole mesh finds:
+ * - with `Samples` (this piece's points whose global ids are in the whole mesh's sample,
+ *   HighlightClusterSearch::PieceSamples), the pieces sample what one search would; without,
+ *   each piece samples its own points;
+ * - a cluster reached in one piece is grown in the others through the points they share:
+ *   `Exchange` is given the points this piece clustered since its last call and fills
+ *   `seeds` with the points of this piece that other pieces' clusters reached. It returns
+ *   false, on every piece at the same call, when no piece clustered anything new.
+ */
+struct PieceSampling
+{
+  const std::vector<VertexId>* Samples = nullptr;
+  std::function<bool(const std::vector<VertexId>& clustered, std::vector<VertexId>& seeds)>
+    Exchange;
+};
+
 /// Per-point output arrays, each NumberOfPoints() long, owned by the caller.
 struct PointFields
 {
@@ -126,10 +146,12 @@ public:
    * Dark, cluster -1. `fieldsHoldPreviousRun` says whether `fields` still hold this
    * object's previous output (then only the points it wrote are reset, and the run costs
    * time proportional to what it shades, not to the mesh); otherwise every entry is reset.
+   * `piece` (may be null): the mesh is one piece of a distributed one, see PieceSampling.
    */
   void SearchRandomized(const MeshGraph& graph, const VertexShading& shading,
     const ClusterSearchParameters& parameters, const PointFields& fields,
-    bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
+    bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters,
+    const PieceSampling* piece = nullptr);
 
   /**
    * Exact search: shades only the patches whose Eq. (1) bound (NormalConePatches) reaches
@@ -179,6 +201,12 @@ public:
 
   /// The stratified sample of a Randomized run: ceil(fraction * n) points, one per stratum.
   static std::vector<VertexId> SampleVertices(VertexId n, double fraction, std::uint64_t seed);
+  /// Whether `key` is in SampleVertices(keySpace, fraction, seed), in constant time.
+  static bool IsSampled(
+    std::int64_t key, std::int64_t keySpace, double fraction, std::uint64_t seed);
+  /// The points p < n (increasing) whose `keys[p]` IsSampled: a piece's share of the sample.
+  static std::vector<VertexId> PieceSamples(const std::int64_t* keys, VertexId n,
+    std::int64_t keySpace, double fraction, std::uint64_t seed);
 
 private:
   /// Breadth-first growth from `seed` over specular points; appends them to Members.

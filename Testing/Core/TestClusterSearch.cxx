@@ -348,6 +348,76 @@ TEST(ClusterSearch, SamplesAreStratifiedAndDeterministic)
   EXPECT_EQ(toon::HighlightClusterSearch::SampleVertices(50, 1e-9, 3).size(), 1U);
 }
 
+TEST(ClusterSearch, APieceSamplesWhatTheWholeMeshSamples)
+{
+  // Oracle: SampleVertices on the whole key range. IsSampled must say yes exactly there.
+  for (const toon::VertexId n : { 1, 2, 7, 50, 999, 1000, 4097 })
+  {
+    for (const double fraction : { 1e-9, 0.01, 0.05, 0.3, 0.999, 1.0 })
+    {
+      for (const std::uint64_t seed : { 0ULL, 7ULL, 0xfeedULL })
+      {
+        const auto samples = toon::HighlightClusterSearch::SampleVertices(n, fraction, seed);
+        std::vector<char> sampled(static_cast<std::size_t>(n), 0);
+        for (const toon::VertexId s : samples)
+        {
+          sampled[static_cast<std::size_t>(s)] = 1;
+        }
+        for (toon::VertexId key = 0; key < n; ++key)
+        {
+          ASSERT_EQ(toon::HighlightClusterSearch::IsSampled(key, n, fraction, seed),
+            sampled[static_cast<std::size_t>(key)] != 0)
+            << "n " << n << " fraction " << fraction << " seed " << seed << " key " << key;
+        }
+        EXPECT_FALSE(toon::HighlightClusterSearch::IsSampled(-1, n, fraction, seed));
+        EXPECT_FALSE(toon::HighlightClusterSearch::IsSampled(n, n, fraction, seed));
+
+        // A piece holding every third key, in its own order, with a point without a key.
+        std::vector<std::int64_t> keys;
+        for (toon::VertexId key = n - 1; key >= 0; key -= 3)
+        {
+          keys.push_back(key);
+        }
+        keys.push_back(-1);
+        const auto piece = toon::HighlightClusterSearch::PieceSamples(
+          keys.data(), static_cast<toon::VertexId>(keys.size()), n, fraction, seed);
+        std::vector<toon::VertexId> expected;
+        for (std::size_t p = 0; p < keys.size(); ++p)
+        {
+          if (keys[p] >= 0 && sampled[static_cast<std::size_t>(keys[p])])
+          {
+            expected.push_back(static_cast<toon::VertexId>(p));
+          }
+        }
+        EXPECT_EQ(piece, expected);
+      }
+    }
+  }
+  // Key spaces past 32 bits (key * strata passes 2^63): in windows at the start, the middle
+  // and the end, each stratum [i*n/k, (i+1)*n/k) holds exactly one sampled key.
+  for (const std::int64_t n : { 8589934597LL, 4611686018427387904LL })
+  {
+    for (const double fraction : { 0.5, 0.3 })
+    {
+      const auto k = static_cast<std::int64_t>(std::ceil(fraction * static_cast<double>(n)));
+      for (const std::int64_t first : { std::int64_t(0), k / 2, k - 300 })
+      {
+        for (std::int64_t i = first; i < first + 300; ++i)
+        {
+          const auto lo = static_cast<std::int64_t>(static_cast<__int128>(i) * n / k);
+          const auto hi = static_cast<std::int64_t>(static_cast<__int128>(i + 1) * n / k);
+          int count = 0;
+          for (std::int64_t key = lo; key < hi; ++key)
+          {
+            count += toon::HighlightClusterSearch::IsSampled(key, n, fraction, 11) ? 1 : 0;
+          }
+          ASSERT_EQ(count, 1) << "n " << n << " stratum " << i;
+        }
+      }
+    }
+  }
+}
+
 TEST(ClusterSearch, RandomizedGrowsFromOneSampleAndSkipsTheRest)
 {
   // A 30x30 plane lit so that only a disc is specular (positional light close above it).

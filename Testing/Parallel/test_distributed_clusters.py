@@ -4,14 +4,17 @@ usage: mpiexec -np N pvbatch --symmetric test_distributed_clusters.py MESH_DIR
 
 Every rank reads the whole mesh, keeps its own piece (the cells whose centres fall in its
 slab along a tilted axis, optionally with one ring of ghost cells around them; with three
-or more ranks the last one gets no cells) and runs vtkHighlightClusterFilter on it with
+or more ranks the last one gets no cells; and ParaView's own partition: RedistributeDataSet
+of rank 0's mesh, then ExtractSurface) and runs vtkHighlightClusterFilter on it with
 the global controller. The oracle is the same filter on the whole mesh with no
 controller, on every rank: the global cluster table (counts, lights, peaks exactly;
 centres and mean normals to rounding), each piece's cluster ids and member lists, the
 normals at the seams, and exactly one rank holding each peak. With global point ids the
 cluster order is the whole mesh's; without, the same clusters in another order. Then the
 projectors in every up-vector mode, and along a camera orbit the track ids and ages and
-the coherent projectors and fades, frame after frame. The hard cases must come up: a
+the coherent projectors and fades, frame after frame. Every search mode: Randomized with
+global ids samples what one rank samples (the same clusters); without, each cluster it
+finds must be a whole cluster of the mesh. The hard cases must come up: a
 rank with points but no highlight, a highlight a rank holds only in its ghost cells.
 """
 
@@ -124,6 +127,46 @@ def piece_of(mesh, ghost_ring, with_global_ids, input_normals):
     return piece, global_ids, owned_points
 
 
+def redistribute(mesh, with_global_ids):
+    """ParaView's RedistributeDataSet (its defaults) of the whole mesh from rank 0, then
+    ExtractSurface: this rank's piece, and each of its points' index in the whole mesh.
+    (On Debian 12 its transfers need libToonExpatFix preloaded: Plugin/ExpatFix.)"""
+    from paraview import simple
+
+    source = vtkPolyData()
+    if RANK == 0:
+        source.DeepCopy(mesh)
+        n = mesh.GetNumberOfPoints()
+        index = numpy_to_vtk(np.arange(n, dtype=np.int64), deep=True, array_type=16)
+        index.SetName("WholeIndex")
+        source.GetPointData().AddArray(index)
+        if with_global_ids:
+            ids = numpy_to_vtk(np.arange(n, dtype=np.int64), deep=True, array_type=16)
+            ids.SetName("GlobalIds")
+            source.GetPointData().SetGlobalIds(ids)
+    producer = simple.PVTrivialProducer()
+    producer.GetClientSideObject().SetOutput(source)
+    redistributed = simple.RedistributeDataSet(Input=producer)
+    surface = simple.ExtractSurface(Input=redistributed)
+    surface.UpdatePipeline()
+    piece = vtkPolyData()
+    piece.DeepCopy(surface.GetClientSideObject().GetOutputDataObject(0))
+    for proxy in (surface, redistributed, producer):
+        simple.Delete(proxy)
+    whole_index = np.zeros(0, np.int64)
+    if piece.GetNumberOfPoints():
+        whole_index = vtk_to_numpy(piece.GetPointData().GetArray("WholeIndex")).astype(np.int64)
+    piece.GetPointData().RemoveArray("WholeIndex")
+    if with_global_ids:
+        piece.GetPointData().SetActiveGlobalIds("GlobalIds")
+    check(piece.GetNumberOfCells() > 0, "RedistributeDataSet gave this rank a piece")
+    check(all_ranks_sum(piece.GetNumberOfCells()) == mesh.GetNumberOfCells(),
+          "RedistributeDataSet: every cell on one rank")
+    check(with_global_ids == (piece.GetPointData().GetGlobalIds() is not None),
+          "the global ids came through")
+    return piece, whole_index
+
+
 def cluster(mesh, camera, mode, controller):
     filt = toon.vtkHighlightClusterFilter()
     filt.SetController(controller)
@@ -231,11 +274,25 @@ def compare(name, whole, piece, global_ids, owned_points, with_global_ids, exten
         listed = members[member_offsets[c]:member_offsets[c + 1]]
         lists_ok &= np.array_equal(listed, np.flatnonzero(got == c))
     check(lists_ok, label + "member lists")
-    return spanning(k, got)
     whole_normals = dsa.WrapDataObject(whole).PointData["Normals"]
     piece_normals = dsa.WrapDataObject(piece).PointData["Normals"]
     check(np.allclose(piece_normals[owned_points], whole_normals[global_ids][owned_points],
                       rtol=0, atol=1e-6), label + "normals at the seams")
+    return spanning(k, got)
+
+
+def whole_clusters(name, exhaustive, piece, extent):
+    """Without global ids each piece samples its own points: the clusters found may differ
+    from one rank's, but each is a whole cluster of the mesh, never the part in one piece."""
+    counts = field(exhaustive, "HighlightVertexCount")
+    centres = field(exhaustive, "HighlightCenter").reshape(-1, 3)
+    found = field(piece, "HighlightCenter").reshape(-1, 3)
+    check(len(found) > 0, f"{name}: clusters found")
+    for c, centre in enumerate(found):
+        match = int(np.argmin(np.linalg.norm(centres - centre, axis=1))) if len(centres) else -1
+        check(match >= 0 and np.allclose(centre, centres[match], rtol=0, atol=1e-12 * extent)
+              and field(piece, "HighlightVertexCount")[c] == counts[match],
+              f"{name}: cluster {c} is a whole cluster of the mesh")
 
 
 PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
@@ -267,9 +324,10 @@ def compare_projectors(name, whole, piece, global_ids, owned_points, extent):
           label + "projector of every point (patterns continue across the seams)")
 
 
-def orbit(name, mesh, centre, extent, frames=8):
+def orbit(name, mesh, centre, extent, mode, frames=8):
     """Along a camera orbit, the distributed tracks, the coherent projectors and their fades
-    are the whole mesh's on one rank, frame after frame."""
+    are the whole mesh's on one rank, frame after frame (Randomized: with its frame
+    coherence, the previous frame's clusters seeding the next)."""
     piece, global_ids, owned = piece_of(mesh, False, True, None)
     camera = vtkCamera()
     chains = []
@@ -277,7 +335,7 @@ def orbit(name, mesh, centre, extent, frames=8):
         clusters = toon.vtkHighlightClusterFilter()
         clusters.SetController(controller)
         clusters.SetCamera(camera)
-        clusters.SetSearchModeToExact()
+        clusters.SetSearchMode(mode)
         clusters.SetInputData(data)
         projectors = toon.vtkHighlightProjectorFilter()
         projectors.SetController(controller)
@@ -293,7 +351,9 @@ def orbit(name, mesh, centre, extent, frames=8):
         for chain in chains:
             chain.Update()
         whole, out = (chain.GetOutput() for chain in chains)
-        label = f"{name} orbit frame {frame}: "
+        label = f"{name} orbit mode {mode} frame {frame}: "
+        check(np.array_equal(field(whole, "HighlightVertexCount"),
+                             field(out, "HighlightVertexCount")), label + "vertex counts")
         for array in ("HighlightTrackId", "HighlightTrackAge"):
             check(np.array_equal(field(whole, array), field(out, array)), label + array)
         compare_projectors(label + "coherent", whole, out, global_ids, owned, extent)
@@ -315,7 +375,8 @@ def main():
     views = ([0.3, 0.2, 1.0], [-1.0, 0.4, 0.2], [0.47, -0.83, 0.0])
     lonely = ghost_only = 0
     for name, mesh in meshes.items():
-        crossing = 0
+        crossing = redistributed_crossing = 0
+        redistributed = {ids: redistribute(mesh, ids) for ids in (True, False)}
         bounds = np.array(mesh.GetBounds())
         centre = 0.5 * (bounds[0::2] + bounds[1::2])
         extent = float(np.max(bounds[1::2] - bounds[0::2]))
@@ -323,8 +384,10 @@ def main():
             camera = vtkCamera()
             camera.SetFocalPoint(*centre)
             camera.SetPosition(*(centre + 3.0 * extent * np.array(direction)))
+            exhaustive = cluster(mesh, camera, toon.vtkHighlightClusterFilter.Exhaustive, None)
             for mode in (toon.vtkHighlightClusterFilter.Exhaustive,
-                         toon.vtkHighlightClusterFilter.Exact):
+                         toon.vtkHighlightClusterFilter.Exact,
+                         toon.vtkHighlightClusterFilter.Randomized):
                 computed = cluster(mesh, camera, mode, None)
                 # The same with the input's normals (then ghost-only points must stay out).
                 normals = np.array(dsa.WrapDataObject(computed).PointData["Normals"])
@@ -341,13 +404,30 @@ def main():
                             out = cluster(piece, camera, mode, CONTROLLER)
                             tag = (f"{name} view {v} mode {mode} ghosts {ghosts} "
                                    f"global ids {ids} input normals {given is not None}")
+                            if mode == toon.vtkHighlightClusterFilter.Randomized and not ids:
+                                whole_clusters(tag, exhaustive, out, extent)
+                                continue
                             crossing += compare(tag, whole, out, global_ids, owned, ids,
                                                 extent)
                             seen = cases(whole, out, global_ids, owned)
                             lonely += seen[0]
                             ghost_only += seen[1]
+                # ParaView's own partition: RedistributeDataSet, no ghost cells.
+                for ids, (piece, whole_index) in redistributed.items():
+                    out = cluster(piece, camera, mode, CONTROLLER)
+                    tag = f"{name} redistributed view {v} mode {mode} global ids {ids}"
+                    if mode == toon.vtkHighlightClusterFilter.Randomized and not ids:
+                        whole_clusters(tag, exhaustive, out, extent)
+                        continue
+                    redistributed_crossing += compare(tag, computed, out, whole_index,
+                                                      np.ones(len(whole_index), bool), ids,
+                                                      extent)
         check(crossing > 0, f"{name}: a highlight crosses a seam")
-        orbit(name, mesh, centre, extent)
+        check(redistributed_crossing > 0,
+              f"{name}: a highlight crosses a seam of RedistributeDataSet's pieces")
+        for mode in (toon.vtkHighlightClusterFilter.Exact,
+                     toon.vtkHighlightClusterFilter.Randomized):
+            orbit(name, mesh, centre, extent, mode)
         # Projectors from the whole clusters, in every up-vector mode (Curvature's jet
         # needs the peak's neighbourhood whole: with ghost cells).
         camera = vtkCamera()
@@ -365,6 +445,12 @@ def main():
                                    project(whole, mode, None),
                                    project(clusters, mode, CONTROLLER), global_ids, owned,
                                    extent)
+        piece, whole_index = redistributed[True]
+        clusters = cluster(piece, camera, toon.vtkHighlightClusterFilter.Exhaustive, CONTROLLER)
+        for mode in (0, 1, 2):
+            compare_projectors(f"{name} redistributed projectors mode {mode}",
+                               project(whole, mode, None), project(clusters, mode, CONTROLLER),
+                               whole_index, np.ones(len(whole_index), bool), extent)
     # The hard cases came up (their tables were checked above with the rest).
     check(all_ranks_sum(lonely) > 0, "a rank with points and no highlight of its own")
     check(all_ranks_sum(ghost_only) > 0, "a highlight that a rank holds only in ghost cells")

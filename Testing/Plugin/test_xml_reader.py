@@ -3,7 +3,10 @@ with the Toon Highlights representation whatever the system's expat; what ParaVi
 reader does with the same files is printed (it fails on appended data where expat defers
 reparsing: Debian 12's libexpat1 from 2.5.0-1+deb12u2 on).
 
-usage: pvbatch test_xml_reader.py PLUGIN OUTPUT_DIR
+usage: pvbatch test_xml_reader.py PLUGIN OUTPUT_DIR [stock-reads]
+
+With `stock-reads` (run with libToonExpatFix preloaded, Plugin/ExpatFix) ParaView's own
+reader must read every file too.
 """
 
 import os
@@ -20,6 +23,7 @@ sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from checks import check, finish  # noqa: E402
 
 plugin, out_dir = sys.argv[1:3]
+stock_reads = sys.argv[3:] == ["stock-reads"]
 LoadPlugin(plugin, remote=False, ns=globals())  # defines the plugin's proxies here
 ToonXMLPolyDataReader = globals()["ToonXMLPolyDataReader"]
 ToonXMLUnstructuredGridReader = globals()["ToonXMLUnstructuredGridReader"]
@@ -66,11 +70,14 @@ for name, mode, encode, compressed in MODES:
         check(display.GetRepresentedDataInformation().GetNumberOfPoints() > 0,
               f"{extension} {name}: shown with the Toon Highlights representation")
         Delete(source)
-    # What ParaView's own reader makes of the same .vtp (information, not a check: it
-    # depends on the machine's expat).
+    # What ParaView's own reader makes of the same .vtp (without the expat fix information,
+    # not a check: it depends on the machine's expat).
     stock = XMLPolyDataReader(FileName=[os.path.join(out_dir, f"xml-reader-{name}.vtp")])
     stock.UpdatePipeline()
-    print(f"ParaView's own XMLPolyDataReader, {name}: "
-          f"{stock.GetDataInformation().GetNumberOfPoints()} points")
+    read = stock.GetDataInformation().GetNumberOfPoints()
+    print(f"ParaView's own XMLPolyDataReader, {name}: {read} points")
+    if stock_reads:
+        check(read == points, f"vtp {name}: with libToonExpatFix ParaView's own reader gives "
+              f"{read} of {points} points")
     Delete(stock)
 finish()
