@@ -105,9 +105,12 @@
  *   piece (none for a cluster elsewhere); HighlightPeakPointId is -1 except on the rank
  *   holding the peak;
  * - Exhaustive and Exact give one rank's clusters on the whole mesh (up to the rounding of
- *   the sums). Randomized samples each piece on its own, so it can miss the part of a
- *   highlight in a piece where no sample landed. NormalSmoothing averages within each
- *   piece;
+ *   the sums). Randomized grows a cluster reached in one piece into every piece it crosses
+ *   (rounds of shared points), so it never finds half a highlight; with global point ids
+ *   on every piece that has points it samples the points whose ids are in one rank's
+ *   sample of the whole mesh (the ids as the point order), and gives one rank's clusters
+ *   too; without, each piece samples its own points. NormalSmoothing averages within each
+ *   piece (at the seams it differs from one rank's);
  * - tracking sees each global cluster's points from every piece (named by their global ids,
  *   else by rank and local id) and the pieces' mean edge length, so every rank gives the
  *   same track ids; a piece's new mesh starts every rank's tracks afresh.

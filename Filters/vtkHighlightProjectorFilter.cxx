@@ -406,24 +406,34 @@ struct ProjectorTable
    * of jumping with the ends of its vertex set.
    */
   void Split(MemberLists& members, vtkPoints* points, const toon::SplitParameters& split,
-    toon::ProjectionMode projection, double follow, std::map<int, SplitState>& last)
+    toon::ProjectionMode projection, double follow, std::map<int, SplitState>& last,
+    const std::vector<std::vector<toon::Vector3>>* gathered)
   {
     std::map<int, SplitState> next;
     const std::size_t n = this->Projectors.size();
     for (std::size_t p = 0; p < n; ++p)
     {
-      if (!(this->Opacity[p] > 0.0) || members[p].empty())
+      // Distributed (`gathered`: each projector's points from every piece), every rank splits
+      // the whole cluster alike and keeps its own points of each segment.
+      std::vector<toon::Vector3> xyz;
+      if (gathered)
+      {
+        xyz = (*gathered)[p];
+      }
+      else
+      {
+        xyz.reserve(members[p].size());
+        for (std::int64_t id : members[p])
+        {
+          xyz.push_back(PointOf(points, id));
+        }
+      }
+      if (!(this->Opacity[p] > 0.0) || xyz.empty())
       {
         continue;
       }
       const int track = this->Tracks[p];
       const auto before = track >= 0 ? last.find(track) : last.end();
-      std::vector<toon::Vector3> xyz;
-      xyz.reserve(members[p].size());
-      for (std::int64_t id : members[p])
-      {
-        xyz.push_back(PointOf(points, id));
-      }
       const toon::Projector whole = this->Projectors[p];
       toon::ProjectorPieces pieces = toon::SplitProjector(whole, xyz, split,
         before != last.end() ? static_cast<int>(before->second.Places.size()) : 0, projection);
@@ -457,9 +467,29 @@ struct ProjectorTable
         continue;
       }
       MemberLists lists(count);
-      for (std::size_t i = 0; i < members[p].size(); ++i)
+      if (gathered)
       {
-        lists[static_cast<std::size_t>(pieces.Piece[i])].push_back(members[p][i]);
+        // A point's segment follows from its position.
+        std::vector<std::pair<toon::PointKey, int>> segments;
+        for (std::size_t i = 0; i < xyz.size(); ++i)
+        {
+          segments.emplace_back(toon::PointKey::Of(xyz[i].data()), pieces.Piece[i]);
+        }
+        std::sort(segments.begin(), segments.end());
+        for (const std::int64_t id : members[p])
+        {
+          const toon::Vector3 x = PointOf(points, id);
+          const auto at = std::lower_bound(
+            segments.begin(), segments.end(), std::make_pair(toon::PointKey::Of(x.data()), 0));
+          lists[at != segments.end() ? static_cast<std::size_t>(at->second) : 0].push_back(id);
+        }
+      }
+      else
+      {
+        for (std::size_t i = 0; i < members[p].size(); ++i)
+        {
+          lists[static_cast<std::size_t>(pieces.Piece[i])].push_back(members[p][i]);
+        }
       }
       this->Projectors[p] = pieces.Projectors[0];
       members[p] = std::move(lists[0]);
@@ -699,8 +729,13 @@ struct MeshState
    * boundaries) counts once, as in the cluster filter's table. What travels grows with the
    * highlights.
    */
-  GatheredClusters Gather(const vtkToonPieces& pieces, vtkPolyData* input,
-    const ClusterTable& table, const MemberLists& members, int neighbors)
+  /**
+   * Distributed: the points of each of `members`' lists from every piece (collective), each
+   * position once (from the lowest rank holding it) and ordered by order key, as
+   * toon::WholeClusters gathers them. The same on every rank.
+   */
+  static GatheredLists GatherLists(
+    const vtkToonPieces& pieces, vtkPolyData* input, const MemberLists& members)
   {
     vtkPoints* points = input->GetPoints();
     vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
@@ -714,16 +749,26 @@ struct MeshState
           { static_cast<std::int32_t>(c), pieces.OrderKey(globalIds, p), { x[0], x[1], x[2] } });
       }
     }
-    GatheredClusters gathered;
+    GatheredLists gathered;
     for (const std::vector<toon::ClusterPoint>& list :
-      toon::WholeClusters(pieces.Gather(mine), static_cast<std::size_t>(table.NumberOfClusters)))
+      toon::WholeClusters(pieces.Gather(mine), members.size()))
     {
-      gathered.Points.emplace_back();
+      gathered.emplace_back();
       for (const toon::ClusterPoint& point : list)
       {
-        gathered.Points.back().push_back({ point.Order, { point.X[0], point.X[1], point.X[2] } });
+        gathered.back().push_back({ point.Order, { point.X[0], point.X[1], point.X[2] } });
       }
     }
+    return gathered;
+  }
+
+  GatheredClusters Gather(const vtkToonPieces& pieces, vtkPolyData* input,
+    const ClusterTable& table, const MemberLists& members, int neighbors)
+  {
+    vtkPoints* points = input->GetPoints();
+    GatheredClusters gathered;
+    gathered.Points = GatherLists(pieces, input, members);
+    gathered.Points.resize(static_cast<std::size_t>(table.NumberOfClusters));
 
     // The nearest distinct points around each peak over every piece: each piece sends its
     // own nearest around the peak's position (from the piece holding the peak), and the
@@ -1831,20 +1876,36 @@ int vtkHighlightProjectorFilter::RequestData(
   {
     placed.AddFading(cache.Coherence, coherence, members, cache.TrackLights);
   }
-  if (this->SplitElongated && pieces.Distributed() && !this->WarnedSplitDistributed)
+  if (this->SplitElongated)
   {
-    vtkWarningMacro("SplitElongated is not distributed yet: the patterns are not split");
-    this->WarnedSplitDistributed = true;
-  }
-  if (this->SplitElongated && !pieces.Distributed())
-  {
+    std::vector<std::vector<toon::Vector3>> whole;
+    if (pieces.Distributed())
+    {
+      MemberLists shown(members.size());
+      for (std::size_t p = 0; p < members.size(); ++p)
+      {
+        if (placed.Opacity[p] > 0.0)
+        {
+          shown[p] = members[p];
+        }
+      }
+      for (const std::vector<GatheredPoint>& list : MeshState::GatherLists(pieces, input, shown))
+      {
+        whole.emplace_back();
+        for (const GatheredPoint& point : list)
+        {
+          whole.back().push_back(point.X);
+        }
+      }
+    }
     toon::SplitParameters split;
     split.Aspect = this->SplitAspect;
     split.MaximumPieces = this->MaximumSplit;
     const double follow = coherent && coherence.TimeConstant > 0.0
       ? 1.0 - std::exp(-1.0 / coherence.TimeConstant)
       : 1.0;
-    placed.Split(members, points, split, parameters.Projection, follow, cache.Splits);
+    placed.Split(members, points, split, parameters.Projection, follow, cache.Splits,
+      pieces.Distributed() ? &whole : nullptr);
   }
   else
   {

@@ -71,7 +71,7 @@
  * across the piece boundaries, and MinimumPatternSupport counts what every piece covers, so
  * the same patterns are shown and continue across the seams; the cluster filter's tracks
  * are the same on every rank, and so are the coherent projectors and their fades.
- * SplitElongated is not distributed (a warning; the patterns are not split).
+ * SplitElongated splits each whole cluster (its points from every piece) alike on every rank.
  * docs/scale-out.md says what travels.
  */
 #ifndef vtkHighlightProjectorFilter_h
@@ -438,7 +438,6 @@ protected:
   bool ClipPatternToHighlight = false;
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 SentBytes = 0;
-  bool WarnedSplitDistributed = false;
   double MinimumPatternSupport = 0.9;
   double IsotropyTolerance = 0.1;
   int ObbPointCap = 64;

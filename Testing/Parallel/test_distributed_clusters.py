@@ -297,13 +297,16 @@ def whole_clusters(name, exhaustive, piece, extent):
 
 PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
                     "HighlightProjectorMatrix", "HighlightDepthRange", "HighlightPatternOpacity",
-                    "HighlightProjectorTrackId")
+                    "HighlightProjectorTrackId", "HighlightProjectorParent")
 
 
-def project(clusters, mode, controller):
+def project(clusters, mode, controller, split=False):
     filt = toon.vtkHighlightProjectorFilter()
     filt.SetController(controller)
     filt.SetUpVectorMode(mode)
+    if split:  # long highlights get several patterns (SplitAspect 1.5: more of them split)
+        filt.SetSplitElongated(True)
+        filt.SetSplitAspect(1.5)
     filt.SetInputData(clusters)
     filt.Update()
     return filt.GetOutput()
@@ -373,7 +376,7 @@ def main():
         mesh.GetPointData().SetNormals(None)  # the filter computes them, across the seams
     # The last view looks across the seam of two pieces: the sphere's highlight straddles it.
     views = ([0.3, 0.2, 1.0], [-1.0, 0.4, 0.2], [0.47, -0.83, 0.0])
-    lonely = ghost_only = 0
+    lonely = ghost_only = splits = 0
     for name, mesh in meshes.items():
         crossing = redistributed_crossing = 0
         redistributed = {ids: redistribute(mesh, ids) for ids in (True, False)}
@@ -428,8 +431,8 @@ def main():
         for mode in (toon.vtkHighlightClusterFilter.Exact,
                      toon.vtkHighlightClusterFilter.Randomized):
             orbit(name, mesh, centre, extent, mode)
-        # Projectors from the whole clusters, in every up-vector mode (Curvature's jet
-        # needs the peak's neighbourhood whole: with ghost cells).
+        # Projectors from the whole clusters, in every up-vector mode (Curvature's jet sees
+        # the peak's neighbourhood from every piece, with ghost cells or without).
         camera = vtkCamera()
         camera.SetFocalPoint(*centre)
         camera.SetPosition(*(centre + 3.0 * extent * np.array(views[-1])))
@@ -439,19 +442,25 @@ def main():
             clusters = cluster(piece, camera, toon.vtkHighlightClusterFilter.Exhaustive,
                                CONTROLLER)
             for mode in (0, 1, 2, 3):
-                if mode == 3 and not ghosts:
-                    continue
                 compare_projectors(f"{name} projectors mode {mode} ghosts {ghosts}",
                                    project(whole, mode, None),
                                    project(clusters, mode, CONTROLLER), global_ids, owned,
                                    extent)
+            # SplitElongated splits the whole cluster alike on every rank.
+            whole_split = project(whole, 1, None, split=True)
+            compare_projectors(f"{name} split projectors ghosts {ghosts}", whole_split,
+                               project(clusters, 1, CONTROLLER, split=True), global_ids,
+                               owned, extent)
+            parents = field(whole_split, "HighlightProjectorParent")
+            splits += int(np.count_nonzero(parents != np.arange(len(parents))))
         piece, whole_index = redistributed[True]
         clusters = cluster(piece, camera, toon.vtkHighlightClusterFilter.Exhaustive, CONTROLLER)
-        for mode in (0, 1, 2):
+        for mode in (0, 1, 2, 3):
             compare_projectors(f"{name} redistributed projectors mode {mode}",
                                project(whole, mode, None), project(clusters, mode, CONTROLLER),
                                whole_index, np.ones(len(whole_index), bool), extent)
     # The hard cases came up (their tables were checked above with the rest).
+    check(splits > 0, "SplitElongated split a highlight")
     check(all_ranks_sum(lonely) > 0, "a rank with points and no highlight of its own")
     check(all_ranks_sum(ghost_only) > 0, "a highlight that a rank holds only in ghost cells")
     failed = all_ranks_sum(len(FAILURES))
