@@ -1715,6 +1715,13 @@ int vtkHighlightClusterFilter::RequestData(
   {
     randomized = std::make_unique<RandomizedAcrossPieces>(cache, pieces, globalIds, settings);
   }
+  if (pieces.Distributed() && this->NormalSmoothing > 0 && !this->WarnedSmoothingDistributed)
+  {
+    vtkWarningMacro("NormalSmoothing is not distributed yet: each piece averages its own "
+                    "normals, so within "
+      << this->NormalSmoothing << " rings of a seam they differ from one rank's");
+    this->WarnedSmoothingDistributed = true;
+  }
   if (cache)
   {
     cache->FinishNormals();

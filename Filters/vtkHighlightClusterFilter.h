@@ -110,7 +110,7 @@
  *   on every piece that has points it samples the points whose ids are in one rank's
  *   sample of the whole mesh (the ids as the point order), and gives one rank's clusters
  *   too; without, each piece samples its own points. NormalSmoothing averages within each
- *   piece (at the seams it differs from one rank's);
+ *   piece (at the seams it differs from one rank's; a warning says so);
  * - tracking sees each global cluster's points from every piece (named by their global ids,
  *   else by rank and local id) and the pieces' mean edge length, so every rank gives the
  *   same track ids; a piece's new mesh starts every rank's tracks afresh.
@@ -355,6 +355,7 @@ protected:
 
   vtkCamera* Camera = nullptr;
   vtkMultiProcessController* Controller = nullptr;
+  bool WarnedSmoothingDistributed = false;
   vtkTypeInt64 SentBytes = 0;
   bool HoldView = false;
   vtkWeakPointer<vtkProp3D> Prop3D;
