@@ -3,6 +3,7 @@ vtk_module_add_module(ToonHighlights::Filters
     vtkHighlightClusterFilter
     vtkHighlightProjectorFilter
     vtkToonArrayChanges
+    vtkToonMeshFilter
     vtkToonMeshReader
     vtkToonSphereSource
     vtkToonXMLPolyDataReader

@@ -15,8 +15,10 @@
 #include "vtkArrayDispatch.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -52,6 +54,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -149,6 +152,7 @@ struct MeshState
   std::vector<toon::VertexId> SharedGroups;
   std::vector<std::uint8_t> IsShared;
   std::vector<double> SharedSums;
+  std::vector<std::uint8_t> GhostOnly; ///< with ghost cells: 1 for a point only they use
   // Distributed Randomized: this piece's share of the whole mesh's sample, and what it was
   // made from (the global ids array as of its time, the key space, fraction and seed).
   std::vector<toon::VertexId> PieceSamples;
@@ -283,6 +287,7 @@ struct MeshState
     }
     this->SharedGroups =
       this->Graph.BoundaryWeldGroups(polygons, ghosts.empty() ? nullptr : ghosts.data());
+    this->GhostOnly = this->GhostOnlyPoints(polygons, ghosts);
     for (const toon::VertexId group : this->SharedGroups)
     {
       this->IsShared[group] = 1;
@@ -328,12 +333,13 @@ struct MeshState
   }
 
   /// The input's normals at points that only ghost cells use are another piece's to label.
-  void ClearGhostOnlyNormals(
-    const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
+  /// The points only `ghosts` cells use (1), none when there are no ghost cells.
+  std::vector<std::uint8_t> GhostOnlyPoints(
+    const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts) const
   {
     if (ghosts.empty())
     {
-      return;
+      return {};
     }
     // 1: used by a ghost cell, 2: by an owned one.
     std::vector<std::uint8_t> use(static_cast<std::size_t>(this->Graph.NumberOfPoints()), 0);
@@ -348,9 +354,20 @@ struct MeshState
         }
       }
     }
-    for (std::size_t p = 0; p < use.size(); ++p)
+    for (std::uint8_t& u : use)
     {
-      if (use[p] == 1)
+      u = u == 1 ? 1 : 0;
+    }
+    return use;
+  }
+
+  void ClearGhostOnlyNormals(
+    const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
+  {
+    const std::vector<std::uint8_t> ghostOnly = this->GhostOnlyPoints(polygons, ghosts);
+    for (std::size_t p = 0; p < ghostOnly.size(); ++p)
+    {
+      if (ghostOnly[p])
       {
         std::fill_n(this->Normals.begin() + 3 * p, 3, 0.0);
       }
@@ -525,6 +542,26 @@ struct MeshState
       }
     }
     return rings > 0 ? this->SmoothedNormals.data() : this->Normals.data();
+  }
+
+  /// Distributed: SmoothedNormals were made over every piece for `rings` rings; what
+  /// follows the classifying normals is made again (as ClassifyingNormals does).
+  void AdoptSmoothedNormals(int rings)
+  {
+    if (rings != this->SmoothingRings)
+    {
+      this->SmoothingRings = rings;
+      for (toon::HighlightClusterSearch& search : this->Searches)
+      {
+        search.ResetCoherence();
+      }
+    }
+    if (this->PatchesBuilt)
+    {
+      this->Patches.Refit(this->Points.data(), this->SmoothedNormals.data());
+    }
+    this->FloatShadingMade = false;
+    this->ArraysHoldLastRun = false;
   }
 
   /**
@@ -816,8 +853,9 @@ struct vtkHighlightClusterFilter::Internals
   // last changed.
   std::vector<double> ViewSignature;
   vtkTimeStamp ViewTime;
-  /// Distributed: the tracks of the whole mesh's clusters (every rank keeps the same).
-  toon::ClusterTracker PieceTracker;
+  /// Distributed: the tracks of the whole mesh's clusters (every rank keeps the same), one
+  /// tracker per leaf (by flat index; 0 for a mesh that is not composite).
+  std::map<unsigned int, toon::ClusterTracker> PieceTrackers;
 };
 
 vtkHighlightClusterFilter::vtkHighlightClusterFilter()
@@ -868,7 +906,7 @@ vtkProp3D* vtkHighlightClusterFilter::GetProp3D()
 void vtkHighlightClusterFilter::ResetTracking()
 {
   this->Internal->Meshes.ForEach([](MeshState& mesh) { mesh.Tracker.Reset(); });
-  this->Internal->PieceTracker.Reset();
+  this->Internal->PieceTrackers.clear();
 }
 
 void vtkHighlightClusterFilter::ResetCoherence()
@@ -1395,6 +1433,112 @@ void SumNormalsAcrossPieces(MeshState* cache, const vtkToonPieces& pieces)
 }
 
 /**
+ * Distributed NormalSmoothing (collective): MeshGraph::SmoothNormals' rounds over the whole
+ * mesh. A weld group no other piece holds takes its sum here, as on one rank; a shared one
+ * the sum over its neighbourhood in every piece: each round every piece sends, per shared
+ * group, the previous round's normal of each point it links to the group (the group's own
+ * points too; not the points only ghost cells use), named by position, and every rank sums
+ * each position once, in position order. Exact (to rounding) for meshes whose distinct
+ * points have distinct positions; `cache` is null for a piece without points.
+ */
+void SmoothNormalsAcrossPieces(MeshState* cache, const vtkToonPieces& pieces, int rings)
+{
+  struct Link
+  {
+    toon::PointKey Group;
+    toon::PointKey Point;
+    double Normal[3];
+  };
+  std::vector<toon::PointKey> keys;
+  std::vector<double> previous;
+  if (cache)
+  {
+    keys = cache->SharedKeys();
+    cache->SmoothedNormals = cache->Normals;
+  }
+  const toon::MeshGraph* graph = cache ? &cache->Graph : nullptr;
+  const auto point = [&](toon::VertexId p)
+  { return toon::PointKey::Of(cache->Points.data() + 3 * std::size_t(p)); };
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<Link> mine;
+    if (cache)
+    {
+      previous = cache->SmoothedNormals;
+      const auto link = [&](std::size_t k, toon::VertexId q)
+      {
+        if (cache->GhostOnly.empty() || !cache->GhostOnly[q])
+        {
+          const double* n = previous.data() + 3 * std::size_t(q);
+          mine.push_back({ keys[k], point(q), { n[0], n[1], n[2] } });
+        }
+      };
+      for (std::size_t k = 0; k < keys.size(); ++k)
+      {
+        const toon::VertexId first = graph->WeldGroupFirst(cache->SharedGroups[k]);
+        for (const toon::VertexId* p = graph->WeldMembersBegin(first);
+             p != graph->WeldMembersEnd(first); ++p)
+        {
+          link(k, *p);
+          std::for_each(graph->NeighborsBegin(*p), graph->NeighborsEnd(*p),
+            [&](toon::VertexId q) { link(k, q); });
+        }
+      }
+    }
+    const std::vector<std::vector<Link>> all = pieces.Gather(mine);
+    if (!cache)
+    {
+      continue;
+    }
+    std::vector<Link> links;
+    for (const std::vector<Link>& piece : all)
+    {
+      links.insert(links.end(), piece.begin(), piece.end());
+    }
+    const auto byPlace = [](const Link& a, const Link& b)
+    { return a.Group < b.Group || (a.Group == b.Group && a.Point < b.Point); };
+    std::stable_sort(links.begin(), links.end(), byPlace);
+    double* out = cache->SmoothedNormals.data();
+    const auto ghostOnly = [&](toon::VertexId g)
+    { return !cache->GhostOnly.empty() && cache->GhostOnly[graph->WeldGroupFirst(g)]; };
+    for (toon::VertexId g = 0; g < graph->NumberOfWeldedVertices(); ++g)
+    {
+      // Points only ghost cells use stay without a normal (dark: their owner labels them).
+      double normal[3];
+      if (!cache->IsShared[g] && !ghostOnly(g) &&
+        graph->SmoothedGroupNormal(previous.data(), g, normal))
+      {
+        graph->SetGroupNormal(g, normal, out);
+      }
+    }
+    for (std::size_t k = 0; k < keys.size(); ++k)
+    {
+      Link probe{ keys[k], {}, {} };
+      auto at = std::lower_bound(links.begin(), links.end(), probe,
+        [](const Link& a, const Link& b) { return a.Group < b.Group; });
+      double sum[3] = { 0.0, 0.0, 0.0 };
+      for (; at != links.end() && at->Group == keys[k]; ++at)
+      {
+        if (at + 1 != links.end() && at[1].Group == at->Group && at[1].Point == at->Point)
+        {
+          continue; // the same point from another piece: once
+        }
+        for (int c = 0; c < 3; ++c)
+        {
+          sum[c] += std::isfinite(at->Normal[c]) ? at->Normal[c] : 0.0;
+        }
+      }
+      double normal[3];
+      toon::MeshGraph::UnitNormal(sum, normal);
+      if (normal[0] != 0.0 || normal[1] != 0.0 || normal[2] != 0.0)
+      {
+        graph->SetGroupNormal(cache->SharedGroups[k], normal, out);
+      }
+    }
+  }
+}
+
+/**
  * Distributed: `found` (this piece's clusters) made the whole mesh's (collective, see
  * toon::MergePieces): the table of every global cluster, this piece's points of each, and
  * the global ids in `fields`. `cache` is null for a piece without points.
@@ -1631,27 +1775,24 @@ vtkTypeInt64 vtkHighlightClusterFilter::GetStateBytes()
   return bytes;
 }
 
-int vtkHighlightClusterFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* output,
+  vtkInformationVector* outputVector, unsigned int leaf, const vtkToonPieces& pieces)
 {
   ChooseThreading();
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   this->NumberOfClusters = 0;
   this->NumberOfShadedPoints = 0;
   vtkProperty* property = this->GetMaterial();
-  if (!input || !this->CheckParameters(property))
+  if (!this->CheckParameters(property))
   {
-    return input ? 0 : 1;
+    return false;
   }
   // Distributed, every rank goes through the collective steps below, with a piece or not.
-  const vtkToonPieces pieces(this->Controller);
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   if (numberOfPoints == 0 && !pieces.Distributed())
   {
     output->ShallowCopy(input);
-    return 1;
+    return true;
   }
 
   // The view, the lights (one search each; the headlight when there is none) and the
@@ -1663,14 +1804,14 @@ int vtkHighlightClusterFilter::RequestData(
   if (!EyeOf(camera, view))
   {
     vtkErrorMacro("camera position and focal point coincide");
-    return 0;
+    return false;
   }
   if (!GetSceneLights(this->Renderer, camera, lights, error))
   {
     vtkErrorMacro(<< error);
     if (lights.empty())
     {
-      return 0; // an unusable light; too many lights go on with the first ones
+      return false; // an unusable light; too many lights go on with the first ones
     }
   }
   const toon::Material material = MaterialOf(property);
@@ -1678,7 +1819,7 @@ int vtkHighlightClusterFilter::RequestData(
   if (!transform.From(this->Prop3D))
   {
     vtkErrorMacro("the Prop3D's matrix is singular");
-    return 0;
+    return false;
   }
   const double scale = ThresholdScale(lights);
   const double thresholds[2] = { this->BrightThreshold * scale, this->SpecularThreshold * scale };
@@ -1702,7 +1843,7 @@ int vtkHighlightClusterFilter::RequestData(
     {
       vtkErrorMacro("another rank's piece of the mesh is unusable");
     }
-    return 0;
+    return false;
   }
   SumNormalsAcrossPieces(cache, pieces);
   FoundClusters found;
@@ -1715,16 +1856,22 @@ int vtkHighlightClusterFilter::RequestData(
   {
     randomized = std::make_unique<RandomizedAcrossPieces>(cache, pieces, globalIds, settings);
   }
-  if (pieces.Distributed() && this->NormalSmoothing > 0 && !this->WarnedSmoothingDistributed)
-  {
-    vtkWarningMacro("NormalSmoothing is not distributed yet: each piece averages its own "
-                    "normals, so within "
-      << this->NormalSmoothing << " rings of a seam they differ from one rank's");
-    this->WarnedSmoothingDistributed = true;
-  }
+  const bool freshNormals = cache && cache->NormalsFresh;
   if (cache)
   {
     cache->FinishNormals();
+  }
+  if (pieces.Distributed() && this->NormalSmoothing > 0 &&
+    pieces.Any(cache && (freshNormals || cache->SmoothingRings != this->NormalSmoothing)))
+  {
+    SmoothNormalsAcrossPieces(cache, pieces, this->NormalSmoothing);
+    if (cache)
+    {
+      cache->AdoptSmoothedNormals(this->NormalSmoothing);
+    }
+  }
+  if (cache)
+  {
     fields = cache->PrepareArrays(numberOfPoints);
     const bool sparse = SearchLights(*cache, lights, settings, material, view, transform,
       thresholds, fields, found, this->NumberOfShadedPoints, randomized.get());
@@ -1745,11 +1892,11 @@ int vtkHighlightClusterFilter::RequestData(
     // A piece's new mesh is a new mesh for every rank: the tracks start afresh.
     if (pieces.Any(this->MeshBuildCount != builds) || !this->TrackClusters)
     {
-      this->Internal->PieceTracker.Reset();
+      this->Internal->PieceTrackers.clear();
     }
     if (this->TrackClusters)
     {
-      TrackAcrossPieces(this->Internal->PieceTracker, cache, pieces, globalIds, found);
+      TrackAcrossPieces(this->Internal->PieceTrackers[leaf], cache, pieces, globalIds, found);
     }
   }
   else
@@ -1799,7 +1946,7 @@ int vtkHighlightClusterFilter::RequestData(
     output->GetFieldData()->AddArray(rendered);
   }
   this->SentBytes = pieces.GetSentBytes();
-  return 1;
+  return true;
 }
 
 void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)

@@ -109,22 +109,25 @@
  *   (rounds of shared points), so it never finds half a highlight; with global point ids
  *   on every piece that has points it samples the points whose ids are in one rank's
  *   sample of the whole mesh (the ids as the point order), and gives one rank's clusters
- *   too; without, each piece samples its own points. NormalSmoothing averages within each
- *   piece (at the seams it differs from one rank's; a warning says so);
+ *   too; without, each piece samples its own points. NormalSmoothing averages over every
+ *   piece (each round the pieces exchange the normals around the points they share);
  * - tracking sees each global cluster's points from every piece (named by their global ids,
  *   else by rank and local id) and the pieces' mean edge length, so every rank gives the
  *   same track ids; a piece's new mesh starts every rank's tracks afresh.
  * Every rank must execute the filter together (the pipeline does in pvbatch and pvserver).
+ * Composite input is walked here, leaf by leaf, on every rank (a leaf null on a rank is an
+ * empty piece there, its output leaf the tables alone), so leaves held by some ranks only
+ * do not stall the others; the structure must be the same on every rank.
  */
 #ifndef vtkHighlightClusterFilter_h
 #define vtkHighlightClusterFilter_h
 
 #include "ToonHighlightsFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
-#include "vtkProp3D.h"       // for vtkWeakPointer<vtkProp3D>
-#include "vtkRenderer.h"     // for vtkWeakPointer<vtkRenderer>
-#include "vtkSmartPointer.h" // for members
-#include "vtkWeakPointer.h"  // for Prop3D and Renderer
+#include "vtkProp3D.h"                   // for vtkWeakPointer<vtkProp3D>
+#include "vtkRenderer.h"                 // for vtkWeakPointer<vtkRenderer>
+#include "vtkSmartPointer.h"             // for members
+#include "vtkToonMeshFilter.h"
+#include "vtkWeakPointer.h" // for Prop3D and Renderer
 
 #include <memory> // for std::unique_ptr
 #include <string> // for std::string
@@ -137,11 +140,11 @@ class vtkMultiProcessController;
 class vtkProperty;
 class vtkUnsignedCharArray;
 
-class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightClusterFilter : public vtkPolyDataAlgorithm
+class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightClusterFilter : public vtkToonMeshFilter
 {
 public:
   static vtkHighlightClusterFilter* New();
-  vtkTypeMacro(vtkHighlightClusterFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkHighlightClusterFilter, vtkToonMeshFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum SearchModes
@@ -351,11 +354,15 @@ protected:
   vtkHighlightClusterFilter();
   ~vtkHighlightClusterFilter() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkMultiProcessController* GetPiecesController() override
+  {
+    return this->Controller;
+  }
+  bool ExecuteMesh(vtkPolyData* input, vtkPolyData* output, vtkInformationVector* outputVector,
+    unsigned int leaf, const vtkToonPieces& pieces) override;
 
   vtkCamera* Camera = nullptr;
   vtkMultiProcessController* Controller = nullptr;
-  bool WarnedSmoothingDistributed = false;
   vtkTypeInt64 SentBytes = 0;
   bool HoldView = false;
   vtkWeakPointer<vtkProp3D> Prop3D;

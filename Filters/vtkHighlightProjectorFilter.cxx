@@ -11,7 +11,9 @@
 #include "ProjectorLabels.h"
 
 #include "vtkCellArray.h"
+#include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
+#include "vtkDemandDrivenPipeline.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
@@ -1709,23 +1711,28 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   return this->CheckTransforms();
 }
 
-int vtkHighlightProjectorFilter::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* output,
+  vtkInformationVector* outputVector, unsigned int /*leaf*/, const vtkToonPieces& pieces)
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
   output->Initialize();
   this->NumberOfReusedBoxes = 0;
-  if (!input || !this->CheckParameters())
+  if (!this->CheckParameters())
   {
-    return input ? 0 : 1;
+    return false;
   }
   // Distributed, every rank goes through the collective steps below, with a piece or not.
-  const vtkToonPieces pieces(this->Controller);
   if (input->GetNumberOfPoints() == 0 && !pieces.Distributed())
   {
     output->ShallowCopy(input);
-    return 1;
+    return true;
+  }
+  vtkNew<vtkPolyData> withPoints;
+  if (!input->GetPoints())
+  {
+    // An empty piece without a points object (as a rank without data may get one).
+    withPoints->ShallowCopy(input);
+    withPoints->SetPoints(vtkNew<vtkPoints>());
+    input = withPoints;
   }
   ClusterTable table;
   std::string error;
@@ -1742,7 +1749,7 @@ int vtkHighlightProjectorFilter::RequestData(
     {
       vtkErrorMacro("another rank's piece has no usable cluster table");
     }
-    return 0;
+    return false;
   }
 
   MeshState& cache = this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
@@ -1932,7 +1939,7 @@ int vtkHighlightProjectorFilter::RequestData(
   output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach, pieces));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   this->SentBytes = pieces.GetSentBytes();
-  return 1;
+  return true;
 }
 
 bool vtkHighlightProjectorFilter::CheckTransforms()

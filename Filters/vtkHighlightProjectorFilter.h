@@ -67,18 +67,19 @@
  * vtkHighlightClusterFilter's global clusters): each cluster's points are gathered from
  * every piece (a position on several pieces once), so every rank builds the same projector
  * from the whole cluster, in every up-vector mode; the spacing and Curvature's neighbourhood
- * come from the rank holding the peak. A pattern's reach (beyond its cluster) is carried
+ * are the peak's nearest points over every piece. A pattern's reach (beyond its cluster) is carried
  * across the piece boundaries, and MinimumPatternSupport counts what every piece covers, so
  * the same patterns are shown and continue across the seams; the cluster filter's tracks
  * are the same on every rank, and so are the coherent projectors and their fades.
  * SplitElongated splits each whole cluster (its points from every piece) alike on every rank.
+ * Composite input is walked here, leaf by leaf, on every rank, as in the cluster filter.
  * docs/scale-out.md says what travels.
  */
 #ifndef vtkHighlightProjectorFilter_h
 #define vtkHighlightProjectorFilter_h
 
 #include "ToonHighlightsFiltersModule.h" // for export macro
-#include "vtkPolyDataAlgorithm.h"
+#include "vtkToonMeshFilter.h"
 
 #include <memory> // for std::unique_ptr
 
@@ -92,11 +93,11 @@ struct ProjectorParameters;
 struct SelectionParameters;
 }
 
-class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkPolyDataAlgorithm
+class TOONHIGHLIGHTSFILTERS_EXPORT vtkHighlightProjectorFilter : public vtkToonMeshFilter
 {
 public:
   static vtkHighlightProjectorFilter* New();
-  vtkTypeMacro(vtkHighlightProjectorFilter, vtkPolyDataAlgorithm);
+  vtkTypeMacro(vtkHighlightProjectorFilter, vtkToonMeshFilter);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   enum UpVectorModes
@@ -411,7 +412,9 @@ protected:
   vtkHighlightProjectorFilter();
   ~vtkHighlightProjectorFilter() override;
 
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  vtkMultiProcessController* GetPiecesController() override { return this->Controller; }
+  bool ExecuteMesh(vtkPolyData* input, vtkPolyData* output, vtkInformationVector* outputVector,
+    unsigned int leaf, const vtkToonPieces& pieces) override;
 
   int UpVectorMode = OBB;
   int ProjectionMode = Orthographic;

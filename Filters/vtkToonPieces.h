@@ -11,13 +11,22 @@
 #ifndef vtkToonPieces_h
 #define vtkToonPieces_h
 
+#include "vtkSmartPointer.h"
+
 #include <cstring>
+#include <functional>
+#include <map>
 #include <memory>
 #include <type_traits>
 #include <vector>
 
+class vtkCompositeDataSet;
 class vtkDataArray;
+class vtkInformation;
+class vtkInformationVector;
 class vtkMultiProcessController;
+class vtkObject;
+class vtkPolyData;
 
 class vtkToonPieces
 {
@@ -64,6 +73,47 @@ public:
 
   /// Bytes sent by this rank through the calls above (for the scale-out report).
   long long GetSentBytes() const { return this->SentBytes; }
+
+  /**
+   * Composite input, handled by the filters themselves rather than by the composite
+   * pipeline's loop: that loop runs a filter once per non-null leaf, so a rank whose leaf is
+   * null (ParaView's multiblock readers leave each leaf on one rank) would skip the
+   * collective calls and the others would wait forever.
+   *
+   * FillInputPortInformation / FillOutputPortInformation: the port takes vtkPolyData and
+   * composite data of vtkPolyData leaves; the output is of the input's type
+   * (RequestDataObject, for REQUEST_DATA_OBJECT).
+   */
+  static void FillPolyDataOrCompositeInput(vtkInformation* info);
+  static void FillDataObjectOutput(vtkInformation* info);
+  static int RequestDataObject(
+    vtkInformationVector** inputVector, vtkInformationVector* outputVector);
+
+  /// One leaf's execution: its mesh, its output, its flat index and the pieces it is on.
+  using LeafStep = std::function<bool(
+    vtkPolyData* input, vtkPolyData* output, unsigned int leaf, const vtkToonPieces&)>;
+
+  /**
+   * `step` for each vtkPolyData leaf of `input`, into `output` (input's structure).
+   * Distributed, every rank runs it for every leaf of the structure, in flat order: where
+   * its leaf is null (or not a vtkPolyData, an error), with `empty[leaf]` (kept across
+   * executions, so the filter keeps that leaf's state), and that output leaf holds no points
+   * but what every rank gets (the cluster and projector tables). When the
+   * ranks' structures differ (a collective check), an error, and each rank runs its own
+   * leaves alone (a warning from `self`). False when a step failed or a leaf is not a
+   * vtkPolyData (an error).
+   */
+  bool RunOnLeaves(vtkObject* self, vtkCompositeDataSet* input, vtkCompositeDataSet* output,
+    std::map<unsigned int, vtkSmartPointer<vtkPolyData>>& empty, const LeafStep& step) const;
+
+  /**
+   * A filter's RequestData: `step` on its vtkPolyData input, or RunOnLeaves on composite
+   * input (the output made by RequestDataObject). False when it failed (no usable output,
+   * an input of another type, a failed step).
+   */
+  bool Execute(vtkObject* self, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector, std::map<unsigned int, vtkSmartPointer<vtkPolyData>>& empty,
+    const LeafStep& step) const;
 
 private:
   /// Every rank's bytes one after the other; rank r's from offsets[r] to offsets[r + 1].

@@ -296,7 +296,7 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
               "${CMAKE_CURRENT_SOURCE_DIR}/Parallel/test_distributed_clusters.py"
               "${TOONHIGHLIGHTS_MESH_DIR}")
     set_tests_properties(ParaView.DistributedClusters.${ranks}Ranks PROPERTIES
-      ENVIRONMENT "${expat_fix_env}" LABELS ParaView TIMEOUT 300 PROCESSORS ${ranks})
+      ENVIRONMENT "${expat_fix_env}" LABELS ParaView TIMEOUT 900 PROCESSORS ${ranks})
   endforeach ()
 
   set(distributed "${CMAKE_CURRENT_BINARY_DIR}/paraview/distributed")

@@ -355,6 +355,40 @@ std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) con
   return { sum, count };
 }
 
+bool MeshGraph::SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const
+{
+  const VertexId* begin = this->WeldMembers.data() + this->WeldOffsets[group];
+  const VertexId* end = this->WeldMembers.data() + this->WeldOffsets[group + 1];
+  std::array<double, 3> sum{ 0, 0, 0 };
+  const auto add = [&](VertexId q)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double v = previous[3 * static_cast<std::size_t>(q) + k];
+      sum[k] += std::isfinite(v) ? v : 0.0;
+    }
+  };
+  for (const VertexId* p = begin; p != end; ++p)
+  {
+    add(*p);
+    std::for_each(this->NeighborsBegin(*p), this->NeighborsEnd(*p), add);
+  }
+  if (!Normalize3(sum))
+  {
+    return false;
+  }
+  std::copy(sum.begin(), sum.end(), normal);
+  return true;
+}
+
+void MeshGraph::SetGroupNormal(VertexId group, const double normal[3], double* out) const
+{
+  for (VertexId k = this->WeldOffsets[group]; k < this->WeldOffsets[group + 1]; ++k)
+  {
+    std::copy(normal, normal + 3, out + 3 * static_cast<std::size_t>(this->WeldMembers[k]));
+  }
+}
+
 void MeshGraph::SmoothNormals(const double* normals, int rings, double* out) const
 {
   const auto n = static_cast<std::size_t>(this->PointCount);
@@ -365,30 +399,11 @@ void MeshGraph::SmoothNormals(const double* normals, int rings, double* out) con
     previous.assign(out, out + 3 * n);
     for (VertexId g = 0; g < this->WeldCount; ++g)
     {
-      const VertexId* begin = this->WeldMembers.data() + this->WeldOffsets[g];
-      const VertexId* end = this->WeldMembers.data() + this->WeldOffsets[g + 1];
-      std::array<double, 3> sum{ 0, 0, 0 };
-      const auto add = [&](VertexId q)
+      double normal[3];
+      if (this->SmoothedGroupNormal(previous.data(), g, normal))
       {
-        for (int k = 0; k < 3; ++k)
-        {
-          const double v = previous[3 * static_cast<std::size_t>(q) + k];
-          sum[k] += std::isfinite(v) ? v : 0.0;
-        }
-      };
-      for (const VertexId* p = begin; p != end; ++p)
-      {
-        add(*p);
-        std::for_each(this->NeighborsBegin(*p), this->NeighborsEnd(*p), add);
-      }
-      if (!Normalize3(sum))
-      {
-        continue; // the previous round's normals stay
-      }
-      for (const VertexId* p = begin; p != end; ++p)
-      {
-        std::copy(sum.begin(), sum.end(), out + 3 * static_cast<std::size_t>(*p));
-      }
+        this->SetGroupNormal(g, normal, out);
+      } // else the previous round's normals stay
     }
   }
 }

@@ -136,6 +136,11 @@ public:
    * O(rings (points + polygon corners)).
    */
   void SmoothNormals(const double* normals, int rings, double* out) const;
+  /// One group's step of SmoothNormals: the normalized sum over `previous`; false (and
+  /// `normal` untouched) where it vanishes.
+  bool SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const;
+  /// Writes `normal` to every point of weld group `group` in `out`.
+  void SetGroupNormal(VertexId group, const double normal[3], double* out) const;
 
   /// The mean length of the polygon edges (each edge once; 0 without edges): the mesh's
   /// typical spacing. Edges with a non-finite length are left out.

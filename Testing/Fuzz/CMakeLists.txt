@@ -41,7 +41,7 @@ file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/module/ToonHighlightsFiltersModule.h"
 toon_add_fuzz_target(fuzz_vtk_filters FuzzVtkFilters.cxx
   "${filters}/vtkHighlightClusterFilter.cxx" "${filters}/vtkHighlightProjectorFilter.cxx"
   "${filters}/vtkToonPolygons.cxx" "${filters}/vtkToonArrayChanges.cxx"
-  "${filters}/vtkToonPieces.cxx")
+  "${filters}/vtkToonPieces.cxx" "${filters}/vtkToonMeshFilter.cxx")
 target_include_directories(fuzz_vtk_filters PRIVATE "${filters}"
   "${CMAKE_CURRENT_BINARY_DIR}/module")
 target_link_libraries(fuzz_vtk_filters PRIVATE

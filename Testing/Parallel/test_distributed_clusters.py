@@ -25,7 +25,8 @@ import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonCore import vtkIdTypeArray, vtkIntArray, vtkPoints
-from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataSetAttributes, vtkPolyData
+from vtkmodules.vtkCommonDataModel import (vtkCellArray, vtkDataSetAttributes,
+                                           vtkMultiBlockDataSet, vtkPolyData)
 from vtkmodules.vtkParallelCore import vtkCommunicator, vtkMultiProcessController
 from vtkmodules.vtkRenderingCore import vtkCamera
 
@@ -167,11 +168,12 @@ def redistribute(mesh, with_global_ids):
     return piece, whole_index
 
 
-def cluster(mesh, camera, mode, controller):
+def cluster(mesh, camera, mode, controller, smoothing=0):
     filt = toon.vtkHighlightClusterFilter()
     filt.SetController(controller)
     filt.SetCamera(camera)
     filt.SetSearchMode(mode)
+    filt.SetNormalSmoothing(smoothing)
     filt.SetInputData(mesh)
     filt.Update()
     return filt.GetOutput()
@@ -364,6 +366,63 @@ def orbit(name, mesh, centre, extent, mode, frames=8):
     check(tracked > 0, f"{name} orbit: tracks persist")
 
 
+def composite_leaves(meshes, views):
+    """Composite input whose leaves each live on one rank (as ParaView's multiblock readers
+    spread them), null on the others: every leaf's clusters and projectors are one rank's
+    on that leaf, on every rank (the filters walk the leaves themselves, so no rank waits
+    for another: the composite pipeline would run them only for the leaves a rank holds)."""
+    names = list(meshes)
+    blocks = vtkMultiBlockDataSet()
+    blocks.SetNumberOfBlocks(len(names))
+    for b, name in enumerate(names):
+        if b % RANKS == RANK:
+            blocks.SetBlock(b, meshes[name])
+    camera = vtkCamera()
+    camera.SetPosition(*(4.0 * np.array(views[0])))
+    clusters = toon.vtkHighlightClusterFilter()
+    clusters.SetController(CONTROLLER)
+    clusters.SetCamera(camera)
+    clusters.SetInputData(blocks)
+    projectors = toon.vtkHighlightProjectorFilter()
+    projectors.SetController(CONTROLLER)
+    projectors.SetUpVectorMode(1)
+    projectors.SetInputConnection(clusters.GetOutputPort())
+    projectors.Update()
+    out = projectors.GetOutputDataObject(0)
+    held = 0
+    for b, name in enumerate(names):
+        leaf = out.GetBlock(b)
+        alone = project(cluster(meshes[name], camera, 0, None), 1, None)
+        # A rank without the leaf gets no points of it, and its tables all the same.
+        here = b % RANKS == RANK
+        check(leaf is not None and (leaf.GetNumberOfPoints() > 0) == here,
+              f"composite: leaf {name} on rank {RANK}: its points where they are")
+        held += int(here)
+        if leaf is None:
+            continue
+        for array in ("HighlightVertexCount", "HighlightCenter") + PROJECTOR_ARRAYS:
+            check(np.array_equal(field(alone, array), field(leaf, array)),
+                  f"composite: leaf {name}: {array} as one rank's")
+    check(all_ranks_sum(held) == len(names), "composite: every leaf clustered once")
+
+
+def one_rank_holds_all(name, mesh, views, extent):
+    """Rank 0 holds the whole mesh; the others an empty vtkPolyData with no points object
+    at all (what a rank without data may get): the whole mesh's clusters and projectors."""
+    piece = mesh if RANK == 0 else vtkPolyData()
+    camera = vtkCamera()
+    camera.SetPosition(*(4.0 * extent * np.array(views[1])))
+    whole = cluster(mesh, camera, toon.vtkHighlightClusterFilter.Exact, None)
+    out = cluster(piece, camera, toon.vtkHighlightClusterFilter.Exact, CONTROLLER)
+    for array in ("HighlightVertexCount", "HighlightCenter", "HighlightMeanNormal"):
+        check(np.array_equal(field(whole, array), field(out, array)),
+              f"{name} on rank 0 alone: {array}")
+    compare_projectors(f"{name} on rank 0 alone", project(whole, 1, None),
+                       project(out, 1, CONTROLLER),
+                       np.arange(mesh.GetNumberOfPoints()) if RANK == 0 else np.zeros(0, int),
+                       np.ones(mesh.GetNumberOfPoints() if RANK == 0 else 0, bool), extent)
+
+
 def main():
     mesh_dir = sys.argv[1]
     sphere = toon.vtkToonSphereSource()
@@ -415,6 +474,16 @@ def main():
                             seen = cases(whole, out, global_ids, owned)
                             lonely += seen[0]
                             ghost_only += seen[1]
+                # NormalSmoothing: its rounds reach across the seams.
+                smoothed = cluster(mesh, camera, mode, None, smoothing=3)
+                for ghosts in (False, True):
+                    piece, global_ids, owned = piece_of(mesh, ghosts, True, None)
+                    tag = f"{name} view {v} mode {mode} ghosts {ghosts} NormalSmoothing 3"
+                    if mode == toon.vtkHighlightClusterFilter.Randomized:
+                        continue  # (samples as above; the smoothing is the same code)
+                    crossing += compare(tag, smoothed,
+                                        cluster(piece, camera, mode, CONTROLLER, smoothing=3),
+                                        global_ids, owned, True, extent)
                 # ParaView's own partition: RedistributeDataSet, no ghost cells.
                 for ids, (piece, whole_index) in redistributed.items():
                     out = cluster(piece, camera, mode, CONTROLLER)
@@ -425,6 +494,7 @@ def main():
                     redistributed_crossing += compare(tag, computed, out, whole_index,
                                                       np.ones(len(whole_index), bool), ids,
                                                       extent)
+        one_rank_holds_all(name, mesh, views, extent)
         check(crossing > 0, f"{name}: a highlight crosses a seam")
         check(redistributed_crossing > 0,
               f"{name}: a highlight crosses a seam of RedistributeDataSet's pieces")
@@ -459,6 +529,7 @@ def main():
             compare_projectors(f"{name} redistributed projectors mode {mode}",
                                project(whole, mode, None), project(clusters, mode, CONTROLLER),
                                whole_index, np.ones(len(whole_index), bool), extent)
+    composite_leaves(meshes, views)
     # The hard cases came up (their tables were checked above with the rest).
     check(splits > 0, "SplitElongated split a highlight")
     check(all_ranks_sum(lonely) > 0, "a rank with points and no highlight of its own")
