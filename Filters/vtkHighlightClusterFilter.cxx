@@ -162,6 +162,26 @@ struct MeshState
   double SampledFraction = -1.0;
   vtkTypeUInt64 SampledSeed = 0;
   std::int64_t LargestKey = -1; ///< the largest global id of SampledIds
+  // SampleByPosition (and distributed Randomized without global ids): the points sampled by
+  // their positions, and the points' time, fraction and seed they were made for.
+  std::vector<toon::VertexId> PositionSampled;
+  vtkMTimeType PositionSampledTime = 0;
+  double PositionSampledFraction = -1.0;
+  vtkTypeUInt64 PositionSampledSeed = 0;
+
+  const std::vector<toon::VertexId>* PositionSamples(double fraction, vtkTypeUInt64 seed)
+  {
+    if (this->PositionSampledTime != this->PointsTime ||
+      this->PositionSampledFraction != fraction || this->PositionSampledSeed != seed)
+    {
+      this->PositionSampled = toon::HighlightClusterSearch::PositionSamples(
+        this->Points.data(), static_cast<toon::VertexId>(this->Points.size() / 3), fraction, seed);
+      this->PositionSampledTime = this->PointsTime;
+      this->PositionSampledFraction = fraction;
+      this->PositionSampledSeed = seed;
+    }
+    return &this->PositionSampled;
+  }
   // Buffers of the lights after the first.
   std::vector<std::vector<float>> ExtraIntensity;
   std::vector<std::vector<std::uint8_t>> ExtraLabel;
@@ -620,6 +640,7 @@ struct SearchSettings
   vtkTypeUInt64 Seed;
   bool FrameCoherence;
   int NormalSmoothing;
+  bool SampleByPosition;
 };
 
 /**
@@ -639,9 +660,14 @@ public:
     , Pieces(pieces)
   {
     const bool withIds = globalIds && globalIds->GetNumberOfComponents() == 1;
-    if (pieces.Any(cache && !withIds))
+    if (settings.SampleByPosition || pieces.Any(cache && !withIds))
     {
-      return; // some piece cannot name its points: each samples its own
+      // Asked for, or some piece cannot name its points: all sample by position.
+      if (cache)
+      {
+        this->Sampling.Samples = cache->PositionSamples(settings.SampleFraction, settings.Seed);
+      }
+      return;
     }
     if (cache)
     {
@@ -834,8 +860,15 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
     parameters.SampleFraction = settings.SampleFraction;
     parameters.Seed = settings.Seed;
     parameters.FrameCoherence = settings.FrameCoherence;
-    search.SearchRandomized(cache.Graph, shading, parameters, target, holdsLastRun, found,
-      randomized ? randomized->ForLight() : nullptr);
+    toon::PieceSampling byPosition;
+    const toon::PieceSampling* sampling = randomized ? randomized->ForLight() : nullptr;
+    if (!sampling && settings.SampleByPosition)
+    {
+      byPosition.Samples = cache.PositionSamples(settings.SampleFraction, settings.Seed);
+      sampling = &byPosition;
+    }
+    search.SearchRandomized(
+      cache.Graph, shading, parameters, target, holdsLastRun, found, sampling);
   }
   shaded += search.ShadedCount();
   return !wroteEveryPoint;
@@ -1848,7 +1881,7 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
   SumNormalsAcrossPieces(cache, pieces);
   FoundClusters found;
   const SearchSettings settings{ this->SearchMode, this->SampleFraction, this->RandomSeed,
-    this->FrameCoherence, this->NormalSmoothing };
+    this->FrameCoherence, this->NormalSmoothing, this->SampleByPosition };
   toon::PointFields fields{};
   vtkDataArray* globalIds = input->GetPointData()->GetGlobalIds();
   std::unique_ptr<RandomizedAcrossPieces> randomized;
@@ -1964,6 +1997,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RandomSeed: " << this->RandomSeed << "\n";
   os << indent << "FrameCoherence: " << (this->FrameCoherence ? "On" : "Off") << "\n";
   os << indent << "NormalSmoothing: " << this->NormalSmoothing << "\n";
+  os << indent << "SampleByPosition: " << (this->SampleByPosition ? "on" : "off") << "\n";
   os << indent << "TrackClusters: " << (this->TrackClusters ? "On" : "Off") << "\n";
   os << indent << "HoldView: " << (this->HoldView ? "On" : "Off") << "\n";
   os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";

@@ -109,7 +109,8 @@
  *   (rounds of shared points), so it never finds half a highlight; with global point ids
  *   on every piece that has points it samples the points whose ids are in one rank's
  *   sample of the whole mesh (the ids as the point order), and gives one rank's clusters
- *   too; without, each piece samples its own points. NormalSmoothing averages over every
+ *   too; without, the pieces sample by position (SampleByPosition, whose one-rank
+ *   clusters they give). NormalSmoothing averages over every
  *   piece (each round the pieces exchange the normals around the points they share);
  * - tracking sees each global cluster's points from every piece (named by their global ids,
  *   else by rank and local id) and the pieces' mean edge length, so every rank gives the
@@ -214,6 +215,18 @@ public:
   /// Randomized: the seed of the sample set (default 0).
   vtkSetMacro(RandomSeed, vtkTypeUInt64);
   vtkGetMacro(RandomSeed, vtkTypeUInt64);
+  ///@}
+
+  ///@{
+  /**
+   * Randomized: sample each point by its position (a pure function of its coordinates and
+   * RandomSeed, each with probability SampleFraction) instead of the stratified sample of
+   * the point order (default off: the paper's). Distributed without global point ids the
+   * pieces always sample so; on one rank this gives their clusters.
+   */
+  vtkSetMacro(SampleByPosition, bool);
+  vtkGetMacro(SampleByPosition, bool);
+  vtkBooleanMacro(SampleByPosition, bool);
   ///@}
 
   ///@{
@@ -372,6 +385,7 @@ protected:
   int SearchMode = Exhaustive;
   double SampleFraction = 0.05;
   vtkTypeUInt64 RandomSeed = 0;
+  bool SampleByPosition = false;
   bool FrameCoherence = true;
   int NormalSmoothing = 0;
   bool TrackClusters = true;

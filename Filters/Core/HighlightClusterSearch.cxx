@@ -4,6 +4,7 @@
 #include "Geometry.h"
 
 #include "NormalConePatches.h"
+#include "PieceMerge.h"
 
 #include <algorithm>
 #include <cmath>
@@ -282,6 +283,29 @@ std::vector<VertexId> HighlightClusterSearch::PieceSamples(
   for (VertexId p = 0; p < n; ++p)
   {
     if (IsSampled(keys[p], keySpace, fraction, seed))
+    {
+      samples.push_back(p);
+    }
+  }
+  return samples;
+}
+
+std::vector<VertexId> HighlightClusterSearch::PositionSamples(
+  const double* points, VertexId n, double fraction, std::uint64_t seed)
+{
+  std::vector<VertexId> samples;
+  // Sampled when the hash falls below fraction * 2^64 (every point at 1).
+  const bool all = fraction >= 1.0;
+  const auto below = static_cast<std::uint64_t>(std::ldexp(std::max(fraction, 0.0), 64));
+  for (VertexId p = 0; p < n; ++p)
+  {
+    const PointKey key = PointKey::Of(points + 3 * static_cast<std::int64_t>(p));
+    std::uint64_t h = Mix(seed ^ 0x9e3779b97f4a7c15ULL);
+    for (const std::uint64_t bits : key.Bits)
+    {
+      h = Mix(h ^ bits);
+    }
+    if (all || h < below)
     {
       samples.push_back(p);
     }

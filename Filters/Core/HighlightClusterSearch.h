@@ -207,6 +207,13 @@ public:
   /// The points p < n (increasing) whose `keys[p]` IsSampled: a piece's share of the sample.
   static std::vector<VertexId> PieceSamples(const std::int64_t* keys, VertexId n,
     std::int64_t keySpace, double fraction, std::uint64_t seed);
+  /**
+   * The points p < n (increasing) sampled by their position (3 doubles each): a point is
+   * sampled with probability `fraction`, as a pure function of its coordinates' bits and
+   * `seed` (-0 as +0), so a mesh split into pieces any way samples the same positions.
+   */
+  static std::vector<VertexId> PositionSamples(
+    const double* points, VertexId n, double fraction, std::uint64_t seed);
 
 private:
   /// Breadth-first growth from `seed` over specular points; appends them to Members.

@@ -418,6 +418,45 @@ TEST(ClusterSearch, APieceSamplesWhatTheWholeMeshSamples)
   }
 }
 
+TEST(ClusterSearch, PositionSamplesFollowThePositionsAlone)
+{
+  // 10,000 points on a jittered grid, a few duplicated, one at -0.
+  std::vector<double> points;
+  for (int i = 0; i < 10000; ++i)
+  {
+    points.insert(points.end(), { 0.37 * (i % 100) + 1e-3 * std::sin(i), 0.41 * (i / 100), 0.0 });
+  }
+  points[2] = -0.0;
+  const auto n = static_cast<toon::VertexId>(points.size() / 3);
+  const auto samples = toon::HighlightClusterSearch::PositionSamples(points.data(), n, 0.3, 7);
+  EXPECT_EQ(samples, toon::HighlightClusterSearch::PositionSamples(points.data(), n, 0.3, 7));
+  EXPECT_NE(samples, toon::HighlightClusterSearch::PositionSamples(points.data(), n, 0.3, 8));
+  // About the fraction (a binomial's 6 sigma is 275 here).
+  EXPECT_GT(samples.size(), 2700U);
+  EXPECT_LT(samples.size(), 3300U);
+  EXPECT_EQ(toon::HighlightClusterSearch::PositionSamples(points.data(), n, 1.0, 7).size(),
+    static_cast<std::size_t>(n));
+  // The same positions in another order and with other points: the same decisions.
+  std::vector<double> other = { 5.5, 6.5, 7.5 };
+  std::vector<toon::VertexId> from;
+  for (toon::VertexId p = n - 1; p >= 0; p -= 2)
+  {
+    other.insert(other.end(), points.begin() + 3 * p, points.begin() + 3 * p + 3);
+    from.push_back(p);
+  }
+  other.insert(other.end(), { 0.0, 0.0, 0.0 }); // +0: point 0's position (-0 in `points`)
+  from.push_back(0);
+  const std::set<toon::VertexId> whole(samples.begin(), samples.end());
+  const auto piece = toon::HighlightClusterSearch::PositionSamples(
+    other.data(), static_cast<toon::VertexId>(other.size() / 3), 0.3, 7);
+  const std::set<toon::VertexId> taken(piece.begin(), piece.end());
+  for (std::size_t k = 0; k < from.size(); ++k)
+  {
+    EXPECT_EQ(taken.count(static_cast<toon::VertexId>(k + 1)) == 1, whole.count(from[k]) == 1)
+      << "point " << from[k];
+  }
+}
+
 TEST(ClusterSearch, RandomizedGrowsFromOneSampleAndSkipsTheRest)
 {
   // A 30x30 plane lit so that only a disc is specular (positional light close above it).

@@ -168,12 +168,13 @@ def redistribute(mesh, with_global_ids):
     return piece, whole_index
 
 
-def cluster(mesh, camera, mode, controller, smoothing=0):
+def cluster(mesh, camera, mode, controller, smoothing=0, by_position=False):
     filt = toon.vtkHighlightClusterFilter()
     filt.SetController(controller)
     filt.SetCamera(camera)
     filt.SetSearchMode(mode)
     filt.SetNormalSmoothing(smoothing)
+    filt.SetSampleByPosition(by_position)
     filt.SetInputData(mesh)
     filt.Update()
     return filt.GetOutput()
@@ -284,8 +285,8 @@ def compare(name, whole, piece, global_ids, owned_points, with_global_ids, exten
 
 
 def whole_clusters(name, exhaustive, piece, extent):
-    """Without global ids each piece samples its own points: the clusters found may differ
-    from one rank's, but each is a whole cluster of the mesh, never the part in one piece."""
+    """Each cluster Randomized finds is a whole cluster of the mesh, never the part in one
+    piece."""
     counts = field(exhaustive, "HighlightVertexCount")
     centres = field(exhaustive, "HighlightCenter").reshape(-1, 3)
     found = field(piece, "HighlightCenter").reshape(-1, 3)
@@ -459,6 +460,9 @@ def main():
                 array.SetName("Normals")
                 with_normals.GetPointData().SetNormals(array)
                 given_whole = cluster(with_normals, camera, mode, None)
+                by_position = {False: cluster(mesh, camera, mode, None, by_position=True),
+                               True: cluster(with_normals, camera, mode, None,
+                                             by_position=True)}
                 for ghosts in (False, True):
                     for ids in (True, False):
                         for given, whole in ((None, computed), (normals, given_whole)):
@@ -467,8 +471,10 @@ def main():
                             tag = (f"{name} view {v} mode {mode} ghosts {ghosts} "
                                    f"global ids {ids} input normals {given is not None}")
                             if mode == toon.vtkHighlightClusterFilter.Randomized and not ids:
+                                # Without global ids the pieces sample by position: one
+                                # rank's clusters with SampleByPosition.
                                 whole_clusters(tag, exhaustive, out, extent)
-                                continue
+                                whole = by_position[given is not None]
                             crossing += compare(tag, whole, out, global_ids, owned, ids,
                                                 extent)
                             seen = cases(whole, out, global_ids, owned)
@@ -488,10 +494,11 @@ def main():
                 for ids, (piece, whole_index) in redistributed.items():
                     out = cluster(piece, camera, mode, CONTROLLER)
                     tag = f"{name} redistributed view {v} mode {mode} global ids {ids}"
+                    whole = computed
                     if mode == toon.vtkHighlightClusterFilter.Randomized and not ids:
                         whole_clusters(tag, exhaustive, out, extent)
-                        continue
-                    redistributed_crossing += compare(tag, computed, out, whole_index,
+                        whole = by_position[False]
+                    redistributed_crossing += compare(tag, whole, out, whole_index,
                                                       np.ones(len(whole_index), bool), ids,
                                                       extent)
         one_rank_holds_all(name, mesh, views, extent)
