@@ -424,7 +424,8 @@ TEST(ClusterSearch, PositionSamplesFollowThePositionsAlone)
   std::vector<double> points;
   for (int i = 0; i < 10000; ++i)
   {
-    points.insert(points.end(), { 0.37 * (i % 100) + 1e-3 * std::sin(i), 0.41 * (i / 100), 0.0 });
+    const int row = i / 100;
+    points.insert(points.end(), { 0.37 * (i % 100) + 1e-3 * std::sin(i), 0.41 * row, 0.0 });
   }
   points[2] = -0.0;
   const auto n = static_cast<toon::VertexId>(points.size() / 3);
@@ -441,7 +442,8 @@ TEST(ClusterSearch, PositionSamplesFollowThePositionsAlone)
   std::vector<toon::VertexId> from;
   for (toon::VertexId p = n - 1; p >= 0; p -= 2)
   {
-    other.insert(other.end(), points.begin() + 3 * p, points.begin() + 3 * p + 3);
+    const std::ptrdiff_t at = 3 * static_cast<std::ptrdiff_t>(p);
+    other.insert(other.end(), points.begin() + at, points.begin() + at + 3);
     from.push_back(p);
   }
   other.insert(other.end(), { 0.0, 0.0, 0.0 }); // +0: point 0's position (-0 in `points`)
