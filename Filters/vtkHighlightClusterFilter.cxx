@@ -162,6 +162,10 @@ struct MeshState
   double SampledFraction = -1.0;
   vtkTypeUInt64 SampledSeed = 0;
   std::int64_t LargestKey = -1; ///< the largest global id of SampledIds
+  /// Distributed Randomized, per weld group: == SeamEpoch when every piece holding it knows
+  /// it is clustered in the current light's search.
+  std::vector<std::uint32_t> SeamSent;
+  std::uint32_t SeamEpoch = 0;
   // SampleByPosition (and distributed Randomized without global ids): the points sampled by
   // their positions, and the points' time, fraction and seed they were made for.
   std::vector<toon::VertexId> PositionSampled;
@@ -238,7 +242,9 @@ struct MeshState
   std::int64_t Bytes() const
   {
     std::int64_t bytes = toon::HeldBytes(this->Points, this->Normals, this->SmoothedNormals) +
-      this->FloatShading.Bytes() + this->Graph.Bytes() + this->Patches.Bytes();
+      this->FloatShading.Bytes() + this->Graph.Bytes() + this->Patches.Bytes() +
+      toon::HeldBytes(this->SharedGroups, this->IsShared, this->SharedSums, this->GhostOnly,
+        this->PieceSamples, this->PositionSampled, this->SeamSent);
     for (const toon::HighlightClusterSearch& search : this->Searches)
     {
       bytes += search.Bytes();
@@ -438,6 +444,11 @@ struct MeshState
       std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
       this->ComputedNormals->Modified();
     }
+    this->FloatShadingMade = false;
+    if (this->Distributed && this->SmoothingRings > 0)
+    {
+      return; // smoothed over every piece, then adopted (AdoptSmoothedNormals)
+    }
     if (this->SmoothingRings > 0)
     {
       this->Graph.SmoothNormals(
@@ -448,7 +459,6 @@ struct MeshState
       this->Patches.Refit(this->Points.data(),
         this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
     }
-    this->FloatShadingMade = false;
   }
 
   /**
@@ -688,7 +698,16 @@ public:
   /// The sampling of one light's search (the next one's: what was sent is forgotten).
   const toon::PieceSampling* ForLight()
   {
-    this->Sent.assign(this->Cache ? this->Cache->Graph.NumberOfWeldedVertices() : 0, 0);
+    if (MeshState* cache = this->Cache)
+    {
+      // A new epoch forgets what was sent (the stamps are cleared only when it wraps).
+      const auto groups = static_cast<std::size_t>(cache->Graph.NumberOfWeldedVertices());
+      if (cache->SeamSent.size() != groups || ++cache->SeamEpoch == 0)
+      {
+        cache->SeamSent.assign(groups, 0);
+        cache->SeamEpoch = 1;
+      }
+    }
     this->Sampling.Exchange =
       [this](const std::vector<toon::VertexId>& clustered, std::vector<toon::VertexId>& seeds)
     { return this->Exchange(clustered, seeds); };
@@ -755,9 +774,9 @@ private:
       for (const toon::VertexId p : clustered)
       {
         const toon::VertexId group = cache->Graph.WeldGroup(p);
-        if (cache->IsShared[group] && !this->Sent[group])
+        if (cache->IsShared[group] && cache->SeamSent[group] != cache->SeamEpoch)
         {
-          this->Sent[group] = 1;
+          cache->SeamSent[group] = cache->SeamEpoch;
           send.push_back(toon::PointKey::Of(cache->Points.data() + 3 * std::size_t(p)));
         }
       }
@@ -776,9 +795,10 @@ private:
       {
         const auto at = std::lower_bound(
           this->Shared.begin(), this->Shared.end(), std::make_pair(key, toon::VertexId(0)));
-        if (at != this->Shared.end() && at->first == key && !this->Sent[at->second])
+        if (at != this->Shared.end() && at->first == key &&
+          cache->SeamSent[at->second] != cache->SeamEpoch)
         {
-          this->Sent[at->second] = 1; // the others know it
+          cache->SeamSent[at->second] = cache->SeamEpoch; // the others know it
           seeds.push_back(cache->Graph.WeldGroupFirst(at->second));
         }
       }
@@ -805,7 +825,6 @@ private:
   MeshState* Cache;
   const vtkToonPieces& Pieces;
   toon::PieceSampling Sampling;
-  std::vector<std::uint8_t> Sent; ///< per weld group: every piece holding it knows it
   std::vector<std::pair<toon::PointKey, toon::VertexId>> Shared;
 };
 

@@ -1888,20 +1888,24 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
     std::vector<std::vector<toon::Vector3>> whole;
     if (pieces.Distributed())
     {
-      MemberLists shown(members.size());
-      for (std::size_t p = 0; p < members.size(); ++p)
+      // The live projectors' points were gathered above (merged as their members were);
+      // only the fading ones' are gathered here.
+      MemberLists fading(members.size());
+      for (std::size_t p = live; p < members.size(); ++p)
       {
         if (placed.Opacity[p] > 0.0)
         {
-          shown[p] = members[p];
+          fading[p] = members[p];
         }
       }
-      for (const std::vector<GatheredPoint>& list : MeshState::GatherLists(pieces, input, shown))
+      const GatheredLists faded = MeshState::GatherLists(pieces, input, fading);
+      whole.resize(members.size());
+      for (std::size_t p = 0; p < members.size(); ++p)
       {
-        whole.emplace_back();
+        const std::vector<GatheredPoint>& list = p < live ? gathered.Points[p] : faded[p];
         for (const GatheredPoint& point : list)
         {
-          whole.back().push_back(point.X);
+          whole[p].push_back(point.X);
         }
       }
     }

@@ -138,6 +138,11 @@ int vtkToonHighlightsRepresentation::ProcessViewRequest(
   return 1;
 }
 
+void vtkToonHighlightsRepresentation::HoldViews(bool hold)
+{
+  this->ForEachPath([hold](Path& path) { path.Clusters->SetHoldView(hold); });
+}
+
 void vtkToonHighlightsRepresentation::HoldViewOutsideRenders(vtkRenderer* renderer)
 {
   // The view reaches the filters only while `renderer` renders: after its start (ParaView's
@@ -156,29 +161,19 @@ void vtkToonHighlightsRepresentation::HoldViewOutsideRenders(vtkRenderer* render
     previous->RemoveObserver(internal.EndTag);
   }
   internal.Observed = renderer;
-  const auto hold = [this](bool on)
-  { this->ForEachPath([on](Path& path) { path.Clusters->SetHoldView(on); }); };
-  hold(renderer != nullptr);
+  this->HoldViews(renderer != nullptr);
   if (!renderer)
   {
     return;
   }
   vtkNew<vtkCallbackCommand> start;
   start->SetClientData(this);
-  start->SetCallback(
-    [](vtkObject*, unsigned long, void* self, void*)
-    {
-      static_cast<vtkToonHighlightsRepresentation*>(self)->ForEachPath(
-        [](Path& path) { path.Clusters->SetHoldView(false); });
-    });
+  start->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<vtkToonHighlightsRepresentation*>(self)->HoldViews(false); });
   vtkNew<vtkCallbackCommand> end;
   end->SetClientData(this);
-  end->SetCallback(
-    [](vtkObject*, unsigned long, void* self, void*)
-    {
-      static_cast<vtkToonHighlightsRepresentation*>(self)->ForEachPath(
-        [](Path& path) { path.Clusters->SetHoldView(true); });
-    });
+  end->SetCallback([](vtkObject*, unsigned long, void* self, void*)
+    { static_cast<vtkToonHighlightsRepresentation*>(self)->HoldViews(true); });
   internal.StartTag = renderer->AddObserver(vtkCommand::StartEvent, start, -10.0F);
   internal.EndTag = renderer->AddObserver(vtkCommand::EndEvent, end, -10.0F);
 }

@@ -158,6 +158,8 @@ private:
   void ForEachPath(Function function);
   void UpdatePattern();
   void HoldViewOutsideRenders(vtkRenderer* renderer);
+  /// Every path's cluster filter holds (or follows) the view.
+  void HoldViews(bool hold);
 
   struct Internals;
   Internals* Internal;
