@@ -586,6 +586,7 @@ struct ProjectorTable
     auto center = NewClusterArray("HighlightProjectorCenter", 3, k);
     auto look = NewClusterArray("HighlightProjectorLook", 3, k);
     auto up = NewClusterArray("HighlightProjectorUp", 3, k);
+    auto constructed = NewClusterArray("HighlightConstructedUp", 3, k);
     auto right = NewClusterArray("HighlightProjectorRight", 3, k);
     auto matrix = NewClusterArray("HighlightProjectorMatrix", 16, k);
     auto depth = NewClusterArray("HighlightDepthRange", 2, k);
@@ -607,6 +608,7 @@ struct ProjectorTable
       center->SetTypedTuple(c, projector.Center.data());
       look->SetTypedTuple(c, projector.Look.data());
       up->SetTypedTuple(c, projector.Up.data());
+      constructed->SetTypedTuple(c, projector.ConstructedUp.data());
       right->SetTypedTuple(c, projector.Right.data());
       matrix->SetTypedTuple(c, projector.Matrix.data());
       depth->SetTypedTuple(c, projector.DepthRange.data());
@@ -616,13 +618,13 @@ struct ProjectorTable
       track->SetValue(c, this->Tracks[static_cast<std::size_t>(c)]);
       parent->SetValue(c, this->Parents[static_cast<std::size_t>(c)]);
     }
-    for (vtkDataArray* array :
-      { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(center),
-        static_cast<vtkDataArray*>(look), static_cast<vtkDataArray*>(up),
-        static_cast<vtkDataArray*>(right), static_cast<vtkDataArray*>(matrix),
-        static_cast<vtkDataArray*>(depth), static_cast<vtkDataArray*>(extent),
-        static_cast<vtkDataArray*>(source), static_cast<vtkDataArray*>(opacity),
-        static_cast<vtkDataArray*>(track), static_cast<vtkDataArray*>(parent) })
+    for (vtkDataArray* array : { static_cast<vtkDataArray*>(position),
+           static_cast<vtkDataArray*>(center), static_cast<vtkDataArray*>(look),
+           static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(constructed),
+           static_cast<vtkDataArray*>(right), static_cast<vtkDataArray*>(matrix),
+           static_cast<vtkDataArray*>(depth), static_cast<vtkDataArray*>(extent),
+           static_cast<vtkDataArray*>(source), static_cast<vtkDataArray*>(opacity),
+           static_cast<vtkDataArray*>(track), static_cast<vtkDataArray*>(parent) })
     {
       fieldData->AddArray(array);
     }
@@ -1278,10 +1280,10 @@ struct MeshState
 
   /**
    * The construction's projector of a cluster (the paper's, no temporal coherence), in OBB
-   * mode with the box history of its vertex set or track: reused, refined (a tracked
+   * mode with the box history of its vertex set or track: reused, refined (from a tracked
    * cluster's previous box, or a cluster born after the first execution's principal axes,
-   * when `reuse` < 1), or computed by CGAL's optimizer; the box is kept for the next
-   * execution. `reused` counts the boxes reused.
+   * and from its minimum rectangle, when `reuse` < 1), or computed by CGAL's optimizer; the
+   * box is kept for the next execution. `reused` counts the boxes reused.
    */
   toon::Projector Construct(const toon::ClusterGeometry& cluster,
     const std::vector<std::int64_t>& ids, int track, const toon::ProjectorParameters& parameters,

@@ -20,13 +20,14 @@
  * `HighlightProjectorRight` (3 components, unit, orthonormal), `HighlightProjectorMatrix`
  * (16, row-major like vtkMatrix4x4: input coordinates -> projector clip space),
  * `HighlightDepthRange` (2: near and far distance along Look from Position),
- * `HighlightProjectorExtent` (half-size of the frustum at P_m) and
- * `HighlightUpVectorSource` (0 the mode's construction, 1 the PCA fallback, 2 the reference
- * axis fallback, 3 an OBB reused from the previous execution, 4 an OBB refined from the
- * track's previous box or the cluster's principal axes), `HighlightPatternOpacity`
- * (the pattern's opacity, 0..1: below 1 while it fades), `HighlightProjectorTrackId`
- * (its cluster's track, -1 untracked) and `HighlightProjectorParent` (SplitElongated: the
- * projector it was split from, itself when not split), and the point array
+ * `HighlightProjectorExtent` (half-size of the frustum at P_m), `HighlightConstructedUp`
+ * (the up vector the construction chose this execution, before temporal coherence follows
+ * it: HighlightProjectorUp without coherence) and `HighlightUpVectorSource` (0 the mode's
+ * construction, 1 the PCA fallback, 2 the reference axis fallback, 3 an OBB reused from the
+ * previous execution, 4 an OBB refined from the track's previous box or the cluster's principal
+ * axes), `HighlightPatternOpacity` (the pattern's opacity, 0..1: below 1 while it fades),
+ * `HighlightProjectorTrackId` (its cluster's track, -1 untracked) and `HighlightProjectorParent`
+ * (SplitElongated: the projector it was split from, itself when not split), and the point array
  * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
  * cluster the cluster of a polygon it shares with one (-1 elsewhere), so that the renderer
  * picks one projector for every vertex of a highlight's border triangles.
@@ -54,10 +55,11 @@
  * stays where it was while its pattern fades out: those projectors follow the clusters' in
  * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
  * overlaps the one the box was computed for by at least ObbReuseOverlap (intersection over
- * union); past that, its previous box is refined locally (toon::RefineBox), and a cluster
- * born after the first execution refines its principal axes, instead of running CGAL's
- * optimizer (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer for every
- * changed vertex set. The first execution, and TemporalCoherence off, give the projectors
+ * union, default 0.99); past that, instead of running CGAL's optimizer, the smallest of the
+ * boxes refined locally (toon::RefineBoxFromStarts) from its previous box, its principal
+ * axes and its minimum rectangle about N_m (a cluster born after the first execution: the
+ * last two) is its box (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer
+ * for every changed vertex set. The first execution, and TemporalCoherence off, give the projectors
  * of the construction alone, bit for bit. docs/temporal.md has the rules and the figures.
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
@@ -450,7 +452,7 @@ protected:
   double SmoothingTime = 4.0;
   double MaximumTurn = 1.5;
   int FadeFrames = 4;
-  double ObbReuseOverlap = 0.8;
+  double ObbReuseOverlap = 0.99;
   vtkIdType NumberOfReusedBoxes = 0;
 
 private:

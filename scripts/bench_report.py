@@ -521,9 +521,14 @@ def temporal_section(results, images):
           "projector placed afresh (the paper). The turn is the up vector's angle from one "
           "frame to the next as lines, over the tracks live in both frames. The flicker ratio "
           "is |P_t xor P_t+1| / |P_t or P_t+1| of the rendered pattern pixels over the same "
-          "for the plain highlight mask (300 × 300 pixels, summed over the path); 1 means the "
-          "pattern changes no more than the highlight under it. How it works: "
-          "[temporal.md](temporal.md).\n"]
+          "for the plain highlight mask (300 × 300 pixels, summed over the path; the filters "
+          "see that window, so the pattern size floor and the support check act as for a "
+          "user); 1 means the pattern changes no more than the highlight under it. In "
+          "brackets, the *motion ratio*: the same changed pixels over the masks' outline "
+          "lengths instead of their areas, i.e. how far the pattern's outline moves per frame "
+          "over how far the highlight's does (a star has several times a disc's outline for "
+          "its area, so moving exactly with its highlight it still changes a larger share of "
+          "its pixels). How it works: [temporal.md](temporal.md).\n"]
     for path in paths:
         rows = []
         for mesh in meshes:
@@ -535,6 +540,8 @@ def temporal_section(results, images):
                 flicker = "—"
                 if "flicker_ratio" in c.counters:
                     flicker = "%.2f / %.2f" % (c["flicker_ratio"], f["flicker_ratio"])
+                    if "motion_ratio" in c.counters:
+                        flicker += " (%.2f / %.2f)" % (c["motion_ratio"], f["motion_ratio"])
                 rows.append([mesh, mode, "%.2f / %.1f" % (c["turn_mean"], f["turn_mean"]),
                              "%.2f / %.1f" % (c["turn_p95"], f["turn_p95"]),
                              "%.1f / %.1f" % (c["turn_max"], f["turn_max"]), flicker,
@@ -545,7 +552,8 @@ def temporal_section(results, images):
             continue
         md.append("### %s (%s)\n" % (path, described.get(path, path)))
         md.append(table(["mesh", "up vector", "turn mean °", "turn p95 °", "turn max °",
-                         "flicker ratio", "track life (frames)", "births / deaths per frame",
+                         "flicker ratio (motion ratio)", "track life (frames)",
+                         "births / deaths per frame",
                          "projector ms"],
                         rows, ["---", "---"] + ["---:"] * 7))
         md.append("Each pair: coherent / fresh.\n")
@@ -554,12 +562,17 @@ def temporal_section(results, images):
     if coherent1:
         worst_p95 = max(r["turn_p95"] for r in coherent1)
         worst_max = max(r["turn_max"] for r in coherent1)
-        flickers = [r["flicker_ratio"] for r in coherent1 if "flicker_ratio" in r.counters]
+        # A mesh on which no pattern is shown (0) says nothing about flicker.
+        flickers = [r["flicker_ratio"] for r in coherent1
+                    if "flicker_ratio" in r.counters and r["flicker_ratio"] > 0]
+        motions = [r["motion_ratio"] for r in coherent1
+                   if "motion_ratio" in r.counters and r["flicker_ratio"] > 0]
         md.append("**Against the goals at 1° per frame** (p95 ≤ 2°, max ≤ 10°, flicker ratio "
                   "≤ 1): worst p95 over the meshes and modes %.2f°, worst max %.2f°; flicker "
-                  "ratio %s.\n" % (worst_p95, worst_max,
-                                    "%.2f–%.2f" % (min(flickers), max(flickers))
-                                    if flickers else "not measured"))
+                  "ratio %s (motion ratio %s) on the meshes that show patterns.\n"
+                  % (worst_p95, worst_max,
+                     "%.2f–%.2f" % (min(flickers), max(flickers)) if flickers else "not measured",
+                     "%.2f–%.2f" % (min(motions), max(motions)) if motions else "not measured"))
     # Cost of tracking (cluster filter) and of smoothing and fades (projector filter).
     rows = []
     for mesh in meshes:
@@ -594,18 +607,28 @@ def temporal_section(results, images):
                      "%s (%s)" % (fmt_ms(r["reusing_ms"]), fmt_ms(r["reusing_ms_after_first"])),
                      "%s (%s)" % (fmt_ms(r["recomputing_ms"]),
                                   fmt_ms(r["recomputing_ms_after_first"])),
+                     "%.2f" % r["box_angle_mean"] if "box_angle_mean" in r.counters else "—",
+                     "%.2f / %.2f / %.2f" % (r["box_angle_p50"], r["box_angle_p95"],
+                                             r["box_angle_p99"])
+                     if "box_angle_p95" in r.counters else "—",
                      "%.2f" % r["angle_mean"], "%.2f" % r["angle_p95"]])
     if rows:
         md.append("### OBB boxes of tracked clusters: reused and refined against recomputed\n")
         md.append("Both with temporal coherence. *reused and refined* (the default, "
-                  "ObbReuseOverlap 0.8): a tracked cluster keeps its box while its vertices "
-                  "overlap the box's by 0.8 (intersection over union), refines it locally "
-                  "below that, and a cluster born after the first frame refines its principal "
-                  "axes; *recomputed* (ObbReuseOverlap 1): CGAL's optimizer for every changed "
-                  "vertex set. In brackets: after the first frame. The angle is between the "
-                  "two runs' drawn up vectors, per cluster and frame.\n")
+                  "ObbReuseOverlap 0.99): a tracked cluster keeps its box while its vertices "
+                  "overlap the box's by 0.99 (intersection over union); below that its box is "
+                  "the smallest of the boxes refined locally from its previous box, its "
+                  "principal axes and its minimum rectangle about its mean normal (a cluster "
+                  "born after the first frame: the last two); *recomputed* (ObbReuseOverlap "
+                  "1): CGAL's optimizer for every changed vertex set, a fresh OBB. In "
+                  "brackets: after the first frame. *Box angle*: between the up vectors the "
+                  "two constructions chose (`HighlightConstructedUp`, before coherence "
+                  "follows them), per cluster and frame; *drawn angle*: between the two runs' "
+                  "drawn up vectors (each followed by its own coherence).\n")
         md.append(table(["path", "mesh", "ms reused and refined", "ms recomputed",
-                         "angle mean °", "angle p95 °"], rows, ["---", "---"] + ["---:"] * 4))
+                         "box angle mean °", "box angle p50 / p95 / p99 °",
+                         "drawn angle mean °", "drawn angle p95 °"], rows,
+                        ["---", "---"] + ["---:"] * 6))
     # A chart: the turn's p95 per mesh at 1 degree per frame, coherent against fresh.
     series = []
     for i, (mode, variant) in enumerate([(m, v) for m in ("OBB", "MinRectangle")

@@ -351,6 +351,25 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   return { axes[extents[0].second], axes[extents[1].second], axes[extents[2].second] };
 }
 
+BoxAxes RefineBoxFromStarts(
+  const std::vector<Vector3>& relativePoints, const std::vector<BoxAxes>& starts)
+{
+  const std::vector<Vector3> hull = HullVertices(relativePoints);
+  BoxAxes best{};
+  double bestMeasure = std::numeric_limits<double>::infinity();
+  for (const BoxAxes& start : starts)
+  {
+    const BoxAxes box = RefineBox(hull, start);
+    const double measure = BoxMeasure(hull, box);
+    if (measure < bestMeasure * (1.0 - 1e-9)) // a tie (a symmetric cluster) keeps the first
+    {
+      best = box;
+      bestMeasure = measure;
+    }
+  }
+  return starts.empty() ? best : (std::isfinite(bestMeasure) ? best : starts.front());
+}
+
 void AxisCache::Begin(
   const void* geometry, std::uint64_t geometryTime, const ProjectorParameters& parameters)
 {
@@ -547,7 +566,23 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
       }
       else if (seedBox && !isotropic && relative.size() >= 2)
       {
-        const BoxAxes box = RefineBox(relative, *seedBox);
+        // From the track's box, and from the two constructions that land in the deepest
+        // optimum nearby when the cluster has moved on.
+        std::vector<BoxAxes> starts{ *seedBox };
+        std::array<Vector3, 3> principal{};
+        std::array<double, 3> variances{};
+        if (PrincipalAxes(DistinctPoints(relative), principal, variances) && principal != *seedBox)
+        {
+          starts.push_back(principal);
+        }
+        Vector3 flat = cluster.MeanNormal;
+        Vector3 rectangle{ 0, 0, 0 };
+        if (Normalize3(flat) && MinRectangleAxis(relative, flat, rectangle))
+        {
+          const Vector3 along = Normalized(InPlane(rectangle, flat));
+          starts.push_back({ along, Cross(flat, along), flat });
+        }
+        const BoxAxes box = RefineBoxFromStarts(relative, starts);
         axis = box[0];
         source = UpSource::Refined;
         found = IsFinite3(axis) && Length(axis) > 0.0;
@@ -623,6 +658,7 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
   Projector projector = FramedProjector(frame, relative, radius, parameters);
   projector.Source = source;
   projector.Anisotropy = anisotropy;
+  projector.ConstructedUp = up;
   return projector;
 }
 }

@@ -152,6 +152,9 @@ struct Projector
   /// The cluster's half-size in the frame (Extent before the margin and the pattern scale).
   double HalfSize = 0.0;
   UpSource Source = UpSource::Mode;
+  /// The up vector the construction chose for this execution, before temporal coherence
+  /// follows it (equal to Up without coherence): what "the mode's up vector" is compared by.
+  Vector3 ConstructedUp{ 0, 1, 0 };
   /// In-plane anisotropy of the cluster, (l1 - l2) / (l1 + l2) of its covariance in the
   /// plane normal to Look: 0 round, 1 a segment (IsotropyTolerance is compared with it).
   double Anisotropy = 0.0;
@@ -215,6 +218,24 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
  * ~100 points of a highlight; deterministic.
  */
 BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& start);
+
+/**
+ * The smallest of the boxes RefineBox finds from each of `starts` (the earlier wins ties,
+ * within 1e-9 of the measure: a symmetric cluster keeps the box it had),
+ * longest extent first. OBB mode's box for a tracked cluster whose vertex set changed,
+ * started from its previous box, its principal axes and its minimum rectangle about its
+ * mean normal: one start alone stays in its own local optimum while CGAL's optimizer, run
+ * afresh, finds the deeper one nearby. Refined on the points' convex hull vertices (the box
+ * of the hull is the box of the points).
+ */
+BoxAxes RefineBoxFromStarts(
+  const std::vector<Vector3>& relativePoints, const std::vector<BoxAxes>& starts);
+
+/// The vertices of the convex hull of `points` (their box is the points' box), or past
+/// 4,096 points of every k-th one and the extremes along 26 directions (the box nearly the
+/// points'); those points themselves when the hull cannot be made (fewer than eight, flat,
+/// or CGAL fails).
+std::vector<Vector3> HullVertices(const std::vector<Vector3>& points);
 
 /// The principal axes of a cluster's points (about P_m), largest variance first, as a box
 /// to refine; false with fewer than two distinct points.

@@ -235,6 +235,41 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
   return IsUsableAxis(axis);
 }
 
+std::vector<Vector3> HullVertices(const std::vector<Vector3>& allPoints)
+{
+  std::vector<Vector3> points = HullCandidates(allPoints);
+  if (points.size() < 8)
+  {
+    return points;
+  }
+  std::vector<Epick::Point_3> input;
+  input.reserve(points.size());
+  for (const Vector3& q : points)
+  {
+    input.emplace_back(q[0], q[1], q[2]);
+  }
+  try
+  {
+    std::vector<Epick::Point_3> hull;
+    CGAL::extreme_points_3(input, std::back_inserter(hull));
+    if (hull.size() < 4)
+    {
+      return points;
+    }
+    std::vector<Vector3> vertices;
+    vertices.reserve(hull.size());
+    for (const Epick::Point_3& h : hull)
+    {
+      vertices.push_back({ h.x(), h.y(), h.z() });
+    }
+    return vertices;
+  }
+  catch (const std::exception&) // CGAL::Failure_exception, std::bad_alloc
+  {
+    return points;
+  }
+}
+
 bool MinRectangleAxis(
   const std::vector<Vector3>& relativePoints, const Vector3& look, Vector3& axis)
 {

@@ -153,6 +153,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   Projector projector = FramedProjector(frame, relative, radius, parameters);
   projector.Source = fresh.Source;
   projector.Anisotropy = fresh.Anisotropy;
+  projector.ConstructedUp = fresh.ConstructedUp;
   if (!Finite(projector) || !(frame.HalfSize > 0.0))
   {
     projector = fresh; // beyond what smoothing can represent (coordinates near overflow)

@@ -16,10 +16,21 @@
 //                                    rendered pattern pixels, summed over the path, over the
 //                                    same for the plain highlight mask: 1 means the pattern
 //                                    changes no more than the highlight under it
+//     motion_ratio (the same runs)     the same changes over the masks' boundary lengths
+//                                    (pixels with a 4-neighbour outside, the mean of both
+//                                    frames'): the mean distance the pattern's outline moves
+//                                    per frame over the highlight's. A star has several
+//                                    times a disc's outline for its area, so moving with its
+//                                    highlight it changes a larger share of its pixels; this
+//                                    compares how far the outlines move
+//                                    (these runs give the filters the 300 x 300 window's
+//                                    renderer, so the pixel-sized controls act as for a user)
 //   ObbReuse/<path>/<mesh>  OBB with coherence, reusing and refining tracked boxes
-//                           (ObbReuseOverlap 0.8) against CGAL's optimizer for every changed
-//                           vertex set (1.0): per-frame projector ms of both (after the
-//                           first frame too) and the angle between their drawn up vectors.
+//                           (ObbReuseOverlap 0.99, the default) against CGAL's optimizer for
+//                           every changed vertex set (1.0): per-frame projector ms of both
+//                           (after the first frame too), the angle between the up vectors
+//                           the two constructions chose (HighlightConstructedUp: the box
+//                           against a fresh OBB) and between their drawn up vectors.
 #include "BenchCommon.h"
 
 #include "vtkToonPolyDataMapper.h"
@@ -110,6 +121,8 @@ struct Masks
   std::array<Window, 3> Windows;
   std::vector<std::uint8_t> Pattern, Highlight; // this frame's masks
   double PatternChanged = 0, PatternUnion = 0, HighlightChanged = 0, HighlightUnion = 0;
+  double PatternOutline = 0, HighlightOutline = 0; // boundary pixels, both frames' mean
+  double LastPatternOutline = 0, LastHighlightOutline = 0;
 
   explicit Masks(bench::Scene& scene)
   {
@@ -132,6 +145,9 @@ struct Masks
       window.Grab->SetInput(window.Render);
       window.Grab->ReadFrontBufferOff();
     }
+    // The filters see the window the pattern is drawn in: its pixel size, for the pattern
+    // size floor and the support check.
+    scene.Clusters->SetRenderer(this->Windows[0].Renderer);
   }
 
   /// Renders the frame and adds its change against the previous frame.
@@ -163,8 +179,11 @@ struct Masks
       pattern[static_cast<std::size_t>(p)] = toPattern > 40;
       highlight[static_cast<std::size_t>(p)] = toHighlight > 40;
     }
+    const double patternOutline = Outline(pattern), highlightOutline = Outline(highlight);
     if (!first)
     {
+      this->PatternOutline += 0.5 * (patternOutline + this->LastPatternOutline);
+      this->HighlightOutline += 0.5 * (highlightOutline + this->LastHighlightOutline);
       for (std::size_t p = 0; p < pattern.size(); ++p)
       {
         this->PatternChanged += pattern[p] != this->Pattern[p];
@@ -175,6 +194,33 @@ struct Masks
     }
     this->Pattern.swap(pattern);
     this->Highlight.swap(highlight);
+    this->LastPatternOutline = patternOutline;
+    this->LastHighlightOutline = highlightOutline;
+  }
+
+  /// Pixels of `mask` with a 4-neighbour outside it (or at the image's edge).
+  static double Outline(const std::vector<std::uint8_t>& mask)
+  {
+    double count = 0;
+    for (int y = 0; y < Size; ++y)
+    {
+      for (int x = 0; x < Size; ++x)
+      {
+        const auto at = [&](int i, int j)
+        { return i >= 0 && j >= 0 && i < Size && j < Size && mask[j * Size + i]; };
+        count += at(x, y) && !(at(x - 1, y) && at(x + 1, y) && at(x, y - 1) && at(x, y + 1));
+      }
+    }
+    return count;
+  }
+
+  double MotionRatio() const
+  {
+    const double pattern =
+      this->PatternOutline > 0 ? this->PatternChanged / this->PatternOutline : 0;
+    const double highlight =
+      this->HighlightOutline > 0 ? this->HighlightChanged / this->HighlightOutline : 0;
+    return highlight > 0 ? pattern / highlight : 0.0;
   }
 
   double Ratio() const
@@ -186,13 +232,14 @@ struct Masks
   }
 };
 
-/// Each live projector's up vector by track, and every cluster's track age.
-std::map<int, std::array<double, 3>> UpsByTrack(vtkPolyData* out, vtkIdType clusters)
+/// Each live projector's up vector (or `array`) by track.
+std::map<int, std::array<double, 3>> UpsByTrack(
+  vtkPolyData* out, vtkIdType clusters, const char* array = "HighlightProjectorUp")
 {
   std::map<int, std::array<double, 3>> ups;
   vtkFieldData* field = out->GetFieldData();
   vtkDataArray* tracks = field->GetArray("HighlightProjectorTrackId");
-  vtkDataArray* up = field->GetArray("HighlightProjectorUp");
+  vtkDataArray* up = field->GetArray(array);
   for (vtkIdType c = 0; tracks && c < clusters; ++c)
   {
     std::array<double, 3> u;
@@ -210,7 +257,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   double clusterSeconds = 0.0, projectorSeconds = 0.0, firstProjectorSeconds = 0.0;
   double firstClusterSeconds = 0.0;
   std::int64_t clusters = 0, reused = 0, births = 0, deaths = 0;
-  double ratio = 0.0;
+  double ratio = 0.0, motion = 0.0;
   for (auto _ : state)
   {
     bench::Scene scene(bench::LoadMesh(mesh));
@@ -262,6 +309,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
       }
     }
     ratio = masks ? masks->Ratio() : 0.0;
+    motion = masks ? masks->MotionRatio() : 0.0;
     state.SetIterationTime((clusterSeconds + projectorSeconds) / path.Frames);
   }
   double lifetime = 0.0;
@@ -300,13 +348,14 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   if (flicker)
   {
     state.counters["flicker_ratio"] = ratio;
+    state.counters["motion_ratio"] = motion;
   }
 }
 
 /// OBB with coherence: reusing tracked boxes against recomputing every changed vertex set.
 void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& path)
 {
-  std::vector<double> angles;
+  std::vector<double> angles, constructed;
   double reusing = 0.0, recomputing = 0.0, firstReusing = 0.0, firstRecomputing = 0.0;
   for (auto _ : state)
   {
@@ -338,6 +387,13 @@ void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
       {
         angles.push_back(bench::LineAngleDegrees(entry.second.data(), b.at(entry.first).data()));
       }
+      const auto boxes = UpsByTrack(scene.Projectors->GetOutput(), k, "HighlightConstructedUp");
+      const auto freshBoxes = UpsByTrack(fresh->GetOutput(), k, "HighlightConstructedUp");
+      for (const auto& entry : boxes)
+      {
+        constructed.push_back(
+          bench::LineAngleDegrees(entry.second.data(), freshBoxes.at(entry.first).data()));
+      }
     }
     state.SetIterationTime(reusing / path.Frames);
   }
@@ -354,6 +410,15 @@ void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
     1e3 * (recomputing - firstRecomputing) / (path.Frames - 1);
   state.counters["angle_mean"] = mean;
   state.counters["angle_p95"] = Quantile(angles, 0.95);
+  double constructedMean = 0.0;
+  for (double a : constructed)
+  {
+    constructedMean += a / static_cast<double>(constructed.size());
+  }
+  state.counters["box_angle_mean"] = constructedMean;
+  state.counters["box_angle_p50"] = Quantile(constructed, 0.5);
+  state.counters["box_angle_p95"] = Quantile(constructed, 0.95);
+  state.counters["box_angle_p99"] = Quantile(constructed, 0.99);
 }
 }
 

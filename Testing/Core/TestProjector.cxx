@@ -816,6 +816,82 @@ TEST(Projector, RefineBoxNeverGrowsTheBox)
   }
 }
 
+// A 3 x 1 slab with its corners cut at 45 degrees: the box flush with the cuts is a local
+// optimum (area 4.8 against 3), so RefineBox started there stays there; from the starts OBB
+// mode hands it (that box, the principal axes, the minimum rectangle about the slab's
+// normal) the smallest box is the global one, which a sweep of the rectangle's area over
+// every turn about the normal (by hand, 0.01 degree steps) finds too.
+TEST(Projector, RefineBoxFromStartsLeavesALocalOptimum)
+{
+  const double c = 0.45;
+  const std::vector<std::array<double, 2>> outline = { { 1.5 - c, 0.5 }, { 1.5, 0.5 - c },
+    { 1.5, -0.5 + c }, { 1.5 - c, -0.5 }, { -1.5 + c, -0.5 }, { -1.5, -0.5 + c }, { -1.5, 0.5 - c },
+    { -1.5 + c, 0.5 } };
+  std::vector<Vector3> points;
+  for (double z : { -0.01, 0.01 })
+  {
+    for (const auto& q : outline)
+    {
+      points.push_back({ q[0], q[1], z });
+    }
+  }
+  points.push_back({ 0.2, 0.1, 0.0 }); // inside
+  // The sweep: the bounding rectangle's area about z, its smallest turn.
+  double bestArea = std::numeric_limits<double>::infinity(), bestTurn = 0.0;
+  for (int step = 0; step < 18000; ++step)
+  {
+    const double t = 0.01 * step * M_PI / 180.0;
+    double lowU = 1e300, highU = -1e300, lowV = 1e300, highV = -1e300;
+    for (const auto& q : outline)
+    {
+      const double u = q[0] * std::cos(t) + q[1] * std::sin(t);
+      const double v = -q[0] * std::sin(t) + q[1] * std::cos(t);
+      lowU = std::min(lowU, u);
+      highU = std::max(highU, u);
+      lowV = std::min(lowV, v);
+      highV = std::max(highV, v);
+    }
+    if ((highU - lowU) * (highV - lowV) < bestArea - 1e-12)
+    {
+      bestArea = (highU - lowU) * (highV - lowV);
+      bestTurn = t;
+    }
+  }
+  ASSERT_NEAR(bestArea, 3.0, 1e-9);
+  const Vector3 best{ std::cos(bestTurn), std::sin(bestTurn), 0.0 };
+
+  const double h = std::sqrt(0.5);
+  const toon::BoxAxes flush{ Vector3{ h, h, 0 }, Vector3{ -h, h, 0 }, Vector3{ 0, 0, 1 } };
+  const toon::BoxAxes trapped = toon::RefineBox(points, flush);
+  EXPECT_GT(toon::BoxMeasure(points, trapped),
+    1.5 * toon::BoxMeasure(points, { best, Vector3{ -best[1], best[0], 0 }, Vector3{ 0, 0, 1 } }))
+    << "one start alone is not trapped: the test shows nothing";
+
+  std::array<Vector3, 3> principal{};
+  std::array<double, 3> variances{};
+  ASSERT_TRUE(toon::PrincipalAxes(points, principal, variances));
+  Vector3 rectangle{ 0, 0, 0 };
+  ASSERT_TRUE(toon::MinRectangleAxis(points, { 0, 0, 1 }, rectangle));
+  const double length = std::hypot(rectangle[0], rectangle[1]);
+  ASSERT_GT(length, 0.0);
+  const Vector3 along{ rectangle[0] / length, rectangle[1] / length, 0.0 };
+  const toon::BoxAxes flat{ along, Vector3{ -along[1], along[0], 0 }, Vector3{ 0, 0, 1 } };
+  for (const std::vector<toon::BoxAxes>& starts :
+    { std::vector<toon::BoxAxes>{ flush, principal, flat },
+      std::vector<toon::BoxAxes>{ flush, flat }, std::vector<toon::BoxAxes>{ flush, principal } })
+  {
+    const toon::BoxAxes box = toon::RefineBoxFromStarts(points, starts);
+    EXPECT_GT(std::abs(Dot(box[0], best)), std::cos(0.5 * M_PI / 180.0)) << starts.size();
+    EXPECT_GT(std::abs(box[2][2]), std::cos(0.5 * M_PI / 180.0)) << "the shortest axis is z";
+    EXPECT_LE(toon::BoxMeasure(points, box), toon::BoxMeasure(points, trapped));
+  }
+  // One start: RefineBox's own box; none: an empty box.
+  const toon::BoxAxes alone = toon::RefineBoxFromStarts(points, { flush });
+  EXPECT_GT(std::abs(Dot(alone[0], trapped[0])), std::cos(1e-6));
+  const toon::BoxAxes none = toon::RefineBoxFromStarts(points, {});
+  EXPECT_EQ(Dot(none[0], none[0]), 0.0);
+}
+
 // ComputeProjector with a seed box refines it instead of running CGAL, and says so.
 TEST(Projector, SeedBoxIsRefinedNotRecomputed)
 {

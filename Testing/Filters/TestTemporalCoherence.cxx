@@ -358,6 +358,51 @@ TEST(TemporalCoherence, ObbRefinesBoxesOnlyWhileFollowingTracks)
   }
 }
 
+// HighlightConstructedUp is the construction's up vector before coherence follows it: with
+// coherence it is what a filter without coherence draws on the same clusters (MinRectangle:
+// the construction has no history), and without coherence it is the drawn up vector.
+TEST(TemporalCoherence, ConstructedUpIsTheUpBeforeFollowing)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  for (int mode : { vtkHighlightProjectorFilter::MinRectangle, vtkHighlightProjectorFilter::OBB })
+  {
+    Pipeline pipeline(mesh, mode);
+    vtkNew<vtkHighlightProjectorFilter> plain;
+    plain->SetInputConnection(pipeline.Clusters->GetOutputPort());
+    plain->SetUpVectorMode(mode);
+    plain->SetTemporalCoherence(false);
+    int followed = 0;
+    for (int f = 0; f < 12; ++f)
+    {
+      vtkPolyData* out = pipeline.Step(f == 0 ? 0.0 : 2.0);
+      plain->Update();
+      vtkDataArray* constructed = out->GetFieldData()->GetArray("HighlightConstructedUp");
+      vtkDataArray* drawn = out->GetFieldData()->GetArray("HighlightProjectorUp");
+      vtkFieldData* fresh = plain->GetOutput()->GetFieldData();
+      ASSERT_TRUE(constructed && fresh->GetArray("HighlightConstructedUp"));
+      for (vtkIdType c = 0; c < pipeline.Clusters->GetNumberOfClusters(); ++c)
+      {
+        std::array<double, 3> a{}, d{}, p{}, q{};
+        constructed->GetTuple(c, a.data());
+        drawn->GetTuple(c, d.data());
+        fresh->GetArray("HighlightProjectorUp")->GetTuple(c, p.data());
+        fresh->GetArray("HighlightConstructedUp")->GetTuple(c, q.data());
+        EXPECT_EQ(p, q) << "without coherence the drawn up is the constructed one";
+        if (mode == vtkHighlightProjectorFilter::MinRectangle)
+        {
+          for (std::size_t k = 0; k < 3; ++k)
+          {
+            EXPECT_NEAR(a[k], p[k], 1e-12) << "frame " << f << " cluster " << c;
+          }
+        }
+        followed += std::abs(a[0] * d[0] + a[1] * d[1] + a[2] * d[2]) < 1.0 - 1e-9;
+      }
+    }
+    EXPECT_GT(followed, 0) << "coherence never drew another up vector: the test shows nothing";
+  }
+}
+
 // A parameter of the projector filter changed with the input as it was (a ParaView user
 // changing the projector's distance or the pattern's fit between two frames): the execution
 // replaces the last frame instead of following it, so no pattern fades in again and no smoothing
