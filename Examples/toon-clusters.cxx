@@ -61,6 +61,7 @@ bool ParseDouble(const std::string& text, double& value)
 
 int main(int argc, char* argv[])
 {
+  toonscene::UseHugePages(argv);        // a large mesh's first frame: a third of the time
   vtkObject::GlobalWarningDisplayOff(); // errors are reported here, one line each
   std::string meshFile;
   std::string outFile = "toon-clusters.vtp";

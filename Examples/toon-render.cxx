@@ -32,6 +32,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <iterator>
 #include <string>
@@ -119,6 +120,10 @@ animation (frame coherence stays on from frame to frame):
                               run's frames in DIR/no-tracking) and write compare-sheet.png:
                               each pair of rows shows the same frames, with tracking on top
   --help                      this text
+environment:
+  TOONHIGHLIGHTS_HUGE_PAGES=0 do not run again with GLIBC_TUNABLES=glibc.malloc.hugetlb=1
+                              (done where the kernel gives huge pages on request and
+                              GLIBC_TUNABLES is unset: large meshes set up 2-3x faster)
 )";
 
 const char* const SearchNames[] = { "exhaustive", "randomized", "exact" };
@@ -591,6 +596,7 @@ double Milliseconds(std::chrono::steady_clock::time_point since)
 
 int main(int argc, char* argv[])
 {
+  toonscene::UseHugePages(argv);        // a large mesh's first frame: a third of the time
   vtkObject::GlobalWarningDisplayOff(); // errors are reported here, one line each
   Options o;
   const std::string problem = Parse(argc, argv, o);
@@ -896,6 +902,9 @@ int main(int argc, char* argv[])
     }
     std::printf("last frame: clusters %.2f ms, projectors %.2f ms, render %.2f ms\n", clusterMs,
       projectorMs, renderMs);
+    const char* tunables = std::getenv("GLIBC_TUNABLES");
+    std::printf(
+      "memory: GLIBC_TUNABLES %s%s\n", tunables ? "=" : "unset", tunables ? tunables : "");
   }
   if (!animated)
   {

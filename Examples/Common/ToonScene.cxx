@@ -22,9 +22,13 @@
 #include "vtksys/CommandLineArguments.hxx"
 #include "vtksys/SystemTools.hxx"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <fstream>
 
 namespace toonscene
 {
@@ -310,6 +314,27 @@ int TimeSeriesSource::RequestData(
   output->ShallowCopy(this->Steps[step]);
   output->GetInformation()->Set(vtkDataObject::DATA_TIME_STEP(), static_cast<double>(step));
   return 1;
+}
+
+void UseHugePages(char* argv[])
+{
+  const char* choice = std::getenv("TOONHIGHLIGHTS_HUGE_PAGES");
+  if (std::getenv("GLIBC_TUNABLES") || (choice && std::string(choice) == "0"))
+  {
+    return; // the user's tunables, or the user's choice
+  }
+  std::ifstream mode("/sys/kernel/mm/transparent_hugepage/enabled");
+  std::string modes;
+  std::getline(mode, modes);
+  if (modes.find("[madvise]") == std::string::npos)
+  {
+    return; // always: nothing to ask for; never: nothing to get
+  }
+  if (setenv("GLIBC_TUNABLES", "glibc.malloc.hugetlb=1", 0) == 0)
+  {
+    execv("/proc/self/exe", argv); // returns only on failure: go on as we are
+    unsetenv("GLIBC_TUNABLES");
+  }
 }
 
 }

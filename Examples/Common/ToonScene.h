@@ -85,6 +85,18 @@ bool WriteMeshAtomically(vtkPolyData* mesh, const std::string& fileName, std::st
 bool WritePNGAtomically(vtkImageData* image, const std::string& fileName, std::string* error);
 
 /**
+ * Where the kernel gives transparent huge pages only on request
+ * (/sys/kernel/mm/transparent_hugepage/enabled is `[madvise]`, as on Debian 12) and the
+ * environment names no GLIBC_TUNABLES, runs this program again (the same arguments) with
+ * GLIBC_TUNABLES=glibc.malloc.hugetlb=1, so that glibc (2.35 and later) asks for huge pages
+ * for large allocations. A mesh's first execution is mostly first touches of new arrays:
+ * with 2 MB pages instead of 4 KB ones it takes a third of the time at 10^7 points. Returns
+ * when there is nothing to do or the new image cannot be started; does not return
+ * otherwise. Call it first in main(). TOONHIGHLIGHTS_HUGE_PAGES=0 turns it off.
+ */
+void UseHugePages(char* argv[]);
+
+/**
  * Observes events and keeps what they say: an object's ErrorEvents (the messages) or an
  * algorithm's StartEvents (how often it executed). The command-line tools report the first
  * error in one line (FirstLine); the tests count and read the last message.

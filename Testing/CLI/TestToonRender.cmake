@@ -33,6 +33,29 @@ expect_png(look.png 320 240)
 run_tool(method 0 "clusters" "${MESH_DIR}/elephant.off" --out method.png --size 200x200
   --search randomized --sample-fraction 0.1 --up curvature --stats)
 run_tool(stats 0 "last frame: clusters" --stats --out stats.png --size 100x100)
+# Huge pages: where the kernel gives them on request, toon-render runs itself again with
+# glibc's huge-page tunable, unless the user set GLIBC_TUNABLES or TOONHIGHLIGHTS_HUGE_PAGES=0.
+function(expect_tunables name expected)
+  execute_process(COMMAND "${CMAKE_COMMAND}" -E env --unset=GLIBC_TUNABLES
+    --unset=TOONHIGHLIGHTS_HUGE_PAGES ${ARGN} "${TOOL}" --stats --out tunables.png --size 64x64
+    WORKING_DIRECTORY "${WORK_DIR}" RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  string(FIND "${out}" "memory: GLIBC_TUNABLES ${expected}\n" found)
+  if (NOT rc EQUAL 0 OR found EQUAL -1)
+    message(FATAL_ERROR "${name}: expected 'memory: GLIBC_TUNABLES ${expected}'\n${out}\n${err}")
+  endif ()
+  message(STATUS "${name}: ok")
+endfunction()
+set(thp_modes "")
+if (EXISTS "/sys/kernel/mm/transparent_hugepage/enabled")
+  file(READ "/sys/kernel/mm/transparent_hugepage/enabled" thp_modes)
+endif ()
+if (thp_modes MATCHES "\\[madvise\\]")
+  expect_tunables(huge-pages "=glibc.malloc.hugetlb=1")
+else ()
+  expect_tunables(huge-pages-not-asked "unset") # always or never: nothing to ask for
+endif ()
+expect_tunables(huge-pages-off "unset" TOONHIGHLIGHTS_HUGE_PAGES=0)
+expect_tunables(huge-pages-user "=glibc.malloc.hugetlb=0" GLIBC_TUNABLES=glibc.malloc.hugetlb=0)
 # The pattern fits: the paper's (cover, clipped) and the default (contain, whole) differ on
 # a real mesh's thin highlights; the screen and world sizes run.
 run_tool(fit-cover 0 "wrote" "${MESH_DIR}/elephant.off" --fit cover --clip-pattern
