@@ -16,9 +16,12 @@ add_library(ToonHighlightsCore STATIC
 add_library(ToonHighlights::Core ALIAS ToonHighlightsCore)
 # The float pass of Eq. (1) vectorizes without errno and without CGAL's -frounding-math (it
 # uses no CGAL), and forms no fused multiply-adds, so a point gets the same float result in a
-# full block as alone (FastShading.h).
+# full block as alone (FastShading.h). Without trapping math the compiler may compute both
+# sides of a choice and select (it changes no result: no operation is reordered or fused),
+# which is what lets the loop that decides each point vectorize (GCC: "control flow in
+# loop" otherwise).
 set_source_files_properties(FastShading.cxx PROPERTIES
-  COMPILE_OPTIONS "-fno-math-errno;-fno-rounding-math;-ffp-contract=off")
+  COMPILE_OPTIONS "-fno-math-errno;-fno-rounding-math;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ToonHighlightsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ToonHighlightsCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 target_compile_features(ToonHighlightsCore PUBLIC cxx_std_17)
