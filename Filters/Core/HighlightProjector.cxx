@@ -569,9 +569,8 @@ Projector ComputeProjectorAtScale(const ClusterGeometry& cluster,
         // From the track's box, and from the two constructions that land in the deepest
         // optimum nearby when the cluster has moved on.
         std::vector<BoxAxes> starts{ *seedBox };
-        std::array<Vector3, 3> principal{};
-        std::array<double, 3> variances{};
-        if (PrincipalAxes(DistinctPoints(relative), principal, variances) && principal != *seedBox)
+        BoxAxes principal{};
+        if (PrincipalBox(cluster, principal) && principal != *seedBox)
         {
           starts.push_back(principal);
         }
