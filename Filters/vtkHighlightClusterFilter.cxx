@@ -41,6 +41,7 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
@@ -115,6 +116,31 @@ struct ShadeFunctor
 
 namespace
 {
+/// Meshes from this many polygons on have their normals summed by threads.
+constexpr std::int64_t ParallelFrom = 65536;
+
+/// The mesh graph's edge lengths (MeshGraph::EdgeLengths) by threads, the same sum.
+std::pair<double, std::int64_t> EdgeLengths(const toon::MeshGraph& graph, const double* points)
+{
+  std::vector<std::pair<double, std::int64_t>> blocks(
+    static_cast<std::size_t>(graph.NumberOfEdgeBlocks()));
+  vtkSMPTools::For(0, static_cast<vtkIdType>(blocks.size()), 1,
+    [&](vtkIdType first, vtkIdType end)
+    {
+      for (vtkIdType b = first; b < end; ++b)
+      {
+        blocks[static_cast<std::size_t>(b)] = graph.BlockEdgeLengths(points, b);
+      }
+    });
+  return toon::MeshGraph::AddEdgeLengths(blocks);
+}
+
+double MeanEdgeLength(const toon::MeshGraph& graph, const double* points)
+{
+  const std::pair<double, std::int64_t> edges = EdgeLengths(graph, points);
+  return edges.second ? edges.first / static_cast<double>(edges.second) : 0.0;
+}
+
 /// What the filter keeps of one mesh between executions: built when the mesh (its points,
 /// cells or normals) changes, reused while only the view does.
 struct MeshState
@@ -269,8 +295,23 @@ struct MeshState
   {
     if (!this->FloatShadingMade)
     {
-      this->FloatShading.Assign(
-        this->Points.data(), normals, static_cast<toon::VertexId>(this->Points.size() / 3));
+      const auto n = static_cast<toon::VertexId>(this->Points.size() / 3);
+      this->FloatShading.Prepare(this->Points.data(), n);
+      vtkSMPThreadLocal<double> radius(0.0); // the largest is the same however split
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType first, vtkIdType end)
+        {
+          double& mine = radius.Local();
+          mine = std::max(mine,
+            this->FloatShading.Convert(this->Points.data(), normals,
+              static_cast<toon::VertexId>(first), static_cast<toon::VertexId>(end)));
+        });
+      double largest = 0.0;
+      for (const double r : radius)
+      {
+        largest = std::max(largest, r);
+      }
+      this->FloatShading.SetRadius(largest);
       this->FloatShadingMade = true;
     }
     return this->FloatShading;
@@ -339,15 +380,41 @@ struct MeshState
       this->ClearGhostOnlyNormals(polygons, ghosts);
       return;
     }
-    this->Normals.assign(this->Points.size(), 0.0);
-    const std::vector<double> sums = this->Graph.WeldedNormalSums(
-      this->Points.data(), polygons, ghosts.empty() ? nullptr : ghosts.data());
-    this->Graph.NormalsFromSums(sums.data(), this->Normals.data());
+    this->Normals.resize(this->Points.size());
+    // Without welded duplicates a point's sum is its own: summed in place.
+    std::vector<double> welded;
+    if (this->Graph.NumberOfWeldedVertices() != this->Graph.NumberOfPoints())
+    {
+      welded.resize(3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
+    }
+    double* sums = welded.empty() ? this->Normals.data() : welded.data();
+    const std::uint8_t* skip = ghosts.empty() ? nullptr : ghosts.data();
+    // Threads on disjoint ranges of weld groups: the sums of a single pass, bit for bit.
+    const toon::VertexId groups = this->Graph.NumberOfWeldedVertices();
+    const int parts = polygons.NumberOfCells < ParallelFrom
+      ? 1
+      : std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    vtkSMPTools::For(0, parts, 1,
+      [&](vtkIdType first, vtkIdType end)
+      {
+        for (vtkIdType part = first; part < end; ++part)
+        {
+          this->Graph.WeldedNormalSums(this->Points.data(), polygons, skip,
+            static_cast<toon::VertexId>(groups * part / parts),
+            static_cast<toon::VertexId>(groups * (part + 1) / parts), sums);
+        }
+      });
     for (const toon::VertexId group : this->SharedGroups)
     {
-      this->SharedSums.insert(this->SharedSums.end(), sums.begin() + 3 * std::size_t(group),
-        sums.begin() + 3 * std::size_t(group) + 3);
+      this->SharedSums.insert(
+        this->SharedSums.end(), sums + 3 * std::size_t(group), sums + 3 * std::size_t(group) + 3);
     }
+    vtkSMPTools::For(0, this->Graph.NumberOfPoints(),
+      [&](vtkIdType first, vtkIdType end)
+      {
+        this->Graph.NormalsFromSums(sums, this->Normals.data(), static_cast<toon::VertexId>(first),
+          static_cast<toon::VertexId>(end));
+      });
     if (!this->ComputedNormals ||
       this->ComputedNormals->GetNumberOfTuples() != input->GetNumberOfPoints())
     {
@@ -513,7 +580,7 @@ struct MeshState
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
     this->UpdateNormals(input, polygons, ghosts);
-    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
+    this->MeanEdgeLength = ::MeanEdgeLength(this->Graph, this->Points.data());
     this->RecordInput(input, fingerprint);
     return true;
   }
@@ -538,7 +605,7 @@ struct MeshState
       }
     }
     this->UpdateNormals(input, collected.List(), ghosts);
-    this->MeanEdgeLength = this->Graph.MeanEdgeLength(this->Points.data());
+    this->MeanEdgeLength = ::MeanEdgeLength(this->Graph, this->Points.data());
     if (regrouped)
     {
       this->PatchesBuilt = false; // welds changed: the partition follows the new graph
@@ -1762,7 +1829,7 @@ void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
   {
     radius =
       toon::ClusterReach(cache->Points.data(), found.Members, found.Offsets, input.Centers, 0.0);
-    const std::pair<double, std::int64_t> local = cache->Graph.EdgeLengths(cache->Points.data());
+    const std::pair<double, std::int64_t> local = EdgeLengths(cache->Graph, cache->Points.data());
     edges[0] = local.first;
     edges[1] = static_cast<double>(local.second);
   }

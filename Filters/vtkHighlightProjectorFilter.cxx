@@ -220,14 +220,17 @@ toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
 }
 
 /**
- * Nearest-point queries on a mesh's points (toon::PointGrid), rebuilt when they change. It
- * holds the points it was built on: the grid reads their coordinates in place (float or
- * double; other types through a copy).
+ * Nearest-point queries on a mesh's points: the first few after the points change scan them
+ * all (toon::PointGrid::ScanNearest), later ones go to a toon::PointGrid built then and kept
+ * while the points stay. A time step with a handful of highlights never builds the grid (a
+ * build costs about ten scans); a camera move reuses it. It holds the points it answers
+ * for: the queries read their coordinates in place (float or double; other types through a
+ * copy).
  */
 class PointQueries
 {
 public:
-  /// Rebuilds the grid when `points` are other points or were modified since.
+  /// Forgets the grid when `points` are other points or were modified since.
   void Update(vtkPoints* points)
   {
     if (points == this->Points.Get() && points->GetMTime() == this->Time)
@@ -236,56 +239,61 @@ public:
     }
     this->Points = points;
     this->Time = points->GetMTime();
+    this->Count = points->GetNumberOfPoints();
+    this->Scans = 0;
+    this->GridMade = false;
+    this->Grid = toon::PointGrid();
     this->Copy.clear();
-    const vtkIdType n = points->GetNumberOfPoints();
     vtkDataArray* data = points->GetData();
     this->Floats = nullptr;
     this->Doubles = nullptr;
     if (auto* floats = vtkFloatArray::FastDownCast(data))
     {
       this->Floats = floats->GetPointer(0);
-      this->Grid.Build(this->Floats, n);
       return;
     }
     if (auto* doubles = vtkDoubleArray::FastDownCast(data))
     {
       this->Doubles = doubles->GetPointer(0);
+      return;
     }
-    else
+    this->Copy.resize(3 * static_cast<std::size_t>(this->Count));
+    for (vtkIdType p = 0; p < this->Count; ++p)
     {
-      this->Copy.resize(3 * static_cast<std::size_t>(n));
-      for (vtkIdType p = 0; p < n; ++p)
-      {
-        points->GetPoint(p, this->Copy.data() + 3 * p);
-      }
-      this->Doubles = this->Copy.data();
+      points->GetPoint(p, this->Copy.data() + 3 * p);
     }
-    this->Grid.Build(this->Doubles, n);
+    this->Doubles = this->Copy.data();
   }
 
-  /// The `k` mesh points nearest `at`, nearest first.
+  /// The `k` mesh points nearest `at`, nearest first (ties: the smaller id).
   void Nearest(const toon::Vector3& at, int k, std::vector<std::int64_t>& nearest) const
   {
+    const bool grid = this->UseGrid();
     if (this->Floats)
     {
-      this->Grid.Nearest(this->Floats, at.data(), k, nearest);
+      grid ? this->Grid.Nearest(this->Floats, at.data(), k, nearest)
+           : toon::PointGrid::ScanNearest(this->Floats, this->Count, at.data(), k, nearest);
     }
     else
     {
-      this->Grid.Nearest(this->Doubles, at.data(), k, nearest);
+      grid ? this->Grid.Nearest(this->Doubles, at.data(), k, nearest)
+           : toon::PointGrid::ScanNearest(this->Doubles, this->Count, at.data(), k, nearest);
     }
   }
 
   /// The mesh points at exactly `at`, in increasing id order.
   void At(const toon::Vector3& at, std::vector<std::int64_t>& found) const
   {
+    const bool grid = this->UseGrid();
     if (this->Floats)
     {
-      this->Grid.At(this->Floats, at.data(), found);
+      grid ? this->Grid.At(this->Floats, at.data(), found)
+           : toon::PointGrid::ScanAt(this->Floats, this->Count, at.data(), found);
     }
     else
     {
-      this->Grid.At(this->Doubles, at.data(), found);
+      grid ? this->Grid.At(this->Doubles, at.data(), found)
+           : toon::PointGrid::ScanAt(this->Doubles, this->Count, at.data(), found);
     }
   }
 
@@ -305,9 +313,40 @@ public:
   std::int64_t Bytes() const { return this->Grid.Bytes() + toon::HeldBytes(this->Copy); }
 
 private:
-  toon::PointGrid Grid;
+  /// Scans answer this many queries on the same points before the grid is built.
+  static constexpr int ScansBeforeGrid = 4;
+
+  /// Whether this query goes to the grid (built now when it is the first that does).
+  bool UseGrid() const
+  {
+    if (this->GridMade)
+    {
+      return true;
+    }
+    if (this->Scans < ScansBeforeGrid)
+    {
+      ++this->Scans;
+      return false;
+    }
+    if (this->Floats)
+    {
+      this->Grid.Build(this->Floats, this->Count);
+    }
+    else
+    {
+      this->Grid.Build(this->Doubles, this->Count);
+    }
+    this->GridMade = true;
+    return true;
+  }
+
+  // The grid and the count of scans are made on demand by the const queries.
+  mutable toon::PointGrid Grid;
+  mutable bool GridMade = false;
+  mutable int Scans = 0;
   vtkSmartPointer<vtkPoints> Points;
   vtkMTimeType Time = 0;
+  vtkIdType Count = 0;
   const float* Floats = nullptr;
   const double* Doubles = nullptr;
   std::vector<double> Copy;

@@ -38,7 +38,7 @@ class Result:
 
     def __init__(self, entry):
         parts = [p for p in entry["name"].split("/")
-                 if p != "manual_time" and not p.startswith("iterations:")
+                 if p not in ("manual_time", "real_time") and not p.startswith("iterations:")
                  and not p.startswith("min_time:")]
         self.threads = 1
         if parts and parts[-1].startswith("threads:"):
@@ -809,8 +809,9 @@ def timesteps_section(steps, intensity):
     if not steps:
         md.append("No `%s` in this run.\n" % TIMESTEPS_FILE)
     else:
-        md.append("`build/bin/BenchTimeSteps`, one core: clusters and projectors (MinRectangle) "
-                  "per frame. *points*: new coordinates written into the mesh's own vtkPoints; "
+        md.append("`build/bin/BenchTimeSteps`, one core and (the large meshes) two: clusters "
+                  "and projectors (MinRectangle) per frame, wall-clock. *points*: new "
+                  "coordinates written into the mesh's own vtkPoints; "
                   "*reader*: a time series (a new vtkPolyData with new points and new cell "
                   "arrays of the same connectivity each step, chosen by the pipeline's "
                   "UPDATE_TIME_STEP); *remesh*: the cells listed in another order each step (a "
@@ -822,16 +823,19 @@ def timesteps_section(steps, intensity):
             if len(r.parts) >= 3 and r.parts[-1] not in meshes:
                 meshes.append(r.parts[-1])
         for mesh in meshes:
-            for mode in ("Exhaustive", "Exact", "Randomized1%+coherence"):
-                camera = find(steps, "CameraMove", mode, mesh)
-                row = [mesh, mode, fmt_int(camera["points"]) if camera else "—", fmt_ms(ms(camera))]
-                for how in ("points", "reader", "remesh"):
-                    step = find(steps, "TimeStep", how, mode, mesh)
-                    row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera))))
-                rows.append(row)
-        md.append(table(["mesh", "search", "points", "camera move ms", "points ms (ratio)",
-                         "reader ms (ratio)", "remesh ms (ratio)"], rows,
-                        ["---", "---", "---:", "---:", "---:", "---:", "---:"]))
+            for threads in (1, 2):
+                for mode in ("Exhaustive", "Exact", "Randomized1%+coherence"):
+                    camera = find(steps, "CameraMove", mode, mesh, threads=threads)
+                    if not camera:
+                        continue
+                    row = [mesh, mode, str(threads), fmt_int(camera["points"]), fmt_ms(ms(camera))]
+                    for how in ("points", "reader", "remesh"):
+                        step = find(steps, "TimeStep", how, mode, mesh, threads=threads)
+                        row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera))))
+                    rows.append(row)
+        md.append(table(["mesh", "search", "threads", "points", "camera move ms",
+                         "points ms (ratio)", "reader ms (ratio)", "remesh ms (ratio)"], rows,
+                        ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:"]))
     md.append("### Eq. (1) on every point: double against the float pass\n")
     if not intensity:
         md.append("No `%s` in this run.\n" % INTENSITY_FILE)

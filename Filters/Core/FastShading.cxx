@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 // Built with -fno-math-errno (sqrtf vectorizes) and -ffp-contract=off (a lane computes the
 // same operations whatever the block's width): see Filters/Core/CMakeLists.txt.
@@ -40,56 +41,66 @@ inline float UnitToward(
 
 void FloatShadingPoints::Assign(const double* points, const double* normals, VertexId count)
 {
+  this->Prepare(points, count);
+  this->Radius = this->Convert(points, normals, 0, count);
+}
+
+void FloatShadingPoints::Prepare(const double* points, VertexId count)
+{
   const auto n = static_cast<std::size_t>(count);
-  double low[3] = { 0.0, 0.0, 0.0 };
-  double high[3] = { 0.0, 0.0, 0.0 };
-  bool any = false;
+  constexpr double Infinity = std::numeric_limits<double>::infinity();
+  double low[3] = { Infinity, Infinity, Infinity };
+  double high[3] = { -Infinity, -Infinity, -Infinity };
   for (std::size_t p = 0; p < n; ++p)
   {
     const double* x = points + 3 * p;
-    if (!IsFinite3(x))
+    if (IsFinite3(x))
     {
-      continue;
+      for (int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], x[k]);
+        high[k] = std::max(high[k], x[k]);
+      }
     }
-    for (int k = 0; k < 3; ++k)
-    {
-      low[k] = any ? std::min(low[k], x[k]) : x[k];
-      high[k] = any ? std::max(high[k], x[k]) : x[k];
-    }
-    any = true;
   }
   for (int k = 0; k < 3; ++k)
   {
-    this->Center[k] = 0.5 * low[k] + 0.5 * high[k];
+    this->Center[k] = low[k] <= high[k] ? 0.5 * low[k] + 0.5 * high[k] : 0.0;
   }
+  // Convert writes every element: no need to clear them first.
   for (std::vector<float>* v : { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ })
   {
-    v->assign(n, 0.0F);
+    v->resize(n);
   }
-  this->Usable.assign(n, 0);
+  this->Usable.resize(n);
   this->Radius = 0.0;
+}
+
+double FloatShadingPoints::Convert(
+  const double* points, const double* normals, VertexId begin, VertexId end)
+{
   constexpr double Largest = 1e30; // well inside float's range, squares included
-  for (std::size_t p = 0; p < n; ++p)
+  double radius = 0.0;
+  for (auto p = static_cast<std::size_t>(begin); p < static_cast<std::size_t>(end); ++p)
   {
     const double* x = points + 3 * p;
     const double* m = normals + 3 * p;
     const double d[3] = { x[0] - this->Center[0], x[1] - this->Center[1], x[2] - this->Center[2] };
     const double length = Length(m);
     const double distance = Length(d);
-    if (!IsFinite3(x) || !IsFinite3(m) || !(length > 0.0) || !std::isfinite(length) ||
-      !(distance < Largest))
-    {
-      continue; // the reference decides (Dark, 0)
-    }
-    this->X[p] = static_cast<float>(d[0]);
-    this->Y[p] = static_cast<float>(d[1]);
-    this->Z[p] = static_cast<float>(d[2]);
-    this->NX[p] = static_cast<float>(m[0] / length);
-    this->NY[p] = static_cast<float>(m[1] / length);
-    this->NZ[p] = static_cast<float>(m[2] / length);
-    this->Usable[p] = 1;
-    this->Radius = std::max(this->Radius, distance);
+    // Unusable points keep zeros: the reference decides them (Dark, 0).
+    const bool usable =
+      IsFinite3(x) && IsFinite3(m) && length > 0.0 && std::isfinite(length) && distance < Largest;
+    this->X[p] = usable ? static_cast<float>(d[0]) : 0.0F;
+    this->Y[p] = usable ? static_cast<float>(d[1]) : 0.0F;
+    this->Z[p] = usable ? static_cast<float>(d[2]) : 0.0F;
+    this->NX[p] = usable ? static_cast<float>(m[0] / length) : 0.0F;
+    this->NY[p] = usable ? static_cast<float>(m[1] / length) : 0.0F;
+    this->NZ[p] = usable ? static_cast<float>(m[2] / length) : 0.0F;
+    this->Usable[p] = usable ? 1 : 0;
+    radius = usable ? std::max(radius, distance) : radius;
   }
+  return radius;
 }
 
 bool FastShadingPass::Applies(const Material& material, bool transformed)

@@ -11,6 +11,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <utility>
 
 namespace toon
 {
@@ -130,57 +131,79 @@ std::uint64_t HashPoint(const double* x)
 }
 }
 
-void MeshGraph::Weld(const double* points)
+VertexId MeshGraph::GroupCoincident(const double* points, std::vector<VertexId>& groupOf) const
 {
   // Weld groups: equal finite coordinates form a group, numbered in order of each group's
   // smallest point id. One pass in id order over an open-addressing table of the first
   // point at each position: O(points) expected. Non-finite points stay alone (NaN equals
-  // nothing).
+  // nothing). A slot holds the upper half of its point's hash beside the point's id + 1, so
+  // that a probe reads the point's coordinates only when the hashes agree.
   const VertexId n = this->PointCount;
   std::size_t capacity = 16;
-  while (capacity < 2 * static_cast<std::size_t>(n))
+  while (capacity < static_cast<std::size_t>(n) + static_cast<std::size_t>(n) / 2)
   {
     capacity *= 2;
   }
-  std::vector<VertexId> table(capacity, -1);
-  this->WeldGroupOf.resize(static_cast<std::size_t>(n));
+  std::vector<std::uint64_t> table(capacity, 0);
+  groupOf.resize(static_cast<std::size_t>(n));
   VertexId groups = 0;
-  // Each point's slot is a cache miss: ask for the slot of a point a few ahead while
-  // placing this one.
+  // Each point's slot is a cache miss: hash a few points ahead and ask for their slots
+  // while placing this one.
   constexpr VertexId Ahead = 16;
-  const auto slotOf = [&](VertexId p)
-  { return HashPoint(points + 3 * static_cast<std::int64_t>(p)) & (capacity - 1); };
+  std::array<std::uint64_t, Ahead> hashes{};
+  const auto hashOf = [&](VertexId p)
+  {
+    const std::uint64_t h = HashPoint(points + 3 * static_cast<std::int64_t>(p));
+    __builtin_prefetch(table.data() + (h & (capacity - 1)));
+    hashes[static_cast<std::size_t>(p % Ahead)] = h;
+  };
+  for (VertexId p = 0; p < std::min(n, Ahead); ++p)
+  {
+    hashOf(p);
+  }
   for (VertexId p = 0; p < n; ++p)
   {
+    const std::uint64_t h = hashes[static_cast<std::size_t>(p % Ahead)];
     if (p + Ahead < n)
     {
-      __builtin_prefetch(table.data() + slotOf(p + Ahead));
+      hashOf(p + Ahead);
     }
     const double* x = points + 3 * static_cast<std::int64_t>(p);
     if (!IsFinite3(x))
     {
-      this->WeldGroupOf[p] = groups++;
+      groupOf[p] = groups++;
       continue;
     }
-    std::size_t slot = slotOf(p);
+    const std::uint64_t tag = h >> 32U;
+    std::size_t slot = h & (capacity - 1);
     for (;;)
     {
-      const VertexId first = table[slot];
-      if (first < 0)
+      const std::uint64_t entry = table[slot];
+      if (entry == 0)
       {
-        table[slot] = p;
-        this->WeldGroupOf[p] = groups++;
+        table[slot] = tag << 32U | (static_cast<std::uint64_t>(p) + 1);
+        groupOf[p] = groups++;
         break;
       }
-      const double* y = points + 3 * static_cast<std::int64_t>(first);
-      if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+      if (entry >> 32U == tag)
       {
-        this->WeldGroupOf[p] = this->WeldGroupOf[first];
-        break;
+        const auto first = static_cast<VertexId>((entry & 0xffffffffU) - 1);
+        const double* y = points + 3 * static_cast<std::int64_t>(first);
+        if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+        {
+          groupOf[p] = groupOf[first];
+          break;
+        }
       }
       slot = (slot + 1) & (capacity - 1);
     }
   }
+  return groups;
+}
+
+void MeshGraph::IndexWelds(VertexId groups)
+{
+  const VertexId n = this->PointCount;
   this->WeldCount = groups;
   this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
   for (VertexId p = 0; p < n; ++p)
@@ -196,11 +219,22 @@ void MeshGraph::Weld(const double* points)
   }
 }
 
+void MeshGraph::Weld(const double* points)
+{
+  this->IndexWelds(this->GroupCoincident(points, this->WeldGroupOf));
+}
+
 bool MeshGraph::UpdatePoints(const double* points)
 {
-  const std::vector<VertexId> previous = this->WeldGroupOf;
-  this->Weld(points);
-  return this->WeldGroupOf != previous;
+  std::vector<VertexId> groupOf;
+  const VertexId groups = this->GroupCoincident(points, groupOf);
+  if (groupOf == this->WeldGroupOf)
+  {
+    return false; // the same groups: the same offsets and members
+  }
+  this->WeldGroupOf = std::move(groupOf);
+  this->IndexWelds(groups);
+  return true;
 }
 
 void MeshGraph::ComputeWeldedNormals(
@@ -210,10 +244,59 @@ void MeshGraph::ComputeWeldedNormals(
   this->NormalsFromSums(sums.data(), normals);
 }
 
+namespace
+{
+/**
+ * Newell's method for the polygon of `size` points `ids`, relative to its first point for
+ * precision far from the origin: twice the area times the unit normal, robust for non-planar
+ * polygons. False when a point or the result is not finite. `Size` > 0 fixes the size at
+ * compile time (a triangle: the loop unrolled, the same operations).
+ *
+ * The result alone tells: a non-finite coordinate of point a (as an edge's first point)
+ * enters area[1] or area[2] (x), area[2] or area[0] (y), area[0] or area[1] (z) as a
+ * product with an infinite or NaN factor, which no later sum or product makes finite.
+ */
+template <int Size>
+bool NewellArea(const double* points, const std::int64_t* ids, std::int64_t size, double area[3])
+{
+  const std::int64_t count = Size > 0 ? Size : size;
+  const double* origin = points + 3 * ids[0];
+  area[0] = area[1] = area[2] = 0.0;
+  for (std::int64_t k = 0; k < count; ++k)
+  {
+    const double* a = points + 3 * ids[k];
+    const double* b = points + 3 * ids[k + 1 == count ? 0 : k + 1];
+    const double ax = a[0] - origin[0], ay = a[1] - origin[1], az = a[2] - origin[2];
+    const double bx = b[0] - origin[0], by = b[1] - origin[1], bz = b[2] - origin[2];
+    area[0] += (ay - by) * (az + bz);
+    area[1] += (az - bz) * (ax + bx);
+    area[2] += (ax - bx) * (ay + by);
+  }
+  return IsFinite3(area);
+}
+}
+
 std::vector<double> MeshGraph::WeldedNormalSums(
   const double* points, const PolygonList& polygons, const std::uint8_t* skip) const
 {
-  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
+  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount));
+  this->WeldedNormalSums(points, polygons, skip, sums.data());
+  return sums;
+}
+
+void MeshGraph::WeldedNormalSums(
+  const double* points, const PolygonList& polygons, const std::uint8_t* skip, double* sums) const
+{
+  this->WeldedNormalSums(points, polygons, skip, 0, this->WeldCount, sums);
+}
+
+void MeshGraph::WeldedNormalSums(const double* points, const PolygonList& polygons,
+  const std::uint8_t* skip, VertexId firstGroup, VertexId endGroup, double* sums) const
+{
+  std::fill(sums + 3 * static_cast<std::size_t>(firstGroup),
+    sums + 3 * static_cast<std::size_t>(endGroup), 0.0);
+  const bool all = firstGroup == 0 && endGroup == this->WeldCount;
+  const auto inside = [&](VertexId group) { return group >= firstGroup && group < endGroup; };
   for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
   {
     if (!this->PolygonUsable[c] || (skip && skip[c]))
@@ -222,41 +305,41 @@ std::vector<double> MeshGraph::WeldedNormalSums(
     }
     const std::int64_t begin = polygons.Offsets[c];
     const std::int64_t size = polygons.Offsets[c + 1] - begin;
-    // Newell's method, relative to the first point for precision far from the origin:
-    // twice the area times the unit normal, robust for non-planar polygons.
-    const double* origin = points + 3 * polygons.Connectivity[begin];
-    double area[3] = { 0.0, 0.0, 0.0 };
-    bool finite = true;
-    for (std::int64_t k = 0; k < size; ++k)
+    const std::int64_t* ids = polygons.Connectivity + begin;
+    if (!all &&
+      std::none_of(ids, ids + size, [&](std::int64_t p) { return inside(this->WeldGroupOf[p]); }))
     {
-      const double* a = points + 3 * polygons.Connectivity[begin + k];
-      const double* b = points + 3 * polygons.Connectivity[begin + (k + 1) % size];
-      const double ax = a[0] - origin[0], ay = a[1] - origin[1], az = a[2] - origin[2];
-      const double bx = b[0] - origin[0], by = b[1] - origin[1], bz = b[2] - origin[2];
-      area[0] += (ay - by) * (az + bz);
-      area[1] += (az - bz) * (ax + bx);
-      area[2] += (ax - bx) * (ay + by);
-      finite = finite && IsFinite3(a);
+      continue; // adds to no group of this range
     }
-    if (!finite || !IsFinite3(area))
+    double area[3];
+    if (!(size == 3 ? NewellArea<3>(points, ids, size, area)
+                    : NewellArea<0>(points, ids, size, area)))
     {
       continue;
     }
-    for (std::int64_t k = begin; k < begin + size; ++k)
+    for (std::int64_t k = 0; k < size; ++k)
     {
-      double* sum =
-        sums.data() + 3 * static_cast<std::size_t>(this->WeldGroupOf[polygons.Connectivity[k]]);
-      sum[0] += area[0];
-      sum[1] += area[1];
-      sum[2] += area[2];
+      const VertexId group = this->WeldGroupOf[ids[k]];
+      if (all || inside(group))
+      {
+        double* sum = sums + 3 * static_cast<std::size_t>(group);
+        sum[0] += area[0];
+        sum[1] += area[1];
+        sum[2] += area[2];
+      }
     }
   }
-  return sums;
 }
 
 void MeshGraph::NormalsFromSums(const double* sums, double* normals) const
 {
-  for (VertexId p = 0; p < this->PointCount; ++p)
+  this->NormalsFromSums(sums, normals, 0, this->PointCount);
+}
+
+void MeshGraph::NormalsFromSums(
+  const double* sums, double* normals, VertexId first, VertexId end) const
+{
+  for (VertexId p = first; p < end; ++p)
   {
     UnitNormal(sums + 3 * static_cast<std::size_t>(this->WeldGroupOf[p]),
       normals + 3 * static_cast<std::int64_t>(p));
@@ -332,27 +415,59 @@ double MeshGraph::MeanEdgeLength(const double* points) const
 
 std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) const
 {
+  std::vector<std::pair<double, std::int64_t>> blocks(
+    static_cast<std::size_t>(this->NumberOfEdgeBlocks()));
+  for (std::size_t b = 0; b < blocks.size(); ++b)
+  {
+    blocks[b] = this->BlockEdgeLengths(points, static_cast<std::int64_t>(b));
+  }
+  return AddEdgeLengths(blocks);
+}
+
+std::int64_t MeshGraph::NumberOfEdgeBlocks() const
+{
+  return (static_cast<std::int64_t>(this->PointCount) + EdgeBlock - 1) / EdgeBlock;
+}
+
+std::pair<double, std::int64_t> MeshGraph::BlockEdgeLengths(
+  const double* points, std::int64_t block) const
+{
   double sum = 0.0;
   std::int64_t count = 0;
-  for (VertexId p = 0; p < this->PointCount; ++p)
+  const auto first = static_cast<VertexId>(block * EdgeBlock);
+  const auto end = static_cast<VertexId>(
+    std::min<std::int64_t>(this->PointCount, (block + 1) * static_cast<std::int64_t>(EdgeBlock)));
+  for (VertexId p = first; p < end; ++p)
   {
-    for (const VertexId* q = this->NeighborsBegin(p); q != this->NeighborsEnd(p); ++q)
+    // Each edge once, from its smaller end: the neighbours above p, a suffix of the sorted
+    // list (no branch per neighbour).
+    const VertexId* last = this->NeighborsEnd(p);
+    const double* a = points + 3 * static_cast<std::ptrdiff_t>(p);
+    for (const VertexId* q = std::upper_bound(this->NeighborsBegin(p), last, p); q != last; ++q)
     {
-      if (*q > p)
+      const double* b = points + 3 * static_cast<std::ptrdiff_t>(*q);
+      const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
+      const double length = Length(d);
+      if (std::isfinite(length))
       {
-        const double* a = points + 3 * static_cast<std::ptrdiff_t>(p);
-        const double* b = points + 3 * static_cast<std::ptrdiff_t>(*q);
-        const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-        const double length = Length(d);
-        if (std::isfinite(length))
-        {
-          sum += length;
-          ++count;
-        }
+        sum += length;
+        ++count;
       }
     }
   }
   return { sum, count };
+}
+
+std::pair<double, std::int64_t> MeshGraph::AddEdgeLengths(
+  const std::vector<std::pair<double, std::int64_t>>& blocks)
+{
+  std::pair<double, std::int64_t> total{ 0.0, 0 };
+  for (const auto& block : blocks)
+  {
+    total.first += block.first;
+    total.second += block.second;
+  }
+  return total;
 }
 
 bool MeshGraph::SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const

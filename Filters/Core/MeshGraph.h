@@ -112,7 +112,21 @@ public:
    */
   std::vector<double> WeldedNormalSums(
     const double* points, const PolygonList& polygons, const std::uint8_t* skip) const;
+  /// WeldedNormalSums into `sums` (3 * NumberOfWeldedVertices()).
+  void WeldedNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
+    double* sums) const;
+  /**
+   * WeldedNormalSums of the weld groups [firstGroup, endGroup) only (the others' sums are
+   * left as they are): the same sums, each still added up in polygon order, so threads on
+   * disjoint ranges give WeldedNormalSums' result bit for bit. Every call reads every
+   * polygon; only those with a point in the range are summed.
+   */
+  void WeldedNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
+    VertexId firstGroup, VertexId endGroup, double* sums) const;
+  /// `sums` may be `normals` when every weld group is a single point.
   void NormalsFromSums(const double* sums, double* normals) const;
+  /// NormalsFromSums for points [first, end) (thread safe for disjoint ranges).
+  void NormalsFromSums(const double* sums, double* normals, VertexId first, VertexId end) const;
   /// A normal sum as a unit vector, (0, 0, 0) where it vanishes or is not finite.
   static void UnitNormal(const double* sum, double* out);
 
@@ -148,9 +162,23 @@ public:
   /// MeanEdgeLength's sum and count (pieces of a mesh add theirs).
   std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
 
+  /// EdgeLengths adds up blocks of this many points (the edges from their smaller end),
+  /// each from zero, in block order: the same sum whether the blocks are measured one after
+  /// another or by threads (BlockEdgeLengths is thread safe).
+  static constexpr VertexId EdgeBlock = 1 << 16;
+  std::int64_t NumberOfEdgeBlocks() const;
+  std::pair<double, std::int64_t> BlockEdgeLengths(const double* points, std::int64_t block) const;
+  static std::pair<double, std::int64_t> AddEdgeLengths(
+    const std::vector<std::pair<double, std::int64_t>>& blocks);
+
 private:
   friend class LinkWalk;
   void Weld(const double* points);
+  /// The weld group of each point (numbered by their smallest point ids) into `groupOf`;
+  /// returns the number of groups.
+  VertexId GroupCoincident(const double* points, std::vector<VertexId>& groupOf) const;
+  /// WeldCount, WeldOffsets and WeldMembers from WeldGroupOf's `groups` groups.
+  void IndexWelds(VertexId groups);
   VertexId PointCount = 0;
   VertexId WeldCount = 0;
   std::int64_t Skipped = 0;

@@ -16,6 +16,13 @@ bool FinitePoint(const Real* x)
   return std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]);
 }
 
+/// Whether a grid would hold anything: finite coordinates to query, and ids it can store.
+bool Queryable(const double at[3], std::int64_t count)
+{
+  return count > 0 && count <= std::numeric_limits<std::int32_t>::max() && std::isfinite(at[0]) &&
+    std::isfinite(at[1]) && std::isfinite(at[2]);
+}
+
 /// At most this many buckets along one axis (a needle-like mesh still gets a grid).
 constexpr std::int64_t MaximumDimension = 1 << 20;
 }
@@ -262,6 +269,70 @@ void PointGrid::At(const Real* xyz, const double at[3], std::vector<std::int64_t
   }
 }
 
+template <typename Real>
+void PointGrid::ScanNearest(const Real* xyz, std::int64_t count, const double at[3], int k,
+  std::vector<std::int64_t>& nearest)
+{
+  nearest.clear();
+  if (k <= 0 || !Queryable(at, count))
+  {
+    return;
+  }
+  // A max-heap of the k nearest so far, (squared distance, id) as Nearest orders them. Ids
+  // come in increasing order, so a later point displaces the farthest only when nearer.
+  std::vector<std::pair<double, std::int64_t>> best;
+  const auto wanted = static_cast<std::size_t>(k);
+  best.reserve(wanted);
+  for (std::int64_t p = 0; p < count; ++p)
+  {
+    const Real* x = xyz + 3 * p;
+    if (!FinitePoint(x))
+    {
+      continue;
+    }
+    const double d[3] = { static_cast<double>(x[0]) - at[0], static_cast<double>(x[1]) - at[1],
+      static_cast<double>(x[2]) - at[2] };
+    const double squared = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    if (best.size() < wanted)
+    {
+      best.emplace_back(squared, p);
+      std::push_heap(best.begin(), best.end());
+    }
+    else if (squared < best.front().first)
+    {
+      std::pop_heap(best.begin(), best.end());
+      best.back() = { squared, p };
+      std::push_heap(best.begin(), best.end());
+    }
+  }
+  std::sort_heap(best.begin(), best.end());
+  nearest.reserve(best.size());
+  for (const auto& entry : best)
+  {
+    nearest.push_back(entry.second);
+  }
+}
+
+template <typename Real>
+void PointGrid::ScanAt(
+  const Real* xyz, std::int64_t count, const double at[3], std::vector<std::int64_t>& found)
+{
+  found.clear();
+  if (!Queryable(at, count))
+  {
+    return;
+  }
+  for (std::int64_t p = 0; p < count; ++p)
+  {
+    const Real* x = xyz + 3 * p;
+    if (static_cast<double>(x[0]) == at[0] && static_cast<double>(x[1]) == at[1] &&
+      static_cast<double>(x[2]) == at[2])
+    {
+      found.push_back(p);
+    }
+  }
+}
+
 template void PointGrid::Build<float>(const float*, std::int64_t, double);
 template void PointGrid::Build<double>(const double*, std::int64_t, double);
 template void PointGrid::Nearest<float>(
@@ -272,5 +343,13 @@ template void PointGrid::Nearest<double>(
 template void PointGrid::At<float>(const float*, const double[3], std::vector<std::int64_t>&) const;
 template void PointGrid::At<double>(
   const double*, const double[3], std::vector<std::int64_t>&) const;
+template void PointGrid::ScanNearest<float>(
+  const float*, std::int64_t, const double[3], int, std::vector<std::int64_t>&);
+template void PointGrid::ScanNearest<double>(
+  const double*, std::int64_t, const double[3], int, std::vector<std::int64_t>&);
+template void PointGrid::ScanAt<float>(
+  const float*, std::int64_t, const double[3], std::vector<std::int64_t>&);
+template void PointGrid::ScanAt<double>(
+  const double*, std::int64_t, const double[3], std::vector<std::int64_t>&);
 
 }

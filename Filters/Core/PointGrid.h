@@ -47,6 +47,20 @@ public:
   template <typename Real>
   void At(const Real* xyz, const double at[3], std::vector<std::int64_t>& found) const;
 
+  /**
+   * What Nearest gives on a grid built on these `count` points, by one scan of them: no
+   * grid to build. A scan costs about a tenth of a build, so a few queries on points that
+   * change every frame (a time series) are answered sooner this way.
+   */
+  template <typename Real>
+  static void ScanNearest(const Real* xyz, std::int64_t count, const double at[3], int k,
+    std::vector<std::int64_t>& nearest);
+
+  /// What At gives on a grid built on these `count` points, by one scan of them.
+  template <typename Real>
+  static void ScanAt(
+    const Real* xyz, std::int64_t count, const double at[3], std::vector<std::int64_t>& found);
+
   std::int64_t NumberOfPoints() const { return this->Count; }
   /// Bytes held.
   std::int64_t Bytes() const { return HeldBytes(this->Offsets, this->Ids); }

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // A time series against camera moves, side by side in one run: a mesh whose points move
 // every frame (a simulation's output; the same cells), in each search mode, clusters and
-// projectors (MinRectangle), one core. The time steps are made before the clock starts; the
-// normals are the filter's (the steps carry none, as a deforming simulation mesh rarely does).
+// projectors (MinRectangle), on one core and (the large meshes) on two. The time steps are made
+// before the clock starts; the normals are the filter's (the steps carry none, as a deforming
+// simulation mesh rarely does).
 //
+//   (each name ends in /threads:N: the vtkSMPTools threads)
 //   CameraMove/<mode>/<mesh>        the still mesh, the camera one degree further each frame
 //   TimeStep/points/<mode>/<mesh>   new coordinates written into the mesh's vtkPoints each
 //                                   frame (a simulation in situ; the copy is not timed)
@@ -116,8 +118,10 @@ void Counters(benchmark::State& state, bench::Scene& scene)
   state.counters["refits"] = static_cast<double>(scene.Clusters->GetMeshRefitCount());
 }
 
-void CameraMove(benchmark::State& state, const bench::MeshCase& mesh, const std::string& mode)
+void CameraMove(
+  benchmark::State& state, const bench::MeshCase& mesh, const std::string& mode, int threads)
 {
+  bench::SetThreads(threads);
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
   scene.Clusters->SetInputData(series.Base);
@@ -131,11 +135,13 @@ void CameraMove(benchmark::State& state, const bench::MeshCase& mesh, const std:
     scene.Projectors->Update();
   }
   Counters(state, scene);
+  bench::SetThreads(1);
 }
 
 void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::string& how,
-  const std::string& mode)
+  const std::string& mode, int threads)
 {
+  bench::SetThreads(threads);
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
   scene.SetSearch(mode);
@@ -179,6 +185,7 @@ void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::s
     apply(step, true);
   }
   Counters(state, scene);
+  bench::SetThreads(1);
 }
 }
 
@@ -199,20 +206,27 @@ int main(int argc, char** argv)
   for (const bench::MeshCase& mesh : meshes)
   {
     const std::string label = bench::MeshLabel(mesh);
-    for (const char* mode : { "Exhaustive", "Exact", "Randomized1%+coherence" })
+    const bool large = !options.Smoke && (mesh.Points >= 100000 || mesh.Level >= 3);
+    for (const int threads : large ? std::vector<int>{ 1, 2 } : std::vector<int>{ 1 })
     {
-      benchmark::RegisterBenchmark(("CameraMove/" + std::string(mode) + "/" + label).c_str(),
-        CameraMove, mesh, std::string(mode))
-        ->Unit(benchmark::kMillisecond);
-      for (const char* how : { "points", "reader", "remesh" })
+      const std::string suffix = "/threads:" + std::to_string(threads);
+      for (const char* mode : { "Exhaustive", "Exact", "Randomized1%+coherence" })
       {
-        auto* b = benchmark::RegisterBenchmark(
-          ("TimeStep/" + std::string(how) + "/" + mode + "/" + label).c_str(), TimeStep, mesh,
-          std::string(how), std::string(mode));
-        b->Unit(benchmark::kMillisecond);
-        if (std::string(how) == "remesh" && !options.Smoke)
+        const std::string tail = std::string(mode).append("/").append(label).append(suffix);
+        benchmark::RegisterBenchmark(
+          ("CameraMove/" + tail).c_str(), CameraMove, mesh, std::string(mode), threads)
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
+        for (const char* how : { "points", "reader", "remesh" })
         {
-          b->Iterations(3);
+          auto* b = benchmark::RegisterBenchmark(
+            std::string("TimeStep/").append(how).append("/").append(tail).c_str(), TimeStep, mesh,
+            std::string(how), std::string(mode), threads);
+          b->Unit(benchmark::kMillisecond)->UseRealTime();
+          if (std::string(how) == "remesh" && !options.Smoke)
+          {
+            b->Iterations(3);
+          }
         }
       }
     }

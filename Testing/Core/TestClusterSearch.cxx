@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <numeric>
 #include <set>
@@ -263,6 +264,120 @@ TEST(ClusterSearch, WeldedNormalsOfAPlaneAndOfATent)
   EXPECT_NEAR(tentNormals[2], 1.0, 1e-15);
   EXPECT_NEAR(tentNormals[6], -1.0 / std::sqrt(2.0), 1e-15);
   EXPECT_NEAR(tentNormals[8], 1.0 / std::sqrt(2.0), 1e-15);
+}
+
+// The normal sums by ranges of weld groups (what threads compute, each range reading every
+// polygon) are the whole pass's bit for bit, on a bumpy height field of triangles and
+// quads with a welded seam (its points listed twice) and a non-finite point; and each
+// normal is the normalized sum of its polygons' cross products (a hand oracle).
+TEST(ClusterSearch, WeldedNormalSumsByGroupRangesAreTheWholeSums)
+{
+  constexpr int Side = 24;
+  std::vector<double> xyz;
+  std::vector<std::int64_t> id(static_cast<std::size_t>(Side) * Side);
+  for (int j = 0; j < Side; ++j)
+  {
+    for (int i = 0; i < Side; ++i)
+    {
+      const double z = 0.3 * std::sin(0.7 * i) * std::cos(0.45 * j);
+      id[j * Side + i] = static_cast<std::int64_t>(xyz.size() / 3);
+      xyz.insert(xyz.end(), { 0.1 * i, 0.1 * j, z });
+    }
+  }
+  const auto seamCopy = static_cast<std::int64_t>(xyz.size() / 3);
+  for (int j = 0; j < Side; ++j) // column 12 again: the cells right of it use the copies
+  {
+    const double* x = xyz.data() + 3 * id[j * Side + 12];
+    xyz.insert(xyz.end(), { x[0], x[1], x[2] });
+  }
+  xyz[3 * id[5 * Side + 5] + 2] = std::numeric_limits<double>::quiet_NaN();
+  const auto corner = [&](int i, int j)
+  { return i == 12 && j >= 0 ? seamCopy + j : id[j * Side + i]; };
+  std::vector<std::int64_t> offsets = { 0 };
+  std::vector<std::int64_t> cells;
+  for (int j = 0; j + 1 < Side; ++j)
+  {
+    for (int i = 0; i + 1 < Side; ++i)
+    {
+      const auto at = [&](int di, int dj)
+      { return i + di == 12 && i >= 12 ? corner(12, j + dj) : id[(j + dj) * Side + i + di]; };
+      if ((i + j) % 3 == 0)
+      {
+        cells.insert(cells.end(), { at(0, 0), at(1, 0), at(1, 1), at(0, 1) });
+        offsets.push_back(static_cast<std::int64_t>(cells.size()));
+      }
+      else
+      {
+        cells.insert(cells.end(), { at(0, 0), at(1, 0), at(1, 1) });
+        offsets.push_back(static_cast<std::int64_t>(cells.size()));
+        cells.insert(cells.end(), { at(0, 0), at(1, 1), at(0, 1) });
+        offsets.push_back(static_cast<std::int64_t>(cells.size()));
+      }
+    }
+  }
+  const toon::PolygonList polygons{ offsets.data(), cells.data(),
+    static_cast<std::int64_t>(offsets.size() - 1) };
+  const auto n = static_cast<std::int64_t>(xyz.size() / 3);
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(xyz.data(), n, polygons, nullptr));
+  const toon::VertexId groups = graph.NumberOfWeldedVertices();
+  ASSERT_EQ(groups, n - Side); // the seam is welded
+  const std::vector<double> whole = graph.WeldedNormalSums(xyz.data(), polygons, nullptr);
+  for (int parts : { 1, 2, 3, 7 })
+  {
+    std::vector<double> byRanges(whole.size(), -7.0);
+    for (int part = parts - 1; part >= 0; --part) // any order
+    {
+      graph.WeldedNormalSums(xyz.data(), polygons, nullptr, groups * part / parts,
+        groups * (part + 1) / parts, byRanges.data());
+    }
+    EXPECT_EQ(std::memcmp(whole.data(), byRanges.data(), whole.size() * sizeof(double)), 0)
+      << parts << " ranges";
+  }
+  // The oracle: each polygon's area vector as a fan of cross products.
+  std::vector<double> oracle(3 * static_cast<std::size_t>(groups), 0.0);
+  for (std::size_t c = 0; c + 1 < offsets.size(); ++c)
+  {
+    const double* o = xyz.data() + 3 * cells[offsets[c]];
+    double area[3] = { 0.0, 0.0, 0.0 };
+    for (std::int64_t k = offsets[c] + 1; k + 1 < offsets[c + 1]; ++k)
+    {
+      const double* a = xyz.data() + 3 * cells[k];
+      const double* b = xyz.data() + 3 * cells[k + 1];
+      const double u[3] = { a[0] - o[0], a[1] - o[1], a[2] - o[2] };
+      const double v[3] = { b[0] - o[0], b[1] - o[1], b[2] - o[2] };
+      area[0] += u[1] * v[2] - u[2] * v[1];
+      area[1] += u[2] * v[0] - u[0] * v[2];
+      area[2] += u[0] * v[1] - u[1] * v[0];
+    }
+    if (!std::isfinite(area[0] + area[1] + area[2]))
+    {
+      continue;
+    }
+    for (std::int64_t k = offsets[c]; k < offsets[c + 1]; ++k)
+    {
+      const toon::VertexId group = graph.WeldGroup(static_cast<toon::VertexId>(cells[k]));
+      for (int a = 0; a < 3; ++a)
+      {
+        oracle[3 * static_cast<std::size_t>(group) + a] += area[a];
+      }
+    }
+  }
+  std::vector<double> normals(3 * static_cast<std::size_t>(n));
+  graph.NormalsFromSums(whole.data(), normals.data());
+  int checked = 0;
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    const double* s =
+      oracle.data() + 3 * static_cast<std::size_t>(graph.WeldGroup(static_cast<toon::VertexId>(p)));
+    const double length = std::sqrt(s[0] * s[0] + s[1] * s[1] + s[2] * s[2]);
+    for (int a = 0; a < 3; ++a)
+    {
+      EXPECT_NEAR(normals[3 * p + a], length > 0.0 ? s[a] / length : 0.0, 1e-12) << p;
+    }
+    checked += length > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(checked, n - 10); // all but the non-finite point
 }
 
 // Edges of the tent by hand: 0-1 of length 1, 0-2 and 0-3 of sqrt 2, 1-2 and 1-3 of sqrt 3,

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
-// toon::PointGrid against brute force: the k nearest points (distance, then id) for queries
-// inside and outside the points' box, on clouds that are solid, flat, straight, a single
-// point, full of duplicates, with non-finite points, and in float and double.
+// toon::PointGrid, its grid and its scans, against brute force: the k nearest points
+// (distance, then id) for queries inside and outside the points' box, on clouds that are
+// solid, flat, straight, a single point, full of duplicates, with non-finite points, and in
+// float and double.
 #include "PointGrid.h"
 
 #include <gtest/gtest.h>
@@ -63,8 +64,11 @@ void ExpectLikeBruteForce(const std::vector<Real>& xyz, const char* what)
     }
     for (int k : { 1, 7, 30 })
     {
+      const std::vector<std::int64_t> expected = BruteForce(xyz, at, k);
       grid.Nearest(xyz.data(), at, k, found);
-      EXPECT_EQ(found, BruteForce(xyz, at, k)) << what << ", query " << query << ", k " << k;
+      EXPECT_EQ(found, expected) << what << ", query " << query << ", k " << k;
+      toon::PointGrid::ScanNearest(xyz.data(), n, at, k, found);
+      EXPECT_EQ(found, expected) << what << ", scan, query " << query << ", k " << k;
     }
   }
 }
@@ -134,9 +138,13 @@ TEST(PointGrid, AtFindsExactlyThePointsAtAPosition)
     }
     grid.At(xyz.data(), at, found);
     ASSERT_EQ(found, expected) << "point " << q;
+    toon::PointGrid::ScanAt(xyz.data(), static_cast<std::int64_t>(xyz.size() / 3), at, found);
+    ASSERT_EQ(found, expected) << "scan, point " << q;
   }
   const double between[3] = { 0.1, 0.1, 0.1 };
   grid.At(xyz.data(), between, found);
+  EXPECT_TRUE(found.empty());
+  toon::PointGrid::ScanAt(xyz.data(), static_cast<std::int64_t>(xyz.size() / 3), between, found);
   EXPECT_TRUE(found.empty());
   const double outside[3] = { 5.0, -7.0, 0.0 };
   grid.At(xyz.data(), outside, found);
