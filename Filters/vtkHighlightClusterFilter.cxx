@@ -135,6 +135,21 @@ std::pair<double, std::int64_t> EdgeLengths(const toon::MeshGraph& graph, const 
   return toon::MeshGraph::AddEdgeLengths(blocks);
 }
 
+/// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
+void RefitPatches(toon::NormalConePatches& patches, const double* points, const double* normals)
+{
+  patches.PrepareRefit();
+  vtkSMPTools::For(0, patches.NumberOfPatches(),
+    [&](vtkIdType first, vtkIdType end)
+    {
+      patches.RefitPatches(
+        points, normals, static_cast<std::int32_t>(first), static_cast<std::int32_t>(end));
+    });
+  vtkSMPTools::For(0, patches.NumberOfGroups(),
+    [&](vtkIdType first, vtkIdType end)
+    { patches.RefitGroups(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
+}
+
 double MeanEdgeLength(const toon::MeshGraph& graph, const double* points)
 {
   const std::pair<double, std::int64_t> edges = EdgeLengths(graph, points);
@@ -523,7 +538,7 @@ struct MeshState
     }
     if (this->PatchesBuilt)
     {
-      this->Patches.Refit(this->Points.data(),
+      RefitPatches(this->Patches, this->Points.data(),
         this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
     }
   }
@@ -655,7 +670,7 @@ struct MeshState
     }
     if (this->PatchesBuilt)
     {
-      this->Patches.Refit(this->Points.data(), this->SmoothedNormals.data());
+      RefitPatches(this->Patches, this->Points.data(), this->SmoothedNormals.data());
     }
     this->FloatShadingMade = false;
     this->ArraysHoldLastRun = false;

@@ -5,7 +5,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
+#include <vector>
 
 namespace toon
 {
@@ -223,21 +225,37 @@ void NormalConePatches::Build(
 
 void NormalConePatches::Refit(const double* points, const double* normals)
 {
+  this->PrepareRefit();
+  this->RefitPatches(points, normals, 0, this->NumberOfPatches());
+  this->RefitGroups(0, this->NumberOfGroups());
+}
+
+void NormalConePatches::PrepareRefit()
+{
   this->MemberPoints.resize(3 * this->Members.size());
   this->MemberNormals.resize(3 * this->Members.size());
-  for (std::size_t k = 0; k < this->Members.size(); ++k)
-  {
-    const std::int64_t p = this->Members[k];
-    std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
-    std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
-  }
   this->Bounds.resize(this->Offsets.size() - 1);
-  for (std::size_t patch = 0; patch + 1 < this->Offsets.size(); ++patch)
-  {
-    this->Bounds[patch] = this->FitPatch(static_cast<std::int32_t>(patch));
-  }
   this->GroupBounds.resize(static_cast<std::size_t>(this->NumberOfGroups()));
-  for (std::int32_t group = 0; group < this->NumberOfGroups(); ++group)
+}
+
+void NormalConePatches::RefitPatches(
+  const double* points, const double* normals, std::int32_t first, std::int32_t end)
+{
+  for (std::int32_t patch = first; patch < end; ++patch)
+  {
+    for (std::int64_t k = this->Offsets[patch]; k < this->Offsets[patch + 1]; ++k)
+    {
+      const std::int64_t p = this->Members[k];
+      std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
+      std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
+    }
+    this->Bounds[patch] = this->FitPatch(patch);
+  }
+}
+
+void NormalConePatches::RefitGroups(std::int32_t first, std::int32_t end)
+{
+  for (std::int32_t group = first; group < end; ++group)
   {
     this->GroupBounds[group] = this->FitGroup(group);
   }
@@ -247,18 +265,30 @@ NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
 {
   const std::int64_t first = this->Offsets[patch];
   const std::int64_t last = this->Offsets[patch + 1];
-  // Bounds over the valid points: centroid and radius, mean normal and its half-angle.
+  // Bounds over the valid points: centroid and radius, mean normal and its half-angle. The
+  // valid points' unit normals are made once for both passes (NaN marks an invalid point).
+  thread_local std::vector<double> units;
+  units.resize(3 * static_cast<std::size_t>(last - first));
+  for (std::int64_t k = first; k < last; ++k)
+  {
+    const double* x = this->MemberPoints.data() + 3 * k;
+    const double* m = this->MemberNormals.data() + 3 * k;
+    const double length = Length(m);
+    double* unit = units.data() + 3 * (k - first);
+    const bool valid = IsFinite3(x) && IsFinite3(m) && length > 0.0;
+    for (int j = 0; j < 3; ++j)
+    {
+      unit[j] = valid ? m[j] / length : std::numeric_limits<double>::quiet_NaN();
+    }
+  }
   auto forEachValid = [&](auto&& visit)
   {
     for (std::int64_t k = first; k < last; ++k)
     {
-      const double* x = this->MemberPoints.data() + 3 * k;
-      const double* m = this->MemberNormals.data() + 3 * k;
-      const double length = Length(m);
-      if (IsFinite3(x) && IsFinite3(m) && length > 0.0)
+      const double* unit = units.data() + 3 * (k - first);
+      if (!std::isnan(unit[0]))
       {
-        const double unit[3] = { m[0] / length, m[1] / length, m[2] / length };
-        visit(x, unit);
+        visit(this->MemberPoints.data() + 3 * k, unit);
       }
     }
   };

@@ -54,6 +54,16 @@ public:
    */
   void Refit(const double* points, const double* normals);
 
+  /**
+   * Refit in steps, for threads: PrepareRefit, then RefitPatches on disjoint ranges covering
+   * [0, NumberOfPatches()), then RefitGroups on disjoint ranges covering
+   * [0, NumberOfGroups()) (each range thread safe; the same result as Refit).
+   */
+  void PrepareRefit();
+  void RefitPatches(
+    const double* points, const double* normals, std::int32_t first, std::int32_t end);
+  void RefitGroups(std::int32_t first, std::int32_t end);
+
   /// Bytes held.
   std::int64_t Bytes() const
   {
