@@ -230,17 +230,21 @@ toon::Vector3 PointOf(vtkPoints* points, vtkIdType id)
 class PointQueries
 {
 public:
-  /// Forgets the grid when `points` are other points or were modified since.
-  void Update(vtkPoints* points)
+  /**
+   * Forgets the grid when `points` are other points or were modified since. `queries`: how
+   * many queries are expected before the points change (one per cluster, at least); more
+   * than a few go to the grid from the first.
+   */
+  void Update(vtkPoints* points, vtkIdType queries = 0)
   {
     if (points == this->Points.Get() && points->GetMTime() == this->Time)
     {
       return;
     }
+    this->Scans = queries > ScansBeforeGrid ? ScansBeforeGrid : 0;
     this->Points = points;
     this->Time = points->GetMTime();
     this->Count = points->GetNumberOfPoints();
-    this->Scans = 0;
     this->GridMade = false;
     this->Grid = toon::PointGrid();
     this->Copy.clear();
@@ -1794,7 +1798,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   }
 
   MeshState& cache = this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
-  cache.Nearby.Update(input->GetPoints());
+  cache.Nearby.Update(input->GetPoints(), table.NumberOfClusters);
   const toon::ProjectorParameters parameters = this->Parameters();
   const bool coherent = this->TemporalCoherence && table.TrackIds;
   if (!coherent)
