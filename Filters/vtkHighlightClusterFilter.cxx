@@ -170,6 +170,8 @@ struct MeshState
   vtkMTimeType NormalsTime = 0;
   vtkIdType NumberOfPoints = -1;
   toon::MeshGraph Graph;
+  /// How threads sum the normals (per connectivity and thread count; Parts 0: none yet).
+  toon::MeshGraph::NormalSumPlan NormalPlan;
   toon::NormalConePatches Patches; ///< built on the first Exact execution for this mesh
   bool PatchesBuilt = false;
   bool Distributed = false;  ///< built for a piece of a distributed mesh (see SharedGroups)
@@ -285,7 +287,11 @@ struct MeshState
     std::int64_t bytes = toon::HeldBytes(this->Points, this->Normals, this->SmoothedNormals) +
       this->FloatShading.Bytes() + this->Graph.Bytes() + this->Patches.Bytes() +
       toon::HeldBytes(this->SharedGroups, this->IsShared, this->SharedSums, this->GhostOnly,
-        this->PieceSamples, this->PositionSampled, this->SeamSent);
+        this->PieceSamples, this->PositionSampled, this->SeamSent, this->NormalPlan.FirstPart);
+    for (const auto& queued : this->NormalPlan.Queued)
+    {
+      bytes += toon::HeldBytes(queued);
+    }
     for (const toon::HighlightClusterSearch& search : this->Searches)
     {
       bytes += search.Bytes();
@@ -404,21 +410,25 @@ struct MeshState
     }
     double* sums = welded.empty() ? this->Normals.data() : welded.data();
     const std::uint8_t* skip = ghosts.empty() ? nullptr : ghosts.data();
-    // Threads on disjoint ranges of weld groups: the sums of a single pass, bit for bit.
-    const toon::VertexId groups = this->Graph.NumberOfWeldedVertices();
+    // Threads on equal ranges of the polygons: the sums of a single pass, bit for bit.
     const int parts = polygons.NumberOfCells < ParallelFrom
       ? 1
       : std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-    vtkSMPTools::For(0, parts, 1,
+    if (this->NormalPlan.Parts != parts)
+    {
+      this->Graph.PlanNormalSums(polygons, parts, this->NormalPlan);
+    }
+    vtkSMPTools::Fill(sums, sums + 3 * std::size_t(this->Graph.NumberOfWeldedVertices()), 0.0);
+    vtkSMPTools::For(0, this->NormalPlan.Parts, 1,
       [&](vtkIdType first, vtkIdType end)
       {
         for (vtkIdType part = first; part < end; ++part)
         {
-          this->Graph.WeldedNormalSums(this->Points.data(), polygons, skip,
-            static_cast<toon::VertexId>(groups * part / parts),
-            static_cast<toon::VertexId>(groups * (part + 1) / parts), sums);
+          this->Graph.PartNormalSums(
+            this->Points.data(), polygons, skip, static_cast<int>(part), this->NormalPlan, sums);
         }
       });
+    toon::MeshGraph::AddQueuedNormalSums(this->NormalPlan, sums);
     for (const toon::VertexId group : this->SharedGroups)
     {
       this->SharedSums.insert(
@@ -591,6 +601,7 @@ struct MeshState
     {
       return false;
     }
+    this->NormalPlan = {};
     const std::vector<std::uint8_t> ghosts =
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
@@ -605,6 +616,10 @@ struct MeshState
   {
     CopyToDouble(input->GetPoints()->GetData(), this->Points);
     const bool regrouped = this->Graph.UpdatePoints(this->Points.data());
+    if (regrouped)
+    {
+      this->NormalPlan = {}; // the groups the plan names changed
+    }
     vtkToonPolygons collected;
     std::vector<std::uint8_t> ghosts;
     if (!UsableNormals(input) || this->Distributed)

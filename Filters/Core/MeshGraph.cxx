@@ -287,17 +287,44 @@ std::vector<double> MeshGraph::WeldedNormalSums(
 void MeshGraph::WeldedNormalSums(
   const double* points, const PolygonList& polygons, const std::uint8_t* skip, double* sums) const
 {
-  this->WeldedNormalSums(points, polygons, skip, 0, this->WeldCount, sums);
+  std::fill_n(sums, 3 * static_cast<std::size_t>(this->WeldCount), 0.0);
+  NormalSumPlan whole; // one part: every addition straight into the sums
+  whole.Parts = 1;
+  whole.FirstPart.assign(static_cast<std::size_t>(this->WeldCount), 0);
+  whole.Queued.resize(1);
+  this->PartNormalSums(points, polygons, skip, 0, whole, sums);
 }
 
-void MeshGraph::WeldedNormalSums(const double* points, const PolygonList& polygons,
-  const std::uint8_t* skip, VertexId firstGroup, VertexId endGroup, double* sums) const
+void MeshGraph::PlanNormalSums(const PolygonList& polygons, int parts, NormalSumPlan& plan) const
 {
-  std::fill(sums + 3 * static_cast<std::size_t>(firstGroup),
-    sums + 3 * static_cast<std::size_t>(endGroup), 0.0);
-  const bool all = firstGroup == 0 && endGroup == this->WeldCount;
-  const auto inside = [&](VertexId group) { return group >= firstGroup && group < endGroup; };
-  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  plan.Parts = std::clamp(parts, 1, 255);
+  plan.FirstPart.assign(static_cast<std::size_t>(this->WeldCount), 255);
+  plan.Queued.assign(static_cast<std::size_t>(plan.Parts), {});
+  for (int part = 0; part < plan.Parts; ++part)
+  {
+    const std::int64_t end = polygons.NumberOfCells * (part + 1) / plan.Parts;
+    for (std::int64_t c = polygons.NumberOfCells * part / plan.Parts; c < end; ++c)
+    {
+      if (!this->PolygonUsable[c])
+      {
+        continue;
+      }
+      for (std::int64_t k = polygons.Offsets[c]; k < polygons.Offsets[c + 1]; ++k)
+      {
+        std::uint8_t& first = plan.FirstPart[this->WeldGroupOf[polygons.Connectivity[k]]];
+        first = std::min(first, static_cast<std::uint8_t>(part));
+      }
+    }
+  }
+}
+
+void MeshGraph::PartNormalSums(const double* points, const PolygonList& polygons,
+  const std::uint8_t* skip, int part, NormalSumPlan& plan, double* sums) const
+{
+  std::vector<NormalSumPlan::Addition>& queued = plan.Queued[static_cast<std::size_t>(part)];
+  queued.clear();
+  const std::int64_t end = polygons.NumberOfCells * (part + 1) / plan.Parts;
+  for (std::int64_t c = polygons.NumberOfCells * part / plan.Parts; c < end; ++c)
   {
     if (!this->PolygonUsable[c] || (skip && skip[c]))
     {
@@ -306,11 +333,6 @@ void MeshGraph::WeldedNormalSums(const double* points, const PolygonList& polygo
     const std::int64_t begin = polygons.Offsets[c];
     const std::int64_t size = polygons.Offsets[c + 1] - begin;
     const std::int64_t* ids = polygons.Connectivity + begin;
-    if (!all &&
-      std::none_of(ids, ids + size, [&](std::int64_t p) { return inside(this->WeldGroupOf[p]); }))
-    {
-      continue; // adds to no group of this range
-    }
     double area[3];
     if (!(size == 3 ? NewellArea<3>(points, ids, size, area)
                     : NewellArea<0>(points, ids, size, area)))
@@ -320,14 +342,33 @@ void MeshGraph::WeldedNormalSums(const double* points, const PolygonList& polygo
     for (std::int64_t k = 0; k < size; ++k)
     {
       const VertexId group = this->WeldGroupOf[ids[k]];
-      if (all || inside(group))
+      if (plan.FirstPart[group] == part)
       {
         double* sum = sums + 3 * static_cast<std::size_t>(group);
         sum[0] += area[0];
         sum[1] += area[1];
         sum[2] += area[2];
       }
+      else
+      {
+        queued.push_back({ group, { area[0], area[1], area[2] } });
+      }
     }
+  }
+}
+
+void MeshGraph::AddQueuedNormalSums(NormalSumPlan& plan, double* sums)
+{
+  for (std::vector<NormalSumPlan::Addition>& queued : plan.Queued)
+  {
+    for (const NormalSumPlan::Addition& addition : queued)
+    {
+      double* sum = sums + 3 * static_cast<std::size_t>(addition.Group);
+      sum[0] += addition.Area[0];
+      sum[1] += addition.Area[1];
+      sum[2] += addition.Area[2];
+    }
+    queued.clear();
   }
 }
 

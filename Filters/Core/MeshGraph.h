@@ -115,14 +115,32 @@ public:
   /// WeldedNormalSums into `sums` (3 * NumberOfWeldedVertices()).
   void WeldedNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
     double* sums) const;
+
   /**
-   * WeldedNormalSums of the weld groups [firstGroup, endGroup) only (the others' sums are
-   * left as they are): the same sums, each still added up in polygon order, so threads on
-   * disjoint ranges give WeldedNormalSums' result bit for bit. Every call reads every
-   * polygon; only those with a point in the range are summed.
+   * WeldedNormalSums by parts, each an equal range of the polygons (one per thread), with
+   * the same sums bit for bit: each group's sum is still added up in polygon order. A part
+   * adds straight into the sums of the groups that no earlier part touches and queues its
+   * other additions, which AddQueuedNormalSums makes afterwards, part by part. The plan
+   * (each group's first part) is made once per connectivity and part count.
+   * Per evaluation: zero `sums`, PartNormalSums for every part (thread safe for distinct
+   * parts), then AddQueuedNormalSums.
    */
-  void WeldedNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
-    VertexId firstGroup, VertexId endGroup, double* sums) const;
+  struct NormalSumPlan
+  {
+    struct Addition
+    {
+      VertexId Group;
+      double Area[3];
+    };
+    int Parts = 0;
+    std::vector<std::uint8_t> FirstPart;       ///< per weld group
+    std::vector<std::vector<Addition>> Queued; ///< per part, in polygon order
+  };
+  void PlanNormalSums(const PolygonList& polygons, int parts, NormalSumPlan& plan) const;
+  void PartNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
+    int part, NormalSumPlan& plan, double* sums) const;
+  static void AddQueuedNormalSums(NormalSumPlan& plan, double* sums);
+
   /// `sums` may be `normals` when every weld group is a single point.
   void NormalsFromSums(const double* sums, double* normals) const;
   /// NormalsFromSums for points [first, end) (thread safe for disjoint ranges).

@@ -266,11 +266,11 @@ TEST(ClusterSearch, WeldedNormalsOfAPlaneAndOfATent)
   EXPECT_NEAR(tentNormals[8], 1.0 / std::sqrt(2.0), 1e-15);
 }
 
-// The normal sums by ranges of weld groups (what threads compute, each range reading every
-// polygon) are the whole pass's bit for bit, on a bumpy height field of triangles and
-// quads with a welded seam (its points listed twice) and a non-finite point; and each
+// The normal sums by parts of the polygons (what threads compute; a part queues what it adds
+// to points an earlier part touches) are the whole pass's bit for bit, on a bumpy height field of
+// triangles and quads with a welded seam (its points listed twice) and a non-finite point; and each
 // normal is the normalized sum of its polygons' cross products (a hand oracle).
-TEST(ClusterSearch, WeldedNormalSumsByGroupRangesAreTheWholeSums)
+TEST(ClusterSearch, WeldedNormalSumsByPartsAreTheWholeSums)
 {
   constexpr int Side = 24;
   std::vector<double> xyz;
@@ -323,17 +323,22 @@ TEST(ClusterSearch, WeldedNormalSumsByGroupRangesAreTheWholeSums)
   const toon::VertexId groups = graph.NumberOfWeldedVertices();
   ASSERT_EQ(groups, n - Side); // the seam is welded
   const std::vector<double> whole = graph.WeldedNormalSums(xyz.data(), polygons, nullptr);
-  for (int parts : { 1, 2, 3, 7 })
+  int queued = 0;
+  for (int parts : { 1, 2, 3, 7, 40 })
   {
-    std::vector<double> byRanges(whole.size(), -7.0);
-    for (int part = parts - 1; part >= 0; --part) // any order
+    toon::MeshGraph::NormalSumPlan plan;
+    graph.PlanNormalSums(polygons, parts, plan);
+    std::vector<double> byParts(whole.size(), 0.0);
+    for (int part = parts - 1; part >= 0; --part) // in any order, as threads would
     {
-      graph.WeldedNormalSums(xyz.data(), polygons, nullptr, groups * part / parts,
-        groups * (part + 1) / parts, byRanges.data());
+      graph.PartNormalSums(xyz.data(), polygons, nullptr, part, plan, byParts.data());
+      queued += static_cast<int>(plan.Queued[static_cast<std::size_t>(part)].size());
     }
-    EXPECT_EQ(std::memcmp(whole.data(), byRanges.data(), whole.size() * sizeof(double)), 0)
-      << parts << " ranges";
+    toon::MeshGraph::AddQueuedNormalSums(plan, byParts.data());
+    EXPECT_EQ(std::memcmp(whole.data(), byParts.data(), whole.size() * sizeof(double)), 0)
+      << parts << " parts";
   }
+  EXPECT_GT(queued, 0); // the parts shared points: their additions were queued
   // The oracle: each polygon's area vector as a fan of cross products.
   std::vector<double> oracle(3 * static_cast<std::size_t>(groups), 0.0);
   for (std::size_t c = 0; c + 1 < offsets.size(); ++c)
