@@ -622,6 +622,13 @@ struct ProjectorTable
     }
   }
 
+  /// Whether a pattern is fading (its opacity strictly between 0 and 1).
+  bool Fading() const
+  {
+    return std::any_of(this->Opacity.begin(), this->Opacity.end(),
+      [](double opacity) { return opacity > 0.0 && opacity < 1.0; });
+  }
+
   void AddTo(vtkFieldData* fieldData, bool clip) const
   {
     const auto k = static_cast<vtkIdType>(this->Projectors.size());
@@ -1756,6 +1763,13 @@ bool vtkHighlightProjectorFilter::CheckParameters()
   return this->CheckTransforms();
 }
 
+int vtkHighlightProjectorFilter::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  this->Settling = false; // each mesh's execution says whether its patterns still move
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
 bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* output,
   vtkInformationVector* outputVector, unsigned int /*leaf*/, const vtkToonPieces& pieces)
 {
@@ -1927,6 +1941,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   if (coherent)
   {
     placed.AddFading(cache.Coherence, coherence, members, cache.TrackLights);
+    this->Settling = this->Settling || placed.Fading() || cache.Coherence.Moving();
   }
   if (this->SplitElongated)
   {

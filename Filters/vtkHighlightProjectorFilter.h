@@ -410,11 +410,24 @@ public:
   /// scale-out report.
   vtkTypeInt64 GetSentBytes() const { return this->SentBytes; }
 
+  /**
+   * Whether the last execution left a pattern fading (its opacity strictly between 0 and 1)
+   * or a projector still following its cluster (its frame moved by more than 0.05 degrees
+   * or a thousandth of its size in that execution): another frame of the same view moves
+   * them on. Fades and smoothing
+   * advance by frames (new input: the same input again only replaces the last frame), so
+   * an interactive application whose view stopped changing calls Modified() on the cluster
+   * filter and renders again while this is true (Examples/Python/interactive.py and
+   * ToonStudio do, on a 30 ms timer); otherwise a pale pattern stays where a drag ended.
+   */
+  vtkGetMacro(Settling, bool);
+
 protected:
   vtkHighlightProjectorFilter();
   ~vtkHighlightProjectorFilter() override;
 
   vtkMultiProcessController* GetPiecesController() override { return this->Controller; }
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   bool ExecuteMesh(vtkPolyData* input, vtkPolyData* output, vtkInformationVector* outputVector,
     unsigned int leaf, const vtkToonPieces& pieces) override;
 
@@ -454,6 +467,7 @@ protected:
   int FadeFrames = 4;
   double ObbReuseOverlap = 0.99;
   vtkIdType NumberOfReusedBoxes = 0;
+  bool Settling = false;
 
 private:
   vtkHighlightProjectorFilter(const vtkHighlightProjectorFilter&) = delete;

@@ -92,12 +92,15 @@ if frames:
         renderer.GetActiveCamera().Azimuth(15.0)
         key(None, "p" if frame % 2 == 0 else "l")
         print("frame %d: %d clusters" % (frame, clusters.GetNumberOfClusters()))
-    # A pattern fades in over the projector filter's FadeFrames executions: four more small
-    # camera steps let the highlights of the last light settle before the screenshot (a
-    # frame drawn again without a change executes nothing, and does not advance a fade).
-    for _ in range(projectors.GetFadeFrames()):
-        renderer.GetActiveCamera().Azimuth(1.0)
+    # Patterns fade and projectors follow their clusters frame by frame: with the view
+    # still, new frames of it let them settle before the screenshot (what the timer below
+    # does in the interactive window).
+    settle = 0
+    while projectors.GetSettling() and settle < 300:
+        clusters.Modified()
         window.Render()
+        settle += 1
+    print("settled after %d more frames" % settle)
     if screenshot:
         from vtkmodules.vtkIOImage import vtkPNGWriter
         from vtkmodules.vtkRenderingCore import vtkWindowToImageFilter
@@ -113,6 +116,18 @@ else:
     interactor.SetRenderWindow(window)
     interactor.SetInteractorStyle(vtkInteractorStyleTrackballCamera())
     interactor.AddObserver("KeyPressEvent", key)
+
+    def settle(_obj, _event):
+        # Fades and smoothing advance by frames: while the view is still and a pattern is
+        # still fading or moving, draw another frame of it (else a pale pattern would stay
+        # where a drag ended).
+        if projectors.GetSettling():
+            clusters.Modified()
+            window.Render()
+
+    interactor.AddObserver("TimerEvent", settle)
     print("trackball camera; 'p' next pattern, 'l' move the light, 'q' quit")
     window.Render()
+    interactor.Initialize()
+    interactor.CreateRepeatingTimer(30)
     interactor.Start()

@@ -161,6 +161,13 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   }
   opacity =
     shown ? std::min(1.0, state.Opacity + fadeStep) : std::max(0.0, state.Opacity - fadeStep);
+  // Still moving: the frame changed by more than a twentieth of a degree or a thousandth of
+  // its size in this step (smoothing converges geometrically toward a still construction).
+  const double still = std::cos(0.05 * Pi / 180.0);
+  this->Moved = this->Moved || Dot(frame.Up, before.Up) < still ||
+    Dot(frame.Normal, before.Normal) < still ||
+    Length(Sub(frame.Center, before.Center)) > 1e-3 * before.HalfSize ||
+    std::abs(frame.HalfSize - before.HalfSize) > 1e-3 * before.HalfSize;
   state = State{ projector, frame, opacity, true, members, target.Up, shown };
   return projector;
 }
@@ -191,6 +198,7 @@ void ProjectorCoherence::End(
 
 void ProjectorCoherence::Begin(bool repeat)
 {
+  this->Moved = false;
   if (repeat)
   {
     this->States = this->Before;

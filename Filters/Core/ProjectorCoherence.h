@@ -97,6 +97,10 @@ public:
   /// Whether an execution has ended since the last Reset().
   bool HasHistory() const { return this->History; }
 
+  /// Whether a followed projector's frame moved in this execution by more than 0.05 degrees
+  /// (up vector, N_m) or a thousandth of its size (P_m, the size): smoothing still under way.
+  bool Moving() const { return this->Moved; }
+
   /// Whether track `track`'s pattern was followed and shown in the last execution.
   bool WasShown(std::int32_t track) const
   {
@@ -117,6 +121,7 @@ private:
   };
   std::map<std::int32_t, State> States;
   bool History = false;
+  bool Moved = false;
   // What Begin(false) saw: the state a repeated frame starts from.
   std::map<std::int32_t, State> Before;
   bool HistoryBefore = false;

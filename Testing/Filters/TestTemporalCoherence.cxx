@@ -2,7 +2,8 @@
 // Tracking and temporal coherence through the VTK filters, along camera and light orbits:
 // track ids on a rotating sphere, determinism, a changed mesh and ResetTracking starting
 // afresh, coherence off (and the first execution) reproducing the construction bit for bit,
-// the up-vector turn per degree of orbit on a real mesh, and monotonic fades.
+// the up-vector turn per degree of orbit on a real mesh, monotonic fades, and settling once
+// the view stops.
 #include "FilterTestUtilities.h"
 #include "ToonScene.h"
 #include "vtkHighlightClusterFilter.h"
@@ -319,6 +320,93 @@ TEST(TemporalCoherence, FadesAreMonotonic)
   EXPECT_GT(fades, 0) << "no cluster faded in: the test saw nothing";
   EXPECT_GT(faded, 0) << "no cluster faded out: the test saw nothing";
   EXPECT_EQ(pipeline.Errors->Count, 0);
+}
+
+// GetSettling: while the view moves, patterns fade and up vectors lag their construction;
+// once it stops, executing the filters again (the cluster filter Modified, as the interactive
+// examples do on a timer) moves them on until every pattern is whole or gone and one more
+// frame moves no projector visibly, and then GetSettling is false. Without coherence nothing
+// settles.
+TEST(TemporalCoherence, SettlingEndsOnceTheViewStops)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  for (const bool coherence : { true, false })
+  {
+    Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+    pipeline.Projectors->SetTemporalCoherence(coherence);
+    vtkLightCollection* lights = pipeline.View.Renderer->GetLights();
+    lights->InitTraversal();
+    vtkLight* light = lights->GetNextItem();
+    ASSERT_NE(light, nullptr);
+    int settlingFrames = 0;
+    for (int f = 0; f < 16; ++f)
+    {
+      const double turn = 7.5 * f * M_PI / 180.0;
+      light->SetPosition(std::cos(turn), std::sin(turn), 1.0);
+      pipeline.Step(3.0);
+      settlingFrames += pipeline.Projectors->GetSettling() ? 1 : 0;
+    }
+    if (!coherence)
+    {
+      EXPECT_EQ(settlingFrames, 0);
+      continue;
+    }
+    ASSERT_GT(settlingFrames, 0) << "nothing faded or lagged: the test saw nothing";
+    ASSERT_TRUE(pipeline.Projectors->GetSettling()) << "the orbit ended settled: no test";
+    int executions = 0;
+    std::vector<double> before;
+    bool moved = false;
+    while (pipeline.Projectors->GetSettling() && executions < 200)
+    {
+      pipeline.Clusters->Modified(); // a new frame of the same view
+      vtkPolyData* out = pipeline.Run();
+      ++executions;
+      std::vector<double> now;
+      for (const char* name : { "HighlightPatternOpacity", "HighlightProjectorUp" })
+      {
+        vtkDataArray* array = out->GetFieldData()->GetArray(name);
+        ASSERT_TRUE(array);
+        for (vtkIdType i = 0; i < array->GetNumberOfValues(); ++i)
+        {
+          now.push_back(array->GetComponent(i / array->GetNumberOfComponents(),
+            static_cast<int>(i % array->GetNumberOfComponents())));
+        }
+      }
+      moved = moved || (executions > 1 && now != before);
+      before = now;
+    }
+    EXPECT_FALSE(pipeline.Projectors->GetSettling()) << "still settling after 200 executions";
+    EXPECT_TRUE(moved) << "executing again changed nothing";
+    // Settled: every pattern whole or gone, and one more frame moves nothing visibly.
+    vtkNew<vtkPolyData> settled;
+    settled->DeepCopy(pipeline.Projectors->GetOutput());
+    pipeline.Clusters->Modified();
+    vtkPolyData* out = pipeline.Run();
+    vtkDataArray* opacity = out->GetFieldData()->GetArray("HighlightPatternOpacity");
+    vtkDataArray* settledOpacity = settled->GetFieldData()->GetArray("HighlightPatternOpacity");
+    ASSERT_EQ(opacity->GetNumberOfTuples(), settledOpacity->GetNumberOfTuples());
+    for (vtkIdType c = 0; c < opacity->GetNumberOfTuples(); ++c)
+    {
+      const double o = opacity->GetTuple1(c);
+      EXPECT_TRUE(o == 0.0 || o == 1.0) << "projector " << c << " opacity " << o;
+      EXPECT_EQ(o, settledOpacity->GetTuple1(c)) << "projector " << c;
+      if (o > 0.0)
+      {
+        std::array<double, 3> a;
+        std::array<double, 3> b;
+        out->GetFieldData()->GetArray("HighlightProjectorUp")->GetTuple(c, a.data());
+        settled->GetFieldData()->GetArray("HighlightProjectorUp")->GetTuple(c, b.data());
+        EXPECT_LE(Degrees(a, b), 0.05 + 1e-9) << "projector " << c;
+        const double extent =
+          out->GetFieldData()->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+        const double before =
+          settled->GetFieldData()->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+        EXPECT_NEAR(extent, before, 2e-3 * before) << "projector " << c;
+      }
+    }
+    EXPECT_EQ(pipeline.Errors->Count, 0);
+  }
 }
 
 // OBB with tracking: after the first execution, clusters whose vertex set changed refine a
