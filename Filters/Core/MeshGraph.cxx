@@ -279,27 +279,23 @@ bool NewellArea(const double* points, const std::int64_t* ids, std::int64_t size
 std::vector<double> MeshGraph::WeldedNormalSums(
   const double* points, const PolygonList& polygons, const std::uint8_t* skip) const
 {
-  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount));
-  this->WeldedNormalSums(points, polygons, skip, sums.data());
+  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
+  NormalSumPlan whole;
+  this->PlanNormalSums(polygons, 1, whole); // one part: every addition straight into the sums
+  this->PartNormalSums(points, polygons, skip, 0, whole, sums.data());
   return sums;
-}
-
-void MeshGraph::WeldedNormalSums(
-  const double* points, const PolygonList& polygons, const std::uint8_t* skip, double* sums) const
-{
-  std::fill_n(sums, 3 * static_cast<std::size_t>(this->WeldCount), 0.0);
-  NormalSumPlan whole; // one part: every addition straight into the sums
-  whole.Parts = 1;
-  whole.FirstPart.assign(static_cast<std::size_t>(this->WeldCount), 0);
-  whole.Queued.resize(1);
-  this->PartNormalSums(points, polygons, skip, 0, whole, sums);
 }
 
 void MeshGraph::PlanNormalSums(const PolygonList& polygons, int parts, NormalSumPlan& plan) const
 {
   plan.Parts = std::clamp(parts, 1, 255);
-  plan.FirstPart.assign(static_cast<std::size_t>(this->WeldCount), 255);
   plan.Queued.assign(static_cast<std::size_t>(plan.Parts), {});
+  plan.FirstPart.clear();
+  if (plan.Parts == 1)
+  {
+    return; // one part adds everything straight into the sums
+  }
+  plan.FirstPart.assign(static_cast<std::size_t>(this->WeldCount), 255);
   for (int part = 0; part < plan.Parts; ++part)
   {
     const std::int64_t end = polygons.NumberOfCells * (part + 1) / plan.Parts;
@@ -342,7 +338,7 @@ void MeshGraph::PartNormalSums(const double* points, const PolygonList& polygons
     for (std::int64_t k = 0; k < size; ++k)
     {
       const VertexId group = this->WeldGroupOf[ids[k]];
-      if (plan.FirstPart[group] == part)
+      if (plan.Parts == 1 || plan.FirstPart[group] == part)
       {
         double* sum = sums + 3 * static_cast<std::size_t>(group);
         sum[0] += area[0];

@@ -112,16 +112,14 @@ public:
    */
   std::vector<double> WeldedNormalSums(
     const double* points, const PolygonList& polygons, const std::uint8_t* skip) const;
-  /// WeldedNormalSums into `sums` (3 * NumberOfWeldedVertices()).
-  void WeldedNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
-    double* sums) const;
 
   /**
    * WeldedNormalSums by parts, each an equal range of the polygons (one per thread), with
    * the same sums bit for bit: each group's sum is still added up in polygon order. A part
    * adds straight into the sums of the groups that no earlier part touches and queues its
    * other additions, which AddQueuedNormalSums makes afterwards, part by part. The plan
-   * (each group's first part) is made once per connectivity and part count.
+   * (each group's first part; none for a single part) is made once per connectivity and
+   * part count.
    * Per evaluation: zero `sums`, PartNormalSums for every part (thread safe for distinct
    * parts), then AddQueuedNormalSums.
    */
@@ -133,7 +131,7 @@ public:
       double Area[3];
     };
     int Parts = 0;
-    std::vector<std::uint8_t> FirstPart;       ///< per weld group
+    std::vector<std::uint8_t> FirstPart;       ///< per weld group (empty for one part)
     std::vector<std::vector<Addition>> Queued; ///< per part, in polygon order
   };
   void PlanNormalSums(const PolygonList& polygons, int parts, NormalSumPlan& plan) const;
