@@ -26,7 +26,7 @@ set(toon_exposed_properties
   ToonLightPatternTransforms ToonTrackPatternTransforms ToonSoftness ToonOutline
   ToonOutlineWidth ToonOutlineColor ToonBrightThreshold ToonSpecularThreshold ToonSearchMode
   ToonSampleFraction ToonFrameCoherence ToonTrackHighlights ToonSmoothProjectors ToonFadeFrames
-  ToonUpVectorMode ToonProjectionMode)
+  ToonUpVectorMode ToonProjectionMode ToonSettling ToonSettleFrame)
 set(TOON_EXPOSED "")
 foreach (property IN LISTS toon_exposed_properties)
   string(APPEND TOON_EXPOSED "            <Property name=\"${property}\"/>\n")
@@ -40,13 +40,27 @@ foreach (TOON_BASE IN ITEMS GeometryRepresentation UnstructuredGridRepresentatio
 endforeach ()
 configure_file(ToonHighlights.xml.in "${CMAKE_CURRENT_BINARY_DIR}/ToonHighlights.xml" @ONLY)
 
+# The client behaviour that draws frames until the patterns settle after the view stops
+# (pqToonSettling), in ParaView's GUI and ToonStudio; pvpython and pvbatch ignore it.
+paraview_plugin_add_auto_start(
+  CLASS_NAME pqToonSettling
+  INTERFACES toon_ui_interfaces
+  SOURCES toon_ui_sources)
+
 paraview_add_plugin(ToonHighlights
   VERSION "${PROJECT_VERSION}"
+  UI_INTERFACES ${toon_ui_interfaces}
+  SOURCES Client/pqToonSettling.cxx Client/pqToonSettling.h ${toon_ui_sources}
   # The in-app help pages need Qt's xmlpatterns, which Debian ships apart; the
   # properties' tooltips carry the documentation.
   XML_DOCUMENTATION OFF
   MODULES ToonHighlights::Filters ToonHighlights::Rendering ToonHighlights::ParaView
   SERVER_MANAGER_XML "${CMAKE_CURRENT_BINARY_DIR}/ToonHighlights.xml")
+# The generated auto-start code includes pqToonSettling.h; the libraries the behaviour uses
+# are named (the sanitized build needs their typeinfo at link time).
+target_include_directories(ToonHighlights PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Client")
+target_link_libraries(ToonHighlights PRIVATE
+  ParaView::pqCore ParaView::RemotingServerManager ParaView::RemotingCore)
 
 # Python: `from toonhighlights.ToonHighlightsParaView import vtkToonHighlightsRepresentation`
 # in pvpython / pvbatch, e.g. to reach a representation's filters from its client-side object.

@@ -317,14 +317,15 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.DistributedRender PROPERTIES
     ENVIRONMENT "${python_env}" LABELS ParaView TIMEOUT 300 PROCESSORS 2)
 
-  # ToonStudio starts, opens the default scene, runs a --script that records what it shows,
-  # saves its window and quits; the pictures are then judged.
+  # ToonStudio starts, opens the default scene, runs a --script that records what it shows
+  # and turns the view, settles the patterns, saves its window and quits; the pictures and
+  # the log (the rendering messages at INFO) are then judged.
   set(studio "${CMAKE_CURRENT_BINARY_DIR}/toonstudio")
   file(MAKE_DIRECTORY "${studio}")
   add_test(NAME ParaView.ToonStudio COMMAND sh -c
-    "rm -f '${studio}'/*; '$<TARGET_FILE:toonstudio>' '--script=${CMAKE_CURRENT_SOURCE_DIR}/Plugin/toonstudio_script.py' && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_toonstudio.py' '${studio}'")
+    "rm -f '${studio}'/*; '$<TARGET_FILE:toonstudio>' '--script=${CMAKE_CURRENT_SOURCE_DIR}/Plugin/toonstudio_script.py' > '${studio}/script-log.txt' 2>&1 && /usr/bin/python3 '${CMAKE_CURRENT_SOURCE_DIR}/Plugin/check_toonstudio.py' '${studio}'")
   set_tests_properties(ParaView.ToonStudio PROPERTIES
-    ENVIRONMENT "${python_env};TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_TEST_MESH=${TOONHIGHLIGHTS_MESH_DIR}/elephant.off;TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
+    ENVIRONMENT "${python_env};PARAVIEW_LOG_RENDERING_VERBOSITY=INFO;TOONSTUDIO_TEST_DIR=${studio};TOONSTUDIO_TEST_MESH=${TOONHIGHLIGHTS_MESH_DIR}/elephant.off;TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/toonstudio-window.png"
     LABELS ParaView TIMEOUT 300)
 
   # A mesh on the command line: applied at once and shown with Toon Highlights.

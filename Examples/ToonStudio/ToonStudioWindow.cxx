@@ -18,6 +18,7 @@
 #include <pqTabbedMultiViewWidget.h>
 #include <pqView.h>
 #include <vtkSMPVRepresentationProxy.h>
+#include <vtkSMProperty.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 
@@ -205,8 +206,38 @@ void ToonStudioWindow::showToon(pqDataRepresentation* representation)
   }
 }
 
+bool ToonStudioWindow::patternsSettling()
+{
+  // The plugin's pqToonSettling draws frames while a representation says so (ToonSettling).
+  for (pqDataRepresentation* representation :
+    pqApplicationCore::instance()->getServerManagerModel()->findItems<pqDataRepresentation*>())
+  {
+    vtkSMProperty* settling = representation->isVisible()
+      ? representation->getProxy()->GetProperty("ToonSettling")
+      : nullptr;
+    if (settling)
+    {
+      settling->GetParent()->UpdatePropertyInformation(settling);
+      if (vtkSMPropertyHelper(settling).GetAsInt() != 0)
+      {
+        return true;
+      }
+    }
+  }
+  return false;
+}
+
 void ToonStudioWindow::saveWindowScreenshot()
 {
+  // The picture shows the patterns once they settled: no representation settles at two
+  // checks in a row (the plugin's behaviour then has had its last look too).
+  const bool settling = this->patternsSettling();
+  if ((settling || !this->SettledOnce) && ++this->SettleWaits < MaximumAttempts)
+  {
+    this->SettledOnce = !settling;
+    this->ScreenshotTimer.start(50);
+    return;
+  }
   const char* path = std::getenv("TOONSTUDIO_WINDOW_SCREENSHOT");
   if (!this->grab().save(QString::fromLocal8Bit(path), "PNG"))
   {

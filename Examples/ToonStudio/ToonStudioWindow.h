@@ -8,8 +8,9 @@
  * "Toon Highlights" representation in the first render view, unless data files were given on
  * the command line (they open as in ParaView). File > Open opens any file ParaView or the
  * plugin reads (.off included). With TOONSTUDIO_WINDOW_SCREENSHOT set to a .png path, the
- * window takes a fixed size, is saved there two seconds after the scene has rendered, and
- * the application quits (used by the tests and for the README's picture).
+ * window takes a fixed size, is saved there two seconds after the scene has rendered (and
+ * once its patterns settled, see pqToonSettling), and the application quits (used by the
+ * tests and for the README's picture).
  */
 #ifndef ToonStudioWindow_h
 #define ToonStudioWindow_h
@@ -37,8 +38,12 @@ private:
   /// In screenshot mode (TOONSTUDIO_WINDOW_SCREENSHOT): a fixed layout, then the picture.
   void startScreenshot();
   void saveWindowScreenshot();
+  /// Whether a shown Toon Highlights representation still draws frames to settle.
+  bool patternsSettling();
 
   int Attempts = 0;
+  int SettleWaits = 0;
+  bool SettledOnce = false;
   QTimer SceneTimer;
   QTimer ScreenshotTimer;
   QDockWidget* PipelineDock = nullptr;

@@ -66,6 +66,7 @@ struct vtkToonHighlightsRepresentation::Internals
   int Pattern = 1;
   std::string PatternFile;
   int ToneColors = 0;
+  bool RenderedLevelOfDetail = false; ///< the actor's last render drew the LOD geometry
 };
 
 vtkToonHighlightsRepresentation::vtkToonHighlightsRepresentation()
@@ -172,8 +173,13 @@ void vtkToonHighlightsRepresentation::HoldViewOutsideRenders(vtkRenderer* render
     { static_cast<vtkToonHighlightsRepresentation*>(self)->HoldViews(false); });
   vtkNew<vtkCallbackCommand> end;
   end->SetClientData(this);
-  end->SetCallback([](vtkObject*, unsigned long, void* self, void*)
-    { static_cast<vtkToonHighlightsRepresentation*>(self)->HoldViews(true); });
+  end->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*)
+    {
+      auto* representation = static_cast<vtkToonHighlightsRepresentation*>(self);
+      representation->HoldViews(true);
+      representation->Internal->RenderedLevelOfDetail = representation->Actor->GetEnableLOD() != 0;
+    });
   internal.StartTag = renderer->AddObserver(vtkCommand::StartEvent, start, -10.0F);
   internal.EndTag = renderer->AddObserver(vtkCommand::EndEvent, end, -10.0F);
 }
@@ -445,6 +451,24 @@ void vtkToonHighlightsRepresentation::SetSmoothProjectors(bool smooth)
 void vtkToonHighlightsRepresentation::SetFadeFrames(int frames)
 {
   this->ForEachPath([&](Path& path) { path.Projectors->SetFadeFrames(frames); });
+}
+
+vtkToonHighlightsRepresentation::Path& vtkToonHighlightsRepresentation::RenderedPath() const
+{
+  Internals& internal = *this->Internal;
+  return internal.RenderedLevelOfDetail ? internal.LevelOfDetail : internal.Full;
+}
+
+bool vtkToonHighlightsRepresentation::GetSettling()
+{
+  // Only the path drawn last: the other one's state is that of an older view, and asking it
+  // to settle would draw frames no one sees.
+  return this->GetVisibility() && this->RenderedPath().Projectors->GetSettling();
+}
+
+void vtkToonHighlightsRepresentation::SettleFrame()
+{
+  this->RenderedPath().Clusters->Modified();
 }
 
 vtkHighlightClusterFilter* vtkToonHighlightsRepresentation::GetClusterFilter() const

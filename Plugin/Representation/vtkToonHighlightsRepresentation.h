@@ -133,6 +133,21 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Patterns that still move after the view stopped. Fades and smoothing advance by frames
+   * (vtkHighlightProjectorFilter::GetSettling), so when a drag ends with a pattern half faded
+   * the application draws a few more frames: while GetSettling() is true (the projectors of
+   * the path that rendered last, full resolution or level of detail), call SettleFrame() and
+   * render. SettleFrame makes the next render a new frame of the same view (the cluster
+   * filter executes again); every rank of ParaView's MPI engine gets the command, so their
+   * filters execute together. The plugin's client behaviour does this in ParaView and
+   * ToonStudio; pvpython scripts can use the ToonSettling and ToonSettleFrame properties.
+   */
+  bool GetSettling();
+  void SettleFrame();
+  ///@}
+
+  ///@{
   /// The filters and the shading, for tests and for inspection (the level-of-detail
   /// geometry has its own cluster filter).
   vtkHighlightClusterFilter* GetClusterFilter() const;
@@ -154,6 +169,8 @@ private:
 
   /// One pipeline from delivered geometry to pixels (full resolution, or level of detail).
   struct Path;
+  /// The path the actor drew last (level of detail or full resolution).
+  Path& RenderedPath() const;
   template <typename Function>
   void ForEachPath(Function function);
   void UpdatePattern();

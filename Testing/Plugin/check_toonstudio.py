@@ -4,6 +4,7 @@ window's screenshot. usage: check_toonstudio.py OUTPUT_DIR | --mesh LOG WINDOW_P
 
 import json
 import os
+import re
 import sys
 
 import numpy as np
@@ -72,6 +73,14 @@ def main():
     check(record.get("pattern") == 1, f"with the star pattern (1): {record.get('pattern')}")
     check(record.get("opened") == "ToonOFFReader" and record.get("opened_points", 0) > 1000,
           f"a mesh file opens: {record.get('opened')}, {record.get('opened_points')} points")
+    # The script turned the view and stopped with patterns fading: the plugin's client
+    # behaviour drew frames until they settled (its own count), before the window was saved.
+    log_file = os.path.join(out, "script-log.txt")
+    log = open(log_file).read() if os.path.exists(log_file) else ""
+    settled = [int(n) for n in re.findall(r"Toon Highlights: patterns settled after (\d+) frames",
+                                           log)]
+    check(len(settled) > 0 and settled[-1] > 0 and "still moving after" not in log,
+          f"after the view stopped, frames were drawn until the patterns settled ({settled})")
     view = os.path.join(out, "toonstudio-view.png")
     if os.path.exists(view):
         toon_highlights(pixels(view), "render view")

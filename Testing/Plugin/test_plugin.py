@@ -168,6 +168,51 @@ def check_filters(reader):
           "Highlight Projectors: without tracking no pattern fades (each shown or not)")
 
 
+def settling(display):
+    """The representation's ToonSettling, pulled as the client behaviour pulls it."""
+    prop = display.SMProxy.GetProperty("ToonSettling")
+    prop.GetParent().UpdatePropertyInformation(prop)
+    return prop.GetElement(0) != 0
+
+
+def check_settling(view, display, representation, camera):
+    """A view that stops while patterns fade: ToonSettling says so, each ToonSettleFrame
+    and render is a new frame (the filters execute again) until every pattern is whole or
+    gone, and then ToonSettling is 0."""
+    clusters = representation.GetClusterFilter()
+    projectors = representation.GetProjectorFilter()
+    display.ToonFadeFrames = 12
+    seen = False
+    for _ in range(4):
+        camera.Azimuth(6.0)
+        Render(view)
+        seen = seen or settling(display)
+    check(seen, "turning the view leaves patterns settling (ToonSettling 1)")
+    frames, executed = 0, 0
+    while settling(display) and frames < 300:
+        stamp = clusters.GetOutputDataObject(0).GetMTime()
+        display.SMProxy.GetProperty("ToonSettleFrame").GetParent().InvokeCommand(
+            "ToonSettleFrame")
+        Render(view)
+        executed += clusters.GetOutputDataObject(0).GetMTime() != stamp
+        frames += 1
+    check(0 < frames < 300 and executed == frames,
+          f"ToonSettleFrame makes each render a new frame until the patterns settle "
+          f"({executed} of {frames} frames executed the filters)")
+    opacity = first_block(projectors.GetOutputDataObject(0)).GetFieldData().GetArray(
+        "HighlightPatternOpacity")
+    values = [opacity.GetValue(i) for i in range(opacity.GetNumberOfTuples())]
+    check(len(values) > 0 and all(v in (0.0, 1.0) for v in values),
+          f"settled, every pattern is whole or gone (opacities {sorted(set(values))[:6]})")
+    stamp = clusters.GetOutputDataObject(0).GetMTime()
+    Render(view)
+    check(clusters.GetOutputDataObject(0).GetMTime() == stamp,
+          "settled, a render without ToonSettleFrame recomputes nothing")
+    display.ToonFadeFrames = 4
+    camera.Azimuth(-24.0)  # the view the later checks expect
+    Render(view)
+
+
 def main():
     plugin, mesh_file, baseline, output_dir = sys.argv[1:5]
     LoadPlugin(plugin, remote=False, ns=globals())
@@ -277,6 +322,7 @@ def main():
     display.ToonTrackHighlights = 1
     display.ToonSmoothProjectors = 1
     display.ToonFadeFrames = 4
+    check_settling(view, display, representation, camera)
     # The abstraction and the artist's controls reach both paths' filters.
     display.ToonNormalSmoothing = 3
     display.ToonMergeDistance = 0.25

@@ -29,3 +29,12 @@ if mesh:
     SetActiveSource(source)  # the window's picture shows the default scene's properties
 with open(os.path.join(out, "toonstudio-script.json"), "w") as f:
     json.dump(record, f)
+# The view turns and stops while patterns fade: ToonStudio draws frames until they settle
+# (the plugin's pqToonSettling logs how many; check_toonstudio.py reads the log).
+if view:
+    from paraview.simple import Render
+
+    view.GetActiveCamera().Azimuth(5.0)
+    for _ in range(4):
+        view.GetActiveCamera().Azimuth(6.0)
+        Render(view)
