@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 // Built with -fno-math-errno (sqrtf vectorizes) and -ffp-contract=off (a lane computes the
@@ -16,6 +17,7 @@ namespace
 {
 constexpr float Unit = 5.9604645e-08F; ///< float's unit roundoff, 2^-24
 constexpr int Block = 16;
+constexpr int Width = 8; ///< floats in a GCC vector of RaiseLanes (one AVX2 register)
 constexpr auto DarkLabel = static_cast<std::uint8_t>(ToonLabel::Dark);
 constexpr auto BrightLabel = static_cast<std::uint8_t>(ToonLabel::Bright);
 
@@ -36,6 +38,78 @@ inline float UnitToward(
   unit[1] *= inverse;
   unit[2] *= inverse;
   return 6.0F * Unit + 2.0F * Unit * reach * inverse;
+}
+
+/**
+ * power = max(nh, 0)^e and high = (max(nh, 0) + spread)^e by repeated squaring, the bits of
+ * `e` the same for every lane, on GCC vectors of Width lanes (each lane does the same IEEE
+ * operations as one lane alone): as plain loops GCC unrolls the lanes of a block completely
+ * and leaves the chain of squarings scalar, each lane spilled to the stack (and a vector of
+ * a whole block is lowered through memory).
+ */
+template <int Lanes>
+inline __attribute__((always_inline)) void RaiseLanes(
+  unsigned e, const float* nh, const float* spread, float* power, float* high)
+{
+  if constexpr (Lanes % Width == 0)
+  {
+    using Lane = float __attribute__((vector_size(Width * sizeof(float))));
+    constexpr int Count = Lanes / Width;
+    const Lane zero = {};
+    Lane square[Count];
+    Lane highSquare[Count];
+    Lane p[Count];
+    Lane h[Count];
+    for (int k = 0; k < Count; ++k)
+    {
+      Lane base;
+      Lane slack;
+      std::memcpy(&base, nh + Width * k, sizeof(base));
+      std::memcpy(&slack, spread + Width * k, sizeof(slack));
+      square[k] = base > zero ? base : zero;
+      highSquare[k] = square[k] + slack;
+      p[k] = zero + 1.0F;
+      h[k] = p[k];
+    }
+    for (; e != 0; e >>= 1U)
+    {
+      for (int k = 0; k < Count; ++k)
+      {
+        if ((e & 1U) != 0)
+        {
+          p[k] *= square[k];
+          h[k] *= highSquare[k];
+        }
+        square[k] *= square[k];
+        highSquare[k] *= highSquare[k];
+      }
+    }
+    for (int k = 0; k < Count; ++k)
+    {
+      std::memcpy(power + Width * k, &p[k], sizeof(p[k]));
+      std::memcpy(high + Width * k, &h[k], sizeof(h[k]));
+    }
+  }
+  else
+  {
+    for (int i = 0; i < Lanes; ++i)
+    {
+      float square = nh[i] > 0.0F ? nh[i] : 0.0F;
+      float highSquare = square + spread[i];
+      power[i] = 1.0F;
+      high[i] = 1.0F;
+      for (unsigned bits = e; bits != 0; bits >>= 1U)
+      {
+        if ((bits & 1U) != 0)
+        {
+          power[i] *= square;
+          high[i] *= highSquare;
+        }
+        square *= square;
+        highSquare *= highSquare;
+      }
+    }
+  }
 }
 }
 
@@ -159,7 +233,9 @@ FastShadingPass::FastShadingPass(const FloatShadingPoints& points, const VertexS
   this->EyeReach = static_cast<float>(this->ViewPerspective ? eyeLength + points.Radius : 0.0);
   this->DiffuseError = std::abs(this->Diffuse);
   const double largest = std::abs(this->Ambient) + std::abs(this->Diffuse) + std::abs(this->Shine);
-  this->Tolerance = static_cast<float>(4e-6 * largest);
+  // Not much tighter: at 4e-6 the bound near a highlight (which the power amplifies) sent
+  // ~7% of the points of a lit sphere to the double reference, 40% of the pass's time.
+  this->Tolerance = static_cast<float>(3e-5 * largest);
   this->FloorError = static_cast<float>(
     16.0 * Unit * (largest + std::max(std::abs(brightThreshold), std::abs(specularThreshold))));
 }
@@ -211,32 +287,8 @@ inline __attribute__((always_inline)) void FastShadingPass::ShadeBlock(
   // Also (nh + spread)^n: nh^n grows monotonically, so the difference bounds what the error
   // in nh does to the specular term (where it matters, near the highlight, and nowhere else).
   float power[Lanes];
-  float square[Lanes];
   float high[Lanes];
-  float highSquare[Lanes];
-  for (int i = 0; i < Lanes; ++i)
-  {
-    power[i] = 1.0F;
-    high[i] = 1.0F;
-    square[i] = nh[i] > 0.0F ? nh[i] : 0.0F;
-    highSquare[i] = square[i] + spread[i];
-  }
-  for (unsigned e = this->Power; e != 0; e >>= 1U)
-  {
-    if ((e & 1U) != 0)
-    {
-      for (int i = 0; i < Lanes; ++i)
-      {
-        power[i] *= square[i];
-        high[i] *= highSquare[i];
-      }
-    }
-    for (int i = 0; i < Lanes; ++i)
-    {
-      square[i] *= square[i];
-      highSquare[i] *= highSquare[i];
-    }
-  }
+  RaiseLanes<Lanes>(this->Power, nh, spread, power, high);
   // Locals, not members: the stores to the output arrays below cannot then alias them.
   const auto bright = static_cast<float>(this->Bright);
   const auto specular = static_cast<float>(this->Specular);
@@ -248,7 +300,7 @@ inline __attribute__((always_inline)) void FastShadingPass::ShadeBlock(
   const float floorError = this->FloorError;
   const float tolerance = this->Tolerance;
   const float powerZero = this->Power == 0 ? 1.0F : 0.0F;
-  float usable[Lanes];
+  std::int32_t usable[Lanes]; // widened so that the loop below compares 32-bit lanes only
   for (int i = 0; i < Lanes; ++i)
   {
     usable[i] = pts.Usable[first + i];
@@ -264,14 +316,14 @@ inline __attribute__((always_inline)) void FastShadingPass::ShadeBlock(
     const float margin = 4.0F *
         (diffuseError * slack[i] + shineError * ((high[i] - power[i]) + 16.0F * Unit * high[i])) +
       floorError;
-    // Decided in float: a usable point, known to 4e-6 of the largest intensity (a high
+    // Decided in float: a usable point, known to 3e-5 of the largest intensity (a high
     // power amplifies direction errors), clearly on one side of the terminator (where the
     // specular term starts), of the zero of N.H for n = 0, and of both thresholds, and not
     // specular (specular points take the reference's intensity, for the peaks).
     const bool clear = (margin <= tolerance) & (std::abs(ln[i]) > 2.0F * slack[i]) &
       (std::abs(nh[i]) > 2.0F * spread[i] * powerZero) &
       (std::abs(intensity[i] - bright) > margin) & (intensity[i] < specular - margin) &
-      (usable[i] != 0.0F);
+      (usable[i] != 0);
     decided[i] = clear ? 1 : 0;
     label[i] = intensity[i] >= bright ? BrightLabel : DarkLabel;
   }

@@ -12,8 +12,8 @@
  * positional light on it) and every specular point are shaded again in double. So the
  * labels, the specular points' intensities and each cluster's peak are exactly the
  * reference's; the intensity of the other points is Eq. (1) to float precision: within
- * 4e-6 (ka + kd + ks) of the reference (a point whose bound is larger, as a power of 1024
- * makes it near a highlight, is shaded in double too).
+ * 3e-5 (ka + kd + ks) of the reference, a hundredth of an 8-bit colour step (a point whose
+ * bound is larger, as a power of 1024 makes it near a highlight, is shaded in double too).
  */
 #ifndef ToonHighlights_FastShading_h
 #define ToonHighlights_FastShading_h

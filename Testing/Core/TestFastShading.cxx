@@ -138,7 +138,7 @@ void ExpectLikeReference(const std::vector<double>& points, const std::vector<do
     labels += fast.Label[p] != expected.Label[p] ? 1 : 0;
     const bool exact = expected.Label[p] == static_cast<std::uint8_t>(toon::ToonLabel::Specular);
     const double error = std::abs(double(fast.Intensity[p]) - double(expected.Intensity[p]));
-    intensities += (exact ? error != 0.0 : !(error <= 4e-6 * largest)) ? 1 : 0;
+    intensities += (exact ? error != 0.0 : !(error <= 3e-5 * largest)) ? 1 : 0;
     blocks += fast.Intensity[p] != alone.Intensity[p] || fast.Label[p] != alone.Label[p] ? 1 : 0;
     EXPECT_EQ(fast.ClusterId[p], -1);
   }
