@@ -50,7 +50,8 @@ paraview_plugin_add_auto_start(
 paraview_add_plugin(ToonHighlights
   VERSION "${PROJECT_VERSION}"
   UI_INTERFACES ${toon_ui_interfaces}
-  SOURCES Client/pqToonSettling.cxx Client/pqToonSettling.h ${toon_ui_sources}
+  SOURCES Client/pqToonSettling.cxx Client/pqToonSettling.h Client/pqToonSettlingQuery.h
+    ${toon_ui_sources}
   # The in-app help pages need Qt's xmlpatterns, which Debian ships apart; the
   # properties' tooltips carry the documentation.
   XML_DOCUMENTATION OFF
@@ -60,7 +61,8 @@ paraview_add_plugin(ToonHighlights
 # are named (the sanitized build needs their typeinfo at link time).
 target_include_directories(ToonHighlights PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Client")
 target_link_libraries(ToonHighlights PRIVATE
-  ParaView::pqCore ParaView::RemotingServerManager ParaView::RemotingCore)
+  ParaView::pqCore ParaView::RemotingServerManager ParaView::RemotingCore
+  ParaView::RemotingClientServerStream)
 
 # Python: `from toonhighlights.ToonHighlightsParaView import vtkToonHighlightsRepresentation`
 # in pvpython / pvbatch, e.g. to reach a representation's filters from its client-side object.

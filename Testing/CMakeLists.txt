@@ -334,4 +334,12 @@ if (TOONHIGHLIGHTS_BUILD_PARAVIEW)
   set_tests_properties(ParaView.ToonStudioOpensMesh PROPERTIES
     ENVIRONMENT "${python_env};TOONSTUDIO_WINDOW_SCREENSHOT=${studio}/mesh-window.png"
     DEPENDS ParaView.ToonStudio LABELS ParaView TIMEOUT 300)
+
+  # ToonStudio connected to a pvserver that renders the view: the plugin's client behaviour
+  # asks the server whether the patterns settle (the client drew nothing) and settles them.
+  add_test(NAME ParaView.ToonStudioRemote
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/Plugin/test_toonstudio_remote.py"
+            "$<TARGET_FILE:toonstudio>" "$<TARGET_FILE_DIR:ToonHighlights>" "${studio}")
+  set_tests_properties(ParaView.ToonStudioRemote PROPERTIES
+    ENVIRONMENT "${python_env}" DEPENDS ParaView.ToonStudio LABELS ParaView TIMEOUT 300)
 endif ()

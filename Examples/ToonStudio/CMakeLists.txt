@@ -18,5 +18,8 @@ paraview_client_add(
 target_link_libraries(toonstudio PRIVATE
   ParaView::pqApplicationComponents ParaView::pqComponents ParaView::pqCore
   ParaView::RemotingViews ParaView::RemotingServerManager ParaView::RemotingSettings
-  ParaView::RemotingCore Qt5::Widgets)
+  ParaView::RemotingCore ParaView::RemotingClientServerStream Qt5::Widgets)
+# pqToonSettlingQuery.h (header only): how the plugin's client behaviour asks whether the
+# patterns settle, so that the window screenshot waits for them.
+target_include_directories(toonstudio PRIVATE "${PROJECT_SOURCE_DIR}/Plugin/Client")
 add_dependencies(toonstudio ToonHighlights)

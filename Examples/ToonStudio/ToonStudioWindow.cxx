@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ToonStudioWindow.h"
 
+#include "pqToonSettlingQuery.h" // from the plugin's sources
+
 #include <pqActiveObjects.h>
 #include <pqApplicationCore.h>
 #include <pqCoreConfiguration.h>
@@ -18,13 +20,13 @@
 #include <pqTabbedMultiViewWidget.h>
 #include <pqView.h>
 #include <vtkSMPVRepresentationProxy.h>
-#include <vtkSMProperty.h>
 #include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 
 #include <vtkNew.h>
 #include <vtkPVGeneralSettings.h>
 #include <vtkPVPluginLoader.h>
+#include <vtkRemotingCoreConfiguration.h>
 #include <vtkSMViewProxy.h>
 
 #include <QCoreApplication>
@@ -129,7 +131,14 @@ void ToonStudioWindow::openDefaultScene()
 {
   pqServer* server = pqActiveObjects::instance().activeServer();
   pqView* view = pqActiveObjects::instance().activeView();
-  if (!server || !view)
+  // With a server on the command line (--url, --server) the built-in session comes up first
+  // and is replaced once the connection is made: a scene opened there would be applied on a
+  // session that is gone (ParaView's Auto Apply then crashed ToonStudio).
+  const auto* configuration = vtkRemotingCoreConfiguration::GetInstance();
+  const std::string& url = configuration->GetServerURL();
+  const bool remote = (!url.empty() && url.rfind("builtin:", 0) != 0) ||
+    !configuration->GetServerResourceName().empty();
+  if (!server || !view || (remote && !server->isRemote()))
   {
     if (++this->Attempts < MaximumAttempts)
     {
@@ -208,20 +217,13 @@ void ToonStudioWindow::showToon(pqDataRepresentation* representation)
 
 bool ToonStudioWindow::patternsSettling()
 {
-  // The plugin's pqToonSettling draws frames while a representation says so (ToonSettling).
+  // The plugin's pqToonSettling draws frames while a representation says so.
   for (pqDataRepresentation* representation :
     pqApplicationCore::instance()->getServerManagerModel()->findItems<pqDataRepresentation*>())
   {
-    vtkSMProperty* settling = representation->isVisible()
-      ? representation->getProxy()->GetProperty("ToonSettling")
-      : nullptr;
-    if (settling)
+    if (toonhighlights::Settles(representation))
     {
-      settling->GetParent()->UpdatePropertyInformation(settling);
-      if (vtkSMPropertyHelper(settling).GetAsInt() != 0)
-      {
-        return true;
-      }
+      return true;
     }
   }
   return false;

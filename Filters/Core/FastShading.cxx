@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <cstring>
 #include <limits>
 
@@ -17,7 +18,7 @@ namespace
 {
 constexpr float Unit = 5.9604645e-08F; ///< float's unit roundoff, 2^-24
 constexpr int Block = 16;
-constexpr int Width = 8; ///< floats in a GCC vector of RaiseLanes (one AVX2 register)
+constexpr std::ptrdiff_t Width = 8; ///< floats in a GCC vector of RaiseLanes (one AVX2 register)
 constexpr auto DarkLabel = static_cast<std::uint8_t>(ToonLabel::Dark);
 constexpr auto BrightLabel = static_cast<std::uint8_t>(ToonLabel::Bright);
 

@@ -1,39 +1,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "pqToonSettling.h"
 
+#include "pqToonSettlingQuery.h"
+
 #include <pqApplicationCore.h>
 #include <pqRenderView.h>
 #include <pqRepresentation.h>
 #include <pqServerManagerModel.h>
 #include <pqView.h>
 #include <vtkPVLogger.h>
-#include <vtkSMProperty.h>
-#include <vtkSMPropertyHelper.h>
 #include <vtkSMProxy.h>
 
 #include <QTimer>
 
-#include <cstring>
 #include <map>
-
-namespace
-{
-/// The Toon Highlights part of a shown representation (the subproxy of ParaView's
-/// composite representations that the plugin's "Toon Highlights" type selects, which owns
-/// the exposed ToonSettling property), or null.
-vtkSMProxy* ToonPart(pqRepresentation* representation)
-{
-  vtkSMProxy* proxy = representation ? representation->getProxy() : nullptr;
-  if (!proxy || !representation->isVisible() || !proxy->GetProperty("Representation"))
-  {
-    return nullptr;
-  }
-  const char* type = vtkSMPropertyHelper(proxy, "Representation").GetAsString();
-  vtkSMProperty* settling = proxy->GetProperty("ToonSettling");
-  return type && std::strcmp(type, "Toon Highlights") == 0 && settling ? settling->GetParent()
-                                                                       : nullptr;
-}
-}
 
 struct pqToonSettling::Watched
 {
@@ -117,15 +97,9 @@ void pqToonSettling::settle(pqView* view)
   bool settling = false;
   for (pqRepresentation* representation : view->getRepresentations())
   {
-    vtkSMProxy* toon = ToonPart(representation);
-    if (!toon)
+    if (toonhighlights::Settles(representation))
     {
-      continue;
-    }
-    toon->UpdatePropertyInformation(toon->GetProperty("ToonSettling"));
-    if (vtkSMPropertyHelper(toon, "ToonSettling").GetAsInt() != 0)
-    {
-      toon->InvokeCommand("ToonSettleFrame");
+      toonhighlights::ToonPart(representation)->InvokeCommand("ToonSettleFrame");
       settling = true;
     }
   }

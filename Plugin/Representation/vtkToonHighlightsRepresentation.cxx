@@ -15,6 +15,7 @@
 #include "vtkPVLODActor.h"
 #include "vtkPVRenderView.h"
 #include "vtkPVView.h"
+#include "vtkProcessModule.h"
 #include "vtkRenderer.h"
 #include "vtkWeakPointer.h"
 
@@ -461,9 +462,21 @@ vtkToonHighlightsRepresentation::Path& vtkToonHighlightsRepresentation::Rendered
 
 bool vtkToonHighlightsRepresentation::GetSettling()
 {
-  // Only the path drawn last: the other one's state is that of an older view, and asking it
-  // to settle would draw frames no one sees.
-  return this->GetVisibility() && this->RenderedPath().Projectors->GetSettling();
+  // Only the path drawn last, and only where it was drawn: the other path's state, or this
+  // process's when the last render happened elsewhere, is that of an older view, and
+  // asking it to settle would draw frames no one sees. A client draws unless the view
+  // renders remotely (distributed rendering), a server only then; pvbatch always.
+  const Internals& internal = *this->Internal;
+  auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
+  bool drawnHere = true;
+  if (view && vtkProcessModule::GetProcessType() != vtkProcessModule::PROCESS_BATCH)
+  {
+    const bool remote = internal.RenderedLevelOfDetail
+      ? view->GetUseDistributedRenderingForLODRender()
+      : view->GetUseDistributedRenderingForRender();
+    drawnHere = (vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT) != remote;
+  }
+  return drawnHere && this->GetVisibility() && this->RenderedPath().Projectors->GetSettling();
 }
 
 void vtkToonHighlightsRepresentation::SettleFrame()

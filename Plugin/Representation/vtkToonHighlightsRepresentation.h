@@ -137,11 +137,14 @@ public:
    * Patterns that still move after the view stopped. Fades and smoothing advance by frames
    * (vtkHighlightProjectorFilter::GetSettling), so when a drag ends with a pattern half faded
    * the application draws a few more frames: while GetSettling() is true (the projectors of
-   * the path that rendered last, full resolution or level of detail), call SettleFrame() and
-   * render. SettleFrame makes the next render a new frame of the same view (the cluster
-   * filter executes again); every rank of ParaView's MPI engine gets the command, so their
-   * filters execute together. The plugin's client behaviour does this in ParaView and
-   * ToonStudio; pvpython scripts can use the ToonSettling and ToonSettleFrame properties.
+   * the path that rendered last, full resolution or level of detail, in the process that
+   * rendered it: the client, or the server when the view renders remotely), call
+   * SettleFrame() and render. SettleFrame makes the next render a new frame of the same
+   * view (the cluster filter executes again); every rank of ParaView's MPI engine gets the
+   * command, so their filters execute together. The plugin's client behaviour does this in
+   * ParaView and ToonStudio, asking the client and the render server; pvpython and pvbatch
+   * scripts can use the ToonSettling and ToonSettleFrame properties (ToonSettling is the
+   * client's answer: right in builtin sessions, pvbatch and local rendering).
    */
   bool GetSettling();
   void SettleFrame();

@@ -2,7 +2,9 @@
 the script fails, and PNG pixels as numpy arrays (no ParaView import: the ToonStudio
 checker runs in /usr/bin/python3)."""
 
+import socket
 import sys
+import time
 
 import numpy as np
 from vtkmodules.numpy_interface import dataset_adapter as dsa
@@ -56,3 +58,20 @@ def image_error(picture, baseline):
     if a.shape != b.shape:
         return 100.0
     return 100.0 * float(np.count_nonzero(np.abs(a - b).max(axis=-1) > 32)) / (a.shape[0] * a.shape[1])
+
+
+def free_port():
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+def wait_for_server(server, log_file):
+    """Whether pvserver, started with its output to `log_file`, accepts a connection."""
+    deadline = time.time() + 60
+    while "Accepting connection" not in open(log_file).read():
+        if server.poll() is not None or time.time() > deadline:
+            print(f"pvserver did not start (see {log_file})")
+            return False
+        time.sleep(0.1)
+    return True

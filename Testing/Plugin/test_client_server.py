@@ -1,7 +1,9 @@
 """The ToonHighlights plugin with a separate pvserver: the client and the server both load
 it, the elephant is shown with the "Toon Highlights" representation, rendered locally and
 then remotely (on the server, where the representation then follows the camera), and
-compared with the builtin session's baseline.
+compared with the builtin session's baseline; rendered on the client, a turned view
+settles through the ToonSettling and ToonSettleFrame properties, and rendered on the
+server the client's ToonSettling does not claim to settle.
 
 usage: pvpython test_client_server.py PLUGIN MESH BASELINE OUTPUT_DIR
 
@@ -12,24 +14,17 @@ in CI, never here, and pvserver runs this test clean under valgrind).
 
 import os
 import shutil
-import socket
 import subprocess
 import sys
-import time
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import check, finish, image_error, pattern_pixels  # noqa: E402
-from test_plugin import SIZE, show_toon  # noqa: E402
+from checks import (check, finish, free_port, image_error, pattern_pixels,  # noqa: E402
+                    wait_for_server)
+from test_plugin import SIZE, settling, show_toon, turn_and_settle  # noqa: E402
 
 from paraview.simple import (Connect, Disconnect, GetActiveCamera,  # noqa: E402
                              GetSettingsProxy, LoadPlugin, OpenDataFile, Render,
                              SaveScreenshot)
-
-
-def free_port():
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
 
 
 CLIENT_PORT = "TOONHIGHLIGHTS_CLIENT_SERVER_PORT"
@@ -65,17 +60,6 @@ def main():
     sys.exit(1)
 
 
-def wait_for_server(server, log_file):
-    """Whether pvserver, started with its output to `log_file`, accepts a connection."""
-    deadline = time.time() + 60
-    while "Accepting connection" not in open(log_file).read():
-        if server.poll() is not None or time.time() > deadline:
-            print(f"pvserver did not start (see {log_file})")
-            return False
-        time.sleep(0.1)
-    return True
-
-
 def run_client(port, plugin, mesh_file, baseline, output_dir):
     """Connects to the server, shows the mesh with the representation, renders on both
     sides."""
@@ -84,7 +68,7 @@ def run_client(port, plugin, mesh_file, baseline, output_dir):
     LoadPlugin(plugin, remote=False, ns=globals())
     reader = OpenDataFile(mesh_file)
     check(reader is not None, "the server opens the .off mesh with the plugin's reader")
-    view, _ = show_toon(reader)
+    view, display = show_toon(reader)
     settings = GetSettingsProxy("RenderViewSettings")
     for where, threshold in (("client", 1e9), ("server", 0.0)):
         settings.RemoteRenderThreshold = threshold
@@ -102,6 +86,22 @@ def run_client(port, plugin, mesh_file, baseline, output_dir):
     SaveScreenshot(turned, view, ImageResolution=[SIZE, SIZE])
     check(pattern_pixels(turned) > 40, "turned on the server: the pattern highlights are there")
     check(image_error(turned, baseline) > 2.0, "turned on the server: the picture changed")
+    display.ToonFadeFrames = 12
+    # Rendered on the client, its ToonSettling (the client's answer) settles the view.
+    settings.RemoteRenderThreshold = 1e9
+    Render(view)
+    turn_and_settle(view, display, GetActiveCamera(), "rendered on the client")
+    # Rendered on the server, the client drew nothing: it does not claim to settle (the
+    # plugin's client behaviour asks the server itself, see ParaView.ToonStudioRemote).
+    settings.RemoteRenderThreshold = 0.0
+    claimed = False
+    for _ in range(4):
+        GetActiveCamera().Azimuth(6.0)
+        Render(view)
+        claimed = claimed or settling(display)
+    check(not claimed, "rendered on the server: the client's ToonSettling stays 0")
+    GetActiveCamera().Azimuth(-24.0)
+    display.ToonFadeFrames = 4
     Disconnect()
 
 

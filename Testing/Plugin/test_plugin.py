@@ -175,6 +175,37 @@ def settling(display):
     return prop.GetElement(0) != 0
 
 
+def settle_frame(display):
+    """Makes the next render a new frame of the same view (ToonSettleFrame)."""
+    display.SMProxy.GetProperty("ToonSettleFrame").GetParent().InvokeCommand("ToonSettleFrame")
+
+
+def turn(view, display, camera, label):
+    """Turns the view by 24 degrees in four renders; checks that patterns were left
+    settling (ToonSettling 1)."""
+    seen = False
+    for _ in range(4):
+        camera.Azimuth(6.0)
+        Render(view)
+        seen = seen or settling(display)
+    check(seen, f"{label}: turning the view leaves patterns settling (ToonSettling 1)")
+
+
+def turn_and_settle(view, display, camera, label, limit=300):
+    """turn(), then settle frames while ToonSettling says so: they settle within `limit`;
+    the view is turned back."""
+    turn(view, display, camera, label)
+    frames = 0
+    while settling(display) and frames < limit:
+        settle_frame(display)
+        Render(view)
+        frames += 1
+    check(0 < frames < limit, f"{label}: the patterns settle in {frames} frames")
+    camera.Azimuth(-24.0)
+    Render(view)
+    return frames
+
+
 def check_settling(view, display, representation, camera):
     """A view that stops while patterns fade: ToonSettling says so, each ToonSettleFrame
     and render is a new frame (the filters execute again) until every pattern is whole or
@@ -182,17 +213,11 @@ def check_settling(view, display, representation, camera):
     clusters = representation.GetClusterFilter()
     projectors = representation.GetProjectorFilter()
     display.ToonFadeFrames = 12
-    seen = False
-    for _ in range(4):
-        camera.Azimuth(6.0)
-        Render(view)
-        seen = seen or settling(display)
-    check(seen, "turning the view leaves patterns settling (ToonSettling 1)")
+    turn(view, display, camera, "a view stopped mid-fade")
     frames, executed = 0, 0
     while settling(display) and frames < 300:
         stamp = clusters.GetOutputDataObject(0).GetMTime()
-        display.SMProxy.GetProperty("ToonSettleFrame").GetParent().InvokeCommand(
-            "ToonSettleFrame")
+        settle_frame(display)
         Render(view)
         executed += clusters.GetOutputDataObject(0).GetMTime() != stamp
         frames += 1
