@@ -1086,13 +1086,15 @@ struct MeshState
    */
   static constexpr int SupportGrid = 16;
 
-  /// MinimumPatternSupport's raster of every projector from its cluster's points and
-  /// `reach`.
+  /// MinimumPatternSupport's raster of every projector with `selected` > 0 from its
+  /// cluster's points and `reach` (the others' rasters are empty).
   std::vector<char> SupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
-    const MemberLists& members, const MemberLists& reach)
+    const MemberLists& members, const MemberLists& reach, const std::vector<double>& selected)
   {
     constexpr int Grid = SupportGrid;
     constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
+    this->UpdateLinks(mesh);
+    this->Nearby.Update(mesh->GetPoints());
     std::vector<char> all(projectors.size() * Cells, 0);
     std::vector<char> covered(Cells);
     std::vector<std::array<double, 2>> corners;
@@ -1100,6 +1102,10 @@ struct MeshState
     marked.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
+      if (!(selected[c] > 0.0))
+      {
+        continue;
+      }
       std::fill(covered.begin(), covered.end(), 0);
       // Texture coordinates by the relative matrix's first, second and fourth rows.
       const std::array<double, 16>& m = projectors[c].RelativeMatrix;
@@ -1909,9 +1915,40 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   {
     // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so
     // that it does not blink as its support wavers about it.
-    const std::vector<double> whole(placed.Projectors.size(), 1.0);
-    const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, whole, members);
-    std::vector<char> cells = cache.SupportCells(input, placed.Projectors, members, around);
+    const std::size_t count = placed.Projectors.size();
+    std::vector<double> required(count, this->MinimumPatternSupport);
+    for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
+    {
+      required[c] *= candidates[c].Shown ? 0.8 : 1.0;
+    }
+    std::vector<double> open(count, 1.0); // the patterns that need the surface beyond
+    std::vector<char> cells;
+    if (!pieces.Distributed())
+    {
+      // The cluster's own polygons first. A raster only grows with more polygons, so a
+      // pattern they already support is eligible from the whole footprint too: only the
+      // others need their reach flooded and rasterized (the same eligibility, for a
+      // fraction of the work).
+      cells = cache.SupportCells(input, placed.Projectors, members, MemberLists(count), open);
+      const std::vector<double> own = MeshState::SupportShares(cells, count);
+      for (std::size_t c = 0; c < count; ++c)
+      {
+        open[c] = own[c] >= required[c] ? 0.0 : 1.0;
+      }
+    }
+    const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
+    const std::vector<char> whole =
+      cache.SupportCells(input, placed.Projectors, members, around, open);
+    cells.resize(whole.size(), 0);
+    constexpr std::ptrdiff_t Cells = MeshState::SupportGrid * MeshState::SupportGrid;
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      if (open[c] > 0.0)
+      {
+        const std::ptrdiff_t first = static_cast<std::ptrdiff_t>(c) * Cells;
+        std::copy(whole.begin() + first, whole.begin() + first + Cells, cells.begin() + first);
+      }
+    }
     if (pieces.Distributed())
     {
       // A raster cell any piece covers is covered.
@@ -1923,11 +1960,10 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
         }
       }
     }
-    const std::vector<double> support = MeshState::SupportShares(cells, placed.Projectors.size());
-    for (std::size_t c = 0; c < candidates.size(); ++c)
+    const std::vector<double> support = MeshState::SupportShares(cells, count);
+    for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
     {
-      candidates[c].Eligible =
-        support[c] >= (candidates[c].Shown ? 0.8 : 1.0) * this->MinimumPatternSupport;
+      candidates[c].Eligible = support[c] >= required[c];
     }
   }
   std::vector<bool> shown = toon::SelectPatterns(candidates, this->Selection());
