@@ -1940,7 +1940,8 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
     const std::vector<char> whole =
       cache.SupportCells(input, placed.Projectors, members, around, open);
     cells.resize(whole.size(), 0);
-    constexpr std::ptrdiff_t Cells = MeshState::SupportGrid * MeshState::SupportGrid;
+    constexpr auto Cells =
+      static_cast<std::ptrdiff_t>(MeshState::SupportGrid) * MeshState::SupportGrid;
     for (std::size_t c = 0; c < count; ++c)
     {
       if (open[c] > 0.0)
