@@ -11,6 +11,7 @@
 #include <vtkPVLogger.h>
 #include <vtkSMProxy.h>
 
+#include <QGuiApplication>
 #include <QTimer>
 
 #include <map>
@@ -94,6 +95,13 @@ void pqToonSettling::settle(pqView* view)
     return;
   }
   Watched::View& watched = found->second;
+  if (QGuiApplication::mouseButtons() != Qt::NoButton)
+  {
+    // A drag that paused: settle frames would be full renders in the middle of it (the
+    // level-of-detail geometry, ParaView's interactive renders, is for drags).
+    watched.Timer->start(RenderPause);
+    return;
+  }
   bool settling = false;
   for (pqRepresentation* representation : view->getRepresentations())
   {

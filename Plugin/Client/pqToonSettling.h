@@ -8,11 +8,13 @@
  * vtkToonHighlightsRepresentation::GetSettling). ParaView renders only when something
  * changed, so a drag that ends with a pattern half faded would leave it pale. After each
  * render of a render view, once no other render follows within RenderPause ms, this
- * behaviour asks each visible Toon Highlights representation whether it settles
- * (ToonSettling) and, while one does, sends it ToonSettleFrame and renders the view again
- * (one frame per FramePause ms, at most MaximumFrames in a row). On ParaView's MPI engine
- * the command reaches every rank, so their filters execute together. Loaded with the plugin
- * (an auto-start interface), in ParaView and in ToonStudio.
+ * behaviour asks each visible Toon Highlights representation whether it settles (in the
+ * process that drew the frame: the client, or a remote server's render root; see
+ * pqToonSettlingQuery.h) and, while one does, sends it ToonSettleFrame and renders the view
+ * again: one frame per FramePause ms, at most MaximumFrames in a row, none while a mouse
+ * button is held (a drag that paused). On ParaView's MPI engine the command reaches every
+ * rank, so their filters execute together. Loaded with the plugin (an auto-start
+ * interface), in ParaView and in ToonStudio.
  */
 #ifndef pqToonSettling_h
 #define pqToonSettling_h
