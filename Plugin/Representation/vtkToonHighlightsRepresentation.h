@@ -142,10 +142,11 @@ public:
    * SettleFrame() and render. SettleFrame makes the next render a new frame of the same
    * view (the cluster filter executes again); every rank of ParaView's MPI engine gets the
    * command, so their filters execute together (the root rank's GetSettling decides for
-   * all: a pattern on another rank can stop before it settled). The plugin's client behaviour does this in
-   * ParaView and ToonStudio, asking the client and the render server; pvpython and pvbatch
-   * scripts can use the ToonSettling and ToonSettleFrame properties (ToonSettling is the
-   * client's answer: right in builtin sessions, pvbatch and local rendering).
+   * all: a pattern on another rank can stop before it settled). The plugin's client
+   * behaviour does this in ParaView and ToonStudio, asking the client and the render
+   * server; pvpython and pvbatch scripts can use the ToonSettling and ToonSettleFrame
+   * properties (ToonSettling is the client's answer: right in builtin sessions, pvbatch and
+   * local rendering).
    */
   bool GetSettling();
   void SettleFrame();
