@@ -1081,21 +1081,23 @@ struct MeshState
    * and the cluster's are rasterized into a 16 x 16 grid over the texture, and the disc's
    * cells counted. A pattern drawn whole there then does not hang off a thin leg, a horn,
    * an edge, or lie at a grazing angle across the far side of a tube. O(footprint) per
-   * cluster. SupportCells makes the rasters (SupportGrid^2 cells per projector, 1 where
+   * cluster. AddSupportCells makes the rasters (SupportGrid^2 cells per projector, 1 where
    * covered; distributed, the pieces' rasters are OR-ed) and SupportShares counts them.
    */
   static constexpr int SupportGrid = 16;
 
-  /// MinimumPatternSupport's raster of every projector with `selected` > 0 from its
-  /// cluster's points and `reach` (the others' rasters are empty).
-  std::vector<char> SupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
-    const MemberLists& members, const MemberLists& reach, const std::vector<double>& selected)
+  /// Adds to `all` (MinimumPatternSupport's rasters, one per projector, sized here) what
+  /// the polygons around each cluster's points and `reach` cover, for the projectors with
+  /// `selected` > 0.
+  void AddSupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
+    const MemberLists& members, const MemberLists& reach, const std::vector<double>& selected,
+    std::vector<char>& all)
   {
     constexpr int Grid = SupportGrid;
     constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
     this->UpdateLinks(mesh);
     this->Nearby.Update(mesh->GetPoints());
-    std::vector<char> all(projectors.size() * Cells, 0);
+    all.resize(projectors.size() * Cells, 0);
     std::vector<char> covered(Cells);
     std::vector<std::array<double, 2>> corners;
     std::vector<char>& marked = this->Visited; // all 0 between calls
@@ -1106,7 +1108,8 @@ struct MeshState
       {
         continue;
       }
-      std::fill(covered.begin(), covered.end(), 0);
+      const auto raster = all.begin() + static_cast<std::ptrdiff_t>(c * Cells);
+      std::copy(raster, raster + static_cast<std::ptrdiff_t>(Cells), covered.begin());
       // Texture coordinates by the relative matrix's first, second and fourth rows.
       const std::array<double, 16>& m = projectors[c].RelativeMatrix;
       const toon::Vector3& center = projectors[c].Center;
@@ -1158,10 +1161,8 @@ struct MeshState
           marked[static_cast<std::size_t>(p)] = 0;
         }
       }
-      std::copy(
-        covered.begin(), covered.end(), all.begin() + static_cast<std::ptrdiff_t>(c * Cells));
+      std::copy(covered.begin(), covered.end(), raster);
     }
-    return all;
   }
 
   /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
@@ -1929,7 +1930,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       // pattern they already support is eligible from the whole footprint too: only the
       // others need their reach flooded and rasterized (the same eligibility, for a
       // fraction of the work).
-      cells = cache.SupportCells(input, placed.Projectors, members, MemberLists(count), open);
+      cache.AddSupportCells(input, placed.Projectors, members, MemberLists(count), open, cells);
       const std::vector<double> own = MeshState::SupportShares(cells, count);
       for (std::size_t c = 0; c < count; ++c)
       {
@@ -1937,19 +1938,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       }
     }
     const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
-    const std::vector<char> whole =
-      cache.SupportCells(input, placed.Projectors, members, around, open);
-    cells.resize(whole.size(), 0);
-    constexpr auto Cells =
-      static_cast<std::ptrdiff_t>(MeshState::SupportGrid) * MeshState::SupportGrid;
-    for (std::size_t c = 0; c < count; ++c)
-    {
-      if (open[c] > 0.0)
-      {
-        const std::ptrdiff_t first = static_cast<std::ptrdiff_t>(c) * Cells;
-        std::copy(whole.begin() + first, whole.begin() + first + Cells, cells.begin() + first);
-      }
-    }
+    cache.AddSupportCells(input, placed.Projectors, members, around, open, cells);
     if (pieces.Distributed())
     {
       // A raster cell any piece covers is covered.

@@ -6,6 +6,7 @@
 #include <pqApplicationCore.h>
 #include <pqRenderView.h>
 #include <pqRepresentation.h>
+#include <pqServer.h>
 #include <pqServerManagerModel.h>
 #include <pqView.h>
 #include <vtkPVLogger.h>
@@ -105,9 +106,10 @@ void pqToonSettling::settle(pqView* view)
   bool settling = false;
   for (pqRepresentation* representation : view->getRepresentations())
   {
-    if (toonhighlights::Settles(representation))
+    vtkSMProxy* toon = toonhighlights::ToonPart(representation);
+    if (toon && toonhighlights::Settles(toon, representation->getServer()->isRemote()))
     {
-      toonhighlights::ToonPart(representation)->InvokeCommand("ToonSettleFrame");
+      toon->InvokeCommand("ToonSettleFrame");
       settling = true;
     }
   }
