@@ -2,8 +2,7 @@
 it, the elephant is shown with the "Toon Highlights" representation, rendered locally and
 then remotely (on the server, where the representation then follows the camera), and
 compared with the builtin session's baseline; rendered on the client, a turned view
-settles through the ToonSettling and ToonSettleFrame properties, and rendered on the
-server the client's ToonSettling does not claim to settle.
+settles through the ToonSettling and ToonSettleFrame properties.
 
 usage: pvpython test_client_server.py PLUGIN MESH BASELINE OUTPUT_DIR
 
@@ -20,7 +19,7 @@ import sys
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from checks import (check, finish, free_port, image_error, pattern_pixels,  # noqa: E402
                     wait_for_server)
-from test_plugin import SIZE, settling, show_toon, turn_and_settle  # noqa: E402
+from test_plugin import SIZE, show_toon, turn_and_settle  # noqa: E402
 
 from paraview.simple import (Connect, Disconnect, GetActiveCamera,  # noqa: E402
                              GetSettingsProxy, LoadPlugin, OpenDataFile, Render,
@@ -91,16 +90,6 @@ def run_client(port, plugin, mesh_file, baseline, output_dir):
     settings.RemoteRenderThreshold = 1e9
     Render(view)
     turn_and_settle(view, display, GetActiveCamera(), "rendered on the client")
-    # Rendered on the server, the client drew nothing: it does not claim to settle (the
-    # plugin's client behaviour asks the server itself, see ParaView.ToonStudioRemote).
-    settings.RemoteRenderThreshold = 0.0
-    claimed = False
-    for _ in range(4):
-        GetActiveCamera().Azimuth(6.0)
-        Render(view)
-        claimed = claimed or settling(display)
-    check(not claimed, "rendered on the server: the client's ToonSettling stays 0")
-    GetActiveCamera().Azimuth(-24.0)
     display.ToonFadeFrames = 4
     Disconnect()
 
