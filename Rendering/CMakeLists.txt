@@ -1,7 +1,8 @@
 # Each effect's GLSL is its own file, embedded at build time.
 set(toon_shaders
   ToonDiffuse ToonFragmentDec ToonHighlightImpl ToonHighlightPlain ToonMaskEnd ToonMaskFragment ToonMaskVertex
-  ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonVertexDec ToonVertexImpl)
+  ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonPatternVertexDec ToonPatternVertexImpl
+  ToonVertexDec ToonVertexImpl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS toon_shaders)

@@ -1,4 +1,3 @@
 //VTK::Light::Impl
   toonPositionMCVSOutput = vertexMC;
   toonSpecularVSOutput = toonLabel > 1.5 ? 1.0 : 0.0;
-  toonProjectorVSOutput = toonProjector;

@@ -15,6 +15,8 @@
 #include "ToonOutlineDec.h"
 #include "ToonPattern.h"
 #include "ToonPatternDec.h"
+#include "ToonPatternVertexDec.h"
+#include "ToonPatternVertexImpl.h"
 #include "ToonVertexDec.h"
 #include "ToonVertexImpl.h"
 
@@ -26,6 +28,7 @@
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
 #include "vtkMapper.h"
+#include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
@@ -52,10 +55,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
 #include <utility>
+#include <vector>
 
 #ifndef TOONHIGHLIGHTS_TEXTURE_DIR
 #define TOONHIGHLIGHTS_TEXTURE_DIR ""
@@ -68,6 +73,7 @@ struct vtkToonShadingResources
 {
   vtkNew<vtkTextureObject> ProjectorTexture;
   vtkNew<vtkTextureObject> PatternTexture;
+  vtkNew<vtkTextureObject> PatternRimTexture; ///< the keyline's reach (PatternRim)
   /// The pieces and modification times the projector texture was made from.
   std::vector<std::pair<vtkPolyData*, vtkMTimeType>> Uploaded;
   std::map<vtkPolyData*, int> Offsets;
@@ -115,6 +121,63 @@ float PatternClip(vtkPolyData* piece)
   return clip && clip->GetNumberOfTuples() > 0 && clip->GetTuple1(0) == 0.0 ? 0.0F : 1.0F;
 }
 
+/// Radius of the keyline around a pattern's shapes, in texture coordinates.
+constexpr double KeylineRadius = 0.035;
+
+/**
+ * The keyline's reach: at each texel of an RGBA `pattern` (8 bits), the most alpha that
+ * bilinear samples KeylineRadius away find in 8 directions (0-255). The fragment shader
+ * reads it with one bilinear sample where it would otherwise take the 8 (a software
+ * rasterizer runs them for every fragment, keyline or not).
+ */
+std::vector<unsigned char> PatternRim(vtkImageData* pattern)
+{
+  int dims[3];
+  pattern->GetDimensions(dims);
+  const int width = dims[0];
+  const int height = dims[1];
+  const auto* rgba = static_cast<const unsigned char*>(pattern->GetScalarPointer());
+  const auto alpha = [&](int x, int y)
+  {
+    x = std::clamp(x, 0, width - 1);
+    y = std::clamp(y, 0, height - 1);
+    return static_cast<double>(rgba[4 * (static_cast<std::size_t>(y) * width + x) + 3]);
+  };
+  // Bilinear at texture coordinates (u, v), clamped to the edge as the texture samples.
+  const auto sample = [&](double u, double v)
+  {
+    const double x = u * width - 0.5;
+    const double y = v * height - 0.5;
+    const double x0 = std::floor(x);
+    const double y0 = std::floor(y);
+    const double fx = x - x0;
+    const double fy = y - y0;
+    const int i = static_cast<int>(x0);
+    const int j = static_cast<int>(y0);
+    return (1.0 - fy) * ((1.0 - fx) * alpha(i, j) + fx * alpha(i + 1, j)) +
+      fy * ((1.0 - fx) * alpha(i, j + 1) + fx * alpha(i + 1, j + 1));
+  };
+  std::vector<unsigned char> rim(static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      const double u = (x + 0.5) / width;
+      const double v = (y + 0.5) / height;
+      double most = 0.0;
+      for (int tap = 0; tap < 8; ++tap)
+      {
+        const double angle = vtkMath::Pi() / 4.0 * tap;
+        most = std::max(
+          most, sample(u + KeylineRadius * std::cos(angle), v + KeylineRadius * std::sin(angle)));
+      }
+      rim[static_cast<std::size_t>(y) * width + x] =
+        static_cast<unsigned char>(std::lround(std::clamp(most, 0.0, 255.0)));
+    }
+  }
+  return rim;
+}
+
 vtkDataArray* ProjectorMatrices(vtkPolyData* piece)
 {
   vtkDataArray* matrices =
@@ -132,6 +195,7 @@ struct vtkToonShading::Internals
   /// The last light error reported, so that a scene with too many lights says so once.
   std::string LastLightError;
   vtkSmartPointer<vtkImageData> PatternImage;
+  std::vector<unsigned char> PatternRim; ///< PatternRim(PatternImage)
   /// Counts pattern changes, so each mapper's texture knows when it is stale.
   unsigned long PatternGeneration = 1;
   vtkTimeStamp EffectTime;
@@ -310,6 +374,7 @@ void vtkToonShading::SetPattern(const std::string& nameOrFile)
       {
         this->Internal->PatternImage = vtkSmartPointer<vtkImageData>::New();
         this->Internal->PatternImage->ShallowCopy(image);
+        this->Internal->PatternRim = PatternRim(image);
       }
     }
   }
@@ -360,8 +425,10 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   const bool pattern = !plain && this->Internal->PatternEffect(this);
   const bool outline = !plain && this->Outline;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", ToonVertexDec);
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", ToonVertexImpl);
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
+    pattern ? std::string(ToonVertexDec) + ToonPatternVertexDec : std::string(ToonVertexDec));
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
+    pattern ? std::string(ToonVertexImpl) + ToonPatternVertexImpl : std::string(ToonVertexImpl));
   shaders[vtkShader::Vertex]->SetSource(vs);
 
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
@@ -533,10 +600,19 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
     texture->SetWrapT(vtkTextureObject::ClampToEdge);
     texture->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
       4, VTK_UNSIGNED_CHAR, image->GetScalarPointer());
+    vtkTextureObject* rim = resources.PatternRimTexture;
+    rim->SetContext(window);
+    rim->SetMinificationFilter(vtkTextureObject::Linear);
+    rim->SetMagnificationFilter(vtkTextureObject::Linear);
+    rim->SetWrapS(vtkTextureObject::ClampToEdge);
+    rim->SetWrapT(vtkTextureObject::ClampToEdge);
+    rim->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]), 1,
+      VTK_UNSIGNED_CHAR, this->Internal->PatternRim.data());
     resources.PatternGeneration = this->Internal->PatternGeneration;
   }
   resources.ProjectorTexture->Activate();
   resources.PatternTexture->Activate();
+  resources.PatternRimTexture->Activate();
   resources.Active = true;
 }
 
@@ -703,6 +779,7 @@ void vtkToonShading::FinishRender(vtkToonShadingResources& resources) const
   {
     resources.ProjectorTexture->Deactivate();
     resources.PatternTexture->Deactivate();
+    resources.PatternRimTexture->Deactivate();
     resources.Active = false;
   }
 }
@@ -792,6 +869,7 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
   {
     program->SetUniformi("toonProjectors", resources.ProjectorTexture->GetTextureUnit());
     program->SetUniformi("toonPattern", resources.PatternTexture->GetTextureUnit());
+    program->SetUniformi("toonPatternRim", resources.PatternRimTexture->GetTextureUnit());
     program->SetUniformi("toonProjectorCount", resources.ProjectorCount);
     program->SetUniformi("toonProjectorOffset", 0);
     // The pattern keeps its aspect ratio: its longer side spans the square frustum.
@@ -819,6 +897,7 @@ void vtkToonShading::ReleaseGraphicsResources(
 {
   resources.ProjectorTexture->ReleaseGraphicsResources(window);
   resources.PatternTexture->ReleaseGraphicsResources(window);
+  resources.PatternRimTexture->ReleaseGraphicsResources(window);
   resources.Attributes.ReleaseGraphicsResources(window);
   resources.PatternGeneration = 0;
   resources.Uploaded.clear();
