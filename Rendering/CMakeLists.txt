@@ -1,8 +1,7 @@
 # Each effect's GLSL is its own file, embedded at build time.
 set(toon_shaders
   ToonDiffuse ToonFragmentDec ToonHighlightImpl ToonHighlightPlain ToonMaskEnd ToonMaskFragment ToonMaskVertex
-  ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonPatternVertexDec ToonPatternVertexImpl
-  ToonVertexDec ToonVertexImpl)
+  ToonOutline ToonOutlineDec ToonPattern ToonPatternDec ToonVertexDec ToonVertexImpl)
 set(shader_sources)
 set(shader_headers)
 foreach (shader IN LISTS toon_shaders)

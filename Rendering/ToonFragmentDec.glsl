@@ -5,6 +5,7 @@
 // coordinates (the view transform is rigid, so the values equal the filter's world ones).
 in vec4 toonPositionMCVSOutput;
 in float toonSpecularVSOutput;
+flat in float toonProjectorVSOutput;
 // Up to 8 lights; positional: position; directional: unit vector to the light.
 uniform vec3 toonLightVC[8];
 uniform int toonLightPositional[8];

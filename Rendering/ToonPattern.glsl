@@ -1,13 +1,16 @@
   // Projected pattern: the fragment's projector (picked per vertex, so border triangles
   // agree), accepted only inside its frustum and its depth range (clip z in [-1, 1]), so a
   // surface behind the highlight never receives the pattern; inside the highlight mask only
-  // when the projector clips to it (the style's g).
-  if (toonProjectorStyleVSOutput.a > 0.5 && (toonIsSpecular || toonProjectorStyleVSOutput.g < 0.5))
+  // when the projector clips to it (the fifth texel's g).
+  int toonLocalProjector = int(floor(toonProjectorVSOutput + 0.5));
+  int toonProjectorId = toonLocalProjector >= 0 ? toonLocalProjector + toonProjectorOffset : -1;
+  if (toonProjectorId >= 0 && toonProjectorId < toonProjectorCount &&
+    (toonIsSpecular || texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).g < 0.5))
   {
-    vec4 toonClip = vec4(dot(toonProjectorRow0VSOutput, toonPositionMCVSOutput),
-      dot(toonProjectorRow1VSOutput, toonPositionMCVSOutput),
-      dot(toonProjectorRow2VSOutput, toonPositionMCVSOutput),
-      dot(toonProjectorRow3VSOutput, toonPositionMCVSOutput));
+    vec4 toonClip = vec4(dot(texelFetch(toonProjectors, ivec2(0, toonProjectorId), 0), toonPositionMCVSOutput),
+      dot(texelFetch(toonProjectors, ivec2(1, toonProjectorId), 0), toonPositionMCVSOutput),
+      dot(texelFetch(toonProjectors, ivec2(2, toonProjectorId), 0), toonPositionMCVSOutput),
+      dot(texelFetch(toonProjectors, ivec2(3, toonProjectorId), 0), toonPositionMCVSOutput));
     vec3 toonNDC = toonClip.xyz / toonClip.w;
     vec2 toonUV = 0.5 * toonNDC.xy * toonPatternAspect + 0.5;
     if (toonClip.w > 0.0 && all(lessThanEqual(abs(toonNDC), vec3(1.0))) &&
@@ -15,10 +18,10 @@
     {
       vec4 toonTexel = textureLod(toonPattern, toonUV, 0.0);
       // The pattern fades in and out with its projector (temporal coherence).
-      float toonOpacity = toonProjectorStyleVSOutput.r;
+      float toonOpacity = texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).r;
       toonTexel.a *= toonOpacity;
       // Clipped to a soft mask: the pattern fades across the mask's edge.
-      if (toonProjectorStyleVSOutput.g >= 0.5)
+      if (texelFetch(toonProjectors, ivec2(4, toonProjectorId), 0).g >= 0.5)
       {
         toonTexel.a *= toonMaskCoverage;
       }

@@ -1,10 +1,10 @@
-// Projected pattern highlights (fragment stage): the provoking vertex's projector
-// (ToonPatternVertexDec) and the pattern.
-flat in vec4 toonProjectorRow0VSOutput;
-flat in vec4 toonProjectorRow1VSOutput;
-flat in vec4 toonProjectorRow2VSOutput;
-flat in vec4 toonProjectorRow3VSOutput;
-flat in vec4 toonProjectorStyleVSOutput;
+// Projected pattern highlights: the projectors' world-to-clip matrices, one row per texel,
+// then the pattern's opacity and whether it is clipped to the highlight mask: five texels
+// per projector (row p of the texture is projector p).
+uniform sampler2D toonProjectors;
+uniform int toonProjectorCount;
+// Where this block's projectors start (composite data: the blocks' projectors follow each other).
+uniform int toonProjectorOffset;
 uniform sampler2D toonPattern;
 // The keyline's reach around the pattern's shapes (vtkToonShading's PatternRim).
 uniform sampler2D toonPatternRim;

@@ -15,8 +15,6 @@
 #include "ToonOutlineDec.h"
 #include "ToonPattern.h"
 #include "ToonPatternDec.h"
-#include "ToonPatternVertexDec.h"
-#include "ToonPatternVertexImpl.h"
 #include "ToonVertexDec.h"
 #include "ToonVertexImpl.h"
 
@@ -425,10 +423,8 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   const bool pattern = !plain && this->Internal->PatternEffect(this);
   const bool outline = !plain && this->Outline;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec",
-    pattern ? std::string(ToonVertexDec) + ToonPatternVertexDec : std::string(ToonVertexDec));
-  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl",
-    pattern ? std::string(ToonVertexImpl) + ToonPatternVertexImpl : std::string(ToonVertexImpl));
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", ToonVertexDec);
+  vtkShaderProgram::Substitute(vs, "//VTK::Light::Impl", ToonVertexImpl);
   shaders[vtkShader::Vertex]->SetSource(vs);
 
   std::string fs = shaders[vtkShader::Fragment]->GetSource();

@@ -855,7 +855,7 @@ TEST(ToonRendering, ShaderThatFailsToCompileIsAnErrorAndFallsBack)
     int Fallback;
   };
   const Breakage breakages[] = {
-    { "pattern code", "toonProjectorStyleVSOutput", false, vtkToonShading::PlainToonFallback },
+    { "pattern code", "toonProjectorId", false, vtkToonShading::PlainToonFallback },
     { "toon diffuse", "toonDiffuseLight", false, vtkToonShading::VTKShadingFallback },
     { "VTK's lighting", "//VTK::Light::Impl", true, vtkToonShading::NothingCompiles },
   };
