@@ -38,6 +38,7 @@ constexpr int Steps = 8;
 struct Series
 {
   vtkSmartPointer<vtkPolyData> Base;
+  vtkNew<vtkPoints> Original; ///< Base's points as loaded (the "points" steps overwrite them)
   std::vector<vtkSmartPointer<vtkPoints>> Points;
   vtkNew<toonscene::TimeSeriesSource> Read;     ///< new cells, same connectivity
   vtkNew<toonscene::TimeSeriesSource> Remeshed; ///< cells in another order
@@ -59,6 +60,7 @@ Series& SeriesFor(const bench::MeshCase& mesh)
   series->Base = vtkSmartPointer<vtkPolyData>::New();
   series->Base->DeepCopy(source);
   series->Base->GetPointData()->SetNormals(nullptr);
+  series->Original->DeepCopy(series->Base->GetPoints());
   double bounds[6];
   series->Base->GetBounds(bounds);
   const double center[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
@@ -124,6 +126,9 @@ void CameraMove(
   bench::SetThreads(threads);
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
+  // The still mesh as loaded: an earlier "points" run left its last step in Base.
+  series.Base->GetPoints()->DeepCopy(series.Original);
+  series.Base->GetPoints()->Modified();
   scene.Clusters->SetInputData(series.Base);
   scene.SetSearch(mode);
   scene.SetSweepFrame(0);
