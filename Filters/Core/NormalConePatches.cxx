@@ -246,8 +246,12 @@ void NormalConePatches::RefitPatches(
     for (std::int64_t k = this->Offsets[patch]; k < this->Offsets[patch + 1]; ++k)
     {
       const std::int64_t p = this->Members[k];
-      std::copy(points + 3 * p, points + 3 * p + 3, this->MemberPoints.data() + 3 * k);
-      std::copy(normals + 3 * p, normals + 3 * p + 3, this->MemberNormals.data() + 3 * k);
+      // Element by element: std::copy made a library call of 24 bytes per point here.
+      for (int j = 0; j < 3; ++j)
+      {
+        this->MemberPoints[3 * k + j] = points[3 * p + j];
+        this->MemberNormals[3 * k + j] = normals[3 * p + j];
+      }
     }
     this->Bounds[patch] = this->FitPatch(patch);
   }
