@@ -155,6 +155,12 @@ std::vector<unsigned char> PatternRim(vtkImageData* pattern)
     return (1.0 - fy) * ((1.0 - fx) * alpha(i, j) + fx * alpha(i + 1, j)) +
       fy * ((1.0 - fx) * alpha(i, j + 1) + fx * alpha(i + 1, j + 1));
   };
+  std::array<std::array<double, 2>, 8> taps{};
+  for (std::size_t tap = 0; tap < taps.size(); ++tap)
+  {
+    const double angle = vtkMath::Pi() / 4.0 * static_cast<double>(tap);
+    taps[tap] = { KeylineRadius * std::cos(angle), KeylineRadius * std::sin(angle) };
+  }
   std::vector<unsigned char> rim(static_cast<std::size_t>(width) * height);
   for (int y = 0; y < height; ++y)
   {
@@ -163,11 +169,9 @@ std::vector<unsigned char> PatternRim(vtkImageData* pattern)
       const double u = (x + 0.5) / width;
       const double v = (y + 0.5) / height;
       double most = 0.0;
-      for (int tap = 0; tap < 8; ++tap)
+      for (const std::array<double, 2>& tap : taps)
       {
-        const double angle = vtkMath::Pi() / 4.0 * tap;
-        most = std::max(
-          most, sample(u + KeylineRadius * std::cos(angle), v + KeylineRadius * std::sin(angle)));
+        most = std::max(most, sample(u + tap[0], v + tap[1]));
       }
       rim[static_cast<std::size_t>(y) * width + x] =
         static_cast<unsigned char>(std::lround(std::clamp(most, 0.0, 255.0)));

@@ -1166,6 +1166,8 @@ TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
     const auto boxes = ClusterFootprints(scene, 3.0);
     ASSERT_EQ(boxes.size(), 1U);
     int keyline = 0;
+    std::vector<std::array<int, 2>> keylinePixels;
+    std::vector<std::array<int, 2>> patternPixels; // the white pattern, above every tone
     for (int y = 0; y < Height; ++y)
     {
       for (int x = 0; x < Width; ++x)
@@ -1181,12 +1183,34 @@ TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
         {
           nearest = std::min(nearest, std::abs(c[0] - tone));
         }
-        keyline += (nearest > 40 && c[0] < tones[0]) ? 1 : 0;
+        if (nearest > 40 && c[0] < tones[0])
+        {
+          ++keyline;
+          keylinePixels.push_back({ x, y });
+        }
+        if (c[0] > tones.back() + 30)
+        {
+          patternPixels.push_back({ x, y });
+        }
       }
     }
     if (automatic)
     {
       EXPECT_GT(keyline, 40) << "the pattern's keyline, darker than every tone";
+      // It outlines the pattern's shapes: it hugs them (the reach is 3.5% of the pattern's
+      // side, a few pixels here) and is thinner than what it outlines.
+      int hugging = 0;
+      for (const auto& k : keylinePixels)
+      {
+        hugging += std::any_of(patternPixels.begin(), patternPixels.end(),
+                     [&](const std::array<int, 2>& q)
+                     { return std::abs(q[0] - k[0]) <= 5 && std::abs(q[1] - k[1]) <= 5; })
+          ? 1
+          : 0;
+      }
+      EXPECT_GE(hugging, 0.95 * keyline) << "the keyline lies along the pattern";
+      EXPECT_LT(keyline, 2 * static_cast<int>(patternPixels.size()))
+        << "the keyline is an outline, not an area";
     }
     else
     {
