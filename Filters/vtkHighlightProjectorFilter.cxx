@@ -145,6 +145,26 @@ struct ClusterTable
 
 using MemberLists = std::vector<std::vector<std::int64_t>>;
 
+/// False (and `error`) when the mesh has more points or polygons than the polygon links
+/// hold (toon::PointPolygons, 32-bit ids); strips count as their triangles.
+bool LinkableSize(vtkPolyData* input, std::string& error)
+{
+  const vtkIdType points = input->GetNumberOfPoints();
+  vtkIdType polygons = input->GetPolys() ? input->GetPolys()->GetNumberOfCells() : 0;
+  if (vtkCellArray* strips = input->GetStrips())
+  {
+    polygons += strips->GetNumberOfConnectivityIds();
+  }
+  if (points <= toon::PointPolygons::MaximumCount && polygons <= toon::PointPolygons::MaximumCount)
+  {
+    return true;
+  }
+  error = "mesh has " + std::to_string(points) + " points and " + std::to_string(polygons) +
+    " polygons (strips as triangles); at most " +
+    std::to_string(toon::PointPolygons::MaximumCount) + " of each are supported";
+  return false;
+}
+
 /**
  * The clusters' points from the cluster filter's HighlightMemberIds / HighlightMemberOffset,
  * checked against HighlightClusterId for every listed point (time proportional to the
@@ -1134,16 +1154,16 @@ struct MeshState
         for (std::int64_t p : *list)
         {
           this->Links.ForEachPolygonAround(p,
-            [&](const std::int64_t* begin, const std::int64_t* end)
+            [&](const std::int32_t* begin, const std::int32_t* end)
             {
-              const std::int64_t* first = std::find_if(begin, end,
-                [&](std::int64_t q) { return marked[static_cast<std::size_t>(q)] != 0; });
+              const std::int32_t* first = std::find_if(begin, end,
+                [&](std::int32_t q) { return marked[static_cast<std::size_t>(q)] != 0; });
               if (first == end || *first != p)
               {
                 return;
               }
               corners.clear();
-              for (const std::int64_t* q = begin; q != end; ++q)
+              for (const std::int32_t* q = begin; q != end; ++q)
               {
                 corners.push_back(project(*q));
               }
@@ -1803,7 +1823,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   ClusterTable table;
   std::string error;
   MemberLists members; // each cluster's points, in increasing id order
-  const bool fetched = table.Fetch(input, error) &&
+  const bool fetched = LinkableSize(input, error) && table.Fetch(input, error) &&
     (ListedMembers(input, table, members) || ScannedMembers(input, table, members, error));
   if (!fetched)
   {

@@ -24,7 +24,7 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
       const std::int64_t p = polygons.Connectivity[k];
       if (p >= 0 && p < numberOfPoints)
       {
-        this->CellPoints.push_back(p);
+        this->CellPoints.push_back(static_cast<std::int32_t>(p));
         ++this->PointOffsets[static_cast<std::size_t>(p) + 1];
       }
     }
@@ -39,7 +39,7 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
     for (std::int64_t k = this->CellOffsets[c]; k < this->CellOffsets[c + 1]; ++k)
     {
       const auto p = static_cast<std::size_t>(this->CellPoints[static_cast<std::size_t>(k)]);
-      this->Cells[static_cast<std::size_t>(fill[p]++)] = static_cast<std::int64_t>(c);
+      this->Cells[static_cast<std::size_t>(fill[p]++)] = static_cast<std::int32_t>(c);
     }
   }
 }

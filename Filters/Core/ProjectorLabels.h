@@ -16,6 +16,7 @@
 #include "MeshGraph.h"
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace toon
@@ -25,9 +26,14 @@ namespace toon
 class PointPolygons
 {
 public:
+  /// The most points, and polygons, a list can link: ids are held in 32 bits (half the
+  /// memory of VTK's 64-bit ones; the cluster filter has the same bound on points).
+  static constexpr std::int64_t MaximumCount = std::numeric_limits<std::int32_t>::max();
+
   /**
    * Links the points [0, numberOfPoints) to the polygons that use them. Indices outside
    * that range are ignored (the cluster filter skips such polygons too). Copies `polygons`.
+   * Needs at most MaximumCount points and polygons (the caller checks).
    */
   void Build(const PolygonList& polygons, std::int64_t numberOfPoints);
 
@@ -52,12 +58,13 @@ public:
       const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
       for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
       {
-        visit(this->CellPoints[static_cast<std::size_t>(k)]);
+        visit(static_cast<std::int64_t>(this->CellPoints[static_cast<std::size_t>(k)]));
       }
     }
   }
 
-  /// Calls `visit(begin, end)` with the points of every polygon around `p` (those in range).
+  /// Calls `visit(begin, end)` with the points of every polygon around `p` (those in range,
+  /// 32-bit ids).
   template <typename Visitor>
   void ForEachPolygonAround(std::int64_t p, Visitor&& visit) const
   {
@@ -71,9 +78,9 @@ public:
 
 private:
   std::vector<std::int64_t> CellOffsets;  ///< polygon c: CellPoints[CellOffsets[c]..[c+1])
-  std::vector<std::int64_t> CellPoints;   ///< only indices in range
+  std::vector<std::int32_t> CellPoints;   ///< only indices in range
   std::vector<std::int64_t> PointOffsets; ///< point p: Cells[PointOffsets[p]..[p+1])
-  std::vector<std::int64_t> Cells;
+  std::vector<std::int32_t> Cells;
 };
 
 /**
