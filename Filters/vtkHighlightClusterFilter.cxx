@@ -138,13 +138,10 @@ std::pair<double, std::int64_t> EdgeLengths(const toon::MeshGraph& graph, const 
 /// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
 void RefitPatches(toon::NormalConePatches& patches, const double* points, const double* normals)
 {
-  patches.PrepareRefit();
+  patches.PrepareRefit(points, normals);
   vtkSMPTools::For(0, patches.NumberOfPatches(),
     [&](vtkIdType first, vtkIdType end)
-    {
-      patches.RefitPatches(
-        points, normals, static_cast<std::int32_t>(first), static_cast<std::int32_t>(end));
-    });
+    { patches.RefitPatches(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
   vtkSMPTools::For(0, patches.NumberOfGroups(),
     [&](vtkIdType first, vtkIdType end)
     { patches.RefitGroups(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });

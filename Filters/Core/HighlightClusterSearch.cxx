@@ -462,8 +462,8 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       {
         continue;
       }
-      // Each point is in one patch, so it is shaded once; the patch keeps its points and
-      // normals in patch order, so reading them stays in cache. Cluster ids are already -1
+      // Each point is in one patch, so it is shaded once (a patch's points lie close
+      // together in the mesh's order on most meshes). Cluster ids are already -1
       // (BeginSparseRun), and a point this run did not shade is Dark. A point whose normal
       // is too far from every H of the patch cannot be specular: it is not shaded either.
       const double limit = SpecularCosineLimit(halfVector, material, parameters.SpecularThreshold);
@@ -471,12 +471,13 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       const double* h = halfVector.Direction;
       const VertexId* members = patches.PatchBegin(*patch);
       const std::int64_t count = patches.PatchEnd(*patch) - members;
-      const double* points = patches.PatchPoints(*patch);
-      const double* normals = patches.PatchNormals(*patch);
+      const double* points = patches.Points();
+      const double* normals = patches.Normals();
       const std::int64_t offset = patches.PatchOffset(*patch);
       for (std::int64_t k = 0; k < count; ++k)
       {
-        const double* m = normals + 3 * k;
+        const VertexId p = members[k];
+        const double* m = normals + 3 * static_cast<std::int64_t>(p);
         if (limit > 0.0)
         {
           const double d = m[0] * h[0] + m[1] * h[1] + m[2] * h[2];
@@ -485,9 +486,9 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
             continue;
           }
         }
-        const VertexId p = members[k];
         double intensity = 0.0;
-        const bool shaded = shading.ShadeAt(points + 3 * k, m, intensity);
+        const bool shaded =
+          shading.ShadeAt(points + 3 * static_cast<std::int64_t>(p), m, intensity);
         const ToonLabel label = shaded
           ? ClassifyIntensity(intensity, parameters.BrightThreshold, parameters.SpecularThreshold)
           : ToonLabel::Dark;

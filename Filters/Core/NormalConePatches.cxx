@@ -225,34 +225,23 @@ void NormalConePatches::Build(
 
 void NormalConePatches::Refit(const double* points, const double* normals)
 {
-  this->PrepareRefit();
-  this->RefitPatches(points, normals, 0, this->NumberOfPatches());
+  this->PrepareRefit(points, normals);
+  this->RefitPatches(0, this->NumberOfPatches());
   this->RefitGroups(0, this->NumberOfGroups());
 }
 
-void NormalConePatches::PrepareRefit()
+void NormalConePatches::PrepareRefit(const double* points, const double* normals)
 {
-  this->MemberPoints.resize(3 * this->Members.size());
-  this->MemberNormals.resize(3 * this->Members.size());
+  this->PointsIn = points;
+  this->NormalsIn = normals;
   this->Bounds.resize(this->Offsets.size() - 1);
   this->GroupBounds.resize(static_cast<std::size_t>(this->NumberOfGroups()));
 }
 
-void NormalConePatches::RefitPatches(
-  const double* points, const double* normals, std::int32_t first, std::int32_t end)
+void NormalConePatches::RefitPatches(std::int32_t first, std::int32_t end)
 {
   for (std::int32_t patch = first; patch < end; ++patch)
   {
-    for (std::int64_t k = this->Offsets[patch]; k < this->Offsets[patch + 1]; ++k)
-    {
-      const std::int64_t p = this->Members[k];
-      // Element by element: std::copy made a library call of 24 bytes per point here.
-      for (int j = 0; j < 3; ++j)
-      {
-        this->MemberPoints[3 * k + j] = points[3 * p + j];
-        this->MemberNormals[3 * k + j] = normals[3 * p + j];
-      }
-    }
     this->Bounds[patch] = this->FitPatch(patch);
   }
 }
@@ -275,8 +264,8 @@ NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
   units.resize(3 * static_cast<std::size_t>(last - first));
   for (std::int64_t k = first; k < last; ++k)
   {
-    const double* x = this->MemberPoints.data() + 3 * k;
-    const double* m = this->MemberNormals.data() + 3 * k;
+    const double* x = this->PointsIn + 3 * static_cast<std::int64_t>(this->Members[k]);
+    const double* m = this->NormalsIn + 3 * static_cast<std::int64_t>(this->Members[k]);
     const double length = Length(m);
     double* unit = units.data() + 3 * (k - first);
     const bool valid = IsFinite3(x) && IsFinite3(m) && length > 0.0;
@@ -292,7 +281,7 @@ NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
       const double* unit = units.data() + 3 * (k - first);
       if (!std::isnan(unit[0]))
       {
-        visit(this->MemberPoints.data() + 3 * k, unit);
+        visit(this->PointsIn + 3 * static_cast<std::int64_t>(this->Members[k]), unit);
       }
     }
   };

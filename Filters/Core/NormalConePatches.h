@@ -43,33 +43,34 @@ public:
    * next to the patches before it (the smallest unassigned point when there is none, as
    * for the first patch of each connected part), and bounds each one. Points with a non-finite
    * coordinate or a zero or non-finite normal are left out of the bounds (they are never specular).
+   * `points` and `normals` (3 doubles a point) are kept by reference (Points(), Normals()):
+   * the caller keeps them, unchanged, while it uses the patches, or refits them.
    */
   void Build(const MeshGraph& graph, const double* points, const double* normals,
     std::int32_t patchSize = 64);
 
   /**
    * The same mesh with its points or normals changed (a time step over the same graph):
-   * the partition, the groups and the links stay, the copies in patch order and every
-   * bound are made again, as Build on the new values would make them. O(points).
+   * the partition, the groups and the links stay, every bound is made again, as Build on
+   * the new values would make them, and these arrays are the ones kept. O(points).
    */
   void Refit(const double* points, const double* normals);
 
   /**
-   * Refit in steps, for threads: PrepareRefit, then RefitPatches on disjoint ranges covering
-   * [0, NumberOfPatches()), then RefitGroups on disjoint ranges covering
-   * [0, NumberOfGroups()) (each range thread safe; the same result as Refit).
+   * Refit in steps, for threads: PrepareRefit with the new arrays, then RefitPatches on
+   * disjoint ranges covering [0, NumberOfPatches()), then RefitGroups on disjoint ranges
+   * covering [0, NumberOfGroups()) (each range thread safe; the same result as Refit).
    */
-  void PrepareRefit();
-  void RefitPatches(
-    const double* points, const double* normals, std::int32_t first, std::int32_t end);
+  void PrepareRefit(const double* points, const double* normals);
+  void RefitPatches(std::int32_t first, std::int32_t end);
   void RefitGroups(std::int32_t first, std::int32_t end);
 
   /// Bytes held.
   std::int64_t Bytes() const
   {
-    return HeldBytes(this->Offsets, this->Members, this->MemberPoints, this->MemberNormals,
-      this->Patch, this->LinkOffsets, this->Links, this->WeldPositionOffsets, this->WeldPositions,
-      this->Bounds, this->GroupOffsets, this->GroupPatches, this->GroupBounds);
+    return HeldBytes(this->Offsets, this->Members, this->Patch, this->LinkOffsets, this->Links,
+      this->WeldPositionOffsets, this->WeldPositions, this->Bounds, this->GroupOffsets,
+      this->GroupPatches, this->GroupBounds);
   }
 
   std::int32_t NumberOfPatches() const
@@ -85,16 +86,12 @@ public:
     return this->Members.data() + this->Offsets[patch + 1];
   }
   std::int32_t PatchOf(VertexId p) const { return this->Patch[p]; }
-  /// The patch's points and normals (as given to Build), 3 doubles each, in PatchBegin order:
-  /// a copy in patch order, so shading a patch reads memory in sequence.
-  const double* PatchPoints(std::int32_t patch) const
-  {
-    return this->MemberPoints.data() + 3 * this->Offsets[patch];
-  }
-  const double* PatchNormals(std::int32_t patch) const
-  {
-    return this->MemberNormals.data() + 3 * this->Offsets[patch];
-  }
+  /// The points and normals given to Build or the last Refit (3 doubles a point, by point
+  /// id). A patch's points lie close together in the mesh's own order on most meshes, so
+  /// they are read through its member ids rather than held again in patch order (48 bytes
+  /// a point at 10^7 points is 480 MB).
+  const double* Points() const { return this->PointsIn; }
+  const double* Normals() const { return this->NormalsIn; }
 
   /// Where `patch`'s points start in patch order (PatchBegin(patch) - PatchBegin(0)).
   std::int64_t PatchOffset(std::int32_t patch) const { return this->Offsets[patch]; }
@@ -185,8 +182,8 @@ private:
 
   std::vector<std::int64_t> Offsets;
   std::vector<VertexId> Members;
-  std::vector<double> MemberPoints;  ///< 3 per member, in Members order
-  std::vector<double> MemberNormals; ///< 3 per member, in Members order
+  const double* PointsIn = nullptr;  ///< the caller's, see Build
+  const double* NormalsIn = nullptr; ///< the caller's, see Build
   std::vector<std::int32_t> Patch;
   std::vector<std::int64_t> LinkOffsets;         ///< per position in patch order, into Links
   std::vector<std::int32_t> Links;               ///< positions in patch order
