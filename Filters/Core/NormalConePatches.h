@@ -38,6 +38,15 @@ namespace toon
 class NormalConePatches
 {
 public:
+  NormalConePatches() = default;
+  // It refers to its caller's points and normals (Points()): a copy would keep referring to
+  // the original's.
+  NormalConePatches(const NormalConePatches&) = delete;
+  NormalConePatches& operator=(const NormalConePatches&) = delete;
+  NormalConePatches(NormalConePatches&&) = default;
+  NormalConePatches& operator=(NormalConePatches&&) = default;
+  ~NormalConePatches() = default;
+
   /**
    * Grows patches of at most `patchSize` points breadth-first over `graph`, each seeded
    * next to the patches before it (the smallest unassigned point when there is none, as
