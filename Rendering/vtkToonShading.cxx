@@ -98,6 +98,20 @@ void UploadFloatTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window
   texture->Create2DFromRaw(width, height, 4, VTK_FLOAT, texels.data());
 }
 
+/// Uploads an 8-bit pattern image of `components` channels (dims[0] x dims[1]) into
+/// `texture`, sampled bilinearly and clamped to its edge.
+void UploadPatternTexture(vtkTextureObject* texture, vtkOpenGLRenderWindow* window,
+  const int dims[3], int components, void* texels)
+{
+  texture->SetContext(window);
+  texture->SetMinificationFilter(vtkTextureObject::Linear);
+  texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
+    components, VTK_UNSIGNED_CHAR, texels);
+}
+
 /// Texels per projector row: the four rows of its matrix, then its pattern opacity.
 constexpr unsigned int ProjectorTexels = 5;
 
@@ -592,22 +606,9 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
     vtkImageData* image = this->Internal->PatternImage;
     int dims[3];
     image->GetDimensions(dims);
-    vtkTextureObject* texture = resources.PatternTexture;
-    texture->SetContext(window);
-    texture->SetMinificationFilter(vtkTextureObject::Linear);
-    texture->SetMagnificationFilter(vtkTextureObject::Linear);
-    texture->SetWrapS(vtkTextureObject::ClampToEdge);
-    texture->SetWrapT(vtkTextureObject::ClampToEdge);
-    texture->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]),
-      4, VTK_UNSIGNED_CHAR, image->GetScalarPointer());
-    vtkTextureObject* rim = resources.PatternRimTexture;
-    rim->SetContext(window);
-    rim->SetMinificationFilter(vtkTextureObject::Linear);
-    rim->SetMagnificationFilter(vtkTextureObject::Linear);
-    rim->SetWrapS(vtkTextureObject::ClampToEdge);
-    rim->SetWrapT(vtkTextureObject::ClampToEdge);
-    rim->Create2DFromRaw(static_cast<unsigned int>(dims[0]), static_cast<unsigned int>(dims[1]), 1,
-      VTK_UNSIGNED_CHAR, this->Internal->PatternRim.data());
+    UploadPatternTexture(resources.PatternTexture, window, dims, 4, image->GetScalarPointer());
+    UploadPatternTexture(
+      resources.PatternRimTexture, window, dims, 1, this->Internal->PatternRim.data());
     resources.PatternGeneration = this->Internal->PatternGeneration;
   }
   resources.ProjectorTexture->Activate();

@@ -1165,7 +1165,6 @@ TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
     }
     const auto boxes = ClusterFootprints(scene, 3.0);
     ASSERT_EQ(boxes.size(), 1U);
-    int keyline = 0;
     std::vector<std::array<int, 2>> keylinePixels;
     std::vector<std::array<int, 2>> patternPixels; // the white pattern, above every tone
     for (int y = 0; y < Height; ++y)
@@ -1185,7 +1184,6 @@ TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
         }
         if (nearest > 40 && c[0] < tones[0])
         {
-          ++keyline;
           keylinePixels.push_back({ x, y });
         }
         if (c[0] > tones.back() + 30)
@@ -1194,6 +1192,7 @@ TEST(ToonRendering, WhiteMeshShowsItsPatternsWithAKeyline)
         }
       }
     }
+    const auto keyline = static_cast<int>(keylinePixels.size());
     if (automatic)
     {
       EXPECT_GT(keyline, 40) << "the pattern's keyline, darker than every tone";
