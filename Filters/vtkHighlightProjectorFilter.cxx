@@ -763,13 +763,20 @@ struct GatheredClusters
 /// What the filter keeps of one mesh between executions.
 struct MeshState
 {
-  bool Orphaned() const { return this->Nearby.Orphaned(); }
+  /// The mesh's points or its polygons are held by this state alone.
+  bool Orphaned() const
+  {
+    vtkCellArray* viewed = this->LinkedPolygons.Viewed;
+    return this->Nearby.Orphaned() || (viewed && viewed->GetReferenceCount() == 1);
+  }
 
-  /// Bytes held between executions (the point grid, the polygon links, the reused arrays).
+  /// Bytes held between executions (the point grid, the polygon links and any copy of the
+  /// polygons, the reused arrays).
   std::int64_t Bytes() const
   {
     return this->Nearby.Bytes() + this->Links.Bytes() + this->Labels.Bytes() +
-      toon::HeldBytes(this->Visited) +
+      toon::HeldBytes(
+        this->Visited, this->LinkedPolygons.Offsets, this->LinkedPolygons.Connectivity) +
       (this->ProjectorIds
           ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024
           : 0);
@@ -791,6 +798,7 @@ struct MeshState
   vtkCellArray* LinkedStrips = nullptr;
   vtkMTimeType LinkedTime = 0;
   std::uint64_t LinkedFingerprint = 0; ///< vtkToonPolygons::Fingerprint of those cells
+  vtkToonPolygons LinkedPolygons;      ///< the polygons Links views (in place, or a copy)
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
@@ -936,15 +944,20 @@ struct MeshState
     {
       return;
     }
-    // Other cell arrays with the same connectivity (a time step) keep the links.
+    // Other cell arrays with the same connectivity (a time step) keep the links, viewing
+    // the new arrays (and letting the old ones go).
     const std::uint64_t fingerprint = vtkToonPolygons::Fingerprint(mesh);
+    this->LinkedPolygons = vtkToonPolygons();
+    this->LinkedPolygons.Collect(mesh);
     if (!counted || fingerprint != this->LinkedFingerprint)
     {
       // Another mesh: its projector ids must not overwrite the previous output's.
       this->ProjectorIds = nullptr;
-      vtkToonPolygons polygons;
-      polygons.Collect(mesh);
-      this->Links.Build(polygons.List(), mesh->GetNumberOfPoints());
+      this->Links.Build(this->LinkedPolygons.List(), mesh->GetNumberOfPoints());
+    }
+    else
+    {
+      this->Links.Rebind(this->LinkedPolygons.List());
     }
     this->LinkedPolys = polys;
     this->LinkedStrips = strips;
@@ -1121,7 +1134,8 @@ struct MeshState
     std::vector<char> covered(Cells);
     std::vector<std::array<double, 2>> corners;
     std::vector<char>& marked = this->Visited; // all 0 between calls
-    marked.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    const vtkIdType count = mesh->GetNumberOfPoints();
+    marked.resize(static_cast<std::size_t>(count), 0);
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
       if (!(selected[c] > 0.0))
@@ -1154,18 +1168,22 @@ struct MeshState
         for (std::int64_t p : *list)
         {
           this->Links.ForEachPolygonAround(p,
-            [&](const std::int32_t* begin, const std::int32_t* end)
+            [&](const std::int64_t* begin, const std::int64_t* end)
             {
-              const std::int32_t* first = std::find_if(begin, end,
-                [&](std::int32_t q) { return marked[static_cast<std::size_t>(q)] != 0; });
+              const std::int64_t* first = std::find_if(begin, end,
+                [&](std::int64_t q)
+                { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; });
               if (first == end || *first != p)
               {
                 return;
               }
               corners.clear();
-              for (const std::int32_t* q = begin; q != end; ++q)
+              for (const std::int64_t* q = begin; q != end; ++q)
               {
-                corners.push_back(project(*q));
+                if (*q >= 0 && *q < count) // the cluster filter skips such polygons too
+                {
+                  corners.push_back(project(*q));
+                }
               }
               for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
               {

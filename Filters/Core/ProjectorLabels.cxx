@@ -2,7 +2,6 @@
 #include "ProjectorLabels.h"
 
 #include <algorithm>
-#include <numeric>
 #include <utility>
 
 namespace toon
@@ -10,36 +9,41 @@ namespace toon
 
 void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoints)
 {
+  this->Polygons = polygons;
   const auto n = static_cast<std::size_t>(numberOfPoints);
-  this->CellOffsets.assign(1, 0);
-  this->CellOffsets.reserve(static_cast<std::size_t>(polygons.NumberOfCells) + 1);
-  this->CellPoints.clear();
-  this->CellPoints.reserve(static_cast<std::size_t>(
-    polygons.NumberOfCells > 0 ? polygons.Offsets[polygons.NumberOfCells] : 0));
+  const auto inRange = [numberOfPoints](std::int64_t p) { return p >= 0 && p < numberOfPoints; };
+  // Count each point's polygons into PointOffsets[p + 1], turn the counts into the start of
+  // the previous point's range, and fill: each point's cursor ends where its range ends.
   this->PointOffsets.assign(n + 1, 0);
-  for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
+  const std::int64_t cells = polygons.NumberOfCells;
+  const std::int64_t first = cells > 0 ? polygons.Offsets[0] : 0; // the cells' ranges in a row
+  const std::int64_t last = cells > 0 ? polygons.Offsets[cells] : 0;
+  for (std::int64_t k = first; k < last; ++k)
+  {
+    const std::int64_t p = polygons.Connectivity[k];
+    if (inRange(p))
+    {
+      ++this->PointOffsets[static_cast<std::size_t>(p) + 1];
+    }
+  }
+  std::int64_t start = 0;
+  for (std::size_t p = 1; p <= n; ++p)
+  {
+    const std::int64_t count = this->PointOffsets[p];
+    this->PointOffsets[p] = start;
+    start += count;
+  }
+  this->Cells.assign(static_cast<std::size_t>(start), 0);
+  for (std::int64_t c = 0; c < cells; ++c)
   {
     for (std::int64_t k = polygons.Offsets[c]; k < polygons.Offsets[c + 1]; ++k)
     {
       const std::int64_t p = polygons.Connectivity[k];
-      if (p >= 0 && p < numberOfPoints)
+      if (inRange(p))
       {
-        this->CellPoints.push_back(static_cast<std::int32_t>(p));
-        ++this->PointOffsets[static_cast<std::size_t>(p) + 1];
+        std::int64_t& cursor = this->PointOffsets[static_cast<std::size_t>(p) + 1];
+        this->Cells[static_cast<std::size_t>(cursor++)] = static_cast<std::int32_t>(c);
       }
-    }
-    this->CellOffsets.push_back(static_cast<std::int64_t>(this->CellPoints.size()));
-  }
-  std::partial_sum(
-    this->PointOffsets.begin(), this->PointOffsets.end(), this->PointOffsets.begin());
-  this->Cells.assign(static_cast<std::size_t>(this->PointOffsets[n]), 0);
-  std::vector<std::int64_t> fill(this->PointOffsets.begin(), this->PointOffsets.end() - 1);
-  for (std::size_t c = 0; c + 1 < this->CellOffsets.size(); ++c)
-  {
-    for (std::int64_t k = this->CellOffsets[c]; k < this->CellOffsets[c + 1]; ++k)
-    {
-      const auto p = static_cast<std::size_t>(this->CellPoints[static_cast<std::size_t>(k)]);
-      this->Cells[static_cast<std::size_t>(fill[p]++)] = static_cast<std::int32_t>(c);
     }
   }
 }

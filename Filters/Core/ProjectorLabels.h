@@ -22,7 +22,11 @@
 namespace toon
 {
 
-/// The polygons around each point of a polygon list (compressed both ways).
+/**
+ * The polygons around each point of a polygon list. The list itself is not copied: this
+ * object views it (the caller keeps its storage alive and calls Rebind() when the same
+ * connectivity moves to other storage) and holds only the point-to-polygon links.
+ */
 class PointPolygons
 {
 public:
@@ -31,54 +35,59 @@ public:
   static constexpr std::int64_t MaximumCount = std::numeric_limits<std::int32_t>::max();
 
   /**
-   * Links the points [0, numberOfPoints) to the polygons that use them. Indices outside
-   * that range are ignored (the cluster filter skips such polygons too). Copies `polygons`.
+   * Links the points [0, numberOfPoints) to the polygons of `polygons` that use them.
+   * Indices outside that range are ignored (the cluster filter skips such polygons too).
    * Needs at most MaximumCount points and polygons (the caller checks).
    */
   void Build(const PolygonList& polygons, std::int64_t numberOfPoints);
+
+  /// The list Build() was given, now in other storage (a time step's new cell arrays of
+  /// the same connectivity).
+  void Rebind(const PolygonList& polygons) { this->Polygons = polygons; }
 
   std::int64_t NumberOfPoints() const
   {
     return static_cast<std::int64_t>(this->PointOffsets.size()) - 1;
   }
 
-  /// Bytes held.
-  std::int64_t Bytes() const
-  {
-    return HeldBytes(this->CellOffsets, this->CellPoints, this->PointOffsets, this->Cells);
-  }
+  /// Bytes held (the links; the viewed list is the caller's).
+  std::int64_t Bytes() const { return HeldBytes(this->PointOffsets, this->Cells); }
 
   /// Calls `visit(q)` for every point of every polygon around `p` (`p` itself included,
-  /// a point repeated for each polygon that has it).
+  /// a point repeated for each polygon that has it; only points in range).
   template <typename Visitor>
   void ForEachPointAround(std::int64_t p, Visitor&& visit) const
   {
+    const std::int64_t n = this->NumberOfPoints();
     for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
     {
       const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
-      for (std::int64_t k = this->CellOffsets[cell]; k < this->CellOffsets[cell + 1]; ++k)
+      for (std::int64_t k = this->Polygons.Offsets[cell]; k < this->Polygons.Offsets[cell + 1]; ++k)
       {
-        visit(static_cast<std::int64_t>(this->CellPoints[static_cast<std::size_t>(k)]));
+        const std::int64_t q = this->Polygons.Connectivity[k];
+        if (q >= 0 && q < n)
+        {
+          visit(q);
+        }
       }
     }
   }
 
-  /// Calls `visit(begin, end)` with the points of every polygon around `p` (those in range,
-  /// 32-bit ids).
+  /// Calls `visit(begin, end)` with the point ids of every polygon around `p`, as listed:
+  /// ids outside [0, NumberOfPoints()) are the caller's to skip.
   template <typename Visitor>
   void ForEachPolygonAround(std::int64_t p, Visitor&& visit) const
   {
     for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
     {
       const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
-      visit(this->CellPoints.data() + this->CellOffsets[cell],
-        this->CellPoints.data() + this->CellOffsets[cell + 1]);
+      visit(this->Polygons.Connectivity + this->Polygons.Offsets[cell],
+        this->Polygons.Connectivity + this->Polygons.Offsets[cell + 1]);
     }
   }
 
 private:
-  std::vector<std::int64_t> CellOffsets;  ///< polygon c: CellPoints[CellOffsets[c]..[c+1])
-  std::vector<std::int32_t> CellPoints;   ///< only indices in range
+  PolygonList Polygons;                   ///< viewed, not owned
   std::vector<std::int64_t> PointOffsets; ///< point p: Cells[PointOffsets[p]..[p+1])
   std::vector<std::int32_t> Cells;
 };

@@ -6,6 +6,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdint>
 #include <vector>
 
 namespace
@@ -99,4 +101,26 @@ TEST(ProjectorLabels, ReachAfterEveryRing)
   EXPECT_EQ(labels, Labels({ { { 0, 1, 2, 3, 4, 5, 6, 7, 8, 9 }, 0.0F } }, 11));
   writer.Assign(links, { { 0 } }, labels.data());
   EXPECT_EQ(labels, Labels({ { { 0, 1, 5, 6 }, 0.0F } }, 11));
+}
+
+TEST(ProjectorLabels, LinksReadTheListTheyWereRebound)
+{
+  // The links view the polygon list (no copy). A time step's new cell arrays of the same
+  // connectivity are rebound; the old storage may then be gone (here: overwritten).
+  Strip original;
+  toon::PointPolygons links;
+  links.Build(original.List(), 11);
+  const Strip moved;
+  links.Rebind(moved.List());
+  std::fill(original.Connectivity.begin(), original.Connectivity.end(), 0);
+  std::vector<float> labels(11, -1.0F);
+  toon::ProjectorLabels writer;
+  writer.Assign(links, { { 0 } }, labels.data());
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 5, 6 }, 0.0F } }, 11));
+  std::vector<std::vector<std::int64_t>> around;
+  links.ForEachPolygonAround(9,
+    [&](const std::int64_t* begin, const std::int64_t* end) { around.emplace_back(begin, end); });
+  const std::vector<std::vector<std::int64_t>> expected = { { 3, 8, 9, 4 }, { 4, 9, 10 },
+    { 10, 99, 9 } };
+  EXPECT_EQ(around, expected) << "as listed, 99 included: the caller skips it";
 }

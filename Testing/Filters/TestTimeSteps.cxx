@@ -227,8 +227,16 @@ TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
   running.Clusters->SetSearchModeToExact();
   running.Run();
   const double exact = static_cast<double>(running.Clusters->GetStateBytes()) / n;
-  EXPECT_GE(exact, exhaustive + 48.0) << "the patches' copies of points and normals";
-  EXPECT_GT(running.Projectors->GetStateBytes(), 0);
+  EXPECT_GE(exact, exhaustive + 48.0) << "the patches (bounds, members, links)";
+  // The projector filter links points to the polygons around them and views the mesh's own
+  // polygons: less than one copy of them (VTK's 64-bit offsets and ids).
+  const double polygons = 8.0 *
+    static_cast<double>(
+      mesh->GetPolys()->GetNumberOfConnectivityIds() + mesh->GetPolys()->GetNumberOfCells() + 1) /
+    n;
+  const double projectors = static_cast<double>(running.Projectors->GetStateBytes()) / n;
+  EXPECT_GT(projectors, 4.0 * 6.0) << "the links: one polygon id per corner";
+  EXPECT_LT(projectors, polygons) << projectors;
   mesh->GetPoints()->DeepCopy(Deformed(base, 1));
   mesh->GetPoints()->Modified();
   running.Run();
