@@ -226,23 +226,29 @@ struct MeshState
     }
     return &this->PositionSampled;
   }
-  // Buffers of the lights after the first.
-  std::vector<std::vector<float>> ExtraIntensity;
-  std::vector<std::vector<std::uint8_t>> ExtraLabel;
-  std::vector<std::vector<std::int32_t>> ExtraClusterId;
+  // The lights after the first search, one after the other, into one scratch set of
+  // fields, merged into the output after each; unshaded everywhere between two lights
+  // unless ScratchClean (below) is false (an Exhaustive light wrote every point).
+  std::vector<float> ScratchIntensity;
+  std::vector<std::uint8_t> ScratchLabel;
+  std::vector<std::int32_t> ScratchClusterId;
+  /// The output points the lights after the first wrote in this execution (sparse runs),
+  /// and those of the execution before, which this one reset.
+  std::vector<toon::VertexId> ExtraWritten;
+  std::vector<toon::VertexId> ExtraReset;
 
-  toon::PointFields LightFields(std::size_t light, vtkIdType numberOfPoints)
+  toon::PointFields Scratch(vtkIdType numberOfPoints)
   {
-    const std::size_t slot = light - 1;
     const auto n = static_cast<std::size_t>(numberOfPoints);
-    this->ExtraIntensity.resize(std::max(this->ExtraIntensity.size(), slot + 1));
-    this->ExtraLabel.resize(this->ExtraIntensity.size());
-    this->ExtraClusterId.resize(this->ExtraIntensity.size());
-    this->ExtraIntensity[slot].resize(n);
-    this->ExtraLabel[slot].resize(n);
-    this->ExtraClusterId[slot].resize(n);
-    return toon::PointFields{ this->ExtraIntensity[slot].data(), this->ExtraLabel[slot].data(),
-      this->ExtraClusterId[slot].data() };
+    if (this->ScratchLabel.size() != n)
+    {
+      this->ScratchIntensity.assign(n, 0.0F);
+      this->ScratchLabel.assign(n, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
+      this->ScratchClusterId.assign(n, -1);
+      this->ScratchClean = true;
+    }
+    return toon::PointFields{ this->ScratchIntensity.data(), this->ScratchLabel.data(),
+      this->ScratchClusterId.data() };
   }
 
   // Output point arrays, reused across executions of the same mesh so that a moving
@@ -252,6 +258,7 @@ struct MeshState
   vtkMTimeType LabelSince = 0; ///< Label's modification time before this execution wrote it
   vtkSmartPointer<vtkIntArray> ClusterId;
   bool ArraysHoldLastRun = false;
+  bool ScratchClean = false; ///< the scratch fields are unshaded everywhere
 
   /// It holds nothing of the mesh itself: the mesh's own lifetime decides.
   static bool Orphaned() { return false; }
@@ -291,13 +298,10 @@ struct MeshState
     }
     for (const toon::HighlightClusterSearch& search : this->Searches)
     {
-      bytes += search.Bytes();
+      bytes += search.Bytes(&search == &this->Searches.front()); // one shared scratch
     }
-    for (std::size_t k = 0; k < this->ExtraIntensity.size(); ++k)
-    {
-      bytes +=
-        toon::HeldBytes(this->ExtraIntensity[k], this->ExtraLabel[k], this->ExtraClusterId[k]);
-    }
+    bytes += toon::HeldBytes(this->ScratchIntensity, this->ScratchLabel, this->ScratchClusterId,
+      this->ExtraWritten, this->ExtraReset);
     for (vtkDataArray* array : { static_cast<vtkDataArray*>(this->Intensity.Get()),
            static_cast<vtkDataArray*>(this->Label.Get()),
            static_cast<vtkDataArray*>(this->ClusterId.Get()),
@@ -699,8 +703,9 @@ struct MeshState
       this->ArraysHoldLastRun && !this->Searches.empty() ? &this->Searches[0] : nullptr;
     if (search && !search->ResetEveryPoint() && this->LabelSince != 0)
     {
-      vtkToonArrayChanges::Record(
-        this->Label, this->LabelSince, { &search->ResetPoints(), &search->ShadedPoints() });
+      vtkToonArrayChanges::Record(this->Label, this->LabelSince,
+        { &search->ResetPoints(), &search->ShadedPoints(), &this->ExtraReset,
+          &this->ExtraWritten });
     }
     else
     {
@@ -934,7 +939,9 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
   toon::ClusterSearchParameters parameters;
   parameters.BrightThreshold = thresholds[0];
   parameters.SpecularThreshold = thresholds[1];
-  const bool holdsLastRun = light == 0 && cache.ArraysHoldLastRun;
+  // Light 0 writes into the output, which holds its last run unless something else wrote
+  // it; the others into the scratch, which a sparse run leaves unshaded.
+  const bool holdsLastRun = light == 0 ? cache.ArraysHoldLastRun : cache.ScratchClean;
   const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
   bool wroteEveryPoint = false;
   if (settings.Mode == vtkHighlightClusterFilter::Exact &&
@@ -1426,9 +1433,11 @@ void AssignTracks(MeshState& cache, FoundClusters& found, bool track)
 
 /**
  * One search per light (each light's highlights are its own clusters): light 0 writes
- * straight into `fields`, the others into their own buffers, merged after; no light leaves
- * every point dark. Returns false
- * when a search wrote every point (after an Exhaustive run a sparse one must reset them).
+ * straight into `fields`, the others one after the other into one scratch set, merged into
+ * `fields` after each; no light leaves every point dark. Sparse runs (Exact, Randomized)
+ * touch only the points they shade and the points the last execution wrote, whatever the
+ * number of lights. Returns false when a search wrote every point (after an Exhaustive run
+ * a sparse one must reset them).
  */
 bool SearchLights(MeshState& cache,
   const std::vector<vtkHighlightClusterFilter::SceneLight>& lights, const SearchSettings& settings,
@@ -1444,12 +1453,28 @@ bool SearchLights(MeshState& cache,
     std::fill_n(fields.Label, n, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
     std::fill_n(fields.ClusterId, n, -1);
   }
-  cache.Searches.resize(lights.size());
   const double* normals = cache.ClassifyingNormals(settings.NormalSmoothing);
+  // The output holds the last execution's merge of every light: light 0's search resets
+  // its own points, the other lights' merged points are reset here.
+  std::swap(cache.ExtraReset, cache.ExtraWritten);
+  cache.ExtraWritten.clear();
+  if (cache.ArraysHoldLastRun)
+  {
+    toon::ClearPoints(fields, cache.ExtraReset);
+  }
+  else
+  {
+    cache.ExtraReset.clear();
+  }
+  cache.Searches.resize(lights.size());
+  for (std::size_t l = 1; l < cache.Searches.size(); ++l)
+  {
+    cache.Searches[l].ShareScratch(cache.Searches[0]); // they run one after the other
+  }
   bool sparse = true;
   for (std::size_t l = 0; l < lights.size(); ++l)
   {
-    const toon::PointFields target = l == 0 ? fields : cache.LightFields(l, n);
+    const toon::PointFields target = l == 0 ? fields : cache.Scratch(n);
     std::copy(lights[l].Vector, lights[l].Vector + 3, view.LightVector);
     view.LightPositional = lights[l].Positional;
     toon::Material lit = material;
@@ -1457,13 +1482,22 @@ bool SearchLights(MeshState& cache,
     const toon::VertexShading shading(
       cache.Points.data(), normals, lit, view, transform.ModelOrNull(), transform.NormalOrNull());
     std::vector<toon::HighlightCluster> found;
-    sparse = SearchLight(cache, l, settings, shading, lit, view, transform.ModelOrNull(),
-               thresholds, target, found, shaded, randomized) &&
-      sparse;
+    const bool sparseLight = SearchLight(cache, l, settings, shading, lit, view,
+      transform.ModelOrNull(), thresholds, target, found, shaded, randomized);
+    sparse = sparseLight && sparse;
     const auto clusterOffset = static_cast<std::int32_t>(result.Clusters.size());
-    if (l > 0)
+    if (l > 0 && sparseLight)
+    {
+      // Only the points this light shaded can add to the output; the scratch is clean after.
+      const std::vector<toon::VertexId>& written = cache.Searches[l].ShadedPoints();
+      toon::MergeLightAt(target, fields, clusterOffset, written);
+      cache.ScratchClean = true;
+      cache.ExtraWritten.insert(cache.ExtraWritten.end(), written.begin(), written.end());
+    }
+    else if (l > 0)
     {
       toon::MergeLight(target, fields, clusterOffset, n);
+      cache.ScratchClean = false;
     }
     toon::AppendMembers(cache.Searches[l], static_cast<std::int32_t>(found.size()),
       fields.ClusterId, clusterOffset, result.Members, result.Offsets);
@@ -2021,7 +2055,7 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
     fields = cache->PrepareArrays(numberOfPoints);
     const bool sparse = SearchLights(*cache, lights, settings, material, view, transform,
       thresholds, fields, found, this->NumberOfShadedPoints, randomized.get());
-    cache->ArraysHoldLastRun = lights.size() == 1 && sparse;
+    cache->ArraysHoldLastRun = sparse;
     cache->RecordLabelChanges();
   }
   else if (randomized)

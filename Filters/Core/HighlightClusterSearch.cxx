@@ -183,7 +183,7 @@ void HighlightClusterSearch::Grow(const MeshGraph& graph, VertexId seed, std::in
   {
     const VertexId p = this->Queue[head];
     this->Members.push_back(p);
-    this->Walk.ForEachLinkedPoint(graph, p,
+    this->Scratch->Walk.ForEachLinkedPoint(graph, p,
       [&](VertexId q)
       {
         if (fields.ClusterId[q] < 0 && admit(q))
@@ -202,7 +202,7 @@ void HighlightClusterSearch::GroupExhaustive(const MeshGraph& graph, const Verte
   this->MemberOffsets.clear();
   const VertexId n = graph.NumberOfPoints();
   auto isSpecular = [&fields](VertexId q) { return fields.Label[q] == SpecularLabel; };
-  this->Walk.Begin(graph); // one walk for every cluster of the run: each weld group once
+  this->Scratch->Walk.Begin(graph); // one walk for every cluster of the run: each weld group once
   std::int32_t cluster = 0;
   for (VertexId p = 0; p < n; ++p)
   {
@@ -316,16 +316,10 @@ std::vector<VertexId> HighlightClusterSearch::PositionSamples(
 void HighlightClusterSearch::BeginSparseRun(
   VertexId n, const PointFields& fields, bool fieldsHoldPreviousRun)
 {
-  this->ResetEverything =
-    !fieldsHoldPreviousRun || this->ShadedStamp.size() != static_cast<std::size_t>(n);
+  this->ResetEverything = !fieldsHoldPreviousRun || this->RunPoints != n;
   if (!this->ResetEverything)
   {
-    for (VertexId p : this->Shaded)
-    {
-      fields.Intensity[p] = 0.0F;
-      fields.Label[p] = static_cast<std::uint8_t>(ToonLabel::Dark);
-      fields.ClusterId[p] = -1;
-    }
+    ClearPoints(fields, this->Shaded);
   }
   else
   {
@@ -333,17 +327,11 @@ void HighlightClusterSearch::BeginSparseRun(
     std::fill(fields.Label, fields.Label + n, static_cast<std::uint8_t>(ToonLabel::Dark));
     std::fill(fields.ClusterId, fields.ClusterId + n, -1);
   }
-  if (this->ShadedStamp.size() != static_cast<std::size_t>(n))
+  if (this->RunPoints != n)
   {
-    this->ShadedStamp.assign(static_cast<std::size_t>(n), 0);
-    this->Epoch = 0;
+    this->RunPoints = n;
+    this->ShadedStamp.clear();
     this->PreviousSpecular.clear();
-  }
-  if (++this->Epoch == 0)
-  {
-    // The stamp wrapped around: clear it once every 2^32 runs.
-    std::fill(this->ShadedStamp.begin(), this->ShadedStamp.end(), 0);
-    this->Epoch = 1;
   }
   std::swap(this->Shaded, this->PreviouslyShaded);
   this->Shaded.clear();
@@ -369,13 +357,25 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
 {
   const VertexId n = graph.NumberOfPoints();
   this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
+  // A new shading epoch (only this search shades points more than once per run).
+  if (this->ShadedStamp.size() != static_cast<std::size_t>(n))
+  {
+    this->ShadedStamp.assign(static_cast<std::size_t>(n), 0);
+    this->Epoch = 0;
+  }
+  if (++this->Epoch == 0)
+  {
+    // The stamp wrapped around: clear it once every 2^32 runs.
+    std::fill(this->ShadedStamp.begin(), this->ShadedStamp.end(), 0);
+    this->Epoch = 1;
+  }
   auto shade = [&](VertexId p)
   {
     return this->ShadeOnce(
       p, shading, parameters.BrightThreshold, parameters.SpecularThreshold, fields);
   };
   std::int32_t cluster = 0;
-  this->Walk.Begin(graph);
+  this->Scratch->Walk.Begin(graph);
   auto trySeed = [&](VertexId p)
   {
     if (shade(p) && fields.ClusterId[p] < 0)
@@ -444,7 +444,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   // patches first: one bound below the threshold skips all their patches.
   std::vector<VertexId>& specular = this->Candidates; // positions in patch order
   specular.clear();
-  this->Marks.resize(static_cast<std::size_t>(n), 0);
+  this->Scratch->Marks.resize(static_cast<std::size_t>(n), 0);
   const std::int32_t groups = patches.NumberOfGroups();
   for (std::int32_t group = 0; group < groups; ++group)
   {
@@ -498,30 +498,30 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
         if (label == ToonLabel::Specular)
         {
           specular.push_back(static_cast<VertexId>(offset + k)); // its position in patch order
-          this->Marks[static_cast<std::size_t>(offset + k)] = 1;
+          this->Scratch->Marks[static_cast<std::size_t>(offset + k)] = 1;
         }
       }
     }
   }
-  this->Walk.Begin(graph);
+  this->Scratch->Walk.Begin(graph);
   // Connected components do not depend on the seeds' order, and Finish numbers them by
   // their smallest point: the partition and its order are those of Exhaustive. The growth
   // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken);
   // BeginSparseRun emptied the member lists.
   for (const VertexId seed : specular)
   {
-    if (this->Marks[static_cast<std::size_t>(seed)] != 1)
+    if (this->Scratch->Marks[static_cast<std::size_t>(seed)] != 1)
     {
       continue;
     }
     this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
-    this->Marks[static_cast<std::size_t>(seed)] = 2;
+    this->Scratch->Marks[static_cast<std::size_t>(seed)] = 2;
     this->Queue.assign(1, seed);
     auto take = [this](std::int32_t q)
     {
-      if (this->Marks[static_cast<std::size_t>(q)] == 1)
+      if (this->Scratch->Marks[static_cast<std::size_t>(q)] == 1)
       {
-        this->Marks[static_cast<std::size_t>(q)] = 2;
+        this->Scratch->Marks[static_cast<std::size_t>(q)] = 2;
         this->Queue.push_back(q);
       }
     };
@@ -532,7 +532,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       this->Members.push_back(p);
       std::for_each(patches.LinksBegin(k), patches.LinksEnd(k), take);
       // Weld partners, each group once per run (see LinkWalk).
-      if (graph.WeldGroupSize(p) > 1 && this->Walk.FirstVisit(graph.WeldGroup(p)))
+      if (graph.WeldGroupSize(p) > 1 && this->Scratch->Walk.FirstVisit(graph.WeldGroup(p)))
       {
         std::for_each(patches.WeldPositionsBegin(graph.WeldGroup(p)),
           patches.WeldPositionsEnd(graph.WeldGroup(p)), take);
@@ -541,7 +541,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   }
   for (const VertexId k : specular)
   {
-    this->Marks[static_cast<std::size_t>(k)] = 0;
+    this->Scratch->Marks[static_cast<std::size_t>(k)] = 0;
   }
   this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
   this->Finish(shading, fields, clusters);
@@ -553,6 +553,7 @@ void HighlightClusterSearch::ResetCoherence()
   this->Shaded.clear();
   this->ShadedStamp.clear();
   this->Epoch = 0;
+  this->RunPoints = -1;
 }
 
 void HighlightClusterSearch::Finish(
@@ -642,6 +643,31 @@ void MergeLight(const PointFields& light, const PointFields& output, std::int32_
     {
       output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
     }
+  }
+}
+
+void MergeLightAt(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
+  const std::vector<VertexId>& points)
+{
+  for (const VertexId p : points)
+  {
+    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
+    output.Label[p] = std::max(output.Label[p], light.Label[p]);
+    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
+    {
+      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
+    }
+  }
+  ClearPoints(light, points);
+}
+
+void ClearPoints(const PointFields& fields, const std::vector<VertexId>& points)
+{
+  for (const VertexId p : points)
+  {
+    fields.Intensity[p] = 0.0F;
+    fields.Label[p] = static_cast<std::uint8_t>(ToonLabel::Dark);
+    fields.ClusterId[p] = -1;
   }
 }
 

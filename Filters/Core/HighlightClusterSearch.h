@@ -25,6 +25,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <vector>
 
 namespace toon
@@ -164,12 +165,23 @@ public:
     const double* modelMatrix, const ClusterSearchParameters& parameters, const PointFields& fields,
     bool fieldsHoldPreviousRun, std::vector<HighlightCluster>& clusters);
 
-  /// Bytes held (the runs' scratch and coherence state).
-  std::int64_t Bytes() const
+  /**
+   * Bytes held (the runs' scratch and coherence state); `withScratch` false leaves out the
+   * per-point scratch, which searches that ShareScratch count once.
+   */
+  std::int64_t Bytes(bool withScratch = true) const
   {
-    return HeldBytes(this->Members, this->MemberOffsets, this->Queue, this->Candidates, this->Marks,
-      this->ShadedStamp, this->Shaded, this->PreviouslyShaded, this->PreviousSpecular);
+    return HeldBytes(this->Members, this->MemberOffsets, this->Queue, this->Candidates,
+             this->ShadedStamp, this->Shaded, this->PreviouslyShaded, this->PreviousSpecular) +
+      (withScratch ? this->Scratch->Bytes() : 0);
   }
+
+  /**
+   * Uses the per-point scratch of `other` (the graph walk's stamps, the exact search's
+   * marks), which every run leaves ready for the next one: for searches that never run at
+   * the same time (one per light, one after the other), one scratch instead of one each.
+   */
+  void ShareScratch(const HighlightClusterSearch& other) { this->Scratch = other.Scratch; }
 
   /// Number of points shaded by the last run (all of them for Exhaustive).
   std::int64_t ShadedCount() const { return this->LastShadedCount; }
@@ -229,15 +241,23 @@ private:
   void Finish(const VertexShading& shading, const PointFields& fields,
     std::vector<HighlightCluster>& clusters);
 
+  /// Per-point working memory of a run, left ready for the next run (ShareScratch).
+  struct RunScratch
+  {
+    LinkWalk Walk; ///< the run's walk over the graph: each weld group visited once
+    std::vector<std::uint8_t> Marks; ///< Exact: per position in patch order, 0 between runs
+    std::int64_t Bytes() const { return this->Walk.Bytes() + HeldBytes(this->Marks); }
+  };
+
   std::vector<VertexId> Members;           ///< cluster points, cluster after cluster
   std::vector<std::int64_t> MemberOffsets; ///< start of each cluster in Members (and the end)
   std::vector<VertexId> Queue;
-  LinkWalk Walk;                    ///< the run's walk over the graph: each weld group visited once
-  std::vector<VertexId> Candidates; ///< Exact: specular points found, kept to reuse memory
-  std::vector<std::uint8_t> Marks;  ///< Exact: per position in patch order, 0 between runs
+  std::shared_ptr<RunScratch> Scratch = std::make_shared<RunScratch>();
+  std::vector<VertexId> Candidates;       ///< Exact: specular points found, kept to reuse memory
   std::vector<std::uint32_t> ShadedStamp; ///< Randomized: == Epoch when shaded this run
   std::uint32_t Epoch = 0;
-  std::vector<VertexId> Shaded;           ///< sparse runs: points written this run
+  VertexId RunPoints = -1;      ///< the point count of the last sparse run (-1: none since a reset)
+  std::vector<VertexId> Shaded; ///< sparse runs: points written this run
   std::vector<VertexId> PreviouslyShaded; ///< those of the run before, reset by this one
   bool ResetEverything = true;            ///< this sparse run reset every point
   std::vector<VertexId> PreviousSpecular; ///< clustered points of the previous run
@@ -251,6 +271,19 @@ private:
  */
 void MergeLight(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
   std::int64_t numberOfPoints);
+
+/**
+ * MergeLight at `points` only, and `light` reset there to an unshaded point's values
+ * (Dark, intensity 0, no cluster): after a sparse run that wrote only `points` (its
+ * ShadedPoints()) into `light`, the same merge as MergeLight's, and `light` as it was before
+ * the run when it was all unshaded. Intensities are never negative, so an unshaded entry
+ * changes nothing in a merge.
+ */
+void MergeLightAt(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
+  const std::vector<VertexId>& points);
+
+/// Sets `points` of `fields` to an unshaded point's values.
+void ClearPoints(const PointFields& fields, const std::vector<VertexId>& points);
 
 /**
  * Appends the member lists of `search`'s clusters 0..count-1 to `members` (each cluster's

@@ -234,6 +234,9 @@ public:
     }
   }
 
+  /// Bytes held (a stamp per weld group).
+  std::int64_t Bytes() const { return HeldBytes(this->Stamp); }
+
   /// True the first time this walk reaches weld group `group`.
   bool FirstVisit(VertexId group)
   {

@@ -7,6 +7,8 @@
 //
 //   (each name ends in /threads:N: the vtkSMPTools threads)
 //   CameraMove/<mode>/<mesh>        the still mesh, the camera one degree further each frame
+//   CameraMove/LightKit/<mode>/<mesh>  the same under VTK's light kit (ParaView's default
+//                                   lights: five searches merged), one core
 //   TimeStep/points/<mode>/<mesh>   new coordinates written into the mesh's vtkPoints each
 //                                   frame (a simulation in situ; the copy is not timed)
 //   TimeStep/reader/<mode>/<mesh>   a time series (toonscene::TimeSeriesSource, the pipeline's
@@ -18,9 +20,11 @@
 #include "ToonScene.h"
 
 #include "vtkCellArray.h"
+#include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkRenderer.h"
 
 #include <benchmark/benchmark.h>
 
@@ -120,12 +124,28 @@ void Counters(benchmark::State& state, bench::Scene& scene)
   state.counters["refits"] = static_cast<double>(scene.Clusters->GetMeshRefitCount());
 }
 
-void CameraMove(
-  benchmark::State& state, const bench::MeshCase& mesh, const std::string& mode, int threads)
+/// VTK's light kit (ParaView's default lights: five) or the scene's one key light.
+void UseLights(bench::Scene& scene, bool lightKit)
+{
+  scene.Renderer->RemoveAllLights();
+  if (lightKit)
+  {
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(scene.Renderer);
+  }
+  else
+  {
+    scene.Renderer->AddLight(scene.Light);
+  }
+}
+
+void CameraMove(benchmark::State& state, const bench::MeshCase& mesh, const std::string& mode,
+  int threads, bool lightKit)
 {
   bench::SetThreads(threads);
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
+  UseLights(scene, lightKit);
   // The still mesh as loaded: an earlier "points" run left its last step in Base.
   series.Base->GetPoints()->DeepCopy(series.Original);
   series.Base->GetPoints()->Modified();
@@ -149,6 +169,7 @@ void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::s
   bench::SetThreads(threads);
   Series& series = SeriesFor(mesh);
   bench::Scene& scene = *series.Scene;
+  UseLights(scene, false);
   scene.SetSearch(mode);
   scene.SetSweepFrame(0);
   vtkPoints* own = series.Base->GetPoints();
@@ -219,9 +240,16 @@ int main(int argc, char** argv)
       {
         const std::string tail = std::string(mode).append("/").append(label).append(suffix);
         benchmark::RegisterBenchmark(
-          ("CameraMove/" + tail).c_str(), CameraMove, mesh, std::string(mode), threads)
+          ("CameraMove/" + tail).c_str(), CameraMove, mesh, std::string(mode), threads, false)
           ->Unit(benchmark::kMillisecond)
           ->UseRealTime();
+        if (threads == 1)
+        {
+          benchmark::RegisterBenchmark(("CameraMove/LightKit/" + tail).c_str(), CameraMove, mesh,
+            std::string(mode), threads, true)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime();
+        }
         for (const char* how : { "points", "reader", "remesh" })
         {
           auto* b = benchmark::RegisterBenchmark(

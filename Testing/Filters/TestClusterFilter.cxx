@@ -11,6 +11,8 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
+#include "vtkLightKit.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -331,6 +333,69 @@ TEST(ClusterFilter, MaterialIsTheActorsPropertyAndVTKsDefaultWithoutOne)
   out = run.Output();
   ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
   EXPECT_NEAR(out->GetFieldData()->GetArray("HighlightPeakIntensity")->GetTuple1(0), 1.0, 5e-3);
+}
+
+TEST(ClusterFilter, SeveralLightsAlongASweepEqualFreshFilters)
+{
+  // The lights after the first share one scratch set of fields and, in sparse searches,
+  // touch only what they shade: along a sweep under VTK's light kit (ParaView's default,
+  // five lights; the fill light switched off and on again), the outputs equal a fresh
+  // filter's on every view, bit for bit, in every mode.
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(mesh);
+  const char* const arrays[] = { "ToonIntensity", "ToonLabel", "HighlightClusterId" };
+  const char* const table[] = { "HighlightMemberIds", "HighlightMemberOffset",
+    "HighlightLightIndex", "HighlightCenter" };
+  for (const int mode : { vtkHighlightClusterFilter::Exhaustive,
+         vtkHighlightClusterFilter::Randomized, vtkHighlightClusterFilter::Exact })
+  {
+    toontest::FilterPipeline running(mesh, 20.0, 10.0);
+    running.Clusters->SetSearchMode(mode);
+    running.Clusters->SetFrameCoherence(false); // a fresh filter has none
+    running.View.Renderer->RemoveAllLights();
+    vtkNew<vtkLightKit> kit;
+    kit->AddLightsToRenderer(running.View.Renderer);
+    vtkLightCollection* lights = running.View.Renderer->GetLights();
+    ASSERT_EQ(lights->GetNumberOfItems(), 5);
+    double lastLight = 0.0;
+    for (int step = 0; step < 10; ++step)
+    {
+      running.Camera->Azimuth(6.0);
+      if (step == 3 || step == 7)
+      {
+        vtkLight::SafeDownCast(lights->GetItemAsObject(1))->SetSwitch(step == 7);
+      }
+      running.Clusters->Update();
+      vtkPolyData* output = running.Clusters->GetOutput();
+      toontest::FilterPipeline fresh(mesh);
+      fresh.Camera->DeepCopy(running.Camera);
+      fresh.Clusters->SetSearchMode(mode);
+      fresh.Clusters->SetFrameCoherence(false);
+      fresh.View.Renderer->RemoveAllLights();
+      for (int l = 0; l < lights->GetNumberOfItems(); ++l)
+      {
+        fresh.View.Renderer->AddLight(vtkLight::SafeDownCast(lights->GetItemAsObject(l)));
+      }
+      fresh.Clusters->Update();
+      vtkPolyData* expected = fresh.Clusters->GetOutput();
+      const std::string label = "mode " + std::to_string(mode) + ", step " + std::to_string(step);
+      for (const char* name : arrays)
+      {
+        EXPECT_TRUE(toontest::SameBytes(PointArray(output, name), PointArray(expected, name)))
+          << name << ", " << label;
+      }
+      for (const char* name : table)
+      {
+        EXPECT_TRUE(toontest::SameBytes(
+          output->GetFieldData()->GetArray(name), expected->GetFieldData()->GetArray(name)))
+          << name << ", " << label;
+      }
+      lastLight =
+        std::max(lastLight, output->GetFieldData()->GetArray("HighlightLightIndex")->GetRange()[1]);
+    }
+    EXPECT_GT(lastLight, 0.0) << "only the first light had highlights, mode " << mode;
+    EXPECT_EQ(running.Errors->Count, 0) << running.Errors->LastMessage;
+  }
 }
 
 TEST(ClusterFilter, TooManyLightsIsAnErrorAndTheFirstOnesAreUsed)
