@@ -816,7 +816,9 @@ def timesteps_section(steps, intensity):
                   "arrays of the same connectivity each step, chosen by the pipeline's "
                   "UPDATE_TIME_STEP); *remesh*: the cells listed in another order each step (a "
                   "new topology: the full rebuild). The steps carry no normals (the filter "
-                  "computes them). *ratio*: the time step over the camera move.\n")
+                  "computes them). *ratio*: the time step over the camera move. *light kit*: "
+                  "the camera move under VTK's light kit (ParaView's default lights: five "
+                  "searches merged into one set of arrays), one core.\n")
         rows = []
         meshes = []
         for r in steps:
@@ -828,14 +830,17 @@ def timesteps_section(steps, intensity):
                     camera = find(steps, "CameraMove", mode, mesh, threads=threads)
                     if not camera:
                         continue
-                    row = [mesh, mode, str(threads), fmt_int(camera["points"]), fmt_ms(ms(camera))]
+                    kit = find(steps, "CameraMove", "LightKit", mode, mesh, threads=threads)
+                    row = [mesh, mode, str(threads), fmt_int(camera["points"]), fmt_ms(ms(camera)),
+                           fmt_ms(ms(kit)) if kit else "—"]
                     for how in ("points", "reader", "remesh"):
                         step = find(steps, "TimeStep", how, mode, mesh, threads=threads)
                         row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera))))
                     rows.append(row)
         md.append(table(["mesh", "search", "threads", "points", "camera move ms",
-                         "points ms (ratio)", "reader ms (ratio)", "remesh ms (ratio)"], rows,
-                        ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:"]))
+                         "light kit ms", "points ms (ratio)", "reader ms (ratio)",
+                         "remesh ms (ratio)"], rows,
+                        ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
     md.append("### Eq. (1) on every point: double against the float pass\n")
     if not intensity:
         md.append("No `%s` in this run.\n" % INTENSITY_FILE)
