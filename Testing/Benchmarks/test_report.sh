@@ -40,7 +40,7 @@ grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "
   fail "no Exact accuracy row with recall and precision 1"
 grep -qF "in 0.2 minutes" "$md" || fail "the elapsed time is not reported"
 grep -qE '^\| bunny00\.L0 \| OBB \| [0-9.]+ / [0-9.]+ \|' "$md" || fail "no motion row for bunny00"
-grep -qE '^\| elephant\.L0 \| Exact \| 1 \| [0-9,]+ \| [0-9.]+ \| [0-9.]+ \(' "$md" ||
+grep -qE '^\| elephant\.L0 \| Exact \| 1 \| [0-9,]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \(' "$md" ||
   fail "no time-step row for elephant"
 grep -qE '^\| sphere\.1000 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|' "$md" ||
   fail "no Eq. (1) pass row for sphere.1000"
