@@ -28,6 +28,13 @@
 
 namespace
 {
+/// `name` in the test's temporary directory (not the working directory, which may be the
+/// source tree).
+std::string Scratch(const std::string& name)
+{
+  return ::testing::TempDir() + name;
+}
+
 template <typename WriterT>
 void Write(vtkPolyData* mesh, const std::string& fileName)
 {
@@ -50,7 +57,7 @@ vtkIdType CountClusters(vtkPolyData* mesh)
 TEST(MeshReader, EveryFormatGivesTheSameClusters)
 {
   vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(3);
-  const std::string base = "reader-sphere";
+  const std::string base = Scratch("reader-sphere");
   Write<vtkSTLWriter>(sphere, base + ".stl");
   Write<vtkPLYWriter>(sphere, base + ".ply");
   Write<vtkOBJWriter>(sphere, base + ".obj");
@@ -152,7 +159,7 @@ TEST(MeshReader, XmlFilesInEveryDataModeReadBack)
             << (vtkToonXMLDataParser::ExpatHasReparseDeferral() ? "yes" : "no") << std::endl;
   for (const XmlMode& mode : modes)
   {
-    const std::string base = std::string("reader-xml-") + mode.Name;
+    const std::string base = Scratch(std::string("reader-xml-") + mode.Name);
     vtkNew<vtkXMLPolyDataWriter> polyWriter;
     ConfigureWriter(polyWriter, mode);
     polyWriter->SetInputData(sphere);
@@ -188,10 +195,10 @@ TEST(MeshReader, ErrorsNameTheFileAndTheProblem)
     std::string::npos);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
   {
-    std::ofstream bad("reader-bad.stl");
+    std::ofstream bad(Scratch("reader-bad.stl"));
     bad << "solid nothing\n facet normal 0 0 1\n outer loop\n vertex 0 0\n";
   }
-  reader->SetFileName("reader-bad.stl");
+  reader->SetFileName(Scratch("reader-bad.stl").c_str());
   reader->Update();
   EXPECT_NE(std::string(reader->GetErrorMessage()).find("reader-bad.stl: "), std::string::npos);
   EXPECT_EQ(reader->GetOutput()->GetNumberOfPoints(), 0);
