@@ -41,6 +41,7 @@
 #include <functional>
 #include <iterator>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <string>
 #include <utility>
@@ -1119,20 +1120,34 @@ struct MeshState
    */
   static constexpr int SupportGrid = 16;
 
-  /// Adds to `all` (MinimumPatternSupport's rasters, one per projector, sized here) what
-  /// the polygons around each cluster's points and `reach` cover, for the projectors with
-  /// `selected` > 0.
+  /**
+   * Adds to `all` (MinimumPatternSupport's rasters, one per projector, sized here) what
+   * the polygons around each cluster's points and `reach` cover, for the projectors with
+   * `selected` > 0. A raster whose share (SupportShares) reaches `required` stops growing
+   * there: a raster only grows, so the pattern is eligible whatever the polygons left would
+   * add (the same decisions, for less work).
+   */
   void AddSupportCells(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
     const MemberLists& members, const MemberLists& reach, const std::vector<double>& selected,
-    std::vector<char>& all)
+    const std::vector<double>& required, std::vector<char>& all)
   {
     constexpr int Grid = SupportGrid;
     constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
+    static const SupportDisc disc;
     this->UpdateLinks(mesh);
     this->Nearby.Update(mesh->GetPoints());
     all.resize(projectors.size() * Cells, 0);
     std::vector<char> covered(Cells);
     std::vector<std::array<double, 2>> corners;
+    struct Projected
+    {
+      std::array<std::int64_t, 1024> Id{};
+      std::array<std::size_t, 1024> Made{}; ///< the Round an entry was made in (0: never)
+      std::array<std::array<double, 2>, 1024> At{};
+      std::size_t Round = 0;
+    };
+    auto table = std::make_unique<Projected>(); // 32 KB, off the stack
+    Projected& projected = *table;
     std::vector<char>& marked = this->Visited; // all 0 between calls
     const vtkIdType count = mesh->GetNumberOfPoints();
     marked.resize(static_cast<std::size_t>(count), 0);
@@ -1144,16 +1159,27 @@ struct MeshState
       }
       const auto raster = all.begin() + static_cast<std::ptrdiff_t>(c * Cells);
       std::copy(raster, raster + static_cast<std::ptrdiff_t>(Cells), covered.begin());
+      int hit = disc.Hits(covered.data());
+      bool supported = disc.Share(hit) >= required[c];
       // Texture coordinates by the relative matrix's first, second and fourth rows.
       const std::array<double, 16>& m = projectors[c].RelativeMatrix;
       const toon::Vector3& center = projectors[c].Center;
+      // A point is a corner of about six polygons, met close together in the lists: the
+      // last projections, by point id, in a small direct-mapped table.
+      ++projected.Round; // this projector's entries
       const auto project = [&](std::int64_t q)
       {
-        const toon::Vector3 x = toon::Sub(this->Nearby.Point(q), center);
-        const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
-        return std::array<double, 2>{ 0.5 *
-            ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),
-          0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0) };
+        const std::size_t slot = static_cast<std::size_t>(q) % projected.Id.size();
+        if (projected.Id[slot] != q || projected.Made[slot] != projected.Round)
+        {
+          projected.Made[slot] = projected.Round;
+          const toon::Vector3 x = toon::Sub(this->Nearby.Point(q), center);
+          const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
+          projected.Id[slot] = q;
+          projected.At[slot] = { 0.5 * ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),
+            0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0) };
+        }
+        return projected.At[slot];
       };
       for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
       {
@@ -1167,9 +1193,17 @@ struct MeshState
       {
         for (std::int64_t p : *list)
         {
+          if (supported)
+          {
+            break;
+          }
           this->Links.ForEachPolygonAround(p,
             [&](const std::int64_t* begin, const std::int64_t* end)
             {
+              if (supported)
+              {
+                return;
+              }
               const std::int64_t* first = std::find_if(begin, end,
                 [&](std::int64_t q)
                 { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; });
@@ -1187,9 +1221,14 @@ struct MeshState
               }
               for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
               {
-                Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered);
+                hit += Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered, disc);
               }
+              supported = disc.Share(hit) >= required[c];
             });
+        }
+        if (supported)
+        {
+          break;
         }
       }
       for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
@@ -1203,46 +1242,68 @@ struct MeshState
     }
   }
 
-  /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
-  static std::vector<double> SupportShares(const std::vector<char>& cells, std::size_t count)
+  /// The cells of a support raster in its central disc (radius 0.35 of the texture).
+  struct SupportDisc
   {
-    constexpr int Grid = SupportGrid;
-    constexpr double Radius = 0.35;
-    std::vector<double> support(count, 0.0);
-    for (std::size_t c = 0; c < count; ++c)
+    SupportDisc()
     {
-      const char* covered = cells.data() + c * static_cast<std::size_t>(Grid) * Grid;
-      int inside = 0;
-      int hit = 0;
+      constexpr int Grid = SupportGrid;
+      constexpr double Radius = 0.35;
       for (int y = 0; y < Grid; ++y)
       {
         for (int x = 0; x < Grid; ++x)
         {
           const double dx = (x + 0.5) / Grid - 0.5;
           const double dy = (y + 0.5) / Grid - 0.5;
-          if (dx * dx + dy * dy <= Radius * Radius)
-          {
-            ++inside;
-            hit += covered[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)];
-          }
+          const bool in = dx * dx + dy * dy <= Radius * Radius;
+          this->Inside[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)] = in;
+          this->Count += in ? 1 : 0;
         }
       }
-      support[c] = static_cast<double>(hit) / inside;
+    }
+    /// The covered cells of `raster` in the disc.
+    int Hits(const char* raster) const
+    {
+      int hit = 0;
+      for (std::size_t k = 0; k < this->Inside.size(); ++k)
+      {
+        hit += this->Inside[k] && raster[k] != 0 ? 1 : 0;
+      }
+      return hit;
+    }
+    /// The share of the disc that `hit` covered cells make.
+    double Share(int hit) const { return static_cast<double>(hit) / this->Count; }
+
+    std::array<bool, static_cast<std::size_t>(SupportGrid) * SupportGrid> Inside{};
+    int Count = 0;
+  };
+
+  /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
+  static std::vector<double> SupportShares(const std::vector<char>& cells, std::size_t count)
+  {
+    static const SupportDisc disc;
+    std::vector<double> support(count, 0.0);
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      support[c] = disc.Share(
+        disc.Hits(cells.data() + c * static_cast<std::size_t>(SupportGrid) * SupportGrid));
     }
     return support;
   }
 
   /// Marks the cells of a `grid` x `grid` raster over [0, 1]^2 whose centres lie in the
-  /// triangle (a, b, c) (either orientation; a degenerate one marks nothing).
-  static void Rasterize(const std::array<double, 2>& a, const std::array<double, 2>& b,
-    const std::array<double, 2>& c, int grid, std::vector<char>& cells)
+  /// triangle (a, b, c) (either orientation; a degenerate one marks nothing); returns how
+  /// many cells of `disc` it marked that were not marked before.
+  static int Rasterize(const std::array<double, 2>& a, const std::array<double, 2>& b,
+    const std::array<double, 2>& c, int grid, std::vector<char>& cells, const SupportDisc& disc)
   {
     const double area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
     if (!(std::abs(area) > 0.0) || !std::isfinite(area) ||
       !std::isfinite(a[0] + a[1] + b[0] + b[1] + c[0] + c[1]))
     {
-      return;
+      return 0;
     }
+    int added = 0;
     // Clamped in double before the cast: a corner far outside the texture (a cluster
     // spanning 1e154) would overflow an int.
     const auto cell = [grid](double v)
@@ -1262,11 +1323,14 @@ struct MeshState
         const double w2 = 1.0 - w0 - w1;
         if (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0)
         {
-          cells[static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
-            static_cast<std::size_t>(x)] = 1;
+          const std::size_t k = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
+            static_cast<std::size_t>(x);
+          added += cells[k] == 0 && disc.Inside[k] ? 1 : 0;
+          cells[k] = 1;
         }
       }
     }
+    return added;
   }
 
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
@@ -1968,7 +2032,8 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       // pattern they already support is eligible from the whole footprint too: only the
       // others need their reach flooded and rasterized (the same eligibility, for a
       // fraction of the work).
-      cache.AddSupportCells(input, placed.Projectors, members, MemberLists(count), open, cells);
+      cache.AddSupportCells(
+        input, placed.Projectors, members, MemberLists(count), open, required, cells);
       const std::vector<double> own = MeshState::SupportShares(cells, count);
       for (std::size_t c = 0; c < count; ++c)
       {
@@ -1976,7 +2041,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       }
     }
     const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
-    cache.AddSupportCells(input, placed.Projectors, members, around, open, cells);
+    cache.AddSupportCells(input, placed.Projectors, members, around, open, required, cells);
     if (pieces.Distributed())
     {
       // A raster cell any piece covers is covered.
