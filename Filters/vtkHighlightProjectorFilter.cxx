@@ -185,6 +185,14 @@ bool ListedMembers(vtkPolyData* input, const ClusterTable& table, MemberLists& m
   }
   const vtkIdType n = input->GetNumberOfPoints();
   const vtkIdType listed = ids->GetNumberOfTuples();
+  // The cluster filter's own array read directly; any other through vtkDataArray.
+  auto* typedIds = vtkArrayDownCast<vtkIntArray>(table.ClusterIds);
+  const int* rawIds =
+    typedIds && typedIds->GetNumberOfComponents() == 1 && typedIds->GetNumberOfTuples() >= n
+    ? typedIds->GetPointer(0)
+    : nullptr;
+  const auto clusterOf = [&](vtkIdType p)
+  { return rawIds ? static_cast<double>(rawIds[p]) : table.ClusterIds->GetTuple1(p); };
   for (vtkIdType c = 0; c < k; ++c)
   {
     const vtkIdType begin = offsets->GetValue(c);
@@ -197,7 +205,7 @@ bool ListedMembers(vtkPolyData* input, const ClusterTable& table, MemberLists& m
     for (vtkIdType j = begin; j < end; ++j)
     {
       const vtkIdType p = ids->GetValue(j);
-      if (p < 0 || p >= n || table.ClusterIds->GetTuple1(p) != static_cast<double>(c) ||
+      if (p < 0 || p >= n || clusterOf(p) != static_cast<double>(c) ||
         (!cluster.empty() && p <= cluster.back()))
       {
         return false;
