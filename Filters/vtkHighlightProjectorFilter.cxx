@@ -66,6 +66,7 @@ vtkSmartPointer<vtkDoubleArray> NewClusterArray(const char* name, int components
 struct ClusterTable
 {
   vtkDataArray* ClusterIds = nullptr; ///< per point
+  const int* RawClusterIds = nullptr; ///< ClusterIds' values when it is the filter's int array
   vtkDataArray* Centers = nullptr;
   vtkDataArray* MeanNormals = nullptr;
   vtkDataArray* Peaks = nullptr;
@@ -76,6 +77,13 @@ struct ClusterTable
   vtkDataArray* PeakIntensities = nullptr; ///< null without HighlightPeakIntensity
   vtkDataArray* Lights = nullptr;          ///< null without HighlightLightIndex
   vtkIdType NumberOfClusters = 0;
+
+  /// The cluster of point `p` (-1 for none).
+  double ClusterOf(vtkIdType p) const
+  {
+    return this->RawClusterIds ? static_cast<double>(this->RawClusterIds[p])
+                               : this->ClusterIds->GetTuple1(p);
+  }
 
   int TrackOf(vtkIdType c) const
   {
@@ -110,6 +118,17 @@ struct ClusterTable
         return false;
       }
     }
+    const vtkIdType points = input->GetNumberOfPoints();
+    if (this->ClusterIds->GetNumberOfComponents() != 1 ||
+      this->ClusterIds->GetNumberOfTuples() != points)
+    {
+      error = "HighlightClusterId has " + std::to_string(this->ClusterIds->GetNumberOfTuples()) +
+        " tuples of " + std::to_string(this->ClusterIds->GetNumberOfComponents()) +
+        " components for " + std::to_string(points) + " points (one id a point expected)";
+      return false;
+    }
+    auto* typedIds = vtkArrayDownCast<vtkIntArray>(this->ClusterIds);
+    this->RawClusterIds = typedIds ? typedIds->GetPointer(0) : nullptr;
     this->NumberOfClusters = this->Centers->GetNumberOfTuples();
     if (this->MeanNormals->GetNumberOfTuples() != this->NumberOfClusters ||
       this->Peaks->GetNumberOfTuples() != this->NumberOfClusters ||
@@ -185,14 +204,6 @@ bool ListedMembers(vtkPolyData* input, const ClusterTable& table, MemberLists& m
   }
   const vtkIdType n = input->GetNumberOfPoints();
   const vtkIdType listed = ids->GetNumberOfTuples();
-  // The cluster filter's own array read directly; any other through vtkDataArray.
-  auto* typedIds = vtkArrayDownCast<vtkIntArray>(table.ClusterIds);
-  const int* rawIds =
-    typedIds && typedIds->GetNumberOfComponents() == 1 && typedIds->GetNumberOfTuples() >= n
-    ? typedIds->GetPointer(0)
-    : nullptr;
-  const auto clusterOf = [&](vtkIdType p)
-  { return rawIds ? static_cast<double>(rawIds[p]) : table.ClusterIds->GetTuple1(p); };
   for (vtkIdType c = 0; c < k; ++c)
   {
     const vtkIdType begin = offsets->GetValue(c);
@@ -205,7 +216,7 @@ bool ListedMembers(vtkPolyData* input, const ClusterTable& table, MemberLists& m
     for (vtkIdType j = begin; j < end; ++j)
     {
       const vtkIdType p = ids->GetValue(j);
-      if (p < 0 || p >= n || clusterOf(p) != static_cast<double>(c) ||
+      if (p < 0 || p >= n || table.ClusterOf(p) != static_cast<double>(c) ||
         (!cluster.empty() && p <= cluster.back()))
       {
         return false;
@@ -222,11 +233,9 @@ bool ScannedMembers(
 {
   const vtkIdType k = table.NumberOfClusters;
   members.assign(static_cast<std::size_t>(k), {});
-  auto* typedIds = vtkArrayDownCast<vtkIntArray>(table.ClusterIds);
-  const int* rawIds = typedIds ? typedIds->GetPointer(0) : nullptr;
   for (vtkIdType p = 0; p < input->GetNumberOfPoints(); ++p)
   {
-    const double c = rawIds ? static_cast<double>(rawIds[p]) : table.ClusterIds->GetTuple1(p);
+    const double c = table.ClusterOf(p);
     if (c >= 0.0)
     {
       if (!(c < static_cast<double>(k)))
@@ -1233,10 +1242,6 @@ struct MeshState
               }
               supported = disc.Share(hit) >= required[c];
             });
-        }
-        if (supported)
-        {
-          break;
         }
       }
       for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })

@@ -632,17 +632,27 @@ void HighlightClusterSearch::Finish(
   this->MemberOffsets.swap(sortedOffsets);
 }
 
+namespace
+{
+/// MergeLight's rule at point `p`.
+inline void MergePoint(
+  const PointFields& light, const PointFields& output, std::int32_t clusterOffset, std::int64_t p)
+{
+  output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
+  output.Label[p] = std::max(output.Label[p], light.Label[p]);
+  if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
+  {
+    output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
+  }
+}
+}
+
 void MergeLight(const PointFields& light, const PointFields& output, std::int32_t clusterOffset,
   std::int64_t numberOfPoints)
 {
   for (std::int64_t p = 0; p < numberOfPoints; ++p)
   {
-    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
-    output.Label[p] = std::max(output.Label[p], light.Label[p]);
-    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
-    {
-      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
-    }
+    MergePoint(light, output, clusterOffset, p);
   }
 }
 
@@ -651,12 +661,7 @@ void MergeLightAt(const PointFields& light, const PointFields& output, std::int3
 {
   for (const VertexId p : points)
   {
-    output.Intensity[p] = std::max(output.Intensity[p], light.Intensity[p]);
-    output.Label[p] = std::max(output.Label[p], light.Label[p]);
-    if (output.ClusterId[p] < 0 && light.ClusterId[p] >= 0)
-    {
-      output.ClusterId[p] = light.ClusterId[p] + clusterOffset;
-    }
+    MergePoint(light, output, clusterOffset, p);
   }
   ClearPoints(light, points);
 }

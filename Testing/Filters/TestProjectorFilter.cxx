@@ -403,6 +403,24 @@ TEST(ProjectorFilter, BadParametersAndMissingArrays)
     << errors->LastMessage;
   EXPECT_NE(errors->LastMessage.find("vtkHighlightClusterFilter"), std::string::npos);
   EXPECT_EQ(alone->GetOutput()->GetNumberOfPoints(), 0);
+  // The cluster filter's output with a HighlightClusterId of the wrong length: an error
+  // naming it, not a read past its end.
+  {
+    Pipeline labelled(sphere);
+    labelled.Clusters->Update();
+    vtkNew<vtkPolyData> cut;
+    cut->DeepCopy(labelled.Clusters->GetOutput());
+    vtkDataArray* ids = cut->GetPointData()->GetArray("HighlightClusterId");
+    ASSERT_NE(ids, nullptr);
+    ids->SetNumberOfTuples(ids->GetNumberOfTuples() / 2);
+    alone->SetInputData(cut);
+    errors->Count = 0;
+    alone->Update();
+    EXPECT_EQ(errors->Count, 1);
+    EXPECT_NE(errors->LastMessage.find("HighlightClusterId has"), std::string::npos)
+      << errors->LastMessage;
+    EXPECT_EQ(alone->GetOutput()->GetNumberOfPoints(), 0);
+  }
   // Empty input: empty output, no error.
   vtkNew<vtkPolyData> empty;
   alone->SetInputData(empty);
