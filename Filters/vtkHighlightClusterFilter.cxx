@@ -147,11 +147,6 @@ void RefitPatches(toon::NormalConePatches& patches, const double* points, const 
     { patches.RefitGroups(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
 }
 
-double MeanEdgeLength(const toon::MeshGraph& graph, const double* points)
-{
-  const std::pair<double, std::int64_t> edges = EdgeLengths(graph, points);
-  return edges.second ? edges.first / static_cast<double>(edges.second) : 0.0;
-}
 
 /// What the filter keeps of one mesh between executions: built when the mesh (its points,
 /// cells or normals) changes, reused while only the view does.
@@ -185,7 +180,13 @@ struct MeshState
   vtkSmartPointer<vtkFloatArray> ComputedNormals;     ///< set when the input had no normals
   std::vector<toon::HighlightClusterSearch> Searches; ///< one per light (coherence state)
   toon::ClusterTracker Tracker;
-  double MeanEdgeLength = 0.0; ///< how far tracking lets a cluster slide, with its radius
+  /// The edge lengths' sum and count (MeshGraph::EdgeLengths): twice their mean is how far
+  /// tracking lets a cluster slide, with its radius (distributed, the pieces' sums add up).
+  std::pair<double, std::int64_t> Edges{ 0.0, 0 };
+  double MeanEdgeLength() const
+  {
+    return this->Edges.second ? this->Edges.first / static_cast<double>(this->Edges.second) : 0.0;
+  }
   // Distributed over several ranks (vtkToonPieces): the weld groups this piece may share
   // with others (the boundary of the polygons it owns), a flag per weld group, and their
   // normal sums over those polygons (when the normals are computed here).
@@ -607,7 +608,7 @@ struct MeshState
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
     this->UpdateNormals(input, polygons, ghosts);
-    this->MeanEdgeLength = ::MeanEdgeLength(this->Graph, this->Points.data());
+    this->Edges = EdgeLengths(this->Graph, this->Points.data());
     this->RecordInput(input, fingerprint);
     return true;
   }
@@ -636,7 +637,7 @@ struct MeshState
       }
     }
     this->UpdateNormals(input, collected.List(), ghosts);
-    this->MeanEdgeLength = ::MeanEdgeLength(this->Graph, this->Points.data());
+    this->Edges = EdgeLengths(this->Graph, this->Points.data());
     if (regrouped)
     {
       this->PatchesBuilt = false; // welds changed: the partition follows the new graph
@@ -1425,7 +1426,7 @@ void AssignTracks(MeshState& cache, FoundClusters& found, bool track)
     input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
   }
   input.Reach = toon::ClusterReach(
-    cache.Points.data(), found.Members, found.Offsets, input.Centers, 2.0 * cache.MeanEdgeLength);
+    cache.Points.data(), found.Members, found.Offsets, input.Centers, 2.0 * cache.MeanEdgeLength());
   input.Lights = found.Lights;
   found.Tracks = cache.Tracker.Update(input);
   found.Tracked = true;
@@ -1890,9 +1891,8 @@ void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
   {
     radius =
       toon::ClusterReach(cache->Points.data(), found.Members, found.Offsets, input.Centers, 0.0);
-    const std::pair<double, std::int64_t> local = EdgeLengths(cache->Graph, cache->Points.data());
-    edges[0] = local.first;
-    edges[1] = static_cast<double>(local.second);
+    edges[0] = cache->Edges.first; // measured when the mesh changed
+    edges[1] = static_cast<double>(cache->Edges.second);
   }
   radius.push_back(edges[0]);
   radius.push_back(edges[1]);

@@ -19,8 +19,9 @@ add_library(ToonHighlights::Core ALIAS ToonHighlightsCore)
 # full block as alone (FastShading.h). Without trapping math the compiler may compute both
 # sides of a choice and select (it changes no result: no operation is reordered or fused),
 # which is what lets the loop that decides each point vectorize (GCC: "control flow in
-# loop" otherwise).
-set_source_files_properties(FastShading.cxx PROPERTIES
+# loop" otherwise). MeshGraph.cxx and NormalConePatches.cxx (no CGAL either) the same, for
+# their per-point passes (unit normals, patch bounds).
+set_source_files_properties(FastShading.cxx MeshGraph.cxx NormalConePatches.cxx PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-rounding-math;-fno-trapping-math;-ffp-contract=off")
 target_include_directories(ToonHighlightsCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")
 set_target_properties(ToonHighlightsCore PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -151,29 +151,90 @@ void FloatShadingPoints::Prepare(const double* points, VertexId count)
   this->Radius = 0.0;
 }
 
+namespace
+{
+/// Finite, as std::isfinite, without a branch (NaN compares false).
+inline bool Finite(double v)
+{
+  return std::fabs(v) <= std::numeric_limits<double>::max();
+}
+
+constexpr std::size_t ConvertChunk = 256;
+
+/**
+ * FloatShadingPoints::Convert on `count` <= ConvertChunk points copied apart (`in`: x, y, z,
+ * nx, ny, nz, ConvertChunk doubles each): branch-free (the conditions combined with `&`,
+ * the results selected) and on restricted arrays, so that the loop is vectorized. `counted`
+ * gets each point's distance from `center` (0 when unusable).
+ */
+inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const double center[3],
+  std::size_t count, float* __restrict x, float* __restrict y, float* __restrict z,
+  float* __restrict nx, float* __restrict ny, float* __restrict nz,
+  std::uint8_t* __restrict usableOut, double* __restrict counted)
+{
+  constexpr double Largest = 1e30; // well inside float's range, squares included
+  const double cx = center[0];
+  const double cy = center[1];
+  const double cz = center[2];
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double d0 = in[0][i] - cx;
+    const double d1 = in[1][i] - cy;
+    const double d2 = in[2][i] - cz;
+    const double m0 = in[3][i];
+    const double m1 = in[4][i];
+    const double m2 = in[5][i];
+    const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
+    const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    // Unusable points keep zeros: the reference decides them (Dark, 0).
+    const bool usable = Finite(in[0][i]) & Finite(in[1][i]) & Finite(in[2][i]) & Finite(m0) &
+      Finite(m1) & Finite(m2) & (length > 0.0) & Finite(length) & (distance < Largest);
+    x[i] = usable ? static_cast<float>(d0) : 0.0F;
+    y[i] = usable ? static_cast<float>(d1) : 0.0F;
+    z[i] = usable ? static_cast<float>(d2) : 0.0F;
+    nx[i] = usable ? static_cast<float>(m0 / length) : 0.0F;
+    ny[i] = usable ? static_cast<float>(m1 / length) : 0.0F;
+    nz[i] = usable ? static_cast<float>(m2 / length) : 0.0F;
+    usableOut[i] = usable ? 1 : 0;
+    counted[i] = usable ? distance : 0.0;
+  }
+}
+}
+
+// Compiled for AVX2 and the baseline as FastShadingPass::Shade is: the same IEEE operations
+// in the same order either way.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 double FloatShadingPoints::Convert(
   const double* points, const double* normals, VertexId begin, VertexId end)
 {
-  constexpr double Largest = 1e30; // well inside float's range, squares included
+  // In chunks: the interleaved coordinates copied apart first.
+  double in[6][ConvertChunk];
+  double counted[ConvertChunk];
   double radius = 0.0;
-  for (auto p = static_cast<std::size_t>(begin); p < static_cast<std::size_t>(end); ++p)
+  for (auto first = static_cast<std::size_t>(begin); first < static_cast<std::size_t>(end);
+       first += ConvertChunk)
   {
-    const double* x = points + 3 * p;
-    const double* m = normals + 3 * p;
-    const double d[3] = { x[0] - this->Center[0], x[1] - this->Center[1], x[2] - this->Center[2] };
-    const double length = Length(m);
-    const double distance = Length(d);
-    // Unusable points keep zeros: the reference decides them (Dark, 0).
-    const bool usable =
-      IsFinite3(x) && IsFinite3(m) && length > 0.0 && std::isfinite(length) && distance < Largest;
-    this->X[p] = usable ? static_cast<float>(d[0]) : 0.0F;
-    this->Y[p] = usable ? static_cast<float>(d[1]) : 0.0F;
-    this->Z[p] = usable ? static_cast<float>(d[2]) : 0.0F;
-    this->NX[p] = usable ? static_cast<float>(m[0] / length) : 0.0F;
-    this->NY[p] = usable ? static_cast<float>(m[1] / length) : 0.0F;
-    this->NZ[p] = usable ? static_cast<float>(m[2] / length) : 0.0F;
-    this->Usable[p] = usable ? 1 : 0;
-    radius = usable ? std::max(radius, distance) : radius;
+    const std::size_t count = std::min(ConvertChunk, static_cast<std::size_t>(end) - first);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        in[k][i] = points[3 * (first + i) + k];
+        in[3 + k][i] = normals[3 * (first + i) + k];
+      }
+    }
+    ConvertPoints(in, this->Center, count, this->X.data() + first, this->Y.data() + first,
+      this->Z.data() + first, this->NX.data() + first, this->NY.data() + first,
+      this->NZ.data() + first, this->Usable.data() + first, counted);
+    // The largest distance (in four lanes: a maximum does not vectorize without fast math).
+    double lanes[4] = { radius, radius, radius, radius };
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      lanes[i % 4] = std::max(lanes[i % 4], counted[i]);
+    }
+    radius = std::max({ lanes[0], lanes[1], lanes[2], lanes[3] });
   }
   return radius;
 }

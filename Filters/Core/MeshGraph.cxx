@@ -373,13 +373,50 @@ void MeshGraph::NormalsFromSums(const double* sums, double* normals) const
   this->NormalsFromSums(sums, normals, 0, this->PointCount);
 }
 
+namespace
+{
+constexpr std::size_t NormalChunk = 256;
+
+/// UnitNormal on `count` <= NormalChunk sums copied apart (`in`: x, y, z), written
+/// interleaved to `out`: the same operations, branch-free on restricted arrays (vectorized).
+inline void UnitNormals(
+  const double (*__restrict in)[NormalChunk], std::size_t count, double* __restrict out)
+{
+  for (std::size_t i = 0; i < count; ++i)
+  {
+    const double x = in[0][i];
+    const double y = in[1][i];
+    const double z = in[2][i];
+    const double length = std::sqrt(x * x + y * y + z * z);
+    const bool usable = (length > 0.0) & (std::fabs(length) <= std::numeric_limits<double>::max());
+    out[3 * i] = usable ? x / length : 0.0;
+    out[3 * i + 1] = usable ? y / length : 0.0;
+    out[3 * i + 2] = usable ? z / length : 0.0;
+  }
+}
+}
+
+// UnitNormal for every point, in chunks (the group sums gathered first); compiled for AVX2
+// and the baseline (the same IEEE operations in the same order either way).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void MeshGraph::NormalsFromSums(
   const double* sums, double* normals, VertexId first, VertexId end) const
 {
-  for (VertexId p = first; p < end; ++p)
+  double in[3][NormalChunk];
+  for (auto chunk = static_cast<std::size_t>(first); chunk < static_cast<std::size_t>(end);
+       chunk += NormalChunk)
   {
-    UnitNormal(sums + 3 * static_cast<std::size_t>(this->WeldGroupOf[p]),
-      normals + 3 * static_cast<std::int64_t>(p));
+    const std::size_t count = std::min(NormalChunk, static_cast<std::size_t>(end) - chunk);
+    for (std::size_t i = 0; i < count; ++i)
+    {
+      const double* sum = sums + 3 * static_cast<std::size_t>(this->WeldGroupOf[chunk + i]);
+      in[0][i] = sum[0];
+      in[1][i] = sum[1];
+      in[2][i] = sum[2];
+    }
+    UnitNormals(in, count, normals + 3 * chunk);
   }
 }
 
@@ -474,8 +511,11 @@ std::pair<double, std::int64_t> MeshGraph::BlockEdgeLengths(
   const auto first = static_cast<VertexId>(block * EdgeBlock);
   const auto end = static_cast<VertexId>(
     std::min<std::int64_t>(this->PointCount, (block + 1) * static_cast<std::int64_t>(EdgeBlock)));
-  for (VertexId p = first; p < end; ++p)
+  // The sampled points: the multiples of the stride.
+  const std::int64_t stride = std::max<VertexId>(1, this->EdgeStride());
+  for (std::int64_t sample = (first + stride - 1) / stride * stride; sample < end; sample += stride)
   {
+    const auto p = static_cast<VertexId>(sample);
     // Each edge once, from its smaller end: the neighbours above p, a suffix of the sorted
     // list (no branch per neighbour).
     const VertexId* last = this->NeighborsEnd(p);

@@ -173,14 +173,24 @@ public:
   void SetGroupNormal(VertexId group, const double normal[3], double* out) const;
 
   /// The mean length of the polygon edges (each edge once; 0 without edges): the mesh's
-  /// typical spacing. Edges with a non-finite length are left out.
+  /// typical spacing. Edges with a non-finite length are left out. On meshes of more than
+  /// EdgeSamples points, the edges of every EdgeStride()-th point only (from its smaller
+  /// end, as every edge is counted): an estimate in O(EdgeSamples), the same for the same
+  /// points whoever asks.
   double MeanEdgeLength(const double* points) const;
   /// MeanEdgeLength's sum and count (pieces of a mesh add theirs).
   std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
+  /// The most points whose edges MeanEdgeLength measures, and the stride that keeps it so.
+  static constexpr VertexId EdgeSamples = 1 << 16;
+  VertexId EdgeStride() const
+  {
+    return static_cast<VertexId>((std::int64_t{ this->PointCount } + EdgeSamples - 1) / EdgeSamples);
+  }
 
-  /// EdgeLengths adds up blocks of this many points (the edges from their smaller end),
-  /// each from zero, in block order: the same sum whether the blocks are measured one after
-  /// another or by threads (BlockEdgeLengths is thread safe).
+  /// EdgeLengths adds up blocks of this many points (the edges from their smaller end, of
+  /// the points EdgeStride() picks), each from zero, in block order: the same sum whether
+  /// the blocks are measured one after another or by threads (BlockEdgeLengths is thread
+  /// safe).
   static constexpr VertexId EdgeBlock = 1 << 16;
   std::int64_t NumberOfEdgeBlocks() const;
   std::pair<double, std::int64_t> BlockEdgeLengths(const double* points, std::int64_t block) const;

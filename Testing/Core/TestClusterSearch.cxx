@@ -401,6 +401,36 @@ TEST(ClusterSearch, MeanEdgeLengthCountsEachEdgeOnce)
   EXPECT_EQ(empty.MeanEdgeLength(tent.data()), 0.0);
 }
 
+// A strip of 2 x 40,000 points (more than EdgeSamples: every second point is measured):
+// bottom point 2i at (i, 0), top point 2i + 1 at (i, 5). The even points are the bottom row;
+// from their smaller end they have the vertical edge (5) and the edge to the next bottom
+// point (1), and none of the diagonals (5.1) or the top row's edges (1).
+TEST(ClusterSearch, MeanEdgeLengthOfALargeMeshMeasuresEveryStrideThPoint)
+{
+  constexpr std::int64_t columns = 40000;
+  std::vector<double> xyz;
+  for (std::int64_t i = 0; i < columns; ++i)
+  {
+    xyz.insert(xyz.end(), { double(i), 0.0, 0.0, double(i), 5.0, 0.0 });
+  }
+  std::vector<std::int64_t> offsets = { 0 };
+  std::vector<std::int64_t> cells;
+  for (std::int64_t i = 0; i + 1 < columns; ++i)
+  {
+    cells.insert(cells.end(), { 2 * i, 2 * i + 2, 2 * i + 1, 2 * i + 1, 2 * i + 2, 2 * i + 3 });
+    offsets.push_back(static_cast<std::int64_t>(cells.size()) - 3);
+    offsets.push_back(static_cast<std::int64_t>(cells.size()));
+  }
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(xyz.data(), 2 * columns,
+    { offsets.data(), cells.data(), static_cast<std::int64_t>(offsets.size()) - 1 }, nullptr));
+  ASSERT_EQ(graph.EdgeStride(), 2);
+  const std::pair<double, std::int64_t> edges = graph.EdgeLengths(xyz.data());
+  EXPECT_EQ(edges.second, 2 * columns - 1);
+  EXPECT_NEAR(graph.MeanEdgeLength(xyz.data()),
+    (5.0 * columns + 1.0 * (columns - 1)) / static_cast<double>(2 * columns - 1), 1e-12);
+}
+
 TEST(ClusterSearch, BadPolygonsAreSkippedAndNonFinitePointsAreDark)
 {
   Grid grid(5, true);
