@@ -254,50 +254,122 @@ void NormalConePatches::RefitGroups(std::int32_t first, std::int32_t end)
   }
 }
 
+namespace
+{
+/// FitPatch's per-point arrays (structure of arrays, one thread's).
+struct PatchScratch
+{
+  std::vector<double> X, Y, Z;    ///< the points
+  std::vector<double> UX, UY, UZ; ///< their unit normals (NaN: an invalid point)
+  std::vector<double> Distance, Sine, Cosine;
+
+  void Resize(std::size_t size)
+  {
+    for (std::vector<double>* v : { &this->X, &this->Y, &this->Z, &this->UX, &this->UY, &this->UZ,
+           &this->Distance, &this->Sine, &this->Cosine })
+    {
+      v->resize(size);
+    }
+  }
+};
+
+/// The unit normals of `size` gathered normals (in UX, UY, UZ, overwritten), NaN where the
+/// point or the normal is invalid: branch-free on restricted arrays, so vectorized.
+inline void UnitsOf(const double* __restrict x, const double* __restrict y,
+  const double* __restrict z, double* __restrict ux, double* __restrict uy, double* __restrict uz,
+  std::size_t size)
+{
+  constexpr double Largest = std::numeric_limits<double>::max();
+  constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
+  for (std::size_t k = 0; k < size; ++k)
+  {
+    const double m0 = ux[k];
+    const double m1 = uy[k];
+    const double m2 = uz[k];
+    const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
+    const bool valid = (std::fabs(x[k]) <= Largest) & (std::fabs(y[k]) <= Largest) &
+      (std::fabs(z[k]) <= Largest) & (std::fabs(m0) <= Largest) & (std::fabs(m1) <= Largest) &
+      (std::fabs(m2) <= Largest) & (length > 0.0);
+    ux[k] = valid ? m0 / length : NaN;
+    uy[k] = valid ? m1 / length : NaN;
+    uz[k] = valid ? m2 / length : NaN;
+  }
+}
+
+/// Each point's distance from `center` and the sine and cosine of its normal's angle to
+/// `axis` (NaN for invalid points): vectorized as UnitsOf is.
+inline void AnglesOf(const double* __restrict x, const double* __restrict y,
+  const double* __restrict z, const double* __restrict ux, const double* __restrict uy,
+  const double* __restrict uz, const double center[3], const double axis[3],
+  double* __restrict distance, double* __restrict sine, double* __restrict cosine,
+  std::size_t size)
+{
+  const double c0 = center[0];
+  const double c1 = center[1];
+  const double c2 = center[2];
+  const double a0 = axis[0];
+  const double a1 = axis[1];
+  const double a2 = axis[2];
+  for (std::size_t k = 0; k < size; ++k)
+  {
+    const double d0 = x[k] - c0;
+    const double d1 = y[k] - c1;
+    const double d2 = z[k] - c2;
+    distance[k] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    const double cross0 = a1 * uz[k] - a2 * uy[k];
+    const double cross1 = a2 * ux[k] - a0 * uz[k];
+    const double cross2 = a0 * uy[k] - a1 * ux[k];
+    sine[k] = std::sqrt(cross0 * cross0 + cross1 * cross1 + cross2 * cross2);
+    cosine[k] = a0 * ux[k] + a1 * uy[k] + a2 * uz[k];
+  }
+}
+}
+
+// The per-point arithmetic in vectorized loops over the patch's points gathered apart, the
+// sums and the choices in point order as before: the same operations, the same bounds.
+// Compiled for AVX2 and the baseline (the same IEEE operations in the same order either way).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
 {
   const std::int64_t first = this->Offsets[patch];
   const std::int64_t last = this->Offsets[patch + 1];
+  const auto size = static_cast<std::size_t>(last - first);
   // Bounds over the valid points: centroid and radius, mean normal and its half-angle. The
   // valid points' unit normals are made once for both passes (NaN marks an invalid point).
-  thread_local std::vector<double> units;
-  units.resize(3 * static_cast<std::size_t>(last - first));
-  for (std::int64_t k = first; k < last; ++k)
+  thread_local PatchScratch scratch;
+  scratch.Resize(size);
+  for (std::size_t k = 0; k < size; ++k)
   {
-    const double* x = this->PointsIn + 3 * static_cast<std::int64_t>(this->Members[k]);
-    const double* m = this->NormalsIn + 3 * static_cast<std::int64_t>(this->Members[k]);
-    const double length = Length(m);
-    double* unit = units.data() + 3 * (k - first);
-    const bool valid = IsFinite3(x) && IsFinite3(m) && length > 0.0;
-    for (int j = 0; j < 3; ++j)
-    {
-      unit[j] = valid ? m[j] / length : std::numeric_limits<double>::quiet_NaN();
-    }
+    const std::int64_t member = this->Members[first + static_cast<std::int64_t>(k)];
+    const double* x = this->PointsIn + 3 * member;
+    const double* m = this->NormalsIn + 3 * member;
+    scratch.X[k] = x[0];
+    scratch.Y[k] = x[1];
+    scratch.Z[k] = x[2];
+    scratch.UX[k] = m[0];
+    scratch.UY[k] = m[1];
+    scratch.UZ[k] = m[2];
   }
-  auto forEachValid = [&](auto&& visit)
-  {
-    for (std::int64_t k = first; k < last; ++k)
-    {
-      const double* unit = units.data() + 3 * (k - first);
-      if (!std::isnan(unit[0]))
-      {
-        visit(this->PointsIn + 3 * static_cast<std::int64_t>(this->Members[k]), unit);
-      }
-    }
-  };
+  UnitsOf(scratch.X.data(), scratch.Y.data(), scratch.Z.data(), scratch.UX.data(),
+    scratch.UY.data(), scratch.UZ.data(), size);
   double center[3] = { 0.0, 0.0, 0.0 };
   double axis[3] = { 0.0, 0.0, 0.0 };
   int valid = 0;
-  forEachValid(
-    [&](const double* x, const double* unit)
+  for (std::size_t k = 0; k < size; ++k)
+  {
+    if (!std::isnan(scratch.UX[k]))
     {
-      for (int j = 0; j < 3; ++j)
-      {
-        center[j] += x[j];
-        axis[j] += unit[j];
-      }
+      center[0] += scratch.X[k];
+      axis[0] += scratch.UX[k];
+      center[1] += scratch.Y[k];
+      axis[1] += scratch.UY[k];
+      center[2] += scratch.Z[k];
+      axis[2] += scratch.UZ[k];
       ++valid;
-    });
+    }
+  }
   double radius = 0.0;
   double halfAngle = 0.0;
   const double axisLength = Length(axis);
@@ -311,27 +383,30 @@ NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
     {
       a = axisLength > 0.0 ? a / axisLength : 0.0;
     }
+    AnglesOf(scratch.X.data(), scratch.Y.data(), scratch.Z.data(), scratch.UX.data(),
+      scratch.UY.data(), scratch.UZ.data(), center, axis, scratch.Distance.data(),
+      scratch.Sine.data(), scratch.Cosine.data(), size);
     // The widest normal by comparing angles as (sin, cos) pairs, one atan2 at the end.
     double widestSin = 0.0;
     double widestCos = 1.0;
-    forEachValid(
-      [&](const double* x, const double* unit)
+    for (std::size_t k = 0; k < size; ++k)
+    {
+      if (std::isnan(scratch.UX[k]))
       {
-        const double d[3] = { x[0] - center[0], x[1] - center[1], x[2] - center[2] };
-        radius = std::max(radius, Length(d));
-        const double cross[3] = { axis[1] * unit[2] - axis[2] * unit[1],
-          axis[2] * unit[0] - axis[0] * unit[2], axis[0] * unit[1] - axis[1] * unit[0] };
-        const double sine = Length(cross);
-        const double cosine = Dot(axis, unit);
-        // atan2(sine, cosine) is the wider angle (both in [0, pi]; two zero sines compare
-        // by their cosines: pi is wider than 0).
-        if (sine * widestCos > widestSin * cosine ||
-          (sine == 0.0 && widestSin == 0.0 && cosine < widestCos))
-        {
-          widestSin = sine;
-          widestCos = cosine;
-        }
-      });
+        continue;
+      }
+      radius = std::max(radius, scratch.Distance[k]);
+      const double sine = scratch.Sine[k];
+      const double cosine = scratch.Cosine[k];
+      // atan2(sine, cosine) is the wider angle (both in [0, pi]; two zero sines compare
+      // by their cosines: pi is wider than 0).
+      if (sine * widestCos > widestSin * cosine ||
+        (sine == 0.0 && widestSin == 0.0 && cosine < widestCos))
+      {
+        widestSin = sine;
+        widestCos = cosine;
+      }
+    }
     halfAngle = axisLength > 0.0 ? std::atan2(widestSin, widestCos) : Pi;
     // Rounding: widen both bounds a little so no vertex escapes them.
     radius = radius * (1.0 + 1e-9) + 1e-300;
