@@ -181,7 +181,7 @@ public:
   /// MeanEdgeLength's sum and count (pieces of a mesh add theirs).
   std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
   /// The most points whose edges MeanEdgeLength measures, and the stride that keeps it so.
-  static constexpr VertexId EdgeSamples = 1 << 16;
+  static constexpr VertexId EdgeSamples = 1 << 13;
   VertexId EdgeStride() const
   {
     return static_cast<VertexId>((std::int64_t{ this->PointCount } + EdgeSamples - 1) / EdgeSamples);

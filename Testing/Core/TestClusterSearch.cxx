@@ -401,13 +401,13 @@ TEST(ClusterSearch, MeanEdgeLengthCountsEachEdgeOnce)
   EXPECT_EQ(empty.MeanEdgeLength(tent.data()), 0.0);
 }
 
-// A strip of 2 x 40,000 points (more than EdgeSamples: every second point is measured):
+// A strip of 2 x 8,192 points (twice EdgeSamples: every second point is measured):
 // bottom point 2i at (i, 0), top point 2i + 1 at (i, 5). The even points are the bottom row;
 // from their smaller end they have the vertical edge (5) and the edge to the next bottom
 // point (1), and none of the diagonals (5.1) or the top row's edges (1).
 TEST(ClusterSearch, MeanEdgeLengthOfALargeMeshMeasuresEveryStrideThPoint)
 {
-  constexpr std::int64_t columns = 40000;
+  constexpr std::int64_t columns = toon::MeshGraph::EdgeSamples;
   std::vector<double> xyz;
   for (std::int64_t i = 0; i < columns; ++i)
   {
