@@ -6,6 +6,7 @@
 #include "Geometry.h"
 #include "HeldBytes.h"
 #include "HighlightClusterSearch.h"
+#include "HugePages.h"
 #include "MeshGraph.h"
 #include "NormalConePatches.h"
 #include "PieceMerge.h"
@@ -75,6 +76,7 @@ struct CopyTuplesToDouble
   void operator()(ArrayT* array, std::vector<double>& out) const
   {
     const auto values = vtk::DataArrayValueRange<3>(array);
+    toon::ReserveHuge(out, static_cast<std::size_t>(values.size()));
     out.assign(values.begin(), values.end());
   }
 };
@@ -146,7 +148,6 @@ void RefitPatches(toon::NormalConePatches& patches, const double* points, const 
     [&](vtkIdType first, vtkIdType end)
     { patches.RefitGroups(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
 }
-
 
 /// What the filter keeps of one mesh between executions: built when the mesh (its points,
 /// cells or normals) changes, reused while only the view does.
@@ -403,11 +404,13 @@ struct MeshState
       this->ClearGhostOnlyNormals(polygons, ghosts);
       return;
     }
+    toon::ReserveHuge(this->Normals, this->Points.size());
     this->Normals.resize(this->Points.size());
     // Without welded duplicates a point's sum is its own: summed in place.
     std::vector<double> welded;
     if (this->Graph.NumberOfWeldedVertices() != this->Graph.NumberOfPoints())
     {
+      toon::ReserveHuge(welded, 3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
       welded.resize(3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
     }
     double* sums = welded.empty() ? this->Normals.data() : welded.data();
@@ -449,6 +452,7 @@ struct MeshState
       this->ComputedNormals->SetName("Normals");
       this->ComputedNormals->SetNumberOfComponents(3);
       this->ComputedNormals->SetNumberOfTuples(input->GetNumberOfPoints());
+      toon::AdviseHugePages(this->ComputedNormals.Get());
     }
   }
 
@@ -721,12 +725,15 @@ struct MeshState
       this->Intensity = vtkSmartPointer<vtkFloatArray>::New();
       this->Intensity->SetName("ToonIntensity");
       this->Intensity->SetNumberOfTuples(numberOfPoints);
+      toon::AdviseHugePages(this->Intensity.Get());
       this->Label = vtkSmartPointer<vtkUnsignedCharArray>::New();
       this->Label->SetName("ToonLabel");
       this->Label->SetNumberOfTuples(numberOfPoints);
+      toon::AdviseHugePages(this->Label.Get());
       this->ClusterId = vtkSmartPointer<vtkIntArray>::New();
       this->ClusterId->SetName("HighlightClusterId");
       this->ClusterId->SetNumberOfTuples(numberOfPoints);
+      toon::AdviseHugePages(this->ClusterId.Get());
       this->ArraysHoldLastRun = false;
       this->LabelSince = 0;
     }

@@ -4,6 +4,7 @@
 #include "Geometry.h"
 #include "HeldBytes.h"
 #include "HighlightProjector.h"
+#include "HugePages.h"
 #include "PatternSelection.h"
 #include "PieceMerge.h"
 #include "PointGrid.h"
@@ -1360,6 +1361,7 @@ struct MeshState
       this->ProjectorIds = vtkSmartPointer<vtkFloatArray>::New();
       this->ProjectorIds->SetName("HighlightProjectorId");
       this->ProjectorIds->SetNumberOfTuples(n);
+      toon::AdviseHugePages(this->ProjectorIds.Get());
       this->ProjectorIds->FillValue(-1.0F);
       this->Labels.Forget();
     }

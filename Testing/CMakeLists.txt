@@ -22,7 +22,8 @@ add_executable(TestCore
   Core/TestPatternSelection.cxx
   Core/TestPointGrid.cxx
   Core/TestFastShading.cxx
-  Core/TestPieceMerge.cxx)
+  Core/TestPieceMerge.cxx
+  Core/TestHugePages.cxx)
 target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 

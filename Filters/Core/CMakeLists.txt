@@ -4,6 +4,7 @@ add_library(ToonHighlightsCore STATIC
   HighlightClusterSearch.cxx
   HighlightProjector.cxx
   HighlightProjectorCGAL.cxx
+  HugePages.cxx
   MeshGraph.cxx
   NormalConePatches.cxx
   OffFormat.cxx

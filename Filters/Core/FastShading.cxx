@@ -2,6 +2,7 @@
 #include "FastShading.h"
 
 #include "Geometry.h"
+#include "HugePages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -145,8 +146,10 @@ void FloatShadingPoints::Prepare(const double* points, VertexId count)
   // Convert writes every element: no need to clear them first.
   for (std::vector<float>* v : { &this->X, &this->Y, &this->Z, &this->NX, &this->NY, &this->NZ })
   {
+    ReserveHuge(*v, n);
     v->resize(n);
   }
+  ReserveHuge(this->Usable, n);
   this->Usable.resize(n);
   this->Radius = 0.0;
 }
@@ -206,7 +209,8 @@ inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const dou
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-double FloatShadingPoints::Convert(
+double
+FloatShadingPoints::Convert(
   const double* points, const double* normals, VertexId begin, VertexId end)
 {
   // In chunks: the interleaved coordinates copied apart first.

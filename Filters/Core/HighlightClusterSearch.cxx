@@ -360,6 +360,7 @@ void HighlightClusterSearch::SearchRandomized(const MeshGraph& graph, const Vert
   // A new shading epoch (only this search shades points more than once per run).
   if (this->ShadedStamp.size() != static_cast<std::size_t>(n))
   {
+    ReserveHuge(this->ShadedStamp, static_cast<std::size_t>(n));
     this->ShadedStamp.assign(static_cast<std::size_t>(n), 0);
     this->Epoch = 0;
   }
@@ -444,6 +445,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   // patches first: one bound below the threshold skips all their patches.
   std::vector<VertexId>& specular = this->Candidates; // positions in patch order
   specular.clear();
+  ReserveHuge(this->Scratch->Marks, static_cast<std::size_t>(n));
   this->Scratch->Marks.resize(static_cast<std::size_t>(n), 0);
   const std::int32_t groups = patches.NumberOfGroups();
   for (std::int32_t group = 0; group < groups; ++group)

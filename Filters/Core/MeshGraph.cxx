@@ -2,6 +2,7 @@
 #include "MeshGraph.h"
 
 #include "Geometry.h"
+#include "HugePages.h"
 
 #include <algorithm>
 #include <array>
@@ -32,6 +33,7 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
 
   // Which polygons are usable: at least 3 points, every index in range.
   this->Skipped = 0;
+  ReserveHuge(this->PolygonUsable, static_cast<std::size_t>(polygons.NumberOfCells));
   this->PolygonUsable.assign(static_cast<std::size_t>(polygons.NumberOfCells), 0);
   for (std::int64_t c = 0; c < polygons.NumberOfCells; ++c)
   {
@@ -69,7 +71,9 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
       }
     }
   };
-  std::vector<std::int64_t> counts(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<std::int64_t> counts;
+  ReserveHuge(counts, static_cast<std::size_t>(n) + 1);
+  counts.assign(static_cast<std::size_t>(n) + 1, 0);
   forEachEdge(
     [&counts](VertexId a, VertexId b)
     {
@@ -80,13 +84,17 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   // Not zero-filled first (every entry is written next): at 10^7 points that fill and its
   // page faults cost more than the fill below.
   const std::unique_ptr<VertexId[]> directed(new VertexId[static_cast<std::size_t>(counts[n])]);
-  std::vector<std::int64_t> cursor(counts.begin(), counts.end() - 1);
+  AdviseHugePages(directed.get(), sizeof(VertexId) * static_cast<std::size_t>(counts[n]));
+  std::vector<std::int64_t> cursor;
+  ReserveHuge(cursor, static_cast<std::size_t>(n));
+  cursor.assign(counts.begin(), counts.end() - 1);
   forEachEdge(
     [&](VertexId a, VertexId b)
     {
       directed[cursor[a]++] = b;
       directed[cursor[b]++] = a;
     });
+  ReserveHuge(this->NeighborOffsets, static_cast<std::size_t>(n) + 1);
   this->NeighborOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
   std::int64_t written = 0;
   for (VertexId p = 0; p < n; ++p)
@@ -102,6 +110,7 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
     }
   }
   this->NeighborOffsets[n] = written;
+  ReserveHuge(this->Neighbors, static_cast<std::size_t>(written));
   this->Neighbors.assign(directed.get(), directed.get() + written);
 
   this->Weld(points);
@@ -144,7 +153,10 @@ VertexId MeshGraph::GroupCoincident(const double* points, std::vector<VertexId>&
   {
     capacity *= 2;
   }
-  std::vector<std::uint64_t> table(capacity, 0);
+  std::vector<std::uint64_t> table;
+  ReserveHuge(table, capacity);
+  table.assign(capacity, 0);
+  ReserveHuge(groupOf, static_cast<std::size_t>(n));
   groupOf.resize(static_cast<std::size_t>(n));
   VertexId groups = 0;
   // Each point's slot is a cache miss: hash a few points ahead and ask for their slots
@@ -205,14 +217,18 @@ void MeshGraph::IndexWelds(VertexId groups)
 {
   const VertexId n = this->PointCount;
   this->WeldCount = groups;
+  ReserveHuge(this->WeldOffsets, static_cast<std::size_t>(groups) + 1);
   this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
   for (VertexId p = 0; p < n; ++p)
   {
     ++this->WeldOffsets[this->WeldGroupOf[p] + 1];
   }
   std::partial_sum(this->WeldOffsets.begin(), this->WeldOffsets.end(), this->WeldOffsets.begin());
+  ReserveHuge(this->WeldMembers, static_cast<std::size_t>(n));
   this->WeldMembers.resize(static_cast<std::size_t>(n));
-  std::vector<VertexId> fill(this->WeldOffsets.begin(), this->WeldOffsets.end() - 1);
+  std::vector<VertexId> fill;
+  ReserveHuge(fill, static_cast<std::size_t>(groups));
+  fill.assign(this->WeldOffsets.begin(), this->WeldOffsets.end() - 1);
   for (VertexId p = 0; p < n; ++p)
   {
     this->WeldMembers[fill[this->WeldGroupOf[p]]++] = p;
@@ -279,7 +295,9 @@ bool NewellArea(const double* points, const std::int64_t* ids, std::int64_t size
 std::vector<double> MeshGraph::WeldedNormalSums(
   const double* points, const PolygonList& polygons, const std::uint8_t* skip) const
 {
-  std::vector<double> sums(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
+  std::vector<double> sums;
+  ReserveHuge(sums, 3 * static_cast<std::size_t>(this->WeldCount));
+  sums.assign(3 * static_cast<std::size_t>(this->WeldCount), 0.0);
   NormalSumPlan whole;
   this->PlanNormalSums(polygons, 1, whole); // one part: every addition straight into the sums
   this->PartNormalSums(points, polygons, skip, 0, whole, sums.data());

@@ -15,6 +15,7 @@
 #define ToonHighlights_MeshGraph_h
 
 #include "HeldBytes.h"
+#include "HugePages.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -184,7 +185,8 @@ public:
   static constexpr VertexId EdgeSamples = 1 << 13;
   VertexId EdgeStride() const
   {
-    return static_cast<VertexId>((std::int64_t{ this->PointCount } + EdgeSamples - 1) / EdgeSamples);
+    return static_cast<VertexId>(
+      (std::int64_t{ this->PointCount } + EdgeSamples - 1) / EdgeSamples);
   }
 
   /// EdgeLengths adds up blocks of this many points (the edges from their smaller end, of
@@ -234,6 +236,7 @@ public:
   {
     if (this->Stamp.size() != static_cast<std::size_t>(graph.WeldCount))
     {
+      ReserveHuge(this->Stamp, static_cast<std::size_t>(graph.WeldCount));
       this->Stamp.assign(static_cast<std::size_t>(graph.WeldCount), 0);
       this->Epoch = 0;
     }

@@ -2,6 +2,7 @@
 #include "NormalConePatches.h"
 
 #include "Geometry.h"
+#include "HugePages.h"
 
 #include <algorithm>
 #include <cmath>
@@ -108,10 +109,11 @@ void NormalConePatches::Build(
   const MeshGraph& graph, const double* points, const double* normals, std::int32_t patchSize)
 {
   const VertexId n = graph.NumberOfPoints();
+  ReserveHuge(this->Patch, static_cast<std::size_t>(n));
   this->Patch.assign(static_cast<std::size_t>(n), -1);
   this->Offsets.assign(1, 0);
   this->Members.clear();
-  this->Members.reserve(static_cast<std::size_t>(n));
+  ReserveHuge(this->Members, static_cast<std::size_t>(n));
   std::vector<VertexId> queue;
   // Two walks over the graph, each through every weld group once (LinkWalk): the growth,
   // and the border that collects the next seeds (points a full patch left out of the growth
@@ -185,15 +187,17 @@ void NormalConePatches::Build(
         });
     }
   }
-  std::vector<std::int32_t> position(static_cast<std::size_t>(n));
+  std::vector<std::int32_t> position;
+  ReserveHuge(position, static_cast<std::size_t>(n));
+  position.resize(static_cast<std::size_t>(n));
   for (std::size_t k = 0; k < this->Members.size(); ++k)
   {
     position[static_cast<std::size_t>(this->Members[k])] = static_cast<std::int32_t>(k);
   }
   this->LinkOffsets.assign(1, 0);
-  this->LinkOffsets.reserve(this->Members.size() + 1);
+  ReserveHuge(this->LinkOffsets, this->Members.size() + 1);
   this->Links.clear();
-  this->Links.reserve(static_cast<std::size_t>(graph.NumberOfLinks()));
+  ReserveHuge(this->Links, static_cast<std::size_t>(graph.NumberOfLinks()));
   for (const VertexId p : this->Members)
   {
     for (const VertexId* q = graph.NeighborsBegin(p); q != graph.NeighborsEnd(p); ++q)
@@ -204,6 +208,7 @@ void NormalConePatches::Build(
   }
   // Weld groups by their points' positions, in the graph's group order.
   const VertexId groups = graph.NumberOfWeldedVertices();
+  ReserveHuge(this->WeldPositionOffsets, static_cast<std::size_t>(groups) + 1);
   this->WeldPositionOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
   for (VertexId p = 0; p < n; ++p)
   {
@@ -211,6 +216,7 @@ void NormalConePatches::Build(
   }
   std::partial_sum(this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end(),
     this->WeldPositionOffsets.begin());
+  ReserveHuge(this->WeldPositions, static_cast<std::size_t>(n));
   this->WeldPositions.resize(static_cast<std::size_t>(n));
   std::vector<std::int32_t> fill(
     this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end() - 1);
@@ -301,8 +307,7 @@ inline void UnitsOf(const double* __restrict x, const double* __restrict y,
 inline void AnglesOf(const double* __restrict x, const double* __restrict y,
   const double* __restrict z, const double* __restrict ux, const double* __restrict uy,
   const double* __restrict uz, const double center[3], const double axis[3],
-  double* __restrict distance, double* __restrict sine, double* __restrict cosine,
-  std::size_t size)
+  double* __restrict distance, double* __restrict sine, double* __restrict cosine, std::size_t size)
 {
   const double c0 = center[0];
   const double c1 = center[1];
@@ -331,7 +336,8 @@ inline void AnglesOf(const double* __restrict x, const double* __restrict y,
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && defined(__linux__)
 __attribute__((target_clones("avx2", "default")))
 #endif
-NormalConePatches::Bound NormalConePatches::FitPatch(std::int32_t patch) const
+NormalConePatches::Bound
+NormalConePatches::FitPatch(std::int32_t patch) const
 {
   const std::int64_t first = this->Offsets[patch];
   const std::int64_t last = this->Offsets[patch + 1];

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "ProjectorLabels.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <utility>
 
@@ -14,6 +16,7 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
   const auto inRange = [numberOfPoints](std::int64_t p) { return p >= 0 && p < numberOfPoints; };
   // Count each point's polygons into PointOffsets[p + 1], turn the counts into the start of
   // the previous point's range, and fill: each point's cursor ends where its range ends.
+  ReserveHuge(this->PointOffsets, n + 1);
   this->PointOffsets.assign(n + 1, 0);
   const std::int64_t cells = polygons.NumberOfCells;
   const std::int64_t first = cells > 0 ? polygons.Offsets[0] : 0; // the cells' ranges in a row
@@ -33,6 +36,7 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
     this->PointOffsets[p] = start;
     start += count;
   }
+  ReserveHuge(this->Cells, static_cast<std::size_t>(start));
   this->Cells.assign(static_cast<std::size_t>(start), 0);
   for (std::int64_t c = 0; c < cells; ++c)
   {
