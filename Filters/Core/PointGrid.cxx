@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointGrid.h"
 
+#include "HugePages.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -101,8 +103,11 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
     return this->BucketOf(this->CellOf(at));
   };
   const std::int64_t buckets = this->Dimensions[0] * this->Dimensions[1] * this->Dimensions[2];
+  ReserveHuge(this->Offsets, static_cast<std::size_t>(buckets) + 1);
   this->Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
-  std::vector<std::int32_t> bucket(static_cast<std::size_t>(count), -1); // -1: not finite
+  std::vector<std::int32_t> bucket;
+  ReserveHuge(bucket, static_cast<std::size_t>(count));
+  bucket.assign(static_cast<std::size_t>(count), -1); // -1: not finite
   for (std::int64_t p = 0; p < count; ++p)
   {
     if (FinitePoint(xyz + 3 * p))
@@ -115,8 +120,11 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   {
     this->Offsets[b + 1] += this->Offsets[b];
   }
+  ReserveHuge(this->Ids, static_cast<std::size_t>(finite));
   this->Ids.resize(static_cast<std::size_t>(finite));
-  std::vector<std::int64_t> fill(this->Offsets.begin(), this->Offsets.end() - 1);
+  std::vector<std::int64_t> fill;
+  ReserveHuge(fill, static_cast<std::size_t>(buckets));
+  fill.assign(this->Offsets.begin(), this->Offsets.end() - 1);
   for (std::int64_t p = 0; p < count; ++p)
   {
     if (bucket[p] >= 0)
