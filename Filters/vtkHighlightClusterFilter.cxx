@@ -390,10 +390,11 @@ struct MeshState
    * ComputedNormals array (the one of the last build, rewritten, when it has the size).
    * Distributed, only the polygons this piece owns count (not `ghosts`): the normal sums of
    * the shared groups are kept for the other pieces' (AddSharedSums), and points that only
-   * ghost cells use are left without a normal (dark: their owner labels them).
+   * ghost cells use are left without a normal (dark: their owner labels them). `building`:
+   * a new mesh's (its scratch sums ask for huge pages; a time step's reuse freed memory).
    */
-  void UpdateNormals(
-    vtkPolyData* input, const toon::PolygonList& polygons, const std::vector<std::uint8_t>& ghosts)
+  void UpdateNormals(vtkPolyData* input, const toon::PolygonList& polygons,
+    const std::vector<std::uint8_t>& ghosts, bool building)
   {
     this->NormalsFresh = true;
     this->SharedSums.clear();
@@ -410,7 +411,11 @@ struct MeshState
     std::vector<double> welded;
     if (this->Graph.NumberOfWeldedVertices() != this->Graph.NumberOfPoints())
     {
-      toon::ReserveHuge(welded, 3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
+      if (building)
+      {
+        toon::ReserveHuge(
+          welded, 3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
+      }
       welded.resize(3 * static_cast<std::size_t>(this->Graph.NumberOfWeldedVertices()));
     }
     double* sums = welded.empty() ? this->Normals.data() : welded.data();
@@ -611,7 +616,7 @@ struct MeshState
     const std::vector<std::uint8_t> ghosts =
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
-    this->UpdateNormals(input, polygons, ghosts);
+    this->UpdateNormals(input, polygons, ghosts, true);
     this->Edges = EdgeLengths(this->Graph, this->Points.data());
     this->RecordInput(input, fingerprint);
     return true;
@@ -640,7 +645,7 @@ struct MeshState
         this->FindSharedGroups(collected.List(), ghosts);
       }
     }
-    this->UpdateNormals(input, collected.List(), ghosts);
+    this->UpdateNormals(input, collected.List(), ghosts, false);
     this->Edges = EdgeLengths(this->Graph, this->Points.data());
     if (regrouped)
     {

@@ -140,7 +140,8 @@ std::uint64_t HashPoint(const double* x)
 }
 }
 
-VertexId MeshGraph::GroupCoincident(const double* points, std::vector<VertexId>& groupOf) const
+VertexId MeshGraph::GroupCoincident(
+  const double* points, std::vector<VertexId>& groupOf, bool fresh) const
 {
   // Weld groups: equal finite coordinates form a group, numbered in order of each group's
   // smallest point id. One pass in id order over an open-addressing table of the first
@@ -154,7 +155,10 @@ VertexId MeshGraph::GroupCoincident(const double* points, std::vector<VertexId>&
     capacity *= 2;
   }
   std::vector<std::uint64_t> table;
-  ReserveHuge(table, capacity);
+  if (fresh)
+  {
+    ReserveHuge(table, capacity);
+  }
   table.assign(capacity, 0);
   ReserveHuge(groupOf, static_cast<std::size_t>(n));
   groupOf.resize(static_cast<std::size_t>(n));
@@ -237,13 +241,13 @@ void MeshGraph::IndexWelds(VertexId groups)
 
 void MeshGraph::Weld(const double* points)
 {
-  this->IndexWelds(this->GroupCoincident(points, this->WeldGroupOf));
+  this->IndexWelds(this->GroupCoincident(points, this->WeldGroupOf, true));
 }
 
 bool MeshGraph::UpdatePoints(const double* points)
 {
   std::vector<VertexId> groupOf;
-  const VertexId groups = this->GroupCoincident(points, groupOf);
+  const VertexId groups = this->GroupCoincident(points, groupOf, false);
   if (groupOf == this->WeldGroupOf)
   {
     return false; // the same groups: the same offsets and members

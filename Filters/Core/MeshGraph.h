@@ -203,8 +203,9 @@ private:
   friend class LinkWalk;
   void Weld(const double* points);
   /// The weld group of each point (numbered by their smallest point ids) into `groupOf`;
-  /// returns the number of groups.
-  VertexId GroupCoincident(const double* points, std::vector<VertexId>& groupOf) const;
+  /// returns the number of groups. `fresh`: a new mesh's (its table asks for huge pages;
+  /// a time step's comes from memory freed by the step before).
+  VertexId GroupCoincident(const double* points, std::vector<VertexId>& groupOf, bool fresh) const;
   /// WeldCount, WeldOffsets and WeldMembers from WeldGroupOf's `groups` groups.
   void IndexWelds(VertexId groups);
   VertexId PointCount = 0;
