@@ -156,12 +156,6 @@ void FloatShadingPoints::Prepare(const double* points, VertexId count)
 
 namespace
 {
-/// Finite, as std::isfinite, without a branch (NaN compares false).
-inline bool Finite(double v)
-{
-  return std::fabs(v) <= std::numeric_limits<double>::max();
-}
-
 constexpr std::size_t ConvertChunk = 256;
 
 /**
@@ -190,8 +184,9 @@ inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const dou
     const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
     const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
     // Unusable points keep zeros: the reference decides them (Dark, 0).
-    const bool usable = Finite(in[0][i]) & Finite(in[1][i]) & Finite(in[2][i]) & Finite(m0) &
-      Finite(m1) & Finite(m2) & (length > 0.0) & Finite(length) & (distance < Largest);
+    const bool usable = IsFiniteCompare(in[0][i]) & IsFiniteCompare(in[1][i]) &
+      IsFiniteCompare(in[2][i]) & IsFiniteCompare(m0) & IsFiniteCompare(m1) & IsFiniteCompare(m2) &
+      (length > 0.0) & IsFiniteCompare(length) & (distance < Largest);
     x[i] = usable ? static_cast<float>(d0) : 0.0F;
     y[i] = usable ? static_cast<float>(d1) : 0.0F;
     z[i] = usable ? static_cast<float>(d2) : 0.0F;

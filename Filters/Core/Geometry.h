@@ -9,6 +9,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace toon
 {
@@ -29,6 +30,13 @@ template <typename A>
 inline bool IsFinite3(const A& a)
 {
   return std::isfinite(a[0]) && std::isfinite(a[1]) && std::isfinite(a[2]);
+}
+
+/// std::isfinite as one comparison (NaN compares false): no branch, so that a loop that
+/// combines several with `&` and selects its results vectorizes.
+inline bool IsFiniteCompare(double v)
+{
+  return std::fabs(v) <= std::numeric_limits<double>::max();
 }
 
 /// Scales `v` to unit length in place; false (and `v` unchanged) when its length is zero

@@ -410,7 +410,7 @@ inline void UnitNormals(
     const double y = in[1][i];
     const double z = in[2][i];
     const double length = std::sqrt(x * x + y * y + z * z);
-    const bool usable = (length > 0.0) & (std::fabs(length) <= std::numeric_limits<double>::max());
+    const bool usable = (length > 0.0) & IsFiniteCompare(length);
     out[3 * i] = usable ? x / length : 0.0;
     out[3 * i + 1] = usable ? y / length : 0.0;
     out[3 * i + 2] = usable ? z / length : 0.0;

@@ -285,7 +285,6 @@ inline void UnitsOf(const double* __restrict x, const double* __restrict y,
   const double* __restrict z, double* __restrict ux, double* __restrict uy, double* __restrict uz,
   std::size_t size)
 {
-  constexpr double Largest = std::numeric_limits<double>::max();
   constexpr double NaN = std::numeric_limits<double>::quiet_NaN();
   for (std::size_t k = 0; k < size; ++k)
   {
@@ -293,9 +292,8 @@ inline void UnitsOf(const double* __restrict x, const double* __restrict y,
     const double m1 = uy[k];
     const double m2 = uz[k];
     const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
-    const bool valid = (std::fabs(x[k]) <= Largest) & (std::fabs(y[k]) <= Largest) &
-      (std::fabs(z[k]) <= Largest) & (std::fabs(m0) <= Largest) & (std::fabs(m1) <= Largest) &
-      (std::fabs(m2) <= Largest) & (length > 0.0);
+    const bool valid = IsFiniteCompare(x[k]) & IsFiniteCompare(y[k]) & IsFiniteCompare(z[k]) &
+      IsFiniteCompare(m0) & IsFiniteCompare(m1) & IsFiniteCompare(m2) & (length > 0.0);
     ux[k] = valid ? m0 / length : NaN;
     uy[k] = valid ? m1 / length : NaN;
     uz[k] = valid ? m2 / length : NaN;
