@@ -443,7 +443,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   this->BeginSparseRun(n, fields, fieldsHoldPreviousRun);
   // Only the patches whose bound reaches the threshold can hold a specular point; groups of
   // patches first: one bound below the threshold skips all their patches.
-  std::vector<VertexId>& specular = this->Candidates; // positions in patch order
+  std::vector<VertexId>& specular = this->Candidates;
   specular.clear();
   ReserveHuge(this->Scratch->Marks, static_cast<std::size_t>(n));
   this->Scratch->Marks.resize(static_cast<std::size_t>(n), 0);
@@ -475,7 +475,6 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       const std::int64_t count = patches.PatchEnd(*patch) - members;
       const double* points = patches.Points();
       const double* normals = patches.Normals();
-      const std::int64_t offset = patches.PatchOffset(*patch);
       for (std::int64_t k = 0; k < count; ++k)
       {
         const VertexId p = members[k];
@@ -499,8 +498,8 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
         this->Shaded.push_back(p);
         if (label == ToonLabel::Specular)
         {
-          specular.push_back(static_cast<VertexId>(offset + k)); // its position in patch order
-          this->Scratch->Marks[static_cast<std::size_t>(offset + k)] = 1;
+          specular.push_back(p);
+          this->Scratch->Marks[static_cast<std::size_t>(p)] = 1;
         }
       }
     }
@@ -508,8 +507,8 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
   this->Scratch->Walk.Begin(graph);
   // Connected components do not depend on the seeds' order, and Finish numbers them by
   // their smallest point: the partition and its order are those of Exhaustive. The growth
-  // runs over the patches' copy of the graph, in patch order (Marks: 1 specular, 2 taken);
-  // BeginSparseRun emptied the member lists.
+  // walks the mesh graph (Marks: 1 specular, 2 taken); BeginSparseRun emptied the member
+  // lists.
   for (const VertexId seed : specular)
   {
     if (this->Scratch->Marks[static_cast<std::size_t>(seed)] != 1)
@@ -519,31 +518,24 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
     this->MemberOffsets.push_back(static_cast<std::int64_t>(this->Members.size()));
     this->Scratch->Marks[static_cast<std::size_t>(seed)] = 2;
     this->Queue.assign(1, seed);
-    auto take = [this](std::int32_t q)
-    {
-      if (this->Scratch->Marks[static_cast<std::size_t>(q)] == 1)
-      {
-        this->Scratch->Marks[static_cast<std::size_t>(q)] = 2;
-        this->Queue.push_back(q);
-      }
-    };
     for (std::size_t head = 0; head < this->Queue.size(); ++head)
     {
-      const VertexId k = this->Queue[head];
-      const VertexId p = patches.PointAt(k);
+      const VertexId p = this->Queue[head];
       this->Members.push_back(p);
-      std::for_each(patches.LinksBegin(k), patches.LinksEnd(k), take);
-      // Weld partners, each group once per run (see LinkWalk).
-      if (graph.WeldGroupSize(p) > 1 && this->Scratch->Walk.FirstVisit(graph.WeldGroup(p)))
-      {
-        std::for_each(patches.WeldPositionsBegin(graph.WeldGroup(p)),
-          patches.WeldPositionsEnd(graph.WeldGroup(p)), take);
-      }
+      this->Scratch->Walk.ForEachLinkedPoint(graph, p,
+        [this](VertexId q)
+        {
+          if (this->Scratch->Marks[static_cast<std::size_t>(q)] == 1)
+          {
+            this->Scratch->Marks[static_cast<std::size_t>(q)] = 2;
+            this->Queue.push_back(q);
+          }
+        });
     }
   }
-  for (const VertexId k : specular)
+  for (const VertexId p : specular)
   {
-    this->Scratch->Marks[static_cast<std::size_t>(k)] = 0;
+    this->Scratch->Marks[static_cast<std::size_t>(p)] = 0;
   }
   this->LastShadedCount = static_cast<std::int64_t>(this->Shaded.size());
   this->Finish(shading, fields, clusters);

@@ -245,7 +245,7 @@ private:
   struct RunScratch
   {
     LinkWalk Walk; ///< the run's walk over the graph: each weld group visited once
-    std::vector<std::uint8_t> Marks; ///< Exact: per position in patch order, 0 between runs
+    std::vector<std::uint8_t> Marks; ///< Exact: per point, 0 between runs
     std::int64_t Bytes() const { return this->Walk.Bytes() + HeldBytes(this->Marks); }
   };
 

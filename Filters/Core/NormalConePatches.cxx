@@ -187,44 +187,6 @@ void NormalConePatches::Build(
         });
     }
   }
-  std::vector<std::int32_t> position;
-  ReserveHuge(position, static_cast<std::size_t>(n));
-  position.resize(static_cast<std::size_t>(n));
-  for (std::size_t k = 0; k < this->Members.size(); ++k)
-  {
-    position[static_cast<std::size_t>(this->Members[k])] = static_cast<std::int32_t>(k);
-  }
-  this->LinkOffsets.assign(1, 0);
-  ReserveHuge(this->LinkOffsets, this->Members.size() + 1);
-  this->Links.clear();
-  ReserveHuge(this->Links, static_cast<std::size_t>(graph.NumberOfLinks()));
-  for (const VertexId p : this->Members)
-  {
-    for (const VertexId* q = graph.NeighborsBegin(p); q != graph.NeighborsEnd(p); ++q)
-    {
-      this->Links.push_back(position[static_cast<std::size_t>(*q)]);
-    }
-    this->LinkOffsets.push_back(static_cast<std::int64_t>(this->Links.size()));
-  }
-  // Weld groups by their points' positions, in the graph's group order.
-  const VertexId groups = graph.NumberOfWeldedVertices();
-  ReserveHuge(this->WeldPositionOffsets, static_cast<std::size_t>(groups) + 1);
-  this->WeldPositionOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
-  for (VertexId p = 0; p < n; ++p)
-  {
-    ++this->WeldPositionOffsets[static_cast<std::size_t>(graph.WeldGroup(p)) + 1];
-  }
-  std::partial_sum(this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end(),
-    this->WeldPositionOffsets.begin());
-  ReserveHuge(this->WeldPositions, static_cast<std::size_t>(n));
-  this->WeldPositions.resize(static_cast<std::size_t>(n));
-  std::vector<std::int32_t> fill(
-    this->WeldPositionOffsets.begin(), this->WeldPositionOffsets.end() - 1);
-  for (VertexId p = 0; p < n; ++p)
-  {
-    this->WeldPositions[static_cast<std::size_t>(fill[graph.WeldGroup(p)]++)] =
-      position[static_cast<std::size_t>(p)];
-  }
   this->BuildGroups(graph, 16);
   this->Refit(points, normals);
 }

@@ -60,7 +60,7 @@ public:
 
   /**
    * The same mesh with its points or normals changed (a time step over the same graph):
-   * the partition, the groups and the links stay, every bound is made again, as Build on
+   * the partition and the groups stay, every bound is made again, as Build on
    * the new values would make them, and these arrays are the ones kept. O(points).
    */
   void Refit(const double* points, const double* normals);
@@ -77,8 +77,7 @@ public:
   /// Bytes held.
   std::int64_t Bytes() const
   {
-    return HeldBytes(this->Offsets, this->Members, this->Patch, this->LinkOffsets, this->Links,
-      this->WeldPositionOffsets, this->WeldPositions, this->Bounds, this->GroupOffsets,
+    return HeldBytes(this->Offsets, this->Members, this->Patch, this->Bounds, this->GroupOffsets,
       this->GroupPatches, this->GroupBounds);
   }
 
@@ -101,36 +100,6 @@ public:
   /// a point at 10^7 points is 480 MB).
   const double* Points() const { return this->PointsIn; }
   const double* Normals() const { return this->NormalsIn; }
-
-  /// Where `patch`'s points start in patch order (PatchBegin(patch) - PatchBegin(0)).
-  std::int64_t PatchOffset(std::int32_t patch) const { return this->Offsets[patch]; }
-  /// The point at position k of patch order.
-  VertexId PointAt(std::int64_t k) const { return this->Members[k]; }
-  /**
-   * The mesh graph again, in patch order: the positions (in patch order) of the polygon-edge
-   * neighbours of the point at position k. Neighbours mostly lie in the same or a nearby
-   * patch, so growing a cluster over these reads memory close by. Weld partners are listed
-   * once per weld group (WeldPositionsBegin), not per point, which keeps the copy
-   * O(points + polygon corners) however many points share a position.
-   */
-  const std::int32_t* LinksBegin(std::int64_t k) const
-  {
-    return this->Links.data() + this->LinkOffsets[k];
-  }
-  const std::int32_t* LinksEnd(std::int64_t k) const
-  {
-    return this->Links.data() + this->LinkOffsets[k + 1];
-  }
-
-  /// The positions in patch order of the points of weld group `weldGroup` (MeshGraph).
-  const std::int32_t* WeldPositionsBegin(VertexId weldGroup) const
-  {
-    return this->WeldPositions.data() + this->WeldPositionOffsets[weldGroup];
-  }
-  const std::int32_t* WeldPositionsEnd(VertexId weldGroup) const
-  {
-    return this->WeldPositions.data() + this->WeldPositionOffsets[weldGroup + 1];
-  }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
   std::int32_t NumberOfGroups() const
@@ -194,11 +163,7 @@ private:
   const double* PointsIn = nullptr;  ///< the caller's, see Build
   const double* NormalsIn = nullptr; ///< the caller's, see Build
   std::vector<std::int32_t> Patch;
-  std::vector<std::int64_t> LinkOffsets;         ///< per position in patch order, into Links
-  std::vector<std::int32_t> Links;               ///< positions in patch order
-  std::vector<std::int32_t> WeldPositionOffsets; ///< per weld group, into WeldPositions
-  std::vector<std::int32_t> WeldPositions;       ///< positions in patch order, group by group
-  std::vector<Bound> Bounds;                     ///< one per patch
+  std::vector<Bound> Bounds; ///< one per patch
   std::vector<std::int32_t> GroupOffsets;
   std::vector<std::int32_t> GroupPatches;
   std::vector<Bound> GroupBounds; ///< one per group

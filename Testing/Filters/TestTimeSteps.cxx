@@ -227,7 +227,11 @@ TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
   running.Clusters->SetSearchModeToExact();
   running.Run();
   const double exact = static_cast<double>(running.Clusters->GetStateBytes()) / n;
-  EXPECT_GE(exact, exhaustive + 48.0) << "the patches (bounds, members, links)";
+  // The patches: each point's patch and its place in the patch order (8), the bounds; the
+  // growth walks the mesh graph itself, so no copy of its neighbour lists (24 a point on
+  // this mesh, 56 with their offsets and weld lists, as the patches held them before).
+  EXPECT_GE(exact, exhaustive + 8.0) << "the patches (members, bounds)";
+  EXPECT_LT(exact, exhaustive + 24.0) << "no copy of the graph";
   // The projector filter links points to the polygons around them and views the mesh's own
   // polygons: less than one copy of them (VTK's 64-bit offsets and ids).
   const double polygons = 8.0 *
