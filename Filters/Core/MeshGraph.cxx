@@ -221,6 +221,13 @@ void MeshGraph::IndexWelds(VertexId groups)
 {
   const VertexId n = this->PointCount;
   this->WeldCount = groups;
+  if (groups == n)
+  {
+    // Nothing welded: every group is its point (GroupMembersBegin), nothing to hold.
+    std::vector<VertexId>().swap(this->WeldOffsets);
+    std::vector<VertexId>().swap(this->WeldMembers);
+    return;
+  }
   ReserveHuge(this->WeldOffsets, static_cast<std::size_t>(groups) + 1);
   this->WeldOffsets.assign(static_cast<std::size_t>(groups) + 1, 0);
   for (VertexId p = 0; p < n; ++p)
@@ -571,8 +578,8 @@ std::pair<double, std::int64_t> MeshGraph::AddEdgeLengths(
 
 bool MeshGraph::SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const
 {
-  const VertexId* begin = this->WeldMembers.data() + this->WeldOffsets[group];
-  const VertexId* end = this->WeldMembers.data() + this->WeldOffsets[group + 1];
+  const VertexId* begin = this->GroupMembersBegin(group);
+  const VertexId* end = this->GroupMembersEnd(group);
   std::array<double, 3> sum{ 0, 0, 0 };
   const auto add = [&](VertexId q)
   {
@@ -597,9 +604,9 @@ bool MeshGraph::SmoothedGroupNormal(const double* previous, VertexId group, doub
 
 void MeshGraph::SetGroupNormal(VertexId group, const double normal[3], double* out) const
 {
-  for (VertexId k = this->WeldOffsets[group]; k < this->WeldOffsets[group + 1]; ++k)
+  for (const VertexId* p = this->GroupMembersBegin(group); p != this->GroupMembersEnd(group); ++p)
   {
-    std::copy(normal, normal + 3, out + 3 * static_cast<std::size_t>(this->WeldMembers[k]));
+    std::copy(normal, normal + 3, out + 3 * static_cast<std::size_t>(*p));
   }
 }
 

@@ -83,17 +83,17 @@ public:
   VertexId WeldGroup(VertexId p) const { return this->WeldGroupOf[p]; }
   const VertexId* WeldMembersBegin(VertexId p) const
   {
-    return this->WeldMembers.data() + this->WeldOffsets[this->WeldGroupOf[p]];
+    return this->GroupMembersBegin(this->WeldGroupOf[p]);
   }
   const VertexId* WeldMembersEnd(VertexId p) const
   {
-    return this->WeldMembers.data() + this->WeldOffsets[this->WeldGroupOf[p] + 1];
+    return this->GroupMembersEnd(this->WeldGroupOf[p]);
   }
 
   /// The number of points in the weld group of `p` (1: a point of its own).
   VertexId WeldGroupSize(VertexId p) const
   {
-    return this->WeldOffsets[this->WeldGroupOf[p] + 1] - this->WeldOffsets[this->WeldGroupOf[p]];
+    return static_cast<VertexId>(this->WeldMembersEnd(p) - this->WeldMembersBegin(p));
   }
 
   /**
@@ -153,10 +153,7 @@ public:
     const PolygonList& polygons, const std::uint8_t* skip) const;
 
   /// The first point of weld group `group`.
-  VertexId WeldGroupFirst(VertexId group) const
-  {
-    return this->WeldMembers[this->WeldOffsets[group]];
-  }
+  VertexId WeldGroupFirst(VertexId group) const { return *this->GroupMembersBegin(group); }
 
   /**
    * NormalSmoothing (X-Toon's abstracted normals): `rings` rounds of averaging over the
@@ -214,8 +211,21 @@ private:
   std::vector<std::int64_t> NeighborOffsets;
   std::vector<VertexId> Neighbors;
   std::vector<VertexId> WeldGroupOf;
+  // The points of each weld group: WeldMembers[WeldOffsets[g] .. WeldOffsets[g + 1]). When no
+  // point is welded to another (most meshes but triangle soups), group g is point g alone:
+  // both are left empty, and its one member is read from WeldGroupOf[g] (which is g).
   std::vector<VertexId> WeldOffsets;
   std::vector<VertexId> WeldMembers;
+  const VertexId* GroupMembersBegin(VertexId group) const
+  {
+    return this->WeldOffsets.empty() ? this->WeldGroupOf.data() + group
+                                     : this->WeldMembers.data() + this->WeldOffsets[group];
+  }
+  const VertexId* GroupMembersEnd(VertexId group) const
+  {
+    return this->WeldOffsets.empty() ? this->WeldGroupOf.data() + group + 1
+                                     : this->WeldMembers.data() + this->WeldOffsets[group + 1];
+  }
   std::vector<std::uint8_t> PolygonUsable;
 };
 

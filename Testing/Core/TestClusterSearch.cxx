@@ -239,6 +239,56 @@ TEST(ClusterSearch, TriangleSoupIsWelded)
   EXPECT_EQ(clusters[0].VertexCount, static_cast<std::int32_t>(specularSoup.size()));
 }
 
+// A grid welds nothing: each point is its own group (held as nothing); moving point 7 onto
+// point 3 welds the two, and moving it back parts them, as fresh graphs on those points.
+TEST(ClusterSearch, WeldGroupsOfAnUnweldedMeshAndAfterAPointMovesOntoAnother)
+{
+  Grid grid(6, true);
+  const auto n = static_cast<toon::VertexId>(grid.Points.size() / 3);
+  toon::MeshGraph graph;
+  ASSERT_TRUE(graph.Build(grid.Points.data(), n, grid.Polygons(), nullptr));
+  const std::int64_t unweldedBytes = graph.Bytes();
+  const auto members = [&graph](toon::VertexId p)
+  { return std::vector<toon::VertexId>(graph.WeldMembersBegin(p), graph.WeldMembersEnd(p)); };
+  const auto expectAlone = [&]()
+  {
+    EXPECT_EQ(graph.NumberOfWeldedVertices(), n);
+    for (toon::VertexId p = 0; p < n; ++p)
+    {
+      EXPECT_EQ(graph.WeldGroup(p), p);
+      EXPECT_EQ(graph.WeldGroupSize(p), 1);
+      EXPECT_EQ(graph.WeldGroupFirst(p), p);
+      EXPECT_EQ(members(p), std::vector<toon::VertexId>{ p });
+    }
+  };
+  expectAlone();
+
+  std::vector<double> moved = grid.Points;
+  std::copy(moved.begin() + 3 * 3, moved.begin() + 3 * 4, moved.begin() + 3 * 7);
+  EXPECT_TRUE(graph.UpdatePoints(moved.data()));
+  EXPECT_EQ(graph.NumberOfWeldedVertices(), n - 1);
+  EXPECT_EQ(members(3), (std::vector<toon::VertexId>{ 3, 7 }));
+  EXPECT_EQ(members(7), (std::vector<toon::VertexId>{ 3, 7 }));
+  EXPECT_EQ(graph.WeldGroupSize(7), 2);
+  EXPECT_EQ(graph.WeldGroupFirst(graph.WeldGroup(7)), 3);
+  EXPECT_EQ(graph.WeldGroup(8), 7); // the groups after the pair are numbered one lower
+  EXPECT_EQ(members(8), std::vector<toon::VertexId>{ 8 });
+  // The welded graph lists its groups: more bytes than the one that welds nothing.
+  EXPECT_GT(graph.Bytes(), unweldedBytes);
+  toon::MeshGraph fresh;
+  ASSERT_TRUE(fresh.Build(moved.data(), n, grid.Polygons(), nullptr));
+  for (toon::VertexId p = 0; p < n; ++p)
+  {
+    EXPECT_EQ(graph.WeldGroup(p), fresh.WeldGroup(p));
+    EXPECT_EQ(
+      members(p), std::vector<toon::VertexId>(fresh.WeldMembersBegin(p), fresh.WeldMembersEnd(p)));
+  }
+
+  EXPECT_TRUE(graph.UpdatePoints(grid.Points.data()));
+  expectAlone();
+  EXPECT_EQ(graph.Bytes(), unweldedBytes);
+}
+
 TEST(ClusterSearch, WeldedNormalsOfAPlaneAndOfATent)
 {
   const Grid grid(4, true);
