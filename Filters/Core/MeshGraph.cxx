@@ -85,31 +85,32 @@ bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
   // page faults cost more than the fill below.
   const std::unique_ptr<VertexId[]> directed(new VertexId[static_cast<std::size_t>(counts[n])]);
   AdviseHugePages(directed.get(), sizeof(VertexId) * static_cast<std::size_t>(counts[n]));
-  std::vector<std::int64_t> cursor;
-  ReserveHuge(cursor, static_cast<std::size_t>(n));
-  cursor.assign(counts.begin(), counts.end() - 1);
+  // counts[p] is p's cursor while filling: it then holds the end of p's list (new memory is
+  // what set-up pays for most, so no cursor array, and the offsets are made in counts).
   forEachEdge(
     [&](VertexId a, VertexId b)
     {
-      directed[cursor[a]++] = b;
-      directed[cursor[b]++] = a;
+      directed[counts[a]++] = b;
+      directed[counts[b]++] = a;
     });
-  ReserveHuge(this->NeighborOffsets, static_cast<std::size_t>(n) + 1);
-  this->NeighborOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::int64_t begin = 0;
   std::int64_t written = 0;
   for (VertexId p = 0; p < n; ++p)
   {
-    VertexId* first = directed.get() + counts[p];
-    VertexId* last = directed.get() + counts[p + 1];
+    const std::int64_t end = counts[p];
+    VertexId* first = directed.get() + begin;
+    VertexId* last = directed.get() + end;
     std::sort(first, last);
     last = std::unique(first, last);
-    this->NeighborOffsets[p] = written;
+    counts[p] = written;
     for (const VertexId* it = first; it != last; ++it)
     {
       directed[written++] = *it;
     }
+    begin = end;
   }
-  this->NeighborOffsets[n] = written;
+  counts[n] = written;
+  this->NeighborOffsets = std::move(counts);
   ReserveHuge(this->Neighbors, static_cast<std::size_t>(written));
   this->Neighbors.assign(directed.get(), directed.get() + written);
 
