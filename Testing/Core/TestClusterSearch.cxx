@@ -264,7 +264,7 @@ TEST(ClusterSearch, WeldGroupsOfAnUnweldedMeshAndAfterAPointMovesOntoAnother)
   expectAlone();
 
   std::vector<double> moved = grid.Points;
-  std::copy(moved.begin() + 3 * 3, moved.begin() + 3 * 4, moved.begin() + 3 * 7);
+  std::copy_n(grid.Points.begin() + 9, 3, moved.begin() + 21); // point 7 onto point 3
   EXPECT_TRUE(graph.UpdatePoints(moved.data()));
   EXPECT_EQ(graph.NumberOfWeldedVertices(), n - 1);
   EXPECT_EQ(members(3), (std::vector<toon::VertexId>{ 3, 7 }));
