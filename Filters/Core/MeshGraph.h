@@ -64,8 +64,6 @@ public:
     return HeldBytes(this->NeighborOffsets, this->Neighbors, this->WeldGroupOf, this->WeldOffsets,
       this->WeldMembers, this->PolygonUsable);
   }
-  /// The polygon-edge neighbours of all points together (each edge twice).
-  std::int64_t NumberOfLinks() const { return static_cast<std::int64_t>(this->Neighbors.size()); }
   VertexId NumberOfWeldedVertices() const { return this->WeldCount; }
   std::int64_t SkippedPolygons() const { return this->Skipped; }
 
