@@ -121,22 +121,6 @@ namespace
 /// Meshes from this many polygons on have their normals summed by threads.
 constexpr std::int64_t ParallelFrom = 65536;
 
-/// The mesh graph's edge lengths (MeshGraph::EdgeLengths) by threads, the same sum.
-std::pair<double, std::int64_t> EdgeLengths(const toon::MeshGraph& graph, const double* points)
-{
-  std::vector<std::pair<double, std::int64_t>> blocks(
-    static_cast<std::size_t>(graph.NumberOfEdgeBlocks()));
-  vtkSMPTools::For(0, static_cast<vtkIdType>(blocks.size()), 1,
-    [&](vtkIdType first, vtkIdType end)
-    {
-      for (vtkIdType b = first; b < end; ++b)
-      {
-        blocks[static_cast<std::size_t>(b)] = graph.BlockEdgeLengths(points, b);
-      }
-    });
-  return toon::MeshGraph::AddEdgeLengths(blocks);
-}
-
 /// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
 void RefitPatches(toon::NormalConePatches& patches, const double* points, const double* normals)
 {
@@ -184,10 +168,7 @@ struct MeshState
   /// The edge lengths' sum and count (MeshGraph::EdgeLengths): twice their mean is how far
   /// tracking lets a cluster slide, with its radius (distributed, the pieces' sums add up).
   std::pair<double, std::int64_t> Edges{ 0.0, 0 };
-  double MeanEdgeLength() const
-  {
-    return this->Edges.second ? this->Edges.first / static_cast<double>(this->Edges.second) : 0.0;
-  }
+  double MeanEdgeLength() const { return toon::MeshGraph::MeanOf(this->Edges); }
   // Distributed over several ranks (vtkToonPieces): the weld groups this piece may share
   // with others (the boundary of the polygons it owns), a flag per weld group, and their
   // normal sums over those polygons (when the normals are computed here).
@@ -617,7 +598,7 @@ struct MeshState
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
     this->UpdateNormals(input, polygons, ghosts, true);
-    this->Edges = EdgeLengths(this->Graph, this->Points.data());
+    this->Edges = this->Graph.EdgeLengths(this->Points.data());
     this->RecordInput(input, fingerprint);
     return true;
   }
@@ -646,7 +627,7 @@ struct MeshState
       }
     }
     this->UpdateNormals(input, collected.List(), ghosts, false);
-    this->Edges = EdgeLengths(this->Graph, this->Points.data());
+    this->Edges = this->Graph.EdgeLengths(this->Points.data());
     if (regrouped)
     {
       this->PatchesBuilt = false; // welds changed: the partition follows the new graph

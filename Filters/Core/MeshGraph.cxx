@@ -513,37 +513,21 @@ std::vector<VertexId> MeshGraph::BoundaryWeldGroups(
 
 double MeshGraph::MeanEdgeLength(const double* points) const
 {
-  const std::pair<double, std::int64_t> edges = this->EdgeLengths(points);
+  return MeanOf(this->EdgeLengths(points));
+}
+
+double MeshGraph::MeanOf(const std::pair<double, std::int64_t>& edges)
+{
   return edges.second ? edges.first / static_cast<double>(edges.second) : 0.0;
 }
 
 std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) const
 {
-  std::vector<std::pair<double, std::int64_t>> blocks(
-    static_cast<std::size_t>(this->NumberOfEdgeBlocks()));
-  for (std::size_t b = 0; b < blocks.size(); ++b)
-  {
-    blocks[b] = this->BlockEdgeLengths(points, static_cast<std::int64_t>(b));
-  }
-  return AddEdgeLengths(blocks);
-}
-
-std::int64_t MeshGraph::NumberOfEdgeBlocks() const
-{
-  return (static_cast<std::int64_t>(this->PointCount) + EdgeBlock - 1) / EdgeBlock;
-}
-
-std::pair<double, std::int64_t> MeshGraph::BlockEdgeLengths(
-  const double* points, std::int64_t block) const
-{
   double sum = 0.0;
   std::int64_t count = 0;
-  const auto first = static_cast<VertexId>(block * EdgeBlock);
-  const auto end = static_cast<VertexId>(
-    std::min<std::int64_t>(this->PointCount, (block + 1) * static_cast<std::int64_t>(EdgeBlock)));
   // The sampled points: the multiples of the stride.
   const std::int64_t stride = std::max<VertexId>(1, this->EdgeStride());
-  for (std::int64_t sample = (first + stride - 1) / stride * stride; sample < end; sample += stride)
+  for (std::int64_t sample = 0; sample < this->PointCount; sample += stride)
   {
     const auto p = static_cast<VertexId>(sample);
     // Each edge once, from its smaller end: the neighbours above p, a suffix of the sorted
@@ -563,18 +547,6 @@ std::pair<double, std::int64_t> MeshGraph::BlockEdgeLengths(
     }
   }
   return { sum, count };
-}
-
-std::pair<double, std::int64_t> MeshGraph::AddEdgeLengths(
-  const std::vector<std::pair<double, std::int64_t>>& blocks)
-{
-  std::pair<double, std::int64_t> total{ 0.0, 0 };
-  for (const auto& block : blocks)
-  {
-    total.first += block.first;
-    total.second += block.second;
-  }
-  return total;
 }
 
 bool MeshGraph::SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const

@@ -174,8 +174,10 @@ public:
   /// end, as every edge is counted): an estimate in O(EdgeSamples), the same for the same
   /// points whoever asks.
   double MeanEdgeLength(const double* points) const;
-  /// MeanEdgeLength's sum and count (pieces of a mesh add theirs).
+  /// MeanEdgeLength's sum and count (pieces of a mesh add theirs), and their mean (0 for
+  /// no edges). O(EdgeSamples) edges: one pass, no threads needed.
   std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
+  static double MeanOf(const std::pair<double, std::int64_t>& edges);
   /// The most points whose edges MeanEdgeLength measures, and the stride that keeps it so.
   static constexpr VertexId EdgeSamples = 1 << 13;
   VertexId EdgeStride() const
@@ -183,16 +185,6 @@ public:
     return static_cast<VertexId>(
       (std::int64_t{ this->PointCount } + EdgeSamples - 1) / EdgeSamples);
   }
-
-  /// EdgeLengths adds up blocks of this many points (the edges from their smaller end, of
-  /// the points EdgeStride() picks), each from zero, in block order: the same sum whether
-  /// the blocks are measured one after another or by threads (BlockEdgeLengths is thread
-  /// safe).
-  static constexpr VertexId EdgeBlock = 1 << 16;
-  std::int64_t NumberOfEdgeBlocks() const;
-  std::pair<double, std::int64_t> BlockEdgeLengths(const double* points, std::int64_t block) const;
-  static std::pair<double, std::int64_t> AddEdgeLengths(
-    const std::vector<std::pair<double, std::int64_t>>& blocks);
 
 private:
   friend class LinkWalk;
