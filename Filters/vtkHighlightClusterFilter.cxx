@@ -89,6 +89,41 @@ void CopyToDouble(vtkDataArray* array, std::vector<double>& out)
   }
 }
 
+/// Whether the core reads `array` as it is: float or double, 3 components.
+bool Viewable(vtkDataArray* array)
+{
+  return array && array->GetNumberOfComponents() == 3 &&
+    (vtkFloatArray::FastDownCast(array) || vtkDoubleArray::FastDownCast(array));
+}
+
+/// The values of a Viewable array.
+toon::Coordinates ViewOf(vtkDataArray* array)
+{
+  if (vtkFloatArray* floats = vtkFloatArray::FastDownCast(array))
+  {
+    return floats->GetPointer(0);
+  }
+  return vtkDoubleArray::FastDownCast(array)->GetPointer(0);
+}
+
+/**
+ * `array` for the core to read: viewed (held in `viewed`) where it is Viewable, else copied
+ * to double into `copy` (`viewed` null). A float mesh of 10^7 points saves 24 bytes a point
+ * this way for its points and as many for its normals.
+ */
+void ViewOrCopy(
+  vtkDataArray* array, vtkSmartPointer<vtkDataArray>& viewed, std::vector<double>& copy)
+{
+  if (Viewable(array))
+  {
+    viewed = array;
+    std::vector<double>().swap(copy);
+    return;
+  }
+  viewed = nullptr;
+  CopyToDouble(array, copy);
+}
+
 /// Shades every point in parallel (Exhaustive mode): the float pass where it applies, else
 /// the double reference.
 struct ShadeFunctor
@@ -122,7 +157,8 @@ namespace
 constexpr std::int64_t ParallelFrom = 65536;
 
 /// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
-void RefitPatches(toon::NormalConePatches& patches, const double* points, const double* normals)
+void RefitPatches(
+  toon::NormalConePatches& patches, toon::Coordinates points, toon::Coordinates normals)
 {
   patches.PrepareRefit(points, normals);
   vtkSMPTools::For(0, patches.NumberOfPatches(),
@@ -153,8 +189,22 @@ struct MeshState
   bool PatchesBuilt = false;
   bool Distributed = false;  ///< built for a piece of a distributed mesh (see SharedGroups)
   bool NormalsFresh = false; ///< Update made new normals: FinishNormals() follows
+  // The points and normals the core reads: the input's own arrays where they are float or
+  // double (ViewedPoints, ViewedNormals), else copies in double (Points, Normals); computed
+  // normals are in Normals. PointValues() and NormalValues() view whichever it is.
+  vtkSmartPointer<vtkDataArray> ViewedPoints;
+  vtkSmartPointer<vtkDataArray> ViewedNormals;
   std::vector<double> Points;
   std::vector<double> Normals;
+  toon::Coordinates PointValues() const
+  {
+    return this->ViewedPoints ? ViewOf(this->ViewedPoints) : this->Points.data();
+  }
+  toon::Coordinates NormalValues() const
+  {
+    return this->ViewedNormals ? ViewOf(this->ViewedNormals) : this->Normals.data();
+  }
+  toon::VertexId PointCount() const { return this->Graph.NumberOfPoints(); }
   /// NormalSmoothing: the normals averaged over SmoothingRings rings (empty when 0).
   std::vector<double> SmoothedNormals;
   int SmoothingRings = 0;
@@ -202,7 +252,7 @@ struct MeshState
       this->PositionSampledFraction != fraction || this->PositionSampledSeed != seed)
     {
       this->PositionSampled = toon::HighlightClusterSearch::PositionSamples(
-        this->Points.data(), static_cast<toon::VertexId>(this->Points.size() / 3), fraction, seed);
+        this->PointValues(), this->PointCount(), fraction, seed);
       this->PositionSampledTime = this->PointsTime;
       this->PositionSampledFraction = fraction;
       this->PositionSampledSeed = seed;
@@ -243,7 +293,8 @@ struct MeshState
   bool ArraysHoldLastRun = false;
   bool ScratchClean = false; ///< the scratch fields are unshaded everywhere
 
-  /// It holds nothing of the mesh itself: the mesh's own lifetime decides.
+  /// It holds the mesh's point and normal arrays it reads in place, not the mesh's points
+  /// (vtkPoints): the mesh's own lifetime decides.
   static bool Orphaned() { return false; }
 
   /// Whether `input` is still the mesh this state was built from.
@@ -296,20 +347,21 @@ struct MeshState
   }
 
   /// The float copy of the points and of `normals` (the classifying ones).
-  const toon::FloatShadingPoints& FloatPoints(const double* normals)
+  const toon::FloatShadingPoints& FloatPoints(toon::Coordinates normals)
   {
     if (!this->FloatShadingMade)
     {
-      const auto n = static_cast<toon::VertexId>(this->Points.size() / 3);
-      this->FloatShading.Prepare(this->Points.data(), n);
+      const toon::VertexId n = this->PointCount();
+      const toon::Coordinates points = this->PointValues();
+      this->FloatShading.Prepare(points, n);
       vtkSMPThreadLocal<double> radius(0.0); // the largest is the same however split
       vtkSMPTools::For(0, n,
         [&](vtkIdType first, vtkIdType end)
         {
           double& mine = radius.Local();
           mine = std::max(mine,
-            this->FloatShading.Convert(this->Points.data(), normals,
-              static_cast<toon::VertexId>(first), static_cast<toon::VertexId>(end)));
+            this->FloatShading.Convert(points, normals, static_cast<toon::VertexId>(first),
+              static_cast<toon::VertexId>(end)));
         });
       double largest = 0.0;
       for (const double r : radius)
@@ -381,13 +433,24 @@ struct MeshState
     this->SharedSums.clear();
     if (vtkDataArray* normals = UsableNormals(input))
     {
-      CopyToDouble(normals, this->Normals);
+      // Distributed, the normals of points only ghost cells use are cleared: in a copy.
+      if (this->Distributed)
+      {
+        this->ViewedNormals = nullptr;
+        CopyToDouble(normals, this->Normals);
+      }
+      else
+      {
+        ViewOrCopy(normals, this->ViewedNormals, this->Normals);
+      }
       this->ComputedNormals = nullptr;
       this->ClearGhostOnlyNormals(polygons, ghosts);
       return;
     }
-    toon::ReserveHuge(this->Normals, this->Points.size());
-    this->Normals.resize(this->Points.size());
+    this->ViewedNormals = nullptr;
+    const std::size_t values = 3 * static_cast<std::size_t>(this->PointCount());
+    toon::ReserveHuge(this->Normals, values);
+    this->Normals.resize(values);
     // Without welded duplicates a point's sum is its own: summed in place.
     std::vector<double> welded;
     if (this->Graph.NumberOfWeldedVertices() != this->Graph.NumberOfPoints())
@@ -416,7 +479,7 @@ struct MeshState
         for (vtkIdType part = first; part < end; ++part)
         {
           this->Graph.PartNormalSums(
-            this->Points.data(), polygons, skip, static_cast<int>(part), this->NormalPlan, sums);
+            this->PointValues(), polygons, skip, static_cast<int>(part), this->NormalPlan, sums);
         }
       });
     toon::MeshGraph::AddQueuedNormalSums(this->NormalPlan, sums);
@@ -491,8 +554,8 @@ struct MeshState
     keys.reserve(this->SharedGroups.size());
     for (const toon::VertexId group : this->SharedGroups)
     {
-      keys.push_back(toon::PointKey::Of(
-        this->Points.data() + 3 * std::size_t(this->Graph.WeldGroupFirst(group))));
+      keys.push_back(
+        toon::PointKey::Of(this->PointValues().Get(this->Graph.WeldGroupFirst(group)).data()));
     }
     return keys;
   }
@@ -536,12 +599,12 @@ struct MeshState
     if (this->SmoothingRings > 0)
     {
       this->Graph.SmoothNormals(
-        this->Normals.data(), this->SmoothingRings, this->SmoothedNormals.data());
+        this->NormalValues(), this->SmoothingRings, this->SmoothedNormals.data());
     }
     if (this->PatchesBuilt)
     {
-      RefitPatches(this->Patches, this->Points.data(),
-        this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->Normals.data());
+      RefitPatches(this->Patches, this->PointValues(),
+        this->SmoothingRings > 0 ? this->SmoothedNormals.data() : this->NormalValues());
     }
   }
 
@@ -585,11 +648,11 @@ struct MeshState
     this->Tracker.Reset();
     this->Distributed = distributed;
     ++built;
-    CopyToDouble(input->GetPoints()->GetData(), this->Points);
+    ViewOrCopy(input->GetPoints()->GetData(), this->ViewedPoints, this->Points);
     vtkToonPolygons collected;
     collected.Collect(input);
     const toon::PolygonList polygons = collected.List();
-    if (!this->Graph.Build(this->Points.data(), input->GetNumberOfPoints(), polygons, error))
+    if (!this->Graph.Build(this->PointValues(), input->GetNumberOfPoints(), polygons, error))
     {
       return false;
     }
@@ -598,7 +661,7 @@ struct MeshState
       distributed ? vtkToonPolygons::GhostPolygons(input) : std::vector<std::uint8_t>();
     this->FindSharedGroups(polygons, ghosts);
     this->UpdateNormals(input, polygons, ghosts, true);
-    this->Edges = this->Graph.EdgeLengths(this->Points.data());
+    this->Edges = this->Graph.EdgeLengths(this->PointValues());
     this->RecordInput(input, fingerprint);
     return true;
   }
@@ -606,8 +669,8 @@ struct MeshState
   /// Update's time step: new points or normals on the same graph.
   void Refit(vtkPolyData* input, std::uint64_t fingerprint)
   {
-    CopyToDouble(input->GetPoints()->GetData(), this->Points);
-    const bool regrouped = this->Graph.UpdatePoints(this->Points.data());
+    ViewOrCopy(input->GetPoints()->GetData(), this->ViewedPoints, this->Points);
+    const bool regrouped = this->Graph.UpdatePoints(this->PointValues());
     if (regrouped)
     {
       this->NormalPlan = {}; // the groups the plan names changed
@@ -627,7 +690,7 @@ struct MeshState
       }
     }
     this->UpdateNormals(input, collected.List(), ghosts, false);
-    this->Edges = this->Graph.EdgeLengths(this->Points.data());
+    this->Edges = this->Graph.EdgeLengths(this->PointValues());
     if (regrouped)
     {
       this->PatchesBuilt = false; // welds changed: the partition follows the new graph
@@ -641,7 +704,7 @@ struct MeshState
    * rebuilds the exact search's patches (their cones bound these normals) and restarts the
    * searches' frame coherence.
    */
-  const double* ClassifyingNormals(int rings)
+  toon::Coordinates ClassifyingNormals(int rings)
   {
     if (rings != this->SmoothingRings)
     {
@@ -649,8 +712,8 @@ struct MeshState
       this->SmoothedNormals.clear();
       if (rings > 0)
       {
-        this->SmoothedNormals.resize(this->Normals.size());
-        this->Graph.SmoothNormals(this->Normals.data(), rings, this->SmoothedNormals.data());
+        this->SmoothedNormals.resize(3 * static_cast<std::size_t>(this->PointCount()));
+        this->Graph.SmoothNormals(this->NormalValues(), rings, this->SmoothedNormals.data());
       }
       this->PatchesBuilt = false;
       this->FloatShadingMade = false;
@@ -660,7 +723,7 @@ struct MeshState
         search.ResetCoherence();
       }
     }
-    return rings > 0 ? this->SmoothedNormals.data() : this->Normals.data();
+    return rings > 0 ? this->SmoothedNormals.data() : this->NormalValues();
   }
 
   /// Distributed: SmoothedNormals were made over every piece for `rings` rings; what
@@ -677,7 +740,7 @@ struct MeshState
     }
     if (this->PatchesBuilt)
     {
-      RefitPatches(this->Patches, this->Points.data(), this->SmoothedNormals.data());
+      RefitPatches(this->Patches, this->PointValues(), this->SmoothedNormals.data());
     }
     this->FloatShadingMade = false;
     this->ArraysHoldLastRun = false;
@@ -870,7 +933,7 @@ private:
         if (cache->IsShared[group] && cache->SeamSent[group] != cache->SeamEpoch)
         {
           cache->SeamSent[group] = cache->SeamEpoch;
-          send.push_back(toon::PointKey::Of(cache->Points.data() + 3 * std::size_t(p)));
+          send.push_back(toon::PointKey::Of(cache->PointValues().Get(p).data()));
         }
       }
     }
@@ -936,7 +999,7 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
   // Light 0 writes into the output, which holds its last run unless something else wrote
   // it; the others into the scratch, which a sparse run leaves unshaded.
   const bool holdsLastRun = light == 0 ? cache.ArraysHoldLastRun : cache.ScratchClean;
-  const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
+  const auto n = static_cast<vtkIdType>(cache.PointCount());
   bool wroteEveryPoint = false;
   if (settings.Mode == vtkHighlightClusterFilter::Exact &&
     (!model || toon::NormalConePatches::IsSimilarity(model)))
@@ -948,7 +1011,7 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
       const auto patchSize = static_cast<std::int32_t>(std::clamp<vtkIdType>(n / 2048, 8, 64));
       // The cones bound the normals the search classifies with (NormalSmoothing's or the
       // true ones): those the shading reads.
-      cache.Patches.Build(cache.Graph, cache.Points.data(), shading.Normal(0), patchSize);
+      cache.Patches.Build(cache.Graph, shading.Points(), shading.Normals(), patchSize);
       cache.PatchesBuilt = true;
     }
     parameters.Mode = toon::SearchMode::Exact;
@@ -960,7 +1023,7 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
     std::unique_ptr<toon::FastShadingPass> fast;
     if (toon::FastShadingPass::Applies(material, model != nullptr))
     {
-      fast = std::make_unique<toon::FastShadingPass>(cache.FloatPoints(shading.Normal(0)), shading,
+      fast = std::make_unique<toon::FastShadingPass>(cache.FloatPoints(shading.Normals()), shading,
         material, view, thresholds[0], thresholds[1]);
     }
     vtkSMPTools::For(
@@ -1419,7 +1482,7 @@ void AssignTracks(MeshState& cache, FoundClusters& found, bool track)
     input.Centers.push_back({ cluster.Center[0], cluster.Center[1], cluster.Center[2] });
   }
   input.Reach = toon::ClusterReach(
-    cache.Points.data(), found.Members, found.Offsets, input.Centers, 2.0 * cache.MeanEdgeLength());
+    cache.PointValues(), found.Members, found.Offsets, input.Centers, 2.0 * cache.MeanEdgeLength());
   input.Lights = found.Lights;
   found.Tracks = cache.Tracker.Update(input);
   found.Tracked = true;
@@ -1439,7 +1502,7 @@ bool SearchLights(MeshState& cache,
   const double thresholds[2], const toon::PointFields& fields, FoundClusters& result,
   vtkIdType& shaded, RandomizedAcrossPieces* randomized)
 {
-  const auto n = static_cast<vtkIdType>(cache.Points.size() / 3);
+  const auto n = static_cast<vtkIdType>(cache.PointCount());
   if (lights.empty())
   {
     // No light on and none created: every point is dark.
@@ -1447,7 +1510,7 @@ bool SearchLights(MeshState& cache,
     std::fill_n(fields.Label, n, static_cast<std::uint8_t>(toon::ToonLabel::Dark));
     std::fill_n(fields.ClusterId, n, -1);
   }
-  const double* normals = cache.ClassifyingNormals(settings.NormalSmoothing);
+  const toon::Coordinates normals = cache.ClassifyingNormals(settings.NormalSmoothing);
   // The output holds the last execution's merge of every light: light 0's search resets
   // its own points, the other lights' merged points are reset here.
   std::swap(cache.ExtraReset, cache.ExtraWritten);
@@ -1474,7 +1537,7 @@ bool SearchLights(MeshState& cache,
     toon::Material lit = material;
     lit.LightIntensity = lights[l].Intensity;
     const toon::VertexShading shading(
-      cache.Points.data(), normals, lit, view, transform.ModelOrNull(), transform.NormalOrNull());
+      cache.PointValues(), normals, lit, view, transform.ModelOrNull(), transform.NormalOrNull());
     std::vector<toon::HighlightCluster> found;
     const bool sparseLight = SearchLight(cache, l, settings, shading, lit, view,
       transform.ModelOrNull(), thresholds, target, found, shaded, randomized);
@@ -1632,7 +1695,7 @@ void SmoothNormalsAcrossPieces(MeshState* cache, const vtkToonPieces& pieces, in
   }
   const toon::MeshGraph* graph = cache ? &cache->Graph : nullptr;
   const auto point = [&](toon::VertexId p)
-  { return toon::PointKey::Of(cache->Points.data() + 3 * std::size_t(p)); };
+  { return toon::PointKey::Of(cache->PointValues().Get(p).data()); };
   for (int ring = 0; ring < rings; ++ring)
   {
     std::vector<Link> mine;
@@ -1718,7 +1781,7 @@ void SmoothNormalsAcrossPieces(MeshState* cache, const vtkToonPieces& pieces, in
  * the global ids in `fields`. `cache` is null for a piece without points.
  */
 void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkDataArray* globalIds,
-  const double* normals, const toon::PointFields& fields, FoundClusters& found)
+  toon::Coordinates normals, const toon::PointFields& fields, FoundClusters& found)
 {
   const int rank = pieces.Rank();
 
@@ -1734,15 +1797,15 @@ void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkD
     for (std::int64_t m = found.Offsets[c]; m < end(c); ++m)
     {
       const std::int64_t p = found.Members[m];
-      const double* x = cache->Points.data() + 3 * p;
+      const std::array<double, 3> x = cache->PointValues().Get(p);
       double unit[3];
-      toon::MeshGraph::UnitNormal(normals + 3 * p, unit);
+      toon::MeshGraph::UnitNormal(normals.Get(p).data(), unit);
       const double intensity = fields.Intensity[p];
       const std::int64_t order = pieces.OrderKey(globalIds, p);
       if (cache->IsShared[cache->Graph.WeldGroup(static_cast<toon::VertexId>(p))])
       {
         toon::SharedMember member;
-        member.Key = toon::PointKey::Of(x);
+        member.Key = toon::PointKey::Of(x.data());
         member.Cluster = static_cast<std::int32_t>(c);
         member.Intensity = intensity;
         std::copy(unit, unit + 3, member.Normal);
@@ -1753,7 +1816,7 @@ void MergeAcrossPieces(const MeshState* cache, const vtkToonPieces& pieces, vtkD
       }
       if (part.Count++ == 0)
       {
-        std::copy(x, x + 3, part.Origin);
+        std::copy(x.begin(), x.end(), part.Origin);
         part.FirstOrder = order;
       }
       for (int j = 0; j < 3; ++j)
@@ -1883,7 +1946,7 @@ void TrackAcrossPieces(toon::ClusterTracker& tracker, const MeshState* cache,
   if (cache)
   {
     radius =
-      toon::ClusterReach(cache->Points.data(), found.Members, found.Offsets, input.Centers, 0.0);
+      toon::ClusterReach(cache->PointValues(), found.Members, found.Offsets, input.Centers, 0.0);
     edges[0] = cache->Edges.first; // measured when the mesh changed
     edges[1] = static_cast<double>(cache->Edges.second);
   }
@@ -2061,7 +2124,8 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
   if (pieces.Distributed())
   {
     MergeAcrossPieces(cache, pieces, globalIds,
-      cache ? cache->ClassifyingNormals(settings.NormalSmoothing) : nullptr, fields, found);
+      cache ? cache->ClassifyingNormals(settings.NormalSmoothing) : toon::Coordinates(), fields,
+      found);
     // A piece's new mesh is a new mesh for every rank: the tracks start afresh.
     if (pieces.Any(this->MeshBuildCount != builds) || !this->TrackClusters)
     {

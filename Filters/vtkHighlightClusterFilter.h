@@ -322,9 +322,10 @@ public:
   static bool GetAutomaticThreading();
 
   /**
-   * The bytes the filter holds for its meshes between executions (copies of the points and
-   * normals, the graph, the exact search's patches, the searches' state, the output arrays
-   * it reuses), for the memory report; divide by the points for bytes per vertex.
+   * The bytes the filter holds for its meshes between executions (the normals it computed,
+   * the graph, the exact search's patches, the searches' state, the output arrays it
+   * reuses; float and double points and normals are read in place, others copied to double
+   * and counted), for the memory report; divide by the points for bytes per vertex.
    */
   vtkTypeInt64 GetStateBytes();
 

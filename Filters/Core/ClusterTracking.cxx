@@ -28,7 +28,7 @@ double Distance(const std::array<double, 3>& a, const std::array<double, 3>& b)
 }
 }
 
-std::vector<double> ClusterReach(const double* points, const std::vector<std::int64_t>& members,
+std::vector<double> ClusterReach(Coordinates points, const std::vector<std::int64_t>& members,
   const std::vector<std::int64_t>& offsets, const std::vector<std::array<double, 3>>& centers,
   double slide)
 {
@@ -39,8 +39,7 @@ std::vector<double> ClusterReach(const double* points, const std::vector<std::in
     const auto range = Range(members, offsets, c);
     for (std::size_t j = range.first; j < range.second; ++j)
     {
-      const double* p = points + 3 * members[j];
-      radius = std::max(radius, Distance({ p[0], p[1], p[2] }, centers[c]));
+      radius = std::max(radius, Distance(points.Get(members[j]), centers[c]));
     }
     reach[c] += radius;
   }

@@ -27,6 +27,8 @@
 #ifndef ToonHighlights_ClusterTracking_h
 #define ToonHighlights_ClusterTracking_h
 
+#include "Coordinates.h"
+
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -57,7 +59,7 @@ struct TrackState
  * from its centre) plus `slide`. `points` holds xyz per point; the members and offsets are
  * as in TrackingInput.
  */
-std::vector<double> ClusterReach(const double* points, const std::vector<std::int64_t>& members,
+std::vector<double> ClusterReach(Coordinates points, const std::vector<std::int64_t>& members,
   const std::vector<std::int64_t>& offsets, const std::vector<std::array<double, 3>>& centers,
   double slide);
 

@@ -115,30 +115,34 @@ inline __attribute__((always_inline)) void RaiseLanes(
 }
 }
 
-void FloatShadingPoints::Assign(const double* points, const double* normals, VertexId count)
+void FloatShadingPoints::Assign(Coordinates points, Coordinates normals, VertexId count)
 {
   this->Prepare(points, count);
   this->Radius = this->Convert(points, normals, 0, count);
 }
 
-void FloatShadingPoints::Prepare(const double* points, VertexId count)
+void FloatShadingPoints::Prepare(Coordinates points, VertexId count)
 {
   const auto n = static_cast<std::size_t>(count);
   constexpr double Infinity = std::numeric_limits<double>::infinity();
   double low[3] = { Infinity, Infinity, Infinity };
   double high[3] = { -Infinity, -Infinity, -Infinity };
-  for (std::size_t p = 0; p < n; ++p)
-  {
-    const double* x = points + 3 * p;
-    if (IsFinite3(x))
+  points.Visit(
+    [&](const auto* values)
     {
-      for (int k = 0; k < 3; ++k)
+      for (std::size_t p = 0; p < n; ++p)
       {
-        low[k] = std::min(low[k], x[k]);
-        high[k] = std::max(high[k], x[k]);
+        const auto* x = values + 3 * p;
+        if (IsFinite3(x))
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            low[k] = std::min(low[k], static_cast<double>(x[k]));
+            high[k] = std::max(high[k], static_cast<double>(x[k]));
+          }
+        }
       }
-    }
-  }
+    });
   for (int k = 0; k < 3; ++k)
   {
     this->Center[k] = low[k] <= high[k] ? 0.5 * low[k] + 0.5 * high[k] : 0.0;
@@ -205,8 +209,7 @@ inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const dou
 __attribute__((target_clones("avx2", "default")))
 #endif
 double
-FloatShadingPoints::Convert(
-  const double* points, const double* normals, VertexId begin, VertexId end)
+FloatShadingPoints::Convert(Coordinates points, Coordinates normals, VertexId begin, VertexId end)
 {
   // In chunks: the interleaved coordinates copied apart first.
   double in[6][ConvertChunk];
@@ -216,14 +219,23 @@ FloatShadingPoints::Convert(
        first += ConvertChunk)
   {
     const std::size_t count = std::min(ConvertChunk, static_cast<std::size_t>(end) - first);
-    for (std::size_t i = 0; i < count; ++i)
+    // Rows 0-2 the points, 3-5 the normals.
+    const auto copyApart = [&](const Coordinates& values, int row)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        in[k][i] = points[3 * (first + i) + k];
-        in[3 + k][i] = normals[3 * (first + i) + k];
-      }
-    }
+      values.Visit(
+        [&](const auto* typed)
+        {
+          for (std::size_t i = 0; i < count; ++i)
+          {
+            for (int k = 0; k < 3; ++k)
+            {
+              in[row + k][i] = typed[3 * (first + i) + k];
+            }
+          }
+        });
+    };
+    copyApart(points, 0);
+    copyApart(normals, 3);
     ConvertPoints(in, this->Center, count, this->X.data() + first, this->Y.data() + first,
       this->Z.data() + first, this->NX.data() + first, this->NY.data() + first,
       this->NZ.data() + first, this->Usable.data() + first, counted);

@@ -34,15 +34,15 @@ class FloatShadingPoints
 {
 public:
   /// Converts `count` points and normals (3 doubles each, as VertexShading reads them).
-  void Assign(const double* points, const double* normals, VertexId count);
+  void Assign(Coordinates points, Coordinates normals, VertexId count);
 
   /**
    * Assign in steps, for threads: Prepare (the centre, the arrays sized), Convert on
    * disjoint ranges covering [0, count) (thread safe; returns the range's largest distance
    * from the centre), then SetRadius with the largest of those. The same result as Assign.
    */
-  void Prepare(const double* points, VertexId count);
-  double Convert(const double* points, const double* normals, VertexId begin, VertexId end);
+  void Prepare(Coordinates points, VertexId count);
+  double Convert(Coordinates points, Coordinates normals, VertexId begin, VertexId end);
   void SetRadius(double radius) { this->Radius = radius; }
 
   VertexId Size() const { return static_cast<VertexId>(this->Usable.size()); }

@@ -102,10 +102,10 @@ void SortPointIds(VertexId* begin, VertexId* end, std::vector<VertexId>& scratch
 }
 }
 
-VertexShading::VertexShading(const double* points, const double* normals, const Material& material,
+VertexShading::VertexShading(Coordinates points, Coordinates normals, const Material& material,
   const ViewSetup& view, const double* modelMatrix, const double* normalMatrix)
-  : Points(points)
-  , Normals(normals)
+  : PointValues(points)
+  , NormalValues(normals)
   , Coefficients(material)
   , View(view)
   , Transformed(modelMatrix != nullptr && normalMatrix != nullptr)
@@ -291,7 +291,7 @@ std::vector<VertexId> HighlightClusterSearch::PieceSamples(
 }
 
 std::vector<VertexId> HighlightClusterSearch::PositionSamples(
-  const double* points, VertexId n, double fraction, std::uint64_t seed)
+  Coordinates points, VertexId n, double fraction, std::uint64_t seed)
 {
   std::vector<VertexId> samples;
   // Sampled when the hash falls below fraction * 2^64 (every point at 1).
@@ -299,7 +299,7 @@ std::vector<VertexId> HighlightClusterSearch::PositionSamples(
   const auto below = static_cast<std::uint64_t>(std::ldexp(std::max(fraction, 0.0), 64));
   for (VertexId p = 0; p < n; ++p)
   {
-    const PointKey key = PointKey::Of(points + 3 * static_cast<std::int64_t>(p));
+    const PointKey key = PointKey::Of(points.Get(p).data());
     std::uint64_t h = Mix(seed ^ 0x9e3779b97f4a7c15ULL);
     for (const std::uint64_t bits : key.Bits)
     {
@@ -473,12 +473,12 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
       const double* h = halfVector.Direction;
       const VertexId* members = patches.PatchBegin(*patch);
       const std::int64_t count = patches.PatchEnd(*patch) - members;
-      const double* points = patches.Points();
-      const double* normals = patches.Normals();
+      const Coordinates& points = shading.Points();
+      const Coordinates& normals = shading.Normals();
       for (std::int64_t k = 0; k < count; ++k)
       {
         const VertexId p = members[k];
-        const double* m = normals + 3 * static_cast<std::int64_t>(p);
+        const std::array<double, 3> m = normals.Get(p);
         if (limit > 0.0)
         {
           const double d = m[0] * h[0] + m[1] * h[1] + m[2] * h[2];
@@ -488,8 +488,7 @@ void HighlightClusterSearch::SearchExact(const MeshGraph& graph, const NormalCon
           }
         }
         double intensity = 0.0;
-        const bool shaded =
-          shading.ShadeAt(points + 3 * static_cast<std::int64_t>(p), m, intensity);
+        const bool shaded = shading.ShadeAt(points.Get(p).data(), m.data(), intensity);
         const ToonLabel label = shaded
           ? ClassifyIntensity(intensity, parameters.BrightThreshold, parameters.SpecularThreshold)
           : ToonLabel::Dark;
@@ -581,7 +580,7 @@ void HighlightClusterSearch::Finish(
     sortedOffsets.push_back(sortedOffsets.back() + (end - begin));
     out.VertexCount = static_cast<std::int32_t>(end - begin);
     // Sums relative to the first point keep precision for meshes far from the origin.
-    const double* origin = shading.Point(this->Members[begin]);
+    const std::array<double, 3> origin = shading.Point(this->Members[begin]);
     double offset[3] = { 0.0, 0.0, 0.0 };
     double normal[3] = { 0.0, 0.0, 0.0 };
     for (std::int64_t k = begin; k < end; ++k)
@@ -589,8 +588,8 @@ void HighlightClusterSearch::Finish(
       const VertexId p = this->Members[k];
       sorted.push_back(p);
       fields.ClusterId[p] = id;
-      const double* x = shading.Point(p);
-      const double* nrm = shading.Normal(p);
+      const std::array<double, 3> x = shading.Point(p);
+      const std::array<double, 3> nrm = shading.Normal(p);
       const double length = std::sqrt(nrm[0] * nrm[0] + nrm[1] * nrm[1] + nrm[2] * nrm[2]);
       for (int j = 0; j < 3; ++j)
       {
@@ -613,8 +612,8 @@ void HighlightClusterSearch::Finish(
       std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     if (!(length > 1e-9 * count))
     {
-      const double* peak = shading.Normal(out.PeakVertex);
-      std::copy(peak, peak + 3, normal);
+      const std::array<double, 3> peak = shading.Normal(out.PeakVertex);
+      std::copy(peak.begin(), peak.end(), normal);
       length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
     }
     for (int j = 0; j < 3; ++j)

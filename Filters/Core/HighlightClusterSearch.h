@@ -19,6 +19,7 @@
 #ifndef ToonHighlights_HighlightClusterSearch_h
 #define ToonHighlights_HighlightClusterSearch_h
 
+#include "Coordinates.h"
 #include "HeldBytes.h"
 #include "MeshGraph.h"
 #include "ReflectionModel.h"
@@ -41,27 +42,27 @@ namespace toon
 class VertexShading
 {
 public:
-  VertexShading(const double* points, const double* normals, const Material& material,
+  VertexShading(Coordinates points, Coordinates normals, const Material& material,
     const ViewSetup& view, const double* modelMatrix = nullptr,
     const double* normalMatrix = nullptr);
 
   /// Intensity and label of point `p`; false (and 0, Dark) for an unshadeable point.
   bool Shade(VertexId p, double& intensity) const
   {
-    return this->ShadeAt(this->Point(p), this->Normal(p), intensity);
+    return this->ShadeAt(this->Point(p).data(), this->Normal(p).data(), intensity);
   }
   /// The same for a point and normal given directly (copies kept in another order).
   bool ShadeAt(const double* point, const double* normal, double& intensity) const;
 
-  const double* Point(VertexId p) const { return this->Points + 3 * static_cast<std::int64_t>(p); }
-  const double* Normal(VertexId p) const
-  {
-    return this->Normals + 3 * static_cast<std::int64_t>(p);
-  }
+  std::array<double, 3> Point(VertexId p) const { return this->PointValues.Get(p); }
+  std::array<double, 3> Normal(VertexId p) const { return this->NormalValues.Get(p); }
+  /// The points and normals it shades (views of the caller's arrays).
+  const Coordinates& Points() const { return this->PointValues; }
+  const Coordinates& Normals() const { return this->NormalValues; }
 
 private:
-  const double* Points;
-  const double* Normals;
+  Coordinates PointValues;
+  Coordinates NormalValues;
   Material Coefficients;
   ViewSetup View;
   bool Transformed = false;
@@ -225,7 +226,7 @@ public:
    * `seed` (-0 as +0), so a mesh split into pieces any way samples the same positions.
    */
   static std::vector<VertexId> PositionSamples(
-    const double* points, VertexId n, double fraction, std::uint64_t seed);
+    Coordinates points, VertexId n, double fraction, std::uint64_t seed);
 
 private:
   /// Breadth-first growth from `seed` over specular points; appends them to Members.

@@ -16,8 +16,8 @@
 
 namespace toon
 {
-bool MeshGraph::Build(const double* points, std::int64_t numberOfPoints,
-  const PolygonList& polygons, std::string* error)
+bool MeshGraph::Build(
+  Coordinates points, std::int64_t numberOfPoints, const PolygonList& polygons, std::string* error)
 {
   if (numberOfPoints < 0 || numberOfPoints >= std::numeric_limits<VertexId>::max())
   {
@@ -129,12 +129,13 @@ std::uint64_t CoordinateBits(double x)
   return bits;
 }
 
-std::uint64_t HashPoint(const double* x)
+template <typename Real>
+std::uint64_t HashPoint(const Real* x)
 {
   std::uint64_t h = 0x9e3779b97f4a7c15ULL;
   for (int k = 0; k < 3; ++k)
   {
-    h = (h ^ CoordinateBits(x[k])) * 0xbf58476d1ce4e5b9ULL;
+    h = (h ^ CoordinateBits(static_cast<double>(x[k]))) * 0xbf58476d1ce4e5b9ULL;
     h ^= h >> 29;
   }
   return h;
@@ -142,7 +143,15 @@ std::uint64_t HashPoint(const double* x)
 }
 
 VertexId MeshGraph::GroupCoincident(
-  const double* points, std::vector<VertexId>& groupOf, bool fresh) const
+  Coordinates points, std::vector<VertexId>& groupOf, bool fresh) const
+{
+  return points.Visit(
+    [&](const auto* values) { return this->GroupCoincidentIn(values, groupOf, fresh); });
+}
+
+template <typename Real>
+VertexId MeshGraph::GroupCoincidentIn(
+  const Real* points, std::vector<VertexId>& groupOf, bool fresh) const
 {
   // Weld groups: equal finite coordinates form a group, numbered in order of each group's
   // smallest point id. One pass in id order over an open-addressing table of the first
@@ -185,7 +194,7 @@ VertexId MeshGraph::GroupCoincident(
     {
       hashOf(p + Ahead);
     }
-    const double* x = points + 3 * static_cast<std::int64_t>(p);
+    const Real* x = points + 3 * static_cast<std::int64_t>(p);
     if (!IsFinite3(x))
     {
       groupOf[p] = groups++;
@@ -205,7 +214,7 @@ VertexId MeshGraph::GroupCoincident(
       if (entry >> 32U == tag)
       {
         const auto first = static_cast<VertexId>((entry & 0xffffffffU) - 1);
-        const double* y = points + 3 * static_cast<std::int64_t>(first);
+        const Real* y = points + 3 * static_cast<std::int64_t>(first);
         if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
         {
           groupOf[p] = groupOf[first];
@@ -247,12 +256,12 @@ void MeshGraph::IndexWelds(VertexId groups)
   }
 }
 
-void MeshGraph::Weld(const double* points)
+void MeshGraph::Weld(Coordinates points)
 {
   this->IndexWelds(this->GroupCoincident(points, this->WeldGroupOf, true));
 }
 
-bool MeshGraph::UpdatePoints(const double* points)
+bool MeshGraph::UpdatePoints(Coordinates points)
 {
   std::vector<VertexId> groupOf;
   const VertexId groups = this->GroupCoincident(points, groupOf, false);
@@ -266,7 +275,7 @@ bool MeshGraph::UpdatePoints(const double* points)
 }
 
 void MeshGraph::ComputeWeldedNormals(
-  const double* points, const PolygonList& polygons, double* normals) const
+  Coordinates points, const PolygonList& polygons, double* normals) const
 {
   const std::vector<double> sums = this->WeldedNormalSums(points, polygons, nullptr);
   this->NormalsFromSums(sums.data(), normals);
@@ -284,16 +293,17 @@ namespace
  * enters area[1] or area[2] (x), area[2] or area[0] (y), area[0] or area[1] (z) as a
  * product with an infinite or NaN factor, which no later sum or product makes finite.
  */
-template <int Size>
-bool NewellArea(const double* points, const std::int64_t* ids, std::int64_t size, double area[3])
+template <int Size, typename Real>
+bool NewellArea(const Real* points, const std::int64_t* ids, std::int64_t size, double area[3])
 {
   const std::int64_t count = Size > 0 ? Size : size;
-  const double* origin = points + 3 * ids[0];
+  const Real* first = points + 3 * ids[0];
+  const double origin[3] = { first[0], first[1], first[2] }; // in double from here on
   area[0] = area[1] = area[2] = 0.0;
   for (std::int64_t k = 0; k < count; ++k)
   {
-    const double* a = points + 3 * ids[k];
-    const double* b = points + 3 * ids[k + 1 == count ? 0 : k + 1];
+    const Real* a = points + 3 * ids[k];
+    const Real* b = points + 3 * ids[k + 1 == count ? 0 : k + 1];
     const double ax = a[0] - origin[0], ay = a[1] - origin[1], az = a[2] - origin[2];
     const double bx = b[0] - origin[0], by = b[1] - origin[1], bz = b[2] - origin[2];
     area[0] += (ay - by) * (az + bz);
@@ -305,7 +315,7 @@ bool NewellArea(const double* points, const std::int64_t* ids, std::int64_t size
 }
 
 std::vector<double> MeshGraph::WeldedNormalSums(
-  const double* points, const PolygonList& polygons, const std::uint8_t* skip) const
+  Coordinates points, const PolygonList& polygons, const std::uint8_t* skip) const
 {
   std::vector<double> sums;
   ReserveHuge(sums, 3 * static_cast<std::size_t>(this->WeldCount));
@@ -344,7 +354,7 @@ void MeshGraph::PlanNormalSums(const PolygonList& polygons, int parts, NormalSum
   }
 }
 
-void MeshGraph::PartNormalSums(const double* points, const PolygonList& polygons,
+void MeshGraph::PartNormalSums(Coordinates points, const PolygonList& polygons,
   const std::uint8_t* skip, int part, NormalSumPlan& plan, double* sums) const
 {
   std::vector<NormalSumPlan::Addition>& queued = plan.Queued[static_cast<std::size_t>(part)];
@@ -360,8 +370,13 @@ void MeshGraph::PartNormalSums(const double* points, const PolygonList& polygons
     const std::int64_t size = polygons.Offsets[c + 1] - begin;
     const std::int64_t* ids = polygons.Connectivity + begin;
     double area[3];
-    if (!(size == 3 ? NewellArea<3>(points, ids, size, area)
-                    : NewellArea<0>(points, ids, size, area)))
+    const bool finite = points.Visit(
+      [&](const auto* values)
+      {
+        return size == 3 ? NewellArea<3>(values, ids, size, area)
+                         : NewellArea<0>(values, ids, size, area);
+      });
+    if (!finite)
     {
       continue;
     }
@@ -511,7 +526,7 @@ std::vector<VertexId> MeshGraph::BoundaryWeldGroups(
   return groups;
 }
 
-double MeshGraph::MeanEdgeLength(const double* points) const
+double MeshGraph::MeanEdgeLength(Coordinates points) const
 {
   return MeanOf(this->EdgeLengths(points));
 }
@@ -521,7 +536,7 @@ double MeshGraph::MeanOf(const std::pair<double, std::int64_t>& edges)
   return edges.second ? edges.first / static_cast<double>(edges.second) : 0.0;
 }
 
-std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) const
+std::pair<double, std::int64_t> MeshGraph::EdgeLengths(Coordinates points) const
 {
   double sum = 0.0;
   std::int64_t count = 0;
@@ -533,10 +548,10 @@ std::pair<double, std::int64_t> MeshGraph::EdgeLengths(const double* points) con
     // Each edge once, from its smaller end: the neighbours above p, a suffix of the sorted
     // list (no branch per neighbour).
     const VertexId* last = this->NeighborsEnd(p);
-    const double* a = points + 3 * static_cast<std::ptrdiff_t>(p);
+    const std::array<double, 3> a = points.Get(p);
     for (const VertexId* q = std::upper_bound(this->NeighborsBegin(p), last, p); q != last; ++q)
     {
-      const double* b = points + 3 * static_cast<std::ptrdiff_t>(*q);
+      const std::array<double, 3> b = points.Get(*q);
       const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
       const double length = Length(d);
       if (std::isfinite(length))
@@ -583,10 +598,10 @@ void MeshGraph::SetGroupNormal(VertexId group, const double normal[3], double* o
   }
 }
 
-void MeshGraph::SmoothNormals(const double* normals, int rings, double* out) const
+void MeshGraph::SmoothNormals(Coordinates normals, int rings, double* out) const
 {
   const auto n = static_cast<std::size_t>(this->PointCount);
-  std::copy(normals, normals + 3 * n, out);
+  normals.Visit([&](const auto* values) { std::copy(values, values + 3 * n, out); });
   std::vector<double> previous;
   for (int ring = 0; ring < rings; ++ring)
   {

@@ -14,6 +14,7 @@
 #ifndef ToonHighlights_MeshGraph_h
 #define ToonHighlights_MeshGraph_h
 
+#include "Coordinates.h"
 #include "HeldBytes.h"
 #include "HugePages.h"
 
@@ -46,7 +47,7 @@ public:
    * are skipped and counted in SkippedPolygons(). Returns false with `error` set when the
    * mesh cannot be represented (too many points for 32-bit vertex ids).
    */
-  bool Build(const double* points, std::int64_t numberOfPoints, const PolygonList& polygons,
+  bool Build(Coordinates points, std::int64_t numberOfPoints, const PolygonList& polygons,
     std::string* error);
 
   /**
@@ -55,7 +56,7 @@ public:
    * groups changed (points came together or apart), false when the whole graph is as a
    * fresh Build on `points` would make it. O(points).
    */
-  bool UpdatePoints(const double* points);
+  bool UpdatePoints(Coordinates points);
 
   VertexId NumberOfPoints() const { return this->PointCount; }
   /// Bytes held.
@@ -100,8 +101,7 @@ public:
    * group. Where the sum vanishes (an isolated point, normals that cancel) the normal
    * is (0, 0, 0), which the shading treats as invalid. `normals` holds 3 * NumberOfPoints().
    */
-  void ComputeWeldedNormals(
-    const double* points, const PolygonList& polygons, double* normals) const;
+  void ComputeWeldedNormals(Coordinates points, const PolygonList& polygons, double* normals) const;
 
   /**
    * ComputeWeldedNormals in two steps, for a mesh split into pieces whose shared points sum
@@ -110,7 +110,7 @@ public:
    * and the unit normals of every point from such sums.
    */
   std::vector<double> WeldedNormalSums(
-    const double* points, const PolygonList& polygons, const std::uint8_t* skip) const;
+    Coordinates points, const PolygonList& polygons, const std::uint8_t* skip) const;
 
   /**
    * WeldedNormalSums by parts, each an equal range of the polygons (one per thread), with
@@ -134,7 +134,7 @@ public:
     std::vector<std::vector<Addition>> Queued; ///< per part, in polygon order
   };
   void PlanNormalSums(const PolygonList& polygons, int parts, NormalSumPlan& plan) const;
-  void PartNormalSums(const double* points, const PolygonList& polygons, const std::uint8_t* skip,
+  void PartNormalSums(Coordinates points, const PolygonList& polygons, const std::uint8_t* skip,
     int part, NormalSumPlan& plan, double* sums) const;
   static void AddQueuedNormalSums(NormalSumPlan& plan, double* sums);
 
@@ -161,7 +161,7 @@ public:
    * `normals` and `out` hold 3 * NumberOfPoints() and may not overlap. Time
    * O(rings (points + polygon corners)).
    */
-  void SmoothNormals(const double* normals, int rings, double* out) const;
+  void SmoothNormals(Coordinates normals, int rings, double* out) const;
   /// One group's step of SmoothNormals: the normalized sum over `previous`; false (and
   /// `normal` untouched) where it vanishes.
   bool SmoothedGroupNormal(const double* previous, VertexId group, double normal[3]) const;
@@ -173,10 +173,10 @@ public:
   /// EdgeSamples points, the edges of every EdgeStride()-th point only (from its smaller
   /// end, as every edge is counted): an estimate in O(EdgeSamples), the same for the same
   /// points whoever asks.
-  double MeanEdgeLength(const double* points) const;
+  double MeanEdgeLength(Coordinates points) const;
   /// MeanEdgeLength's sum and count (pieces of a mesh add theirs), and their mean (0 for
   /// no edges). O(EdgeSamples) edges: one pass, no threads needed.
-  std::pair<double, std::int64_t> EdgeLengths(const double* points) const;
+  std::pair<double, std::int64_t> EdgeLengths(Coordinates points) const;
   static double MeanOf(const std::pair<double, std::int64_t>& edges);
   /// The most points whose edges MeanEdgeLength measures, and the stride that keeps it so.
   static constexpr VertexId EdgeSamples = 1 << 13;
@@ -188,11 +188,13 @@ public:
 
 private:
   friend class LinkWalk;
-  void Weld(const double* points);
+  void Weld(Coordinates points);
   /// The weld group of each point (numbered by their smallest point ids) into `groupOf`;
   /// returns the number of groups. `fresh`: a new mesh's (its table asks for huge pages;
   /// a time step's comes from memory freed by the step before).
-  VertexId GroupCoincident(const double* points, std::vector<VertexId>& groupOf, bool fresh) const;
+  VertexId GroupCoincident(Coordinates points, std::vector<VertexId>& groupOf, bool fresh) const;
+  template <typename Real>
+  VertexId GroupCoincidentIn(const Real* points, std::vector<VertexId>& groupOf, bool fresh) const;
   /// WeldCount, WeldOffsets and WeldMembers from WeldGroupOf's `groups` groups.
   void IndexWelds(VertexId groups);
   VertexId PointCount = 0;

@@ -106,7 +106,7 @@ NormalConePatches::Bound WithTrigonometry(NormalConePatches::Bound bound)
 }
 
 void NormalConePatches::Build(
-  const MeshGraph& graph, const double* points, const double* normals, std::int32_t patchSize)
+  const MeshGraph& graph, Coordinates points, Coordinates normals, std::int32_t patchSize)
 {
   const VertexId n = graph.NumberOfPoints();
   ReserveHuge(this->Patch, static_cast<std::size_t>(n));
@@ -191,14 +191,14 @@ void NormalConePatches::Build(
   this->Refit(points, normals);
 }
 
-void NormalConePatches::Refit(const double* points, const double* normals)
+void NormalConePatches::Refit(Coordinates points, Coordinates normals)
 {
   this->PrepareRefit(points, normals);
   this->RefitPatches(0, this->NumberOfPatches());
   this->RefitGroups(0, this->NumberOfGroups());
 }
 
-void NormalConePatches::PrepareRefit(const double* points, const double* normals)
+void NormalConePatches::PrepareRefit(Coordinates points, Coordinates normals)
 {
   this->PointsIn = points;
   this->NormalsIn = normals;
@@ -306,18 +306,29 @@ NormalConePatches::FitPatch(std::int32_t patch) const
   // valid points' unit normals are made once for both passes (NaN marks an invalid point).
   thread_local PatchScratch scratch;
   scratch.Resize(size);
-  for (std::size_t k = 0; k < size; ++k)
-  {
-    const std::int64_t member = this->Members[first + static_cast<std::int64_t>(k)];
-    const double* x = this->PointsIn + 3 * member;
-    const double* m = this->NormalsIn + 3 * member;
-    scratch.X[k] = x[0];
-    scratch.Y[k] = x[1];
-    scratch.Z[k] = x[2];
-    scratch.UX[k] = m[0];
-    scratch.UY[k] = m[1];
-    scratch.UZ[k] = m[2];
-  }
+  const VertexId* members = this->Members.data() + first;
+  this->PointsIn.Visit(
+    [&](const auto* points)
+    {
+      for (std::size_t k = 0; k < size; ++k)
+      {
+        const auto* x = points + 3 * static_cast<std::int64_t>(members[k]);
+        scratch.X[k] = x[0];
+        scratch.Y[k] = x[1];
+        scratch.Z[k] = x[2];
+      }
+    });
+  this->NormalsIn.Visit(
+    [&](const auto* normals)
+    {
+      for (std::size_t k = 0; k < size; ++k)
+      {
+        const auto* m = normals + 3 * static_cast<std::int64_t>(members[k]);
+        scratch.UX[k] = m[0];
+        scratch.UY[k] = m[1];
+        scratch.UZ[k] = m[2];
+      }
+    });
   UnitsOf(scratch.X.data(), scratch.Y.data(), scratch.Z.data(), scratch.UX.data(),
     scratch.UY.data(), scratch.UZ.data(), size);
   double center[3] = { 0.0, 0.0, 0.0 };

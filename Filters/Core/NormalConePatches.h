@@ -25,6 +25,7 @@
 #ifndef ToonHighlights_NormalConePatches_h
 #define ToonHighlights_NormalConePatches_h
 
+#include "Coordinates.h"
 #include "HeldBytes.h"
 #include "MeshGraph.h"
 #include "ReflectionModel.h"
@@ -52,25 +53,25 @@ public:
    * next to the patches before it (the smallest unassigned point when there is none, as
    * for the first patch of each connected part), and bounds each one. Points with a non-finite
    * coordinate or a zero or non-finite normal are left out of the bounds (they are never specular).
-   * `points` and `normals` (3 doubles a point) are kept by reference (Points(), Normals()):
+   * `points` and `normals` (3 values a point) are kept by reference (Points(), Normals()):
    * the caller keeps them, unchanged, while it uses the patches, or refits them.
    */
-  void Build(const MeshGraph& graph, const double* points, const double* normals,
-    std::int32_t patchSize = 64);
+  void Build(
+    const MeshGraph& graph, Coordinates points, Coordinates normals, std::int32_t patchSize = 64);
 
   /**
    * The same mesh with its points or normals changed (a time step over the same graph):
    * the partition and the groups stay, every bound is made again, as Build on
    * the new values would make them, and these arrays are the ones kept. O(points).
    */
-  void Refit(const double* points, const double* normals);
+  void Refit(Coordinates points, Coordinates normals);
 
   /**
    * Refit in steps, for threads: PrepareRefit with the new arrays, then RefitPatches on
    * disjoint ranges covering [0, NumberOfPatches()), then RefitGroups on disjoint ranges
    * covering [0, NumberOfGroups()) (each range thread safe; the same result as Refit).
    */
-  void PrepareRefit(const double* points, const double* normals);
+  void PrepareRefit(Coordinates points, Coordinates normals);
   void RefitPatches(std::int32_t first, std::int32_t end);
   void RefitGroups(std::int32_t first, std::int32_t end);
 
@@ -94,12 +95,12 @@ public:
     return this->Members.data() + this->Offsets[patch + 1];
   }
   std::int32_t PatchOf(VertexId p) const { return this->Patch[p]; }
-  /// The points and normals given to Build or the last Refit (3 doubles a point, by point
+  /// The points and normals given to Build or the last Refit (3 values a point, by point
   /// id). A patch's points lie close together in the mesh's own order on most meshes, so
   /// they are read through its member ids rather than held again in patch order (48 bytes
   /// a point at 10^7 points is 480 MB).
-  const double* Points() const { return this->PointsIn; }
-  const double* Normals() const { return this->NormalsIn; }
+  const Coordinates& Points() const { return this->PointsIn; }
+  const Coordinates& Normals() const { return this->NormalsIn; }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
   std::int32_t NumberOfGroups() const
@@ -160,8 +161,8 @@ private:
 
   std::vector<std::int64_t> Offsets;
   std::vector<VertexId> Members;
-  const double* PointsIn = nullptr;  ///< the caller's, see Build
-  const double* NormalsIn = nullptr; ///< the caller's, see Build
+  Coordinates PointsIn;  ///< the caller's, see Build
+  Coordinates NormalsIn; ///< the caller's, see Build
   std::vector<std::int32_t> Patch;
   std::vector<Bound> Bounds; ///< one per patch
   std::vector<std::int32_t> GroupOffsets;

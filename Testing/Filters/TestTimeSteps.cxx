@@ -10,17 +10,21 @@
 
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
+#include "vtkFloatArray.h"
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSOADataArrayTemplate.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -209,8 +213,9 @@ TEST(TimeSteps, PointsThatComeTogetherOrApartReweldTheGraph)
 
 TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
 {
-  // The memory report: at least the copies every mode keeps (points and normals in double,
-  // the graph's adjacency, the output arrays), more with the exact search's patches, and a
+  // The memory report: at least what every mode keeps (the normals it computed, in double
+  // and as the output's float array; the graph's adjacency, the output arrays; the mesh's
+  // own double points are read in place), more with the exact search's patches, and a
   // refit holds no more than the build.
   vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("bunny00");
   ASSERT_TRUE(base);
@@ -221,8 +226,8 @@ TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
   running.Run();
   const double n = static_cast<double>(mesh->GetNumberOfPoints());
   const double exhaustive = static_cast<double>(running.Clusters->GetStateBytes()) / n;
-  // 48 (points and normals) + 9 (outputs) + 25 (float pass) + 4 (welds) + 6 x 4 (neighbours).
-  EXPECT_GE(exhaustive, 48.0 + 9.0 + 25.0 + 4.0 + 24.0);
+  // 36 (normals) + 9 (outputs) + 25 (float pass) + 4 (welds) + 6 x 4 (neighbours).
+  EXPECT_GE(exhaustive, 36.0 + 9.0 + 25.0 + 4.0 + 24.0);
   EXPECT_LE(exhaustive, 400.0);
   running.Clusters->SetSearchModeToExact();
   running.Run();
@@ -246,6 +251,131 @@ TEST(TimeSteps, StateBytesCountWhatTheFiltersHold)
   running.Run();
   EXPECT_EQ(running.Clusters->GetMeshRefitCount(), 1);
   EXPECT_LE(static_cast<double>(running.Clusters->GetStateBytes()) / n, exact * 1.01);
+}
+
+namespace
+{
+enum class Storage
+{
+  Float,  ///< vtkFloatArray points and normals: read in place
+  Double, ///< vtkDoubleArray: read in place
+  Split   ///< one array per coordinate (vtkSOADataArrayTemplate): copied to double
+};
+
+/// `values` (3 components) in a new array of `storage`.
+vtkSmartPointer<vtkDataArray> StoredAs(vtkDataArray* values, Storage storage)
+{
+  vtkSmartPointer<vtkDataArray> array;
+  if (storage == Storage::Float)
+  {
+    array = vtkSmartPointer<vtkFloatArray>::New();
+  }
+  else if (storage == Storage::Double)
+  {
+    array = vtkSmartPointer<vtkDoubleArray>::New();
+  }
+  else
+  {
+    array = vtkSmartPointer<vtkSOADataArrayTemplate<double>>::New();
+  }
+  array->SetNumberOfComponents(3);
+  array->SetNumberOfTuples(values->GetNumberOfTuples());
+  for (vtkIdType t = 0; t < values->GetNumberOfTuples(); ++t)
+  {
+    array->SetTuple(t, values->GetTuple(t));
+  }
+  array->SetName(values->GetName());
+  return array;
+}
+}
+
+TEST(TimeSteps, FloatAndDoubleArraysAreReadInPlace)
+{
+  // The cluster filter reads a mesh's float or double points and normals where they are:
+  // its state holds no copy of them (a copy in double is 48 bytes a point with the normals)
+  // and gives what a copy gives, bit for bit, also after a step written into the same arrays.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("bunny00");
+  ASSERT_TRUE(base);
+  toontest::FilterPipeline normals(base);
+  normals.Run();
+  vtkSmartPointer<vtkDataArray> floats =
+    StoredAs(normals.Clusters->GetOutput()->GetPoints()->GetData(), Storage::Float);
+  vtkDataArray* computed = normals.Clusters->GetOutput()->GetPointData()->GetNormals();
+  ASSERT_NE(computed, nullptr);
+  const Storage storages[] = { Storage::Float, Storage::Double, Storage::Split };
+  std::vector<vtkSmartPointer<vtkPolyData>> meshes;
+  std::vector<std::unique_ptr<toontest::FilterPipeline>> pipelines;
+  for (const Storage storage : storages)
+  {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> points;
+    points->SetData(StoredAs(floats, storage));
+    mesh->SetPoints(points);
+    mesh->SetPolys(base->GetPolys());
+    mesh->GetPointData()->SetNormals(StoredAs(computed, storage));
+    meshes.push_back(mesh);
+    pipelines.push_back(std::make_unique<toontest::FilterPipeline>(mesh, 20.0, 15.0));
+    pipelines.back()->Clusters->SetSearchModeToExact();
+    pipelines.back()->Projectors->SetUpVectorModeToMinRectangle();
+  }
+  const auto expectTheSame = [&](const std::string& label)
+  {
+    for (const auto& pipeline : pipelines)
+    {
+      pipeline->Run();
+      EXPECT_EQ(pipeline->Errors->Count, 0) << label;
+    }
+    vtkPolyData* split = pipelines.back()->Projectors->GetOutput();
+    ASSERT_GT(pipelines.back()->Clusters->GetNumberOfClusters(), 0) << label;
+    for (std::size_t k = 0; k + 1 < pipelines.size(); ++k)
+    {
+      vtkPolyData* output = pipelines[k]->Projectors->GetOutput();
+      for (const char* name : PointArrays)
+      {
+        if (std::string(name) != "Normals") // each mesh's own, in its storage
+        {
+          EXPECT_TRUE(toontest::SameBytes(
+            output->GetPointData()->GetArray(name), split->GetPointData()->GetArray(name)))
+            << label << ", storage " << k << ": " << name;
+        }
+      }
+      for (const char* name : FieldArrays)
+      {
+        EXPECT_TRUE(toontest::SameBytes(
+          output->GetFieldData()->GetArray(name), split->GetFieldData()->GetArray(name)))
+          << label << ", storage " << k << ": " << name;
+      }
+    }
+  };
+  expectTheSame("first execution");
+  const double n = static_cast<double>(base->GetNumberOfPoints());
+  const auto bytes = [&](std::size_t k)
+  { return static_cast<double>(pipelines[k]->Clusters->GetStateBytes()) / n; };
+  EXPECT_EQ(bytes(0), bytes(1)) << "float and double are both read in place";
+  EXPECT_GE(bytes(2) - bytes(0), 48.0) << "the copies of the split arrays' points and normals";
+  EXPECT_LT(bytes(2) - bytes(0), 49.0);
+  // A time step written into each mesh's own arrays (their values, not new arrays).
+  vtkSmartPointer<vtkPoints> step = Deformed(meshes.front(), 1);
+  for (const auto& mesh : meshes)
+  {
+    vtkDataArray* points = mesh->GetPoints()->GetData();
+    for (vtkIdType p = 0; p < step->GetNumberOfPoints(); ++p)
+    {
+      // Through float first, so that every storage holds the same values.
+      double x[3];
+      step->GetPoint(p, x);
+      const float rounded[3] = { static_cast<float>(x[0]), static_cast<float>(x[1]),
+        static_cast<float>(x[2]) };
+      const double widened[3] = { rounded[0], rounded[1], rounded[2] };
+      points->SetTuple(p, widened);
+    }
+    points->Modified();
+  }
+  expectTheSame("after a step in place");
+  for (const auto& pipeline : pipelines)
+  {
+    EXPECT_EQ(pipeline->Clusters->GetMeshRefitCount(), 1);
+  }
 }
 
 TEST(TimeSteps, TracksCarryOnAcrossSteps)
