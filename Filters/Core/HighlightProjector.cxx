@@ -10,7 +10,10 @@
 #include <glm/mat4x4.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <limits>
+#include <numeric>
 #include <tuple>
 
 namespace toon
@@ -271,6 +274,78 @@ double BoxMeasure(const std::vector<Vector3>& relativePoints, const BoxAxes& axe
   return (high[0] - low[0] + eps) * (high[1] - low[1] + eps) * (high[2] - low[2] + eps);
 }
 
+namespace
+{
+/**
+ * BoxMeasure of `points` on `axes`, or infinity as soon as it reaches `bound`: the extents,
+ * their epsilon and so the measure only grow with more points, so a box whose first points
+ * already measure `bound` cannot come below it (RefineBox rejects it either way). Below the
+ * bound, BoxMeasure's value exactly (the same operations; a minimum or maximum does not
+ * depend on the order of the points).
+ */
+double MeasureBelow(const std::vector<Vector3>& points, const BoxAxes& axes, double bound)
+{
+  std::array<double, 3> low{ 0, 0, 0 }, high{ 0, 0, 0 };
+  const auto measure = [&]()
+  {
+    const double largest = std::max({ high[0] - low[0], high[1] - low[1], high[2] - low[2] });
+    const double eps = largest > 0.0 ? 1e-3 * largest : 0.0;
+    return (high[0] - low[0] + eps) * (high[1] - low[1] + eps) * (high[2] - low[2] + eps);
+  };
+  constexpr std::size_t CheckEvery = 8;
+  for (std::size_t i = 0; i < points.size(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const double d = Dot(points[i], axes[static_cast<std::size_t>(k)]);
+      low[k] = i == 0 ? d : std::min(low[k], d);
+      high[k] = i == 0 ? d : std::max(high[k], d);
+    }
+    if (i % CheckEvery == CheckEvery - 1 && measure() >= bound)
+    {
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  return measure();
+}
+
+/// `points` with those extreme along each of `axes` first (the rest in their order): the
+/// boxes RefineBox tries are small turns of `axes`, whose extents the same points make.
+std::vector<Vector3> ExtremesFirst(const std::vector<Vector3>& points, const BoxAxes& axes)
+{
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::size_t placed = 0;
+  for (std::size_t k = 0; k < 3 && !points.empty(); ++k)
+  {
+    for (const double sign : { 1.0, -1.0 })
+    {
+      // The most extreme point not placed yet: a point extreme twice is placed once.
+      std::size_t best = placed;
+      for (std::size_t j = placed; j < order.size(); ++j)
+      {
+        if (sign * Dot(points[order[j]], axes[k]) > sign * Dot(points[order[best]], axes[k]))
+        {
+          best = j;
+        }
+      }
+      if (placed < order.size())
+      {
+        std::swap(order[placed], order[best]);
+        ++placed;
+      }
+    }
+  }
+  std::vector<Vector3> ordered;
+  ordered.reserve(points.size());
+  for (const std::size_t j : order)
+  {
+    ordered.push_back(points[j]);
+  }
+  return ordered;
+}
+}
+
 BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& start)
 {
   // Orthonormal, right-handed, from the start's first two axes.
@@ -284,7 +359,7 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   // Rotations about the box's axes and the six diagonals between two of them: the box's
   // measure is a maximum of linear functions, with ridges that rotations about the axes
   // alone cannot follow.
-  const auto rotated = [](const BoxAxes& box, std::size_t about, double angle)
+  const auto rotated = [](const BoxAxes& box, std::size_t about, double c, double s)
   {
     static const int pairs[9][3] = { { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 0 }, { 0, 1, 1 },
       { 0, 1, -1 }, { 1, 2, 1 }, { 1, 2, -1 }, { 0, 2, 1 }, { 0, 2, -1 } };
@@ -292,7 +367,6 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
     Vector3 k = pair[2] == 0 ? box[static_cast<std::size_t>(pair[0])]
                              : Normalized(Add(box[static_cast<std::size_t>(pair[0])],
                                  Scaled(box[static_cast<std::size_t>(pair[1])], pair[2])));
-    const double c = std::cos(angle), s = std::sin(angle);
     BoxAxes out{};
     for (std::size_t a = 0; a < 3; ++a)
     {
@@ -304,21 +378,29 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
     out[2] = Cross(out[0], out[1]);
     return out;
   };
-  double best = BoxMeasure(relativePoints, axes);
+  const std::vector<Vector3> points = ExtremesFirst(relativePoints, axes);
+  double best = BoxMeasure(points, axes);
   for (int level = 0; level < 6; ++level) // 4, 2, 1, ... 1/8 degrees
   {
     const double step = 4.0 / static_cast<double>(1 << level);
+    // The turns' cosines and sines, by sign (+, -), once per level.
+    std::array<std::array<double, 2>, 2> turns{};
+    for (std::size_t t = 0; t < 2; ++t)
+    {
+      const double angle = (t == 0 ? 1.0 : -1.0) * step * 3.14159265358979323846 / 180.0;
+      turns[t] = { std::cos(angle), std::sin(angle) };
+    }
     for (int round = 0; round < 16; ++round)
     {
       bool improved = false;
       for (std::size_t about = 0; about < 9; ++about)
       {
-        for (double sign : { 1.0, -1.0 })
+        for (const std::array<double, 2>& turn : turns)
         {
-          const BoxAxes candidate =
-            rotated(axes, about, sign * step * 3.14159265358979323846 / 180.0);
-          const double measure = BoxMeasure(relativePoints, candidate);
-          if (measure < best * (1.0 - 1e-12))
+          const BoxAxes candidate = rotated(axes, about, turn[0], turn[1]);
+          const double bound = best * (1.0 - 1e-12);
+          const double measure = MeasureBelow(points, candidate, bound);
+          if (measure < bound)
           {
             axes = candidate;
             best = measure;
