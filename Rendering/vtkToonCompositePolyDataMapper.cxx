@@ -48,6 +48,9 @@ public:
     }
   }
 
+  /// Bytes its toon state holds (vtkToonShading::GetHeldBytes).
+  vtkTypeInt64 GetHeldBytes() const { return vtkToonShading::GetHeldBytes(*this->Resources); }
+
   vtkMTimeType GetMTime() override
   {
     // While VTK decides on the shaders: the parent's settings (which CopyMapperValuesToHelper
@@ -321,6 +324,19 @@ void vtkToonCompositePolyDataMapper::ComputeBounds()
   {
     this->Superclass::ComputeBounds();
   }
+}
+
+vtkTypeInt64 vtkToonCompositePolyDataMapper::GetStateBytes() const
+{
+  vtkTypeInt64 bytes = 0;
+  for (const auto& entry : this->Helpers)
+  {
+    if (auto* helper = vtkToonCompositeMapperHelper::SafeDownCast(entry.second))
+    {
+      bytes += helper->GetHeldBytes();
+    }
+  }
+  return bytes;
 }
 
 vtkCompositeMapperHelper2* vtkToonCompositePolyDataMapper::CreateHelper()

@@ -50,6 +50,9 @@ public:
   int GetBufferBuildCount() const { return this->BufferBuildCount; }
   ///@}
 
+  /// Bytes the helpers' toon state holds (see vtkToonPolyDataMapper::GetStateBytes).
+  vtkTypeInt64 GetStateBytes() const;
+
   /// For the helpers: what they sent and built.
   void CountUpload(vtkTypeInt64 bytes, bool rebuilt)
   {

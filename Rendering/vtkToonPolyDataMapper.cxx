@@ -165,3 +165,8 @@ void vtkToonPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Shading:\n";
   this->Shading->PrintSelf(os, indent.GetNextIndent());
 }
+
+vtkTypeInt64 vtkToonPolyDataMapper::GetStateBytes() const
+{
+  return vtkToonShading::GetHeldBytes(*this->Resources);
+}

@@ -105,6 +105,9 @@ public:
   vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
   /// Times VTK's vertex buffers were built.
   int GetBufferBuildCount() const { return this->BufferBuildCount; }
+  /// Bytes the toon state holds on the CPU and in GPU buffers and textures, for the memory
+  /// report (see vtkToonShading::GetHeldBytes; VTK's own buffers are not counted).
+  vtkTypeInt64 GetStateBytes() const;
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
 

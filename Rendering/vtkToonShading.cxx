@@ -18,6 +18,7 @@
 #include "ToonVertexDec.h"
 #include "ToonVertexImpl.h"
 
+#include "vtkAbstractArray.h"
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
@@ -632,6 +633,21 @@ void vtkToonShading::BindAttributes(vtkToonShadingResources& resources, vtkOpenG
 vtkTypeInt64 vtkToonShading::GetUploadedBytes(const vtkToonShadingResources& resources)
 {
   return resources.UploadedBytes;
+}
+
+vtkTypeInt64 vtkToonShading::GetHeldBytes(const vtkToonShadingResources& resources)
+{
+  vtkTypeInt64 bytes = resources.Attributes.GetHeldBytes();
+  for (vtkTextureObject* texture : { resources.ProjectorTexture.Get(),
+         resources.PatternTexture.Get(), resources.PatternRimTexture.Get() })
+  {
+    if (texture->GetHandle() != 0)
+    {
+      bytes += static_cast<vtkTypeInt64>(texture->GetTuples()) * texture->GetComponents() *
+        vtkAbstractArray::GetDataTypeSize(texture->GetVTKDataType());
+    }
+  }
+  return bytes;
 }
 
 namespace

@@ -226,6 +226,13 @@ public:
   /// Bytes the last StartRender sent to the GPU: toon attributes and projector texture.
   static vtkTypeInt64 GetUploadedBytes(const vtkToonShadingResources& resources);
   /**
+   * Bytes the toon state of a mapper holds (the mappers' GetStateBytes): its vertex
+   * attributes' copies and buffers (8 + 8 bytes a vertex), the projector texture (80 bytes a
+   * projector) and the pattern's textures. VTK's own vertex and index buffers, which any VTK
+   * mapper of the mesh holds, are not counted.
+   */
+  static vtkTypeInt64 GetHeldBytes(const vtkToonShadingResources& resources);
+  /**
    * For the mappers' GetNeedToRebuildBufferObjects. VTK rebuilds a mapper's vertex and index
    * buffers whenever a piece's modification time changes, and the toon filters' outputs
    * change on every frame in their own arrays alone (their toon attributes are not VTK's

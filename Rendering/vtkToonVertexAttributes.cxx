@@ -52,6 +52,17 @@ void WithValues(vtkDataArray* array, Visitor&& visit)
 }
 }
 
+vtkTypeInt64 vtkToonVertexAttributes::GetHeldBytes() const
+{
+  vtkTypeInt64 bytes = 0;
+  for (const Attribute& attribute : this->Attributes)
+  {
+    bytes += static_cast<vtkTypeInt64>(attribute.Held.capacity() * sizeof(float)); // the copy
+    bytes += static_cast<vtkTypeInt64>(attribute.Held.size() * sizeof(float));     // the buffer
+  }
+  return bytes;
+}
+
 vtkTypeInt64 vtkToonVertexAttributes::Update(const std::vector<Piece>& drawn)
 {
   // In buffer order: a composite mapper's blocks come in the order of their addresses,

@@ -41,6 +41,10 @@ public:
   /// bytes sent to the GPU.
   vtkTypeInt64 Update(const std::vector<Piece>& pieces);
 
+  /// Bytes held: each attribute's copy of its buffer (4 bytes a vertex on the CPU) and the
+  /// buffer itself (as many on the GPU).
+  vtkTypeInt64 GetHeldBytes() const;
+
   /// Adds the attributes the program reads to `vao` (the program bound).
   void Bind(vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao);
 

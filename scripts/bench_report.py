@@ -665,22 +665,29 @@ def render_section(results, images):
         toon = find(results, "Render", "Toon+star", mesh)
         fragment = find(results, "Render", "Toon+star+fragment", mesh)
         sent = toon["bytes_per_frame"] if toon and "bytes_per_frame" in toon.counters else None
+        held = (toon["mapper_bytes"] / toon["points"]
+                if toon and "mapper_bytes" in toon.counters and toon["points"] else None)
         rows.append([mesh, fmt_int(phong["points"] if phong else None), fmt_ms(ms(phong)),
                      fmt_ms(ms(toon)), fmt_ms(ms(fragment)),
                      "%.2f" % (toon.ms / phong.ms) if toon and phong else "—",
                      "%.2f" % (fragment.ms / phong.ms) if fragment and phong else "—",
                      fmt_int(sent), fmt_int(8 * toon["points"]) if sent is not None else "—",
-                     fmt_int(toon["buffer_builds"]) if sent is not None else "—"])
+                     fmt_int(toon["buffer_builds"]) if sent is not None else "—",
+                     "%.1f" % held if held is not None else "—"])
     md.append(table(["mesh", "points", "Phong ms", "Toon ms", "Toon, fragment mask ms",
                      "Toon ÷ Phong", "fragment ÷ Phong", "bytes sent / frame",
-                     "whole toon attributes", "VTK buffer rebuilds"], rows,
-                    ["---"] + ["---:"] * 9))
+                     "whole toon attributes", "VTK buffer rebuilds", "mapper bytes / point"],
+                    rows, ["---"] + ["---:"] * 10))
     md.append("\n*Bytes sent / frame*: what the toon mapper sent to the GPU per frame along the "
               "sweep (`vtkToonPolyDataMapper::GetUploadedBytes`): the changed ranges of the "
               "label and projector-id attributes and the projector texture. Before, both "
               "attributes went whole every frame (*whole toon attributes*, 8 bytes a point), "
               "and the composite mapper (ParaView's) rebuilt every buffer of every block. "
-              "*VTK buffer rebuilds* counts the rebuilds of VTK's own buffers along the sweep.\n")
+              "*VTK buffer rebuilds* counts the rebuilds of VTK's own buffers along the sweep. "
+              "*Mapper bytes / point*: what the toon mapper holds "
+              "(`vtkToonPolyDataMapper::GetStateBytes`: its two attributes' copies and "
+              "buffers, 16 bytes a point, and its projector and pattern textures; VTK's own "
+              "vertex and index buffers, which any mapper of the mesh holds, not counted).\n")
     md.append("\n### The highlight mask against an image-space ground truth\n")
     md.append(
         "Plain highlights (no pattern). Ground truth: a ray through each pixel centre "
@@ -898,8 +905,9 @@ def setup_section(results):
     md.append(table(["mesh", "points"] + [c[0] for c in columns], rows,
                     ["---"] + ["---:"] * (len(columns) + 1)))
     md.append("### Memory the filters hold between executions\n")
-    md.append("`GetStateBytes()` of each filter after its first execution, per point (the "
-              "mappers' buffers are not counted).\n")
+    md.append("`GetStateBytes()` of each filter after its first execution, per point. The "
+              "toon mapper's own state (16 bytes a point and its textures) is in the "
+              "rendering table's *mapper bytes / point*.\n")
     rows = []
     for mesh in meshes:
         row = [mesh]
@@ -933,15 +941,20 @@ def paraview_section(directory):
               "orbit in a view of its own (in one view the representation shown second runs "
               "up to 1.7× slower, whichever it is). *Bytes sent / frame*: what the toon "
               "mapper sent to the GPU per frame; *max* is the one rebuild of VTK's buffers "
-              "after ParaView set the mapper up (its first camera move).\n" % data.get("frames", 0))
+              "after ParaView set the mapper up (its first camera move); *mapper bytes / "
+              "point*: what the toon composite mapper holds after the orbit "
+              "(`GetStateBytes`, as in the rendering table).\n" % data.get("frames", 0))
     rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
              "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—",
              fmt_int(r.get("bytes per frame")), fmt_int(r.get("max bytes per frame")),
-             fmt_int(r.get("buffer rebuilds"))]
+             fmt_int(r.get("buffer rebuilds")),
+             "%.1f" % (r["mapper bytes"] / r["points"])
+             if r.get("mapper bytes") is not None and r["points"] else "—"]
             for r in results]
     md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio",
-                     "bytes sent / frame (median)", "max", "VTK buffer rebuilds"], rows,
-                    ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
+                     "bytes sent / frame (median)", "max", "VTK buffer rebuilds",
+                     "mapper bytes / point"], rows,
+                    ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
     return "\n".join(md)
 
 

@@ -148,6 +148,8 @@ void RenderFrame(benchmark::State& state, const MeshCase& mesh, const std::strin
     state.counters["bytes_per_frame"] =
       sent / static_cast<double>(std::max<std::int64_t>(frame, 1));
     state.counters["buffer_builds"] = view.Toon->GetBufferBuildCount() - builds;
+    // What the toon mapper holds (its attributes' copies and buffers, its textures).
+    state.counters["mapper_bytes"] = static_cast<double>(view.Toon->GetStateBytes());
   }
 }
 

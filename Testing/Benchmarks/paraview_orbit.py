@@ -42,6 +42,7 @@ def orbit(view, display, representation, frames, uploads=None):
         uploads["bytes per frame"] = statistics.median(sent)
         uploads["max bytes per frame"] = max(sent)
         uploads["buffer rebuilds"] = mapper.GetBufferBuildCount() - builds
+        uploads["mapper bytes"] = mapper.GetStateBytes()
     return times
 
 
@@ -85,10 +86,11 @@ def main():
         row.update(uploads)
         results.append(row)
         print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx); "
-              "%d bytes per frame (max %d), %d buffer rebuilds" % (
+              "%d bytes per frame (max %d), %d buffer rebuilds, mapper %.1f bytes a point" % (
                   name, row["points"], row["Surface"], row["Toon Highlights"],
                   row["Toon Highlights"] / row["Surface"], row["bytes per frame"],
-                  row["max bytes per frame"], row["buffer rebuilds"]))
+                  row["max bytes per frame"], row["buffer rebuilds"],
+                  row["mapper bytes"] / row["points"]))
         Delete(reader)
     with open(out, "w") as f:
         json.dump({"frames": frames, "results": results}, f, indent=1)

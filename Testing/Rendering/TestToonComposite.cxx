@@ -306,3 +306,85 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
     renderer->ReleaseGraphicsResources(window);
   }
 }
+
+TEST(ToonComposite, StateBytesCountTheToonAttributesAndTextures)
+{
+  // The memory report: a toon mapper holds its two vertex attributes (a float a vertex each,
+  // a copy and its buffer: 16 bytes a vertex), with a pattern also the projector texture
+  // (5 RGBA float texels a projector) and the pattern's own textures; the composite mapper
+  // the sum over its blocks. VTK's own buffers are not counted.
+  const TwoSpheres scene;
+  const vtkIdType left = scene.Left->GetNumberOfPoints();
+  const vtkIdType both = left + scene.Right->GetNumberOfPoints();
+  for (const char* pattern : { "", "star" })
+  {
+    vtkNew<vtkMultiBlockDataSet> blocks;
+    blocks->SetNumberOfBlocks(2);
+    blocks->SetBlock(0, scene.Left);
+    blocks->SetBlock(1, scene.Right);
+    for (const bool composite : { false, true })
+    {
+      vtkNew<vtkActor> actor;
+      vtkNew<vtkRenderer> renderer;
+      vtkNew<vtkHighlightClusterFilter> clusters;
+      if (composite)
+      {
+        clusters->SetInputData(blocks);
+      }
+      else
+      {
+        clusters->SetInputData(scene.Left);
+      }
+      scene.Configure(clusters, actor, renderer);
+      vtkNew<vtkHighlightProjectorFilter> projectors;
+      projectors->SetInputConnection(clusters->GetOutputPort());
+      vtkNew<vtkToonCompositePolyDataMapper> blocksMapper;
+      vtkNew<vtkToonPolyDataMapper> meshMapper;
+      vtkToonShading* shading = composite ? blocksMapper->GetShading() : meshMapper->GetShading();
+      shading->SetPattern(pattern);
+      if (composite)
+      {
+        blocksMapper->SetInputConnection(projectors->GetOutputPort());
+        actor->SetMapper(blocksMapper);
+      }
+      else
+      {
+        meshMapper->SetInputConnection(projectors->GetOutputPort());
+        actor->SetMapper(meshMapper);
+      }
+      EXPECT_EQ(composite ? blocksMapper->GetStateBytes() : meshMapper->GetStateBytes(), 0)
+        << "nothing before the first render";
+      renderer->AddActor(actor);
+      vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
+      renderer->SetActiveCamera(scene.Camera);
+      renderer->AddLight(scene.Light);
+      renderer->ResetCameraClippingRange();
+      window->Render();
+      const vtkTypeInt64 bytes =
+        composite ? blocksMapper->GetStateBytes() : meshMapper->GetStateBytes();
+      const vtkTypeInt64 attributes = 16 * (composite ? both : left);
+      const std::string label = std::string(pattern) + (composite ? ", composite" : ", one mesh");
+      if (*pattern == '\0')
+      {
+        EXPECT_EQ(bytes, attributes) << label;
+      }
+      else
+      {
+        vtkIdType count = 0; // the projectors drawn
+        for (unsigned int b = 0; b < (composite ? 2U : 1U); ++b)
+        {
+          vtkDataObject* out = projectors->GetOutputDataObject(0);
+          auto* mesh = composite
+            ? vtkPolyData::SafeDownCast(vtkMultiBlockDataSet::SafeDownCast(out)->GetBlock(b))
+            : vtkPolyData::SafeDownCast(out);
+          ASSERT_NE(mesh, nullptr) << label;
+          count += mesh->GetFieldData()->GetArray("HighlightProjectorMatrix")->GetNumberOfTuples();
+        }
+        ASSERT_GT(count, 0) << label;
+        EXPECT_GE(bytes, attributes + 80 * count + 64 * 64) << label << " (pattern textures)";
+        EXPECT_LT(bytes, attributes + 80 * count + 8 * 1024 * 1024) << label;
+      }
+      renderer->ReleaseGraphicsResources(window);
+    }
+  }
+}
