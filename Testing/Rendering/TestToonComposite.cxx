@@ -381,8 +381,10 @@ TEST(ToonComposite, StateBytesCountTheToonAttributesAndTextures)
           count += mesh->GetFieldData()->GetArray("HighlightProjectorMatrix")->GetNumberOfTuples();
         }
         ASSERT_GT(count, 0) << label;
-        EXPECT_GE(bytes, attributes + 80 * count + 64 * 64) << label << " (pattern textures)";
-        EXPECT_LT(bytes, attributes + 80 * count + 8 * 1024 * 1024) << label;
+        constexpr vtkTypeInt64 SmallestPattern = 64 * 64; // one 8-bit channel
+        constexpr vtkTypeInt64 LargestPattern = 8 << 20;
+        EXPECT_GE(bytes, attributes + 80 * count + SmallestPattern) << label << " (textures)";
+        EXPECT_LT(bytes, attributes + 80 * count + LargestPattern) << label;
       }
       renderer->ReleaseGraphicsResources(window);
     }
