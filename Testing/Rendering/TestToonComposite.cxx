@@ -381,7 +381,7 @@ TEST(ToonComposite, StateBytesCountTheToonAttributesAndTextures)
           count += mesh->GetFieldData()->GetArray("HighlightProjectorMatrix")->GetNumberOfTuples();
         }
         ASSERT_GT(count, 0) << label;
-        constexpr vtkTypeInt64 SmallestPattern = 64 * 64; // one 8-bit channel
+        constexpr vtkTypeInt64 SmallestPattern = vtkTypeInt64{ 64 } * 64; // one 8-bit channel
         constexpr vtkTypeInt64 LargestPattern = 8 << 20;
         EXPECT_GE(bytes, attributes + 80 * count + SmallestPattern) << label << " (textures)";
         EXPECT_LT(bytes, attributes + 80 * count + LargestPattern) << label;
