@@ -37,22 +37,6 @@ public:
   {
   }
 
-  /// Whether it views nothing.
-  bool Empty() const { return this->Doubles == nullptr && this->Floats == nullptr; }
-  bool IsFloat() const { return this->Floats != nullptr; }
-  /// The viewed storage (the same for two views of one array).
-  const void* Data() const
-  {
-    return this->Floats ? static_cast<const void*>(this->Floats)
-                        : static_cast<const void*>(this->Doubles);
-  }
-
-  /// Value `i` of the interleaved array, as double.
-  double operator[](std::size_t i) const
-  {
-    return this->Floats ? static_cast<double>(this->Floats[i]) : this->Doubles[i];
-  }
-
   /// Point `p`'s three values (NaN from an empty view: no point to shade).
   std::array<double, 3> Get(std::int64_t p) const
   {

@@ -306,29 +306,24 @@ NormalConePatches::FitPatch(std::int32_t patch) const
   // valid points' unit normals are made once for both passes (NaN marks an invalid point).
   thread_local PatchScratch scratch;
   scratch.Resize(size);
+  // The members' points, then their normals, gathered apart.
   const VertexId* members = this->Members.data() + first;
-  this->PointsIn.Visit(
-    [&](const auto* points)
-    {
-      for (std::size_t k = 0; k < size; ++k)
+  const auto gather = [&](const Coordinates& values, double* x, double* y, double* z)
+  {
+    values.Visit(
+      [&](const auto* typed)
       {
-        const auto* x = points + 3 * static_cast<std::int64_t>(members[k]);
-        scratch.X[k] = x[0];
-        scratch.Y[k] = x[1];
-        scratch.Z[k] = x[2];
-      }
-    });
-  this->NormalsIn.Visit(
-    [&](const auto* normals)
-    {
-      for (std::size_t k = 0; k < size; ++k)
-      {
-        const auto* m = normals + 3 * static_cast<std::int64_t>(members[k]);
-        scratch.UX[k] = m[0];
-        scratch.UY[k] = m[1];
-        scratch.UZ[k] = m[2];
-      }
-    });
+        for (std::size_t k = 0; k < size; ++k)
+        {
+          const auto* v = typed + 3 * static_cast<std::int64_t>(members[k]);
+          x[k] = v[0];
+          y[k] = v[1];
+          z[k] = v[2];
+        }
+      });
+  };
+  gather(this->PointsIn, scratch.X.data(), scratch.Y.data(), scratch.Z.data());
+  gather(this->NormalsIn, scratch.UX.data(), scratch.UY.data(), scratch.UZ.data());
   UnitsOf(scratch.X.data(), scratch.Y.data(), scratch.Z.data(), scratch.UX.data(),
     scratch.UY.data(), scratch.UZ.data(), size);
   double center[3] = { 0.0, 0.0, 0.0 };

@@ -40,8 +40,8 @@ class NormalConePatches
 {
 public:
   NormalConePatches() = default;
-  // It refers to its caller's points and normals (Points()): a copy would keep referring to
-  // the original's.
+  // It refers to its caller's points and normals (see Build): a copy would keep referring
+  // to the original's.
   NormalConePatches(const NormalConePatches&) = delete;
   NormalConePatches& operator=(const NormalConePatches&) = delete;
   NormalConePatches(NormalConePatches&&) = default;
@@ -53,8 +53,11 @@ public:
    * next to the patches before it (the smallest unassigned point when there is none, as
    * for the first patch of each connected part), and bounds each one. Points with a non-finite
    * coordinate or a zero or non-finite normal are left out of the bounds (they are never specular).
-   * `points` and `normals` (3 values a point) are kept by reference (Points(), Normals()):
-   * the caller keeps them, unchanged, while it uses the patches, or refits them.
+   * `points` and `normals` (3 values a point) are kept by reference for the refits (a patch's
+   * points lie close together in the mesh's own order on most meshes, so they are read
+   * through its member ids rather than held again in patch order): the caller keeps them,
+   * unchanged, while it uses the patches, or refits them. The search reads its own views
+   * of the same arrays (VertexShading).
    */
   void Build(
     const MeshGraph& graph, Coordinates points, Coordinates normals, std::int32_t patchSize = 64);
@@ -95,12 +98,6 @@ public:
     return this->Members.data() + this->Offsets[patch + 1];
   }
   std::int32_t PatchOf(VertexId p) const { return this->Patch[p]; }
-  /// The points and normals given to Build or the last Refit (3 values a point, by point
-  /// id). A patch's points lie close together in the mesh's own order on most meshes, so
-  /// they are read through its member ids rather than held again in patch order (48 bytes
-  /// a point at 10^7 points is 480 MB).
-  const Coordinates& Points() const { return this->PointsIn; }
-  const Coordinates& Normals() const { return this->NormalsIn; }
 
   /// Groups of neighbouring patches; group g holds patches GroupBegin(g) .. GroupEnd(g).
   std::int32_t NumberOfGroups() const
