@@ -83,7 +83,8 @@ protected:
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override
   {
-    this->Shading->ReplaceShaderValues(shaders);
+    this->Shading->ReplaceShaderValues(
+      shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0);
     this->Superclass::ReplaceShaderValues(shaders, ren, actor);
   }
 

@@ -47,7 +47,8 @@ vtkMTimeType vtkToonPolyDataMapper::GetMTime()
 void vtkToonPolyDataMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
 {
-  this->Shading->ReplaceShaderValues(shaders);
+  this->Shading->ReplaceShaderValues(
+    shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0);
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 

@@ -428,13 +428,13 @@ bool vtkToonShading::Assign(
   return true;
 }
 
-void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders)
+void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders, bool lit)
 {
   if (!this->CheckingProgram)
   {
     ++this->ShaderBuildCount;
   }
-  if (this->ShaderFallback >= VTKShadingFallback)
+  if (this->ShaderFallback >= VTKShadingFallback || !lit)
   {
     return; // VTK's own lighting
   }

@@ -196,8 +196,13 @@ public:
   /// true when `held` changed.
   static bool Assign(
     vtkObject* owner, vtkSmartPointer<vtkToonShading>& held, vtkToonShading* shading);
-  /// Replaces VTK's lighting in the vertex and fragment shaders by the enabled effects.
-  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders);
+  /**
+   * Replaces VTK's lighting in the vertex and fragment shaders by the enabled effects.
+   * `lit`: VTK lights the primitive (its light complexity is above 0). An unlit one (the
+   * property's Lighting off, no light switched on) keeps VTK's own unlit shading: no light
+   * makes no tones and no highlights, and VTK's unlit shaders carry no normals to make them.
+   */
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders, bool lit);
   /**
    * Compiles the program `build` makes (the mapper's BuildShaders) before VTK uses it and
    * falls back along ShaderFallbacks until one compiles. False when nothing does: the mapper

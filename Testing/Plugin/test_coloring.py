@@ -16,7 +16,7 @@ from paraview.simple import (ColorBy, CreateView, Elevation, GetColorTransferFun
                              SaveScreenshot, Show, Sphere)
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from checks import check, finish, image_error, pixels  # noqa: E402
+from checks import check, finish, image_error, pattern_pixels, pixels  # noqa: E402
 
 SIZE = 400
 LEVELS = (0.35, 0.675, 1.0)  # the three tones' levels of the lit colour
@@ -147,7 +147,56 @@ def main():
     keyline = int(np.count_nonzero((distance > 40) & (surface.max(axis=1) < tones[0].max())))
     check(keyline > 40, f"white solid colour: the patterns' keyline, unlike every tone "
           f"({keyline} px)")
+    check_unlit(view, sphere, output_dir)
     finish()
+
+
+def check_unlit(view, sphere, output_dir):
+    """The Light Kit off and no light added: nothing lights the surface. ParaView's Surface
+    draws the flat colour; Toon Highlights draws the same picture (no light, no tones, no
+    highlights), with no compile error and no fallback, and its picture comes back with the
+    Light Kit."""
+    from vtkmodules.vtkCommonCore import vtkOutputWindow, vtkStringOutputWindow
+    log = vtkStringOutputWindow()
+    previous = vtkOutputWindow.GetInstance()
+    vtkOutputWindow.SetInstance(log)
+    lit = pixels(screenshot(view, "lit", output_dir))
+    view.UseLight = 0
+    display = toon_view(view, sphere)
+    Render(view)
+    toon = pixels(screenshot(view, "unlit-toon", output_dir))
+    display.SetRepresentationType("Surface")
+    Render(view)
+    surface = pixels(screenshot(view, "unlit-surface", output_dir))
+    display.SetRepresentationType("Toon Highlights")
+    display.ToonFadeFrames = 0  # the star, gone while unlit, would fade in over 4 frames
+    view.UseLight = 1
+    Render(view)
+    relit_picture = screenshot(view, "relit-toon", output_dir)
+    again = pixels(relit_picture)
+    vtkOutputWindow.SetInstance(previous)
+    differing = int(np.count_nonzero(np.any(toon != surface, axis=-1)))
+    check(differing == 0, f"Light Kit off: Toon Highlights draws Surface's unlit picture "
+          f"({differing} px differ)")
+    surface_pixels = toon[np.any(np.abs(toon - toon[0, 0]) > 2, axis=-1)]
+    _, counts = np.unique(surface_pixels, axis=0, return_counts=True)
+    flat = counts.max() / max(1, len(surface_pixels))
+    check(len(surface_pixels) > 20000 and flat > 0.97,
+          f"Light Kit off: one flat colour but at the silhouette ({len(surface_pixels)} px, "
+          f"{100 * flat:.1f}% of them one colour)")
+    check("ERR" not in log.GetOutput() and "compile" not in log.GetOutput(),
+          "Light Kit off: no error (" + log.GetOutput().strip()[:300] + ")")
+    import toonhighlights.ToonHighlightsParaView  # noqa: F401  (the representation's class)
+    import toonhighlights.ToonHighlightsRendering  # noqa: F401  (the mapper's class)
+    mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
+    check(mapper.GetShading().GetShaderFallback() == 0, "Light Kit off: no shader fallback")
+    # The tones as before; the star anew (a fresh track: on a sphere's round cap its turn
+    # is the box's choice), so only the star's square may differ.
+    rows, columns = np.nonzero(np.any(again != lit, axis=-1))
+    extent = (int(np.ptp(rows)) + 1, int(np.ptp(columns)) + 1) if len(rows) else (0, 0)
+    check(max(extent) < 80, f"Light Kit on again: the toon picture comes back, but for the "
+          f"star's turn ({len(rows)} px differ, within {extent[0]} x {extent[1]})")
+    check(pattern_pixels(relit_picture) > 40, "Light Kit on again: the star shows")
 
 
 if __name__ == "__main__":

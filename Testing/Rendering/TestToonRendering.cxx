@@ -498,6 +498,68 @@ TEST(ToonRendering, ToonOnlyLeavesTheToneColours)
   scene.CompareWithBaseline("sphere-toon-only");
 }
 
+// Unlit: the property's Lighting off, or no light switched on. VTK then draws the flat
+// colour, and its unlit shaders carry no normals; the toon mapper draws VTK's picture (no
+// light: no tones, no highlights), with no compile error and no fallback, and its tones
+// come back with the light. Oracle: VTK's own mapper on the same actor and renderer.
+TEST(ToonRendering, UnlitSurfacesAreVTKsUnlitPictureAndTheTonesComeBackWithTheLight)
+{
+  for (const bool propertyUnlit : { true, false })
+  {
+    const char* label = propertyUnlit ? "the property's Lighting off" : "the light switched off";
+    SceneOptions options;
+    Scene scene(options);
+    const vtkSmartPointer<vtkImageData> lit = scene.Render();
+    const auto unlight = [&](bool off)
+    {
+      if (propertyUnlit)
+      {
+        scene.Actor->GetProperty()->SetLighting(!off);
+      }
+      else
+      {
+        scene.Light->SetSwitch(off ? 0 : 1);
+        scene.Renderer->SetAutomaticLightCreation(off ? 0 : 1);
+      }
+    };
+    unlight(true);
+    const vtkSmartPointer<vtkImageData> toon = scene.Render();
+    EXPECT_EQ(scene.Errors->Count, 0) << label << ": " << scene.Errors->LastMessage;
+    EXPECT_EQ(scene.Mapper->GetShading()->GetShaderFallback(), vtkToonShading::NoFallback) << label;
+    vtkNew<vtkPolyDataMapper> plain;
+    plain->SetInputConnection(scene.Projectors->GetOutputPort());
+    scene.Actor->SetMapper(plain);
+    const vtkSmartPointer<vtkImageData> vtk = scene.Render();
+    EXPECT_EQ(toontest::DifferingPixels(vtk, toon, 0), 0) << label;
+    int covered = 0;
+    std::set<std::array<int, 3>> colours;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        const auto c = Pixel(toon, x, y);
+        covered += IsBackground(c) ? 0 : 1;
+        colours.insert(c);
+      }
+    }
+    EXPECT_GT(covered, Width * Height / 10) << label; // the sphere is drawn
+    EXPECT_EQ(colours.size(), 2U) << label;           // flat: the background and one colour
+    // With the light the toon picture comes back (the program rebuilt, no fallback; the
+    // highlight, gone while unlit, fades in again over FadeFrames executions).
+    scene.Actor->SetMapper(scene.Mapper);
+    unlight(false);
+    for (int frame = 0; frame < scene.Projectors->GetFadeFrames(); ++frame)
+    {
+      scene.Window->Render();
+      scene.Clusters->Modified(); // a fade counts executions (the cluster's track age)
+    }
+    const vtkSmartPointer<vtkImageData> again = scene.Render();
+    EXPECT_EQ(toontest::DifferingPixels(lit, again, 0), 0) << label;
+    EXPECT_GT(toontest::DifferingPixels(lit, toon, 0), Width * Height / 10) << label;
+    EXPECT_EQ(scene.Errors->Count, 0) << label;
+  }
+}
+
 TEST(ToonRendering, FragmentMaskAgreesWithTheVertexMask)
 {
   SceneOptions options;
