@@ -794,8 +794,9 @@ struct MeshState
   std::int64_t Bytes() const
   {
     return this->Nearby.Bytes() + this->Links.Bytes() + this->Labels.Bytes() +
-      toon::HeldBytes(
-        this->Visited, this->LinkedPolygons.Offsets, this->LinkedPolygons.Connectivity) +
+      toon::HeldBytes(this->Visited, this->LinkedPolygons.Offsets,
+        this->LinkedPolygons.Connectivity, this->Covered, this->Corners) +
+      (this->Projections ? static_cast<std::int64_t>(sizeof(SupportProjections)) : 0) +
       (this->ProjectorIds
           ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024
           : 0);
@@ -821,8 +822,20 @@ struct MeshState
   toon::PointPolygons Links;
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
-  std::vector<char> Visited;        ///< FrustumPoints' marks, all 0 between calls
-  std::vector<std::int64_t> Filled; ///< FillAcrossPieces' points, reset the next time
+  std::vector<char> Visited; ///< FrustumPoints' marks, all 0 between calls
+  /// AddSupportCellsOf's recent projections: point ids, the round each entry was made in
+  /// (0: never; a round per projector), and the texture coordinates.
+  struct SupportProjections
+  {
+    std::array<std::int64_t, 1024> Id{};
+    std::array<std::size_t, 1024> Made{};
+    std::array<std::array<double, 2>, 1024> At{};
+    std::size_t Round = 0;
+  };
+  std::unique_ptr<SupportProjections> Projections;
+  std::vector<char> Covered;                  ///< AddSupportCellsOf's raster
+  std::vector<std::array<double, 2>> Corners; ///< AddSupportCellsOf's polygon
+  std::vector<std::int64_t> Filled;           ///< FillAcrossPieces' points, reset the next time
 
   /**
    * Distributed: every cluster's points, gathered from every piece, and the nearest points
@@ -997,21 +1010,29 @@ struct MeshState
     this->UpdateLinks(mesh);
     this->Nearby.Update(mesh->GetPoints());
     MemberLists reach(projectors.size());
-    std::vector<char>& visited = this->Visited; // all 0 between calls
-    visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
-      if (!(opacity[c] > 0.0))
+      if (opacity[c] > 0.0) // not a hidden pattern
       {
-        continue; // a hidden pattern
+        reach[c] = this->FrustumPointsOf(projectors[c], members[c]);
       }
-      std::vector<std::int64_t> front = members[c];
-      this->Mark(members[c], 1);
-      this->Flood(toon::FrustumTest(projectors[c]), front, reach[c]);
-      this->Mark(members[c], 0);
-      this->Mark(reach[c], 0);
-      std::sort(reach[c].begin(), reach[c].end());
     }
+    return reach;
+  }
+
+  /// FrustumPoints for one projector, once the links, the points and Visited follow the
+  /// mesh (FrustumPoints or PrepareSupport).
+  std::vector<std::int64_t> FrustumPointsOf(
+    const toon::Projector& projector, const std::vector<std::int64_t>& members)
+  {
+    std::vector<std::int64_t> reach;
+    std::vector<std::int64_t> front = members;
+    this->Mark(members, 1);
+    this->Flood(toon::FrustumTest(projector), front, reach);
+    this->Mark(members, 0);
+    this->Mark(reach, 0);
+    std::sort(reach.begin(), reach.end());
     return reach;
   }
 
@@ -1149,111 +1170,129 @@ struct MeshState
     const MemberLists& members, const MemberLists& reach, const std::vector<double>& selected,
     const std::vector<double>& required, std::vector<char>& all)
   {
+    constexpr std::size_t Cells = static_cast<std::size_t>(SupportGrid) * SupportGrid;
+    this->PrepareSupport(mesh);
+    all.resize(projectors.size() * Cells, 0);
+    for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
+    {
+      if (selected[c] > 0.0)
+      {
+        this->AddSupportCellsOf(
+          projectors[c], members[c], reach[c], required[c], all.data() + c * Cells);
+      }
+    }
+  }
+
+  /// Readies AddSupportCellsOf for `mesh` (its polygon links, its points).
+  void PrepareSupport(vtkPolyData* mesh)
+  {
+    this->UpdateLinks(mesh);
+    this->Nearby.Update(mesh->GetPoints());
+    this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    if (!this->Projections)
+    {
+      this->Projections = std::make_unique<SupportProjections>(); // 40 KB, off the stack
+    }
+  }
+
+  /// AddSupportCells for one projector: adds to `raster` (SupportGrid^2 cells) what the
+  /// polygons around `members` and `reach` cover, until its share reaches `required`.
+  /// PrepareSupport comes first.
+  void AddSupportCellsOf(const toon::Projector& projector, const std::vector<std::int64_t>& members,
+    const std::vector<std::int64_t>& reach, double required, char* raster)
+  {
     constexpr int Grid = SupportGrid;
     constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
     static const SupportDisc disc;
-    this->UpdateLinks(mesh);
-    this->Nearby.Update(mesh->GetPoints());
-    all.resize(projectors.size() * Cells, 0);
-    std::vector<char> covered(Cells);
-    std::vector<std::array<double, 2>> corners;
-    struct Projected
+    std::vector<char>& covered = this->Covered;
+    covered.assign(raster, raster + Cells);
+    int hit = disc.Hits(covered.data());
+    bool supported = disc.Share(hit) >= required;
+    // Texture coordinates by the relative matrix's first, second and fourth rows.
+    const std::array<double, 16>& m = projector.RelativeMatrix;
+    const toon::Vector3& center = projector.Center;
+    // A point is a corner of about six polygons, met close together in the lists: the
+    // last projections, by point id, in a small direct-mapped table.
+    SupportProjections& projected = *this->Projections;
+    ++projected.Round; // this projector's entries
+    const auto project = [&](std::int64_t q)
     {
-      std::array<std::int64_t, 1024> Id{};
-      std::array<std::size_t, 1024> Made{}; ///< the Round an entry was made in (0: never)
-      std::array<std::array<double, 2>, 1024> At{};
-      std::size_t Round = 0;
+      const std::size_t slot = static_cast<std::size_t>(q) % projected.Id.size();
+      if (projected.Id[slot] != q || projected.Made[slot] != projected.Round)
+      {
+        projected.Made[slot] = projected.Round;
+        const toon::Vector3 x = toon::Sub(this->Nearby.Point(q), center);
+        const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
+        projected.Id[slot] = q;
+        projected.At[slot] = { 0.5 * ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),
+          0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0) };
+      }
+      return projected.At[slot];
     };
-    auto table = std::make_unique<Projected>(); // 32 KB, off the stack
-    Projected& projected = *table;
     std::vector<char>& marked = this->Visited; // all 0 between calls
-    const vtkIdType count = mesh->GetNumberOfPoints();
-    marked.resize(static_cast<std::size_t>(count), 0);
-    for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
+    const auto count = static_cast<std::int64_t>(marked.size());
+    for (const std::vector<std::int64_t>* list : { &members, &reach })
     {
-      if (!(selected[c] > 0.0))
+      for (std::int64_t p : *list)
       {
-        continue;
+        marked[static_cast<std::size_t>(p)] = 1;
       }
-      const auto raster = all.begin() + static_cast<std::ptrdiff_t>(c * Cells);
-      std::copy(raster, raster + static_cast<std::ptrdiff_t>(Cells), covered.begin());
-      int hit = disc.Hits(covered.data());
-      bool supported = disc.Share(hit) >= required[c];
-      // Texture coordinates by the relative matrix's first, second and fourth rows.
-      const std::array<double, 16>& m = projectors[c].RelativeMatrix;
-      const toon::Vector3& center = projectors[c].Center;
-      // A point is a corner of about six polygons, met close together in the lists: the
-      // last projections, by point id, in a small direct-mapped table.
-      ++projected.Round; // this projector's entries
-      const auto project = [&](std::int64_t q)
-      {
-        const std::size_t slot = static_cast<std::size_t>(q) % projected.Id.size();
-        if (projected.Id[slot] != q || projected.Made[slot] != projected.Round)
-        {
-          projected.Made[slot] = projected.Round;
-          const toon::Vector3 x = toon::Sub(this->Nearby.Point(q), center);
-          const double w = m[12] * x[0] + m[13] * x[1] + m[14] * x[2] + m[15];
-          projected.Id[slot] = q;
-          projected.At[slot] = { 0.5 * ((m[0] * x[0] + m[1] * x[1] + m[2] * x[2] + m[3]) / w + 1.0),
-            0.5 * ((m[4] * x[0] + m[5] * x[1] + m[6] * x[2] + m[7]) / w + 1.0) };
-        }
-        return projected.At[slot];
-      };
-      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
-      {
-        for (std::int64_t p : *list)
-        {
-          marked[static_cast<std::size_t>(p)] = 1;
-        }
-      }
-      // Each polygon once: from the first of its points in the footprint.
-      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
-      {
-        for (std::int64_t p : *list)
-        {
-          if (supported)
-          {
-            break;
-          }
-          this->Links.ForEachPolygonAround(p,
-            [&](const std::int64_t* begin, const std::int64_t* end)
-            {
-              if (supported)
-              {
-                return;
-              }
-              const std::int64_t* first = std::find_if(begin, end,
-                [&](std::int64_t q)
-                { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; });
-              if (first == end || *first != p)
-              {
-                return;
-              }
-              corners.clear();
-              for (const std::int64_t* q = begin; q != end; ++q)
-              {
-                if (*q >= 0 && *q < count) // the cluster filter skips such polygons too
-                {
-                  corners.push_back(project(*q));
-                }
-              }
-              for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
-              {
-                hit += Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered, disc);
-              }
-              supported = disc.Share(hit) >= required[c];
-            });
-        }
-      }
-      for (const std::vector<std::int64_t>* list : { &members[c], &reach[c] })
-      {
-        for (std::int64_t p : *list)
-        {
-          marked[static_cast<std::size_t>(p)] = 0;
-        }
-      }
-      std::copy(covered.begin(), covered.end(), raster);
     }
+    // Each polygon once: from the first of its points in the footprint.
+    std::vector<std::array<double, 2>>& corners = this->Corners;
+    for (const std::vector<std::int64_t>* list : { &members, &reach })
+    {
+      for (std::int64_t p : *list)
+      {
+        if (supported)
+        {
+          break;
+        }
+        this->Links.ForEachPolygonAround(p,
+          [&](const std::int64_t* begin, const std::int64_t* end)
+          {
+            if (supported)
+            {
+              return;
+            }
+            const std::int64_t* first = std::find_if(begin, end,
+              [&](std::int64_t q)
+              { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; });
+            if (first == end || *first != p)
+            {
+              return;
+            }
+            corners.clear();
+            for (const std::int64_t* q = begin; q != end; ++q)
+            {
+              if (*q >= 0 && *q < count) // the cluster filter skips such polygons too
+              {
+                corners.push_back(project(*q));
+              }
+            }
+            for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
+            {
+              hit += Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered, disc);
+            }
+            supported = disc.Share(hit) >= required;
+          });
+      }
+    }
+    for (const std::vector<std::int64_t>* list : { &members, &reach })
+    {
+      for (std::int64_t p : *list)
+      {
+        marked[static_cast<std::size_t>(p)] = 0;
+      }
+    }
+    std::copy(covered.begin(), covered.end(), raster);
+  }
+
+  /// The share of a raster's central disc (SupportShares' for one raster).
+  static double SupportShare(const char* raster)
+  {
+    static const SupportDisc disc;
+    return disc.Share(disc.Hits(raster));
   }
 
   /// The cells of a support raster in its central disc (radius 0.35 of the texture).
@@ -2029,37 +2068,27 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
   std::vector<toon::PatternCandidate> candidates =
     placed.Candidates(table, groupSizes, clusters, history);
+  // MinimumPatternSupport, asked lazily (what it reads lives until the selection is made).
+  std::function<bool(std::size_t)> supported;
+  const std::size_t count = placed.Projectors.size();
+  std::vector<double> required(count, this->MinimumPatternSupport);
+  std::vector<char> raster;
   if (!this->ClipPatternToHighlight && this->MinimumPatternSupport > 0.0)
   {
     // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so
     // that it does not blink as its support wavers about it.
-    const std::size_t count = placed.Projectors.size();
-    std::vector<double> required(count, this->MinimumPatternSupport);
     for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
     {
       required[c] *= candidates[c].Shown ? 0.8 : 1.0;
     }
-    std::vector<double> open(count, 1.0); // the patterns that need the surface beyond
-    std::vector<char> cells;
-    if (!pieces.Distributed())
-    {
-      // The cluster's own polygons first. A raster only grows with more polygons, so a
-      // pattern they already support is eligible from the whole footprint too: only the
-      // others need their reach flooded and rasterized (the same eligibility, for a
-      // fraction of the work).
-      cache.AddSupportCells(
-        input, placed.Projectors, members, MemberLists(count), open, required, cells);
-      const std::vector<double> own = MeshState::SupportShares(cells, count);
-      for (std::size_t c = 0; c < count; ++c)
-      {
-        open[c] = own[c] >= required[c] ? 0.0 : 1.0;
-      }
-    }
-    const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
-    cache.AddSupportCells(input, placed.Projectors, members, around, open, required, cells);
     if (pieces.Distributed())
     {
-      // A raster cell any piece covers is covered.
+      // Every piece's rasters at once (collective): a raster cell any piece covers is
+      // covered.
+      const std::vector<double> open(count, 1.0);
+      std::vector<char> cells;
+      const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
+      cache.AddSupportCells(input, placed.Projectors, members, around, open, required, cells);
       for (const std::vector<char>& other : pieces.Gather(cells))
       {
         for (std::size_t k = 0; k < cells.size() && k < other.size(); ++k)
@@ -2067,14 +2096,39 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
           cells[k] = static_cast<char>(cells[k] | other[k]);
         }
       }
+      const std::vector<double> support = MeshState::SupportShares(cells, count);
+      for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
+      {
+        candidates[c].Eligible = support[c] >= required[c];
+      }
     }
-    const std::vector<double> support = MeshState::SupportShares(cells, count);
-    for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
+    else
     {
-      candidates[c].Eligible = support[c] >= required[c];
+      // Asked by the selection of the candidates it would keep only (the others' rasters
+      // cannot change the choice). The cluster's own polygons first: a raster only grows
+      // with more polygons, so a pattern they already support is eligible from the whole
+      // footprint too; only the others need their reach flooded and rasterized.
+      cache.PrepareSupport(input);
+      supported = [&](std::size_t c)
+      {
+        if (c >= count)
+        {
+          return true;
+        }
+        raster.assign(static_cast<std::size_t>(MeshState::SupportGrid) * MeshState::SupportGrid, 0);
+        const toon::Projector& projector = placed.Projectors[c];
+        cache.AddSupportCellsOf(projector, members[c], {}, required[c], raster.data());
+        if (MeshState::SupportShare(raster.data()) >= required[c])
+        {
+          return true;
+        }
+        const std::vector<std::int64_t> around = cache.FrustumPointsOf(projector, members[c]);
+        cache.AddSupportCellsOf(projector, members[c], around, required[c], raster.data());
+        return MeshState::SupportShare(raster.data()) >= required[c];
+      };
     }
   }
-  std::vector<bool> shown = toon::SelectPatterns(candidates, this->Selection());
+  std::vector<bool> shown = toon::SelectPatterns(candidates, this->Selection(), supported);
   for (std::size_t c = 0; c < merged.size(); ++c)
   {
     shown[c] = shown[c] && merged[c] == static_cast<vtkIdType>(c);

@@ -8,8 +8,8 @@
 namespace toon
 {
 
-std::vector<bool> SelectPatterns(
-  const std::vector<PatternCandidate>& candidates, const SelectionParameters& parameters)
+std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates,
+  const SelectionParameters& parameters, const std::function<bool(std::size_t)>& eligible)
 {
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{ 0 });
@@ -47,7 +47,7 @@ std::vector<bool> SelectPatterns(
           const double dz = candidate.Center[2] - other.Center[2];
           return dx * dx + dy * dy + dz * dz < reach * reach;
         });
-    if (!crowded)
+    if (!crowded && (!eligible || eligible(c)))
     {
       kept[c] = true;
       chosen.push_back(c);

@@ -12,12 +12,18 @@
  * or when its centre lies closer to a kept one's than Spacing times the sum of their pattern
  * half-sizes (Spacing 1: no two patterns overlap; the stronger highlight keeps its pattern, the
  * weaker shows none). Time O(K log K + K * kept).
+ *
+ * An eligibility that costs (the pattern's support on the surface) can be given as a
+ * function instead, asked only of the candidates that would otherwise be kept, in the
+ * order they are taken: the same choice as the candidates' Eligible set beforehand, for
+ * the candidates it needs.
  */
 #ifndef ToonHighlights_PatternSelection_h
 #define ToonHighlights_PatternSelection_h
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 namespace toon
@@ -43,9 +49,11 @@ struct SelectionParameters
   double Spacing = 0.0;              ///< 0: patterns may overlap
 };
 
-/// Whether each candidate keeps its pattern (in the candidates' order).
-std::vector<bool> SelectPatterns(
-  const std::vector<PatternCandidate>& candidates, const SelectionParameters& parameters);
+/// Whether each candidate keeps its pattern (in the candidates' order). `eligible` (when
+/// set) is asked, by candidate index, of each candidate that would otherwise be kept.
+std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates,
+  const SelectionParameters& parameters,
+  const std::function<bool(std::size_t)>& eligible = nullptr);
 
 }
 

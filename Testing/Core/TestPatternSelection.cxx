@@ -90,3 +90,63 @@ TEST(PatternSelection, MinimumPixelAreaOnlyWhereTheAreaIsKnown)
   parameters.MinimumPixelArea = 0.0;
   EXPECT_EQ(toon::SelectPatterns(candidates, parameters), std::vector<bool>(3, true));
 }
+
+// An eligibility given as a function chooses as the same eligibility set beforehand, and is
+// asked only of the candidates that pass every other test (the support raster it stands for
+// is the costly part of a frame). Oracle: the eager selection; random candidates with every
+// limit in play.
+TEST(PatternSelection, EligibilityAskedLazilyChoosesTheSameAndOnlyWhereItDecides)
+{
+  std::uint64_t state = 12345;
+  const auto next = [&state]()
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return static_cast<double>(state >> 11) / 9007199254740992.0; // [0, 1)
+  };
+  for (int round = 0; round < 200; ++round)
+  {
+    const auto count = static_cast<std::size_t>(1 + 40 * next());
+    std::vector<toon::PatternCandidate> candidates;
+    std::vector<bool> eligible;
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      candidates.push_back(
+        At(20.0 * next(), 0.2 + next(), next(), static_cast<std::int64_t>(1 + 20 * next())));
+      candidates.back().PixelArea = next() < 0.2 ? -1.0 : 100.0 * next();
+      candidates.back().Shown = next() < 0.3;
+      eligible.push_back(next() < 0.6);
+    }
+    toon::SelectionParameters parameters;
+    parameters.MinimumVertices = round % 3;
+    parameters.MinimumPixelArea = round % 2 == 0 ? 10.0 : 0.0;
+    parameters.MaximumPatterns = round % 4 == 0 ? -1 : static_cast<std::int64_t>(round % 7);
+    parameters.Spacing = round % 5 == 0 ? 0.0 : 1.0;
+    std::vector<toon::PatternCandidate> eager = candidates;
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      eager[c].Eligible = eligible[c];
+    }
+    const std::vector<bool> expected = toon::SelectPatterns(eager, parameters);
+    // Asked of a candidate only when it would be kept were it eligible: the eager
+    // selection with it alone made eligible keeps it.
+    std::vector<int> asked(count, 0);
+    const std::vector<bool> lazy = toon::SelectPatterns(candidates, parameters,
+      [&](std::size_t c)
+      {
+        ++asked[c];
+        std::vector<toon::PatternCandidate> probe = eager;
+        probe[c].Eligible = true;
+        EXPECT_TRUE(toon::SelectPatterns(probe, parameters)[c]) << "round " << round;
+        return eligible[c];
+      });
+    EXPECT_EQ(lazy, expected) << "round " << round;
+    int questions = 0;
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      EXPECT_LE(asked[c], 1) << "round " << round;
+      EXPECT_TRUE(asked[c] == 1 || !expected[c]) << "round " << round; // each kept one asked
+      questions += asked[c];
+    }
+    EXPECT_LE(questions, static_cast<int>(count));
+  }
+}
