@@ -402,6 +402,11 @@ void vtkToonShading::SetPattern(const std::string& nameOrFile)
   this->Modified();
 }
 
+bool vtkToonShading::GetDrawsPatterns() const
+{
+  return this->Internal->PatternEffect(this);
+}
+
 void vtkToonShading::ResourcesDeleter::operator()(vtkToonShadingResources* resources) const
 {
   delete resources;

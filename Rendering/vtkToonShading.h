@@ -117,6 +117,10 @@ public:
   bool GetHighlights() const { return this->Highlights; }
   ///@}
 
+  /// Whether patterns are drawn: highlights on and a pattern loaded. Without, the mappers
+  /// read no projector (a pipeline may leave vtkHighlightProjectorFilter out).
+  bool GetDrawsPatterns() const;
+
   ///@{
   /// VertexMask (the paper, default) or FragmentMask.
   void SetMaskMode(int mode);

@@ -39,19 +39,37 @@ struct vtkToonHighlightsRepresentation::Path
 
   Path() { this->Projectors->SetInputConnection(this->Clusters->GetOutputPort()); }
 
-  /// Feeds the delivered geometry in; without geometry the mapper has nothing to draw.
-  void SetInput(vtkDataObject* data)
+  /**
+   * Feeds the delivered geometry in; without geometry the mapper has nothing to draw. The
+   * mapper reads the projectors only when it draws patterns (`patterns`); otherwise it
+   * draws from the clusters and the projector filter does not execute at all. Back in the
+   * path, the projectors start afresh (a history frames old would make them glide in).
+   */
+  void SetInput(vtkDataObject* data, bool patterns)
   {
     this->Clusters->SetInputDataObject(data);
-    const bool connected = this->Mapper->GetNumberOfInputConnections(0) > 0;
-    if (data && !connected)
-    {
-      this->Mapper->SetInputConnection(this->Projectors->GetOutputPort());
-    }
-    else if (!data && connected)
+    vtkAlgorithmOutput* source =
+      patterns ? this->Projectors->GetOutputPort() : this->Clusters->GetOutputPort();
+    if (!data)
     {
       this->Mapper->RemoveAllInputConnections(0);
     }
+    else if (this->Mapper->GetNumberOfInputConnections(0) == 0 ||
+      this->Mapper->GetInputConnection(0, 0) != source)
+    {
+      if (patterns)
+      {
+        this->Projectors->ResetCoherence();
+      }
+      this->Mapper->SetInputConnection(source);
+    }
+  }
+
+  /// The projector filter feeds the mapper.
+  bool DrawsProjectors() const
+  {
+    return this->Mapper->GetNumberOfInputConnections(0) > 0 &&
+      this->Mapper->GetInputConnection(0, 0) == this->Projectors->GetOutputPort();
   }
 };
 
@@ -130,8 +148,9 @@ int vtkToonHighlightsRepresentation::ProcessViewRequest(
     auto* view = vtkPVRenderView::SafeDownCast(this->GetView());
     vtkRenderer* renderer = view ? view->GetRenderer() : nullptr;
     Internals& internal = *this->Internal;
-    internal.Full.SetInput(vtkPVView::GetDeliveredPiece(inInfo, this));
-    internal.LevelOfDetail.SetInput(vtkPVView::GetDeliveredPieceLOD(inInfo, this));
+    const bool patterns = internal.Shading->GetDrawsPatterns();
+    internal.Full.SetInput(vtkPVView::GetDeliveredPiece(inInfo, this), patterns);
+    internal.LevelOfDetail.SetInput(vtkPVView::GetDeliveredPieceLOD(inInfo, this), patterns);
     internal.Full.Mapper->vtkMapper::ShallowCopy(this->Mapper);
     internal.LevelOfDetail.Mapper->vtkMapper::ShallowCopy(this->LODMapper);
     this->ForEachPath([&](Path& path) { path.Clusters->SetRenderer(renderer); });
@@ -476,7 +495,9 @@ bool vtkToonHighlightsRepresentation::GetSettling()
       : view->GetUseDistributedRenderingForRender();
     drawnHere = (vtkProcessModule::GetProcessType() == vtkProcessModule::PROCESS_CLIENT) != remote;
   }
-  return drawnHere && this->GetVisibility() && this->RenderedPath().Projectors->GetSettling();
+  const Path& path = this->RenderedPath();
+  return drawnHere && this->GetVisibility() && path.DrawsProjectors() &&
+    path.Projectors->GetSettling();
 }
 
 void vtkToonHighlightsRepresentation::SettleFrame()

@@ -238,6 +238,49 @@ def check_settling(view, display, representation, camera):
     Render(view)
 
 
+def check_patterns_off(view, display, representation, camera, output_dir):
+    """No pattern drawn (Pattern None, or Show Highlights off): the projector filter leaves
+    the path, so it does not execute as the view turns while the clusters follow the view,
+    nothing settles, and the plain highlights show; with the star back it executes again,
+    afresh (every live pattern whole)."""
+    clusters = representation.GetClusterFilter()
+    projectors = representation.GetProjectorFilter()
+    for prop, off, on, label in (("ToonPattern", "None", "Star", "Pattern None"),
+                                 ("ToonShowHighlights", 0, 1, "Show Highlights off")):
+        setattr(display, prop, off)
+        Render(view)
+        before = projectors.GetOutputDataObject(0).GetMTime()
+        labels = clusters.GetOutputDataObject(0).GetMTime()
+        turn_settled = False
+        for _ in range(3):
+            camera.Azimuth(8.0)
+            Render(view)
+            turn_settled = turn_settled or settling(display)
+        check(projectors.GetOutputDataObject(0).GetMTime() == before, f"{label}: the "
+              "projector filter does not execute as the view turns")
+        check(clusters.GetOutputDataObject(0).GetMTime() != labels,
+              f"{label}: the clusters still follow the view")
+        check(not turn_settled, f"{label}: nothing settles (no pattern fades)")
+        picture = os.path.join(output_dir, f"paraview-elephant-{prop}-off.png")
+        SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
+        if prop == "ToonPattern":
+            check(pattern_pixels(picture) > 40, f"{label}: the plain highlights show")
+        setattr(display, prop, on)
+        Render(view)
+        check(projectors.GetOutputDataObject(0).GetMTime() != before,
+              f"{label} undone: the projector filter executes again")
+        opacity = first_block(projectors.GetOutputDataObject(0)).GetFieldData().GetArray(
+            "HighlightPatternOpacity")
+        values = {opacity.GetValue(i) for i in range(opacity.GetNumberOfTuples())}
+        check(values <= {0.0, 1.0} and 1.0 in values, f"{label} undone: the patterns start "
+              f"afresh, whole (opacities {sorted(values)[:6]})")
+        picture = os.path.join(output_dir, f"paraview-elephant-{prop}-on.png")
+        SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
+        check(pattern_pixels(picture) > 40, f"{label} undone: the stars show")
+        camera.Azimuth(-24.0)
+        Render(view)
+
+
 def main():
     plugin, mesh_file, baseline, output_dir = sys.argv[1:5]
     LoadPlugin(plugin, remote=False, ns=globals())
@@ -348,6 +391,7 @@ def main():
     display.ToonSmoothProjectors = 1
     display.ToonFadeFrames = 4
     check_settling(view, display, representation, camera)
+    check_patterns_off(view, display, representation, camera, output_dir)
     # The abstraction and the artist's controls reach both paths' filters.
     display.ToonNormalSmoothing = 3
     display.ToonMergeDistance = 0.25
