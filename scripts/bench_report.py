@@ -943,18 +943,27 @@ def paraview_section(directory):
               "mapper sent to the GPU per frame; *max* is the one rebuild of VTK's buffers "
               "after ParaView set the mapper up (its first camera move); *mapper bytes / "
               "point*: what the toon composite mapper holds after the orbit "
-              "(`GetStateBytes`, as in the rendering table).\n" % data.get("frames", 0))
+              "(`GetStateBytes`, as in the rendering table). *Pattern None*: Toon "
+              "Highlights with plain highlights, where the mapper draws from the cluster "
+              "filter and the projector filter does not execute.\n" % data.get("frames", 0))
+    plain = "Toon Highlights, Pattern None"
+
+    def ratio(r, key):
+        return "%.2f×" % (r[key] / r["Surface"]) if r.get(key) and r["Surface"] > 0 else "—"
+
     rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
-             "%.2f×" % (r["Toon Highlights"] / r["Surface"]) if r["Surface"] > 0 else "—",
+             ratio(r, "Toon Highlights"),
+             fmt_ms(r[plain]) if r.get(plain) is not None else "—", ratio(r, plain),
              fmt_int(r.get("bytes per frame")), fmt_int(r.get("max bytes per frame")),
              fmt_int(r.get("buffer rebuilds")),
              "%.1f" % (r["mapper bytes"] / r["points"])
              if r.get("mapper bytes") is not None and r["points"] else "—"]
             for r in results]
     md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio",
-                     "bytes sent / frame (median)", "max", "VTK buffer rebuilds",
-                     "mapper bytes / point"], rows,
-                    ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
+                     "Pattern None ms", "ratio", "bytes sent / frame (median)", "max",
+                     "VTK buffer rebuilds", "mapper bytes / point"], rows,
+                    ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
+                     "---:", "---:"]))
     return "\n".join(md)
 
 

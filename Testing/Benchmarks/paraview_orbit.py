@@ -1,5 +1,6 @@
 """ParaView's Surface against Toon Highlights along an orbit, in pvbatch (the defaults, a
-400 x 400 view, Mesa llvmpipe under Xvfb): milliseconds per frame, median of the frames.
+400 x 400 view, Mesa llvmpipe under Xvfb): milliseconds per frame, median of the frames;
+Toon Highlights also with Pattern None (plain highlights).
 
 usage: pvbatch paraview_orbit.py PLUGIN MESH_DIR OUT_JSON [--frames N] [--meshes a,b,...]
 """
@@ -14,11 +15,17 @@ from paraview.simple import (CreateView, Delete, GetActiveCamera, Hide, LoadPlug
                              OpenDataFile, Render, Show)
 
 
+PLAIN = "Toon Highlights, Pattern None"
+
+
 def orbit(view, display, representation, frames, uploads=None):
     """Milliseconds of each frame of a `frames`-step orbit, 360 / frames degrees a step.
     For Toon Highlights, `uploads` (a dict) gets the bytes the mapper sent to the GPU per
-    frame (median, max) and how often it rebuilt VTK's buffers along the orbit."""
-    display.SetRepresentationType(representation)
+    frame (median, max) and how often it rebuilt VTK's buffers along the orbit. PLAIN is
+    Toon Highlights with Pattern None (plain highlights: no projector filter)."""
+    display.SetRepresentationType("Toon Highlights" if representation == PLAIN else representation)
+    if representation == PLAIN:
+        display.ToonPattern = "None"
     view.ResetCamera()
     Render(view)  # the first frame builds everything: not timed
     Render(view)
@@ -72,7 +79,7 @@ def main():
         # second runs up to 1.7x slower on llvmpipe (Surface after Toon Highlights as much
         # as Toon Highlights after Surface), which would make the ratio depend on the order.
         times = {}
-        for representation in ("Surface", "Toon Highlights", "Surface", "Toon Highlights"):
+        for representation in ("Surface", "Toon Highlights", PLAIN) * 2:
             view = CreateView("RenderView")
             view.ViewSize = [400, 400]
             display = Show(reader, view)
@@ -85,10 +92,12 @@ def main():
             row[representation] = statistics.median(frame_times)
         row.update(uploads)
         results.append(row)
-        print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx); "
+        print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx), "
+              "Pattern None %.2f ms (%.2fx); "
               "%d bytes per frame (max %d), %d buffer rebuilds, mapper %.1f bytes a point" % (
                   name, row["points"], row["Surface"], row["Toon Highlights"],
-                  row["Toon Highlights"] / row["Surface"], row["bytes per frame"],
+                  row["Toon Highlights"] / row["Surface"], row[PLAIN],
+                  row[PLAIN] / row["Surface"], row["bytes per frame"],
                   row["max bytes per frame"], row["buffer rebuilds"],
                   row["mapper bytes"] / row["points"]))
         Delete(reader)
