@@ -1042,6 +1042,35 @@ int HighlightPixels(vtkImageData* image)
 }
 }
 
+// Without a pattern the mapper reads no projector, so a pipeline may leave the projector
+// filter out (the ParaView representation does): fed from the cluster filter directly it
+// draws the same picture, pixel for pixel. GetDrawsPatterns says when: highlights on and a
+// pattern loaded.
+TEST(ToonRendering, WithoutAPatternTheClustersAloneDrawTheSamePicture)
+{
+  SceneOptions options;
+  Scene scene(options);
+  vtkToonShading* shading = scene.Mapper->GetShading();
+  EXPECT_TRUE(shading->GetDrawsPatterns());
+  shading->SetHighlights(false);
+  EXPECT_FALSE(shading->GetDrawsPatterns());
+  shading->SetHighlights(true);
+  for (const char* pattern : { "", "no-such-pattern.png" })
+  {
+    scene.Mapper->SetPattern(pattern);
+    EXPECT_FALSE(shading->GetDrawsPatterns()) << pattern;
+    scene.Mapper->SetInputConnection(scene.Projectors->GetOutputPort());
+    const vtkSmartPointer<vtkImageData> through = scene.Render();
+    scene.Mapper->SetInputConnection(scene.Clusters->GetOutputPort());
+    const vtkSmartPointer<vtkImageData> direct = scene.Render();
+    EXPECT_EQ(toontest::DifferingPixels(through, direct, 0), 0) << pattern;
+    EXPECT_GT(HighlightPixels(direct), 100) << pattern; // the plain highlight is drawn
+  }
+  EXPECT_EQ(scene.Errors->Count, 1); // the missing pattern, once
+  scene.Mapper->SetPattern("star");
+  EXPECT_TRUE(shading->GetDrawsPatterns());
+}
+
 // Colour by data: VTK's own colouring (the lookup table) runs first and the tones quantize
 // only the light, so every surface pixel is a lookup-table colour at one of the tone levels.
 // The oracle is the lookup table itself (ambient 0, diffuse 1: a tone is level x colour).
