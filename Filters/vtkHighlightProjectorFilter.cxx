@@ -1191,7 +1191,7 @@ struct MeshState
     this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
     if (!this->Projections)
     {
-      this->Projections = std::make_unique<SupportProjections>(); // 40 KB, off the stack
+      this->Projections = std::make_unique<SupportProjections>(); // 32 KB, off the stack
     }
   }
 

@@ -937,7 +937,7 @@ def paraview_section(directory):
         fail("%s: not the ParaView orbit's JSON (%s)" % (path, error))
     md.append("`Testing/Benchmarks/paraview_orbit.py` in pvbatch: stock ParaView defaults, a "
               "400 × 400 view, %d frames of orbit, the median milliseconds per frame "
-              "(render included, llvmpipe); Surface and Toon Highlights twice each, every "
+              "(render included, llvmpipe); Surface, Toon Highlights and Pattern None twice each, every "
               "orbit in a view of its own (in one view the representation shown second runs "
               "up to 1.7× slower, whichever it is). *Bytes sent / frame*: what the toon "
               "mapper sent to the GPU per frame; *max* is the one rebuild of VTK's buffers "
