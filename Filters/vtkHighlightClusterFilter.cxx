@@ -1277,7 +1277,7 @@ vtkMTimeType vtkHighlightClusterFilter::GetMTime()
   vtkProperty* material = this->GetMaterial();
   view.insert(view.end(),
     { material->GetAmbient(), material->GetDiffuse(), material->GetSpecular(),
-      material->GetSpecularPower() });
+      material->GetSpecularPower(), material->GetLighting() ? 1.0 : 0.0 });
   if (view != internal.ViewSignature)
   {
     internal.ViewSignature = std::move(view);
@@ -2049,6 +2049,10 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
     {
       return false; // an unusable light; too many lights go on with the first ones
     }
+  }
+  if (!property->GetLighting())
+  {
+    lights.clear(); // VTK draws an unlit property without its lights: nothing is specular
   }
   const toon::Material material = MaterialOf(property);
   ModelTransform transform;

@@ -268,6 +268,20 @@ TEST(ClusterFilter, LightsAndHeadlight)
   side.Renderer->AutomaticLightCreationOff();
   side.Output();
   EXPECT_EQ(side.Filter->GetNumberOfClusters(), 0);
+  // The property's Lighting off: VTK draws it unlit, so no light reaches Eq. (1) either
+  // (every point dark), and the highlight comes back with it.
+  sceneLight->SwitchOn();
+  side.Output();
+  ASSERT_EQ(side.Filter->GetNumberOfClusters(), 1);
+  side.Actor->GetProperty()->LightingOff();
+  vtkPolyData* unlit = side.Output();
+  EXPECT_EQ(side.Filter->GetNumberOfClusters(), 0);
+  vtkDataArray* labels = unlit->GetPointData()->GetArray("ToonLabel");
+  ASSERT_NE(labels, nullptr);
+  EXPECT_EQ(labels->GetRange()[1], 0.0); // ToonLabel 0: dark
+  side.Actor->GetProperty()->LightingOn();
+  side.Output();
+  EXPECT_EQ(side.Filter->GetNumberOfClusters(), 1);
 }
 
 TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
