@@ -73,8 +73,10 @@ set(toon_python_wrap_arguments
   CMAKE_DESTINATION lib/cmake/ToonHighlights)
 vtk_module_wrap_python(
   MODULES ${toon_modules} ${toon_python_wrap_arguments} TARGET ToonHighlights::Python)
-configure_file(Wrapping/Python/__init__.py
-  "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/__init__.py" COPYONLY)
+foreach (module IN ITEMS __init__ paraview)
+  configure_file("Wrapping/Python/${module}.py"
+    "${CMAKE_BINARY_DIR}/${TOONHIGHLIGHTS_PYTHON_DIR}/toonhighlights/${module}.py" COPYONLY)
+endforeach ()
 
 add_subdirectory(Examples)
 

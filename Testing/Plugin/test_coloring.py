@@ -151,6 +151,17 @@ def main():
     finish()
 
 
+def pattern_opacities(display):
+    """The pattern opacities of the display's projectors (HighlightPatternOpacity)."""
+    import toonhighlights.ToonHighlightsParaView  # noqa: F401  (the representation's class)
+    representation = display.GetClientSideObject().GetActiveRepresentation()
+    data = representation.GetProjectorFilter().GetOutputDataObject(0)
+    while data is not None and data.IsA("vtkMultiBlockDataSet"):
+        data = data.GetBlock(0)
+    opacity = data.GetFieldData().GetArray("HighlightPatternOpacity")
+    return {opacity.GetValue(i) for i in range(opacity.GetNumberOfTuples())}
+
+
 def check_unlit(view, sphere, output_dir):
     """The Light Kit off and no light added: nothing lights the surface. ParaView's Surface
     draws the flat colour; Toon Highlights draws the same picture (no light, no tones, no
@@ -169,12 +180,21 @@ def check_unlit(view, sphere, output_dir):
     Render(view)
     surface = pixels(screenshot(view, "unlit-surface", output_dir))
     display.SetRepresentationType("Toon Highlights")
-    display.ToonFadeFrames = 0  # the star, gone while unlit, would fade in over 4 frames
     view.UseLight = 1
     Render(view)
+    # The star, gone while unlit, fades in over Fade Frames: a script settles the view (as
+    # the GUI does by itself) before its screenshot.
+    fading = pattern_opacities(display)
+    from toonhighlights.paraview import settle
+    frames = settle(view)
+    settled = pattern_opacities(display)
     relit_picture = screenshot(view, "relit-toon", output_dir)
     again = pixels(relit_picture)
     vtkOutputWindow.SetInstance(previous)
+    check(any(0.0 < v < 1.0 for v in fading) and 0 < frames < 300 and
+          settled <= {0.0, 1.0} and 1.0 in settled,
+          f"Light Kit on again: the star fades in ({sorted(fading)}), settle() makes it whole "
+          f"in {frames} frames ({sorted(settled)})")
     differing = int(np.count_nonzero(np.any(toon != surface, axis=-1)))
     check(differing == 0, f"Light Kit off: Toon Highlights draws Surface's unlit picture "
           f"({differing} px differ)")
