@@ -1007,10 +1007,8 @@ struct MeshState
   MemberLists FrustumPoints(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
     const std::vector<double>& opacity, const MemberLists& members)
   {
-    this->UpdateLinks(mesh);
-    this->Nearby.Update(mesh->GetPoints());
+    this->PrepareFloods(mesh);
     MemberLists reach(projectors.size());
-    this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
       if (opacity[c] > 0.0) // not a hidden pattern
@@ -1021,8 +1019,15 @@ struct MeshState
     return reach;
   }
 
-  /// FrustumPoints for one projector, once the links, the points and Visited follow the
-  /// mesh (FrustumPoints or PrepareSupport).
+  /// Readies FrustumPointsOf for `mesh`: its polygon links, its points, Visited's size.
+  void PrepareFloods(vtkPolyData* mesh)
+  {
+    this->UpdateLinks(mesh);
+    this->Nearby.Update(mesh->GetPoints());
+    this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+  }
+
+  /// FrustumPoints for one projector, after PrepareFloods (or PrepareSupport).
   std::vector<std::int64_t> FrustumPointsOf(
     const toon::Projector& projector, const std::vector<std::int64_t>& members)
   {
@@ -1183,12 +1188,10 @@ struct MeshState
     }
   }
 
-  /// Readies AddSupportCellsOf for `mesh` (its polygon links, its points).
+  /// Readies AddSupportCellsOf (and FrustumPointsOf) for `mesh`.
   void PrepareSupport(vtkPolyData* mesh)
   {
-    this->UpdateLinks(mesh);
-    this->Nearby.Update(mesh->GetPoints());
-    this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
+    this->PrepareFloods(mesh);
     if (!this->Projections)
     {
       this->Projections = std::make_unique<SupportProjections>(); // 32 KB, off the stack
@@ -1334,12 +1337,11 @@ struct MeshState
   /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
   static std::vector<double> SupportShares(const std::vector<char>& cells, std::size_t count)
   {
-    static const SupportDisc disc;
     std::vector<double> support(count, 0.0);
     for (std::size_t c = 0; c < count; ++c)
     {
-      support[c] = disc.Share(
-        disc.Hits(cells.data() + c * static_cast<std::size_t>(SupportGrid) * SupportGrid));
+      support[c] =
+        SupportShare(cells.data() + c * static_cast<std::size_t>(SupportGrid) * SupportGrid);
     }
     return support;
   }
