@@ -1241,8 +1241,72 @@ struct MeshState
         marked[static_cast<std::size_t>(p)] = 1;
       }
     }
-    // Each polygon once: from the first of its points in the footprint.
     std::vector<std::array<double, 2>>& corners = this->Corners;
+    const auto rasterize = [&](const std::int64_t* begin, const std::int64_t* end)
+    {
+      corners.clear();
+      for (const std::int64_t* q = begin; q != end; ++q)
+      {
+        if (*q >= 0 && *q < count) // the cluster filter skips such polygons too
+        {
+          corners.push_back(project(*q));
+        }
+      }
+      for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
+      {
+        hit += Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered, disc);
+      }
+      supported = disc.Share(hit) >= required;
+    };
+    // Seeds first: on a mesh finer than the raster, the polygon covering a cell's centre
+    // almost always has the footprint point nearest that centre for a corner, so the
+    // polygons around those points (a few per cell) cover nearly what the whole footprint
+    // does. Only when they leave the share short do all the polygons follow: the same
+    // coverage in the end, so the same decision. (A footprint of fewer points than twice
+    // the cells has few polygons to scan anyway.)
+    if (!supported && members.size() + reach.size() > 2 * Cells)
+    {
+      // Each cell's footprint point nearest its centre.
+      std::array<std::int64_t, Cells> seed;
+      std::array<double, Cells> nearest;
+      seed.fill(-1);
+      nearest.fill(std::numeric_limits<double>::infinity());
+      for (const std::vector<std::int64_t>* list : { &members, &reach })
+      {
+        for (std::int64_t p : *list)
+        {
+          const std::array<double, 2> at = project(p);
+          const double x = std::floor(at[0] * Grid);
+          const double y = std::floor(at[1] * Grid);
+          if (x >= 0.0 && x < Grid && y >= 0.0 && y < Grid) // NaN fails too
+          {
+            const std::size_t k = static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x);
+            const double dx = at[0] - (x + 0.5) / Grid;
+            const double dy = at[1] - (y + 0.5) / Grid;
+            if (disc.Inside[k] && covered[k] == 0 && dx * dx + dy * dy < nearest[k])
+            {
+              nearest[k] = dx * dx + dy * dy;
+              seed[k] = p;
+            }
+          }
+        }
+      }
+      for (std::size_t k = 0; k < Cells && !supported; ++k)
+      {
+        if (seed[k] >= 0 && covered[k] == 0)
+        {
+          this->Links.ForEachPolygonAround(seed[k],
+            [&](const std::int64_t* begin, const std::int64_t* end)
+            {
+              if (!supported)
+              {
+                rasterize(begin, end);
+              }
+            });
+        }
+      }
+    }
+    // Each polygon once: from the first of its points in the footprint.
     for (const std::vector<std::int64_t>* list : { &members, &reach })
     {
       for (std::int64_t p : *list)
@@ -1265,19 +1329,7 @@ struct MeshState
             {
               return;
             }
-            corners.clear();
-            for (const std::int64_t* q = begin; q != end; ++q)
-            {
-              if (*q >= 0 && *q < count) // the cluster filter skips such polygons too
-              {
-                corners.push_back(project(*q));
-              }
-            }
-            for (std::size_t k = 1; k + 1 < corners.size(); ++k) // a fan of triangles
-            {
-              hit += Rasterize(corners[0], corners[k], corners[k + 1], Grid, covered, disc);
-            }
-            supported = disc.Share(hit) >= required;
+            rasterize(begin, end);
           });
       }
     }

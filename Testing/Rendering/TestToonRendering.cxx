@@ -1539,7 +1539,10 @@ TEST(ToonRendering, ExecutionsBeforeTheFirstFrameAreNotFrames)
 // its highlight centred; a pattern P across drawn whole needs 90% of its central disc of
 // radius 0.35 P on the surface: P = 4 (radius 1.4, a sliver past the sides) fits, P = 5
 // (radius 1.75: the disc holds 9.6, the patch at most 8.2 of it, 85%) does not, unless the
-// check is off. The picture agrees: no highlight colour when the pattern is hidden.
+// check is off. The picture agrees: no highlight colour when the pattern is hidden. The patch
+// is finer than the support raster (a footprint of thousands of points), so both ways through
+// the check run: P = 4 is decided by the seed polygons alone (those around the point nearest
+// each raster cell's centre), P = 5 by the scan of every polygon after them.
 TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
 {
   SceneOptions options;
