@@ -3,9 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <tuple>
-#include <unordered_map>
 
 namespace toon
 {
@@ -46,6 +44,47 @@ std::vector<double> ClusterReach(Coordinates points, const std::vector<std::int6
   return reach;
 }
 
+void ClusterTracker::OwnerTable::Build(const std::vector<std::int64_t>& members,
+  const std::vector<std::int64_t>& offsets, const std::vector<Track>& tracks)
+{
+  std::size_t capacity = 16;
+  while (capacity < 2 * members.size())
+  {
+    capacity *= 2;
+  }
+  this->Mask = capacity - 1;
+  this->Keys.resize(capacity);
+  this->Lights.resize(capacity);
+  this->Owner.assign(capacity, -1);
+  for (std::size_t t = 0; t < offsets.size(); ++t)
+  {
+    const auto range = Range(members, offsets, t);
+    for (std::size_t j = range.first; j < range.second; ++j)
+    {
+      const int light = tracks[t].Light;
+      std::size_t slot = this->Slot(members[j], light);
+      while (this->Owner[slot] >= 0)
+      {
+        slot = (slot + 1) & this->Mask;
+      }
+      this->Keys[slot] = members[j];
+      this->Lights[slot] = light;
+      this->Owner[slot] = static_cast<std::int32_t>(t);
+    }
+  }
+}
+
+std::int32_t ClusterTracker::OwnerTable::Find(std::int64_t key, int light) const
+{
+  for (std::size_t slot = this->Slot(key, light);; slot = (slot + 1) & this->Mask)
+  {
+    if (this->Owner[slot] < 0 || (this->Keys[slot] == key && this->Lights[slot] == light))
+    {
+      return this->Owner[slot];
+    }
+  }
+}
+
 void ClusterTracker::Reset()
 {
   this->Tracks.clear();
@@ -61,45 +100,38 @@ std::vector<TrackState> ClusterTracker::Update(const TrackingInput& input)
   const std::size_t k = offsets.size();
   const std::size_t previous = this->Tracks.size();
 
-  // Which previous track held each point.
-  std::unordered_map<std::int64_t, std::size_t> owner;
-  owner.reserve(this->Members.size());
-  for (std::size_t t = 0; t < previous; ++t)
-  {
-    const auto range = Range(this->Members, this->Offsets, t);
-    for (std::size_t j = range.first; j < range.second; ++j)
-    {
-      owner.emplace(this->Members[j], t);
-    }
-  }
-  // Overlaps (cluster, track) -> shared points, and each track's heir.
-  std::map<std::pair<std::size_t, std::size_t>, std::int64_t> overlap;
-  for (std::size_t c = 0; c < k; ++c)
-  {
-    const auto range = Range(members, offsets, c);
-    for (std::size_t j = range.first; j < range.second; ++j)
-    {
-      const auto hit = owner.find(members[j]);
-      if (hit != owner.end() && this->Tracks[hit->second].Light == input.Lights[c])
-      {
-        ++overlap[{ c, hit->second }];
-      }
-    }
-  }
+  // Which previous track of each light held each point (a light's clusters are disjoint,
+  // several lights' may share points), then the overlaps (cluster, track) -> shared
+  // points, a cluster at a time, and each track's heir.
+  this->Owners.Build(this->Members, this->Offsets, this->Tracks);
   constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::size_t> heir(previous, none);
   std::vector<std::int64_t> heirShare(previous, 0);
   std::vector<bool> overlapped(k, false);
-  for (const auto& entry : overlap) // in cluster order: the lower index wins a tie
+  std::vector<std::int64_t> shared(previous, 0);
+  std::vector<std::size_t> touched;
+  for (std::size_t c = 0; c < k; ++c) // in cluster order: the lower index wins a tie
   {
-    const std::size_t c = entry.first.first;
-    const std::size_t t = entry.first.second;
-    overlapped[c] = true;
-    if (entry.second > heirShare[t])
+    const auto range = Range(members, offsets, c);
+    for (std::size_t j = range.first; j < range.second; ++j)
     {
-      heir[t] = c;
-      heirShare[t] = entry.second;
+      const std::int32_t t = this->Owners.Find(members[j], input.Lights[c]);
+      if (t >= 0 && shared[static_cast<std::size_t>(t)]++ == 0)
+      {
+        touched.push_back(static_cast<std::size_t>(t));
+      }
     }
+    for (const std::size_t t : touched)
+    {
+      overlapped[c] = true;
+      if (shared[t] > heirShare[t])
+      {
+        heir[t] = c;
+        heirShare[t] = shared[t];
+      }
+      shared[t] = 0;
+    }
+    touched.clear();
   }
 
   std::vector<TrackState> result(k);

@@ -84,9 +84,34 @@ private:
     double Reach;
     int Light;
   };
+  /// The previous track of each (point, light): open addressing (no allocation per point;
+  /// rebuilt each Update() in time proportional to the tracks' points).
+  class OwnerTable
+  {
+  public:
+    void Build(const std::vector<std::int64_t>& members, const std::vector<std::int64_t>& offsets,
+      const std::vector<Track>& tracks);
+    /// The track of `light` holding `key`, or -1.
+    std::int32_t Find(std::int64_t key, int light) const;
+
+  private:
+    std::size_t Slot(std::int64_t key, int light) const
+    {
+      const std::uint64_t mixed =
+        (static_cast<std::uint64_t>(key) ^ (static_cast<std::uint64_t>(light) << 48)) *
+        0x9E3779B97F4A7C15ULL;
+      return static_cast<std::size_t>(mixed >> 32) & this->Mask;
+    }
+    std::vector<std::int64_t> Keys;
+    std::vector<int> Lights;
+    std::vector<std::int32_t> Owner; ///< -1: an empty slot
+    std::size_t Mask = 0;
+  };
+
   std::vector<Track> Tracks;
   std::vector<std::int64_t> Members; ///< the previous execution's, as in TrackingInput
   std::vector<std::int64_t> Offsets;
+  OwnerTable Owners;
   std::int32_t NextId = 0;
 };
 

@@ -137,6 +137,29 @@ TEST(ClusterTracking, LightsAreTrackedApart)
   EXPECT_EQ(Step(tracker, { Cluster{ Span(0, 4), { 0, 0, 0 }, 1.0, 1 } }), (Ids{ { 1, 0 } }));
 }
 
+TEST(ClusterTracking, TwoLightsClustersSharingPointsEachKeepTheirTrack)
+{
+  // A key light's highlight and a fill light's overlapping it (ParaView's light kit): each
+  // track is followed by the points its own light's cluster shares with it, whichever
+  // other light's cluster also holds them. The centres are far apart and the reaches small,
+  // so only overlap can match.
+  toon::ClusterTracker tracker;
+  EXPECT_EQ(
+    Step(tracker,
+      { Cluster{ Span(0, 10), { 0, 0, 0 }, 0.1, 0 }, Cluster{ Span(5, 15), { 9, 0, 0 }, 0.1, 1 } }),
+    (Ids{ { 0, 0 }, { 1, 0 } }));
+  // Light 1's cluster keeps only the points light 0's also held (5..9), and gains others.
+  EXPECT_EQ(Step(tracker,
+              { Cluster{ Span(0, 10), { 0, 0, 0 }, 0.1, 0 },
+                Cluster{ Span(5, 10), { -9, 0, 0 }, 0.1, 1 } }),
+    (Ids{ { 0, 1 }, { 1, 1 } }));
+  // Both lights' clusters on exactly the same points: two tracks, each its own light's.
+  EXPECT_EQ(
+    Step(tracker,
+      { Cluster{ Span(5, 10), { 0, 0, 0 }, 0.1, 0 }, Cluster{ Span(5, 10), { 0, 0, 0 }, 0.1, 1 } }),
+    (Ids{ { 0, 2 }, { 1, 2 } }));
+}
+
 TEST(ClusterTracking, AnIdIsNeverGivenTwiceAndResetStartsAfresh)
 {
   toon::ClusterTracker tracker;
