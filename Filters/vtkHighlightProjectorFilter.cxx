@@ -1366,6 +1366,11 @@ struct MeshState
           const bool in = dx * dx + dy * dy <= Radius * Radius;
           this->Inside[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)] = in;
           this->Count += in ? 1 : 0;
+          if (in)
+          {
+            this->Low = std::min({ this->Low, x, y });
+            this->High = std::max({ this->High, x, y });
+          }
         }
       }
     }
@@ -1384,6 +1389,8 @@ struct MeshState
 
     std::array<bool, static_cast<std::size_t>(SupportGrid) * SupportGrid> Inside{};
     int Count = 0;
+    int Low = SupportGrid; ///< the lowest row and column holding a cell of the disc
+    int High = -1;         ///< the highest
   };
 
   /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
@@ -1398,9 +1405,10 @@ struct MeshState
     return support;
   }
 
-  /// Marks the cells of a `grid` x `grid` raster over [0, 1]^2 whose centres lie in the
-  /// triangle (a, b, c) (either orientation; a degenerate one marks nothing); returns how
-  /// many cells of `disc` it marked that were not marked before.
+  /// Marks the cells of `disc` in a `grid` x `grid` raster over [0, 1]^2 whose centres lie
+  /// in the triangle (a, b, c) (either orientation; a degenerate one marks nothing); returns
+  /// how many it marked that were not marked before. Only the disc's cells are tested (the
+  /// shares count nothing else), and only those not yet marked.
   static int Rasterize(const std::array<double, 2>& a, const std::array<double, 2>& b,
     const std::array<double, 2>& c, int grid, std::vector<char>& cells, const SupportDisc& disc)
   {
@@ -1415,14 +1423,20 @@ struct MeshState
     // spanning 1e154) would overflow an int.
     const auto cell = [grid](double v)
     { return static_cast<int>(std::clamp(std::floor(v * grid), -1.0, static_cast<double>(grid))); };
-    const int x0 = std::max(cell(std::min({ a[0], b[0], c[0] })), 0);
-    const int x1 = std::min(cell(std::max({ a[0], b[0], c[0] })), grid - 1);
-    const int y0 = std::max(cell(std::min({ a[1], b[1], c[1] })), 0);
-    const int y1 = std::min(cell(std::max({ a[1], b[1], c[1] })), grid - 1);
+    const int x0 = std::max(cell(std::min({ a[0], b[0], c[0] })), disc.Low);
+    const int x1 = std::min(cell(std::max({ a[0], b[0], c[0] })), disc.High);
+    const int y0 = std::max(cell(std::min({ a[1], b[1], c[1] })), disc.Low);
+    const int y1 = std::min(cell(std::max({ a[1], b[1], c[1] })), disc.High);
     for (int y = y0; y <= y1; ++y)
     {
       for (int x = x0; x <= x1; ++x)
       {
+        const std::size_t k = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
+          static_cast<std::size_t>(x);
+        if (!disc.Inside[k] || cells[k] != 0)
+        {
+          continue;
+        }
         const double px = (x + 0.5) / grid;
         const double py = (y + 0.5) / grid;
         const double w0 = ((b[0] - px) * (c[1] - py) - (c[0] - px) * (b[1] - py)) / area;
@@ -1430,9 +1444,7 @@ struct MeshState
         const double w2 = 1.0 - w0 - w1;
         if (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0)
         {
-          const std::size_t k = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
-            static_cast<std::size_t>(x);
-          added += cells[k] == 0 && disc.Inside[k] ? 1 : 0;
+          ++added;
           cells[k] = 1;
         }
       }
