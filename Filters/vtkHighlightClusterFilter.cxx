@@ -1239,7 +1239,7 @@ vtkProperty* vtkHighlightClusterFilter::GetMaterial()
 vtkMTimeType vtkHighlightClusterFilter::GetMTime()
 {
   Internals& internal = *this->Internal;
-  if (this->HoldView)
+  if (this->HoldView || !this->FindHighlights)
   {
     return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
   }
@@ -2050,9 +2050,11 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
       return false; // an unusable light; too many lights go on with the first ones
     }
   }
-  if (!property->GetLighting())
+  if (!property->GetLighting() || !this->FindHighlights)
   {
-    lights.clear(); // VTK draws an unlit property without its lights: nothing is specular
+    // VTK draws an unlit property without its lights, and no highlight is wanted without
+    // FindHighlights: nothing is specular.
+    lights.clear();
   }
   const toon::Material material = MaterialOf(property);
   ModelTransform transform;
@@ -2207,6 +2209,7 @@ void vtkHighlightClusterFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NormalSmoothing: " << this->NormalSmoothing << "\n";
   os << indent << "SampleByPosition: " << (this->SampleByPosition ? "on" : "off") << "\n";
   os << indent << "TrackClusters: " << (this->TrackClusters ? "On" : "Off") << "\n";
+  os << indent << "FindHighlights: " << (this->FindHighlights ? "On" : "Off") << "\n";
   os << indent << "HoldView: " << (this->HoldView ? "On" : "Off") << "\n";
   os << indent << "NumberOfClusters: " << this->NumberOfClusters << "\n";
   os << indent << "NumberOfShadedPoints: " << this->NumberOfShadedPoints << "\n";

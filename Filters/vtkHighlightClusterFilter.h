@@ -264,6 +264,19 @@ public:
   void ResetTracking();
 
   ///@{
+  /**
+   * Search for highlights (default on). Off, for a renderer that draws the tones without
+   * highlights (the ParaView representation's *Show Highlights* off): nothing is specular
+   * (no cluster, every point Dark), the normals and arrays are output as usual, and the
+   * view no longer re-executes the filter (its modification time ignores the camera, the
+   * lights, the actor and the material, as with HoldView).
+   */
+  vtkSetMacro(FindHighlights, bool);
+  vtkGetMacro(FindHighlights, bool);
+  vtkBooleanMacro(FindHighlights, bool);
+  ///@}
+
+  ///@{
   /// The ranks the mesh is distributed over (default: the global controller; null or one
   /// process: the input is the whole mesh).
   virtual void SetController(vtkMultiProcessController*);
@@ -390,6 +403,7 @@ protected:
   bool FrameCoherence = true;
   int NormalSmoothing = 0;
   bool TrackClusters = true;
+  bool FindHighlights = true;
   vtkIdType NumberOfClusters = 0;
   vtkIdType NumberOfShadedPoints = 0;
   vtkIdType MeshBuildCount = 0;

@@ -223,6 +223,9 @@ void vtkToonHighlightsRepresentation::ClearToneColors()
 void vtkToonHighlightsRepresentation::SetShowHighlights(bool show)
 {
   this->Internal->Shading->SetHighlights(show);
+  // Without highlights only the normals are drawn from: no search, and no execution as the
+  // view moves.
+  this->ForEachPath([show](Path& path) { path.Clusters->SetFindHighlights(show); });
 }
 
 void vtkToonHighlightsRepresentation::SetHighlightColor(double r, double g, double b)

@@ -284,6 +284,49 @@ TEST(ClusterFilter, LightsAndHeadlight)
   EXPECT_EQ(side.Filter->GetNumberOfClusters(), 1);
 }
 
+TEST(ClusterFilter, WithoutFindHighlightsNothingIsSearchedAndTheViewDoesNotReExecute)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun run(sphere);
+  vtkNew<vtkPolyData> lit;
+  lit->DeepCopy(run.Output());
+  ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  run.Filter->FindHighlightsOff();
+  vtkPolyData* off = run.Output();
+  EXPECT_EQ(run.Filter->GetNumberOfClusters(), 0);
+  ASSERT_NE(PointArray(off, "ToonLabel"), nullptr);
+  EXPECT_EQ(PointArray(off, "ToonLabel")->GetRange()[1], 0.0); // every point dark
+  EXPECT_EQ(PointArray(off, "HighlightClusterId")->GetRange()[1], -1.0);
+  // The normals the tones are drawn from, as with the search.
+  vtkDataArray* normals = off->GetPointData()->GetNormals();
+  ASSERT_NE(normals, nullptr);
+  vtkDataArray* litNormals = lit->GetPointData()->GetNormals();
+  ASSERT_EQ(normals->GetNumberOfValues(), litNormals->GetNumberOfValues());
+  for (vtkIdType v = 0; v < normals->GetNumberOfValues(); ++v)
+  {
+    ASSERT_EQ(normals->GetComponent(v / 3, static_cast<int>(v % 3)),
+      litNormals->GetComponent(v / 3, static_cast<int>(v % 3)))
+      << v;
+  }
+  // The view turns, the lights change: no execution.
+  const vtkMTimeType executed = off->GetMTime();
+  run.Camera->Azimuth(40.0);
+  run.Actor->GetProperty()->SetSpecular(0.7);
+  run.Output();
+  EXPECT_EQ(run.Filter->GetOutput()->GetMTime(), executed);
+  // Back on: the highlight where the turned view puts it (a fresh filter's).
+  run.Filter->FindHighlightsOn();
+  run.Output();
+  FilterRun fresh(sphere);
+  fresh.Camera->Azimuth(40.0);
+  fresh.Actor->GetProperty()->SetSpecular(0.7);
+  fresh.Output();
+  EXPECT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  EXPECT_EQ(toontest::ClusterPartition(run.Filter->GetOutput()),
+    toontest::ClusterPartition(fresh.Filter->GetOutput()));
+  EXPECT_EQ(run.Errors->Count, 0);
+}
+
 TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
 {
   // Oracle: vtkTransformPolyDataFilter moves points and normals; the filter with the same

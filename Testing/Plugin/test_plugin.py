@@ -240,9 +240,11 @@ def check_settling(view, display, representation, camera):
 
 def check_patterns_off(view, display, representation, camera, output_dir):
     """No pattern drawn (Pattern None, or Show Highlights off): the projector filter leaves
-    the path, so it does not execute as the view turns while the clusters follow the view,
-    nothing settles, and the plain highlights show; with the star back it executes again,
-    afresh (every live pattern whole)."""
+    the path, so it does not execute as the view turns, and nothing settles. With Pattern
+    None the clusters follow the view and the plain highlights show; with Show Highlights
+    off nothing is searched and the cluster filter does not execute either (the tones are
+    the picture a searching filter gives). With the star back the projector filter executes
+    again, afresh (every live pattern whole)."""
     clusters = representation.GetClusterFilter()
     projectors = representation.GetProjectorFilter()
     for prop, off, on, label in (("ToonPattern", "None", "Star", "Pattern None"),
@@ -258,13 +260,27 @@ def check_patterns_off(view, display, representation, camera, output_dir):
             turn_settled = turn_settled or settling(display)
         check(projectors.GetOutputDataObject(0).GetMTime() == before, f"{label}: the "
               "projector filter does not execute as the view turns")
-        check(clusters.GetOutputDataObject(0).GetMTime() != labels,
-              f"{label}: the clusters still follow the view")
+        if prop == "ToonPattern":
+            check(clusters.GetOutputDataObject(0).GetMTime() != labels,
+                  f"{label}: the clusters still follow the view")
+        else:
+            check(clusters.GetOutputDataObject(0).GetMTime() == labels and
+                  clusters.GetNumberOfClusters() == 0, f"{label}: no search, and the cluster "
+                  "filter does not execute as the view turns")
         check(not turn_settled, f"{label}: nothing settles (no pattern fades)")
         picture = os.path.join(output_dir, f"paraview-elephant-{prop}-off.png")
         SaveScreenshot(picture, view, ImageResolution=[SIZE, SIZE])
         if prop == "ToonPattern":
             check(pattern_pixels(picture) > 40, f"{label}: the plain highlights show")
+        else:
+            clusters.SetFindHighlights(True)
+            Render(view)
+            searched = os.path.join(output_dir, f"paraview-elephant-{prop}-off-searched.png")
+            SaveScreenshot(searched, view, ImageResolution=[SIZE, SIZE])
+            clusters.SetFindHighlights(False)
+            check(clusters.GetNumberOfClusters() > 0 and image_error(picture, searched) == 0.0,
+                  f"{label}: the tones alone are the picture with the search "
+                  f"({image_error(picture, searched):.2f}% of the pixels differ)")
         setattr(display, prop, on)
         Render(view)
         check(projectors.GetOutputDataObject(0).GetMTime() != before,
