@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkToonMeshFilter.h"
 
+#include "vtkDataObject.h"
 #include "vtkDemandDrivenPipeline.h"
 #include "vtkInformation.h"
 #include "vtkPolyData.h"
@@ -8,11 +9,15 @@
 #include "vtkToonPieces.h"
 
 #include <map>
+#include <string>
 
 struct vtkToonMeshFilter::Internals
 {
   /// Distributed composite input: the stand-in of each leaf this rank does not hold.
   std::map<unsigned int, vtkSmartPointer<vtkPolyData>> EmptyLeaves;
+  bool Defer = false;                        ///< DeferDistributedExecution
+  bool Deferred = false;                     ///< an execution was put off since Defer was turned on
+  vtkSmartPointer<vtkDataObject> LastOutput; ///< the last execution's output (shallow)
 };
 
 vtkToonMeshFilter::vtkToonMeshFilter()
@@ -50,12 +55,48 @@ vtkTypeBool vtkToonMeshFilter::ProcessRequest(
 int vtkToonMeshFilter::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return vtkToonPieces(this->GetPiecesController())
-           .Execute(this, inputVector, outputVector, this->Internal->EmptyLeaves,
-             [&](vtkPolyData* mesh, vtkPolyData* result, unsigned int leaf, const vtkToonPieces& on)
-             { return this->ExecuteMesh(mesh, result, outputVector, leaf, on); })
-    ? 1
-    : 0;
+  Internals& internal = *this->Internal;
+  vtkDataObject* output = vtkDataObject::GetData(outputVector, 0);
+  const vtkToonPieces pieces(this->GetPiecesController());
+  if (internal.Defer && pieces.Distributed() && output)
+  {
+    // Put off: the last output (the input before any execution), whose points and cells
+    // are this execution's too until the data changes.
+    vtkDataObject* last =
+      internal.LastOutput ? internal.LastOutput.Get() : vtkDataObject::GetData(inputVector[0], 0);
+    if (last && std::string(last->GetClassName()) == output->GetClassName())
+    {
+      output->ShallowCopy(last);
+    }
+    internal.Deferred = true;
+    return 1;
+  }
+  const bool done = pieces.Execute(this, inputVector, outputVector, internal.EmptyLeaves,
+    [&](vtkPolyData* mesh, vtkPolyData* result, unsigned int leaf, const vtkToonPieces& on)
+    { return this->ExecuteMesh(mesh, result, outputVector, leaf, on); });
+  internal.LastOutput = nullptr;
+  if (done && pieces.Distributed() && output)
+  {
+    internal.LastOutput.TakeReference(output->NewInstance());
+    internal.LastOutput->ShallowCopy(output);
+  }
+  return done ? 1 : 0;
+}
+
+void vtkToonMeshFilter::SetDeferDistributedExecution(bool defer)
+{
+  Internals& internal = *this->Internal;
+  internal.Defer = defer;
+  if (!defer && internal.Deferred)
+  {
+    internal.Deferred = false;
+    this->Modified();
+  }
+}
+
+bool vtkToonMeshFilter::GetDeferDistributedExecution() const
+{
+  return this->Internal->Defer;
 }
 
 void vtkToonMeshFilter::PrintSelf(ostream& os, vtkIndent indent)

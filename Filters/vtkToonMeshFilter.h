@@ -27,6 +27,19 @@ public:
   vtkTypeMacro(vtkToonMeshFilter, vtkPolyDataAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
+  ///@{
+  /**
+   * Distributed (more than one rank), while on: an execution the pipeline asks for is put
+   * off, the output being the last execution's, and the filter marks itself modified when
+   * this is turned off again, so it executes at the next update (default off). The steps of
+   * the filters are collective, and ParaView pulls the pipeline on the root alone between
+   * renders (the view's bounds pass before each render): its representation defers outside
+   * its renders, so a changed property or input executes on every rank in the render.
+   */
+  void SetDeferDistributedExecution(bool defer);
+  bool GetDeferDistributedExecution() const;
+  ///@}
+
   vtkToonMeshFilter(const vtkToonMeshFilter&) = delete;
   void operator=(const vtkToonMeshFilter&) = delete;
 

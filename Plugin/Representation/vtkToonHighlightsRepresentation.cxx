@@ -161,7 +161,16 @@ int vtkToonHighlightsRepresentation::ProcessViewRequest(
 
 void vtkToonHighlightsRepresentation::HoldViews(bool hold)
 {
-  this->ForEachPath([hold](Path& path) { path.Clusters->SetHoldView(hold); });
+  // Outside renders the view is held, and distributed, what else would execute the filters
+  // (a changed property, input or connection) waits for the render too: the bounds pass
+  // before it pulls the pipeline on the root alone.
+  this->ForEachPath(
+    [hold](Path& path)
+    {
+      path.Clusters->SetHoldView(hold);
+      path.Clusters->SetDeferDistributedExecution(hold);
+      path.Projectors->SetDeferDistributedExecution(hold);
+    });
 }
 
 void vtkToonHighlightsRepresentation::HoldViewOutsideRenders(vtkRenderer* renderer)

@@ -146,6 +146,7 @@ def render(plugin, output_dir, name):
                                  ProcessIdScalars, Render, SaveScreenshot, Show,
                                  XMLPartitionedPolydataReader)
     LoadPlugin(plugin, remote=False, ns=globals())
+    from toonhighlights.paraview import settle
     for mesh in MESHES:
         whole = "-whole" if name == "serial" else ""
         reader = XMLPartitionedPolydataReader(
@@ -172,6 +173,18 @@ def render(plugin, output_dir, name):
             view.GetActiveCamera().Azimuth(3.0)
             Render(view)
         SaveScreenshot(os.path.join(output_dir, f"{name}-{mesh}-turned.png"), view)
+        # Properties changed between renders, as a user changes them: the filters execute
+        # on every rank in the next render (executing on the root alone in the bounds pass
+        # before it, they hung here once). Settled, so that every pattern is whole.
+        display.ToonBrightThreshold = 0.4
+        Render(view)
+        display.ToonShowHighlights = 0
+        Render(view)
+        display.ToonShowHighlights = 1
+        view.GetActiveCamera().Azimuth(3.0)
+        Render(view)
+        settle(view)
+        SaveScreenshot(os.path.join(output_dir, f"{name}-{mesh}-changed.png"), view)
         ranks = Show(ProcessIdScalars(Input=reader), view)
         ColorBy(ranks, ("POINTS", "ProcessId"))
         Hide(reader, view)
@@ -191,6 +204,10 @@ def compare(output_dir):
                                 os.path.join(output_dir, f"serial-{mesh}-turned.png"))
             check(error < 0.2, f"{mesh}: {name} after the camera turned, against one rank's: "
                                f"{error:.3f}% of pixels differ")
+            error = image_error(os.path.join(output_dir, f"{name}-{mesh}-changed.png"),
+                                os.path.join(output_dir, f"serial-{mesh}-changed.png"))
+            check(error < 0.2, f"{mesh}: {name} after properties changed between renders, "
+                               f"against one rank's: {error:.3f}% of pixels differ")
             ranks = pixels(os.path.join(output_dir, f"{name}-{mesh}-ranks.png"))
             both = np.any(ranks[..., 2] > ranks[..., 0] + 40) and \
                 np.any(ranks[..., 0] > ranks[..., 2] + 40)
