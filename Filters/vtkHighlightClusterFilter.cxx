@@ -1243,6 +1243,17 @@ vtkMTimeType vtkHighlightClusterFilter::GetMTime()
   {
     return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
   }
+  std::vector<double> view = this->ViewSignatureNow();
+  if (view != internal.ViewSignature)
+  {
+    internal.ViewSignature = std::move(view);
+    internal.ViewTime.Modified();
+  }
+  return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
+}
+
+std::vector<double> vtkHighlightClusterFilter::ViewSignatureNow()
+{
   // Only what Eq. (1) reads counts: the camera's position, focal point, view up (for camera
   // lights) and projection, the lights in world coordinates, the actor's matrix and the four
   // coefficients; not, say, the camera's clipping range or the actor's colour, which a
@@ -1278,12 +1289,7 @@ vtkMTimeType vtkHighlightClusterFilter::GetMTime()
   view.insert(view.end(),
     { material->GetAmbient(), material->GetDiffuse(), material->GetSpecular(),
       material->GetSpecularPower(), material->GetLighting() ? 1.0 : 0.0 });
-  if (view != internal.ViewSignature)
-  {
-    internal.ViewSignature = std::move(view);
-    internal.ViewTime.Modified();
-  }
-  return std::max(this->Superclass::GetMTime(), internal.ViewTime.GetMTime());
+  return view;
 }
 
 bool vtkHighlightClusterFilter::CheckParameters(vtkProperty* material)
@@ -2034,6 +2040,12 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
   // The view, the lights (one search each; the headlight when there is none) and the
   // material, in world coordinates; the actor's matrix and its normal matrix.
   vtkCamera* camera = this->GetViewCamera();
+  if (this->HoldView && this->FindHighlights)
+  {
+    // Executing while the view is held (a changed parameter or input) reads the view as it
+    // is now: once released, an unchanged view must not execute the filter again.
+    this->Internal->ViewSignature = this->ViewSignatureNow();
+  }
   toon::ViewSetup view;
   std::vector<SceneLight> lights;
   std::string error;

@@ -414,6 +414,9 @@ private:
   void operator=(const vtkHighlightClusterFilter&) = delete;
 
   bool CheckParameters(vtkProperty* property);
+  /// What GetMTime follows of the view: what Eq. (1) reads from the camera, the lights, the
+  /// actor and its material.
+  std::vector<double> ViewSignatureNow();
   vtkCamera* GetViewCamera();
   vtkProperty* GetMaterial();
   struct Internals;

@@ -327,6 +327,36 @@ TEST(ClusterFilter, WithoutFindHighlightsNothingIsSearchedAndTheViewDoesNotReExe
   EXPECT_EQ(run.Errors->Count, 0);
 }
 
+TEST(ClusterFilter, AnExecutionWhileTheViewIsHeldReadsTheViewAsItIs)
+{
+  vtkSmartPointer<vtkPolyData> sphere = toonscene::MakeSphere(4);
+  FilterRun run(sphere);
+  run.Output();
+  // Held, a camera move alone executes nothing; released, it does.
+  run.Filter->SetHoldView(true);
+  run.Camera->Azimuth(30.0);
+  const vtkMTimeType before = run.Output()->GetMTime();
+  EXPECT_EQ(run.Filter->GetOutput()->GetMTime(), before);
+  run.Filter->SetHoldView(false);
+  EXPECT_GT(run.Output()->GetMTime(), before);
+  // Held, a camera move and a parameter change: one execution, at the moved view (a fresh
+  // filter's clusters), and released, no second one.
+  run.Filter->SetHoldView(true);
+  run.Camera->Azimuth(30.0);
+  run.Filter->SetBrightThreshold(0.4);
+  const vtkMTimeType held = run.Output()->GetMTime();
+  run.Filter->SetHoldView(false);
+  EXPECT_EQ(run.Output()->GetMTime(), held);
+  FilterRun fresh(sphere);
+  fresh.Camera->Azimuth(60.0);
+  fresh.Filter->SetBrightThreshold(0.4);
+  fresh.Output();
+  ASSERT_EQ(run.Filter->GetNumberOfClusters(), 1);
+  EXPECT_EQ(toontest::ClusterPartition(run.Filter->GetOutput()),
+    toontest::ClusterPartition(fresh.Filter->GetOutput()));
+  EXPECT_EQ(run.Errors->Count, 0);
+}
+
 TEST(ClusterFilter, ActorTransformMatchesTransformedGeometry)
 {
   // Oracle: vtkTransformPolyDataFilter moves points and normals; the filter with the same
