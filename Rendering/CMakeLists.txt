@@ -19,8 +19,10 @@ vtk_module_add_module(ToonHighlights::Rendering
     vtkToonPolyDataMapper
     vtkToonShading
   SOURCES ${shader_sources}
+    vtkToonPatternPass.cxx
     vtkToonVertexAttributes.cxx
   PRIVATE_HEADERS ${shader_headers}
+    vtkToonPatternPass.h
     vtkToonVertexAttributes.h)
 vtk_module_definitions(ToonHighlights::Rendering
   PRIVATE "TOONHIGHLIGHTS_TEXTURE_DIR=\"${TOONHIGHLIGHTS_TEXTURE_DIR}\"")

@@ -12,7 +12,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCellToVTKCellMap.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -27,8 +30,10 @@
 #include "vtkCompositeMapperHelper2.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <iterator>
 #include <map>
+#include <utility>
 #include <vector>
 
 /// Draws a batch of blocks with the parent's vtkToonShading.
@@ -50,6 +55,11 @@ public:
 
   /// Bytes its toon state holds (vtkToonShading::GetHeldBytes).
   vtkTypeInt64 GetHeldBytes() const { return vtkToonShading::GetHeldBytes(*this->Resources); }
+  /// What its last pattern pass drew.
+  vtkIdType GetPatternPassTriangles() const
+  {
+    return vtkToonShading::GetPatternPassTriangles(*this->Resources);
+  }
 
   vtkMTimeType GetMTime() override
   {
@@ -83,8 +93,12 @@ protected:
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor) override
   {
+    // As in vtkToonPolyDataMapper: the triangles leave the pattern to its own pass.
+    const bool triangles = this->LastBoundBO == &this->Primitives[PrimitiveTris];
+    const bool withPattern = !(triangles && this->PatternPass);
+    this->TrianglesWithPattern = triangles ? withPattern : this->TrianglesWithPattern;
     this->Shading->ReplaceShaderValues(
-      shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0);
+      shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern);
     this->Superclass::ReplaceShaderValues(shaders, ren, actor);
   }
 
@@ -93,7 +107,9 @@ protected:
     this->JudgingShaders = true; // see GetMTime
     const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
     this->JudgingShaders = false;
-    return rebuild;
+    return rebuild ||
+      (&cellBO == &this->Primitives[PrimitiveTris] &&
+        this->TrianglesWithPattern == this->PatternPass);
   }
 
   // As in vtkToonPolyDataMapper: the program is compiled before VTK uses it.
@@ -114,10 +130,77 @@ protected:
 
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* actor) override
   {
-    if (this->Shading->GetShaderFallback() != vtkToonShading::NothingCompiles)
+    if (this->Shading->GetShaderFallback() == vtkToonShading::NothingCompiles)
     {
-      this->Superclass::RenderPieceDraw(ren, actor);
+      return;
     }
+    this->Superclass::RenderPieceDraw(ren, actor);
+    vtkToonShading::SetPatternPassTriangles(*this->Resources, 0);
+    if (this->PatternPass)
+    {
+      this->DrawPatternPass(ren, actor);
+    }
+  }
+
+  /// The pattern's own pass over the blocks' footprint triangles, block by block as VTK
+  /// draws them (each block's colours and projector offset).
+  void DrawPatternPass(vtkRenderer* ren, vtkActor* actor)
+  {
+    std::vector<vtkCompositeMapperHelperData*> blocks;
+    blocks.reserve(this->Data.size());
+    for (const auto& entry : this->Data)
+    {
+      blocks.push_back(entry.second);
+    }
+    std::sort(blocks.begin(), blocks.end(),
+      [](const vtkCompositeMapperHelperData* a, const vtkCompositeMapperHelperData* b)
+      { return a->StartVertex < b->StartVertex; });
+    std::vector<std::pair<vtkIdType, vtkIdType>> pieces;
+    pieces.reserve(blocks.size());
+    for (const vtkCompositeMapperHelperData* block : blocks)
+    {
+      pieces.emplace_back(block->StartVertex, block->NextVertex);
+    }
+    std::vector<std::pair<vtkIdType, vtkIdType>> ranges;
+    this->Owner()->CountUpload(vtkToonShading::UpdatePatternPass(*this->Resources,
+                                 this->Primitives[PrimitiveTris].IBO, pieces, ranges),
+      false);
+    vtkOpenGLHelper& pass = vtkToonShading::GetPatternPass(*this->Resources);
+    if (pass.IBO->IndexCount == 0)
+    {
+      return;
+    }
+    this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
+    this->DrawingSelection = false;
+    this->UpdateShaders(pass, ren, actor);
+    vtkShaderProgram* program = pass.Program;
+    if (!program)
+    {
+      return;
+    }
+    vtkOpenGLState* state = static_cast<vtkOpenGLRenderer*>(ren)->GetState();
+    vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+    state->vtkglDepthFunc(GL_LEQUAL); // the first pass's depth, drawn again
+    pass.IBO->Bind();
+    vtkIdType drawn = 0;
+    for (std::size_t b = 0; b < blocks.size(); ++b)
+    {
+      vtkCompositeMapperHelperData* block = blocks[b];
+      const auto [begin, end] = ranges[b];
+      if (!block->Visibility || end <= begin)
+      {
+        continue;
+      }
+      this->SetShaderValues(
+        program, block, block->CellCellMap->GetPrimitiveOffsets()[PrimitiveTris]);
+      glDrawRangeElements(GL_TRIANGLES, block->StartVertex,
+        block->NextVertex > 0 ? block->NextVertex - 1 : 0, static_cast<GLsizei>(end - begin),
+        GL_UNSIGNED_INT,
+        reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(begin) * sizeof(GLuint)));
+      drawn += (end - begin) / 3;
+    }
+    pass.IBO->Release();
+    vtkToonShading::SetPatternPassTriangles(*this->Resources, drawn);
   }
 
   /**
@@ -163,6 +246,7 @@ protected:
     vtkTimeStamp start;
     start.Modified();
     this->Superclass::BuildBufferObjects(ren, actor);
+    vtkToonShading::InvalidatePatternPass(*this->Resources);
     this->Owner()->CountUpload(vtkToonShading::VertexBufferBytes(this->VBOs, start) +
         vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd),
       true);
@@ -235,6 +319,8 @@ protected:
     this->Shading->StartRender(
       *this->Resources, vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), blocks);
     this->Owner()->CountUpload(vtkToonShading::GetUploadedBytes(*this->Resources), false);
+    this->PatternPass =
+      this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals);
   }
 
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override
@@ -269,6 +355,8 @@ private:
   vtkToonShading* Shading = nullptr; // the parent's, which outlives its helpers
   vtkTimeStamp ShadingTime;          ///< when Shading was set
   bool JudgingShaders = false;       ///< inside GetNeedToRebuildShaders
+  bool PatternPass = false;          ///< this frame draws the pattern in a pass of its own
+  bool TrianglesWithPattern = true;  ///< the triangles' program holds the pattern
   vtkToonShading::ResourcesPointer Resources;
   vtkStateStorage DrawnState;                  ///< what the vertex buffers were last built from
   std::map<unsigned int, BlockLayout> Layouts; ///< each block's place in them, by flat index
@@ -338,6 +426,19 @@ vtkTypeInt64 vtkToonCompositePolyDataMapper::GetStateBytes() const
     }
   }
   return bytes;
+}
+
+vtkIdType vtkToonCompositePolyDataMapper::GetPatternPassTriangles() const
+{
+  vtkIdType triangles = 0;
+  for (const auto& entry : this->Helpers)
+  {
+    if (auto* helper = vtkToonCompositeMapperHelper::SafeDownCast(entry.second))
+    {
+      triangles += helper->GetPatternPassTriangles();
+    }
+  }
+  return triangles;
 }
 
 vtkCompositeMapperHelper2* vtkToonCompositePolyDataMapper::CreateHelper()

@@ -53,6 +53,10 @@ public:
   /// Bytes the helpers' toon state holds (see vtkToonPolyDataMapper::GetStateBytes).
   vtkTypeInt64 GetStateBytes() const;
 
+  /// Triangles the helpers' last pattern passes drew (see
+  /// vtkToonPolyDataMapper::GetPatternPassTriangles).
+  vtkIdType GetPatternPassTriangles() const;
+
   /// For the helpers: what they sent and built.
   void CountUpload(vtkTypeInt64 bytes, bool rebuilt)
   {

@@ -8,16 +8,23 @@
 #include "vtkDataSetAttributes.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
+#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkTimeStamp.h"
+#include "vtk_glew.h"
 
 #include <algorithm>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkToonPolyDataMapper);
 
@@ -47,9 +54,21 @@ vtkMTimeType vtkToonPolyDataMapper::GetMTime()
 void vtkToonPolyDataMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* actor)
 {
+  const bool triangles = this->LastBoundBO == &this->Primitives[PrimitiveTris];
+  const bool withPattern = !(triangles && this->PatternPass);
+  this->TrianglesWithPattern = triangles ? withPattern : this->TrianglesWithPattern;
   this->Shading->ReplaceShaderValues(
-    shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0);
+    shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern);
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
+}
+
+bool vtkToonPolyDataMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  const bool vtkRebuilds = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  return vtkRebuilds ||
+    (&cellBO == &this->Primitives[PrimitiveTris] &&
+      this->TrianglesWithPattern == this->PatternPass);
 }
 
 void vtkToonPolyDataMapper::UpdateShaders(
@@ -70,10 +89,41 @@ void vtkToonPolyDataMapper::UpdateShaders(
 
 void vtkToonPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
 {
-  if (this->Shading->GetShaderFallback() != vtkToonShading::NothingCompiles)
+  if (this->Shading->GetShaderFallback() == vtkToonShading::NothingCompiles)
   {
-    this->Superclass::RenderPieceDraw(ren, actor);
+    return;
   }
+  this->Superclass::RenderPieceDraw(ren, actor);
+  vtkToonShading::SetPatternPassTriangles(*this->Resources, 0);
+  if (!this->PatternPass)
+  {
+    return;
+  }
+  const vtkIdType vertices = this->VBOs->GetNumberOfTuples("vertexMC");
+  std::vector<std::pair<vtkIdType, vtkIdType>> ranges;
+  this->BufferBytes += vtkToonShading::UpdatePatternPass(
+    *this->Resources, this->Primitives[PrimitiveTris].IBO, { { 0, vertices } }, ranges);
+  vtkOpenGLHelper& pass = vtkToonShading::GetPatternPass(*this->Resources);
+  if (pass.IBO->IndexCount == 0)
+  {
+    return;
+  }
+  this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
+  this->DrawingSelection = false;
+  this->UpdateShaders(pass, ren, actor);
+  if (!pass.Program)
+  {
+    return;
+  }
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderer*>(ren)->GetState();
+  vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+  state->vtkglDepthFunc(GL_LEQUAL); // the first pass's depth, drawn again
+  pass.IBO->Bind();
+  glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(std::max<vtkIdType>(vertices - 1, 0)),
+    static_cast<GLsizei>(pass.IBO->IndexCount), GL_UNSIGNED_INT, nullptr);
+  pass.IBO->Release();
+  vtkToonShading::SetPatternPassTriangles(
+    *this->Resources, static_cast<vtkIdType>(pass.IBO->IndexCount / 3));
 }
 
 void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly)
@@ -103,6 +153,7 @@ void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyDat
     this->IndexBufferState = state;
     this->Superclass::BuildIBO(ren, act, poly);
     this->BufferBytes += vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd);
+    vtkToonShading::InvalidatePatternPass(*this->Resources);
   }
 }
 
@@ -136,6 +187,8 @@ void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
   this->Shading->StartRender(*this->Resources,
     vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), { { this->CurrentInput, 0 } });
   this->BufferBytes += vtkToonShading::GetUploadedBytes(*this->Resources);
+  this->PatternPass =
+    this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals);
 }
 
 void vtkToonPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)
@@ -165,6 +218,11 @@ void vtkToonPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Shading:\n";
   this->Shading->PrintSelf(os, indent.GetNextIndent());
+}
+
+vtkIdType vtkToonPolyDataMapper::GetPatternPassTriangles() const
+{
+  return vtkToonShading::GetPatternPassTriangles(*this->Resources);
 }
 
 vtkTypeInt64 vtkToonPolyDataMapper::GetStateBytes() const

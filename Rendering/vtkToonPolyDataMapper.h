@@ -105,6 +105,9 @@ public:
   vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
   /// Times VTK's vertex buffers were built.
   int GetBufferBuildCount() const { return this->BufferBuildCount; }
+  /// Triangles the last frame's pattern pass drew (vtkToonShading::SetSeparatePatternPass;
+  /// 0 when the frame was drawn in one pass).
+  vtkIdType GetPatternPassTriangles() const;
   /// Bytes the toon state holds on the CPU and in GPU buffers and textures, for the memory
   /// report (see vtkToonShading::GetHeldBytes; VTK's own buffers are not counted).
   vtkTypeInt64 GetStateBytes() const;
@@ -121,7 +124,10 @@ protected:
     vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
   /// Checks the program compiles before VTK uses it (see vtkToonShading::CheckProgram).
   void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
-  /// Draws nothing when no program compiles (VTK 9.2 would crash on it).
+  /// Also when the triangles' program must change between one pass and two.
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  /// Draws nothing when no program compiles (VTK 9.2 would crash on it); after VTK's draw,
+  /// the pattern's own pass (vtkToonShading::UsesPatternPass).
   void RenderPieceDraw(vtkRenderer* ren, vtkActor* actor) override;
   void RenderPieceStart(vtkRenderer* ren, vtkActor* actor) override;
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override;
@@ -153,6 +159,8 @@ private:
   vtkStateStorage BoundsState;      ///< the geometry the bounds were computed from
   vtkTypeInt64 BufferBytes = 0;     ///< sent so far
   int BufferBuildCount = 0;
+  bool PatternPass = false;         ///< this frame draws the pattern in a pass of its own
+  bool TrianglesWithPattern = true; ///< the triangles' program holds the pattern
 };
 
 #endif

@@ -2,6 +2,7 @@
 #include "vtkToonShading.h"
 
 #include "vtkHighlightClusterFilter.h"
+#include "vtkToonPatternPass.h"
 #include "vtkToonVertexAttributes.h"
 
 #include "ToonDiffuse.h"
@@ -26,6 +27,7 @@
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkMapper.h"
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
@@ -33,6 +35,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLVertexBufferObject.h"
@@ -82,6 +85,8 @@ struct vtkToonShadingResources
   unsigned long PatternGeneration = 0;
   bool Active = false;
   vtkToonVertexAttributes Attributes; ///< toonLabel and toonProjector
+  vtkToonPatternPass PatternPass;     ///< the pattern's own pass (UsesPatternPass)
+  vtkIdType PatternPassTriangles = 0; ///< what it drew last
   vtkTypeInt64 UploadedBytes = 0;     ///< by the last StartRender
 };
 
@@ -341,6 +346,16 @@ void vtkToonShading::SetMaskMode(int mode)
   }
 }
 
+void vtkToonShading::SetSeparatePatternPass(bool separate)
+{
+  if (separate != this->SeparatePatternPass)
+  {
+    this->SeparatePatternPass = separate;
+    this->Internal->EffectTime.Modified(); // the triangles' program changes
+    this->Modified();
+  }
+}
+
 void vtkToonShading::SetOutline(bool enabled)
 {
   if (enabled != this->Outline)
@@ -433,7 +448,8 @@ bool vtkToonShading::Assign(
   return true;
 }
 
-void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders, bool lit)
+void vtkToonShading::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern)
 {
   if (!this->CheckingProgram)
   {
@@ -445,6 +461,9 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   }
   const bool plain = this->ShaderFallback == PlainToonFallback;
   const bool pattern = !plain && this->Internal->PatternEffect(this);
+  // The first of two passes draws the tones alone (outside the pattern the whole program
+  // draws the tone too: no plain highlight).
+  const bool drawnPattern = pattern && withPattern;
   const bool outline = !plain && this->Outline;
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   vtkShaderProgram::Substitute(vs, "//VTK::Light::Dec", ToonVertexDec);
@@ -453,7 +472,7 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
 
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   std::string declarations = ToonFragmentDec;
-  if (pattern)
+  if (drawnPattern)
   {
     declarations += ToonPatternDec;
   }
@@ -469,7 +488,7 @@ void vtkToonShading::ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& 
   vtkShaderProgram::Substitute(tones, "//TOON::Mask", mask);
   std::string highlights = ToonHighlightImpl;
   vtkShaderProgram::Substitute(highlights, "//TOON::Highlight",
-    this->Highlights ? (pattern ? ToonPattern : ToonHighlightPlain) : "");
+    this->Highlights ? (drawnPattern ? ToonPattern : (pattern ? "" : ToonHighlightPlain)) : "");
   vtkShaderProgram::Substitute(highlights, "//TOON::Outline", outline ? ToonOutline : "");
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", declarations);
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", tones);
@@ -623,6 +642,49 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
   resources.Active = true;
 }
 
+bool vtkToonShading::UsesPatternPass(
+  vtkRenderer* renderer, vtkActor* actor, bool cellTextures) const
+{
+  vtkProperty* property = actor->GetProperty();
+  vtkInformation* keys = actor->GetPropertyKeys();
+  // One pass where two would blend twice (translucency), where a render pass rewrites the
+  // shaders, where ids are drawn (picking) or cells are looked up by primitive id (the
+  // pass's primitives are not VTK's), and where the surface is not drawn as one.
+  return this->SeparatePatternPass && this->ShaderFallback == NoFallback &&
+    this->Internal->PatternEffect(this) && !cellTextures && !renderer->GetSelector() &&
+    !actor->IsRenderingTranslucentPolygonalGeometry() && property->GetOpacity() >= 1.0 &&
+    property->GetRepresentation() == VTK_SURFACE && !property->GetEdgeVisibility() &&
+    !property->GetVertexVisibility() && !(keys && keys->Has(vtkOpenGLRenderPass::RenderPasses()));
+}
+
+vtkOpenGLHelper& vtkToonShading::GetPatternPass(vtkToonShadingResources& resources)
+{
+  return resources.PatternPass.GetHelper();
+}
+
+vtkIdType vtkToonShading::GetPatternPassTriangles(const vtkToonShadingResources& resources)
+{
+  return resources.PatternPassTriangles;
+}
+
+void vtkToonShading::SetPatternPassTriangles(
+  vtkToonShadingResources& resources, vtkIdType triangles)
+{
+  resources.PatternPassTriangles = triangles;
+}
+
+void vtkToonShading::InvalidatePatternPass(vtkToonShadingResources& resources)
+{
+  resources.PatternPass.Invalidate();
+}
+
+vtkTypeInt64 vtkToonShading::UpdatePatternPass(vtkToonShadingResources& resources,
+  vtkOpenGLIndexBufferObject* triangles, const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
+  std::vector<std::pair<vtkIdType, vtkIdType>>& ranges)
+{
+  return resources.PatternPass.Update(triangles, resources.Attributes, pieces, ranges);
+}
+
 int vtkToonShading::GetProjectorOffset(
   const vtkToonShadingResources& resources, vtkPolyData* piece) const
 {
@@ -642,7 +704,7 @@ vtkTypeInt64 vtkToonShading::GetUploadedBytes(const vtkToonShadingResources& res
 
 vtkTypeInt64 vtkToonShading::GetHeldBytes(const vtkToonShadingResources& resources)
 {
-  vtkTypeInt64 bytes = resources.Attributes.GetHeldBytes();
+  vtkTypeInt64 bytes = resources.Attributes.GetHeldBytes() + resources.PatternPass.GetHeldBytes();
   for (vtkTextureObject* texture : { resources.ProjectorTexture.Get(),
          resources.PatternTexture.Get(), resources.PatternRimTexture.Get() })
   {
@@ -921,6 +983,7 @@ void vtkToonShading::ReleaseGraphicsResources(
   resources.PatternTexture->ReleaseGraphicsResources(window);
   resources.PatternRimTexture->ReleaseGraphicsResources(window);
   resources.Attributes.ReleaseGraphicsResources(window);
+  resources.PatternPass.ReleaseGraphicsResources(window);
   resources.PatternGeneration = 0;
   resources.Uploaded.clear();
 }
@@ -935,6 +998,7 @@ void vtkToonShading::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Highlights: " << (this->Highlights ? "On" : "Off") << "\n";
   os << indent << "MaskMode: " << (this->MaskMode == FragmentMask ? "Fragment" : "Vertex") << "\n";
   os << indent << "Softness: " << this->Softness << "\n";
+  os << indent << "SeparatePatternPass: " << (this->SeparatePatternPass ? "On" : "Off") << "\n";
   os << indent << "Outline: " << (this->Outline ? "On" : "Off") << " width " << this->OutlineWidth
      << "\n";
   os << indent << "Pattern: " << this->Pattern << (this->GetPatternLoaded() ? "" : " (not loaded)")

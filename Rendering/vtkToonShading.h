@@ -52,11 +52,13 @@
 #include <map>        // for std::map
 #include <memory>     // for std::unique_ptr
 #include <string>     // for std::string
+#include <utility>    // for std::pair
 #include <vector>     // for std::vector
 
 class vtkActor;
 class vtkMapper;
 class vtkOpenGLHelper;
+class vtkOpenGLIndexBufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexBufferObjectGroup;
 class vtkPolyData;
@@ -141,6 +143,19 @@ public:
   ///@}
 
   ///@{
+  /**
+   * Whether an opaque surface's pattern is drawn in a pass of its own (default on): the mesh
+   * with the tones alone, then the whole program over the triangles that can show a pattern
+   * (see vtkToonPatternPass). The same pixels as one pass; on a software renderer (Mesa's
+   * llvmpipe), which runs the pattern's code for every fragment of a one-pass program, the
+   * pattern then costs only where it can appear. Translucent surfaces, picking, cell colours
+   * or normals, edges, vertices and non-surface representations are drawn in one pass.
+   */
+  void SetSeparatePatternPass(bool separate);
+  bool GetSeparatePatternPass() const { return this->SeparatePatternPass; }
+  ///@}
+
+  ///@{
   /// Optional outline (default off), its width in |N.V| and its colour.
   void SetOutline(bool enabled);
   bool GetOutline() const { return this->Outline; }
@@ -206,7 +221,29 @@ public:
    * property's Lighting off, no light switched on) keeps VTK's own unlit shading: no light
    * makes no tones and no highlights, and VTK's unlit shaders carry no normals to make them.
    */
-  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders, bool lit);
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern = true);
+  /**
+   * Whether the mapper draws this frame's pattern in a pass of its own
+   * (SetSeparatePatternPass): its triangles' program then leaves the pattern out
+   * (ReplaceShaderValues's `withPattern` false) and, after VTK's draw, the mapper draws
+   * GetPatternPass() over the index ranges UpdatePatternPass() gives, at depth GL_LEQUAL.
+   * `cellTextures`: the mapper reads cell colours or normals by primitive id.
+   */
+  bool UsesPatternPass(vtkRenderer* renderer, vtkActor* actor, bool cellTextures) const;
+  static vtkOpenGLHelper& GetPatternPass(vtkToonShadingResources& resources);
+  /// Triangles the last pattern pass drew (0 when the mapper drew in one pass).
+  static vtkIdType GetPatternPassTriangles(const vtkToonShadingResources& resources);
+  /// After the pattern pass's draw, or instead of it: what it drew.
+  static void SetPatternPassTriangles(vtkToonShadingResources& resources, vtkIdType triangles);
+  /// VTK rebuilt the mapper's triangle index buffer.
+  static void InvalidatePatternPass(vtkToonShadingResources& resources);
+  /// After StartRender: the pass's triangles of each of `pieces` ([first, next) vertex in
+  /// the buffers, ascending) as [begin, end) in its index buffer; returns the bytes sent.
+  static vtkTypeInt64 UpdatePatternPass(vtkToonShadingResources& resources,
+    vtkOpenGLIndexBufferObject* triangles,
+    const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
+    std::vector<std::pair<vtkIdType, vtkIdType>>& ranges);
   /**
    * Compiles the program `build` makes (the mapper's BuildShaders) before VTK uses it and
    * falls back along ShaderFallbacks until one compiles. False when nothing does: the mapper
@@ -237,8 +274,9 @@ public:
   /**
    * Bytes the toon state of a mapper holds (the mappers' GetStateBytes): its vertex
    * attributes' copies and buffers (8 + 8 bytes a vertex), the projector texture (80 bytes a
-   * projector) and the pattern's textures. VTK's own vertex and index buffers, which any VTK
-   * mapper of the mesh holds, are not counted.
+   * projector), the pattern's textures and, once a pattern pass was drawn, its triangles
+   * grouped by provoking vertex (about 28 bytes a vertex) and its index buffer. VTK's own
+   * vertex and index buffers, which any VTK mapper of the mesh holds, are not counted.
    */
   static vtkTypeInt64 GetHeldBytes(const vtkToonShadingResources& resources);
   /**
@@ -289,6 +327,7 @@ protected:
   bool Highlights = true;
   int MaskMode = VertexMask;
   bool Outline = false;
+  bool SeparatePatternPass = true;
   double OutlineWidth = 0.2;
   double Softness = 0.0;
   double OutlineColor[3] = { 0.05, 0.05, 0.05 };

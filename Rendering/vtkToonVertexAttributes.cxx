@@ -92,6 +92,9 @@ vtkTypeInt64 vtkToonVertexAttributes::Update(Attribute& attribute, const std::ve
   }
   if (!sameLayout || attribute.Held.size() != static_cast<std::size_t>(total))
   {
+    ++attribute.Generation;
+    attribute.RelaidOut = true;
+    attribute.Changed.clear();
     attribute.Held.assign(static_cast<std::size_t>(total), attribute.Missing);
     attribute.Sources.clear();
     for (const Piece& piece : pieces)
@@ -122,7 +125,7 @@ vtkTypeInt64 vtkToonVertexAttributes::Update(Attribute& attribute, const std::ve
   }
 
   // The same layout: compare with what the buffer holds where the arrays may have changed.
-  std::vector<vtkIdType>& changed = attribute.Changed;
+  std::vector<vtkIdType>& changed = attribute.Scratch;
   changed.clear();
   bool ordered = true;
   for (Attribute::Source& source : attribute.Sources)
@@ -186,21 +189,25 @@ vtkTypeInt64 vtkToonVertexAttributes::Update(Attribute& attribute, const std::ve
   }
   if (changed.empty())
   {
-    return 0;
+    return 0; // the last change stays what Changed holds
   }
   if (!ordered)
   {
     std::sort(changed.begin(), changed.end());
   }
+  ++attribute.Generation;
+  attribute.RelaidOut = false;
+  attribute.Changed.swap(changed); // the old list becomes the next update's scratch
   attribute.Buffer->Bind();
   vtkTypeInt64 bytes = 0;
-  for (std::size_t i = 0; i < changed.size();)
+  const std::vector<vtkIdType>& sent = attribute.Changed;
+  for (std::size_t i = 0; i < sent.size();)
   {
-    const vtkIdType begin = changed[i];
+    const vtkIdType begin = sent[i];
     vtkIdType end = begin + 1;
-    for (++i; i < changed.size() && changed[i] <= end + RangeGap; ++i)
+    for (++i; i < sent.size() && sent[i] <= end + RangeGap; ++i)
     {
-      end = changed[i] + 1;
+      end = sent[i] + 1;
     }
     const auto size = static_cast<GLsizeiptr>((end - begin) * vtkIdType{ sizeof(float) });
     glBufferSubData(GL_ARRAY_BUFFER, static_cast<GLintptr>(begin * vtkIdType{ sizeof(float) }),

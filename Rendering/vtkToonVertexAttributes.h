@@ -48,6 +48,18 @@ public:
   /// Adds the attributes the program reads to `vao` (the program bound).
   void Bind(vtkShaderProgram* program, vtkOpenGLVertexArrayObject* vao);
 
+  /// The projector ids as the buffer holds them (buffer order: every piece's points at its
+  /// StartVertex), for the pattern pass (vtkToonPatternPass).
+  const std::vector<float>& GetProjectorIds() const { return this->Attributes[1].Held; }
+  /// Counts the updates that changed the projector ids; after one, the indices that changed
+  /// (sorted), or all of them when GetProjectorIdsRelaidOut() (a new layout).
+  unsigned long GetProjectorIdsGeneration() const { return this->Attributes[1].Generation; }
+  const std::vector<vtkIdType>& GetProjectorIdsChanged() const
+  {
+    return this->Attributes[1].Changed;
+  }
+  bool GetProjectorIdsRelaidOut() const { return this->Attributes[1].RelaidOut; }
+
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
@@ -73,7 +85,10 @@ private:
       vtkMTimeType Time;
     };
     std::vector<Source> Sources;
-    std::vector<vtkIdType> Changed; ///< scratch: indices into Held
+    std::vector<vtkIdType> Changed; ///< indices into Held the last change sent
+    std::vector<vtkIdType> Scratch; ///< the next change, while it is found
+    unsigned long Generation = 0;   ///< updates that changed Held
+    bool RelaidOut = false;         ///< the last change was a new layout (Changed empty)
   };
 
   vtkTypeInt64 Update(Attribute& attribute, const std::vector<Piece>& pieces);

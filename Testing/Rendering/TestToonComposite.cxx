@@ -14,6 +14,7 @@
 #include "vtkActor.h"
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
+#include "vtkCompositeDataDisplayAttributes.h"
 #include "vtkDataArray.h"
 #include "vtkFieldData.h"
 #include "vtkImageData.h"
@@ -183,7 +184,8 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
   EXPECT_GT(left, 20);
   EXPECT_GT(right, 20);
   EXPECT_GT(PatternPixels(reference, Size / 2, Size), 20);
-  EXPECT_EQ(composite->GetShading()->GetShaderBuildCount(), 1);
+  // The blocks' triangles without the pattern and the pattern's own pass: two programs.
+  EXPECT_EQ(composite->GetShading()->GetShaderBuildCount(), 2);
 }
 
 namespace
@@ -305,6 +307,59 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
     window->MakeCurrent();
     renderer->ReleaseGraphicsResources(window);
   }
+}
+
+TEST(ToonComposite, APatternPassOfItsOwnDrawsTheOnePassPictureBlockByBlock)
+{
+  // ParaView's path with the pattern in a pass of its own (see vtkToonShading::
+  // SetSeparatePatternPass): each block's footprint triangles with its own projector offset
+  // and colours. The oracle: the one-pass picture, pixel for pixel, along an orbit, and with
+  // one block hidden.
+  const TwoSpheres scene;
+  vtkNew<vtkMultiBlockDataSet> blocks;
+  blocks->SetNumberOfBlocks(2);
+  blocks->SetBlock(0, scene.Left);
+  blocks->SetBlock(1, scene.Right);
+  vtkNew<vtkActor> actor;
+  vtkNew<vtkRenderer> renderer;
+  vtkNew<vtkHighlightClusterFilter> clusters;
+  clusters->SetInputData(blocks);
+  scene.Configure(clusters, actor, renderer);
+  vtkNew<vtkHighlightProjectorFilter> projectors;
+  projectors->SetInputConnection(clusters->GetOutputPort());
+  vtkNew<vtkToonCompositePolyDataMapper> composite;
+  composite->SetInputConnection(projectors->GetOutputPort());
+  TwoSpheres::Configure(composite->GetShading());
+  vtkNew<vtkCompositeDataDisplayAttributes> attributes;
+  composite->SetCompositeDataDisplayAttributes(attributes);
+  actor->SetMapper(composite);
+  renderer->AddActor(actor);
+  vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
+  renderer->SetActiveCamera(scene.Camera);
+  renderer->AddLight(scene.Light);
+  renderer->ResetCameraClippingRange();
+  vtkToonShading* shading = composite->GetShading();
+  const vtkIdType triangles = scene.Left->GetNumberOfPolys() + scene.Right->GetNumberOfPolys();
+  for (int step = 0; step < 7; ++step)
+  {
+    scene.Camera->Azimuth(7.0);
+    if (step == 5)
+    {
+      composite->SetBlockVisibility(1, false); // the left sphere's block (flat index 1)
+    }
+    shading->SetSeparatePatternPass(true);
+    window->Render();
+    vtkSmartPointer<vtkImageData> two = toontest::WindowPixels(window, false);
+    const vtkIdType drawn = composite->GetPatternPassTriangles();
+    EXPECT_GT(drawn, 0) << step;
+    EXPECT_LT(drawn, triangles / 3) << step;
+    shading->SetSeparatePatternPass(false);
+    window->Render();
+    EXPECT_EQ(composite->GetPatternPassTriangles(), 0) << step;
+    EXPECT_EQ(toontest::DifferingPixels(two, toontest::WindowPixels(window, false), 0), 0) << step;
+  }
+  window->MakeCurrent();
+  renderer->ReleaseGraphicsResources(window);
 }
 
 TEST(ToonComposite, StateBytesCountTheToonAttributesAndTextures)

@@ -758,6 +758,68 @@ private:
   vtkNew<vtkRenderer> Renderer;
 };
 
+TEST(ToonRendering, APatternPassOfItsOwnDrawsTheOnePassPicture)
+{
+  // The pattern in a pass of its own (vtkToonShading::SeparatePatternPass, the default): the
+  // mesh drawn with the tones alone, then the whole program over the triangles whose
+  // provoking vertex has a projector. The oracle: the one-pass program's picture, pixel for
+  // pixel, along an orbit of real meshes with two lights (a light jump at step 3 leaves old
+  // highlights in view), with the vertex and the fragment mask and soft edges; the pass draws
+  // a part of the mesh only. A translucent surface is drawn in one pass.
+  struct Case
+  {
+    const char* Mesh;
+    const char* Pattern;
+    int MaskMode;
+    double Softness;
+  };
+  for (const Case& c : { Case{ "bunny00", "star", vtkToonPolyDataMapper::VertexMask, 0.0 },
+         Case{ "elephant", "cross", vtkToonPolyDataMapper::FragmentMask, 0.0 },
+         Case{ "knot1", "streak", vtkToonPolyDataMapper::FragmentMask, 0.5 } })
+  {
+    SceneOptions options;
+    options.Mesh = c.Mesh;
+    options.Pattern = c.Pattern;
+    options.MaskMode = c.MaskMode;
+    options.SecondLight = true;
+    options.SpecularThreshold = 0.85;
+    options.SpecularPower = 15.0;
+    Scene scene(options);
+    scene.Mapper->SetSoftness(c.Softness);
+    vtkToonShading* shading = scene.Mapper->GetShading();
+    EXPECT_TRUE(shading->GetSeparatePatternPass()) << "the default";
+    vtkCamera* camera = scene.Renderer->GetActiveCamera();
+    for (int step = 0; step < 6; ++step)
+    {
+      camera->Azimuth(12.0);
+      camera->Elevation(step % 2 ? 5.0 : -4.0);
+      camera->OrthogonalizeViewUp();
+      if (step == 3)
+      {
+        scene.Light->SetPosition(1.0, -1.0, 2.0);
+      }
+      shading->SetSeparatePatternPass(true);
+      vtkSmartPointer<vtkImageData> two = scene.Render();
+      const vtkIdType drawn = scene.Mapper->GetPatternPassTriangles();
+      const vtkIdType triangles = scene.Projectors->GetOutput()->GetNumberOfPolys();
+      EXPECT_GT(scene.Clusters->GetNumberOfClusters(), 0) << c.Mesh << " " << step;
+      EXPECT_GT(drawn, 0) << c.Mesh << " " << step;
+      EXPECT_LT(drawn, triangles / 3) << c.Mesh << " " << step;
+      shading->SetSeparatePatternPass(false);
+      vtkSmartPointer<vtkImageData> one = scene.Render(); // the same filter output
+      EXPECT_EQ(scene.Mapper->GetPatternPassTriangles(), 0) << c.Mesh << " " << step;
+      EXPECT_EQ(toontest::DifferingPixels(two, one, 0), 0) << c.Mesh << " " << step;
+    }
+    scene.Actor->GetProperty()->SetOpacity(0.6);
+    shading->SetSeparatePatternPass(true);
+    vtkSmartPointer<vtkImageData> translucent = scene.Render();
+    EXPECT_EQ(scene.Mapper->GetPatternPassTriangles(), 0) << c.Mesh << " translucent";
+    shading->SetSeparatePatternPass(false);
+    EXPECT_EQ(toontest::DifferingPixels(translucent, scene.Render(), 0), 0) << c.Mesh;
+    EXPECT_EQ(scene.Errors->Count, 0) << c.Mesh;
+  }
+}
+
 TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
 {
   // A camera move sends the toon attributes only where they changed (the filters' records,
@@ -879,7 +941,9 @@ TEST(ToonRendering, EveryEffectCombinationCompiles)
           Scene scene(options);
           scene.Mapper->SetOutline(outline);
           scene.Render();
-          EXPECT_EQ(scene.Mapper->GetShaderBuildCount(), 1);
+          // A pattern is drawn in a pass of its own: the triangles' program without it,
+          // then the pattern pass's.
+          EXPECT_EQ(scene.Mapper->GetShaderBuildCount(), highlights && *pattern ? 2 : 1);
           ++combinations;
         }
       }

@@ -1,0 +1,168 @@
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkToonPatternPass.h"
+
+#include "vtkToonVertexAttributes.h"
+
+#include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <numeric>
+
+namespace
+{
+template <typename T>
+vtkTypeInt64 BytesOf(const std::vector<T>& values)
+{
+  return static_cast<vtkTypeInt64>(values.capacity() * sizeof(T));
+}
+}
+
+vtkToonPatternPass::vtkToonPatternPass()
+{
+  this->Helper.PrimitiveType = vtkOpenGLPolyDataMapper::PrimitiveTris;
+}
+
+void vtkToonPatternPass::Invalidate()
+{
+  this->Read = false;
+}
+
+vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
+  const vtkToonVertexAttributes& attributes,
+  const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces, std::vector<Range>& ranges)
+{
+  vtkTypeInt64 bytes = 0;
+  const std::vector<float>& ids = attributes.GetProjectorIds();
+  const auto vertices = static_cast<unsigned int>(ids.size());
+  if (!this->Read)
+  {
+    // VTK's triangles as it drew them, grouped by their last (provoking) vertex.
+    const auto count = static_cast<std::size_t>(triangles->IndexCount) / 3 * 3;
+    std::vector<unsigned int> all(count);
+    if (count > 0 && triangles->GetHandle() != 0)
+    {
+      const auto size = static_cast<GLsizeiptr>(count * sizeof(unsigned int));
+      glBindBuffer(GL_COPY_READ_BUFFER, triangles->GetHandle());
+      glGetBufferSubData(GL_COPY_READ_BUFFER, 0, size, all.data());
+      glBindBuffer(GL_COPY_READ_BUFFER, 0);
+      bytes += size;
+    }
+    const auto valid = [&](std::size_t t)
+    { return all[t] < vertices && all[t + 1] < vertices && all[t + 2] < vertices; };
+    this->First.assign(std::size_t{ vertices } + 1, 0);
+    for (std::size_t t = 0; t < count; t += 3)
+    {
+      this->First[all[t + 2] + 1U] += valid(t) ? 1U : 0U;
+    }
+    std::partial_sum(this->First.begin(), this->First.end(), this->First.begin());
+    this->ByVertex.resize(std::size_t{ 3 } * this->First.back());
+    std::vector<unsigned int> next(this->First.begin(), this->First.end() - 1);
+    for (std::size_t t = 0; t < count; t += 3)
+    {
+      if (valid(t))
+      {
+        std::copy_n(&all[t], 3, &this->ByVertex[std::size_t{ 3 } * next[all[t + 2]]++]);
+      }
+    }
+    this->Read = true;
+    this->Stale = true;
+  }
+
+  // The vertices with a projector: the changed ones merged into the last set, or all again
+  // after a missed change or a new layout.
+  const unsigned long generation = attributes.GetProjectorIdsGeneration();
+  if (generation != this->Seen)
+  {
+    const std::vector<vtkIdType>& changed = attributes.GetProjectorIdsChanged();
+    std::vector<unsigned int> marked;
+    if (generation == this->Seen + 1 && this->Seen != 0 && !attributes.GetProjectorIdsRelaidOut())
+    {
+      marked.reserve(this->Marked.size() + changed.size());
+      std::size_t i = 0;
+      for (const vtkIdType index : changed)
+      {
+        const auto v = static_cast<unsigned int>(index);
+        for (; i < this->Marked.size() && this->Marked[i] < v; ++i)
+        {
+          marked.push_back(this->Marked[i]);
+        }
+        i += i < this->Marked.size() && this->Marked[i] == v ? 1 : 0;
+        if (v < vertices && ids[v] >= 0.0F)
+        {
+          marked.push_back(v);
+        }
+      }
+      marked.insert(
+        marked.end(), this->Marked.begin() + static_cast<std::ptrdiff_t>(i), this->Marked.end());
+    }
+    else
+    {
+      for (unsigned int v = 0; v < vertices; ++v)
+      {
+        if (ids[v] >= 0.0F)
+        {
+          marked.push_back(v);
+        }
+      }
+    }
+    this->Marked.swap(marked);
+    this->Seen = generation;
+    this->Stale = true;
+  }
+
+  if (this->Stale || pieces != this->Pieces)
+  {
+    this->Indices.clear();
+    this->Ranges.assign(pieces.size(), Range{ 0, 0 });
+    const auto grouped = static_cast<unsigned int>(this->First.size());
+    std::size_t m = 0;
+    for (std::size_t p = 0; p < pieces.size(); ++p)
+    {
+      for (; m < this->Marked.size() && this->Marked[m] < pieces[p].first; ++m)
+      {
+      }
+      this->Ranges[p].first = static_cast<vtkIdType>(this->Indices.size());
+      for (; m < this->Marked.size() && this->Marked[m] < pieces[p].second; ++m)
+      {
+        const unsigned int v = this->Marked[m];
+        if (v + 1 < grouped)
+        {
+          this->Indices.insert(this->Indices.end(),
+            this->ByVertex.begin() + std::ptrdiff_t{ 3 } * this->First[v],
+            this->ByVertex.begin() + std::ptrdiff_t{ 3 } * this->First[v + 1]);
+        }
+      }
+      this->Ranges[p].second = static_cast<vtkIdType>(this->Indices.size());
+    }
+    if (!this->Indices.empty())
+    {
+      this->Helper.IBO->Upload(this->Indices, vtkOpenGLBufferObject::ElementArrayBuffer);
+      bytes += static_cast<vtkTypeInt64>(this->Indices.size() * sizeof(unsigned int));
+    }
+    this->Helper.IBO->IndexCount = this->Indices.size();
+    this->Pieces = pieces;
+    this->Stale = false;
+  }
+  ranges = this->Ranges;
+  return bytes;
+}
+
+vtkTypeInt64 vtkToonPatternPass::GetHeldBytes() const
+{
+  return BytesOf(this->ByVertex) + BytesOf(this->First) + BytesOf(this->Marked) +
+    BytesOf(this->Indices) +
+    static_cast<vtkTypeInt64>(this->Helper.IBO->IndexCount * sizeof(unsigned int));
+}
+
+void vtkToonPatternPass::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Helper.ReleaseGraphicsResources(window);
+  this->Helper.IBO->IndexCount = 0;
+  this->Read = false;
+  this->Seen = 0;
+  this->Marked.clear();
+  this->Pieces.clear();
+  this->Stale = true;
+}
