@@ -196,6 +196,7 @@ protected:
       glDrawRangeElements(GL_TRIANGLES, block->StartVertex,
         block->NextVertex > 0 ? block->NextVertex - 1 : 0, static_cast<GLsizei>(end - begin),
         GL_UNSIGNED_INT,
+        // NOLINTNEXTLINE(performance-no-int-to-ptr): OpenGL takes the byte offset as a pointer
         reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(begin) * sizeof(GLuint)));
       drawn += (end - begin) / 3;
     }

@@ -15,7 +15,7 @@ namespace
 template <typename T>
 vtkTypeInt64 BytesOf(const std::vector<T>& values)
 {
-  return static_cast<vtkTypeInt64>(values.capacity() * sizeof(T));
+  return static_cast<vtkTypeInt64>(values.capacity()) * static_cast<vtkTypeInt64>(sizeof(T));
 }
 }
 
@@ -57,13 +57,13 @@ vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
       this->First[all[t + 2] + 1U] += valid(t) ? 1U : 0U;
     }
     std::partial_sum(this->First.begin(), this->First.end(), this->First.begin());
-    this->ByVertex.resize(std::size_t{ 3 } * this->First.back());
+    this->ByVertex.resize(std::size_t{ 2 } * this->First.back());
     std::vector<unsigned int> next(this->First.begin(), this->First.end() - 1);
     for (std::size_t t = 0; t < count; t += 3)
     {
       if (valid(t))
       {
-        std::copy_n(&all[t], 3, &this->ByVertex[std::size_t{ 3 } * next[all[t + 2]]++]);
+        std::copy_n(&all[t], 2, &this->ByVertex[std::size_t{ 2 } * next[all[t + 2]]++]);
       }
     }
     this->Read = true;
@@ -127,11 +127,11 @@ vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
       for (; m < this->Marked.size() && this->Marked[m] < pieces[p].second; ++m)
       {
         const unsigned int v = this->Marked[m];
-        if (v + 1 < grouped)
+        for (unsigned int t = v + 1 < grouped ? this->First[v] : 0;
+             v + 1 < grouped && t < this->First[v + 1]; ++t)
         {
           this->Indices.insert(this->Indices.end(),
-            this->ByVertex.begin() + std::ptrdiff_t{ 3 } * this->First[v],
-            this->ByVertex.begin() + std::ptrdiff_t{ 3 } * this->First[v + 1]);
+            { this->ByVertex[std::size_t{ 2 } * t], this->ByVertex[std::size_t{ 2 } * t + 1], v });
         }
       }
       this->Ranges[p].second = static_cast<vtkIdType>(this->Indices.size());

@@ -64,8 +64,8 @@ public:
 private:
   vtkOpenGLHelper Helper;
   bool Read = false; ///< ByVertex holds VTK's current triangles
-  /// VTK's triangles (three indices each) grouped by provoking vertex: vertex v's are
-  /// ByVertex[3 * First[v], 3 * First[v + 1]).
+  /// VTK's triangles grouped by provoking vertex, each as its first two indices (the third
+  /// is the vertex): vertex v's are ByVertex[2 * First[v], 2 * First[v + 1]).
   std::vector<unsigned int> ByVertex;
   std::vector<unsigned int> First;
   /// The vertices with a projector, ascending, as of projector attribute generation Seen.

@@ -275,7 +275,7 @@ public:
    * Bytes the toon state of a mapper holds (the mappers' GetStateBytes): its vertex
    * attributes' copies and buffers (8 + 8 bytes a vertex), the projector texture (80 bytes a
    * projector), the pattern's textures and, once a pattern pass was drawn, its triangles
-   * grouped by provoking vertex (about 28 bytes a vertex) and its index buffer. VTK's own
+   * grouped by provoking vertex (about 20 bytes a vertex) and its index buffer. VTK's own
    * vertex and index buffers, which any VTK mapper of the mesh holds, are not counted.
    */
   static vtkTypeInt64 GetHeldBytes(const vtkToonShadingResources& resources);

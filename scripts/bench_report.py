@@ -937,16 +937,21 @@ def paraview_section(directory):
         fail("%s: not the ParaView orbit's JSON (%s)" % (path, error))
     md.append("`Testing/Benchmarks/paraview_orbit.py` in pvbatch: stock ParaView defaults, a "
               "400 × 400 view, %d frames of orbit, the median milliseconds per frame "
-              "(render included, llvmpipe); Surface, Toon Highlights and Pattern None twice each, every "
-              "orbit in a view of its own (in one view the representation shown second runs "
+              "(render included, llvmpipe); Surface, Toon Highlights, Pattern None and one "
+              "pass twice each, every orbit in a view of its own (in one view the representation shown second runs "
               "up to 1.7× slower, whichever it is). *Bytes sent / frame*: what the toon "
               "mapper sent to the GPU per frame; *max* is the one rebuild of VTK's buffers "
               "after ParaView set the mapper up (its first camera move); *mapper bytes / "
               "point*: what the toon composite mapper holds after the orbit "
               "(`GetStateBytes`, as in the rendering table). *Pattern None*: Toon "
               "Highlights with plain highlights, where the mapper draws from the cluster "
-              "filter and the projector filter does not execute.\n" % data.get("frames", 0))
+              "filter and the projector filter does not execute. *One pass*: Toon "
+              "Highlights with the pattern in the tones' pass "
+              "(`vtkToonShading::SetSeparatePatternPass` off, what the mapper drew before "
+              "the pattern had a pass of its own over its footprint's triangles).\n"
+              % data.get("frames", 0))
     plain = "Toon Highlights, Pattern None"
+    one_pass = "Toon Highlights, one pass"
 
     def ratio(r, key):
         return "%.2f×" % (r[key] / r["Surface"]) if r.get(key) and r["Surface"] > 0 else "—"
@@ -954,16 +959,18 @@ def paraview_section(directory):
     rows = [[r["mesh"], fmt_int(r["points"]), fmt_ms(r["Surface"]), fmt_ms(r["Toon Highlights"]),
              ratio(r, "Toon Highlights"),
              fmt_ms(r[plain]) if r.get(plain) is not None else "—", ratio(r, plain),
+             fmt_ms(r[one_pass]) if r.get(one_pass) is not None else "—", ratio(r, one_pass),
              fmt_int(r.get("bytes per frame")), fmt_int(r.get("max bytes per frame")),
              fmt_int(r.get("buffer rebuilds")),
              "%.1f" % (r["mapper bytes"] / r["points"])
              if r.get("mapper bytes") is not None and r["points"] else "—"]
             for r in results]
     md.append(table(["mesh", "points", "Surface ms", "Toon Highlights ms", "ratio",
-                     "Pattern None ms", "ratio", "bytes sent / frame (median)", "max",
-                     "VTK buffer rebuilds", "mapper bytes / point"], rows,
+                     "Pattern None ms", "ratio", "one pass ms", "ratio",
+                     "bytes sent / frame (median)", "max", "VTK buffer rebuilds",
+                     "mapper bytes / point"], rows,
                     ["---", "---:", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
-                     "---:", "---:"]))
+                     "---:", "---:", "---:", "---:"]))
     return "\n".join(md)
 
 

@@ -1,6 +1,7 @@
 """ParaView's Surface against Toon Highlights along an orbit, in pvbatch (the defaults, a
 400 x 400 view, Mesa llvmpipe under Xvfb): milliseconds per frame, median of the frames;
-Toon Highlights also with Pattern None (plain highlights).
+Toon Highlights also with Pattern None (plain highlights) and with the pattern drawn in one
+pass with the tones.
 
 usage: pvbatch paraview_orbit.py PLUGIN MESH_DIR OUT_JSON [--frames N] [--meshes a,b,...]
 """
@@ -16,18 +17,25 @@ from paraview.simple import (CreateView, Delete, GetActiveCamera, Hide, LoadPlug
 
 
 PLAIN = "Toon Highlights, Pattern None"
+ONE_PASS = "Toon Highlights, one pass"
 
 
 def orbit(view, display, representation, frames, uploads=None):
     """Milliseconds of each frame of a `frames`-step orbit, 360 / frames degrees a step.
     For Toon Highlights, `uploads` (a dict) gets the bytes the mapper sent to the GPU per
     frame (median, max) and how often it rebuilt VTK's buffers along the orbit. PLAIN is
-    Toon Highlights with Pattern None (plain highlights: no projector filter)."""
-    display.SetRepresentationType("Toon Highlights" if representation == PLAIN else representation)
+    Toon Highlights with Pattern None (plain highlights: no projector filter), ONE_PASS with
+    the pattern drawn in the same pass as the tones (vtkToonShading::SetSeparatePatternPass
+    off: the mapper's choice before the pattern had a pass of its own)."""
+    toon = representation in (PLAIN, ONE_PASS)
+    display.SetRepresentationType("Toon Highlights" if toon else representation)
     if representation == PLAIN:
         display.ToonPattern = "None"
     view.ResetCamera()
     Render(view)  # the first frame builds everything: not timed
+    if representation == ONE_PASS:
+        toon_mapper = display.GetClientSideObject().GetActiveRepresentation().GetMapper()
+        toon_mapper.GetShading().SetSeparatePatternPass(False)
     Render(view)
     mapper = None
     if uploads is not None:
@@ -79,7 +87,7 @@ def main():
         # second runs up to 1.7x slower on llvmpipe (Surface after Toon Highlights as much
         # as Toon Highlights after Surface), which would make the ratio depend on the order.
         times = {}
-        for representation in ("Surface", "Toon Highlights", PLAIN) * 2:
+        for representation in ("Surface", "Toon Highlights", PLAIN, ONE_PASS) * 2:
             view = CreateView("RenderView")
             view.ViewSize = [400, 400]
             display = Show(reader, view)
@@ -93,11 +101,12 @@ def main():
         row.update(uploads)
         results.append(row)
         print("%-10s %8d points: Surface %.2f ms, Toon Highlights %.2f ms (%.2fx), "
-              "Pattern None %.2f ms (%.2fx); "
+              "Pattern None %.2f ms (%.2fx), one pass %.2f ms (%.2fx); "
               "%d bytes per frame (max %d), %d buffer rebuilds, mapper %.1f bytes a point" % (
                   name, row["points"], row["Surface"], row["Toon Highlights"],
                   row["Toon Highlights"] / row["Surface"], row[PLAIN],
-                  row[PLAIN] / row["Surface"], row["bytes per frame"],
+                  row[PLAIN] / row["Surface"], row[ONE_PASS], row[ONE_PASS] / row["Surface"],
+                  row["bytes per frame"],
                   row["max bytes per frame"], row["buffer rebuilds"],
                   row["mapper bytes"] / row["points"]))
         Delete(reader)

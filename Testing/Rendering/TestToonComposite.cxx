@@ -438,8 +438,14 @@ TEST(ToonComposite, StateBytesCountTheToonAttributesAndTextures)
         ASSERT_GT(count, 0) << label;
         constexpr vtkTypeInt64 SmallestPattern = vtkTypeInt64{ 64 } * 64; // one 8-bit channel
         constexpr vtkTypeInt64 LargestPattern = 8 << 20;
-        EXPECT_GE(bytes, attributes + 80 * count + SmallestPattern) << label << " (textures)";
-        EXPECT_LT(bytes, attributes + 80 * count + LargestPattern) << label;
+        // The pattern pass's triangles by provoking vertex: two indices a triangle, one
+        // offset a vertex.
+        const vtkIdType triangles =
+          scene.Left->GetNumberOfPolys() + (composite ? scene.Right->GetNumberOfPolys() : 0);
+        const vtkTypeInt64 pass = 8 * triangles + 4 * (composite ? both : left);
+        EXPECT_GE(bytes, attributes + 80 * count + SmallestPattern + pass)
+          << label << " (textures, the pattern pass)";
+        EXPECT_LT(bytes, attributes + 80 * count + LargestPattern + 2 * pass) << label;
       }
       renderer->ReleaseGraphicsResources(window);
     }
