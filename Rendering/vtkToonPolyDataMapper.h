@@ -100,7 +100,9 @@ public:
    * Bytes sent to the GPU so far (take differences for a frame; a view may draw several
    * times per frame): VTK's vertex and index buffers when they were rebuilt (only when what
    * VTK draws changed, see vtkToonShading::NeedToRebuildBuffers), the ranges of the toon
-   * attributes that changed, the projector texture when it did.
+   * attributes that changed, the projector texture when it did, and the pattern pass's
+   * index buffer when its footprint changed (with VTK's triangles, read back once per build
+   * of VTK's index buffer).
    */
   vtkTypeInt64 GetUploadedBytes() const { return this->BufferBytes; }
   /// Times VTK's vertex buffers were built.
