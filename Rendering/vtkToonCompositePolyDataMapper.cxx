@@ -321,7 +321,8 @@ protected:
       *this->Resources, vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), blocks);
     this->Owner()->CountUpload(vtkToonShading::GetUploadedBytes(*this->Resources), false);
     this->PatternPass =
-      this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals);
+      this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals,
+        static_cast<vtkIdType>(this->Primitives[PrimitiveTris].IBO->IndexCount / 3));
   }
 
   void RenderPieceFinish(vtkRenderer* ren, vtkActor* actor) override

@@ -29,6 +29,48 @@ void vtkToonPatternPass::Invalidate()
   this->Read = false;
 }
 
+vtkTypeInt64 vtkToonPatternPass::Group(vtkOpenGLIndexBufferObject* triangles, unsigned int vertices)
+{
+  // VTK's triangles as it drew them, read back in chunks (a bounded copy at any size) twice:
+  // counted by their last (provoking) vertex, then placed.
+  const auto count = static_cast<std::size_t>(triangles->IndexCount) / 3 * 3;
+  const bool readable = count > 0 && triangles->GetHandle() != 0;
+  constexpr std::size_t Chunk = std::size_t{ 3 } << 18; // indices, a multiple of 3
+  std::vector<unsigned int> chunk(readable ? std::min(count, Chunk) : 0);
+  vtkTypeInt64 bytes = 0;
+  const auto forEachTriangle = [&](auto&& visit)
+  {
+    if (!readable)
+    {
+      return;
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, triangles->GetHandle());
+    for (std::size_t begin = 0; begin < count; begin += Chunk)
+    {
+      const std::size_t n = std::min(Chunk, count - begin);
+      glGetBufferSubData(GL_COPY_READ_BUFFER, static_cast<GLintptr>(begin * sizeof(unsigned int)),
+        static_cast<GLsizeiptr>(n * sizeof(unsigned int)), chunk.data());
+      bytes += static_cast<vtkTypeInt64>(n * sizeof(unsigned int));
+      for (std::size_t t = 0; t < n; t += 3)
+      {
+        if (chunk[t] < vertices && chunk[t + 1] < vertices && chunk[t + 2] < vertices)
+        {
+          visit(&chunk[t]);
+        }
+      }
+    }
+    glBindBuffer(GL_COPY_READ_BUFFER, 0);
+  };
+  this->First.assign(std::size_t{ vertices } + 1, 0);
+  forEachTriangle([&](const unsigned int* triangle) { ++this->First[triangle[2] + 1U]; });
+  std::partial_sum(this->First.begin(), this->First.end(), this->First.begin());
+  this->ByVertex.assign(std::size_t{ 2 } * this->First.back(), 0);
+  std::vector<unsigned int> next(this->First.begin(), this->First.end() - 1);
+  forEachTriangle([&](const unsigned int* triangle)
+    { std::copy_n(triangle, 2, &this->ByVertex[std::size_t{ 2 } * next[triangle[2]]++]); });
+  return bytes;
+}
+
 vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
   const vtkToonVertexAttributes& attributes,
   const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces, std::vector<Range>& ranges)
@@ -38,34 +80,7 @@ vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
   const auto vertices = static_cast<unsigned int>(ids.size());
   if (!this->Read)
   {
-    // VTK's triangles as it drew them, grouped by their last (provoking) vertex.
-    const auto count = static_cast<std::size_t>(triangles->IndexCount) / 3 * 3;
-    std::vector<unsigned int> all(count);
-    if (count > 0 && triangles->GetHandle() != 0)
-    {
-      const auto size = static_cast<GLsizeiptr>(count * sizeof(unsigned int));
-      glBindBuffer(GL_COPY_READ_BUFFER, triangles->GetHandle());
-      glGetBufferSubData(GL_COPY_READ_BUFFER, 0, size, all.data());
-      glBindBuffer(GL_COPY_READ_BUFFER, 0);
-      bytes += size;
-    }
-    const auto valid = [&](std::size_t t)
-    { return all[t] < vertices && all[t + 1] < vertices && all[t + 2] < vertices; };
-    this->First.assign(std::size_t{ vertices } + 1, 0);
-    for (std::size_t t = 0; t < count; t += 3)
-    {
-      this->First[all[t + 2] + 1U] += valid(t) ? 1U : 0U;
-    }
-    std::partial_sum(this->First.begin(), this->First.end(), this->First.begin());
-    this->ByVertex.resize(std::size_t{ 2 } * this->First.back());
-    std::vector<unsigned int> next(this->First.begin(), this->First.end() - 1);
-    for (std::size_t t = 0; t < count; t += 3)
-    {
-      if (valid(t))
-      {
-        std::copy_n(&all[t], 2, &this->ByVertex[std::size_t{ 2 } * next[all[t + 2]]++]);
-      }
-    }
+    bytes += this->Group(triangles, vertices);
     this->Read = true;
     this->Stale = true;
   }

@@ -59,9 +59,16 @@ public:
   /// Bytes held on the CPU and in the pass's index buffer.
   vtkTypeInt64 GetHeldBytes() const;
 
+  /// Meshes of more triangles are drawn in one pass: the pass's grouping holds about 10 bytes
+  /// a triangle, and what it saves is bounded by the pixels of the view, not by the mesh.
+  static constexpr vtkIdType MaximumTriangles = vtkIdType{ 1 } << 22;
+
   void ReleaseGraphicsResources(vtkWindow* window);
 
 private:
+  /// Reads VTK's triangles back and groups them by provoking vertex; returns the bytes read.
+  vtkTypeInt64 Group(vtkOpenGLIndexBufferObject* triangles, unsigned int vertices);
+
   vtkOpenGLHelper Helper;
   bool Read = false; ///< ByVertex holds VTK's current triangles
   /// VTK's triangles grouped by provoking vertex, each as its first two indices (the third

@@ -188,7 +188,8 @@ void vtkToonPolyDataMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* actor)
     vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow()), { { this->CurrentInput, 0 } });
   this->BufferBytes += vtkToonShading::GetUploadedBytes(*this->Resources);
   this->PatternPass =
-    this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals);
+    this->Shading->UsesPatternPass(ren, actor, this->HaveCellScalars || this->HaveCellNormals,
+      static_cast<vtkIdType>(this->Primitives[PrimitiveTris].IBO->IndexCount / 3));
 }
 
 void vtkToonPolyDataMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* actor)

@@ -643,7 +643,7 @@ void vtkToonShading::StartRender(vtkToonShadingResources& resources, vtkOpenGLRe
 }
 
 bool vtkToonShading::UsesPatternPass(
-  vtkRenderer* renderer, vtkActor* actor, bool cellTextures) const
+  vtkRenderer* renderer, vtkActor* actor, bool cellTextures, vtkIdType triangles) const
 {
   vtkProperty* property = actor->GetProperty();
   vtkInformation* keys = actor->GetPropertyKeys();
@@ -654,7 +654,8 @@ bool vtkToonShading::UsesPatternPass(
     this->Internal->PatternEffect(this) && !cellTextures && !renderer->GetSelector() &&
     !actor->IsRenderingTranslucentPolygonalGeometry() && property->GetOpacity() >= 1.0 &&
     property->GetRepresentation() == VTK_SURFACE && !property->GetEdgeVisibility() &&
-    !property->GetVertexVisibility() && !(keys && keys->Has(vtkOpenGLRenderPass::RenderPasses()));
+    !property->GetVertexVisibility() && !(keys && keys->Has(vtkOpenGLRenderPass::RenderPasses())) &&
+    triangles > 0 && triangles <= vtkToonPatternPass::MaximumTriangles;
 }
 
 vtkOpenGLHelper& vtkToonShading::GetPatternPass(vtkToonShadingResources& resources)

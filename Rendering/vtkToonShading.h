@@ -149,7 +149,8 @@ public:
    * (see vtkToonPatternPass). The same pixels as one pass; on a software renderer (Mesa's
    * llvmpipe), which runs the pattern's code for every fragment of a one-pass program, the
    * pattern then costs only where it can appear. Translucent surfaces, picking, cell colours
-   * or normals, edges, vertices and non-surface representations are drawn in one pass.
+   * or normals, edges, vertices, non-surface representations and meshes of more than 2^22
+   * triangles are drawn in one pass.
    */
   void SetSeparatePatternPass(bool separate);
   bool GetSeparatePatternPass() const { return this->SeparatePatternPass; }
@@ -228,9 +229,12 @@ public:
    * (SetSeparatePatternPass): its triangles' program then leaves the pattern out
    * (ReplaceShaderValues's `withPattern` false) and, after VTK's draw, the mapper draws
    * GetPatternPass() over the index ranges UpdatePatternPass() gives, at depth GL_LEQUAL.
-   * `cellTextures`: the mapper reads cell colours or normals by primitive id.
+   * `cellTextures`: the mapper reads cell colours or normals by primitive id; `triangles`:
+   * what it draws (past 2^22 triangles, one pass: the pass's grouping would hold about 10
+   * bytes a triangle for a saving bounded by the view's pixels).
    */
-  bool UsesPatternPass(vtkRenderer* renderer, vtkActor* actor, bool cellTextures) const;
+  bool UsesPatternPass(
+    vtkRenderer* renderer, vtkActor* actor, bool cellTextures, vtkIdType triangles) const;
   static vtkOpenGLHelper& GetPatternPass(vtkToonShadingResources& resources);
   /// Triangles the last pattern pass drew (0 when the mapper drew in one pass).
   static vtkIdType GetPatternPassTriangles(const vtkToonShadingResources& resources);

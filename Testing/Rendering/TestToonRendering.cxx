@@ -820,6 +820,30 @@ TEST(ToonRendering, APatternPassOfItsOwnDrawsTheOnePassPicture)
   }
 }
 
+TEST(ToonRendering, APatternPassOnAMeshReadBackInChunks)
+{
+  // VTK's triangles are read back from its index buffer in chunks of 262,144: a sphere of
+  // 327,680 triangles takes two. The oracle: the one-pass picture, along a whole orbit (the
+  // highlight crosses triangles of both chunks).
+  SceneOptions options;
+  Scene scene(options, toonscene::MakeSphere(7));
+  vtkToonShading* shading = scene.Mapper->GetShading();
+  vtkCamera* camera = scene.Renderer->GetActiveCamera();
+  ASSERT_GT(vtkPolyData::SafeDownCast(scene.Clusters->GetInput())->GetNumberOfPolys(), 262144);
+  for (int step = 0; step < 8; ++step)
+  {
+    camera->Azimuth(45.0);
+    camera->Elevation(step % 2 ? 30.0 : -30.0);
+    camera->OrthogonalizeViewUp();
+    shading->SetSeparatePatternPass(true);
+    vtkSmartPointer<vtkImageData> two = scene.Render();
+    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << step;
+    shading->SetSeparatePatternPass(false);
+    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << step;
+  }
+  EXPECT_EQ(scene.Errors->Count, 0);
+}
+
 TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
 {
   // A camera move sends the toon attributes only where they changed (the filters' records,
