@@ -358,17 +358,27 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   }
   // Rotations about the box's axes and the six diagonals between two of them: the box's
   // measure is a maximum of linear functions, with ridges that rotations about the axes
-  // alone cannot follow.
-  const auto rotated = [](const BoxAxes& box, std::size_t about, double c, double s)
+  // alone cannot follow. The nine directions depend on the box alone: made once per box.
+  const auto directions = [](const BoxAxes& box)
   {
     static const int pairs[9][3] = { { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 0 }, { 0, 1, 1 },
       { 0, 1, -1 }, { 1, 2, 1 }, { 1, 2, -1 }, { 0, 2, 1 }, { 0, 2, -1 } };
-    const int* pair = pairs[about];
-    Vector3 k = pair[2] == 0 ? box[static_cast<std::size_t>(pair[0])]
-                             : Normalized(Add(box[static_cast<std::size_t>(pair[0])],
-                                 Scaled(box[static_cast<std::size_t>(pair[1])], pair[2])));
+    std::array<Vector3, 9> about{};
+    for (std::size_t d = 0; d < 9; ++d)
+    {
+      const int* pair = pairs[d];
+      about[d] = pair[2] == 0 ? box[static_cast<std::size_t>(pair[0])]
+                              : Normalized(Add(box[static_cast<std::size_t>(pair[0])],
+                                  Scaled(box[static_cast<std::size_t>(pair[1])], pair[2])));
+    }
+    return about;
+  };
+  // The box turned about k (Rodrigues) and made orthonormal again; the third axis is the
+  // cross product of the first two, so only those two are turned.
+  const auto rotated = [](const BoxAxes& box, const Vector3& k, double c, double s)
+  {
     BoxAxes out{};
-    for (std::size_t a = 0; a < 3; ++a)
+    for (std::size_t a = 0; a < 2; ++a)
     {
       const Vector3& v = box[a];
       out[a] = Add(Add(Scaled(v, c), Scaled(Cross(k, v), s)), Scaled(k, Dot(k, v) * (1.0 - c)));
@@ -380,6 +390,7 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   };
   const std::vector<Vector3> points = ExtremesFirst(relativePoints, axes);
   double best = BoxMeasure(points, axes);
+  std::array<Vector3, 9> around = directions(axes);
   for (int level = 0; level < 6; ++level) // 4, 2, 1, ... 1/8 degrees
   {
     const double step = 4.0 / static_cast<double>(1 << level);
@@ -397,12 +408,13 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
       {
         for (const std::array<double, 2>& turn : turns)
         {
-          const BoxAxes candidate = rotated(axes, about, turn[0], turn[1]);
+          const BoxAxes candidate = rotated(axes, around[about], turn[0], turn[1]);
           const double bound = best * (1.0 - 1e-12);
           const double measure = MeasureBelow(points, candidate, bound);
           if (measure < bound)
           {
             axes = candidate;
+            around = directions(axes);
             best = measure;
             improved = true;
           }
