@@ -247,7 +247,13 @@ protected:
     vtkTimeStamp start;
     start.Modified();
     this->Superclass::BuildBufferObjects(ren, actor);
-    vtkToonShading::InvalidatePatternPass(*this->Resources);
+    std::vector<vtkToonShading::Piece> pieces;
+    pieces.reserve(this->Data.size());
+    for (const auto& entry : this->Data)
+    {
+      pieces.push_back({ entry.first, entry.second->StartVertex });
+    }
+    vtkToonShading::InvalidatePatternPass(*this->Resources, pieces);
     this->Owner()->CountUpload(vtkToonShading::VertexBufferBytes(this->VBOs, start) +
         vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd),
       true);

@@ -24,9 +24,13 @@ vtkToonPatternPass::vtkToonPatternPass()
   this->Helper.PrimitiveType = vtkOpenGLPolyDataMapper::PrimitiveTris;
 }
 
-void vtkToonPatternPass::Invalidate()
+void vtkToonPatternPass::Invalidate(const vtkStateStorage& triangles)
 {
-  this->Read = false;
+  if (triangles != this->Triangles)
+  {
+    this->Triangles = triangles;
+    this->Read = false;
+  }
 }
 
 vtkTypeInt64 vtkToonPatternPass::Group(vtkOpenGLIndexBufferObject* triangles, unsigned int vertices)
@@ -81,6 +85,7 @@ vtkTypeInt64 vtkToonPatternPass::Update(vtkOpenGLIndexBufferObject* triangles,
   if (!this->Read)
   {
     bytes += this->Group(triangles, vertices);
+    ++this->ReadCount;
     this->Read = true;
     this->Stale = true;
   }
@@ -176,6 +181,7 @@ void vtkToonPatternPass::ReleaseGraphicsResources(vtkWindow* window)
   this->Helper.ReleaseGraphicsResources(window);
   this->Helper.IBO->IndexCount = 0;
   this->Read = false;
+  this->Triangles.Clear();
   this->Seen = 0;
   this->Marked.clear();
   this->Pieces.clear();

@@ -23,6 +23,7 @@
 #define vtkToonPatternPass_h
 
 #include "vtkOpenGLHelper.h"
+#include "vtkStateStorage.h"
 #include "vtkType.h"
 
 #include <utility>
@@ -40,8 +41,9 @@ public:
   /// The pass's program, vertex array and index buffer, for the mapper's UpdateShaders.
   vtkOpenGLHelper& GetHelper() { return this->Helper; }
 
-  /// VTK rebuilt its triangle index buffer: read it again before the next Update.
-  void Invalidate();
+  /// VTK rebuilt its triangle index buffer from `triangles` (what it is made of): read it
+  /// again before the next Update unless that is what it was made of.
+  void Invalidate(const vtkStateStorage& triangles);
 
   /// Where a piece's triangles are in the pass's index buffer: [begin, end) in indices.
   using Range = std::pair<vtkIdType, vtkIdType>;
@@ -59,6 +61,9 @@ public:
   /// Bytes held on the CPU and in the pass's index buffer.
   vtkTypeInt64 GetHeldBytes() const;
 
+  /// Times VTK's triangles were read back and grouped.
+  int GetReadCount() const { return this->ReadCount; }
+
   /// Meshes of more triangles are drawn in one pass: the pass's grouping holds about 10 bytes
   /// a triangle, and what it saves is bounded by the pixels of the view, not by the mesh.
   static constexpr vtkIdType MaximumTriangles = vtkIdType{ 1 } << 22;
@@ -70,7 +75,9 @@ private:
   vtkTypeInt64 Group(vtkOpenGLIndexBufferObject* triangles, unsigned int vertices);
 
   vtkOpenGLHelper Helper;
-  bool Read = false; ///< ByVertex holds VTK's current triangles
+  bool Read = false;         ///< ByVertex holds VTK's current triangles
+  vtkStateStorage Triangles; ///< what they were made of
+  int ReadCount = 0;
   /// VTK's triangles grouped by provoking vertex, each as its first two indices (the third
   /// is the vertex): vertex v's are ByVertex[2 * First[v], 2 * First[v + 1]).
   std::vector<unsigned int> ByVertex;

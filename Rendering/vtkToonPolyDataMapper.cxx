@@ -153,7 +153,7 @@ void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyDat
     this->IndexBufferState = state;
     this->Superclass::BuildIBO(ren, act, poly);
     this->BufferBytes += vtkToonShading::IndexBufferBytes(this->Primitives, PrimitiveEnd);
-    vtkToonShading::InvalidatePatternPass(*this->Resources);
+    vtkToonShading::InvalidatePatternPass(*this->Resources, { { poly, 0 } });
   }
 }
 
@@ -224,6 +224,11 @@ void vtkToonPolyDataMapper::PrintSelf(ostream& os, vtkIndent indent)
 vtkIdType vtkToonPolyDataMapper::GetPatternPassTriangles() const
 {
   return vtkToonShading::GetPatternPassTriangles(*this->Resources);
+}
+
+int vtkToonPolyDataMapper::GetPatternPassReads() const
+{
+  return vtkToonShading::GetPatternPassReads(*this->Resources);
 }
 
 vtkTypeInt64 vtkToonPolyDataMapper::GetStateBytes() const

@@ -110,6 +110,9 @@ public:
   /// Triangles the last frame's pattern pass drew (vtkToonShading::SetSeparatePatternPass;
   /// 0 when the frame was drawn in one pass).
   vtkIdType GetPatternPassTriangles() const;
+  /// Times the pattern pass read VTK's triangles back: when VTK rebuilt its index buffer
+  /// from other cells (a time step of new points alone is not read again).
+  int GetPatternPassReads() const;
   /// Bytes the toon state holds on the CPU and in GPU buffers and textures, for the memory
   /// report (see vtkToonShading::GetHeldBytes; VTK's own buffers are not counted).
   vtkTypeInt64 GetStateBytes() const;

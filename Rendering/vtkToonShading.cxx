@@ -668,15 +668,39 @@ vtkIdType vtkToonShading::GetPatternPassTriangles(const vtkToonShadingResources&
   return resources.PatternPassTriangles;
 }
 
+int vtkToonShading::GetPatternPassReads(const vtkToonShadingResources& resources)
+{
+  return resources.PatternPass.GetReadCount();
+}
+
 void vtkToonShading::SetPatternPassTriangles(
   vtkToonShadingResources& resources, vtkIdType triangles)
 {
   resources.PatternPassTriangles = triangles;
 }
 
-void vtkToonShading::InvalidatePatternPass(vtkToonShadingResources& resources)
+void vtkToonShading::InvalidatePatternPass(
+  vtkToonShadingResources& resources, const std::vector<Piece>& drawn)
 {
-  resources.PatternPass.Invalidate();
+  std::vector<Piece> pieces = drawn;
+  std::sort(pieces.begin(), pieces.end(),
+    [](const Piece& a, const Piece& b) { return a.StartVertex < b.StartVertex; });
+  vtkStateStorage triangles;
+  for (const Piece& piece : pieces)
+  {
+    vtkCellArray* polygons = piece.Data ? piece.Data->GetPolys() : nullptr;
+    triangles.Append(piece.StartVertex, "start");
+    triangles.Append(piece.Data ? piece.Data->GetNumberOfPoints() : 0, "points");
+    triangles.Append(polygons, "polygons");
+    triangles.Append(polygons ? polygons->GetMTime() : 0, "polygons mtime");
+    if (polygons && polygons->GetNumberOfCells() > 0 && polygons->IsHomogeneous() != 3)
+    {
+      vtkPoints* points = piece.Data->GetPoints();
+      triangles.Append(points, "coordinates");
+      triangles.Append(points ? points->GetMTime() : 0, "coordinates mtime");
+    }
+  }
+  resources.PatternPass.Invalidate(triangles);
 }
 
 vtkTypeInt64 vtkToonShading::UpdatePatternPass(vtkToonShadingResources& resources,

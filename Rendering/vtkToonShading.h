@@ -224,6 +224,12 @@ public:
    */
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern = true);
+  /// A piece the mapper draws and where its points start in the mapper's buffers.
+  struct Piece
+  {
+    vtkPolyData* Data;
+    vtkIdType StartVertex;
+  };
   /**
    * Whether the mapper draws this frame's pattern in a pass of its own
    * (SetSeparatePatternPass): its triangles' program then leaves the pattern out
@@ -238,10 +244,18 @@ public:
   static vtkOpenGLHelper& GetPatternPass(vtkToonShadingResources& resources);
   /// Triangles the last pattern pass drew (0 when the mapper drew in one pass).
   static vtkIdType GetPatternPassTriangles(const vtkToonShadingResources& resources);
+  /// Times the pass read VTK's triangles back (once per change of what they are made of).
+  static int GetPatternPassReads(const vtkToonShadingResources& resources);
   /// After the pattern pass's draw, or instead of it: what it drew.
   static void SetPatternPassTriangles(vtkToonShadingResources& resources, vtkIdType triangles);
-  /// VTK rebuilt the mapper's triangle index buffer.
-  static void InvalidatePatternPass(vtkToonShadingResources& resources);
+  /**
+   * VTK rebuilt the mapper's triangle index buffer from `pieces`: the pass reads it again
+   * unless it is made of what it was (the same polygons at the same places in the buffers,
+   * and the same points where a polygon has more than three, which VTK triangulates by
+   * their coordinates): a time step that brings new points only is not read back.
+   */
+  static void InvalidatePatternPass(
+    vtkToonShadingResources& resources, const std::vector<Piece>& pieces);
   /// After StartRender: the pass's triangles of each of `pieces` ([first, next) vertex in
   /// the buffers, ascending) as [begin, end) in its index buffer; returns the bytes sent.
   static vtkTypeInt64 UpdatePatternPass(vtkToonShadingResources& resources,
@@ -256,11 +270,6 @@ public:
   bool CheckProgram(vtkRenderer* renderer,
     const std::function<void(std::map<vtkShader::Type, vtkShader*>&)>& build);
   /// A piece a mapper draws, and where its points start in the mapper's vertex buffers.
-  struct Piece
-  {
-    vtkPolyData* Data;
-    vtkIdType StartVertex;
-  };
   /**
    * Before drawing: reads the fragment mask's threshold from `pieces`; sends their toon
    * vertex attributes (label, projector id) to buffers of the mapper's own, only the ranges

@@ -844,6 +844,58 @@ TEST(ToonRendering, APatternPassOnAMeshReadBackInChunks)
   EXPECT_EQ(scene.Errors->Count, 0);
 }
 
+TEST(ToonRendering, APatternPassReadsVTKsTrianglesAgainOnlyWhenTheyChange)
+{
+  // VTK rebuilds its index buffer on new points; the pass reads it back only when the
+  // polygons changed (or moved points of a polygon VTK triangulates by its coordinates).
+  // Each step's picture is the one-pass picture.
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(toonscene::MakeSphere(5));
+  SceneOptions options;
+  Scene scene(options, mesh);
+  vtkToonShading* shading = scene.Mapper->GetShading();
+  const auto samePicture = [&](const char* label)
+  {
+    shading->SetSeparatePatternPass(true);
+    vtkSmartPointer<vtkImageData> two = scene.Render();
+    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << label;
+    shading->SetSeparatePatternPass(false);
+    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << label;
+    shading->SetSeparatePatternPass(true);
+    scene.Render();
+  };
+  samePicture("first frame");
+  EXPECT_EQ(scene.Mapper->GetPatternPassReads(), 1);
+  scene.Renderer->GetActiveCamera()->Azimuth(15.0);
+  samePicture("camera move");
+  EXPECT_EQ(scene.Mapper->GetPatternPassReads(), 1) << "a camera move";
+  vtkPoints* coordinates = mesh->GetPoints();
+  for (vtkIdType p = 0; p < coordinates->GetNumberOfPoints(); ++p)
+  {
+    double x[3];
+    coordinates->GetPoint(p, x);
+    coordinates->SetPoint(p, 1.1 * x[0], x[1], 0.9 * x[2]);
+  }
+  coordinates->Modified();
+  const int builds = scene.Mapper->GetBufferBuildCount();
+  samePicture("new points");
+  EXPECT_GT(scene.Mapper->GetBufferBuildCount(), builds) << "VTK's buffers follow the points";
+  EXPECT_EQ(scene.Mapper->GetPatternPassReads(), 1) << "new points, the same triangles";
+  // The triangles in the other order: VTK's index buffer changes and the pass follows.
+  vtkNew<vtkCellArray> reversed;
+  vtkCellArray* polygons = mesh->GetPolys();
+  for (vtkIdType c = polygons->GetNumberOfCells() - 1; c >= 0; --c)
+  {
+    vtkNew<vtkIdList> ids;
+    polygons->GetCellAtId(c, ids);
+    reversed->InsertNextCell(ids);
+  }
+  mesh->SetPolys(reversed);
+  samePicture("other cells");
+  EXPECT_EQ(scene.Mapper->GetPatternPassReads(), 2) << "other cells";
+  EXPECT_EQ(scene.Errors->Count, 0);
+}
+
 TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
 {
   // A camera move sends the toon attributes only where they changed (the filters' records,
