@@ -896,6 +896,64 @@ TEST(ToonRendering, APatternPassReadsVTKsTrianglesAgainOnlyWhenTheyChange)
   EXPECT_EQ(scene.Errors->Count, 0);
 }
 
+TEST(ToonRendering, APatternPassOnQuadsThatVTKTriangulates)
+{
+  // Quadrilaterals: VTK triangulates each polygon into its index buffer, so the pass takes
+  // VTK's triangles (and their provoking vertices) from the buffer, and reads them again
+  // when the points move (a polygon's triangulation depends on its coordinates). A bumpy
+  // height field of 60 x 60 quads; the oracle: the one-pass picture.
+  constexpr int N = 61;
+  vtkNew<vtkPoints> points;
+  for (int j = 0; j < N; ++j)
+  {
+    for (int i = 0; i < N; ++i)
+    {
+      const double x = -1.0 + 2.0 * i / (N - 1);
+      const double y = -1.0 + 2.0 * j / (N - 1);
+      points->InsertNextPoint(x, y, 0.2 * (std::cos(4.0 * x) + std::cos(4.0 * y)));
+    }
+  }
+  vtkNew<vtkCellArray> quads;
+  for (int j = 0; j + 1 < N; ++j)
+  {
+    for (int i = 0; i + 1 < N; ++i)
+    {
+      const vtkIdType a = j * N + i;
+      const vtkIdType quad[4] = { a, a + 1, a + N + 1, a + N };
+      quads->InsertNextCell(4, quad);
+    }
+  }
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->SetPoints(points);
+  mesh->SetPolys(quads);
+  SceneOptions options;
+  options.Elevation = 35.0;
+  options.SpecularThreshold = 0.8;
+  Scene scene(options, mesh);
+  vtkToonShading* shading = scene.Mapper->GetShading();
+  for (int step = 0; step < 3; ++step)
+  {
+    if (step > 0)
+    {
+      for (vtkIdType p = 0; p < points->GetNumberOfPoints(); ++p)
+      {
+        double x[3];
+        points->GetPoint(p, x);
+        points->SetPoint(p, x[0], x[1], 1.2 * x[2]);
+      }
+      points->Modified();
+    }
+    shading->SetSeparatePatternPass(true);
+    vtkSmartPointer<vtkImageData> two = scene.Render();
+    EXPECT_GT(scene.Clusters->GetNumberOfClusters(), 0) << step;
+    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << step;
+    EXPECT_EQ(scene.Mapper->GetPatternPassReads(), step + 1) << step;
+    shading->SetSeparatePatternPass(false);
+    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << step;
+  }
+  EXPECT_EQ(scene.Errors->Count, 0);
+}
+
 TEST(ToonRendering, PartialUploadsGiveAFreshMappersPictureAlongAnOrbit)
 {
   // A camera move sends the toon attributes only where they changed (the filters' records,
