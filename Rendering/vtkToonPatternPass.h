@@ -13,8 +13,9 @@
  * pixels the one-pass program would (outside its frustum the whole program draws the tone),
  * at the pattern's cost only where a pattern can appear.
  *
- * The triangles are VTK's own (its triangle index buffer, read back once per build, so the
- * order and the provoking vertices are VTK's), grouped by provoking vertex. The set of
+ * The triangles are VTK's own (its triangle index buffer, read back in chunks when VTK
+ * rebuilt it from other polygons, so the order and the provoking vertices are VTK's),
+ * grouped by provoking vertex. The set of
  * vertices with a projector follows the projector attribute's changed indices
  * (vtkToonVertexAttributes), and the pass's index buffer is rebuilt from it when it changed:
  * both O(highlight) per frame.
