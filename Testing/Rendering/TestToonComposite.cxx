@@ -313,8 +313,8 @@ TEST(ToonComposite, APatternPassOfItsOwnDrawsTheOnePassPictureBlockByBlock)
 {
   // ParaView's path with the pattern in a pass of its own (see vtkToonShading::
   // SetSeparatePatternPass): each block's footprint triangles with its own projector offset
-  // and colours. The oracle: the one-pass picture, pixel for pixel, along an orbit, and with
-  // one block hidden.
+  // and colours. The oracle: the one-pass picture, pixel for pixel, along an orbit, with a
+  // block of its own colour and with one block hidden.
   const TwoSpheres scene;
   vtkNew<vtkMultiBlockDataSet> blocks;
   blocks->SetNumberOfBlocks(2);
@@ -343,6 +343,11 @@ TEST(ToonComposite, APatternPassOfItsOwnDrawsTheOnePassPictureBlockByBlock)
   for (int step = 0; step < 7; ++step)
   {
     scene.Camera->Azimuth(7.0);
+    if (step == 3)
+    {
+      const double green[3] = { 0.3, 0.8, 0.35 };
+      composite->SetBlockColor(2, green); // the right sphere's own colour (flat index 2)
+    }
     if (step == 5)
     {
       composite->SetBlockVisibility(1, false); // the left sphere's block (flat index 1)
