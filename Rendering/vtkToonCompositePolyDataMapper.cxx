@@ -14,8 +14,6 @@
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLRenderer.h"
-#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -30,7 +28,6 @@
 #include "vtkCompositeMapperHelper2.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <iterator>
 #include <map>
 #include <utility>
@@ -135,11 +132,7 @@ protected:
       return;
     }
     this->Superclass::RenderPieceDraw(ren, actor);
-    vtkToonShading::SetPatternPassTriangles(*this->Resources, 0);
-    if (this->PatternPass)
-    {
-      this->DrawPatternPass(ren, actor);
-    }
+    this->DrawPatternPass(ren, actor);
   }
 
   /// The pattern's own pass over the blocks' footprint triangles, block by block as VTK
@@ -161,47 +154,26 @@ protected:
     {
       pieces.emplace_back(block->StartVertex, block->NextVertex);
     }
-    std::vector<std::pair<vtkIdType, vtkIdType>> ranges;
-    this->Owner()->CountUpload(vtkToonShading::UpdatePatternPass(*this->Resources,
-                                 this->Primitives[PrimitiveTris].IBO, pieces, ranges),
-      false);
-    vtkOpenGLHelper& pass = vtkToonShading::GetPatternPass(*this->Resources);
-    if (pass.IBO->IndexCount == 0)
-    {
-      return;
-    }
-    this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
-    this->DrawingSelection = false;
-    this->UpdateShaders(pass, ren, actor);
-    vtkShaderProgram* program = pass.Program;
-    if (!program)
-    {
-      return;
-    }
-    vtkOpenGLState* state = static_cast<vtkOpenGLRenderer*>(ren)->GetState();
-    vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
-    state->vtkglDepthFunc(GL_LEQUAL); // the first pass's depth, drawn again
-    pass.IBO->Bind();
-    vtkIdType drawn = 0;
-    for (std::size_t b = 0; b < blocks.size(); ++b)
-    {
-      vtkCompositeMapperHelperData* block = blocks[b];
-      const auto [begin, end] = ranges[b];
-      if (!block->Visibility || end <= begin)
+    const vtkTypeInt64 bytes = vtkToonShading::DrawPatternPass(
+      *this->Resources, ren, this->PatternPass, this->Primitives[PrimitiveTris].IBO, pieces,
+      [&](vtkOpenGLHelper& pass)
       {
-        continue;
-      }
-      this->SetShaderValues(
-        program, block, block->CellCellMap->GetPrimitiveOffsets()[PrimitiveTris]);
-      glDrawRangeElements(GL_TRIANGLES, block->StartVertex,
-        block->NextVertex > 0 ? block->NextVertex - 1 : 0, static_cast<GLsizei>(end - begin),
-        GL_UNSIGNED_INT,
-        // NOLINTNEXTLINE(performance-no-int-to-ptr): OpenGL takes the byte offset as a pointer
-        reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(begin) * sizeof(GLuint)));
-      drawn += (end - begin) / 3;
-    }
-    pass.IBO->Release();
-    vtkToonShading::SetPatternPassTriangles(*this->Resources, drawn);
+        this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
+        this->DrawingSelection = false;
+        this->UpdateShaders(pass, ren, actor);
+        return pass.Program;
+      },
+      [&](std::size_t b, vtkShaderProgram* program)
+      {
+        vtkCompositeMapperHelperData* block = blocks[b];
+        if (block->Visibility)
+        {
+          this->SetShaderValues(
+            program, block, block->CellCellMap->GetPrimitiveOffsets()[PrimitiveTris]);
+        }
+        return block->Visibility;
+      });
+    this->Owner()->CountUpload(bytes, false);
   }
 
   /**
@@ -423,30 +395,34 @@ void vtkToonCompositePolyDataMapper::ComputeBounds()
   }
 }
 
-vtkTypeInt64 vtkToonCompositePolyDataMapper::GetStateBytes() const
+namespace
 {
-  vtkTypeInt64 bytes = 0;
-  for (const auto& entry : this->Helpers)
+/// The sum of `value(helper)` over the toon helpers of `helpers` (the composite mapper's).
+template <typename Helpers, typename Value>
+auto SumOverHelpers(const Helpers& helpers, Value value)
+{
+  decltype(value(std::declval<const vtkToonCompositeMapperHelper&>())) sum = 0;
+  for (const auto& entry : helpers)
   {
     if (auto* helper = vtkToonCompositeMapperHelper::SafeDownCast(entry.second))
     {
-      bytes += helper->GetHeldBytes();
+      sum += value(*helper);
     }
   }
-  return bytes;
+  return sum;
+}
+}
+
+vtkTypeInt64 vtkToonCompositePolyDataMapper::GetStateBytes() const
+{
+  return SumOverHelpers(this->Helpers,
+    [](const vtkToonCompositeMapperHelper& helper) { return helper.GetHeldBytes(); });
 }
 
 vtkIdType vtkToonCompositePolyDataMapper::GetPatternPassTriangles() const
 {
-  vtkIdType triangles = 0;
-  for (const auto& entry : this->Helpers)
-  {
-    if (auto* helper = vtkToonCompositeMapperHelper::SafeDownCast(entry.second))
-    {
-      triangles += helper->GetPatternPassTriangles();
-    }
-  }
-  return triangles;
+  return SumOverHelpers(this->Helpers,
+    [](const vtkToonCompositeMapperHelper& helper) { return helper.GetPatternPassTriangles(); });
 }
 
 vtkCompositeMapperHelper2* vtkToonCompositePolyDataMapper::CreateHelper()

@@ -10,8 +10,6 @@
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
-#include "vtkOpenGLRenderer.h"
-#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -20,11 +18,8 @@
 #include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkTimeStamp.h"
-#include "vtk_glew.h"
 
 #include <algorithm>
-#include <utility>
-#include <vector>
 
 vtkStandardNewMacro(vtkToonPolyDataMapper);
 
@@ -94,36 +89,17 @@ void vtkToonPolyDataMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* actor)
     return;
   }
   this->Superclass::RenderPieceDraw(ren, actor);
-  vtkToonShading::SetPatternPassTriangles(*this->Resources, 0);
-  if (!this->PatternPass)
-  {
-    return;
-  }
-  const vtkIdType vertices = this->VBOs->GetNumberOfTuples("vertexMC");
-  std::vector<std::pair<vtkIdType, vtkIdType>> ranges;
-  this->BufferBytes += vtkToonShading::UpdatePatternPass(
-    *this->Resources, this->Primitives[PrimitiveTris].IBO, { { 0, vertices } }, ranges);
-  vtkOpenGLHelper& pass = vtkToonShading::GetPatternPass(*this->Resources);
-  if (pass.IBO->IndexCount == 0)
-  {
-    return;
-  }
-  this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
-  this->DrawingSelection = false;
-  this->UpdateShaders(pass, ren, actor);
-  if (!pass.Program)
-  {
-    return;
-  }
-  vtkOpenGLState* state = static_cast<vtkOpenGLRenderer*>(ren)->GetState();
-  vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
-  state->vtkglDepthFunc(GL_LEQUAL); // the first pass's depth, drawn again
-  pass.IBO->Bind();
-  glDrawRangeElements(GL_TRIANGLES, 0, static_cast<GLuint>(std::max<vtkIdType>(vertices - 1, 0)),
-    static_cast<GLsizei>(pass.IBO->IndexCount), GL_UNSIGNED_INT, nullptr);
-  pass.IBO->Release();
-  vtkToonShading::SetPatternPassTriangles(
-    *this->Resources, static_cast<vtkIdType>(pass.IBO->IndexCount / 3));
+  this->BufferBytes += vtkToonShading::DrawPatternPass(
+    *this->Resources, ren, this->PatternPass, this->Primitives[PrimitiveTris].IBO,
+    { { 0, this->VBOs->GetNumberOfTuples("vertexMC") } },
+    [&](vtkOpenGLHelper& pass)
+    {
+      this->DrawingVertices = false; // VTK's loops leave them at their last primitive's
+      this->DrawingSelection = false;
+      this->UpdateShaders(pass, ren, actor);
+      return pass.Program;
+    },
+    [](std::size_t, vtkShaderProgram*) { return true; });
 }
 
 void vtkToonPolyDataMapper::BuildIBO(vtkRenderer* ren, vtkActor* act, vtkPolyData* poly)

@@ -37,7 +37,9 @@
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLRenderer.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPNGReader.h"
@@ -58,6 +60,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <cstring>
 #include <iterator>
@@ -658,11 +661,6 @@ bool vtkToonShading::UsesPatternPass(
     triangles > 0 && triangles <= vtkToonPatternPass::MaximumTriangles;
 }
 
-vtkOpenGLHelper& vtkToonShading::GetPatternPass(vtkToonShadingResources& resources)
-{
-  return resources.PatternPass.GetHelper();
-}
-
 vtkIdType vtkToonShading::GetPatternPassTriangles(const vtkToonShadingResources& resources)
 {
   return resources.PatternPassTriangles;
@@ -671,12 +669,6 @@ vtkIdType vtkToonShading::GetPatternPassTriangles(const vtkToonShadingResources&
 int vtkToonShading::GetPatternPassReads(const vtkToonShadingResources& resources)
 {
   return resources.PatternPass.GetReadCount();
-}
-
-void vtkToonShading::SetPatternPassTriangles(
-  vtkToonShadingResources& resources, vtkIdType triangles)
-{
-  resources.PatternPassTriangles = triangles;
 }
 
 void vtkToonShading::InvalidatePatternPass(
@@ -703,11 +695,47 @@ void vtkToonShading::InvalidatePatternPass(
   resources.PatternPass.Invalidate(triangles);
 }
 
-vtkTypeInt64 vtkToonShading::UpdatePatternPass(vtkToonShadingResources& resources,
-  vtkOpenGLIndexBufferObject* triangles, const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
-  std::vector<std::pair<vtkIdType, vtkIdType>>& ranges)
+vtkTypeInt64 vtkToonShading::DrawPatternPass(vtkToonShadingResources& resources,
+  vtkRenderer* renderer, bool draw, vtkOpenGLIndexBufferObject* triangles,
+  const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
+  const std::function<vtkShaderProgram*(vtkOpenGLHelper&)>& ready,
+  const std::function<bool(std::size_t, vtkShaderProgram*)>& piece)
 {
-  return resources.PatternPass.Update(triangles, resources.Attributes, pieces, ranges);
+  resources.PatternPassTriangles = 0;
+  if (!draw)
+  {
+    return 0;
+  }
+  std::vector<std::pair<vtkIdType, vtkIdType>> ranges;
+  const vtkTypeInt64 bytes =
+    resources.PatternPass.Update(triangles, resources.Attributes, pieces, ranges);
+  vtkOpenGLHelper& pass = resources.PatternPass.GetHelper();
+  vtkShaderProgram* program = pass.IBO->IndexCount > 0 ? ready(pass) : nullptr;
+  if (!program)
+  {
+    return bytes;
+  }
+  vtkOpenGLState* state = static_cast<vtkOpenGLRenderer*>(renderer)->GetState();
+  vtkOpenGLState::ScopedglDepthFunc depthFunction(state);
+  state->vtkglDepthFunc(GL_LEQUAL); // the first pass's depth, drawn again
+  pass.IBO->Bind();
+  for (std::size_t p = 0; p < pieces.size(); ++p)
+  {
+    const auto [begin, end] = ranges[p];
+    if (end <= begin || !piece(p, program))
+    {
+      continue;
+    }
+    const auto [first, next] = pieces[p];
+    glDrawRangeElements(GL_TRIANGLES, static_cast<GLuint>(first),
+      static_cast<GLuint>(next > first ? next - 1 : first), static_cast<GLsizei>(end - begin),
+      GL_UNSIGNED_INT,
+      // NOLINTNEXTLINE(performance-no-int-to-ptr): OpenGL takes the byte offset as a pointer
+      reinterpret_cast<const GLvoid*>(static_cast<std::uintptr_t>(begin) * sizeof(GLuint)));
+    resources.PatternPassTriangles += (end - begin) / 3;
+  }
+  pass.IBO->Release();
+  return bytes;
 }
 
 int vtkToonShading::GetProjectorOffset(

@@ -233,21 +233,30 @@ public:
   /**
    * Whether the mapper draws this frame's pattern in a pass of its own
    * (SetSeparatePatternPass): its triangles' program then leaves the pattern out
-   * (ReplaceShaderValues's `withPattern` false) and, after VTK's draw, the mapper draws
-   * GetPatternPass() over the index ranges UpdatePatternPass() gives, at depth GL_LEQUAL.
-   * `cellTextures`: the mapper reads cell colours or normals by primitive id; `triangles`:
-   * what it draws (past 2^22 triangles, one pass: the pass's grouping would hold about 10
-   * bytes a triangle for a saving bounded by the view's pixels).
+   * (ReplaceShaderValues's `withPattern` false) and, after VTK's draw, the mapper calls
+   * DrawPatternPass. `cellTextures`: the mapper reads cell colours or normals by primitive
+   * id; `triangles`: what it draws (past 2^22 triangles, one pass: the pass's grouping would
+   * hold about 10 bytes a triangle for a saving bounded by the view's pixels).
    */
   bool UsesPatternPass(
     vtkRenderer* renderer, vtkActor* actor, bool cellTextures, vtkIdType triangles) const;
-  static vtkOpenGLHelper& GetPatternPass(vtkToonShadingResources& resources);
+  /**
+   * After VTK's draw, the pattern pass when `draw` (UsesPatternPass; otherwise it only notes
+   * that none was drawn): the footprint triangles of each of `pieces` ([first, next) vertex
+   * in the buffers, ascending) of VTK's triangle index buffer `triangles`, at depth
+   * GL_LEQUAL. `ready` readies the given helper's program as the mapper readies its own
+   * (its UpdateShaders) and returns it; `piece(i, program)` sets piece i's values and says
+   * whether to draw it. Returns the bytes read back and sent.
+   */
+  static vtkTypeInt64 DrawPatternPass(vtkToonShadingResources& resources, vtkRenderer* renderer,
+    bool draw, vtkOpenGLIndexBufferObject* triangles,
+    const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
+    const std::function<vtkShaderProgram*(vtkOpenGLHelper&)>& ready,
+    const std::function<bool(std::size_t, vtkShaderProgram*)>& piece);
   /// Triangles the last pattern pass drew (0 when the mapper drew in one pass).
   static vtkIdType GetPatternPassTriangles(const vtkToonShadingResources& resources);
   /// Times the pass read VTK's triangles back (once per change of what they are made of).
   static int GetPatternPassReads(const vtkToonShadingResources& resources);
-  /// After the pattern pass's draw, or instead of it: what it drew.
-  static void SetPatternPassTriangles(vtkToonShadingResources& resources, vtkIdType triangles);
   /**
    * VTK rebuilt the mapper's triangle index buffer from `pieces`: the pass reads it again
    * unless it is made of what it was (the same polygons at the same places in the buffers,
@@ -256,12 +265,6 @@ public:
    */
   static void InvalidatePatternPass(
     vtkToonShadingResources& resources, const std::vector<Piece>& pieces);
-  /// After StartRender: the pass's triangles of each of `pieces` ([first, next) vertex in
-  /// the buffers, ascending) as [begin, end) in its index buffer; returns the bytes sent.
-  static vtkTypeInt64 UpdatePatternPass(vtkToonShadingResources& resources,
-    vtkOpenGLIndexBufferObject* triangles,
-    const std::vector<std::pair<vtkIdType, vtkIdType>>& pieces,
-    std::vector<std::pair<vtkIdType, vtkIdType>>& ranges);
   /**
    * Compiles the program `build` makes (the mapper's BuildShaders) before VTK uses it and
    * falls back along ShaderFallbacks until one compiles. False when nothing does: the mapper
