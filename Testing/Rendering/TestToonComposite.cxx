@@ -81,17 +81,55 @@ struct TwoSpheres
   static void Configure(vtkToonShading* shading) { shading->SetPattern("star"); }
 };
 
-vtkSmartPointer<vtkImageData> Render(vtkRenderer* renderer, const TwoSpheres& scene)
+vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer)
 {
-  vtkNew<vtkRenderWindow> window;
+  auto window = vtkSmartPointer<vtkRenderWindow>::New();
   window->SetSize(Size, Size);
   window->SetMultiSamples(0);
   window->SetOffScreenRendering(1);
   window->AddRenderer(renderer);
   renderer->SetBackground(0.16, 0.18, 0.25);
+  return window;
+}
+
+/// A window of its own for `renderer`, which gets the scene's camera and light.
+vtkSmartPointer<vtkRenderWindow> SceneWindow(vtkRenderer* renderer, const TwoSpheres& scene)
+{
+  vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
   renderer->SetActiveCamera(scene.Camera);
   renderer->AddLight(scene.Light);
   renderer->ResetCameraClippingRange();
+  return window;
+}
+
+/// The two spheres as two blocks through both filters into a toon composite mapper (no
+/// pattern: the test chooses), its actor in a renderer of its own.
+struct TwoBlockPipeline
+{
+  vtkNew<vtkMultiBlockDataSet> Blocks;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkHighlightClusterFilter> Clusters;
+  vtkNew<vtkHighlightProjectorFilter> Projectors;
+  vtkNew<vtkToonCompositePolyDataMapper> Composite;
+
+  explicit TwoBlockPipeline(const TwoSpheres& scene)
+  {
+    this->Blocks->SetNumberOfBlocks(2);
+    this->Blocks->SetBlock(0, scene.Left);
+    this->Blocks->SetBlock(1, scene.Right);
+    this->Clusters->SetInputData(this->Blocks);
+    scene.Configure(this->Clusters, this->Actor, this->Renderer);
+    this->Projectors->SetInputConnection(this->Clusters->GetOutputPort());
+    this->Composite->SetInputConnection(this->Projectors->GetOutputPort());
+    this->Actor->SetMapper(this->Composite);
+    this->Renderer->AddActor(this->Actor);
+  }
+};
+
+vtkSmartPointer<vtkImageData> Render(vtkRenderer* renderer, const TwoSpheres& scene)
+{
+  vtkSmartPointer<vtkRenderWindow> window = SceneWindow(renderer, scene);
   window->Render();
   vtkSmartPointer<vtkImageData> image = toontest::WindowPixels(window);
   renderer->ReleaseGraphicsResources(window);
@@ -119,23 +157,11 @@ TEST(ToonComposite, MultiBlockMatchesOneMapperPerBlock)
   const TwoSpheres scene;
 
   // Composite: the filters run block by block, one actor, one composite mapper.
-  vtkNew<vtkMultiBlockDataSet> blocks;
-  blocks->SetNumberOfBlocks(2);
-  blocks->SetBlock(0, scene.Left);
-  blocks->SetBlock(1, scene.Right);
-  vtkNew<vtkActor> compositeActor;
-  vtkNew<vtkRenderer> compositeRenderer;
-  vtkNew<vtkHighlightClusterFilter> clusters;
-  clusters->SetInputData(blocks);
-  scene.Configure(clusters, compositeActor, compositeRenderer);
-  vtkNew<vtkHighlightProjectorFilter> projectors;
-  projectors->SetInputConnection(clusters->GetOutputPort());
-  vtkNew<vtkToonCompositePolyDataMapper> composite;
-  composite->SetInputConnection(projectors->GetOutputPort());
+  TwoBlockPipeline pipeline(scene);
+  vtkHighlightProjectorFilter* projectors = pipeline.Projectors;
+  vtkToonCompositePolyDataMapper* composite = pipeline.Composite;
   scene.Configure(composite->GetShading());
-  compositeActor->SetMapper(composite);
-  compositeRenderer->AddActor(compositeActor);
-  vtkSmartPointer<vtkImageData> image = Render(compositeRenderer, scene);
+  vtkSmartPointer<vtkImageData> image = Render(pipeline.Renderer, scene);
 
   // Each block has its own clusters and projectors, numbered from 0.
   auto* output = vtkMultiBlockDataSet::SafeDownCast(projectors->GetOutputDataObject(0));
@@ -208,16 +234,6 @@ vtkSmartPointer<vtkImageData> FreshCompositePicture(
   return image;
 }
 
-vtkSmartPointer<vtkRenderWindow> OffscreenWindow(vtkRenderer* renderer)
-{
-  auto window = vtkSmartPointer<vtkRenderWindow>::New();
-  window->SetSize(Size, Size);
-  window->SetMultiSamples(0);
-  window->SetOffScreenRendering(1);
-  window->AddRenderer(renderer);
-  renderer->SetBackground(0.16, 0.18, 0.25);
-  return window;
-}
 }
 
 TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
@@ -229,27 +245,14 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
   for (const char* pattern : { "", "star" })
   {
     const TwoSpheres scene;
-    vtkNew<vtkMultiBlockDataSet> blocks;
-    blocks->SetNumberOfBlocks(2);
-    blocks->SetBlock(0, scene.Left);
-    blocks->SetBlock(1, scene.Right);
-    vtkNew<vtkActor> actor;
-    vtkNew<vtkRenderer> renderer;
-    vtkNew<vtkHighlightClusterFilter> clusters;
-    clusters->SetInputData(blocks);
-    clusters->SetSearchMode(vtkHighlightClusterFilter::Exact);
-    scene.Configure(clusters, actor, renderer);
-    vtkNew<vtkHighlightProjectorFilter> projectors;
-    projectors->SetInputConnection(clusters->GetOutputPort());
-    vtkNew<vtkToonCompositePolyDataMapper> composite;
-    composite->SetInputConnection(projectors->GetOutputPort());
+    TwoBlockPipeline pipeline(scene);
+    pipeline.Clusters->SetSearchMode(vtkHighlightClusterFilter::Exact);
+    vtkActor* actor = pipeline.Actor;
+    vtkRenderer* renderer = pipeline.Renderer;
+    vtkHighlightProjectorFilter* projectors = pipeline.Projectors;
+    vtkToonCompositePolyDataMapper* composite = pipeline.Composite;
     composite->GetShading()->SetPattern(pattern);
-    actor->SetMapper(composite);
-    renderer->AddActor(actor);
-    vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
-    renderer->SetActiveCamera(scene.Camera);
-    renderer->AddLight(scene.Light);
-    renderer->ResetCameraClippingRange();
+    vtkSmartPointer<vtkRenderWindow> window = SceneWindow(renderer, scene);
     vtkNew<vtkRenderer> freshRenderer;
     vtkSmartPointer<vtkRenderWindow> freshWindow = OffscreenWindow(freshRenderer);
     freshRenderer->SetActiveCamera(scene.Camera);
@@ -316,28 +319,13 @@ TEST(ToonComposite, APatternPassOfItsOwnDrawsTheOnePassPictureBlockByBlock)
   // and colours. The oracle: the one-pass picture, pixel for pixel, along an orbit, with a
   // block of its own colour and with one block hidden.
   const TwoSpheres scene;
-  vtkNew<vtkMultiBlockDataSet> blocks;
-  blocks->SetNumberOfBlocks(2);
-  blocks->SetBlock(0, scene.Left);
-  blocks->SetBlock(1, scene.Right);
-  vtkNew<vtkActor> actor;
-  vtkNew<vtkRenderer> renderer;
-  vtkNew<vtkHighlightClusterFilter> clusters;
-  clusters->SetInputData(blocks);
-  scene.Configure(clusters, actor, renderer);
-  vtkNew<vtkHighlightProjectorFilter> projectors;
-  projectors->SetInputConnection(clusters->GetOutputPort());
-  vtkNew<vtkToonCompositePolyDataMapper> composite;
-  composite->SetInputConnection(projectors->GetOutputPort());
+  TwoBlockPipeline pipeline(scene);
+  vtkToonCompositePolyDataMapper* composite = pipeline.Composite;
   TwoSpheres::Configure(composite->GetShading());
   vtkNew<vtkCompositeDataDisplayAttributes> attributes;
   composite->SetCompositeDataDisplayAttributes(attributes);
-  actor->SetMapper(composite);
-  renderer->AddActor(actor);
-  vtkSmartPointer<vtkRenderWindow> window = OffscreenWindow(renderer);
-  renderer->SetActiveCamera(scene.Camera);
-  renderer->AddLight(scene.Light);
-  renderer->ResetCameraClippingRange();
+  vtkRenderer* renderer = pipeline.Renderer;
+  vtkSmartPointer<vtkRenderWindow> window = SceneWindow(renderer, scene);
   vtkToonShading* shading = composite->GetShading();
   const vtkIdType triangles = scene.Left->GetNumberOfPolys() + scene.Right->GetNumberOfPolys();
   for (int step = 0; step < 7; ++step)

@@ -758,6 +758,30 @@ private:
   vtkNew<vtkRenderer> Renderer;
 };
 
+namespace
+{
+/// The scene's frame drawn with the pattern in a pass of its own, then in one pass from the
+/// same filter output (the default, a pass of its own, is set again after).
+struct BothWays
+{
+  vtkIdType Drawn;        ///< the triangles the pattern pass drew
+  vtkIdType OnePassDrawn; ///< the same with the pass switched off (0)
+  int Differing;          ///< pixels in which the two pictures differ
+};
+BothWays DrawBothWays(Scene& scene)
+{
+  vtkToonShading* shading = scene.Mapper->GetShading();
+  shading->SetSeparatePatternPass(true);
+  vtkSmartPointer<vtkImageData> two = scene.Render();
+  const vtkIdType drawn = scene.Mapper->GetPatternPassTriangles();
+  shading->SetSeparatePatternPass(false);
+  vtkSmartPointer<vtkImageData> one = scene.Render();
+  const vtkIdType oneDrawn = scene.Mapper->GetPatternPassTriangles();
+  shading->SetSeparatePatternPass(true);
+  return { drawn, oneDrawn, toontest::DifferingPixels(two, one, 0) };
+}
+}
+
 TEST(ToonRendering, APatternPassOfItsOwnDrawsTheOnePassPicture)
 {
   // The pattern in a pass of its own (vtkToonShading::SeparatePatternPass, the default): the
@@ -786,8 +810,7 @@ TEST(ToonRendering, APatternPassOfItsOwnDrawsTheOnePassPicture)
     options.SpecularPower = 15.0;
     Scene scene(options);
     scene.Mapper->SetSoftness(c.Softness);
-    vtkToonShading* shading = scene.Mapper->GetShading();
-    EXPECT_TRUE(shading->GetSeparatePatternPass()) << "the default";
+    EXPECT_TRUE(scene.Mapper->GetShading()->GetSeparatePatternPass()) << "the default";
     vtkCamera* camera = scene.Renderer->GetActiveCamera();
     for (int step = 0; step < 6; ++step)
     {
@@ -798,24 +821,18 @@ TEST(ToonRendering, APatternPassOfItsOwnDrawsTheOnePassPicture)
       {
         scene.Light->SetPosition(1.0, -1.0, 2.0);
       }
-      shading->SetSeparatePatternPass(true);
-      vtkSmartPointer<vtkImageData> two = scene.Render();
-      const vtkIdType drawn = scene.Mapper->GetPatternPassTriangles();
+      const BothWays drawn = DrawBothWays(scene);
       const vtkIdType triangles = scene.Projectors->GetOutput()->GetNumberOfPolys();
       EXPECT_GT(scene.Clusters->GetNumberOfClusters(), 0) << c.Mesh << " " << step;
-      EXPECT_GT(drawn, 0) << c.Mesh << " " << step;
-      EXPECT_LT(drawn, triangles / 3) << c.Mesh << " " << step;
-      shading->SetSeparatePatternPass(false);
-      vtkSmartPointer<vtkImageData> one = scene.Render(); // the same filter output
-      EXPECT_EQ(scene.Mapper->GetPatternPassTriangles(), 0) << c.Mesh << " " << step;
-      EXPECT_EQ(toontest::DifferingPixels(two, one, 0), 0) << c.Mesh << " " << step;
+      EXPECT_GT(drawn.Drawn, 0) << c.Mesh << " " << step;
+      EXPECT_LT(drawn.Drawn, triangles / 3) << c.Mesh << " " << step;
+      EXPECT_EQ(drawn.OnePassDrawn, 0) << c.Mesh << " " << step;
+      EXPECT_EQ(drawn.Differing, 0) << c.Mesh << " " << step;
     }
     scene.Actor->GetProperty()->SetOpacity(0.6);
-    shading->SetSeparatePatternPass(true);
-    vtkSmartPointer<vtkImageData> translucent = scene.Render();
-    EXPECT_EQ(scene.Mapper->GetPatternPassTriangles(), 0) << c.Mesh << " translucent";
-    shading->SetSeparatePatternPass(false);
-    EXPECT_EQ(toontest::DifferingPixels(translucent, scene.Render(), 0), 0) << c.Mesh;
+    const BothWays translucent = DrawBothWays(scene);
+    EXPECT_EQ(translucent.Drawn, 0) << c.Mesh << " translucent";
+    EXPECT_EQ(translucent.Differing, 0) << c.Mesh;
     EXPECT_EQ(scene.Errors->Count, 0) << c.Mesh;
   }
 }
@@ -827,7 +844,6 @@ TEST(ToonRendering, APatternPassOnAMeshReadBackInChunks)
   // highlight crosses triangles of both chunks).
   SceneOptions options;
   Scene scene(options, toonscene::MakeSphere(7));
-  vtkToonShading* shading = scene.Mapper->GetShading();
   vtkCamera* camera = scene.Renderer->GetActiveCamera();
   ASSERT_GT(vtkPolyData::SafeDownCast(scene.Clusters->GetInput())->GetNumberOfPolys(), 262144);
   for (int step = 0; step < 8; ++step)
@@ -835,11 +851,9 @@ TEST(ToonRendering, APatternPassOnAMeshReadBackInChunks)
     camera->Azimuth(45.0);
     camera->Elevation(step % 2 ? 30.0 : -30.0);
     camera->OrthogonalizeViewUp();
-    shading->SetSeparatePatternPass(true);
-    vtkSmartPointer<vtkImageData> two = scene.Render();
-    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << step;
-    shading->SetSeparatePatternPass(false);
-    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << step;
+    const BothWays drawn = DrawBothWays(scene);
+    EXPECT_GT(drawn.Drawn, 0) << step;
+    EXPECT_EQ(drawn.Differing, 0) << step;
   }
   EXPECT_EQ(scene.Errors->Count, 0);
 }
@@ -853,16 +867,11 @@ TEST(ToonRendering, APatternPassReadsVTKsTrianglesAgainOnlyWhenTheyChange)
   mesh->DeepCopy(toonscene::MakeSphere(5));
   SceneOptions options;
   Scene scene(options, mesh);
-  vtkToonShading* shading = scene.Mapper->GetShading();
   const auto samePicture = [&](const char* label)
   {
-    shading->SetSeparatePatternPass(true);
-    vtkSmartPointer<vtkImageData> two = scene.Render();
-    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << label;
-    shading->SetSeparatePatternPass(false);
-    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << label;
-    shading->SetSeparatePatternPass(true);
-    scene.Render();
+    const BothWays drawn = DrawBothWays(scene);
+    EXPECT_GT(drawn.Drawn, 0) << label;
+    EXPECT_EQ(drawn.Differing, 0) << label;
   };
   samePicture("first frame");
   EXPECT_EQ(scene.Mapper->GetPatternPassReads(), 1);
@@ -930,7 +939,6 @@ TEST(ToonRendering, APatternPassOnQuadsThatVTKTriangulates)
   options.Elevation = 35.0;
   options.SpecularThreshold = 0.8;
   Scene scene(options, mesh);
-  vtkToonShading* shading = scene.Mapper->GetShading();
   for (int step = 0; step < 3; ++step)
   {
     if (step > 0)
@@ -943,13 +951,11 @@ TEST(ToonRendering, APatternPassOnQuadsThatVTKTriangulates)
       }
       points->Modified();
     }
-    shading->SetSeparatePatternPass(true);
-    vtkSmartPointer<vtkImageData> two = scene.Render();
+    const BothWays drawn = DrawBothWays(scene);
     EXPECT_GT(scene.Clusters->GetNumberOfClusters(), 0) << step;
-    EXPECT_GT(scene.Mapper->GetPatternPassTriangles(), 0) << step;
+    EXPECT_GT(drawn.Drawn, 0) << step;
     EXPECT_EQ(scene.Mapper->GetPatternPassReads(), step + 1) << step;
-    shading->SetSeparatePatternPass(false);
-    EXPECT_EQ(toontest::DifferingPixels(two, scene.Render(), 0), 0) << step;
+    EXPECT_EQ(drawn.Differing, 0) << step;
   }
   EXPECT_EQ(scene.Errors->Count, 0);
 }
