@@ -102,4 +102,5 @@ bool vtkToonMeshFilter::GetDeferDistributedExecution() const
 void vtkToonMeshFilter::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "DeferDistributedExecution: " << (this->Internal->Defer ? "On" : "Off") << "\n";
 }

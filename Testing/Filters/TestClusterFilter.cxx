@@ -146,8 +146,9 @@ TEST(ClusterFilter, OutputArraysAndFieldData)
   EXPECT_EQ(fd->GetArray("HighlightVertexCount")->GetTuple1(0), specular);
   std::ostringstream printed;
   run.Filter->Print(printed);
-  for (const char* property : { "Renderer", "Camera", "Prop3D", "BrightThreshold",
-         "SpecularThreshold", "SearchMode", "SampleFraction", "RandomSeed", "FrameCoherence" })
+  for (const char* property :
+    { "Renderer", "Camera", "Prop3D", "BrightThreshold", "SpecularThreshold", "SearchMode",
+      "SampleFraction", "RandomSeed", "FrameCoherence", "DeferDistributedExecution" })
   {
     EXPECT_NE(printed.str().find(property), std::string::npos) << property;
   }
