@@ -225,8 +225,9 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
  * longest extent first. OBB mode's box for a tracked cluster whose vertex set changed,
  * started from its previous box, its principal axes and its minimum rectangle about its
  * mean normal: one start alone stays in its own local optimum while CGAL's optimizer, run
- * afresh, finds the deeper one nearby. Refined on the points' convex hull vertices (the box
- * of the hull is the box of the points).
+ * afresh, finds the deeper one nearby. Refined on the points themselves up to 4,096 of them
+ * (faster than making their hull first), beyond on HullVertices (the box of the hull is the
+ * box of the points).
  */
 BoxAxes RefineBoxFromStarts(
   const std::vector<Vector3>& relativePoints, const std::vector<BoxAxes>& starts);
