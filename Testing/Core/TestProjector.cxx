@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -813,6 +814,51 @@ TEST(Projector, RefineBoxNeverGrowsTheBox)
       EXPECT_NEAR(Dot(refined[a], refined[a]), 1.0, 1e-9);
       EXPECT_NEAR(Dot(refined[a], refined[(a + 1) % 3]), 0.0, 1e-9);
     }
+  }
+}
+
+// The box depends on the points, not on their order nor on those inside: RefineBox reorders
+// the points as it goes (the extremes first) and RefineBoxFromStarts refines on the points
+// themselves or on their hull. A curved cap of 300 noisy points (the shape of a highlight)
+// with its points reversed, shuffled, its interior repeated, and its convex hull's vertices
+// alone (CGAL) all give the same box bit for bit.
+TEST(Projector, RefineBoxDependsOnTheBoxNotOnTheOrderOrTheInterior)
+{
+  std::mt19937 random(5);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  std::vector<Vector3> points;
+  while (points.size() < 300)
+  {
+    const double x = 0.3 * uniform(random), y = 0.1 * uniform(random);
+    points.push_back({ x, y, -(x * x + y * y) + 1e-3 * uniform(random) });
+  }
+  const toon::BoxAxes start = Turned({ 0.0, 0.0, 1.0 }, 11.0);
+  const toon::BoxAxes box = toon::RefineBox(points, start);
+  ASSERT_GT(std::abs(box[0][0]), std::cos(2.0 * M_PI / 180.0)) << "the long axis is x";
+  std::vector<Vector3> reversed(points.rbegin(), points.rend());
+  std::vector<Vector3> shuffled = points;
+  std::shuffle(shuffled.begin(), shuffled.end(), random);
+  std::vector<Vector3> repeated = points;
+  for (const Vector3& p : points)
+  {
+    repeated.push_back({ 0.5 * p[0], 0.5 * p[1], 0.5 * p[2] - 0.01 }); // inside the cap's box
+  }
+  const std::vector<Vector3> hull = toon::HullVertices(points);
+  ASSERT_LT(hull.size(), points.size()) << "the cap has points off its hull";
+  for (const std::vector<Vector3>* other :
+    std::array<const std::vector<Vector3>*, 4>{ &reversed, &shuffled, &repeated, &hull })
+  {
+    const toon::BoxAxes again = toon::RefineBox(*other, start);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      EXPECT_TRUE(BitsEqual(again[a], box[a])) << "axis " << a << " from " << other->size();
+    }
+  }
+  const toon::BoxAxes fromStarts = toon::RefineBoxFromStarts(points, { start });
+  const toon::BoxAxes fromHull = toon::RefineBoxFromStarts(hull, { start });
+  for (std::size_t a = 0; a < 3; ++a)
+  {
+    EXPECT_TRUE(BitsEqual(fromStarts[a], box[a]) && BitsEqual(fromHull[a], box[a])) << a;
   }
 }
 
