@@ -833,6 +833,7 @@ struct MeshState
     std::size_t Round = 0;
   };
   std::unique_ptr<SupportProjections> Projections;
+  std::vector<std::int64_t> Outside;          ///< Flood's points found outside
   std::vector<char> Covered;                  ///< AddSupportCellsOf's raster
   std::vector<std::array<double, 2>> Corners; ///< AddSupportCellsOf's polygon
   std::vector<std::int64_t> Filled;           ///< FillAcrossPieces' points, reset the next time
@@ -1051,11 +1052,15 @@ struct MeshState
   }
 
   /// FrustumPoints' flood fill from `front` (marked visited): every unvisited point the
-  /// polygons reach inside the frustum is marked and appended to `found`.
+  /// polygons reach inside the frustum is marked and appended to `found`. A point found
+  /// outside is tested once (marked 2 until the fill ends: the polygons meet it again from
+  /// each of its neighbours inside).
   void Flood(const toon::FrustumTest& inside, std::vector<std::int64_t>& front,
     std::vector<std::int64_t>& found)
   {
     std::vector<char>& visited = this->Visited;
+    std::vector<std::int64_t>& outside = this->Outside;
+    outside.clear();
     while (!front.empty())
     {
       const std::int64_t p = front.back();
@@ -1063,14 +1068,24 @@ struct MeshState
       this->Links.ForEachPointAround(p,
         [&](std::int64_t q)
         {
-          if (!visited[static_cast<std::size_t>(q)] && inside(this->Nearby.Point(q)))
+          char& mark = visited[static_cast<std::size_t>(q)];
+          if (mark == 0)
           {
-            visited[static_cast<std::size_t>(q)] = 1;
-            found.push_back(q);
-            front.push_back(q);
+            if (inside(this->Nearby.Point(q)))
+            {
+              mark = 1;
+              found.push_back(q);
+              front.push_back(q);
+            }
+            else
+            {
+              mark = 2;
+              outside.push_back(q);
+            }
           }
         });
     }
+    this->Mark(outside, 0);
   }
 
   /**
