@@ -12,9 +12,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <numeric>
-#include <tuple>
 
 namespace toon
 {
@@ -123,34 +124,50 @@ bool PrincipalAxes(const std::vector<Vector3>& relativePoints, std::array<Vector
 
 std::vector<Vector3> DistinctPoints(const std::vector<Vector3>& points)
 {
-  std::vector<std::size_t> order;
-  order.reserve(points.size());
+  // One pass in the points' order with an open-addressing table of the points kept (by
+  // index): a point is kept unless an equal one (==, so -0 equals 0) was kept before it.
+  std::size_t capacity = 16;
+  while (capacity < 2 * points.size())
+  {
+    capacity *= 2;
+  }
+  constexpr std::size_t Empty = std::numeric_limits<std::size_t>::max();
+  std::vector<std::size_t> table(capacity, Empty);
+  const auto hash = [](const Vector3& p)
+  {
+    std::uint64_t h = 0x9E3779B97F4A7C15ull;
+    for (const double c : p)
+    {
+      const double d = c == 0.0 ? 0.0 : c; // -0 and 0 alike
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &d, sizeof(bits));
+      h = (h ^ bits) * 0x100000001B3ull;
+      h ^= h >> 29;
+    }
+    return h;
+  };
+  std::vector<Vector3> distinct;
+  distinct.reserve(points.size());
   for (std::size_t k = 0; k < points.size(); ++k)
   {
-    if (IsFinite3(points[k]))
+    const Vector3& p = points[k];
+    if (!IsFinite3(p))
     {
-      order.push_back(k);
+      continue;
     }
-  }
-  // Sorted by coordinates (then index), each run of equal points keeps its first index.
-  std::sort(order.begin(), order.end(),
-    [&points](std::size_t a, std::size_t b)
-    { return std::tie(points[a], a) < std::tie(points[b], b); });
-  std::vector<std::size_t> kept;
-  kept.reserve(order.size());
-  for (std::size_t k = 0; k < order.size(); ++k)
-  {
-    if (k == 0 || points[order[k]] != points[order[k - 1]])
+    for (std::size_t slot = hash(p) & (capacity - 1);; slot = (slot + 1) & (capacity - 1))
     {
-      kept.push_back(order[k]);
+      if (table[slot] == Empty)
+      {
+        table[slot] = k;
+        distinct.push_back(p);
+        break;
+      }
+      if (points[table[slot]] == p)
+      {
+        break; // seen before
+      }
     }
-  }
-  std::sort(kept.begin(), kept.end());
-  std::vector<Vector3> distinct;
-  distinct.reserve(kept.size());
-  for (const std::size_t k : kept)
-  {
-    distinct.push_back(points[k]);
   }
   return distinct;
 }

@@ -455,6 +455,39 @@ TEST(Projector, DistinctPointsDropDuplicatesAndNonFiniteAndKeepTheFirst)
   const std::vector<Vector3> expected = { { 2, 0, 0 }, { 1, 0, 0 }, { 0, 5, 0 } };
   EXPECT_EQ(toon::DistinctPoints(points), expected);
   EXPECT_TRUE(toon::DistinctPoints({}).empty());
+  // -0 equals 0 (as ==), infinities are not finite.
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<Vector3> zeros = { { -0.0, 1, 0 }, { 0.0, 1, -0.0 }, { inf, 1, 0 } };
+  ASSERT_EQ(toon::DistinctPoints(zeros).size(), 1u);
+  EXPECT_TRUE(std::signbit(toon::DistinctPoints(zeros)[0][0])) << "the first one is kept";
+  std::vector<Vector3> signs;
+  for (int i = 0; i < 200; ++i)
+  {
+    signs.push_back({ 0.0, static_cast<double>(i), -0.0 });
+    signs.push_back({ -0.0, static_cast<double>(i), 0.0 });
+  }
+  EXPECT_EQ(toon::DistinctPoints(signs).size(), 200u);
+  // 5,000 points on a coarse grid (many repeats, a float mesh far from the origin), against
+  // the quadratic definition: each finite point not equal to an earlier one, in order.
+  std::mt19937 random(9);
+  std::uniform_int_distribution<int> coordinate(0, 15);
+  std::vector<Vector3> grid;
+  for (int i = 0; i < 5000; ++i)
+  {
+    grid.push_back({ 1e6 + 0.125 * coordinate(random), 0.5 * coordinate(random),
+      i % 97 == 0 ? nan : 0.25 * coordinate(random) });
+  }
+  std::vector<Vector3> oracle;
+  for (const Vector3& p : grid)
+  {
+    if (std::isfinite(p[2]) && std::find(oracle.begin(), oracle.end(), p) == oracle.end())
+    {
+      oracle.push_back(p);
+    }
+  }
+  ASSERT_GT(oracle.size(), 1000u);
+  ASSERT_LT(oracle.size(), 4000u);
+  EXPECT_EQ(toon::DistinctPoints(grid), oracle);
 }
 
 // A float32 mesh far from the origin puts a neighbourhood of dozens of points on a handful
