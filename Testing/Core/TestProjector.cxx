@@ -472,6 +472,7 @@ TEST(Projector, DistinctPointsDropDuplicatesAndNonFiniteAndKeepTheFirst)
   std::mt19937 random(9);
   std::uniform_int_distribution<int> coordinate(0, 15);
   std::vector<Vector3> grid;
+  grid.reserve(5000);
   for (int i = 0; i < 5000; ++i)
   {
     grid.push_back({ 1e6 + 0.125 * coordinate(random), 0.5 * coordinate(random),
