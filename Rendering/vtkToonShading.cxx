@@ -483,15 +483,18 @@ void vtkToonShading::ReplaceShaderValues(
   {
     declarations += ToonOutlineDec;
   }
-  // The tones replace VTK's lighting; the highlights follow VTK's textures.
+  // The tones replace VTK's lighting; the highlights follow VTK's textures. The mask only
+  // where a highlight is drawn: the tones' pass under a pattern has none (outside the
+  // pattern the tone is drawn there too), so it does not evaluate Eq. (1) per fragment.
+  const bool drawnHighlight = this->Highlights && (drawnPattern || !pattern);
   std::string tones = ToonDiffuse;
   std::string mask =
-    this->Highlights ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "";
+    drawnHighlight ? (this->MaskMode == FragmentMask ? ToonMaskFragment : ToonMaskVertex) : "";
   vtkShaderProgram::Substitute(mask, "//TOON::MaskEnd", ToonMaskEnd);
   vtkShaderProgram::Substitute(tones, "//TOON::Mask", mask);
   std::string highlights = ToonHighlightImpl;
   vtkShaderProgram::Substitute(highlights, "//TOON::Highlight",
-    this->Highlights ? (drawnPattern ? ToonPattern : (pattern ? "" : ToonHighlightPlain)) : "");
+    drawnHighlight ? (drawnPattern ? ToonPattern : ToonHighlightPlain) : "");
   vtkShaderProgram::Substitute(highlights, "//TOON::Outline", outline ? ToonOutline : "");
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Dec", declarations);
   vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", tones);
