@@ -611,6 +611,9 @@ def temporal_section(results, images):
                      "%.2f / %.2f / %.2f" % (r["box_angle_p50"], r["box_angle_p95"],
                                              r["box_angle_p99"])
                      if "box_angle_p95" in r.counters else "—",
+                     "%.3f / %.3f / %.2f" % (r["box_footprint_p50"], r["box_footprint_p95"],
+                                             r["box_footprint_max"])
+                     if "box_footprint_p95" in r.counters else "—",
                      "%.2f" % r["angle_mean"], "%.2f" % r["angle_p95"]])
     if rows:
         md.append("### OBB boxes of tracked clusters: reused and refined against recomputed\n")
@@ -623,12 +626,17 @@ def temporal_section(results, images):
                   "1): CGAL's optimizer for every changed vertex set, a fresh OBB. In "
                   "brackets: after the first frame. *Box angle*: between the up vectors the "
                   "two constructions chose (`HighlightConstructedUp`, before coherence "
-                  "follows them), per cluster and frame; *drawn angle*: between the two runs' "
-                  "drawn up vectors (each followed by its own coherence).\n")
+                  "follows them), per cluster and frame; *footprint*: the largest face of "
+                  "each up vector's smallest box about it (the cluster's minimum rectangle "
+                  "across it), ours over the fresh OBB's, per cluster and frame: near 1 where "
+                  "the angle is large, the two boxes are a tie, not a worse box; *drawn "
+                  "angle*: between the two runs' drawn up vectors (each followed by its own "
+                  "coherence).\n")
         md.append(table(["path", "mesh", "ms reused and refined", "ms recomputed",
                          "box angle mean °", "box angle p50 / p95 / p99 °",
+                         "footprint ours ÷ fresh p50 / p95 / max",
                          "drawn angle mean °", "drawn angle p95 °"], rows,
-                        ["---", "---"] + ["---:"] * 6))
+                        ["---", "---"] + ["---:"] * 7))
     # A chart: the turn's p95 per mesh at 1 degree per frame, coherent against fresh.
     series = []
     for i, (mode, variant) in enumerate([(m, v) for m in ("OBB", "MinRectangle")

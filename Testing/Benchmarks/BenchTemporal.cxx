@@ -30,8 +30,13 @@
 //                           every changed vertex set (1.0): per-frame projector ms of both
 //                           (after the first frame too), the angle between the up vectors
 //                           the two constructions chose (HighlightConstructedUp: the box
-//                           against a fresh OBB) and between their drawn up vectors.
+//                           against a fresh OBB) and between their drawn up vectors, and
+//                           the boxes' footprints: the largest face of each up vector's
+//                           smallest box about it (its minimum rectangle across it), ours
+//                           over the fresh one's, per cluster and frame (an angle between
+//                           two boxes of the same footprint is a tie, not a worse box).
 #include "BenchCommon.h"
+#include "HighlightProjector.h"
 
 #include "vtkToonPolyDataMapper.h"
 #include "vtkToonShading.h"
@@ -51,6 +56,7 @@
 #include <array>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -352,10 +358,85 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   }
 }
 
+/// The area of the largest face (the two longest extents) of the smallest box of `points`
+/// with `axis` as one of its axes (the minimum rectangle across it), NaN when there is none:
+/// the footprint a pattern along `axis` is fitted to. Not the volume: a flat cluster's
+/// thinnest extent is noise that a hundredth of a degree of tilt doubles.
+double BoxAbout(const std::vector<toon::Vector3>& points, const std::array<double, 3>& axis)
+{
+  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  toon::Vector3 across{ 0, 0, 0 };
+  if (!(length > 0.0) || points.size() < 4 ||
+    !toon::MinRectangleAxis(points, { axis[0], axis[1], axis[2] }, across))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  const toon::Vector3 u{ axis[0] / length, axis[1] / length, axis[2] / length };
+  const double along = across[0] * u[0] + across[1] * u[1] + across[2] * u[2];
+  toon::Vector3 v{ across[0] - along * u[0], across[1] - along * u[1], across[2] - along * u[2] };
+  const double vLength = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  if (!(vLength > 0.0))
+  {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  v = { v[0] / vLength, v[1] / vLength, v[2] / vLength };
+  const toon::Vector3 w{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
+    u[0] * v[1] - u[1] * v[0] };
+  std::array<double, 3> extents{};
+  std::size_t k = 0;
+  for (const toon::Vector3& axisOfBox : { u, v, w })
+  {
+    double low = std::numeric_limits<double>::infinity();
+    double high = -low;
+    for (const toon::Vector3& q : points)
+    {
+      const double d = q[0] * axisOfBox[0] + q[1] * axisOfBox[1] + q[2] * axisOfBox[2];
+      low = std::min(low, d);
+      high = std::max(high, d);
+    }
+    extents[k++] = high - low;
+  }
+  std::sort(extents.begin(), extents.end());
+  return extents[2] * extents[1];
+}
+
+/// Each live cluster's points about their mean, by cluster index (HighlightClusterId).
+std::vector<std::vector<toon::Vector3>> ClusterPoints(vtkPolyData* clustered, vtkIdType clusters)
+{
+  std::vector<std::vector<toon::Vector3>> points(static_cast<std::size_t>(clusters));
+  vtkDataArray* ids = clustered->GetPointData()->GetArray("HighlightClusterId");
+  for (vtkIdType i = 0; ids && i < clustered->GetNumberOfPoints(); ++i)
+  {
+    const auto c = static_cast<vtkIdType>(ids->GetTuple1(i));
+    if (c >= 0 && c < clusters)
+    {
+      double x[3];
+      clustered->GetPoint(i, x);
+      points[static_cast<std::size_t>(c)].push_back({ x[0], x[1], x[2] });
+    }
+  }
+  for (std::vector<toon::Vector3>& list : points)
+  {
+    toon::Vector3 mean{ 0, 0, 0 };
+    for (const toon::Vector3& p : list)
+    {
+      for (std::size_t k = 0; k < 3; ++k)
+      {
+        mean[k] += p[k] / static_cast<double>(list.size());
+      }
+    }
+    for (toon::Vector3& p : list)
+    {
+      p = { p[0] - mean[0], p[1] - mean[1], p[2] - mean[2] };
+    }
+  }
+  return points;
+}
+
 /// OBB with coherence: reusing tracked boxes against recomputing every changed vertex set.
 void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& path)
 {
-  std::vector<double> angles, constructed;
+  std::vector<double> angles, constructed, footprints;
   double reusing = 0.0, recomputing = 0.0, firstReusing = 0.0, firstRecomputing = 0.0;
   for (auto _ : state)
   {
@@ -394,6 +475,23 @@ void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
         constructed.push_back(
           bench::LineAngleDegrees(entry.second.data(), freshBoxes.at(entry.first).data()));
       }
+      // The boxes' footprints, by cluster index (both filters read the same clusters).
+      vtkDataArray* ours =
+        scene.Projectors->GetOutput()->GetFieldData()->GetArray("HighlightConstructedUp");
+      vtkDataArray* theirs = fresh->GetOutput()->GetFieldData()->GetArray("HighlightConstructedUp");
+      const auto points = ClusterPoints(scene.Clusters->GetOutput(), k);
+      for (vtkIdType c = 0; ours && theirs && c < k; ++c)
+      {
+        std::array<double, 3> a{}, b{};
+        ours->GetTuple(c, a.data());
+        theirs->GetTuple(c, b.data());
+        const double mine = BoxAbout(points[static_cast<std::size_t>(c)], a);
+        const double best = BoxAbout(points[static_cast<std::size_t>(c)], b);
+        if (std::isfinite(mine) && std::isfinite(best) && best > 0.0)
+        {
+          footprints.push_back(mine / best);
+        }
+      }
     }
     state.SetIterationTime(reusing / path.Frames);
   }
@@ -419,6 +517,12 @@ void ObbReuse(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   state.counters["box_angle_p50"] = Quantile(constructed, 0.5);
   state.counters["box_angle_p95"] = Quantile(constructed, 0.95);
   state.counters["box_angle_p99"] = Quantile(constructed, 0.99);
+  if (!footprints.empty())
+  {
+    state.counters["box_footprint_p50"] = Quantile(footprints, 0.5);
+    state.counters["box_footprint_p95"] = Quantile(footprints, 0.95);
+    state.counters["box_footprint_max"] = *std::max_element(footprints.begin(), footprints.end());
+  }
 }
 }
 
