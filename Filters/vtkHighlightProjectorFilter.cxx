@@ -795,7 +795,7 @@ struct MeshState
   {
     return this->Nearby.Bytes() + this->Links.Bytes() + this->Labels.Bytes() +
       toon::HeldBytes(this->Visited, this->LinkedPolygons.Offsets,
-        this->LinkedPolygons.Connectivity, this->Covered, this->Corners) +
+        this->LinkedPolygons.Connectivity, this->Covered, this->Corners, this->Outside) +
       (this->Projections ? static_cast<std::int64_t>(sizeof(SupportProjections)) : 0) +
       (this->ProjectorIds
           ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024

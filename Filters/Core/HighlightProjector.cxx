@@ -15,7 +15,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <numeric>
 
 namespace toon
 {
@@ -488,8 +487,9 @@ BoxAxes RefineBoxFromStarts(
 {
   // The box of the hull is the box of the points. Up to a few thousand points the points
   // themselves are cheaper: RefineBox puts the extremes first and its measures of a worse
-  // box stop after a few points (on a 2-core VM, 30-230 us a refinement for 32-4,096
-  // points, against 50-2,600 us with CGAL's hull made first). Beyond, the hull of a sample.
+  // box stop after a few points (on a 2-core VM, 18-19 us a refinement for 32-256 points
+  // and 135 us for 4,096, against 45-160 us and 2,600 us with CGAL's hull made first).
+  // Beyond, the hull of a sample.
   constexpr std::size_t RefinedOnThePointsUpTo = 4096;
   const std::vector<Vector3> sampled = relativePoints.size() > RefinedOnThePointsUpTo
     ? HullVertices(relativePoints)
