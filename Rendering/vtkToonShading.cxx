@@ -485,7 +485,8 @@ void vtkToonShading::ReplaceShaderValues(
   }
   // The tones replace VTK's lighting; the highlights follow VTK's textures. The mask only
   // where a highlight is drawn: the tones' pass under a pattern has none (outside the
-  // pattern the tone is drawn there too), so it does not evaluate Eq. (1) per fragment.
+  // pattern the tone is drawn there too), so its program carries no unread mask code (Mesa
+  // drops such code itself: the same frame time, a shorter program).
   const bool drawnHighlight = this->Highlights && (drawnPattern || !pattern);
   std::string tones = ToonDiffuse;
   std::string mask =
