@@ -8,10 +8,14 @@ in float toonSpecularVSOutput;
 flat in float toonProjectorVSOutput;
 // Up to 8 lights; positional: position; directional: unit vector to the light.
 uniform vec3 toonLightVC[8];
-uniform int toonLightPositional[8];
 uniform float toonIl[8];
 uniform vec3 toonLightTint; // the brightest light's colour
-uniform int toonLightCount;
+// Constants of this program (vtkToonShading rebuilds it when one changes): the scene's
+// lights (LightLayout): toonLightCount and the mask toonLightPositional (bit l: light l is
+// positional), so the loops over the lights unroll and each light's position or direction
+// is chosen at compile time; toonSoftEdges (Softness above 0) and toonExplicitTones (a tone
+// colour is set), whose code is left out without them.
+//TOON::Constants
 uniform int toonViewParallel;
 uniform vec3 toonTones[16];
 uniform int toonToneSet[16];
@@ -31,7 +35,7 @@ uniform float toonSoftness;
 // plus `soft` each side otherwise.
 float toonSoftEdge(float value, float edge, float pixel, float soft)
 {
-  if (toonSoftness <= 0.0)
+  if (!toonSoftEdges || toonSoftness <= 0.0)
   {
     return value >= edge ? 1.0 : 0.0;
   }

@@ -3,7 +3,7 @@
   float toonMaskValue = -1.0;
   for (int toonLight = 0; toonLight < toonLightCount; ++toonLight)
   {
-    vec3 toonL = toonLightPositional[toonLight] != 0
+    vec3 toonL = (toonLightPositional & (1 << toonLight)) != 0
       ? normalize(toonLightVC[toonLight] - vertexVC.xyz) : toonLightVC[toonLight];
     float toonLightN = dot(toonN, toonL);
     float toonIntensity = ambientIntensity;

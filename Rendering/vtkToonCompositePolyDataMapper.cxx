@@ -94,8 +94,9 @@ protected:
     const bool triangles = this->LastBoundBO == &this->Primitives[PrimitiveTris];
     const bool withPattern = !(triangles && this->PatternPass);
     this->TrianglesWithPattern = triangles ? withPattern : this->TrianglesWithPattern;
-    this->Shading->ReplaceShaderValues(
-      shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern);
+    this->Shading->ReplaceShaderValues(shaders,
+      this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern,
+      this->Shading->ProgramLights(*this->Resources, this->LastBoundBO, ren));
     this->Superclass::ReplaceShaderValues(shaders, ren, actor);
   }
 
@@ -104,7 +105,7 @@ protected:
     this->JudgingShaders = true; // see GetMTime
     const bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
     this->JudgingShaders = false;
-    return rebuild ||
+    return rebuild || vtkToonShading::LightsChanged(*this->Resources, cellBO, ren) ||
       (&cellBO == &this->Primitives[PrimitiveTris] &&
         this->TrianglesWithPattern == this->PatternPass);
   }

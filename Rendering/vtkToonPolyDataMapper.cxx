@@ -52,8 +52,9 @@ void vtkToonPolyDataMapper::ReplaceShaderValues(
   const bool triangles = this->LastBoundBO == &this->Primitives[PrimitiveTris];
   const bool withPattern = !(triangles && this->PatternPass);
   this->TrianglesWithPattern = triangles ? withPattern : this->TrianglesWithPattern;
-  this->Shading->ReplaceShaderValues(
-    shaders, this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern);
+  this->Shading->ReplaceShaderValues(shaders,
+    this->PrimitiveInfo[this->LastBoundBO].LastLightComplexity > 0, withPattern,
+    this->Shading->ProgramLights(*this->Resources, this->LastBoundBO, ren));
   this->Superclass::ReplaceShaderValues(shaders, ren, actor);
 }
 
@@ -61,7 +62,7 @@ bool vtkToonPolyDataMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   const bool vtkRebuilds = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-  return vtkRebuilds ||
+  return vtkRebuilds || vtkToonShading::LightsChanged(*this->Resources, cellBO, ren) ||
     (&cellBO == &this->Primitives[PrimitiveTris] &&
       this->TrianglesWithPattern == this->PatternPass);
 }

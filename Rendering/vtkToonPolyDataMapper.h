@@ -129,7 +129,8 @@ protected:
     vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
   /// Checks the program compiles before VTK uses it (see vtkToonShading::CheckProgram).
   void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* actor) override;
-  /// Also when the triangles' program must change between one pass and two.
+  /// Also when the triangles' program must change between one pass and two, and when the
+  /// renderer's lights are not those a program was built for (vtkToonShading::LightLayout).
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /// Draws nothing when no program compiles (VTK 9.2 would crash on it); after VTK's draw,
   /// the pattern's own pass (vtkToonShading::UsesPatternPass).

@@ -91,6 +91,8 @@ struct vtkToonShadingResources
   vtkToonPatternPass PatternPass;     ///< the pattern's own pass (UsesPatternPass)
   vtkIdType PatternPassTriangles = 0; ///< what it drew last
   vtkTypeInt64 UploadedBytes = 0;     ///< by the last StartRender
+  /// The light layout each of the mapper's programs was built for (ProgramLights).
+  std::map<const vtkOpenGLHelper*, std::uint32_t> Lights;
 };
 
 namespace
@@ -229,6 +231,13 @@ struct vtkToonShading::Internals
   {
     return self->Highlights && this->PatternImage != nullptr;
   }
+
+  /// Whether any tone has a colour of its own (the program's explicit tones).
+  bool AnyToneColorSet() const
+  {
+    return std::find(this->ToneColorSet.begin(), this->ToneColorSet.end(), true) !=
+      this->ToneColorSet.end();
+  }
 };
 
 vtkToonShading::vtkToonShading()
@@ -267,6 +276,10 @@ void vtkToonShading::SetToneColor(int index, double r, double g, double b)
     vtkErrorMacro("SetToneColor: index " << index << " outside 0.." << MaximumTones - 1);
     return;
   }
+  if (!this->Internal->AnyToneColorSet())
+  {
+    this->Internal->EffectTime.Modified(); // the program's explicit tones (ReplaceShaderValues)
+  }
   this->Internal->ToneColors[index] = { r, g, b };
   this->Internal->ToneColorSet[index] = true;
   this->Modified();
@@ -274,6 +287,10 @@ void vtkToonShading::SetToneColor(int index, double r, double g, double b)
 
 void vtkToonShading::ClearToneColors()
 {
+  if (this->Internal->AnyToneColorSet())
+  {
+    this->Internal->EffectTime.Modified();
+  }
   this->Internal->ToneColorSet.fill(false);
   this->Modified();
 }
@@ -319,6 +336,10 @@ void vtkToonShading::SetSoftness(double softness)
   }
   if (softness != this->Softness)
   {
+    if ((softness > 0.0) != (this->Softness > 0.0))
+    {
+      this->Internal->EffectTime.Modified(); // the program's soft edges (ReplaceShaderValues)
+    }
     this->Softness = softness;
     this->Modified();
   }
@@ -451,8 +472,42 @@ bool vtkToonShading::Assign(
   return true;
 }
 
+std::uint32_t vtkToonShading::LightLayout(vtkRenderer* renderer)
+{
+  std::vector<vtkHighlightClusterFilter::SceneLight> scene;
+  std::string error; // SetUniforms reports it
+  vtkHighlightClusterFilter::GetSceneLights(
+    renderer, renderer ? renderer->GetActiveCamera() : nullptr, scene, error);
+  std::uint32_t layout = static_cast<std::uint32_t>(scene.size()) << 16U;
+  for (std::size_t l = 0; l < scene.size(); ++l)
+  {
+    layout |= scene[l].Positional ? 1U << l : 0U;
+  }
+  return layout;
+}
+
+std::uint32_t vtkToonShading::ProgramLights(
+  vtkToonShadingResources& resources, const vtkOpenGLHelper* cell, vtkRenderer* renderer) const
+{
+  const std::uint32_t layout = LightLayout(renderer);
+  if (!this->CheckingProgram)
+  {
+    // VTK's own build, which it then uses (after CheckProgram's trial build, VTK must still
+    // find the lights changed and build again).
+    resources.Lights[cell] = layout;
+  }
+  return layout;
+}
+
+bool vtkToonShading::LightsChanged(
+  const vtkToonShadingResources& resources, const vtkOpenGLHelper& cell, vtkRenderer* renderer)
+{
+  const auto built = resources.Lights.find(&cell);
+  return built != resources.Lights.end() && built->second != LightLayout(renderer);
+}
+
 void vtkToonShading::ReplaceShaderValues(
-  std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern)
+  std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern, std::uint32_t lights)
 {
   if (!this->CheckingProgram)
   {
@@ -475,6 +530,12 @@ void vtkToonShading::ReplaceShaderValues(
 
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   std::string declarations = ToonFragmentDec;
+  vtkShaderProgram::Substitute(declarations, "//TOON::Constants",
+    "const int toonLightCount = " + std::to_string(lights >> 16U) +
+      ";\nconst int toonLightPositional = " + std::to_string(lights & 0xffffU) +
+      ";\nconst bool toonSoftEdges = " + (this->Softness > 0.0 ? "true" : "false") +
+      ";\nconst bool toonExplicitTones = " +
+      (this->Internal->AnyToneColorSet() ? "true" : "false") + ";\n");
   if (drawnPattern)
   {
     declarations += ToonPatternDec;
@@ -950,7 +1011,6 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
   float lights[3 * maximumLights] = {};
   float tint[3] = { 1.0F, 1.0F, 1.0F };
   double brightest = -1.0;
-  int positional[maximumLights] = {};
   float intensities[maximumLights] = {};
   const int count = std::max(1, static_cast<int>(scene.size()));
   for (int l = 0; l < static_cast<int>(scene.size()); ++l)
@@ -961,7 +1021,6 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
       light.Positional ? 1.0 : 0.0 };
     double transformed[4];
     view->MultiplyPoint(homogeneous, transformed);
-    positional[l] = light.Positional ? 1 : 0;
     for (int k = 0; k < 3; ++k)
     {
       lights[3 * l + k] = static_cast<float>(transformed[k]);
@@ -975,9 +1034,7 @@ void vtkToonShading::SetUniforms(const vtkToonShadingResources& resources,
   }
   program->SetUniform3fv("toonLightVC", count, lights);
   program->SetUniform3f("toonLightTint", tint);
-  program->SetUniform1iv("toonLightPositional", count, positional);
   program->SetUniform1fv("toonIl", count, intensities);
-  program->SetUniformi("toonLightCount", static_cast<int>(scene.size()));
   program->SetUniformi("toonViewParallel", camera->GetParallelProjection());
 
   // Tones: VTK's colour at the tone's level, or an explicit colour.

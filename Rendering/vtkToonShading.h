@@ -35,9 +35,12 @@
  * filter's default).
  *
  * Only enabled effects are compiled into the shader: GetEffectTime() changes only when the
- * set of effects changes (highlights on/off, pattern on/off, mask mode, outline on/off), and
- * the mappers rebuild their shaders only then. Tones, colours, coefficients, lights and the
- * projectors are uniforms and textures, so a camera orbit never rebuilds a shader.
+ * set of effects changes (highlights on/off, pattern on/off, mask mode, outline on/off,
+ * soft edges on/off, tone colours set or none), and the mappers rebuild their shaders only
+ * then, or when the renderer's lights change in number or in which are positional (each
+ * program is compiled for them: LightLayout). Tones, colours, coefficients, the lights'
+ * directions and intensities and the projectors are uniforms and textures, so a camera orbit
+ * never rebuilds a shader.
  * Several mappers may share one vtkToonShading (vtkToonPolyDataMapper::SetShading).
  */
 #ifndef vtkToonShading_h
@@ -48,6 +51,7 @@
 #include "vtkShader.h"       // for vtkShader::Type
 #include "vtkSmartPointer.h" // for vtkSmartPointer
 
+#include <cstdint>    // for std::uint32_t
 #include <functional> // for std::function
 #include <map>        // for std::map
 #include <memory>     // for std::unique_ptr
@@ -221,9 +225,24 @@ public:
    * `lit`: VTK lights the primitive (its light complexity is above 0). An unlit one (the
    * property's Lighting off, no light switched on) keeps VTK's own unlit shading: no light
    * makes no tones and no highlights, and VTK's unlit shaders carry no normals to make them.
+   * `lights`: LightLayout() of the renderer the program is for.
    */
-  void ReplaceShaderValues(
-    std::map<vtkShader::Type, vtkShader*>& shaders, bool lit, bool withPattern = true);
+  void ReplaceShaderValues(std::map<vtkShader::Type, vtkShader*>& shaders, bool lit,
+    bool withPattern, std::uint32_t lights);
+  /**
+   * The renderer's lights as the toon program is compiled for them (the lights of
+   * vtkHighlightClusterFilter::GetSceneLights): their number (bits 16 and up) and which are
+   * positional (bit l: light l). A program is built for one layout, its loops over the
+   * lights unrolled; the mappers rebuild it when the layout changes.
+   */
+  static std::uint32_t LightLayout(vtkRenderer* renderer);
+  /// The mappers' ReplaceShaderValues: the LightLayout the program of `cell` is built for
+  /// (noted in `resources` when VTK builds it, not on CheckProgram's trial build).
+  std::uint32_t ProgramLights(
+    vtkToonShadingResources& resources, const vtkOpenGLHelper* cell, vtkRenderer* renderer) const;
+  /// The mappers' GetNeedToRebuildShaders: the program of `cell` was built for other lights.
+  static bool LightsChanged(
+    const vtkToonShadingResources& resources, const vtkOpenGLHelper& cell, vtkRenderer* renderer);
   /// A piece the mapper draws and where its points start in the mapper's buffers.
   struct Piece
   {

@@ -312,6 +312,49 @@ TEST(ToonComposite, CameraMovesSendOnlyTheChangedToonAttributes)
   }
 }
 
+TEST(ToonComposite, TheProgramFollowsWhichLightsArePositional)
+{
+  // As for vtkToonPolyDataMapper: each program is compiled for the lights (their number and
+  // which are positional); another light becoming the positional one rebuilds it although
+  // VTK would keep its own. The oracle: a composite mapper built fresh on the same output.
+  const TwoSpheres scene;
+  TwoBlockPipeline pipeline(scene);
+  vtkToonCompositePolyDataMapper* composite = pipeline.Composite;
+  TwoSpheres::Configure(composite->GetShading());
+  vtkRenderer* renderer = pipeline.Renderer;
+  vtkSmartPointer<vtkRenderWindow> window = SceneWindow(renderer, scene);
+  vtkNew<vtkLight> second;
+  second->SetLightTypeToCameraLight();
+  second->SetPosition(1.2, -0.8, 1.0);
+  second->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(second);
+  vtkNew<vtkRenderer> freshRenderer;
+  vtkSmartPointer<vtkRenderWindow> freshWindow = OffscreenWindow(freshRenderer);
+  freshRenderer->SetActiveCamera(scene.Camera);
+  freshRenderer->AddLight(scene.Light);
+  freshRenderer->AddLight(second);
+  const bool layouts[4][2] = { { false, false }, { true, false }, { false, true },
+    { false, false } };
+  for (int step = 0; step < 4; ++step)
+  {
+    scene.Light->SetPositional(layouts[step][0]);
+    second->SetPositional(layouts[step][1]);
+    const int builds = composite->GetShading()->GetShaderBuildCount();
+    window->Render();
+    if (step == 2)
+    {
+      EXPECT_GT(composite->GetShading()->GetShaderBuildCount(), builds);
+    }
+    EXPECT_EQ(
+      toontest::DifferingPixels(toontest::WindowPixels(window, false),
+        FreshCompositePicture(freshWindow, freshRenderer, pipeline.Projectors, pipeline.Actor), 0),
+      0)
+      << step;
+  }
+  window->MakeCurrent();
+  renderer->ReleaseGraphicsResources(window);
+}
+
 TEST(ToonComposite, APatternPassOfItsOwnDrawsTheOnePassPictureBlockByBlock)
 {
   // ParaView's path with the pattern in a pass of its own (see vtkToonShading::

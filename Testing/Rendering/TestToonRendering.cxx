@@ -22,6 +22,7 @@
 #include "vtkIdList.h"
 #include "vtkImageData.h"
 #include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkLookupTable.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
@@ -659,6 +660,89 @@ TEST(ToonRendering, ShadersAreNotRebuiltAlongAnOrbit)
   scene.Mapper->SetOutline(true); // a new effect: one rebuild
   scene.Render();
   EXPECT_GT(scene.Mapper->GetShaderBuildCount(), builds);
+}
+
+// The toon program is compiled for the renderer's lights: their number and which of them
+// are positional are constants, so its loops over the lights unroll (vtkToonShading::
+// LightLayout). VTK rebuilds its own program when the number of lights or the most complex
+// light type changes, not when another light becomes the positional one; the toon mappers
+// then rebuild theirs. The oracle: a fresh scene made with those lights, pixel for pixel.
+TEST(ToonRendering, TheProgramFollowsWhichLightsArePositional)
+{
+  // Positional flags of the key light and the second light, in turn.
+  const std::array<std::array<bool, 2>, 4> layouts = { { { false, false }, { true, false },
+    { false, true }, { false, false } } };
+  auto place = [](Scene& scene, const std::array<bool, 2>& positional)
+  {
+    scene.Projectors->SetTemporalCoherence(false); // no history: the same as a fresh scene's
+    vtkLightCollection* lights = scene.Renderer->GetLights();
+    ASSERT_EQ(lights->GetNumberOfItems(), 2);
+    for (int l = 0; l < 2; ++l)
+    {
+      vtkLight::SafeDownCast(lights->GetItemAsObject(l))->SetPositional(positional[l]);
+    }
+  };
+  for (const int mask : { vtkToonPolyDataMapper::VertexMask, vtkToonPolyDataMapper::FragmentMask })
+  {
+    SceneOptions options;
+    options.SecondLight = true;
+    options.MaskMode = mask;
+    Scene scene(options);
+    const std::string label = mask == vtkToonPolyDataMapper::VertexMask ? "vertex" : "fragment";
+    for (std::size_t step = 0; step < layouts.size(); ++step)
+    {
+      place(scene, layouts[step]);
+      const int builds = scene.Mapper->GetShaderBuildCount();
+      vtkSmartPointer<vtkImageData> image = scene.Render();
+      if (step == 2)
+      {
+        // The same number of lights, one of them positional as before: VTK alone keeps its
+        // program.
+        EXPECT_GT(scene.Mapper->GetShaderBuildCount(), builds) << label;
+      }
+      Scene fresh(options);
+      place(fresh, layouts[step]);
+      EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0) << label << " " << step;
+      EXPECT_EQ(fresh.Errors->Count, 0) << label;
+    }
+    EXPECT_EQ(scene.Errors->Count, 0) << label;
+  }
+}
+
+// Soft edges and explicit tone colours are compiled in only when used (vtkToonShading's
+// program constants): turning them on or off after the first frame rebuilds the program,
+// and the picture is a fresh scene's made with those settings, pixel for pixel.
+TEST(ToonRendering, TheProgramFollowsSoftnessAndToneColours)
+{
+  struct Look
+  {
+    double Softness;
+    bool Tones;
+  };
+  auto apply = [](Scene& scene, const Look& look)
+  {
+    scene.Projectors->SetTemporalCoherence(false); // no history: the same as a fresh scene's
+    scene.Mapper->SetSoftness(look.Softness);
+    scene.Mapper->ClearToneColors();
+    if (look.Tones)
+    {
+      scene.Mapper->SetToneColor(1, 0.2, 0.5, 0.9);
+    }
+  };
+  const Look looks[] = { { 0.0, false }, { 0.6, false }, { 0.3, true }, { 0.0, true },
+    { 0.0, false } };
+  SceneOptions options;
+  Scene scene(options);
+  for (const Look& look : looks)
+  {
+    apply(scene, look);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    Scene fresh(options);
+    apply(fresh, look);
+    EXPECT_EQ(toontest::DifferingPixels(image, fresh.Render(), 0), 0)
+      << "softness " << look.Softness << (look.Tones ? ", a tone colour" : "");
+  }
+  EXPECT_EQ(scene.Errors->Count, 0);
 }
 
 TEST(ToonRendering, IndexBuffersFollowTheCellsAndTheRepresentation)
