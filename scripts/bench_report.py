@@ -251,9 +251,15 @@ def stage_sections(results, images, out):
     md.append(table(header, rows, ["---"] + ["---:"] * (len(header) - 1)))
 
     md.append("\n### Projectors and the whole frame\n")
+    md.append(
+        "*VTK's pipeline alone* (`Frame/PassThrough`): two filters that only pass the mesh on "
+        "and attach new field arrays shaped like the cluster and projector filters' tables "
+        "(26 arrays), the first modified each frame as a camera move modifies the cluster "
+        "filter: what VTK's executive and field data cost two filters before any work, the "
+        "floor under *Frame Exact* at the paper's mesh sizes.\n")
     header = ["mesh", "points", "Projectors MinRect", "Projectors OBB", "Frame Exhaustive",
               "Frame Exhaustive %dc" % cores, "Frame Rand 1%+coh", "Frame Exact",
-              "Frame Exact + OBB"]
+              "Frame Exact + OBB", "VTK's pipeline alone"]
     rows = []
     for mesh in meshes:
         exact = find(results, "Frame", "Exact+MinRectangle", mesh)
@@ -266,7 +272,8 @@ def stage_sections(results, images, out):
                                     threads=cores))),
                      fmt_ms(ms(find(results, "Frame", "Randomized1%+coherence+MinRectangle",
                                     mesh))),
-                     fmt_ms(ms(exact)), fmt_ms(ms(find(results, "Frame", "Exact+OBB", mesh)))])
+                     fmt_ms(ms(exact)), fmt_ms(ms(find(results, "Frame", "Exact+OBB", mesh))),
+                     fmt_ms(ms(find(results, "Frame", "PassThrough", mesh)))])
     md.append(table(header, rows, ["---"] + ["---:"] * (len(header) - 1)))
 
     md.append("\n### VTK's peers on the same data\n")

@@ -10,6 +10,9 @@
 //   Search/<mode>/<mesh>/threads:N   the cluster filter's whole execution
 //   Projectors/<up>/<mesh>           the projector filter alone (manual time)
 //   Frame/<mode>+<up>/<mesh>         camera move + clusters + projectors
+//   Frame/PassThrough/<mesh>         VTK's pipeline alone: two filters that pass the mesh on
+//                                    and attach field arrays shaped like the two filters'
+//                                    (the floor under Frame at the paper's mesh sizes)
 //   Peer/<vtk filter>/<mesh>         VTK's connected regions of the same mask
 //   TexCoords/<how>/<mesh>           texture coordinates of every point for the largest
 //                                    cluster's projector: vtkProjectedTexture against our
@@ -28,10 +31,13 @@
 #include "vtkFieldData.h"
 #include "vtkFloatArray.h"
 #include "vtkIdTypeArray.h"
+#include "vtkInformationVector.h"
 #include "vtkLogger.h"
 #include "vtkMath.h"
+#include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
+#include "vtkPolyDataAlgorithm.h"
 #include "vtkPolyDataConnectivityFilter.h"
 #include "vtkProjectedTexture.h"
 #include "vtkProperty.h"
@@ -202,6 +208,73 @@ void Frame(benchmark::State& state, const MeshCase& mesh, const std::string& mod
   }
   bench::SetThreads(1);
   Counters(state, scene);
+}
+
+/**
+ * A filter that does nothing but what VTK's pipeline makes any filter do: passes its input
+ * on (a shallow copy) and attaches a new array for each field array of `Shape` that its
+ * input lacks, of the same type, name and size (as the toon filters make their cluster and
+ * projector tables anew each execution).
+ */
+class vtkBenchPassThrough : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkBenchPassThrough* New();
+  vtkTypeMacro(vtkBenchPassThrough, vtkPolyDataAlgorithm);
+  vtkSmartPointer<vtkFieldData> Shape;
+
+protected:
+  vtkBenchPassThrough() = default;
+  int RequestData(
+    vtkInformation*, vtkInformationVector** inputs, vtkInformationVector* outputs) override
+  {
+    vtkPolyData* input = vtkPolyData::GetData(inputs[0]);
+    vtkPolyData* output = vtkPolyData::GetData(outputs);
+    output->ShallowCopy(input);
+    for (int a = 0; this->Shape && a < this->Shape->GetNumberOfArrays(); ++a)
+    {
+      vtkAbstractArray* like = this->Shape->GetAbstractArray(a);
+      if (input->GetFieldData()->HasArray(like->GetName()))
+      {
+        continue;
+      }
+      vtkSmartPointer<vtkAbstractArray> array;
+      array.TakeReference(like->NewInstance());
+      array->SetName(like->GetName());
+      array->SetNumberOfComponents(like->GetNumberOfComponents());
+      array->SetNumberOfTuples(like->GetNumberOfTuples());
+      output->GetFieldData()->AddArray(array);
+    }
+    return 1;
+  }
+};
+vtkStandardNewMacro(vtkBenchPassThrough);
+
+/// VTK's pipeline under Frame/Exact+MinRectangle: two vtkBenchPassThrough filters on the
+/// mesh, shaped like the cluster filter's and the projector filter's outputs, the first one
+/// modified each frame as a camera move modifies the cluster filter.
+void PassThrough(benchmark::State& state, const MeshCase& mesh)
+{
+  bench::Scene& scene = SceneFor(mesh);
+  scene.SetSearch("Exact");
+  SetUp(scene, "MinRectangle");
+  scene.SetSweepFrame(0);
+  scene.Projectors->Update();
+  vtkNew<vtkBenchPassThrough> clusters;
+  clusters->SetInputData(scene.Mesh);
+  clusters->Shape = scene.Clusters->GetOutput()->GetFieldData();
+  vtkNew<vtkBenchPassThrough> projectors;
+  projectors->SetInputConnection(clusters->GetOutputPort());
+  projectors->Shape = scene.Projectors->GetOutput()->GetFieldData();
+  projectors->Update();
+  for (auto _ : state)
+  {
+    clusters->Modified();
+    projectors->Update();
+  }
+  Counters(state, scene);
+  state.counters["field_arrays"] =
+    static_cast<double>(projectors->GetOutput()->GetFieldData()->GetNumberOfArrays());
 }
 
 /// vtkPolyDataConnectivityFilter with scalar connectivity on ToonLabel in [1.5, 2.5]: joins
@@ -432,6 +505,9 @@ int main(int argc, char** argv)
     }
     Tune(benchmark::RegisterBenchmark(("Frame/Exact+OBB/" + label + "/threads:1").c_str(), Frame,
            mesh, std::string("Exact"), std::string("OBB"), 1),
+      points);
+    Tune(benchmark::RegisterBenchmark(
+           ("Frame/PassThrough/" + label + "/threads:1").c_str(), PassThrough, mesh),
       points);
     for (const char* up : { "MinRectangle", "OBB" })
     {
