@@ -1576,6 +1576,9 @@ void AddClusterTable(vtkFieldData* fieldData, const FoundClusters& found, double
 {
   const std::vector<toon::HighlightCluster>& clusters = found.Clusters;
   const auto k = static_cast<vtkIdType>(clusters.size());
+  // Room for the table's arrays at once (at most 13): vtkFieldData grows its list by one
+  // array a time otherwise, reallocating it and its range caches on each AddArray.
+  fieldData->AllocateArrays(fieldData->GetNumberOfArrays() + 13);
   auto add = [&](vtkDataArray* array, const char* name, int components)
   {
     array->SetName(name);

@@ -671,6 +671,8 @@ struct ProjectorTable
   void AddTo(vtkFieldData* fieldData, bool clip) const
   {
     const auto k = static_cast<vtkIdType>(this->Projectors.size());
+    // Room for the table's 14 arrays at once (as the cluster filter's AddClusterTable).
+    fieldData->AllocateArrays(fieldData->GetNumberOfArrays() + 14);
     auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
     auto center = NewClusterArray("HighlightProjectorCenter", 3, k);
     auto look = NewClusterArray("HighlightProjectorLook", 3, k);
