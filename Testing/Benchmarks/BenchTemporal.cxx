@@ -36,6 +36,7 @@
 //                           over the fresh one's, per cluster and frame (an angle between
 //                           two boxes of the same footprint is a tie, not a worse box).
 #include "BenchCommon.h"
+#include "Geometry.h"
 #include "HighlightProjector.h"
 
 #include "vtkToonPolyDataMapper.h"
@@ -364,35 +365,27 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
 /// thinnest extent is noise that a hundredth of a degree of tilt doubles.
 double BoxAbout(const std::vector<toon::Vector3>& points, const std::array<double, 3>& axis)
 {
-  const double length = std::sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2]);
+  toon::Vector3 u = axis;
   toon::Vector3 across{ 0, 0, 0 };
-  if (!(length > 0.0) || points.size() < 4 ||
-    !toon::MinRectangleAxis(points, { axis[0], axis[1], axis[2] }, across))
+  if (!toon::Normalize3(u) || points.size() < 4 || !toon::MinRectangleAxis(points, axis, across))
   {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  const toon::Vector3 u{ axis[0] / length, axis[1] / length, axis[2] / length };
-  const double along = across[0] * u[0] + across[1] * u[1] + across[2] * u[2];
-  toon::Vector3 v{ across[0] - along * u[0], across[1] - along * u[1], across[2] - along * u[2] };
-  const double vLength = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
-  if (!(vLength > 0.0))
+  toon::Vector3 v = toon::Sub(across, toon::Scaled(u, toon::Dot(across, u)));
+  if (!toon::Normalize3(v))
   {
     return std::numeric_limits<double>::quiet_NaN();
   }
-  v = { v[0] / vLength, v[1] / vLength, v[2] / vLength };
-  const toon::Vector3 w{ u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2],
-    u[0] * v[1] - u[1] * v[0] };
   std::array<double, 3> extents{};
   std::size_t k = 0;
-  for (const toon::Vector3& axisOfBox : { u, v, w })
+  for (const toon::Vector3& axisOfBox : { u, v, toon::Cross(u, v) })
   {
     double low = std::numeric_limits<double>::infinity();
     double high = -low;
     for (const toon::Vector3& q : points)
     {
-      const double d = q[0] * axisOfBox[0] + q[1] * axisOfBox[1] + q[2] * axisOfBox[2];
-      low = std::min(low, d);
-      high = std::max(high, d);
+      low = std::min(low, toon::Dot(q, axisOfBox));
+      high = std::max(high, toon::Dot(q, axisOfBox));
     }
     extents[k++] = high - low;
   }
