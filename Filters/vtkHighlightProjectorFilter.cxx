@@ -29,6 +29,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 #include "vtkToonArrayChanges.h"
 #include "vtkToonMeshCache.h"
@@ -1574,38 +1575,103 @@ struct MeshState
     this->Mark(this->Filled, 0);
   }
 
-  /**
-   * The construction's projector of a cluster (the paper's, no temporal coherence), in OBB
-   * mode with the box history of its vertex set or track: reused, refined (from a tracked
-   * cluster's previous box, or a cluster born after the first execution's principal axes,
-   * and from its minimum rectangle, when `reuse` < 1), or computed by CGAL's optimizer; the
-   * box is kept for the next execution. `reused` counts the boxes reused.
-   */
-  toon::Projector Construct(const toon::ClusterGeometry& cluster,
-    const std::vector<std::int64_t>& ids, int track, const toon::ProjectorParameters& parameters,
-    double reuse, vtkIdType& reused)
+  /// One cluster's construction: what its box history gives it (found in cluster order),
+  /// then the projector and box ComputeProjector makes of it.
+  struct Construction
   {
-    if (parameters.UpMode != toon::UpVectorMode::OBB)
+    toon::AxisCache::Hit Box;
+    bool FromPrincipalAxes = false; ///< refined from the principal axes (Principal)
+    toon::BoxAxes Principal{};
+    toon::Vector3 Axis{ 0, 0, 0 };
+    toon::BoxAxes Computed{};
+    toon::Projector Result;
+    /// Whether ComputeProjector runs CGAL's optimizer (OBB mode, no axis reused, no box
+    /// to refine): milliseconds.
+    bool Optimizes = false;
+  };
+
+  /**
+   * The construction's projectors of the clusters (the paper's, no temporal coherence), in
+   * OBB mode with the box history of each one's vertex set or track: reused, refined (from
+   * a tracked cluster's previous box, or a cluster born after the first execution's
+   * principal axes, and from its minimum rectangle, when `reuse` < 1), or computed by
+   * CGAL's optimizer; each box is kept for the next execution. The history is read and
+   * kept in cluster order; the constructions between, each a function of its cluster and
+   * history alone, run on vtkSMPTools' threads when at least two run CGAL's optimizer
+   * (milliseconds each; a refinement takes tens of microseconds, less than STDThread's For
+   * takes to start its threads): the same projectors on any number of threads. `reused`
+   * counts the boxes reused, `parallel` the constructions run on the threads.
+   */
+  std::vector<toon::Projector> Construct(const std::vector<toon::ClusterGeometry>& clusters,
+    const std::vector<const std::vector<std::int64_t>*>& ids, const std::vector<int>& tracks,
+    const toon::ProjectorParameters& parameters, double reuse, vtkIdType& reused,
+    vtkIdType& parallel)
+  {
+    const std::size_t count = clusters.size();
+    const bool obb = parameters.UpMode == toon::UpVectorMode::OBB;
+    std::vector<Construction> made(count);
+    std::size_t optimized = 0;
+    for (std::size_t c = 0; c < count && obb; ++c)
     {
-      return toon::ComputeProjector(cluster, parameters);
+      Construction& construction = made[c];
+      construction.Box = this->Boxes.Find(*ids[c], tracks[c], reuse);
+      reused += construction.Box.Axis ? 1 : 0;
+      construction.FromPrincipalAxes = !construction.Box.Seed && !construction.Box.Axis &&
+        reuse < 1.0 && this->Coherence.HasHistory();
+      construction.Optimizes =
+        !construction.Box.Axis && !construction.Box.Seed && !construction.FromPrincipalAxes;
+      optimized += construction.Optimizes ? 1 : 0;
     }
-    const toon::AxisCache::Hit box = this->Boxes.Find(ids, track, reuse);
-    reused += box.Axis ? 1 : 0;
-    toon::BoxAxes principal{};
-    const toon::BoxAxes* seed = box.Seed;
-    if (!seed && !box.Axis && reuse < 1.0 && this->Coherence.HasHistory() &&
-      toon::PrincipalBox(cluster, principal))
+    const auto construct = [&](std::size_t c)
     {
-      seed = &principal;
+      Construction& construction = made[c];
+      if (!obb)
+      {
+        construction.Result = toon::ComputeProjector(clusters[c], parameters);
+        return;
+      }
+      const toon::BoxAxes* seed = construction.Box.Seed;
+      if (construction.FromPrincipalAxes && toon::PrincipalBox(clusters[c], construction.Principal))
+      {
+        seed = &construction.Principal;
+      }
+      construction.Result = toon::ComputeProjector(clusters[c], parameters, construction.Box.Axis,
+        &construction.Axis, seed, &construction.Computed);
+    };
+    if (optimized >= 2)
+    {
+      parallel += static_cast<vtkIdType>(count);
+      vtkSMPTools::For(0, static_cast<vtkIdType>(count), 1,
+        [&](vtkIdType first, vtkIdType end)
+        {
+          for (vtkIdType c = first; c < end; ++c)
+          {
+            construct(static_cast<std::size_t>(c));
+          }
+        });
     }
-    toon::Vector3 axis{ 0, 0, 0 };
-    toon::BoxAxes computed{};
-    const toon::Projector projector =
-      toon::ComputeProjector(cluster, parameters, box.Axis, &axis, seed, &computed);
-    // A reused axis keeps the box it came with; a new or refined box is this set's.
-    this->Boxes.Keep(box.Basis ? *box.Basis : ids, axis, track,
-      box.Axis ? (box.Box ? *box.Box : toon::BoxAxes{}) : computed);
-    return projector;
+    else
+    {
+      for (std::size_t c = 0; c < count; ++c)
+      {
+        construct(c);
+      }
+    }
+    std::vector<toon::Projector> projectors;
+    projectors.reserve(count);
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      const Construction& construction = made[c];
+      if (obb)
+      {
+        // A reused axis keeps the box it came with; a new or refined box is this set's.
+        const toon::AxisCache::Hit& box = construction.Box;
+        this->Boxes.Keep(box.Basis ? *box.Basis : *ids[c], construction.Axis, tracks[c],
+          box.Axis ? (box.Box ? *box.Box : toon::BoxAxes{}) : construction.Computed);
+      }
+      projectors.push_back(construction.Result);
+    }
+    return projectors;
   }
 
   /// What the core needs of cluster `c`: its points, P_m, N_m, the spacing at its peak and,
@@ -2021,6 +2087,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
 {
   output->Initialize();
   this->NumberOfReusedBoxes = 0;
+  this->NumberOfParallelConstructions = 0;
   if (!this->CheckParameters())
   {
     return false;
@@ -2118,18 +2185,21 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
     }
   }
   const std::vector<std::size_t> groupSizes = sizes(); // after the merge
+  std::vector<const std::vector<std::int64_t>*> clusterIds;
+  std::vector<std::vector<std::int64_t>> keys; // distributed: the gathered points' order keys
+  std::vector<int> tracks;
+  keys.resize(pieces.Distributed() ? static_cast<std::size_t>(table.NumberOfClusters) : 0);
   for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
   {
     const auto cc = static_cast<std::size_t>(c);
     const bool absorbed = !merged.empty() && merged[cc] != c;
     const std::vector<std::int64_t>* ids = absorbed ? &own[cc] : &members[cc];
-    std::vector<std::int64_t> keys; // distributed: the gathered points' order keys
     if (pieces.Distributed())
     {
       const std::vector<GatheredPoint>& group = absorbed ? ownGathered[cc] : gathered.Points[cc];
       clusters.push_back(gathered.Geometry(table, c, group));
-      keys = GatheredClusters::Keys(group);
-      ids = &keys;
+      keys[cc] = GatheredClusters::Keys(group);
+      ids = &keys[cc];
     }
     else
     {
@@ -2139,15 +2209,22 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
     {
       MergedFrame(clusters.back(), table, merged, ownSizes, c);
     }
-    const int track = table.TrackOf(c);
-    placed.Add(
-      cache.Construct(clusters.back(), *ids, track, parameters, reuse, this->NumberOfReusedBoxes),
-      1.0, track, table.LightOf(c));
+    clusterIds.push_back(ids);
+    tracks.push_back(table.TrackOf(c));
     if (c % 64 == 0)
     {
-      this->UpdateProgress(static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
+      this->UpdateProgress(
+        0.5 * static_cast<double>(c) / static_cast<double>(table.NumberOfClusters));
     }
   }
+  const std::vector<toon::Projector> constructed = cache.Construct(clusters, clusterIds, tracks,
+    parameters, reuse, this->NumberOfReusedBoxes, this->NumberOfParallelConstructions);
+  for (vtkIdType c = 0; c < table.NumberOfClusters; ++c)
+  {
+    const auto cc = static_cast<std::size_t>(c);
+    placed.Add(constructed[cc], 1.0, tracks[cc], table.LightOf(c));
+  }
+  this->UpdateProgress(0.5);
   toon::ProjectorCoherence* history = coherent ? &cache.Coherence : nullptr;
   std::vector<toon::PatternCandidate> candidates =
     placed.Candidates(table, groupSizes, clusters, history);
@@ -2430,4 +2507,5 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FadeFrames: " << this->FadeFrames << "\n";
   os << indent << "ObbReuseOverlap: " << this->ObbReuseOverlap << "\n";
   os << indent << "NumberOfReusedBoxes: " << this->NumberOfReusedBoxes << "\n";
+  os << indent << "NumberOfParallelConstructions: " << this->NumberOfParallelConstructions << "\n";
 }

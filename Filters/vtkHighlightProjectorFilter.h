@@ -383,7 +383,7 @@ public:
 
   ///@{
   /// OBB mode with tracking: the overlap (0..1] down to which a tracked cluster reuses its
-  /// box (default 0.8); below it boxes are refined locally. 1: CGAL's optimizer for every
+  /// box (default 0.99); below it boxes are refined locally. 1: CGAL's optimizer for every
   /// changed vertex set, as without tracking.
   vtkSetMacro(ObbReuseOverlap, double);
   vtkGetMacro(ObbReuseOverlap, double);
@@ -394,6 +394,12 @@ public:
 
   /// Clusters of the last execution whose OBB was reused from the one before.
   vtkIdType GetNumberOfReusedBoxes() const { return this->NumberOfReusedBoxes; }
+
+  /// Clusters of the last execution whose projectors were constructed on vtkSMPTools'
+  /// threads: OBB mode where at least two clusters run CGAL's optimizer (a new mesh, the
+  /// first frame; each takes milliseconds), 0 elsewhere. The projectors are the same on any
+  /// number of threads.
+  vtkIdType GetNumberOfParallelConstructions() const { return this->NumberOfParallelConstructions; }
 
   /// The bytes the filter holds for its meshes between executions (the nearest-point grid,
   /// the polygon links, the reused per-point arrays), for the memory report.
@@ -467,6 +473,7 @@ protected:
   int FadeFrames = 4;
   double ObbReuseOverlap = 0.99;
   vtkIdType NumberOfReusedBoxes = 0;
+  vtkIdType NumberOfParallelConstructions = 0;
   bool Settling = false;
 
 private:

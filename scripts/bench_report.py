@@ -1029,8 +1029,13 @@ def main(argv):
         "backend (`VTK_SMP_BACKEND_IN_USE`) or turned "
         "`vtkHighlightClusterFilter::SetAutomaticThreading(false)`; the benchmarks turn it off "
         "and select the backend per column themselves (`threads:1` Sequential, `threads:2` "
-        "STDThread). Only the Exhaustive intensity pass is parallel in our code, the grouping "
-        "and the other searches are serial.\n",
+        "STDThread). In our code the Exhaustive intensity pass, the normals and the patches' "
+        "refits of a new mesh or time step, and (OBB mode) the projectors of clusters that run "
+        "CGAL's optimizer (the first frame of a mesh) are parallel; the grouping, the other "
+        "searches and the other projectors are serial. STDThread's `For` starts a pool of "
+        "threads on every call (~120 us on this machine): the per-point loops take at least "
+        "131,072 points a job, so that a mesh below that runs them on the calling thread "
+        "(before, two threads made the elephant's Exhaustive search 2.4x slower than one).\n",
         stage_sections(stages, images, out),
         accuracy_sections(accuracy, images),
         projector_section(projectors),

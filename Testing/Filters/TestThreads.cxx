@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Threads: the filters switch VTK's Sequential default to STDThread unless told not to
 // (each test is its own process under ctest, so each sees the process's first execution),
-// and their outputs are the same bytes on one thread and on two, in every search mode.
+// and their outputs are the same bytes on one thread and on two, in every search mode (the
+// projectors of a new mesh constructed on the threads in OBB mode included).
 #include "FilterTestUtilities.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
@@ -40,7 +41,10 @@ std::vector<vtkSmartPointer<vtkDataArray>> ArraysOf(vtkPolyData* output)
   return arrays;
 }
 
-std::vector<vtkSmartPointer<vtkDataArray>> Outputs(vtkPolyData* mesh, int mode)
+/// The outputs of three frames; `parallel` (when given) gets the projectors constructed on
+/// vtkSMPTools' threads over them.
+std::vector<vtkSmartPointer<vtkDataArray>> Outputs(
+  vtkPolyData* mesh, int mode, vtkIdType* parallel = nullptr)
 {
   toontest::FilterPipeline pipeline(mesh, 20.0, 15.0);
   pipeline.Clusters->SetSearchMode(mode);
@@ -52,6 +56,10 @@ std::vector<vtkSmartPointer<vtkDataArray>> Outputs(vtkPolyData* mesh, int mode)
     for (const auto& array : ArraysOf(pipeline.Run()))
     {
       all.push_back(array);
+    }
+    if (parallel)
+    {
+      *parallel += pipeline.Projectors->GetNumberOfParallelConstructions();
     }
   }
   EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
@@ -94,7 +102,10 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameBytes)
     const auto one = Outputs(mesh, mode);
     ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
     vtkSMPTools::Initialize(2);
-    const auto two = Outputs(mesh, mode);
+    vtkIdType parallel = 0;
+    const auto two = Outputs(mesh, mode, &parallel);
+    // The first frame's clusters each run CGAL's optimizer (OBB, the default): on threads.
+    EXPECT_GT(parallel, 0) << "mode " << mode;
     ASSERT_EQ(one.size(), two.size()) << "mode " << mode;
     ASSERT_FALSE(one.empty());
     for (std::size_t a = 0; a < one.size(); ++a)
