@@ -587,27 +587,40 @@ def temporal_section(results, images):
         u = runs.get(("orbit1", "MinRectangle", "untracked", mesh))
         f = runs.get(("orbit1", "MinRectangle", "fresh", mesh))
         o = runs.get(("orbit1", "OBB", "coherent", mesh))
+        o2 = runs.get(("orbit1", "OBB", "coherent2threads", mesh))
+        t2 = runs.get(("orbit1", "MinRectangle", "coherent2threads", mesh))
         if not (t and u and f):
             continue
         after = "projector_ms_after_first"
+        first = "projector_ms_first"
         rows.append([mesh, fmt_int(t["points"]), "%.1f" % t["clusters_per_frame"],
                      fmt_ms(u["cluster_ms_after_first"]), fmt_ms(t["cluster_ms_after_first"]),
                      fmt_ms(f["projector_ms"]), fmt_ms(t["projector_ms"]),
                      "%s (%s)" % (fmt_ms(o["projector_ms"]), fmt_ms(o[after])) if o else "—",
                      "%s (%s)" % (fmt_ratio(o["projector_ms"], t["projector_ms"]),
                                   fmt_ratio(o[after], t[after])) if o else "—",
-                     "%.0f%%" % (100 * o["reused_share"]) if o else "—"])
+                     "%.0f%%" % (100 * o["reused_share"]) if o else "—",
+                     "%s (%s)" % (fmt_ms(o2["projector_ms"]), fmt_ratio(o2["projector_ms"],
+                                                                        t2["projector_ms"]))
+                     if o2 and t2 else "—",
+                     "%s → %s" % (fmt_ms(o[first]), fmt_ms(o2[first]))
+                     if o and o2 and first in o.counters else "—"])
     if rows:
         md.append("### What following costs per frame (orbit1)\n")
         md.append("Tracking is the difference between the two cluster columns (after the first "
                   "frame, which builds the mesh's graph); smoothing and "
                   "fades between the two MinRectangle columns. OBB with coherence: the mean "
                   "over the path (in brackets: after the first frame, whose clusters are all "
-                  "new and each runs CGAL's optimizer once).\n")
+                  "new and each runs CGAL's optimizer once). *Two threads*: the same OBB path "
+                  "with vtkSMPTools on two threads (STDThread), where the clusters that run "
+                  "CGAL's optimizer are constructed in parallel, and in brackets over "
+                  "MinRectangle on two threads; *first frame*: the projector filter's first "
+                  "execution, one thread → two.\n")
         md.append(table(["mesh", "points", "clusters", "cluster ms untracked",
                          "cluster ms tracked", "MinRect ms fresh", "MinRect ms coherent",
-                         "OBB ms coherent", "OBB / MinRect", "OBB boxes reused"], rows,
-                        ["---"] + ["---:"] * 9))
+                         "OBB ms coherent", "OBB / MinRect", "OBB boxes reused",
+                         "OBB ms, two threads (/ MinRect)", "OBB first frame ms"], rows,
+                        ["---"] + ["---:"] * 11))
     rows = []
     for r in reuse:
         rows.append([r.parts[1], r.parts[2],

@@ -10,7 +10,10 @@
 //                                    counted up to the end)
 //     births_per_frame, deaths_per_frame   tracks that appear / vanish per frame
 //     cluster_ms, projector_ms       per frame, the two filters (tracking is in cluster_ms,
-//                                    smoothing and fades in projector_ms)
+//                                    smoothing and fades in projector_ms); *_after_first
+//                                    after the first frame, projector_ms_first that frame
+//     (variant coherent2threads: OBB and MinRectangle on orbit1 with two vtkSMPTools
+//     threads, where a new mesh's clusters that run CGAL's optimizer are constructed)
 //     reused_share                   OBB: share of clusters whose box was reused
 //     flicker_ratio (orbit1, OBB and MinRectangle)  |P_t xor P_t+1| / |P_t or P_t+1| of the
 //                                    rendered pattern pixels, summed over the path, over the
@@ -80,6 +83,7 @@ struct Variant
   std::string Name;
   bool Tracking = true;
   bool Coherence = true;
+  int Threads = 1; ///< vtkSMPTools threads (bench::SetThreads)
 };
 
 double Seconds(std::chrono::steady_clock::time_point since)
@@ -265,6 +269,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   double firstClusterSeconds = 0.0;
   std::int64_t clusters = 0, reused = 0, births = 0, deaths = 0;
   double ratio = 0.0, motion = 0.0;
+  bench::SetThreads(variant.Threads);
   for (auto _ : state)
   {
     bench::Scene scene(bench::LoadMesh(mesh));
@@ -343,6 +348,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   }
   state.counters["clusters_per_frame"] = static_cast<double>(clusters) / frames;
   state.counters["cluster_ms"] = 1e3 * clusterSeconds / frames;
+  bench::SetThreads(1);
   state.counters["projector_ms"] = 1e3 * projectorSeconds / frames;
   // After the first frame, which builds the mesh's graph and normals.
   state.counters["cluster_ms_after_first"] =
@@ -350,6 +356,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   // After the first frame, whose projectors are all new (OBB: one CGAL optimization each).
   state.counters["projector_ms_after_first"] =
     1e3 * (projectorSeconds - firstProjectorSeconds) / (frames - 1);
+  state.counters["projector_ms_first"] = 1e3 * firstProjectorSeconds;
   state.counters["reused_share"] =
     clusters ? static_cast<double>(reused) / static_cast<double>(clusters) : 0.0;
   if (flicker)
@@ -566,6 +573,18 @@ int main(int argc, char** argv)
           ->Iterations(1)
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
+        // OBB and MinRectangle on two threads: a new mesh's clusters that run CGAL's
+        // optimizer are constructed on them (the first frame).
+        for (int mode : { 0, 2 })
+        {
+          benchmark::RegisterBenchmark(("Temporal/" + path.Name + "/" + modeNames[mode] +
+                                         "/coherent2threads/" + bench::MeshLabel(mesh))
+                                         .c_str(),
+            Temporal, mesh, path, mode, Variant{ "coherent2threads", true, true, 2 }, false)
+            ->Iterations(1)
+            ->UseManualTime()
+            ->Unit(benchmark::kMillisecond);
+        }
       }
       benchmark::RegisterBenchmark(
         ("ObbReuse/" + path.Name + "/" + bench::MeshLabel(mesh)).c_str(), ObbReuse, mesh, path)
