@@ -574,13 +574,14 @@ int main(int argc, char** argv)
           ->UseManualTime()
           ->Unit(benchmark::kMillisecond);
         // OBB and MinRectangle on two threads: a new mesh's clusters that run CGAL's
-        // optimizer are constructed on them (the first frame).
+        // optimizer are constructed on them (the first frame). Rendered as the coherent
+        // runs are (the filters see the window: the pixel-sized controls act the same).
         for (int mode : { 0, 2 })
         {
           benchmark::RegisterBenchmark(("Temporal/" + path.Name + "/" + modeNames[mode] +
                                          "/coherent2threads/" + bench::MeshLabel(mesh))
                                          .c_str(),
-            Temporal, mesh, path, mode, Variant{ "coherent2threads", true, true, 2 }, false)
+            Temporal, mesh, path, mode, Variant{ "coherent2threads", true, true, 2 }, true)
             ->Iterations(1)
             ->UseManualTime()
             ->Unit(benchmark::kMillisecond);
