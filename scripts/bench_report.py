@@ -1046,9 +1046,9 @@ def main(argv):
         "refits of a new mesh or time step, and (OBB mode) the projectors of clusters that run "
         "CGAL's optimizer (the first frame of a mesh) are parallel; the grouping, the other "
         "searches and the other projectors are serial. STDThread's `For` starts a pool of "
-        "threads on every call (~120 us on this machine): the per-point loops take at least "
-        "131,072 points a job, so that a mesh below that runs them on the calling thread "
-        "(before, two threads made the elephant's Exhaustive search 2.4x slower than one).\n",
+        "threads on every call (~120 us on this machine): the per-point loops run on the "
+        "calling thread below 131,072 points, with VTK's own grain above (before, two "
+        "threads made the elephant's Exhaustive search 2.4x slower than one).\n",
         stage_sections(stages, images, out),
         accuracy_sections(accuracy, images),
         projector_section(projectors),
