@@ -40,6 +40,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <exception>
 #include <functional>
 #include <iterator>
 #include <map>
@@ -1641,14 +1642,31 @@ struct MeshState
     if (optimized >= 2)
     {
       parallel += static_cast<vtkIdType>(count);
+      // An exception (std::bad_alloc) must not leave a worker thread: it is thrown again
+      // here, as the loop on this thread would have thrown it.
+      std::vector<std::exception_ptr> failed(count);
       vtkSMPTools::For(0, static_cast<vtkIdType>(count), 1,
         [&](vtkIdType first, vtkIdType end)
         {
           for (vtkIdType c = first; c < end; ++c)
           {
-            construct(static_cast<std::size_t>(c));
+            try
+            {
+              construct(static_cast<std::size_t>(c));
+            }
+            catch (...)
+            {
+              failed[static_cast<std::size_t>(c)] = std::current_exception();
+            }
           }
         });
+      for (const std::exception_ptr& failure : failed)
+      {
+        if (failure)
+        {
+          std::rethrow_exception(failure);
+        }
+      }
     }
     else
     {
