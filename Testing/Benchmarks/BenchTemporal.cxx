@@ -324,6 +324,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
     motion = masks ? masks->MotionRatio() : 0.0;
     state.SetIterationTime((clusterSeconds + projectorSeconds) / path.Frames);
   }
+  bench::SetThreads(1);
   double lifetime = 0.0;
   for (const auto& entry : born)
   {
@@ -348,7 +349,6 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
   }
   state.counters["clusters_per_frame"] = static_cast<double>(clusters) / frames;
   state.counters["cluster_ms"] = 1e3 * clusterSeconds / frames;
-  bench::SetThreads(1);
   state.counters["projector_ms"] = 1e3 * projectorSeconds / frames;
   // After the first frame, which builds the mesh's graph and normals.
   state.counters["cluster_ms_after_first"] =
@@ -391,8 +391,9 @@ double BoxAbout(const std::vector<toon::Vector3>& points, const std::array<doubl
     double high = -low;
     for (const toon::Vector3& q : points)
     {
-      low = std::min(low, toon::Dot(q, axisOfBox));
-      high = std::max(high, toon::Dot(q, axisOfBox));
+      const double d = toon::Dot(q, axisOfBox);
+      low = std::min(low, d);
+      high = std::max(high, d);
     }
     extents[k++] = high - low;
   }
