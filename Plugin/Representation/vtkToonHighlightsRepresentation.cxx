@@ -117,6 +117,11 @@ vtkToonHighlightsRepresentation::vtkToonHighlightsRepresentation()
     });
   this->Actor->SetMapper(internal.Full.Mapper);
   this->Actor->SetLODMapper(internal.LevelOfDetail.Mapper);
+  // vtkPVLODActor hands its shader property to the actor that draws on every render, null
+  // until someone asks for it; the drawing actor then makes a new one for the mapper, newer
+  // than the last shader build, so VTK rebuilt (and looked up) both toon programs every
+  // frame. Asked once here, the drawing actor keeps this one.
+  this->Actor->GetShaderProperty();
 }
 
 vtkToonHighlightsRepresentation::~vtkToonHighlightsRepresentation()

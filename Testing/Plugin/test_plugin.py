@@ -346,10 +346,13 @@ def main():
 
     # Along an orbit VTK's buffers are rebuilt at most once (ParaView sets the mapper up
     # after its first frame), and a frame sends less than one toon attribute whole (the
-    # filters' new blocks made every buffer be rebuilt on every frame).
+    # filters' new blocks made every buffer be rebuilt on every frame). The shader programs
+    # are not rebuilt at all (vtkPVLODActor gave the drawing actor a new shader property on
+    # every render, which made VTK rebuild both toon programs every frame).
     import toonhighlights.ToonHighlightsRendering  # noqa: F401  (the mapper's class)
     mapper = representation.GetMapper()
     buffers = mapper.GetBufferBuildCount()
+    shaders = mapper.GetShading().GetShaderBuildCount()
     points = first_block(clusters.GetOutputDataObject(0)).GetNumberOfPoints()
     sent = []
     for _ in range(8):
@@ -359,6 +362,9 @@ def main():
         sent.append(mapper.GetUploadedBytes() - uploaded)
     check(mapper.GetBufferBuildCount() - buffers <= 1,
           f"VTK's buffers rebuilt at most once ({mapper.GetBufferBuildCount() - buffers})")
+    check(mapper.GetShading().GetShaderBuildCount() == shaders,
+          f"no shader program rebuilt along the orbit "
+          f"({mapper.GetShading().GetShaderBuildCount() - shaders} builds in 8 frames)")
     check(0 < sorted(sent)[len(sent) // 2] < 4 * points,
           f"a frame sends the changed toon attributes only ({sorted(sent)} bytes, "
           f"{points} points)")
