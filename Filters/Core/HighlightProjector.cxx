@@ -313,21 +313,34 @@ double MeasureBelow(const std::vector<Vector3>& points, const BoxAxes& axes, dou
   };
   std::array<std::size_t, 6> at{};
   stop = points.size();
-  for (std::size_t i = 0; i < points.size(); ++i)
+  if (!points.empty())
   {
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+      low[k] = high[k] = Dot(points[0], axes[k]);
+    }
+    if (measure() >= bound)
+    {
+      stop = 0;
+      return std::numeric_limits<double>::infinity();
+    }
+  }
+  for (std::size_t i = 1; i < points.size(); ++i)
+  {
+    const std::array<double, 3> d = { Dot(points[i], axes[0]), Dot(points[i], axes[1]),
+      Dot(points[i], axes[2]) };
     bool grew = false;
     for (std::size_t k = 0; k < 3; ++k)
     {
-      const double d = Dot(points[i], axes[k]);
-      if (i == 0 || d < low[k]) // std::min(low, d) and std::max(high, d), NaN included
+      if (d[k] < low[k]) // std::min(low, d) and std::max(high, d), NaN included
       {
-        low[k] = d;
+        low[k] = d[k];
         at[2 * k] = i;
         grew = true;
       }
-      if (i == 0 || d > high[k])
+      if (d[k] > high[k])
       {
-        high[k] = d;
+        high[k] = d[k];
         at[2 * k + 1] = i;
         grew = true;
       }
@@ -418,6 +431,9 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   constexpr std::size_t Stoppers = 10; // kept after the six extremes
   std::size_t nextStopper = 0;
   std::array<Vector3, 9> around = directions(axes);
+  constexpr std::size_t Turns = 18; // each direction, both signs: j = 2 * direction + sign
+  constexpr std::size_t Ahead = 4;
+  std::array<BoxAxes, Turns> ahead{};
   for (int level = 0; level < 6; ++level) // 4, 2, 1, ... 1/8 degrees
   {
     const double step = 4.0 / static_cast<double>(1 << level);
@@ -431,30 +447,42 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
     for (int round = 0; round < 16; ++round)
     {
       bool improved = false;
-      for (std::size_t about = 0; about < 9; ++about)
+      // The round's turned boxes a few at a time ahead of their measures, all from the
+      // current box: their dependent chains of square roots and divisions then overlap. A
+      // box taken makes those ahead of it stale; they are turned again from it (the same
+      // operations as one at a time, so the same boxes).
+      std::size_t aheadTo = 0; // ahead[j] for j below this is turned from `axes`
+      for (std::size_t j = 0; j < Turns; ++j)
       {
-        for (const std::array<double, 2>& turn : turns)
+        if (j >= aheadTo)
         {
-          const BoxAxes candidate = rotated(axes, around[about], turn[0], turn[1]);
-          const double bound = best * (1.0 - 1e-12);
-          const double measure = MeasureBelow(points, candidate, bound, extremes, stop);
-          if (!(measure < bound))
+          aheadTo = std::min(j + Ahead, Turns);
+          for (std::size_t k = j; k < aheadTo; ++k)
           {
-            const std::size_t slot = extremes.size() + nextStopper;
-            if (stop > slot && stop < points.size())
-            {
-              std::swap(points[stop], points[slot]);
-              nextStopper = (nextStopper + 1) % Stoppers;
-            }
+            const std::array<double, 2>& turn = turns[k % 2];
+            ahead[k] = rotated(axes, around[k / 2], turn[0], turn[1]);
           }
-          else
+        }
+        const BoxAxes& candidate = ahead[j];
+        const double bound = best * (1.0 - 1e-12);
+        const double measure = MeasureBelow(points, candidate, bound, extremes, stop);
+        if (!(measure < bound))
+        {
+          const std::size_t slot = extremes.size() + nextStopper;
+          if (stop > slot && stop < points.size())
           {
-            ExtremesToFront(points, extremes);
-            axes = candidate;
-            around = directions(axes);
-            best = measure;
-            improved = true;
+            std::swap(points[stop], points[slot]);
+            nextStopper = (nextStopper + 1) % Stoppers;
           }
+        }
+        else
+        {
+          ExtremesToFront(points, extremes);
+          axes = candidate;
+          around = directions(axes);
+          best = measure;
+          improved = true;
+          aheadTo = j + 1;
         }
       }
       if (!improved)
