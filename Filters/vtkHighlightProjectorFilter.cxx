@@ -1586,9 +1586,6 @@ struct MeshState
     toon::Vector3 Axis{ 0, 0, 0 };
     toon::BoxAxes Computed{};
     toon::Projector Result;
-    /// Whether ComputeProjector runs CGAL's optimizer (OBB mode, no axis reused, no box
-    /// to refine): milliseconds.
-    bool Optimizes = false;
   };
 
   /**
@@ -1619,9 +1616,10 @@ struct MeshState
       reused += construction.Box.Axis ? 1 : 0;
       construction.FromPrincipalAxes = !construction.Box.Seed && !construction.Box.Axis &&
         reuse < 1.0 && this->Coherence.HasHistory();
-      construction.Optimizes =
+      // CGAL's optimizer (milliseconds): no axis to reuse, no box to refine.
+      const bool optimizes =
         !construction.Box.Axis && !construction.Box.Seed && !construction.FromPrincipalAxes;
-      optimized += construction.Optimizes ? 1 : 0;
+      optimized += optimizes ? 1 : 0;
     }
     const auto construct = [&](std::size_t c)
     {
