@@ -816,6 +816,147 @@ def targets_section(stages, accuracy):
         ["target", "mesh", "measured", ""], rows, ["---", "---", "---:", "---"])
 
 
+def goals_section(sources):
+    """Issues 14 and 18's goals, each against the run that measures it (`sources`: file name
+    -> (context, results)); a goal whose run is missing is left out."""
+    rows = []
+
+    def when(name):
+        date = (sources.get(name, ({}, []))[0] or {}).get("date", "")
+        return date[:10] if date else "—"
+
+    def verdict(ok):
+        return "**met**" if ok else "**not met**"
+
+    def add(issue, goal, measured, ok, name):
+        rows.append([issue, goal, measured, verdict(ok), when(name)])
+
+    steps = sources.get(TIMESTEPS_FILE, ({}, []))[1]
+    if steps:
+        # Goal 1: every mode, new coordinates and a reader's new arrays, one thread.
+        by_mesh = {}
+        for r in steps:
+            if r.parts[0] != "TimeStep" or r.parts[1] not in ("points", "reader") or r.threads != 1:
+                continue
+            mode, mesh = r.parts[2], r.parts[3]
+            camera = find(steps, "CameraMove", mode, mesh, threads=1)
+            if camera and camera.ms > 0:
+                worst = by_mesh.get(mesh)
+                if worst is None or r.ms / camera.ms > worst[0]:
+                    by_mesh[mesh] = (r.ms / camera.ms, mode, r.parts[1])
+        for mesh, (ratio, mode, how) in by_mesh.items():
+            add("18.1", "a time step (same cells) <= 2× a camera move, every mode",
+                "%s: worst %.2f× (%s, %s)" % (mesh, ratio, mode, how), ratio <= 2, TIMESTEPS_FILE)
+    setup = sources.get(SETUP_FILE, ({}, []))[1]
+    if setup:
+        largest = max((r for r in setup if r.parts[0] == "SetUp"), key=lambda r: r["points"],
+                      default=None)
+        if largest and largest["points"] >= 5e6:
+            mesh = largest.parts[-1]
+            projectors = ms(find(setup, "SetUp", "Projectors", mesh))
+            for mode in ("Exhaustive", "Exact"):
+                clusters = ms(find(setup, "SetUp", "Clusters", mode, mesh))
+                if clusters is not None and projectors is not None:
+                    total = (clusters + projectors) / 1000
+                    add("18.2", "set-up of a new 10M-point mesh <= 3 s, one core",
+                        "%s (%s points), %s: %.2f s" % (mesh, fmt_int(largest["points"]), mode,
+                                                        total), total <= 3, SETUP_FILE)
+    intensity = sources.get(INTENSITY_FILE, ({}, []))[1]
+    for mesh in meshes_of(intensity, "Intensity"):
+        one = find(intensity, "Intensity", "float", mesh, threads=1)
+        two = find(intensity, "Intensity", "float", mesh, threads=2)
+        if one and one["points"] >= 5e5:
+            per_million = one.ms * 1e6 / one["points"]
+            add("18.3", "Eq. (1) on every point <= 5 ms per 1M points, one core",
+                "%s: %.2f ms per 1M" % (mesh, per_million), per_million <= 5, INTENSITY_FILE)
+            if two and two.ms > 0:
+                add("18.3", "… >= 1.8× faster on two cores",
+                    "%s: %.2f×" % (mesh, one.ms / two.ms), one.ms / two.ms >= 1.8,
+                    INTENSITY_FILE)
+    stages = sources.get(STAGES_FILE, ({}, []))[1]
+    for r in stages:
+        if r.parts[:2] != ["Frame", "Exact+MinRectangle"] or r.threads != 1:
+            continue
+        points = r["points"]
+        mesh = r.parts[2]
+        floor = find(stages, "Frame", "PassThrough", mesh, threads=1)
+        floor_text = "; VTK's pipeline alone %s ms" % fmt_ms(floor.ms) if floor else ""
+        if 5e5 <= points <= 2e6:
+            add("18.4", "a frame (clusters + projectors), Exact, <= 1 ms at 1M points",
+                "%s: %s ms%s" % (mesh, fmt_ms(r.ms), floor_text), r.ms <= 1, STAGES_FILE)
+        elif 300 <= points <= 6000:
+            add("18.4", "… <= 0.05 ms at the paper's sizes (300–6,000 vertices)",
+                "%s: %s ms%s" % (mesh, fmt_ms(r.ms), floor_text), r.ms <= 0.05, STAGES_FILE)
+    render = sources.get(RENDER_FILE, ({}, []))[1]
+    for mesh in meshes_of(render, "Render"):
+        phong = find(render, "Render", "Phong", mesh)
+        toon = find(render, "Render", "Toon+star", mesh)
+        if phong and toon and phong.ms > 0:
+            add("18.5", "the toon frame <= 1.2× VTK's Phong frame",
+                "%s: %.2f×" % (mesh, toon.ms / phong.ms), toon.ms <= 1.2 * phong.ms, RENDER_FILE)
+    paraview = os.path.join(sources.get("directory", ""), PARAVIEW_FILE)
+    if os.path.exists(paraview):
+        with open(paraview) as f:
+            for r in json.load(f).get("results", []):
+                if r.get("Surface") and r.get("Toon Highlights"):
+                    ratio = r["Toon Highlights"] / r["Surface"]
+                    rows.append(["18.5", "ParaView: an orbit with Toon Highlights (defaults) "
+                                 "<= 1.3× Surface", "%s: %.2f×" % (r["mesh"], ratio),
+                                 verdict(ratio <= 1.3), "(`bench-paraview.json`)"])
+    temporal = sources.get(TEMPORAL_FILE, ({}, []))[1]
+    coherent1 = [r for r in temporal if r.parts[0] == "Temporal" and len(r.parts) >= 5
+                 and r.parts[1] == "orbit1" and r.parts[3] == "coherent"]
+    if coherent1:
+        worst_p95 = max(coherent1, key=lambda r: r["turn_p95"])
+        worst_max = max(coherent1, key=lambda r: r["turn_max"])
+        add("14", "up-vector turn at 1° per frame: p95 <= 2°",
+            "worst %.2f° (%s, %s)" % (worst_p95["turn_p95"], worst_p95.parts[4],
+                                      worst_p95.parts[2]), worst_p95["turn_p95"] <= 2,
+            TEMPORAL_FILE)
+        add("14", "… max <= 10°", "worst %.2f° (%s, %s)" % (
+            worst_max["turn_max"], worst_max.parts[4], worst_max.parts[2]),
+            worst_max["turn_max"] <= 10, TEMPORAL_FILE)
+        flicker = {}
+        for r in coherent1:
+            if r.parts[2] in ("OBB", "MinRectangle") and r["flicker_ratio"] > 0:
+                flicker.setdefault(r.parts[4], []).append(r)
+        for mesh, runs in flicker.items():
+            add("14", "flicker ratio <= 1 at 1° per frame (OBB, MinRectangle)",
+                "%s: %s (motion ratio %s)" % (
+                    mesh, " / ".join("%.2f" % r["flicker_ratio"] for r in runs),
+                    " / ".join("%.2f" % r["motion_ratio"] for r in runs)),
+                all(r["flicker_ratio"] <= 1 for r in runs), TEMPORAL_FILE)
+        for r in coherent1:
+            if r.parts[2] != "OBB":
+                continue
+            mesh = r.parts[4]
+            for variant, label in (("coherent", "one thread"), ("coherent2threads", "two threads")):
+                obb = next((o for o in temporal if o.parts[:5] == ["Temporal", "orbit1", "OBB",
+                                                                 variant, mesh]), None)
+                rect = next((o for o in temporal if o.parts[:5] == [
+                    "Temporal", "orbit1", "MinRectangle", variant, mesh]), None)
+                if obb and rect and rect["projector_ms"] > 0:
+                    ratio = obb["projector_ms"] / rect["projector_ms"]
+                    add("14", "OBB per frame <= 2× MinRectangle, whole 1° orbit (%s)" % label,
+                        "%s: %.2f×" % (mesh, ratio), ratio <= 2, TEMPORAL_FILE)
+    reuse = [r for r in temporal if r.parts[0] == "ObbReuse" and "box_angle_p95" in r.counters]
+    if reuse:
+        within = [r for r in reuse if r["box_angle_p95"] <= 1]
+        outside = ", ".join("%s %s %.1f°" % (r.parts[2], r.parts[1], r["box_angle_p95"])
+                            for r in reuse if r["box_angle_p95"] > 1)
+        add("14", "OBB's up vector within 1° of a fresh OBB (p95 per path)",
+            "%d of %d paths%s" % (len(within), len(reuse), "; above: " + outside if outside
+                                  else ""), len(within) == len(reuse), TEMPORAL_FILE)
+    if not rows:
+        return ""
+    return ("## Issues 14 and 18: the goals, as measured\n\n"
+            "Each goal against the run that measures it (*run*: that benchmark's date; the "
+            "sections below give the whole tables). Issue 18 goal 6 (a 10M-point mesh within "
+            "4 GB in the CLI and in pvbatch) is measured by hand with `/usr/bin/time` (README, "
+            "*Benchmarks*).\n\n" + table(["issue", "goal", "measured", "", "run"], rows,
+                                          ["---", "---", "---", "---", "---"]))
+
+
 def machine_section(directory, context, elapsed):
     machine = {}
     path = os.path.join(directory, MACHINE_FILE)
@@ -1028,11 +1169,11 @@ def main(argv):
     context, stages = load(source, STAGES_FILE)
     _, accuracy = load(source, ACCURACY_FILE)
     _, projectors = load(source, PROJECTORS_FILE)
-    _, render = load(source, RENDER_FILE)
-    _, temporal = load(source, TEMPORAL_FILE)
-    _, steps = load(source, TIMESTEPS_FILE)
-    _, intensity = load(source, INTENSITY_FILE)
-    _, setup = load(source, SETUP_FILE)
+    render_context, render = load(source, RENDER_FILE)
+    temporal_context, temporal = load(source, TEMPORAL_FILE)
+    steps_context, steps = load(source, TIMESTEPS_FILE)
+    intensity_context, intensity = load(source, INTENSITY_FILE)
+    setup_context, setup = load(source, SETUP_FILE)
     if not (stages or accuracy or projectors or render or temporal or steps or intensity or
             setup):
         fail("%s: no benchmark results in any of the JSON files" % source)
@@ -1042,6 +1183,12 @@ def main(argv):
         "JSON); do not edit by hand. The benchmarks are in `Testing/Benchmarks/`.\n",
         machine_section(source, context or {}, elapsed),
         targets_section(stages, accuracy),
+        goals_section({"directory": source, STAGES_FILE: (context, stages),
+                       RENDER_FILE: (render_context, render),
+                       TEMPORAL_FILE: (temporal_context, temporal),
+                       TIMESTEPS_FILE: (steps_context, steps),
+                       INTENSITY_FILE: (intensity_context, intensity),
+                       SETUP_FILE: (setup_context, setup)}),
         "### Threads\n\nParaView 5.11's VTK builds vtkSMPTools with the *Sequential* backend "
         "as the default: `vtkSMPTools::Initialize(2)` alone changes nothing. The filters now "
         "switch it to STDThread on their first execution unless the application chose a "

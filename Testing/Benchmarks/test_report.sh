@@ -34,6 +34,25 @@ for heading in "## Targets" "## Per-frame cost of each stage" "### VTK's peers o
   "## Set-up on a new mesh against its size" "### Memory the filters hold between executions"; do
   grep -qF "$heading" "$md" || fail "performance.md lacks '$heading'"
 done
+# The goals table: a row per measured goal, its verdict that of the figure in it.
+grep -qF "## Issues 14 and 18: the goals, as measured" "$md" || fail "performance.md lacks the goals"
+grep -qE "^\| 18\.5 \| the toon frame <= 1\.2× VTK's Phong frame \| " "$md" ||
+  fail "no goal row for the toon frame against Phong"
+# Each row with one figure: its verdict is the goal's comparison (<= or >= a bound) of it
+# (a figure within 1% of its bound may be rounded onto it: not judged).
+awk -F'|' '$2 ~ /^ 1[48]/ && $3 ~ /[<>]= [0-9.]+/ && $4 !~ / \/ | of / {
+  match($3, /[<>]= [0-9.]+/); bound = substr($3, RSTART + 3, RLENGTH - 3) + 0
+  above = substr($3, RSTART, 1) == ">"
+  match($4, /(: |worst )[0-9.]+/); figure = substr($4, RSTART, RLENGTH)
+  sub(/^(: |worst )/, "", figure); figure += 0
+  met = ($5 ~ /\*\*met\*\*/); ok = above ? figure >= bound : figure <= bound
+  if (figure - bound < 0.01 * bound && bound - figure < 0.01 * bound) next # rounded to it
+  checked++
+  if (ok != met) { print "wrong verdict:" $0; bad = 1 } }
+  END { if (checked < 5) { print "only " checked " goal rows checked"; bad = 1 }; exit bad }' "$md" ||
+  fail "a goal row's verdict contradicts its figure"
+grep -qE '^\| 14 \| up-vector turn at 1° per frame: p95 <= 2° \| worst [0-9.]+° ' "$md" ||
+  fail "no goal row for the up-vector turn"
 # Table rows of the smoke meshes, with numbers in them.
 grep -qE '^\| sphere\.1000 \| 901 \| [0-9.]+ \|' "$md" || fail "no stage row for sphere.1000"
 grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "$md" ||
