@@ -198,6 +198,7 @@ struct MeshState
 {
   // What the data below was built from.
   vtkMTimeType PointsTime = 0;
+  vtkMTimeType PointArrayTime = 0; ///< the points' data array's, at RecordInput
   vtkWeakPointer<vtkCellArray> Polys;
   vtkWeakPointer<vtkCellArray> Strips;
   vtkMTimeType CellsTime = 0;
@@ -404,6 +405,7 @@ struct MeshState
     vtkDataArray* normals = input->GetPointData()->GetNormals();
     this->NumberOfPoints = input->GetNumberOfPoints();
     this->PointsTime = input->GetPoints()->GetMTime();
+    this->PointArrayTime = input->GetPoints()->GetData()->GetMTime();
     this->Polys = input->GetPolys();
     this->Strips = input->GetStrips();
     this->CellsTime = CellsTimeOf(input);
@@ -637,12 +639,14 @@ struct MeshState
    * normals changed over the same cells (a time step: the same cell arrays, or others with
    * the same fingerprint), keeps the graph's adjacency, the patch partition and the frame to
    * frame state (coherence, tracks) and refits the rest, as a fresh build would make it;
-   * otherwise rebuilds everything. False (and `error`) when the connectivity is unusable.
-   * `built` and `refitted` count the two. New normals are finished by FinishNormals()
-   * (distributed, after the pieces summed their shared points').
+   * otherwise rebuilds everything. A time step whose points (and input normals) are new
+   * arrays with the values of the last (a fixed mesh, a field changing over it) keeps
+   * everything and views the new arrays. False (and `error`) when the connectivity is
+   * unusable. `built`, `refitted` and `kept` count the three. New normals are finished by
+   * FinishNormals() (distributed, after the pieces summed their shared points').
    */
-  bool Update(
-    vtkPolyData* input, bool distributed, std::string* error, vtkIdType& built, vtkIdType& refitted)
+  bool Update(vtkPolyData* input, bool distributed, std::string* error, vtkIdType& built,
+    vtkIdType& refitted, vtkIdType& kept)
   {
     if (this->Holds(input) && this->Distributed == distributed)
     {
@@ -655,6 +659,12 @@ struct MeshState
       sameArrays ? this->CellsFingerprint : vtkToonPolygons::Fingerprint(input);
     if (counted && fingerprint == this->CellsFingerprint)
     {
+      if (!distributed && this->SameGeometry(input))
+      {
+        this->Rebind(input, fingerprint);
+        ++kept;
+        return true;
+      }
       this->Refit(input, fingerprint);
       ++refitted;
       return true;
@@ -688,6 +698,47 @@ struct MeshState
     this->Edges = this->Graph.EdgeLengths(this->PointValues());
     this->RecordInput(input, fingerprint);
     return true;
+  }
+
+  /**
+   * Whether `input`'s points and normals are other arrays with the values this state was
+   * made from (viewed, so still held): the input's normals then, or computed normals
+   * (made from the same points over the same cells) both times.
+   */
+  bool SameGeometry(vtkPolyData* input) const
+  {
+    // The arrays viewed must hold what they held then (not rewritten in place since).
+    if (!this->ViewedPoints || this->ViewedPoints->GetMTime() != this->PointArrayTime ||
+      !vtkToonSameValues(this->ViewedPoints, input->GetPoints()->GetData()))
+    {
+      return false;
+    }
+    vtkDataArray* normals = UsableNormals(input);
+    if (!normals)
+    {
+      return !this->ViewedNormals && this->ComputedNormals;
+    }
+    return this->ViewedNormals && this->ViewedNormals->GetMTime() == this->NormalsTime &&
+      vtkToonSameValues(this->ViewedNormals, normals);
+  }
+
+  /// Update's time step of a mesh that did not move: the new arrays viewed, nothing made.
+  void Rebind(vtkPolyData* input, std::uint64_t fingerprint)
+  {
+    this->ViewedPoints = input->GetPoints()->GetData();
+    if (vtkDataArray* normals = UsableNormals(input))
+    {
+      this->ViewedNormals = normals;
+    }
+    // What was made from the point values stays made.
+    const bool floats = this->FloatShadingMade;
+    const bool sampled = this->PositionSampledTime == this->PointsTime;
+    this->RecordInput(input, fingerprint);
+    this->FloatShadingMade = floats;
+    if (sampled)
+    {
+      this->PositionSampledTime = this->PointsTime;
+    }
   }
 
   /// Update's time step: new points or normals on the same graph.
@@ -2111,8 +2162,8 @@ bool vtkHighlightClusterFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* out
   if (numberOfPoints > 0)
   {
     cache = &this->Internal->Meshes.Find(input, vtkToonTimeStep(outputVector, input));
-    updated = cache->Update(
-      input, pieces.Distributed(), &error, this->MeshBuildCount, this->MeshRefitCount);
+    updated = cache->Update(input, pieces.Distributed(), &error, this->MeshBuildCount,
+      this->MeshRefitCount, this->MeshKeptCount);
     if (!updated)
     {
       vtkErrorMacro(<< error);

@@ -373,6 +373,18 @@ public:
     return this->MeshRefitCount;
   }
 
+  /**
+   * How many time steps kept the per-mesh data as it was: new point (and normal) arrays
+   * holding the values of the step before, over the same connectivity, as a reader
+   * delivers a fixed mesh with a field changing over it. Nothing is made again (the new
+   * arrays are compared byte for byte, then read in place); counted apart from the refits.
+   * Not on the MPI engine's distributed pieces, which refit together.
+   */
+  vtkIdType GetMeshKeptCount() const
+  {
+    return this->MeshKeptCount;
+  }
+
   /// Includes the lights, and the camera and prop where Eq. (1) depends on them (position,
   /// focal point, view up, projection; the prop's matrix).
   vtkMTimeType GetMTime() override;
@@ -408,6 +420,7 @@ protected:
   vtkIdType NumberOfShadedPoints = 0;
   vtkIdType MeshBuildCount = 0;
   vtkIdType MeshRefitCount = 0;
+  vtkIdType MeshKeptCount = 0;
 
 private:
   vtkHighlightClusterFilter(const vtkHighlightClusterFilter&) = delete;

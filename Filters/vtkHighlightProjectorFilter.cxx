@@ -282,14 +282,22 @@ public:
     {
       return;
     }
-    this->Scans = queries > ScansBeforeGrid ? ScansBeforeGrid : 0;
+    vtkDataArray* data = points->GetData();
+    // Other points with the values of these (a time step of a mesh that did not move):
+    // the grid and any copy stay, the queries read the new array.
+    const bool same = this->Points && points != this->Points.Get() &&
+      this->Points->GetMTime() == this->Time && vtkToonSameValues(this->Points->GetData(), data);
     this->Points = points;
     this->Time = points->GetMTime();
-    this->Count = points->GetNumberOfPoints();
-    this->GridMade = false;
-    this->Grid = toon::PointGrid();
-    this->Copy.clear();
-    vtkDataArray* data = points->GetData();
+    if (!same)
+    {
+      ++this->Changes;
+      this->Scans = queries > ScansBeforeGrid ? ScansBeforeGrid : 0;
+      this->Count = points->GetNumberOfPoints();
+      this->GridMade = false;
+      this->Grid = toon::PointGrid();
+      this->Copy.clear();
+    }
     this->Floats = nullptr;
     this->Doubles = nullptr;
     if (auto* floats = vtkFloatArray::FastDownCast(data))
@@ -300,6 +308,11 @@ public:
     if (auto* doubles = vtkDoubleArray::FastDownCast(data))
     {
       this->Doubles = doubles->GetPointer(0);
+      return;
+    }
+    if (same)
+    {
+      this->Doubles = this->Copy.data();
       return;
     }
     this->Copy.resize(3 * static_cast<std::size_t>(this->Count));
@@ -351,6 +364,9 @@ public:
       : toon::Vector3{ this->Doubles[i], this->Doubles[i + 1], this->Doubles[i + 2] };
   }
 
+  /// Counts the changes of the point values Update saw (not a new array of the same ones).
+  std::uint64_t Version() const { return this->Changes; }
+
   /// Held by nobody else, the points belong to no mesh any more.
   bool Orphaned() const { return this->Points && this->Points->GetReferenceCount() == 1; }
 
@@ -391,6 +407,7 @@ private:
   mutable int Scans = 0;
   vtkSmartPointer<vtkPoints> Points;
   vtkMTimeType Time = 0;
+  std::uint64_t Changes = 0;
   vtkIdType Count = 0;
   const float* Floats = nullptr;
   const double* Doubles = nullptr;
@@ -2161,8 +2178,9 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   const toon::CoherenceParameters coherence = this->Coherence();
   const toon::PatternTransform global = this->GlobalTransform();
   const double reuse = coherent ? this->ObbReuseOverlap : 1.0;
+  // The boxes stay while the point values do (a time step of a mesh that did not move).
+  cache.Boxes.Begin(&cache.Nearby, cache.Nearby.Version(), parameters);
   vtkPoints* points = input->GetPoints();
-  cache.Boxes.Begin(points, points->GetMTime(), parameters);
   const int neighbors = this->UpVectorMode == Curvature ? this->CurvatureNeighbors : 0;
   ProjectorTable placed;
   std::vector<toon::ClusterGeometry> clusters;

@@ -30,6 +30,7 @@
 #define vtkToonMeshCache_h
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkPoints.h"
@@ -41,6 +42,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <memory>
 #include <vector>
 
@@ -61,6 +63,29 @@ inline double vtkToonTimeStep(vtkInformationVector* outputVector, vtkDataObject*
   return info && info->Has(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     ? info->Get(vtkStreamingDemandDrivenPipeline::UPDATE_TIME_STEP())
     : std::nan("");
+}
+
+/**
+ * Whether `next` holds the bytes of `previous`, another array: the same value type,
+ * tuples and components, both contiguous, their memory equal. A reader's time step of a
+ * mesh that does not move (a field changing over a fixed mesh, the common simulation
+ * output) delivers new point arrays with the values of the step before; what was made
+ * from those values can be kept. The same array (values possibly rewritten in place) and
+ * null arrays are not the same values.
+ */
+inline bool vtkToonSameValues(vtkDataArray* previous, vtkDataArray* next)
+{
+  if (!previous || !next || previous == next || previous->GetDataType() != next->GetDataType() ||
+    previous->GetNumberOfTuples() != next->GetNumberOfTuples() ||
+    previous->GetNumberOfComponents() != next->GetNumberOfComponents() ||
+    !previous->HasStandardMemoryLayout() || !next->HasStandardMemoryLayout())
+  {
+    return false;
+  }
+  const auto bytes = static_cast<std::size_t>(previous->GetNumberOfValues()) *
+    static_cast<std::size_t>(previous->GetDataTypeSize());
+  return bytes == 0 ||
+    std::memcmp(previous->GetVoidPointer(0), next->GetVoidPointer(0), bytes) == 0;
 }
 
 template <typename Entry>

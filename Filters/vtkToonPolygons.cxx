@@ -4,9 +4,15 @@
 #include "vtkCellArray.h"
 #include "vtkDataSetAttributes.h"
 #include "vtkPolyData.h"
+#include "vtkSMPTools.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkWeakPointer.h"
 
 #include <algorithm>
+#include <array>
+#include <cstdint>
+#include <mutex>
+#include <vector>
 
 namespace
 {
@@ -50,28 +56,59 @@ struct WordHash
 
   void Add(std::uint64_t word) { this->State = Mix(this->State, word); }
 
-  template <typename Array>
-  void AddValues(Array* array)
+  /// The hash of values [begin, end) from `seed`, in four lanes.
+  template <typename Value>
+  static std::uint64_t Chunk(
+    const Value* values, vtkIdType begin, vtkIdType end, std::uint64_t seed)
   {
-    const auto* values = array->GetPointer(0);
-    const vtkIdType count = array->GetNumberOfValues();
-    std::uint64_t lanes[4] = { this->State, this->State + 1, this->State + 2, this->State + 3 };
-    vtkIdType k = 0;
-    for (; k + 4 <= count; k += 4)
+    std::uint64_t lanes[4] = { seed, seed + 1, seed + 2, seed + 3 };
+    vtkIdType k = begin;
+    for (; k + 4 <= end; k += 4)
     {
       for (int lane = 0; lane < 4; ++lane)
       {
         lanes[lane] = Mix(lanes[lane], static_cast<std::uint64_t>(values[k + lane]));
       }
     }
-    for (; k < count; ++k)
+    for (; k < end; ++k)
     {
       lanes[0] = Mix(lanes[0], static_cast<std::uint64_t>(values[k]));
     }
-    this->Add(static_cast<std::uint64_t>(count));
+    std::uint64_t folded = seed;
     for (std::uint64_t lane : lanes)
     {
-      this->Add(lane);
+      folded = Mix(folded, lane);
+    }
+    return folded;
+  }
+
+  /**
+   * The array's values in chunks of ChunkValues, hashed apart (on vtkSMPTools' threads
+   * from a few chunks on: the hash is bound by its multiplications) and folded in order:
+   * the same value on any number of threads.
+   */
+  template <typename Array>
+  void AddValues(Array* array)
+  {
+    constexpr vtkIdType ChunkValues = vtkIdType(1) << 16;
+    const auto* values = array->GetPointer(0);
+    const vtkIdType count = array->GetNumberOfValues();
+    const vtkIdType chunks = (count + ChunkValues - 1) / ChunkValues;
+    std::vector<std::uint64_t> hashes(static_cast<std::size_t>(chunks));
+    const std::uint64_t seed = this->State;
+    vtkSMPTools::For(0, chunks, chunks >= 8 ? 1 : chunks,
+      [&](vtkIdType first, vtkIdType last)
+      {
+        for (vtkIdType c = first; c < last; ++c)
+        {
+          hashes[static_cast<std::size_t>(c)] = Chunk(values, c * ChunkValues,
+            std::min(count, (c + 1) * ChunkValues), Mix(seed, static_cast<std::uint64_t>(c)));
+        }
+      });
+    this->Add(static_cast<std::uint64_t>(count));
+    for (const std::uint64_t hash : hashes)
+    {
+      this->Add(hash);
     }
   }
 
@@ -125,12 +162,60 @@ void vtkToonPolygons::Collect(vtkPolyData* mesh)
     });
 }
 
+namespace
+{
+/// A fingerprint made, known by the cell arrays and their modification times.
+struct Remembered
+{
+  vtkWeakPointer<vtkCellArray> Polys;
+  vtkWeakPointer<vtkCellArray> Strips;
+  vtkMTimeType PolysTime = 0;
+  vtkMTimeType StripsTime = 0;
+  vtkIdType Points = -1;
+  std::uint64_t Value = 0;
+};
+
+/// The last few fingerprints (the filters of one pipeline ask for the same arrays').
+struct Memory
+{
+  std::mutex Mutex;
+  std::array<Remembered, 4> Entries;
+  std::size_t Next = 0;
+};
+
+Memory& Fingerprints()
+{
+  static Memory memory;
+  return memory;
+}
+}
+
 std::uint64_t vtkToonPolygons::Fingerprint(vtkPolyData* mesh)
 {
+  vtkCellArray* polys = mesh->GetPolys();
+  vtkCellArray* strips = mesh->GetStrips();
+  const vtkIdType points = mesh->GetNumberOfPoints();
+  Memory& memory = Fingerprints();
+  {
+    const std::lock_guard<std::mutex> lock(memory.Mutex);
+    for (const Remembered& entry : memory.Entries)
+    {
+      if (entry.Polys.Get() == polys && entry.Strips.Get() == strips && polys &&
+        entry.PolysTime == polys->GetMTime() && entry.StripsTime == strips->GetMTime() &&
+        entry.Points == points)
+      {
+        return entry.Value;
+      }
+    }
+  }
   WordHash hash;
-  hash.Add(static_cast<std::uint64_t>(mesh->GetNumberOfPoints()));
-  hash.AddCells(mesh->GetPolys());
-  hash.AddCells(mesh->GetStrips());
+  hash.Add(static_cast<std::uint64_t>(points));
+  hash.AddCells(polys);
+  hash.AddCells(strips);
+  const std::lock_guard<std::mutex> lock(memory.Mutex);
+  memory.Entries[memory.Next] =
+    Remembered{ polys, strips, polys->GetMTime(), strips->GetMTime(), points, hash.State };
+  memory.Next = (memory.Next + 1) % memory.Entries.size();
   return hash.State;
 }
 

@@ -51,7 +51,9 @@ struct vtkToonPolygons
    * the same fingerprint are taken to have the same cells: a time step that moves the points
    * of the same cells (what a reader delivers as new arrays every step) is recognised by it,
    * and the graph, patches and polygon links are kept. A different mesh colliding has odds of
-   * about 2^-64. O(cells), a few milliseconds per million cells.
+   * about 2^-64. O(cells), a few milliseconds per million cells (on vtkSMPTools' threads:
+   * the same value on any number). The last few are remembered by the cell arrays and their
+   * modification times, so the filters of one pipeline hash a time step's new arrays once.
    */
   static std::uint64_t Fingerprint(vtkPolyData* mesh);
 

@@ -847,6 +847,16 @@ def goals_section(sources):
         for mesh, (ratio, mode, how) in by_mesh.items():
             add("18.1", "a time step (same cells) <= 2× a camera move, every mode",
                 "%s: worst %.2f× (%s, %s)" % (mesh, ratio, mode, how), ratio <= 2, TIMESTEPS_FILE)
+        # The reader's case of a mesh that does not move (new arrays, the same values).
+        fixed = {}
+        for r in steps:
+            if r.parts[:2] == ["TimeStep", "fixed"] and r.threads == 1:
+                camera = find(steps, "CameraMove", r.parts[2], r.parts[3], threads=1)
+                if camera and camera.ms > 0 and r.ms / camera.ms > fixed.get(r.parts[3], (0,))[0]:
+                    fixed[r.parts[3]] = (r.ms / camera.ms, r.parts[2])
+        for mesh, (ratio, mode) in fixed.items():
+            add("18.1", "… a fixed mesh's step (new arrays, the same values), every mode",
+                "%s: worst %.2f× (%s)" % (mesh, ratio, mode), ratio <= 2, TIMESTEPS_FILE)
     setup = sources.get(SETUP_FILE, ({}, []))[1]
     if setup:
         largest = max((r for r in setup if r.parts[0] == "SetUp"), key=lambda r: r["points"],
@@ -991,7 +1001,11 @@ def timesteps_section(steps, intensity):
                   "*reader*: a time series (a new vtkPolyData with new points and new cell "
                   "arrays of the same connectivity each step, chosen by the pipeline's "
                   "UPDATE_TIME_STEP); *remesh*: the cells listed in another order each step (a "
-                  "new topology: the full rebuild). The steps carry no normals (the filter "
+                  "new topology: the full rebuild); *fixed mesh*: a time series of a mesh that "
+                  "does not move, a field changing over it (new points with the values of the "
+                  "step before, new cell arrays of the same connectivity, a new point scalar "
+                  "array: nothing is made again, the new arrays are compared and read in "
+                  "place). The steps carry no normals (the filter "
                   "computes them). *ratio*: the time step over the camera move. *light kit*: "
                   "the camera move under VTK's light kit (ParaView's default lights: five "
                   "searches merged into one set of arrays), one core.\n")
@@ -1009,14 +1023,16 @@ def timesteps_section(steps, intensity):
                     kit = find(steps, "CameraMove", "LightKit", mode, mesh, threads=threads)
                     row = [mesh, mode, str(threads), fmt_int(camera["points"]), fmt_ms(ms(camera)),
                            fmt_ms(ms(kit)) if kit else "—"]
-                    for how in ("points", "reader", "remesh"):
+                    for how in ("points", "reader", "remesh", "fixed"):
                         step = find(steps, "TimeStep", how, mode, mesh, threads=threads)
-                        row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera))))
+                        row.append("%s (%s)" % (fmt_ms(ms(step)), fmt_ratio(ms(step), ms(camera)))
+                                   if step else "—")
                     rows.append(row)
         md.append(table(["mesh", "search", "threads", "points", "camera move ms",
                          "light kit ms", "points ms (ratio)", "reader ms (ratio)",
-                         "remesh ms (ratio)"], rows,
-                        ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:", "---:"]))
+                         "remesh ms (ratio)", "fixed mesh ms (ratio)"], rows,
+                        ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
+                         "---:"]))
     md.append("### Eq. (1) on every point: double against the float pass\n")
     if not intensity:
         md.append("No `%s` in this run.\n" % INTENSITY_FILE)

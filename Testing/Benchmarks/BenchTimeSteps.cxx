@@ -16,10 +16,15 @@
 //                                   points and new cell arrays, the same connectivity
 //   TimeStep/remesh/<mode>/<mesh>   the same series with the cells listed in another order at
 //                                   each step: the rebuild a new topology costs
+//   TimeStep/fixed/<mode>/<mesh>    a time series of a mesh that does not move, a field changing
+//                                   over it (the common simulation output): each step new
+//                                   points with the same values, new cell arrays of the same
+//                                   connectivity and a new point scalar array
 #include "BenchCommon.h"
 #include "ToonScene.h"
 
 #include "vtkCellArray.h"
+#include "vtkFloatArray.h"
 #include "vtkLightKit.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
@@ -46,6 +51,7 @@ struct Series
   std::vector<vtkSmartPointer<vtkPoints>> Points;
   vtkNew<toonscene::TimeSeriesSource> Read;     ///< new cells, same connectivity
   vtkNew<toonscene::TimeSeriesSource> Remeshed; ///< cells in another order
+  vtkNew<toonscene::TimeSeriesSource> Fixed;    ///< the same values in new arrays, a new field
   std::unique_ptr<bench::Scene> Scene;
 };
 
@@ -110,6 +116,25 @@ Series& SeriesFor(const bench::MeshCase& mesh)
     }
     remeshed->SetPolys(rotated);
     series->Remeshed->AddStep(remeshed);
+    // The mesh as loaded in new arrays, with a field of this step.
+    auto fixed = vtkSmartPointer<vtkPolyData>::New();
+    vtkNew<vtkPoints> same;
+    same->DeepCopy(series->Original);
+    fixed->SetPoints(same);
+    vtkNew<vtkCellArray> sameCells;
+    sameCells->DeepCopy(series->Base->GetPolys());
+    fixed->SetPolys(sameCells);
+    vtkNew<vtkFloatArray> field;
+    field->SetName("Pressure");
+    field->SetNumberOfTuples(n);
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      double x[3];
+      series->Original->GetPoint(p, x);
+      field->SetValue(p, static_cast<float>(std::sin(phase + 8.0 * (x[1] - center[1]) / size)));
+    }
+    fixed->GetPointData()->SetScalars(field);
+    series->Fixed->AddStep(fixed);
   }
   series->Scene = std::make_unique<bench::Scene>(series->Base);
   key = label;
@@ -122,6 +147,7 @@ void Counters(benchmark::State& state, bench::Scene& scene)
   state.counters["clusters"] = static_cast<double>(scene.Clusters->GetNumberOfClusters());
   state.counters["builds"] = static_cast<double>(scene.Clusters->GetMeshBuildCount());
   state.counters["refits"] = static_cast<double>(scene.Clusters->GetMeshRefitCount());
+  state.counters["kept"] = static_cast<double>(scene.Clusters->GetMeshKeptCount());
 }
 
 /// VTK's light kit (ParaView's default lights: five) or the scene's one key light.
@@ -200,8 +226,16 @@ void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::s
   }
   else
   {
-    scene.Clusters->SetInputConnection(
-      how == "reader" ? series.Read->GetOutputPort() : series.Remeshed->GetOutputPort());
+    toonscene::TimeSeriesSource* source = series.Remeshed;
+    if (how == "reader")
+    {
+      source = series.Read;
+    }
+    else if (how == "fixed")
+    {
+      source = series.Fixed;
+    }
+    scene.Clusters->SetInputConnection(source->GetOutputPort());
   }
   apply(0, false);
   int step = 0;
@@ -250,7 +284,7 @@ int main(int argc, char** argv)
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime();
         }
-        for (const char* how : { "points", "reader", "remesh" })
+        for (const char* how : { "points", "reader", "remesh", "fixed" })
         {
           auto* b = benchmark::RegisterBenchmark(
             std::string("TimeStep/").append(how).append("/").append(tail).c_str(), TimeStep, mesh,

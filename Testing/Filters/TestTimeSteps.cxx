@@ -76,8 +76,8 @@ void SetMode(vtkHighlightClusterFilter* filter, int mode)
 }
 
 /// The persistent pipeline against fresh filters on every step (same camera and light).
-void ExpectStepsLikeFreshFilters(
-  vtkPolyData* base, Delivery delivery, int mode, const std::vector<vtkPoints*>& steps)
+void ExpectStepsLikeFreshFilters(vtkPolyData* base, Delivery delivery, int mode,
+  const std::vector<vtkPoints*>& steps, vtkIdType kept = 0)
 {
   vtkNew<vtkPolyData> mesh;
   mesh->DeepCopy(base);
@@ -162,8 +162,18 @@ void ExpectStepsLikeFreshFilters(
   else
   {
     EXPECT_EQ(running.Clusters->GetMeshBuildCount(), 1);
-    EXPECT_EQ(running.Clusters->GetMeshRefitCount(), count);
+    EXPECT_EQ(running.Clusters->GetMeshRefitCount(), count - kept);
   }
+  EXPECT_EQ(running.Clusters->GetMeshKeptCount(), kept);
+}
+
+/// A copy of `points` in new arrays (the same values, the same type).
+vtkSmartPointer<vtkPoints> Copied(vtkPoints* points)
+{
+  auto copy = vtkSmartPointer<vtkPoints>::New();
+  copy->SetDataType(points->GetDataType());
+  copy->DeepCopy(points);
+  return copy;
 }
 }
 
@@ -191,6 +201,65 @@ TEST(TimeSteps, EveryStepEqualsFreshFiltersInEveryMode)
       }
     }
   }
+}
+
+TEST(TimeSteps, AMeshThatDoesNotMoveKeepsWhatItMade)
+{
+  // A reader's series of a fixed mesh (a field changing over it): each step new arrays with
+  // the values of the step before. Those steps keep the graph, normals and patches as they
+  // are (counted as kept, not refitted); a step that moves the points refits; a step that
+  // rewrites the same vtkPoints in place is never taken for unchanged. Every step's output
+  // is a fresh filter's on it, bit for bit.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(base);
+  vtkSmartPointer<vtkPoints> moved = Deformed(base, 1);
+  std::vector<vtkSmartPointer<vtkPoints>> kept = { Copied(base->GetPoints()),
+    Copied(base->GetPoints()), moved, Copied(moved), Copied(base->GetPoints()) };
+  std::vector<vtkPoints*> steps(kept.begin(), kept.end());
+  for (int mode : { vtkHighlightClusterFilter::Exhaustive, vtkHighlightClusterFilter::Exact,
+         vtkHighlightClusterFilter::Randomized })
+  {
+    // Kept: the two copies of the first points, the copy of the moved ones.
+    ExpectStepsLikeFreshFilters(base, Delivery::Reader, mode, steps, 3);
+    ExpectStepsLikeFreshFilters(base, Delivery::Stamped, mode, steps, 3);
+    ExpectStepsLikeFreshFilters(base, Delivery::Points, mode, steps, 0);
+  }
+}
+
+TEST(TimeSteps, AMeshThatDoesNotMoveKeepsItsBoxes)
+{
+  // OBB mode under temporal coherence: a step of new arrays with the same values keeps the
+  // box history (every cluster's box reused, CGAL's optimizer not run again); a step that
+  // moves the points does not reuse them.
+  vtkSmartPointer<vtkPolyData> base = toontest::LoadRealMesh("elephant");
+  ASSERT_TRUE(base);
+  vtkNew<toonscene::TimeSeriesSource> source;
+  std::vector<vtkSmartPointer<vtkPoints>> points = { Copied(base->GetPoints()),
+    Copied(base->GetPoints()), Deformed(base, 2) };
+  for (vtkPoints* step : points)
+  {
+    auto input = vtkSmartPointer<vtkPolyData>::New();
+    input->SetPoints(step);
+    input->SetPolys(toontest::ShiftedCells(base->GetPolys(), 0));
+    source->AddStep(input);
+  }
+  vtkNew<vtkPolyData> mesh;
+  mesh->DeepCopy(base);
+  toontest::FilterPipeline running(mesh, 20.0, 15.0);
+  running.Clusters->SetInputConnection(source->GetOutputPort());
+  running.Clusters->SetSearchModeToExact();
+  running.Projectors->SetUpVectorModeToOBB();
+  running.Projectors->UpdateTimeStep(0.0);
+  const vtkIdType clusters = running.Clusters->GetNumberOfClusters();
+  ASSERT_GT(clusters, 0);
+  EXPECT_EQ(running.Projectors->GetNumberOfReusedBoxes(), 0) << "the first step's boxes";
+  running.Projectors->UpdateTimeStep(1.0);
+  EXPECT_EQ(running.Clusters->GetMeshKeptCount(), 1);
+  EXPECT_EQ(running.Projectors->GetNumberOfReusedBoxes(), clusters) << "the same values";
+  running.Projectors->UpdateTimeStep(2.0);
+  EXPECT_EQ(running.Clusters->GetMeshRefitCount(), 1);
+  EXPECT_EQ(running.Projectors->GetNumberOfReusedBoxes(), 0) << "moved points";
+  EXPECT_EQ(running.Errors->Count, 0);
 }
 
 TEST(TimeSteps, PointsThatComeTogetherOrApartReweldTheGraph)
