@@ -1,6 +1,7 @@
 """A time series in ParaView with the Toon Highlights representation: each time step is a
 refit of the filters' mesh state (same cells, new points), not a rebuild, and the labels
-follow the deforming mesh.
+follow the deforming mesh; a series of a mesh that does not move (a field changing over
+it, coloured by that field) keeps the state as it is at every step.
 
 usage: pvbatch test_time_series.py PLUGIN MESH OUTPUT_DIR
 
@@ -15,7 +16,7 @@ import sys
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import (CreateView, LoadPlugin, OpenDataFile, Render, Show,
+from paraview.simple import (ColorBy, CreateView, LoadPlugin, OpenDataFile, Render, Show,
                              XMLPolyDataReader)
 from vtkmodules.numpy_interface import dataset_adapter as dsa
 from vtkmodules.vtkCommonDataModel import vtkPolyData
@@ -48,6 +49,57 @@ def write_series(mesh, output_dir):
         check(writer.Write() == 1, "wrote " + name)
         files.append(name)
     return files
+
+
+def write_fixed_series(mesh, output_dir):
+    """The mesh as it is at every step, with a point field "Pressure" of that step."""
+    base = dsa.WrapDataObject(mesh).Points
+    size = float(np.ptp(base[:, 1]))
+    files = []
+    for step in range(STEPS):
+        fixed = vtkPolyData()
+        fixed.DeepCopy(mesh)
+        fixed.GetPointData().SetNormals(None)
+        pressure = np.sin(0.9 * step + 7.0 * base[:, 1] / size)
+        dsa.WrapDataObject(fixed).PointData.append(pressure, "Pressure")
+        name = os.path.join(output_dir, "fixed_%d.vtp" % step)
+        writer = vtkXMLPolyDataWriter()
+        writer.SetFileName(name)
+        writer.SetInputData(fixed)
+        writer.SetDataModeToAscii()
+        check(writer.Write() == 1, "wrote " + name)
+        files.append(name)
+    return files
+
+
+def check_fixed_mesh(mesh, output_dir):
+    """Each step of the fixed mesh's series is kept: no build, no refit."""
+    series = XMLPolyDataReader(FileName=write_fixed_series(mesh, output_dir))
+    times = list(series.TimestepValues)
+    view = CreateView("RenderView")
+    view.ViewSize = [300, 300]
+    display = Show(series, view)
+    display.SetRepresentationType("Toon Highlights")
+    ColorBy(display, ("POINTS", "Pressure"))
+    view.ViewTime = times[0]
+    view.ResetCamera()
+    Render(view)
+    clusters = display.GetClientSideObject().GetActiveRepresentation().GetClusterFilter()
+    builds, refits = clusters.GetMeshBuildCount(), clusters.GetMeshRefitCount()
+    kept = clusters.GetMeshKeptCount()
+    for t in times[1:]:
+        view.ViewTime = t
+        Render(view)
+    print("fixed mesh: builds", clusters.GetMeshBuildCount(), "refits",
+          clusters.GetMeshRefitCount(), "kept", clusters.GetMeshKeptCount())
+    check(clusters.GetMeshBuildCount() == builds and clusters.GetMeshRefitCount() == refits,
+          "no step of the fixed mesh rebuilt or refitted the mesh state")
+    check(clusters.GetMeshKeptCount() - kept >= STEPS - 1,
+          f"each step of the fixed mesh kept it ({clusters.GetMeshKeptCount() - kept} did)")
+    scalars = dsa.WrapDataObject(clusters.GetOutputDataObject(0)).PointData["Pressure"]
+    arrays = getattr(scalars, "Arrays", [scalars])
+    check(any(a is not None and len(a) == mesh.GetNumberOfPoints() for a in arrays),
+          "the step's field reaches the representation")
 
 
 def main():
@@ -86,6 +138,7 @@ def main():
     check(clusters.GetMeshRefitCount() >= STEPS - 1,
           f"each time step refitted it ({clusters.GetMeshRefitCount()} refits)")
     check(labels[0] != labels[-1], "the intensities follow the deforming mesh")
+    check_fixed_mesh(mesh, output_dir)
     finish()
 
 
