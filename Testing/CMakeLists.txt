@@ -96,8 +96,10 @@ set_tests_properties(Hostile.Filters PROPERTIES FIXTURES_REQUIRED hostile)
 # Threads: the automatic STDThread backend and the same bytes on one and two threads (one
 # process per test: each sees the process's first execution).
 add_executable(TestThreads Filters/TestThreads.cxx Filters/FilterTestUtilities.cxx)
-target_link_libraries(TestThreads PRIVATE ToonHighlights::Filters ToonHighlightsScene
-  GTest::gtest_main VTK::CommonCore VTK::RenderingCore)
+# The module's private vtkToonPolygons (its connectivity fingerprint) and the core it uses.
+target_include_directories(TestThreads PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
+target_link_libraries(TestThreads PRIVATE ToonHighlights::Filters ToonHighlights::Core
+  ToonHighlightsScene GTest::gtest_main VTK::CommonCore VTK::FiltersSources VTK::RenderingCore)
 target_compile_definitions(TestThreads PRIVATE
   "TOONHIGHLIGHTS_MESH_DIR=\"${TOONHIGHLIGHTS_MESH_DIR}\"")
 add_dependencies(TestThreads ToonHighlightsMeshes)

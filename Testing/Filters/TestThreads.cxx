@@ -6,12 +6,14 @@
 #include "FilterTestUtilities.h"
 #include "vtkHighlightClusterFilter.h"
 #include "vtkHighlightProjectorFilter.h"
+#include "vtkToonPolygons.h"
 
 #include "vtkFieldData.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkSMPTools.h"
+#include "vtkSphereSource.h"
 
 #include <gtest/gtest.h>
 
@@ -114,4 +116,35 @@ TEST(Threads, OneAndTwoThreadsGiveTheSameBytes)
         << "mode " << mode << ": " << (one[a]->GetName() ? one[a]->GetName() : "?");
     }
   }
+}
+
+TEST(Threads, TheConnectivityFingerprintIsTheSameOnOneAndTwoThreads)
+{
+  // Hashed on the threads in fixed chunks (a mesh of more than eight): the same value on
+  // one thread and on two, for other arrays of the same cells; other cells differ.
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(300);
+  sphere->SetPhiResolution(300);
+  sphere->Update();
+  vtkPolyData* mesh = sphere->GetOutput();
+  ASSERT_GT(mesh->GetPolys()->GetNumberOfConnectivityIds(), 8 * 65536);
+  const auto copied = [mesh]
+  {
+    auto copy = vtkSmartPointer<vtkPolyData>::New();
+    copy->DeepCopy(mesh); // new cell arrays: not a remembered fingerprint
+    return copy;
+  };
+  ASSERT_TRUE(vtkSMPTools::SetBackend("Sequential"));
+  const std::uint64_t one = vtkToonPolygons::Fingerprint(copied());
+  ASSERT_TRUE(vtkSMPTools::SetBackend("STDThread"));
+  vtkSMPTools::Initialize(2);
+  vtkSmartPointer<vtkPolyData> other = copied();
+  EXPECT_EQ(vtkToonPolygons::Fingerprint(other), one);
+  vtkIdType size = 0;
+  const vtkIdType* ids = nullptr;
+  other->GetPolys()->GetCellAtId(1000, size, ids);
+  const std::vector<vtkIdType> turned = { ids[1], ids[2], ids[0] };
+  other->GetPolys()->ReplaceCellAtId(1000, size, turned.data());
+  other->GetPolys()->Modified(); // VTK's rule: who changes data says so (else remembered)
+  EXPECT_NE(vtkToonPolygons::Fingerprint(other), one) << "a cell's ids turned";
 }
