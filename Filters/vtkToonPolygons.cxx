@@ -41,8 +41,9 @@ void ForEachCell(vtkCellArray* cells, Visitor&& visit)
   }
 }
 
-/// Folds 64-bit words into a hash (splitmix64's multiply-xorshift mixing), four
-/// interleaved lanes so that the multiplications of neighbouring words overlap.
+/// Folds 64-bit words into a hash: splitmix64's multiply-xorshift mixing for single words;
+/// the arrays' bulk two words per 64 x 64 -> 128-bit multiplication (wyhash's folded
+/// multiply), in four interleaved lanes so that neighbouring multiplications overlap.
 struct WordHash
 {
   std::uint64_t State = 0x9e3779b97f4a7c15ULL;
@@ -54,20 +55,31 @@ struct WordHash
     return z * 0x94d049bb133111ebULL + 0x9e3779b97f4a7c15ULL;
   }
 
+  /// The two halves of a * b (128 bits) folded by exclusive or.
+  static std::uint64_t FoldedProduct(std::uint64_t a, std::uint64_t b)
+  {
+    const unsigned __int128 product = static_cast<unsigned __int128>(a) * b;
+    return static_cast<std::uint64_t>(product) ^ static_cast<std::uint64_t>(product >> 64U);
+  }
+
   void Add(std::uint64_t word) { this->State = Mix(this->State, word); }
 
-  /// The hash of values [begin, end) from `seed`, in four lanes.
+  /// The hash of values [begin, end) from `seed`, in four lanes of two words a step.
   template <typename Value>
   static std::uint64_t Chunk(
     const Value* values, vtkIdType begin, vtkIdType end, std::uint64_t seed)
   {
+    constexpr std::uint64_t First = 0xa0761d6478bd642fULL; // wyhash's secrets
+    constexpr std::uint64_t Second = 0xe7037ed1a0b428dbULL;
     std::uint64_t lanes[4] = { seed, seed + 1, seed + 2, seed + 3 };
     vtkIdType k = begin;
-    for (; k + 4 <= end; k += 4)
+    for (; k + 8 <= end; k += 8)
     {
-      for (int lane = 0; lane < 4; ++lane)
+      for (vtkIdType lane = 0; lane < 4; ++lane)
       {
-        lanes[lane] = Mix(lanes[lane], static_cast<std::uint64_t>(values[k + lane]));
+        const auto a = static_cast<std::uint64_t>(values[k + 2 * lane]);
+        const auto b = static_cast<std::uint64_t>(values[k + 2 * lane + 1]);
+        lanes[lane] = FoldedProduct(a ^ First ^ lanes[lane], b ^ Second);
       }
     }
     for (; k < end; ++k)
