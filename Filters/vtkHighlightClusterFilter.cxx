@@ -401,7 +401,6 @@ struct MeshState
   /// Remembers what the state now describes.
   void RecordInput(vtkPolyData* input, std::uint64_t fingerprint)
   {
-    this->FloatShadingMade = false; // new points or normals
     vtkDataArray* normals = input->GetPointData()->GetNormals();
     this->NumberOfPoints = input->GetNumberOfPoints();
     this->PointsTime = input->GetPoints()->GetMTime();
@@ -730,11 +729,10 @@ struct MeshState
     {
       this->ViewedNormals = normals;
     }
-    // What was made from the point values stays made.
-    const bool floats = this->FloatShadingMade;
+    // What was made from the point values stays made (the float copy is remade only after
+    // new normals, FinishNormals; the position samples are known by the points' time).
     const bool sampled = this->PositionSampledTime == this->PointsTime;
     this->RecordInput(input, fingerprint);
-    this->FloatShadingMade = floats;
     if (sampled)
     {
       this->PositionSampledTime = this->PointsTime;

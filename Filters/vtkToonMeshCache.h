@@ -44,6 +44,7 @@
 #include <cstdint>
 #include <cstring>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 /**
@@ -71,7 +72,8 @@ inline double vtkToonTimeStep(vtkInformationVector* outputVector, vtkDataObject*
  * mesh that does not move (a field changing over a fixed mesh, the common simulation
  * output) delivers new point arrays with the values of the step before; what was made
  * from those values can be kept. The same array (values possibly rewritten in place) and
- * null arrays are not the same values.
+ * null arrays are not the same values. The last answer is remembered by the two arrays and
+ * their modification times: the filters of one pipeline ask it of the same two arrays.
  */
 inline bool vtkToonSameValues(vtkDataArray* previous, vtkDataArray* next)
 {
@@ -82,10 +84,31 @@ inline bool vtkToonSameValues(vtkDataArray* previous, vtkDataArray* next)
   {
     return false;
   }
+  struct Answer
+  {
+    vtkWeakPointer<vtkDataArray> Previous;
+    vtkWeakPointer<vtkDataArray> Next;
+    vtkMTimeType PreviousTime = 0;
+    vtkMTimeType NextTime = 0;
+    bool Same = false;
+  };
+  static std::mutex mutex;
+  static Answer last;
+  {
+    const std::lock_guard<std::mutex> lock(mutex);
+    if (last.Previous.Get() == previous && last.Next.Get() == next &&
+      last.PreviousTime == previous->GetMTime() && last.NextTime == next->GetMTime())
+    {
+      return last.Same;
+    }
+  }
   const auto bytes = static_cast<std::size_t>(previous->GetNumberOfValues()) *
     static_cast<std::size_t>(previous->GetDataTypeSize());
-  return bytes == 0 ||
-    std::memcmp(previous->GetVoidPointer(0), next->GetVoidPointer(0), bytes) == 0;
+  const bool same =
+    bytes == 0 || std::memcmp(previous->GetVoidPointer(0), next->GetVoidPointer(0), bytes) == 0;
+  const std::lock_guard<std::mutex> lock(mutex);
+  last = Answer{ previous, next, previous->GetMTime(), next->GetMTime(), same };
+  return same;
 }
 
 template <typename Entry>
