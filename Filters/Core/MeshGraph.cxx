@@ -12,6 +12,7 @@
 #include <limits>
 #include <memory>
 #include <numeric>
+#include <type_traits>
 #include <utility>
 
 namespace toon
@@ -121,108 +122,173 @@ bool MeshGraph::Build(
 namespace
 {
 /// A coordinate's bits for hashing, with -0 read as +0 (they compare equal).
-std::uint64_t CoordinateBits(double x)
+template <typename Real>
+auto CoordinateBits(Real x)
 {
-  const double canonical = x == 0.0 ? 0.0 : x;
-  std::uint64_t bits;
+  using Bits = std::conditional_t<sizeof(Real) == 4, std::uint32_t, std::uint64_t>;
+  const Real canonical = x == Real(0) ? Real(0) : x;
+  Bits bits;
   std::memcpy(&bits, &canonical, sizeof(bits));
   return bits;
 }
 
+/// The 128-bit product of two words, folded to one (wyhash's mixing).
+inline std::uint64_t FoldedProduct(std::uint64_t a, std::uint64_t b)
+{
+  const unsigned __int128 product = static_cast<unsigned __int128>(a) * b;
+  return static_cast<std::uint64_t>(product) ^ static_cast<std::uint64_t>(product >> 64U);
+}
+
+/// A point's hash: equal coordinates (of one type) hash equal. Single precision takes one
+/// folded multiplication, double two.
 template <typename Real>
 std::uint64_t HashPoint(const Real* x)
 {
-  std::uint64_t h = 0x9e3779b97f4a7c15ULL;
-  for (int k = 0; k < 3; ++k)
+  constexpr std::uint64_t S0 = 0xa0761d6478bd642fULL;
+  constexpr std::uint64_t S1 = 0xe7037ed1a0b428dbULL;
+  constexpr std::uint64_t S2 = 0x8ebc6af09c88c6e3ULL;
+  if constexpr (sizeof(Real) == 4)
   {
-    h = (h ^ CoordinateBits(static_cast<double>(x[k]))) * 0xbf58476d1ce4e5b9ULL;
-    h ^= h >> 29;
+    const std::uint64_t a =
+      std::uint64_t{ CoordinateBits(x[0]) } | std::uint64_t{ CoordinateBits(x[1]) } << 32U;
+    return FoldedProduct(a ^ S0, std::uint64_t{ CoordinateBits(x[2]) } ^ S1);
   }
-  return h;
+  else
+  {
+    const std::uint64_t h = FoldedProduct(CoordinateBits(x[0]) ^ S0, CoordinateBits(x[1]) ^ S1);
+    return FoldedProduct(h ^ CoordinateBits(x[2]) ^ S2, S1);
+  }
 }
-}
-
-VertexId MeshGraph::GroupCoincident(
-  Coordinates points, std::vector<VertexId>& groupOf, bool fresh) const
-{
-  return points.Visit(
-    [&](const auto* values) { return this->GroupCoincidentIn(values, groupOf, fresh); });
 }
 
 template <typename Real>
-VertexId MeshGraph::GroupCoincidentIn(
-  const Real* points, std::vector<VertexId>& groupOf, bool fresh) const
+std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(const Real* points, bool fresh) const
 {
-  // Weld groups: equal finite coordinates form a group, numbered in order of each group's
-  // smallest point id. One pass in id order over an open-addressing table of the first
-  // point at each position: O(points) expected. Non-finite points stay alone (NaN equals
-  // nothing). A slot holds the upper half of its point's hash beside the point's id + 1, so
-  // that a probe reads the point's coordinates only when the hashes agree.
+  // Radix-partitioned hashing, O(points) expected: the finite points' hashes scattered in id
+  // order into buckets by their top bits (one sequential pass over memory), then each bucket
+  // (about BucketSize entries) matched in a small table that stays in the cache. A table of
+  // every point instead is one cache miss per point. An entry holds the low half of its
+  // point's hash beside the point's id, so that a probe reads coordinates only when the
+  // halves agree. Non-finite points (NaN equals nothing) are left out: alone.
+  constexpr VertexId BucketSize = 2048;
   const VertexId n = this->PointCount;
+  int bits = 0;
+  while (bits < 20 && (static_cast<std::int64_t>(n) >> bits) > BucketSize)
+  {
+    ++bits;
+  }
+  const std::size_t buckets = std::size_t{ 1 } << bits;
+  const auto bucketOf = [bits](std::uint64_t h)
+  { return bits == 0 ? std::size_t{ 0 } : static_cast<std::size_t>(h >> (64 - bits)); };
+  const auto finite = [points](VertexId p)
+  { return IsFinite3(points + 3 * static_cast<std::int64_t>(p)); };
+  std::vector<std::int64_t> offsets(buckets + 1, 0);
+  for (VertexId p = 0; p < n; ++p)
+  {
+    if (finite(p))
+    {
+      ++offsets[bucketOf(HashPoint(points + 3 * static_cast<std::int64_t>(p))) + 1];
+    }
+  }
+  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  std::vector<std::uint64_t> entries;
+  if (fresh)
+  {
+    ReserveHuge(entries, static_cast<std::size_t>(offsets[buckets]));
+  }
+  entries.resize(static_cast<std::size_t>(offsets[buckets]));
+  {
+    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
+    for (VertexId p = 0; p < n; ++p)
+    {
+      if (finite(p))
+      {
+        const std::uint64_t h = HashPoint(points + 3 * static_cast<std::int64_t>(p));
+        entries[static_cast<std::size_t>(fill[bucketOf(h)]++)] =
+          (h & 0xffffffffU) << 32U | static_cast<std::uint32_t>(p);
+      }
+    }
+  }
+  std::int64_t largest = 0;
+  for (std::size_t b = 0; b < buckets; ++b)
+  {
+    largest = std::max(largest, offsets[b + 1] - offsets[b]);
+  }
   std::size_t capacity = 16;
-  while (capacity < static_cast<std::size_t>(n) + static_cast<std::size_t>(n) / 2)
+  while (capacity < 2 * static_cast<std::size_t>(largest))
   {
     capacity *= 2;
   }
-  std::vector<std::uint64_t> table;
-  if (fresh)
+  // A slot holds an entry's index in its bucket + 1 (0: empty).
+  std::vector<std::uint32_t> table(capacity);
+  std::vector<Coincidence> coincident;
+  for (std::size_t b = 0; b < buckets; ++b)
   {
-    ReserveHuge(table, capacity);
-  }
-  table.assign(capacity, 0);
-  ReserveHuge(groupOf, static_cast<std::size_t>(n));
-  groupOf.resize(static_cast<std::size_t>(n));
-  VertexId groups = 0;
-  // Each point's slot is a cache miss: hash a few points ahead and ask for their slots
-  // while placing this one.
-  constexpr VertexId Ahead = 16;
-  std::array<std::uint64_t, Ahead> hashes{};
-  const auto hashOf = [&](VertexId p)
-  {
-    const std::uint64_t h = HashPoint(points + 3 * static_cast<std::int64_t>(p));
-    __builtin_prefetch(table.data() + (h & (capacity - 1)));
-    hashes[static_cast<std::size_t>(p % Ahead)] = h;
-  };
-  for (VertexId p = 0; p < std::min(n, Ahead); ++p)
-  {
-    hashOf(p);
-  }
-  for (VertexId p = 0; p < n; ++p)
-  {
-    const std::uint64_t h = hashes[static_cast<std::size_t>(p % Ahead)];
-    if (p + Ahead < n)
+    const std::uint64_t* bucket = entries.data() + offsets[b];
+    const auto size = static_cast<std::size_t>(offsets[b + 1] - offsets[b]);
+    std::size_t mask = capacity - 1;
+    while (mask > 15 && mask / 2 >= 2 * size)
     {
-      hashOf(p + Ahead);
+      mask /= 2; // a smaller table for a smaller bucket: fewer slots to clear
     }
-    const Real* x = points + 3 * static_cast<std::int64_t>(p);
-    if (!IsFinite3(x))
+    std::fill_n(table.begin(), mask + 1, 0U);
+    for (std::size_t e = 0; e < size; ++e)
     {
-      groupOf[p] = groups++;
-      continue;
-    }
-    const std::uint64_t tag = h >> 32U;
-    std::size_t slot = h & (capacity - 1);
-    for (;;)
-    {
-      const std::uint64_t entry = table[slot];
-      if (entry == 0)
+      const std::uint64_t tag = bucket[e] >> 32U;
+      const auto p = static_cast<VertexId>(bucket[e] & 0xffffffffU);
+      const Real* x = points + 3 * static_cast<std::int64_t>(p);
+      for (std::size_t slot = tag & mask;; slot = (slot + 1) & mask)
       {
-        table[slot] = tag << 32U | (static_cast<std::uint64_t>(p) + 1);
-        groupOf[p] = groups++;
-        break;
-      }
-      if (entry >> 32U == tag)
-      {
-        const auto first = static_cast<VertexId>((entry & 0xffffffffU) - 1);
-        const Real* y = points + 3 * static_cast<std::int64_t>(first);
-        if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+        const std::uint32_t held = table[slot];
+        if (held == 0)
         {
-          groupOf[p] = groupOf[first];
+          table[slot] = static_cast<std::uint32_t>(e + 1);
           break;
         }
+        const std::uint64_t other = bucket[held - 1];
+        if (other >> 32U == tag)
+        {
+          const auto first = static_cast<VertexId>(other & 0xffffffffU);
+          const Real* y = points + 3 * static_cast<std::int64_t>(first);
+          if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+          {
+            coincident.push_back({ p, first }); // entries are in id order: first < p
+            break;
+          }
+        }
       }
-      slot = (slot + 1) & (capacity - 1);
     }
+  }
+  return coincident;
+}
+
+std::vector<MeshGraph::Coincidence> MeshGraph::Coincident(Coordinates points, bool fresh) const
+{
+  return points.Visit([&](const auto* values) { return this->CoincidentIn(values, fresh); });
+}
+
+VertexId MeshGraph::GroupsOf(
+  const std::vector<Coincidence>& coincident, std::vector<VertexId>& groupOf) const
+{
+  // Groups numbered in order of their smallest point id: each point first names the smallest
+  // id at its position (itself, or an earlier point), then takes a new number or that one's.
+  const VertexId n = this->PointCount;
+  ReserveHuge(groupOf, static_cast<std::size_t>(n));
+  groupOf.resize(static_cast<std::size_t>(n));
+  std::iota(groupOf.begin(), groupOf.end(), 0);
+  if (coincident.empty())
+  {
+    return n;
+  }
+  for (const Coincidence& c : coincident)
+  {
+    groupOf[c.Point] = c.First;
+  }
+  VertexId groups = 0;
+  for (VertexId p = 0; p < n; ++p)
+  {
+    const VertexId first = groupOf[p];
+    groupOf[p] = first == p ? groups++ : groupOf[first];
   }
   return groups;
 }
@@ -258,13 +324,18 @@ void MeshGraph::IndexWelds(VertexId groups)
 
 void MeshGraph::Weld(Coordinates points)
 {
-  this->IndexWelds(this->GroupCoincident(points, this->WeldGroupOf, true));
+  this->IndexWelds(this->GroupsOf(this->Coincident(points, true), this->WeldGroupOf));
 }
 
 bool MeshGraph::UpdatePoints(Coordinates points)
 {
+  const std::vector<Coincidence> coincident = this->Coincident(points, false);
+  if (coincident.empty() && this->WeldCount == this->PointCount)
+  {
+    return false; // nothing welded before or now
+  }
   std::vector<VertexId> groupOf;
-  const VertexId groups = this->GroupCoincident(points, groupOf, false);
+  const VertexId groups = this->GroupsOf(coincident, groupOf);
   if (groupOf == this->WeldGroupOf)
   {
     return false; // the same groups: the same offsets and members
@@ -286,30 +357,47 @@ namespace
 /**
  * Newell's method for the polygon of `size` points `ids`, relative to its first point for
  * precision far from the origin: twice the area times the unit normal, robust for non-planar
- * polygons. False when a point or the result is not finite. `Size` > 0 fixes the size at
- * compile time (a triangle: the loop unrolled, the same operations).
+ * polygons. False when a point or the result is not finite.
  *
  * The result alone tells: a non-finite coordinate of point a (as an edge's first point)
  * enters area[1] or area[2] (x), area[2] or area[0] (y), area[0] or area[1] (z) as a
  * product with an infinite or NaN factor, which no later sum or product makes finite.
  */
-template <int Size, typename Real>
+template <typename Real>
 bool NewellArea(const Real* points, const std::int64_t* ids, std::int64_t size, double area[3])
 {
-  const std::int64_t count = Size > 0 ? Size : size;
   const Real* first = points + 3 * ids[0];
   const double origin[3] = { first[0], first[1], first[2] }; // in double from here on
   area[0] = area[1] = area[2] = 0.0;
-  for (std::int64_t k = 0; k < count; ++k)
+  for (std::int64_t k = 0; k < size; ++k)
   {
     const Real* a = points + 3 * ids[k];
-    const Real* b = points + 3 * ids[k + 1 == count ? 0 : k + 1];
+    const Real* b = points + 3 * ids[k + 1 == size ? 0 : k + 1];
     const double ax = a[0] - origin[0], ay = a[1] - origin[1], az = a[2] - origin[2];
     const double bx = b[0] - origin[0], by = b[1] - origin[1], bz = b[2] - origin[2];
     area[0] += (ay - by) * (az + bz);
     area[1] += (az - bz) * (ax + bx);
     area[2] += (ax - bx) * (ay + by);
   }
+  return IsFinite3(area);
+}
+
+/**
+ * Newell's result for a triangle in fewer operations: the cross product (b - a) x (c - a),
+ * in double relative to a. False when it is not finite; as for NewellArea the result
+ * alone tells: each edge vector's component is a factor of two of the three products.
+ */
+template <typename Real>
+inline bool TriangleArea(const Real* points, const std::int64_t* ids, double area[3])
+{
+  const Real* a = points + 3 * ids[0];
+  const Real* b = points + 3 * ids[1];
+  const Real* c = points + 3 * ids[2];
+  const double ux = double{ b[0] } - a[0], uy = double{ b[1] } - a[1], uz = double{ b[2] } - a[2];
+  const double vx = double{ c[0] } - a[0], vy = double{ c[1] } - a[1], vz = double{ c[2] } - a[2];
+  area[0] = uy * vz - uz * vy;
+  area[1] = uz * vx - ux * vz;
+  area[2] = ux * vy - uy * vx;
   return IsFinite3(area);
 }
 }
@@ -359,8 +447,19 @@ void MeshGraph::PartNormalSums(Coordinates points, const PolygonList& polygons,
 {
   std::vector<NormalSumPlan::Addition>& queued = plan.Queued[static_cast<std::size_t>(part)];
   queued.clear();
+  const std::int64_t first = polygons.NumberOfCells * part / plan.Parts;
   const std::int64_t end = polygons.NumberOfCells * (part + 1) / plan.Parts;
-  for (std::int64_t c = polygons.NumberOfCells * part / plan.Parts; c < end; ++c)
+  if (this->Skipped == 0 && polygons.Offsets[polygons.NumberOfCells] == 3 * polygons.NumberOfCells)
+  {
+    // Every polygon a usable triangle (the common mesh): the same sums without reading the
+    // offsets or the usable flags, the coordinate type chosen once.
+    points.Visit(
+      [&](const auto* values) {
+        this->TriangleNormalSums(values, polygons.Connectivity, skip, first, end, part, plan, sums);
+      });
+    return;
+  }
+  for (std::int64_t c = first; c < end; ++c)
   {
     if (!this->PolygonUsable[c] || (skip && skip[c]))
     {
@@ -371,10 +470,8 @@ void MeshGraph::PartNormalSums(Coordinates points, const PolygonList& polygons,
     const std::int64_t* ids = polygons.Connectivity + begin;
     double area[3];
     const bool finite = points.Visit(
-      [&](const auto* values)
-      {
-        return size == 3 ? NewellArea<3>(values, ids, size, area)
-                         : NewellArea<0>(values, ids, size, area);
+      [&](const auto* values) {
+        return size == 3 ? TriangleArea(values, ids, area) : NewellArea(values, ids, size, area);
       });
     if (!finite)
     {
@@ -384,6 +481,44 @@ void MeshGraph::PartNormalSums(Coordinates points, const PolygonList& polygons,
     {
       const VertexId group = this->WeldGroupOf[ids[k]];
       if (plan.Parts == 1 || plan.FirstPart[group] == part)
+      {
+        double* sum = sums + 3 * static_cast<std::size_t>(group);
+        sum[0] += area[0];
+        sum[1] += area[1];
+        sum[2] += area[2];
+      }
+      else
+      {
+        queued.push_back({ group, { area[0], area[1], area[2] } });
+      }
+    }
+  }
+}
+
+template <typename Real>
+void MeshGraph::TriangleNormalSums(const Real* points, const std::int64_t* connectivity,
+  const std::uint8_t* skip, std::int64_t first, std::int64_t end, int part, NormalSumPlan& plan,
+  double* sums) const
+{
+  std::vector<NormalSumPlan::Addition>& queued = plan.Queued[static_cast<std::size_t>(part)];
+  const bool whole = plan.Parts == 1;
+  const bool alone = this->WeldCount == this->PointCount; // group p is point p
+  for (std::int64_t c = first; c < end; ++c)
+  {
+    if (skip && skip[c])
+    {
+      continue;
+    }
+    const std::int64_t* ids = connectivity + 3 * c;
+    double area[3];
+    if (!TriangleArea(points, ids, area))
+    {
+      continue;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const VertexId group = alone ? static_cast<VertexId>(ids[k]) : this->WeldGroupOf[ids[k]];
+      if (whole || plan.FirstPart[group] == part)
       {
         double* sum = sums + 3 * static_cast<std::size_t>(group);
         sum[0] += area[0];

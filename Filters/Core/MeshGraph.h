@@ -189,12 +189,27 @@ public:
 private:
   friend class LinkWalk;
   void Weld(Coordinates points);
-  /// The weld group of each point (numbered by their smallest point ids) into `groupOf`;
-  /// returns the number of groups. `fresh`: a new mesh's (its table asks for huge pages;
-  /// a time step's comes from memory freed by the step before).
-  VertexId GroupCoincident(Coordinates points, std::vector<VertexId>& groupOf, bool fresh) const;
+  /// A point at the position of an earlier one: `First` is the smallest id there.
+  struct Coincidence
+  {
+    VertexId Point;
+    VertexId First;
+  };
+  /// Every point whose finite coordinates equal an earlier point's, with that earlier
+  /// point. `fresh`: a new mesh's (its scratch asks for huge pages; a time step's comes from
+  /// memory freed by the step before).
+  std::vector<Coincidence> Coincident(Coordinates points, bool fresh) const;
   template <typename Real>
-  VertexId GroupCoincidentIn(const Real* points, std::vector<VertexId>& groupOf, bool fresh) const;
+  std::vector<Coincidence> CoincidentIn(const Real* points, bool fresh) const;
+  /// The weld group of each point into `groupOf` (numbered by their smallest point ids) from
+  /// Coincident's answer; returns the number of groups.
+  VertexId GroupsOf(
+    const std::vector<Coincidence>& coincident, std::vector<VertexId>& groupOf) const;
+  /// PartNormalSums of cells [first, end) when every polygon is a usable triangle.
+  template <typename Real>
+  void TriangleNormalSums(const Real* points, const std::int64_t* connectivity,
+    const std::uint8_t* skip, std::int64_t first, std::int64_t end, int part, NormalSumPlan& plan,
+    double* sums) const;
   /// WeldCount, WeldOffsets and WeldMembers from WeldGroupOf's `groups` groups.
   void IndexWelds(VertexId groups);
   VertexId PointCount = 0;

@@ -186,6 +186,9 @@ void NormalConePatches::Build(
           }
         });
     }
+    // Members in id order: a refit then reads the points and normals forward, a few
+    // ascending runs per patch instead of the growth's order.
+    std::sort(this->Members.begin() + static_cast<std::ptrdiff_t>(first), this->Members.end());
   }
   this->BuildGroups(graph, 16);
   this->Refit(points, normals);
@@ -256,13 +259,14 @@ inline void UnitsOf(const double* __restrict x, const double* __restrict y,
     const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
     const bool valid = IsFiniteCompare(x[k]) & IsFiniteCompare(y[k]) & IsFiniteCompare(z[k]) &
       IsFiniteCompare(m0) & IsFiniteCompare(m1) & IsFiniteCompare(m2) & (length > 0.0);
-    ux[k] = valid ? m0 / length : NaN;
-    uy[k] = valid ? m1 / length : NaN;
-    uz[k] = valid ? m2 / length : NaN;
+    const double inverse = 1.0 / length; // one division, three products
+    ux[k] = valid ? m0 * inverse : NaN;
+    uy[k] = valid ? m1 * inverse : NaN;
+    uz[k] = valid ? m2 * inverse : NaN;
   }
 }
 
-/// Each point's distance from `center` and the sine and cosine of its normal's angle to
+/// Each point's squared distance from `center` and the sine and cosine of its normal's angle to
 /// `axis` (NaN for invalid points): vectorized as UnitsOf is.
 inline void AnglesOf(const double* __restrict x, const double* __restrict y,
   const double* __restrict z, const double* __restrict ux, const double* __restrict uy,
@@ -280,7 +284,7 @@ inline void AnglesOf(const double* __restrict x, const double* __restrict y,
     const double d0 = x[k] - c0;
     const double d1 = y[k] - c1;
     const double d2 = z[k] - c2;
-    distance[k] = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    distance[k] = d0 * d0 + d1 * d1 + d2 * d2; // squared: one root of the largest at the end
     const double cross0 = a1 * uz[k] - a2 * uy[k];
     const double cross1 = a2 * ux[k] - a0 * uz[k];
     const double cross2 = a0 * uy[k] - a1 * ux[k];
@@ -379,6 +383,7 @@ NormalConePatches::FitPatch(std::int32_t patch) const
         widestCos = cosine;
       }
     }
+    radius = std::sqrt(radius); // the largest root is the root of the largest (monotonic)
     halfAngle = axisLength > 0.0 ? std::atan2(widestSin, widestCos) : Pi;
     // Rounding: widen both bounds a little so no vertex escapes them.
     radius = radius * (1.0 + 1e-9) + 1e-300;

@@ -6,9 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <set>
 #include <string>
@@ -838,4 +840,96 @@ TEST(MeshGraph, SmoothNormalsAveragesTheWeldedOneRing)
   const std::vector<double> up = { 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1, 0, 0, 1 };
   graph.SmoothNormals(up.data(), 5, out.data());
   EXPECT_EQ(out, up);
+}
+
+namespace
+{
+/// The weld groups of `points` by brute force (an ordered map of positions, where -0 and +0
+/// compare equal; NaN and infinite coordinates alone), numbered by their smallest point ids.
+template <typename Real>
+std::vector<toon::VertexId> BruteForceWeldGroups(const std::vector<Real>& points)
+{
+  std::map<std::array<Real, 3>, toon::VertexId> groupAt;
+  std::vector<toon::VertexId> groups(points.size() / 3);
+  toon::VertexId next = 0;
+  for (std::size_t p = 0; p < groups.size(); ++p)
+  {
+    const std::array<Real, 3> x = { points[3 * p], points[3 * p + 1], points[3 * p + 2] };
+    if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
+    {
+      groups[p] = next++;
+      continue;
+    }
+    const auto found = groupAt.emplace(x, next);
+    groups[p] = found.second ? next++ : found.first->second;
+  }
+  return groups;
+}
+
+/// `count` points on a coarse lattice (many share a position), some with -0 for +0, some NaN
+/// or infinite; `seed` varies them.
+template <typename Real>
+std::vector<Real> LatticePoints(std::size_t count, int side, unsigned seed)
+{
+  std::vector<Real> points(3 * count);
+  unsigned state = seed;
+  const auto next = [&state]() { return state = state * 1664525U + 1013904223U; };
+  for (Real& x : points)
+  {
+    x = static_cast<Real>(static_cast<int>((next() >> 8U) % static_cast<unsigned>(side))) *
+      Real(0.25);
+    if (x == Real(0) && next() % 2 == 0)
+    {
+      x = -x;
+    }
+  }
+  for (std::size_t p = 0; p < count; p += 997)
+  {
+    points[3 * p + (p % 3)] =
+      p % 2 ? std::numeric_limits<Real>::quiet_NaN() : std::numeric_limits<Real>::infinity();
+  }
+  return points;
+}
+
+template <typename Real>
+void ExpectWeldsAsBruteForce()
+{
+  // 60,000 points: many buckets of the partitioned grouping, thousands of coincidences.
+  constexpr std::size_t Count = 60000;
+  const std::vector<std::int64_t> offsets = { 0 };
+  const toon::PolygonList none{ offsets.data(), nullptr, 0 };
+  for (const int side : { 30, 60, 1000000 })
+  {
+    const std::vector<Real> points = LatticePoints<Real>(Count, side, 7U + side);
+    toon::MeshGraph graph;
+    ASSERT_TRUE(graph.Build(points.data(), Count, none, nullptr));
+    const std::vector<toon::VertexId> expected = BruteForceWeldGroups(points);
+    const toon::VertexId groups = 1 + *std::max_element(expected.begin(), expected.end());
+    EXPECT_EQ(graph.NumberOfWeldedVertices(), groups) << side;
+    for (std::size_t p = 0; p < Count; ++p)
+    {
+      ASSERT_EQ(graph.WeldGroup(static_cast<toon::VertexId>(p)), expected[p]) << side << " " << p;
+    }
+    // A time step to other positions: the groups of a fresh graph (changed, UpdatePoints
+    // says, unless the lattice is too fine for points to meet); the same step again changes
+    // nothing.
+    const std::vector<Real> moved = LatticePoints<Real>(Count, side, 11U + side);
+    const std::vector<toon::VertexId> after = BruteForceWeldGroups(moved);
+    EXPECT_EQ(graph.UpdatePoints(moved.data()), after != expected) << side;
+    EXPECT_EQ(after != expected, side < 1000) << side;
+    for (std::size_t p = 0; p < Count; ++p)
+    {
+      ASSERT_EQ(graph.WeldGroup(static_cast<toon::VertexId>(p)), after[p]) << side << " " << p;
+    }
+    EXPECT_FALSE(graph.UpdatePoints(moved.data())) << side;
+  }
+}
+}
+
+// The weld groups equal a brute-force grouping of the same points (single and double
+// precision, -0 on +0, non-finite points alone), on a fresh graph and after a time step.
+TEST(MeshGraph, WeldGroupsAreThoseOfABruteForceGrouping)
+{
+  ExpectWeldsAsBruteForce<double>();
+  ExpectWeldsAsBruteForce<float>();
 }
