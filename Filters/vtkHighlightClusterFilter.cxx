@@ -177,6 +177,13 @@ vtkIdType GrainOf(vtkIdType items, vtkIdType parallelFrom)
                               : std::max<vtkIdType>(items / (4 * threads), 1);
 }
 
+/// vtkSMPTools::For as the core's RangeRunner (the core calls it from its own threshold on).
+void RunOnThreads(std::int64_t count, const toon::MeshGraph::RangeBody& body)
+{
+  vtkSMPTools::For(
+    0, count, GrainOf(count, 1), [&](vtkIdType first, vtkIdType end) { body(first, end); });
+}
+
 /// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
 void RefitPatches(
   toon::NormalConePatches& patches, toon::Coordinates points, toon::Coordinates normals)
@@ -685,7 +692,8 @@ struct MeshState
     vtkToonPolygons collected;
     collected.Collect(input);
     const toon::PolygonList polygons = collected.List();
-    if (!this->Graph.Build(this->PointValues(), input->GetNumberOfPoints(), polygons, error))
+    if (!this->Graph.Build(
+          this->PointValues(), input->GetNumberOfPoints(), polygons, error, RunOnThreads))
     {
       return false;
     }
@@ -743,7 +751,7 @@ struct MeshState
   void Refit(vtkPolyData* input, std::uint64_t fingerprint)
   {
     ViewOrCopy(input->GetPoints()->GetData(), this->ViewedPoints, this->Points);
-    const bool regrouped = this->Graph.UpdatePoints(this->PointValues());
+    const bool regrouped = this->Graph.UpdatePoints(this->PointValues(), RunOnThreads);
     if (regrouped)
     {
       this->NormalPlan = {}; // the groups the plan names changed

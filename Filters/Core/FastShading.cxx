@@ -166,7 +166,7 @@ constexpr std::size_t ConvertChunk = 256;
  * FloatShadingPoints::Convert on `count` <= ConvertChunk points copied apart (`in`: x, y, z,
  * nx, ny, nz, ConvertChunk doubles each): branch-free (the conditions combined with `&`,
  * the results selected) and on restricted arrays, so that the loop is vectorized. `counted`
- * gets each point's distance from `center` (0 when unusable).
+ * gets each point's squared distance from `center` (0 when unusable).
  */
 inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const double center[3],
   std::size_t count, float* __restrict x, float* __restrict y, float* __restrict z,
@@ -186,19 +186,20 @@ inline void ConvertPoints(const double (*__restrict in)[ConvertChunk], const dou
     const double m1 = in[4][i];
     const double m2 = in[5][i];
     const double length = std::sqrt(m0 * m0 + m1 * m1 + m2 * m2);
-    const double distance = std::sqrt(d0 * d0 + d1 * d1 + d2 * d2);
+    const double squared = d0 * d0 + d1 * d1 + d2 * d2; // the largest's root at the end
     // Unusable points keep zeros: the reference decides them (Dark, 0).
     const bool usable = IsFiniteCompare(in[0][i]) & IsFiniteCompare(in[1][i]) &
       IsFiniteCompare(in[2][i]) & IsFiniteCompare(m0) & IsFiniteCompare(m1) & IsFiniteCompare(m2) &
-      (length > 0.0) & IsFiniteCompare(length) & (distance < Largest);
+      (length > 0.0) & IsFiniteCompare(length) & (squared < Largest * Largest);
     x[i] = usable ? static_cast<float>(d0) : 0.0F;
     y[i] = usable ? static_cast<float>(d1) : 0.0F;
     z[i] = usable ? static_cast<float>(d2) : 0.0F;
-    nx[i] = usable ? static_cast<float>(m0 / length) : 0.0F;
-    ny[i] = usable ? static_cast<float>(m1 / length) : 0.0F;
-    nz[i] = usable ? static_cast<float>(m2 / length) : 0.0F;
+    const double inverse = 1.0 / length; // one division, three products
+    nx[i] = usable ? static_cast<float>(m0 * inverse) : 0.0F;
+    ny[i] = usable ? static_cast<float>(m1 * inverse) : 0.0F;
+    nz[i] = usable ? static_cast<float>(m2 * inverse) : 0.0F;
     usableOut[i] = usable ? 1 : 0;
-    counted[i] = usable ? distance : 0.0;
+    counted[i] = usable ? squared : 0.0;
   }
 }
 }
@@ -239,7 +240,8 @@ FloatShadingPoints::Convert(Coordinates points, Coordinates normals, VertexId be
     ConvertPoints(in, this->Center, count, this->X.data() + first, this->Y.data() + first,
       this->Z.data() + first, this->NX.data() + first, this->NY.data() + first,
       this->NZ.data() + first, this->Usable.data() + first, counted);
-    // The largest distance (in four lanes: a maximum does not vectorize without fast math).
+    // The largest squared distance (in four lanes: a maximum does not vectorize without fast
+    // math).
     double lanes[4] = { radius, radius, radius, radius };
     for (std::size_t i = 0; i < count; ++i)
     {
@@ -247,7 +249,7 @@ FloatShadingPoints::Convert(Coordinates points, Coordinates normals, VertexId be
     }
     radius = std::max({ lanes[0], lanes[1], lanes[2], lanes[3] });
   }
-  return radius;
+  return std::sqrt(radius); // the root of the largest is the largest root (monotonic)
 }
 
 bool FastShadingPass::Applies(const Material& material, bool transformed)

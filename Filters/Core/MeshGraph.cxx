@@ -17,8 +17,8 @@
 
 namespace toon
 {
-bool MeshGraph::Build(
-  Coordinates points, std::int64_t numberOfPoints, const PolygonList& polygons, std::string* error)
+bool MeshGraph::Build(Coordinates points, std::int64_t numberOfPoints, const PolygonList& polygons,
+  std::string* error, const RangeRunner& run)
 {
   if (numberOfPoints < 0 || numberOfPoints >= std::numeric_limits<VertexId>::max())
   {
@@ -115,7 +115,7 @@ bool MeshGraph::Build(
   ReserveHuge(this->Neighbors, static_cast<std::size_t>(written));
   this->Neighbors.assign(directed.get(), directed.get() + written);
 
-  this->Weld(points);
+  this->Weld(points, run);
   return true;
 }
 
@@ -162,15 +162,19 @@ std::uint64_t HashPoint(const Real* x)
 }
 
 template <typename Real>
-std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(const Real* points, bool fresh) const
+std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
+  const Real* points, bool fresh, const RangeRunner& run) const
 {
   // Radix-partitioned hashing, O(points) expected: the finite points' hashes scattered in id
   // order into buckets by their top bits (one sequential pass over memory), then each bucket
   // (about BucketSize entries) matched in a small table that stays in the cache. A table of
   // every point instead is one cache miss per point. An entry holds the low half of its
   // point's hash beside the point's id, so that a probe reads coordinates only when the
-  // halves agree. Non-finite points (NaN equals nothing) are left out: alone.
+  // halves agree. Non-finite points (NaN equals nothing) are left out: alone. The points are
+  // counted and scattered in fixed chunks and the buckets matched apart, so `run` may give
+  // them to threads; the answer is the same on any number.
   constexpr VertexId BucketSize = 2048;
+  constexpr std::int64_t ChunkSize = 65536;
   const VertexId n = this->PointCount;
   int bits = 0;
   while (bits < 20 && (static_cast<std::int64_t>(n) >> bits) > BucketSize)
@@ -178,37 +182,78 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(const Real* points, 
     ++bits;
   }
   const std::size_t buckets = std::size_t{ 1 } << bits;
+  const std::int64_t chunks = std::clamp<std::int64_t>(n / ChunkSize, 1, 64);
   const auto bucketOf = [bits](std::uint64_t h)
   { return bits == 0 ? std::size_t{ 0 } : static_cast<std::size_t>(h >> (64 - bits)); };
-  const auto finite = [points](VertexId p)
-  { return IsFinite3(points + 3 * static_cast<std::int64_t>(p)); };
-  std::vector<std::int64_t> offsets(buckets + 1, 0);
-  for (VertexId p = 0; p < n; ++p)
+  const auto forRanges = [&](std::int64_t count, const RangeBody& body)
   {
-    if (finite(p))
+    if (run && n >= ChunkSize)
     {
-      ++offsets[bucketOf(HashPoint(points + 3 * static_cast<std::int64_t>(p))) + 1];
+      run(count, body);
+    }
+    else
+    {
+      body(0, count);
+    }
+  };
+  const auto forChunkPoints = [&](std::int64_t chunk, auto&& visit)
+  {
+    const std::int64_t end = n * (chunk + 1) / chunks;
+    for (std::int64_t p = n * chunk / chunks; p < end; ++p)
+    {
+      const Real* x = points + 3 * p;
+      if (IsFinite3(x))
+      {
+        visit(static_cast<VertexId>(p), HashPoint(x));
+      }
+    }
+  };
+  // Each chunk's count of each bucket, then where each chunk writes in each bucket: in
+  // bucket order, and chunk order within one (so a bucket lists its points in id order).
+  std::vector<std::int64_t> at(static_cast<std::size_t>(chunks) * buckets, 0);
+  forRanges(chunks,
+    [&](std::int64_t first, std::int64_t end)
+    {
+      for (std::int64_t chunk = first; chunk < end; ++chunk)
+      {
+        std::int64_t* counts = at.data() + chunk * static_cast<std::int64_t>(buckets);
+        forChunkPoints(chunk, [&](VertexId, std::uint64_t h) { ++counts[bucketOf(h)]; });
+      }
+    });
+  std::vector<std::int64_t> offsets(buckets + 1, 0);
+  std::int64_t written = 0;
+  for (std::size_t b = 0; b < buckets; ++b)
+  {
+    offsets[b] = written;
+    for (std::int64_t chunk = 0; chunk < chunks; ++chunk)
+    {
+      std::int64_t& count = at[static_cast<std::size_t>(chunk) * buckets + b];
+      const std::int64_t size = count;
+      count = written;
+      written += size;
     }
   }
-  std::partial_sum(offsets.begin(), offsets.end(), offsets.begin());
+  offsets[buckets] = written;
   std::vector<std::uint64_t> entries;
   if (fresh)
   {
-    ReserveHuge(entries, static_cast<std::size_t>(offsets[buckets]));
+    ReserveHuge(entries, static_cast<std::size_t>(written));
   }
-  entries.resize(static_cast<std::size_t>(offsets[buckets]));
-  {
-    std::vector<std::int64_t> fill(offsets.begin(), offsets.end() - 1);
-    for (VertexId p = 0; p < n; ++p)
+  entries.resize(static_cast<std::size_t>(written));
+  forRanges(chunks,
+    [&](std::int64_t first, std::int64_t end)
     {
-      if (finite(p))
+      for (std::int64_t chunk = first; chunk < end; ++chunk)
       {
-        const std::uint64_t h = HashPoint(points + 3 * static_cast<std::int64_t>(p));
-        entries[static_cast<std::size_t>(fill[bucketOf(h)]++)] =
-          (h & 0xffffffffU) << 32U | static_cast<std::uint32_t>(p);
+        std::int64_t* fill = at.data() + chunk * static_cast<std::int64_t>(buckets);
+        forChunkPoints(chunk,
+          [&](VertexId p, std::uint64_t h)
+          {
+            entries[static_cast<std::size_t>(fill[bucketOf(h)]++)] =
+              (h & 0xffffffffU) << 32U | static_cast<std::uint32_t>(p);
+          });
       }
-    }
-  }
+    });
   std::int64_t largest = 0;
   for (std::size_t b = 0; b < buckets; ++b)
   {
@@ -219,52 +264,63 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(const Real* points, 
   {
     capacity *= 2;
   }
-  // A slot holds an entry's index in its bucket + 1 (0: empty).
-  std::vector<std::uint32_t> table(capacity);
-  std::vector<Coincidence> coincident;
-  for (std::size_t b = 0; b < buckets; ++b)
-  {
-    const std::uint64_t* bucket = entries.data() + offsets[b];
-    const auto size = static_cast<std::size_t>(offsets[b + 1] - offsets[b]);
-    std::size_t mask = capacity - 1;
-    while (mask > 15 && mask / 2 >= 2 * size)
+  std::vector<std::vector<Coincidence>> found(buckets);
+  forRanges(static_cast<std::int64_t>(buckets),
+    [&](std::int64_t firstBucket, std::int64_t endBucket)
     {
-      mask /= 2; // a smaller table for a smaller bucket: fewer slots to clear
-    }
-    std::fill_n(table.begin(), mask + 1, 0U);
-    for (std::size_t e = 0; e < size; ++e)
-    {
-      const std::uint64_t tag = bucket[e] >> 32U;
-      const auto p = static_cast<VertexId>(bucket[e] & 0xffffffffU);
-      const Real* x = points + 3 * static_cast<std::int64_t>(p);
-      for (std::size_t slot = tag & mask;; slot = (slot + 1) & mask)
+      // A slot holds an entry (no point has the id of Empty's low half).
+      constexpr std::uint64_t Empty = ~std::uint64_t{ 0 };
+      std::vector<std::uint64_t> table(capacity);
+      for (auto b = static_cast<std::size_t>(firstBucket); b < static_cast<std::size_t>(endBucket);
+           ++b)
       {
-        const std::uint32_t held = table[slot];
-        if (held == 0)
+        const std::uint64_t* bucket = entries.data() + offsets[b];
+        const auto size = static_cast<std::size_t>(offsets[b + 1] - offsets[b]);
+        std::size_t mask = 15; // the smallest power of two at least twice the bucket, less 1
+        while (mask + 1 < 2 * size)
         {
-          table[slot] = static_cast<std::uint32_t>(e + 1);
-          break;
+          mask = 2 * mask + 1;
         }
-        const std::uint64_t other = bucket[held - 1];
-        if (other >> 32U == tag)
+        std::fill_n(table.begin(), mask + 1, Empty);
+        for (std::size_t e = 0; e < size; ++e)
         {
-          const auto first = static_cast<VertexId>(other & 0xffffffffU);
-          const Real* y = points + 3 * static_cast<std::int64_t>(first);
-          if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+          const std::uint64_t entry = bucket[e];
+          for (std::size_t slot = (entry >> 32U) & mask;; slot = (slot + 1) & mask)
           {
-            coincident.push_back({ p, first }); // entries are in id order: first < p
-            break;
+            const std::uint64_t held = table[slot];
+            if (held == Empty)
+            {
+              table[slot] = entry;
+              break;
+            }
+            if ((held ^ entry) >> 32U == 0)
+            {
+              const auto p = static_cast<VertexId>(entry & 0xffffffffU);
+              const auto first = static_cast<VertexId>(held & 0xffffffffU);
+              const Real* x = points + 3 * static_cast<std::int64_t>(p);
+              const Real* y = points + 3 * static_cast<std::int64_t>(first);
+              if (x[0] == y[0] && x[1] == y[1] && x[2] == y[2])
+              {
+                found[b].push_back({ p, first }); // a bucket is in id order: first < p
+                break;
+              }
+            }
           }
         }
       }
-    }
+    });
+  std::vector<Coincidence> coincident;
+  for (const std::vector<Coincidence>& some : found)
+  {
+    coincident.insert(coincident.end(), some.begin(), some.end());
   }
   return coincident;
 }
 
-std::vector<MeshGraph::Coincidence> MeshGraph::Coincident(Coordinates points, bool fresh) const
+std::vector<MeshGraph::Coincidence> MeshGraph::Coincident(
+  Coordinates points, bool fresh, const RangeRunner& run) const
 {
-  return points.Visit([&](const auto* values) { return this->CoincidentIn(values, fresh); });
+  return points.Visit([&](const auto* values) { return this->CoincidentIn(values, fresh, run); });
 }
 
 VertexId MeshGraph::GroupsOf(
@@ -322,14 +378,14 @@ void MeshGraph::IndexWelds(VertexId groups)
   }
 }
 
-void MeshGraph::Weld(Coordinates points)
+void MeshGraph::Weld(Coordinates points, const RangeRunner& run)
 {
-  this->IndexWelds(this->GroupsOf(this->Coincident(points, true), this->WeldGroupOf));
+  this->IndexWelds(this->GroupsOf(this->Coincident(points, true, run), this->WeldGroupOf));
 }
 
-bool MeshGraph::UpdatePoints(Coordinates points)
+bool MeshGraph::UpdatePoints(Coordinates points, const RangeRunner& run)
 {
-  const std::vector<Coincidence> coincident = this->Coincident(points, false);
+  const std::vector<Coincidence> coincident = this->Coincident(points, false, run);
   if (coincident.empty() && this->WeldCount == this->PointCount)
   {
     return false; // nothing welded before or now
@@ -569,9 +625,10 @@ inline void UnitNormals(
     const double z = in[2][i];
     const double length = std::sqrt(x * x + y * y + z * z);
     const bool usable = (length > 0.0) & IsFiniteCompare(length);
-    out[3 * i] = usable ? x / length : 0.0;
-    out[3 * i + 1] = usable ? y / length : 0.0;
-    out[3 * i + 2] = usable ? z / length : 0.0;
+    const double inverse = 1.0 / length; // one division, three products
+    out[3 * i] = usable ? x * inverse : 0.0;
+    out[3 * i + 1] = usable ? y * inverse : 0.0;
+    out[3 * i + 2] = usable ? z * inverse : 0.0;
   }
 }
 }
@@ -589,9 +646,11 @@ void MeshGraph::NormalsFromSums(
        chunk += NormalChunk)
   {
     const std::size_t count = std::min(NormalChunk, static_cast<std::size_t>(end) - chunk);
+    const bool alone = this->WeldOffsets.empty(); // group p is point p: no indirection
     for (std::size_t i = 0; i < count; ++i)
     {
-      const double* sum = sums + 3 * static_cast<std::size_t>(this->WeldGroupOf[chunk + i]);
+      const double* sum =
+        sums + 3 * (alone ? chunk + i : static_cast<std::size_t>(this->WeldGroupOf[chunk + i]));
       in[0][i] = sum[0];
       in[1][i] = sum[1];
       in[2][i] = sum[2];

@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,23 +41,32 @@ struct PolygonList
 class MeshGraph
 {
 public:
+  /// A range's work: the items [first, end).
+  using RangeBody = std::function<void(std::int64_t first, std::int64_t end)>;
+  /**
+   * Runs a RangeBody over ranges that cover [0, count) exactly once, each range once, on
+   * threads if it has them (the filters give vtkSMPTools::For). Empty: one range.
+   */
+  using RangeRunner = std::function<void(std::int64_t count, const RangeBody& body)>;
+
   /**
    * Builds the graph of `numberOfPoints` points (xyz interleaved) and `polygons`.
    * Points with a NaN or infinite coordinate are never welded to another point.
    * Polygons with fewer than three points, or with an index outside [0, numberOfPoints),
    * are skipped and counted in SkippedPolygons(). Returns false with `error` set when the
-   * mesh cannot be represented (too many points for 32-bit vertex ids).
+   * mesh cannot be represented (too many points for 32-bit vertex ids). `run` may give the
+   * welding to threads (the same graph on any number).
    */
   bool Build(Coordinates points, std::int64_t numberOfPoints, const PolygonList& polygons,
-    std::string* error);
+    std::string* error, const RangeRunner& run = {});
 
   /**
    * The same polygons with their points moved (a time step of a deforming mesh): the edge
    * adjacency stays, the weld groups are made again from `points`. Returns true when the
    * groups changed (points came together or apart), false when the whole graph is as a
-   * fresh Build on `points` would make it. O(points).
+   * fresh Build on `points` would make it. O(points); `run` as for Build.
    */
-  bool UpdatePoints(Coordinates points);
+  bool UpdatePoints(Coordinates points, const RangeRunner& run = {});
 
   VertexId NumberOfPoints() const { return this->PointCount; }
   /// Bytes held.
@@ -188,7 +198,7 @@ public:
 
 private:
   friend class LinkWalk;
-  void Weld(Coordinates points);
+  void Weld(Coordinates points, const RangeRunner& run);
   /// A point at the position of an earlier one: `First` is the smallest id there.
   struct Coincidence
   {
@@ -198,9 +208,10 @@ private:
   /// Every point whose finite coordinates equal an earlier point's, with that earlier
   /// point. `fresh`: a new mesh's (its scratch asks for huge pages; a time step's comes from
   /// memory freed by the step before).
-  std::vector<Coincidence> Coincident(Coordinates points, bool fresh) const;
+  std::vector<Coincidence> Coincident(Coordinates points, bool fresh, const RangeRunner& run) const;
   template <typename Real>
-  std::vector<Coincidence> CoincidentIn(const Real* points, bool fresh) const;
+  std::vector<Coincidence> CoincidentIn(
+    const Real* points, bool fresh, const RangeRunner& run) const;
   /// The weld group of each point into `groupOf` (numbered by their smallest point ids) from
   /// Coincident's answer; returns the number of groups.
   VertexId GroupsOf(

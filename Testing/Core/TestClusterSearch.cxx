@@ -933,3 +933,34 @@ TEST(MeshGraph, WeldGroupsAreThoseOfABruteForceGrouping)
   ExpectWeldsAsBruteForce<double>();
   ExpectWeldsAsBruteForce<float>();
 }
+
+// Welding by ranges (what threads run: here each item alone, last first) gives the groups of
+// one range.
+TEST(MeshGraph, WeldGroupsByRangesAreThoseOfOneRange)
+{
+  constexpr std::size_t Count = 300000; // from the chunk size on, the ranges are used
+  const std::vector<double> points = LatticePoints<double>(Count, 60, 5U);
+  const std::vector<std::int64_t> offsets = { 0 };
+  const toon::PolygonList none{ offsets.data(), nullptr, 0 };
+  int calls = 0;
+  const toon::MeshGraph::RangeRunner backwards =
+    [&calls](std::int64_t count, const toon::MeshGraph::RangeBody& body)
+  {
+    ++calls;
+    for (std::int64_t item = count - 1; item >= 0; --item)
+    {
+      body(item, item + 1);
+    }
+  };
+  toon::MeshGraph one;
+  toon::MeshGraph ranges;
+  ASSERT_TRUE(one.Build(points.data(), Count, none, nullptr));
+  ASSERT_TRUE(ranges.Build(points.data(), Count, none, nullptr, backwards));
+  EXPECT_EQ(calls, 3); // count, scatter, match
+  ASSERT_EQ(ranges.NumberOfWeldedVertices(), one.NumberOfWeldedVertices());
+  EXPECT_LT(one.NumberOfWeldedVertices(), static_cast<toon::VertexId>(Count));
+  for (toon::VertexId p = 0; p < static_cast<toon::VertexId>(Count); ++p)
+  {
+    ASSERT_EQ(ranges.WeldGroup(p), one.WeldGroup(p)) << p;
+  }
+}
