@@ -134,18 +134,6 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   }
 }
 
-std::array<std::int64_t, 3> PointGrid::CellOf(const double x[3]) const
-{
-  std::array<std::int64_t, 3> cell{};
-  for (int k = 0; k < 3; ++k)
-  {
-    const double c = std::floor((x[k] - this->Origin[k]) / this->Spacing[k]);
-    cell[k] =
-      static_cast<std::int64_t>(std::clamp(c, 0.0, static_cast<double>(this->Dimensions[k] - 1)));
-  }
-  return cell;
-}
-
 template <typename Real>
 void PointGrid::Nearest(
   const Real* xyz, const double at[3], int k, std::vector<std::int64_t>& nearest) const

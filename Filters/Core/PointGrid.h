@@ -18,6 +18,7 @@
 
 #include "HeldBytes.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -66,8 +67,24 @@ public:
   std::int64_t Bytes() const { return HeldBytes(this->Offsets, this->Ids); }
 
 private:
-  /// The grid cell of position `x` (clamped to the grid): where Build puts such a point.
-  std::array<std::int64_t, 3> CellOf(const double x[3]) const;
+  /**
+   * The grid cell of position `x` (clamped to the grid): where Build puts such a point.
+   * floor(c) clamped to [0, d - 1] is 0 below 1 and the truncation of min(c, d - 1) from 1
+   * on: the same cell without std::floor, which the baseline x86-64 target (no SSE4.1)
+   * calls in libm three times a point. Inline: Build asks it for every point.
+   */
+  std::array<std::int64_t, 3> CellOf(const double x[3]) const
+  {
+    std::array<std::int64_t, 3> cell{};
+    for (int k = 0; k < 3; ++k)
+    {
+      const double c = (x[k] - this->Origin[k]) / this->Spacing[k];
+      cell[k] = c >= 1.0
+        ? static_cast<std::int64_t>(std::min(c, static_cast<double>(this->Dimensions[k] - 1)))
+        : 0;
+    }
+    return cell;
+  }
 
   std::int64_t BucketOf(const std::array<std::int64_t, 3>& cell) const
   {
