@@ -48,6 +48,7 @@
 #include "vtkToonMeshCache.h"
 #include "vtkToonPieces.h"
 #include "vtkToonPolygons.h"
+#include "vtkToonThreads.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkWeakPointer.h"
 
@@ -156,32 +157,17 @@ namespace
 /// Meshes from this many polygons on have their normals summed by threads.
 constexpr std::int64_t ParallelFrom = 65536;
 
-/// Points, patches (NormalConePatches: about 64 points each) and patch groups (about 16
-/// patches each) from which a per-point loop is worth vtkSMPTools' threads.
-constexpr vtkIdType ParallelPointsFrom = 131072;
+/// Patches (NormalConePatches: about 64 points each) and patch groups (about 16 patches
+/// each) from which a loop over them is worth vtkSMPTools' threads.
+constexpr vtkIdType ParallelPointsFrom = vtkToonParallelPointsFrom;
 constexpr vtkIdType ParallelPatchesFrom = ParallelPointsFrom / 64;
 constexpr vtkIdType ParallelGroupsFrom = ParallelPatchesFrom / 16;
-
-/**
- * The grain of a vtkSMPTools::For over `items`: VTK's own (a quarter of each thread's
- * share, so the jobs balance) from `parallelFrom` items on, below that all of them, so the
- * loop runs on the calling thread. STDThread's For starts a pool of threads each call
- * (~120 us on a 2-core VM), more than the Exhaustive pass of a 30k-point mesh takes:
- * threaded, small meshes were slower (the elephant's search 0.08 ms on one thread, 0.21 on
- * two), and at 150k points one thread and two were even.
- */
-vtkIdType GrainOf(vtkIdType items, vtkIdType parallelFrom)
-{
-  const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  return items < parallelFrom ? std::max<vtkIdType>(items, 1)
-                              : std::max<vtkIdType>(items / (4 * threads), 1);
-}
 
 /// vtkSMPTools::For as the core's RangeRunner (the core calls it from its own threshold on).
 void RunOnThreads(std::int64_t count, const toon::MeshGraph::RangeBody& body)
 {
   vtkSMPTools::For(
-    0, count, GrainOf(count, 1), [&](vtkIdType first, vtkIdType end) { body(first, end); });
+    0, count, vtkToonGrainOf(count, 1), [&](vtkIdType first, vtkIdType end) { body(first, end); });
 }
 
 /// NormalConePatches::Refit by threads (each patch's bound, then each group's: the same).
@@ -190,11 +176,11 @@ void RefitPatches(
 {
   patches.PrepareRefit(points, normals);
   vtkSMPTools::For(0, patches.NumberOfPatches(),
-    GrainOf(patches.NumberOfPatches(), ParallelPatchesFrom),
+    vtkToonGrainOf(patches.NumberOfPatches(), ParallelPatchesFrom),
     [&](vtkIdType first, vtkIdType end)
     { patches.RefitPatches(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
   vtkSMPTools::For(0, patches.NumberOfGroups(),
-    GrainOf(patches.NumberOfGroups(), ParallelGroupsFrom),
+    vtkToonGrainOf(patches.NumberOfGroups(), ParallelGroupsFrom),
     [&](vtkIdType first, vtkIdType end)
     { patches.RefitGroups(static_cast<std::int32_t>(first), static_cast<std::int32_t>(end)); });
 }
@@ -386,7 +372,7 @@ struct MeshState
       const toon::Coordinates points = this->PointValues();
       this->FloatShading.Prepare(points, n);
       vtkSMPThreadLocal<double> radius(0.0); // the largest is the same however split
-      vtkSMPTools::For(0, n, GrainOf(n, ParallelPointsFrom),
+      vtkSMPTools::For(0, n, vtkToonGrainOf(n, ParallelPointsFrom),
         [&](vtkIdType first, vtkIdType end)
         {
           double& mine = radius.Local();
@@ -520,7 +506,7 @@ struct MeshState
         this->SharedSums.end(), sums + 3 * std::size_t(group), sums + 3 * std::size_t(group) + 3);
     }
     vtkSMPTools::For(0, this->Graph.NumberOfPoints(),
-      GrainOf(this->Graph.NumberOfPoints(), ParallelPointsFrom),
+      vtkToonGrainOf(this->Graph.NumberOfPoints(), ParallelPointsFrom),
       [&](vtkIdType first, vtkIdType end)
       {
         this->Graph.NormalsFromSums(sums, this->Normals.data(), static_cast<toon::VertexId>(first),
@@ -1107,7 +1093,7 @@ bool SearchLight(MeshState& cache, std::size_t light, const SearchSettings& sett
       fast = std::make_unique<toon::FastShadingPass>(cache.FloatPoints(shading.Normals()), shading,
         material, view, thresholds[0], thresholds[1]);
     }
-    vtkSMPTools::For(0, n, GrainOf(n, ParallelPointsFrom),
+    vtkSMPTools::For(0, n, vtkToonGrainOf(n, ParallelPointsFrom),
       ShadeFunctor{ shading, fast.get(), thresholds[0], thresholds[1], target });
     search.GroupExhaustive(cache.Graph, shading, target, found);
     wroteEveryPoint = true;

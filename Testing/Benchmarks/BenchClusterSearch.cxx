@@ -25,6 +25,8 @@
 #include "HighlightClusterSearch.h"
 #include "ReflectionModel.h"
 
+#include "vtkToonThreads.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkExtractEdges.h"
@@ -122,7 +124,8 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads, bool 
   bench::SetThreads(threads);
   for (auto _ : state)
   {
-    vtkSMPTools::For(0, n,
+    // Split as the filter splits it (vtkToonThreads.h).
+    vtkSMPTools::For(0, n, vtkToonGrainOf(n, vtkToonParallelPointsFrom),
       [&](vtkIdType begin, vtkIdType end)
       {
         if (fast)

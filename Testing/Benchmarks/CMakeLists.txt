@@ -21,6 +21,7 @@ add_test(NAME Benchmarks.ProjectorsSmoke COMMAND BenchProjectors
 
 add_executable(BenchClusterSearch BenchClusterSearch.cxx)
 target_link_libraries(BenchClusterSearch PRIVATE ToonHighlightsBench benchmark::benchmark)
+target_include_directories(BenchClusterSearch PRIVATE "${PROJECT_SOURCE_DIR}/Filters")
 vtk_module_autoinit(TARGETS BenchClusterSearch MODULES VTK::RenderingCore)
 add_test(NAME Benchmarks.ClusterSearchSmoke COMMAND BenchClusterSearch --smoke
   --benchmark_min_time=0.001)
