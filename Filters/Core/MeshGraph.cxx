@@ -173,7 +173,7 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
   // halves agree. Non-finite points (NaN equals nothing) are left out: alone. The points are
   // counted and scattered in fixed chunks and the buckets matched apart, so `run` may give
   // them to threads; the answer is the same on any number.
-  constexpr VertexId BucketSize = 2048;
+  constexpr VertexId BucketSize = 1024;
   constexpr std::int64_t ChunkSize = 65536;
   const VertexId n = this->PointCount;
   int bits = 0;
@@ -260,7 +260,7 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
     largest = std::max(largest, offsets[b + 1] - offsets[b]);
   }
   std::size_t capacity = 16;
-  while (capacity < 2 * static_cast<std::size_t>(largest))
+  while (capacity < 4 * static_cast<std::size_t>(largest))
   {
     capacity *= 2;
   }
@@ -276,8 +276,10 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
       {
         const std::uint64_t* bucket = entries.data() + offsets[b];
         const auto size = static_cast<std::size_t>(offsets[b + 1] - offsets[b]);
-        std::size_t mask = 15; // the smallest power of two at least twice the bucket, less 1
-        while (mask + 1 < 2 * size)
+        // A quarter full at most (the smallest power of two at least four times the bucket,
+        // less 1): most probes find an empty slot at once (half full: a third more time).
+        std::size_t mask = 15;
+        while (mask + 1 < 4 * size)
         {
           mask = 2 * mask + 1;
         }
