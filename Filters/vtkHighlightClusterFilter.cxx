@@ -370,7 +370,8 @@ struct MeshState
     {
       const toon::VertexId n = this->PointCount();
       const toon::Coordinates points = this->PointValues();
-      this->FloatShading.Prepare(points, n);
+      this->FloatShading.Prepare(
+        points, n, n < ParallelPointsFrom ? toon::MeshGraph::RangeRunner() : RunOnThreads);
       vtkSMPThreadLocal<double> radius(0.0); // the largest is the same however split
       vtkSMPTools::For(0, n, vtkToonGrainOf(n, ParallelPointsFrom),
         [&](vtkIdType first, vtkIdType end)
@@ -606,7 +607,13 @@ struct MeshState
     this->NormalsFresh = false;
     if (this->ComputedNormals)
     {
-      std::copy(this->Normals.begin(), this->Normals.end(), this->ComputedNormals->GetPointer(0));
+      // The rendering copy in float, on the threads (3 values a point).
+      const double* from = this->Normals.data();
+      float* to = this->ComputedNormals->GetPointer(0);
+      const auto values = static_cast<vtkIdType>(this->Normals.size());
+      vtkSMPTools::For(0, values, vtkToonGrainOf(values, 3 * ParallelPointsFrom),
+        [from, to](vtkIdType first, vtkIdType end)
+        { std::copy(from + first, from + end, to + first); });
       this->ComputedNormals->Modified();
     }
     this->FloatShadingMade = false;

@@ -5,6 +5,7 @@
 #include "HugePages.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
@@ -121,28 +122,59 @@ void FloatShadingPoints::Assign(Coordinates points, Coordinates normals, VertexI
   this->Radius = this->Convert(points, normals, 0, count);
 }
 
-void FloatShadingPoints::Prepare(Coordinates points, VertexId count)
+void FloatShadingPoints::Prepare(
+  Coordinates points, VertexId count, const MeshGraph::RangeRunner& run)
 {
   const auto n = static_cast<std::size_t>(count);
   constexpr double Infinity = std::numeric_limits<double>::infinity();
-  double low[3] = { Infinity, Infinity, Infinity };
-  double high[3] = { -Infinity, -Infinity, -Infinity };
-  points.Visit(
-    [&](const auto* values)
-    {
-      for (std::size_t p = 0; p < n; ++p)
+  // The bounds of fixed chunks (on `run`'s threads), then of all: minima and maxima are
+  // exact, so the centre is the same however split.
+  constexpr std::size_t Chunk = 65536;
+  const std::size_t chunks = std::max<std::size_t>(1, (n + Chunk - 1) / Chunk);
+  std::vector<std::array<double, 6>> bounds(
+    chunks, { Infinity, Infinity, Infinity, -Infinity, -Infinity, -Infinity });
+  const auto bound = [&](std::int64_t firstChunk, std::int64_t endChunk)
+  {
+    points.Visit(
+      [&](const auto* values)
       {
-        const auto* x = values + 3 * p;
-        if (IsFinite3(x))
+        for (auto chunk = static_cast<std::size_t>(firstChunk);
+             chunk < static_cast<std::size_t>(endChunk); ++chunk)
         {
-          for (int k = 0; k < 3; ++k)
+          std::array<double, 6>& b = bounds[chunk];
+          for (std::size_t p = chunk * Chunk; p < std::min(n, (chunk + 1) * Chunk); ++p)
           {
-            low[k] = std::min(low[k], static_cast<double>(x[k]));
-            high[k] = std::max(high[k], static_cast<double>(x[k]));
+            const auto* x = values + 3 * p;
+            if (IsFinite3(x))
+            {
+              for (int k = 0; k < 3; ++k)
+              {
+                b[k] = std::min(b[k], static_cast<double>(x[k]));
+                b[3 + k] = std::max(b[3 + k], static_cast<double>(x[k]));
+              }
+            }
           }
         }
-      }
-    });
+      });
+  };
+  if (run && chunks > 1)
+  {
+    run(static_cast<std::int64_t>(chunks), bound);
+  }
+  else
+  {
+    bound(0, static_cast<std::int64_t>(chunks));
+  }
+  double low[3] = { Infinity, Infinity, Infinity };
+  double high[3] = { -Infinity, -Infinity, -Infinity };
+  for (const std::array<double, 6>& b : bounds)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = std::min(low[k], b[k]);
+      high[k] = std::max(high[k], b[3 + k]);
+    }
+  }
   for (int k = 0; k < 3; ++k)
   {
     this->Center[k] = low[k] <= high[k] ? 0.5 * low[k] + 0.5 * high[k] : 0.0;

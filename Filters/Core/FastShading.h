@@ -37,11 +37,12 @@ public:
   void Assign(Coordinates points, Coordinates normals, VertexId count);
 
   /**
-   * Assign in steps, for threads: Prepare (the centre, the arrays sized), Convert on
+   * Assign in steps, for threads: Prepare (the centre, the arrays sized; `run` may give
+   * the bounds to threads), Convert on
    * disjoint ranges covering [0, count) (thread safe; returns the range's largest distance
    * from the centre), then SetRadius with the largest of those. The same result as Assign.
    */
-  void Prepare(Coordinates points, VertexId count);
+  void Prepare(Coordinates points, VertexId count, const MeshGraph::RangeRunner& run = {});
   double Convert(Coordinates points, Coordinates normals, VertexId begin, VertexId end);
   void SetRadius(double radius) { this->Radius = radius; }
 
