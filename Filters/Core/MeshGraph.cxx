@@ -254,23 +254,13 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
           });
       }
     });
-  std::int64_t largest = 0;
-  for (std::size_t b = 0; b < buckets; ++b)
-  {
-    largest = std::max(largest, offsets[b + 1] - offsets[b]);
-  }
-  std::size_t capacity = 16;
-  while (capacity < 4 * static_cast<std::size_t>(largest))
-  {
-    capacity *= 2;
-  }
   std::vector<std::vector<Coincidence>> found(buckets);
   forRanges(static_cast<std::int64_t>(buckets),
     [&](std::int64_t firstBucket, std::int64_t endBucket)
     {
       // A slot holds an entry (no point has the id of Empty's low half).
       constexpr std::uint64_t Empty = ~std::uint64_t{ 0 };
-      std::vector<std::uint64_t> table(capacity);
+      std::vector<std::uint64_t> table; // as large as this range's largest bucket needs
       for (auto b = static_cast<std::size_t>(firstBucket); b < static_cast<std::size_t>(endBucket);
            ++b)
       {
@@ -283,6 +273,7 @@ std::vector<MeshGraph::Coincidence> MeshGraph::CoincidentIn(
         {
           mask = 2 * mask + 1;
         }
+        table.resize(std::max(table.size(), mask + 1));
         std::fill_n(table.begin(), mask + 1, Empty);
         for (std::size_t e = 0; e < size; ++e)
         {

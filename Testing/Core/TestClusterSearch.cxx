@@ -898,7 +898,7 @@ void ExpectWeldsAsBruteForce()
   constexpr std::size_t Count = 60000;
   const std::vector<std::int64_t> offsets = { 0 };
   const toon::PolygonList none{ offsets.data(), nullptr, 0 };
-  for (const int side : { 30, 60, 1000000 })
+  for (const int side : { 1, 30, 60, 1000000 }) // 1: every finite point at one position
   {
     const std::vector<Real> points = LatticePoints<Real>(Count, side, 7U + side);
     toon::MeshGraph graph;
@@ -916,7 +916,7 @@ void ExpectWeldsAsBruteForce()
     const std::vector<Real> moved = LatticePoints<Real>(Count, side, 11U + side);
     const std::vector<toon::VertexId> after = BruteForceWeldGroups(moved);
     EXPECT_EQ(graph.UpdatePoints(moved.data()), after != expected) << side;
-    EXPECT_EQ(after != expected, side < 1000) << side;
+    EXPECT_EQ(after != expected, side > 1 && side < 1000) << side;
     for (std::size_t p = 0; p < Count; ++p)
     {
       ASSERT_EQ(graph.WeldGroup(static_cast<toon::VertexId>(p)), after[p]) << side << " " << p;
