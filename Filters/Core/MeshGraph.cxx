@@ -436,6 +436,32 @@ bool NewellArea(const Real* points, const std::int64_t* ids, std::int64_t size, 
  * in double relative to a. False when it is not finite; as for NewellArea the result
  * alone tells: each edge vector's component is a factor of two of the three products.
  */
+/// Adds a polygon's area to weld group `group`'s normal sum.
+inline void AddArea(VertexId group, const double area[3], double* sums)
+{
+  double* sum = sums + 3 * static_cast<std::size_t>(group);
+  sum[0] += area[0];
+  sum[1] += area[1];
+  sum[2] += area[2];
+}
+
+/// A polygon's area for one of its corners' weld group, in `part`: added to the sums when
+/// the group's first polygon is in this part (or there is one part), else queued for
+/// MeshGraph::AddQueuedNormalSums, so each sum adds in polygon order.
+inline void AddOrQueue(VertexId group, const double area[3], int part,
+  const MeshGraph::NormalSumPlan& plan, double* sums,
+  std::vector<MeshGraph::NormalSumPlan::Addition>& queued)
+{
+  if (plan.Parts == 1 || plan.FirstPart[group] == part)
+  {
+    AddArea(group, area, sums);
+  }
+  else
+  {
+    queued.push_back({ group, { area[0], area[1], area[2] } });
+  }
+}
+
 template <typename Real>
 inline bool TriangleArea(const Real* points, const std::int64_t* ids, double area[3])
 {
@@ -528,18 +554,7 @@ void MeshGraph::PartNormalSums(Coordinates points, const PolygonList& polygons,
     }
     for (std::int64_t k = 0; k < size; ++k)
     {
-      const VertexId group = this->WeldGroupOf[ids[k]];
-      if (plan.Parts == 1 || plan.FirstPart[group] == part)
-      {
-        double* sum = sums + 3 * static_cast<std::size_t>(group);
-        sum[0] += area[0];
-        sum[1] += area[1];
-        sum[2] += area[2];
-      }
-      else
-      {
-        queued.push_back({ group, { area[0], area[1], area[2] } });
-      }
+      AddOrQueue(this->WeldGroupOf[ids[k]], area, part, plan, sums, queued);
     }
   }
 }
@@ -550,7 +565,6 @@ void MeshGraph::TriangleNormalSums(const Real* points, const std::int64_t* conne
   double* sums) const
 {
   std::vector<NormalSumPlan::Addition>& queued = plan.Queued[static_cast<std::size_t>(part)];
-  const bool whole = plan.Parts == 1;
   const bool alone = this->WeldCount == this->PointCount; // group p is point p
   for (std::int64_t c = first; c < end; ++c)
   {
@@ -566,18 +580,8 @@ void MeshGraph::TriangleNormalSums(const Real* points, const std::int64_t* conne
     }
     for (int k = 0; k < 3; ++k)
     {
-      const VertexId group = alone ? static_cast<VertexId>(ids[k]) : this->WeldGroupOf[ids[k]];
-      if (whole || plan.FirstPart[group] == part)
-      {
-        double* sum = sums + 3 * static_cast<std::size_t>(group);
-        sum[0] += area[0];
-        sum[1] += area[1];
-        sum[2] += area[2];
-      }
-      else
-      {
-        queued.push_back({ group, { area[0], area[1], area[2] } });
-      }
+      AddOrQueue(alone ? static_cast<VertexId>(ids[k]) : this->WeldGroupOf[ids[k]], area, part,
+        plan, sums, queued);
     }
   }
 }
@@ -588,10 +592,7 @@ void MeshGraph::AddQueuedNormalSums(NormalSumPlan& plan, double* sums)
   {
     for (const NormalSumPlan::Addition& addition : queued)
     {
-      double* sum = sums + 3 * static_cast<std::size_t>(addition.Group);
-      sum[0] += addition.Area[0];
-      sum[1] += addition.Area[1];
-      sum[2] += addition.Area[2];
+      AddArea(addition.Group, addition.Area, sums);
     }
     queued.clear();
   }
