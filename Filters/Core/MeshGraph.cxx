@@ -726,8 +726,18 @@ double MeshGraph::MeanOf(const std::pair<double, std::int64_t>& edges)
 
 std::pair<double, std::int64_t> MeshGraph::EdgeLengths(Coordinates points) const
 {
+  return points.Visit([&](const auto* values) { return this->EdgeLengthsOf(values); });
+}
+
+template <typename Real>
+std::pair<double, std::int64_t> MeshGraph::EdgeLengthsOf(const Real* points) const
+{
   double sum = 0.0;
   std::int64_t count = 0;
+  if (!points)
+  {
+    return { sum, count };
+  }
   // The sampled points: the multiples of the stride.
   const std::int64_t stride = std::max<VertexId>(1, this->EdgeStride());
   for (std::int64_t sample = 0; sample < this->PointCount; sample += stride)
@@ -736,15 +746,17 @@ std::pair<double, std::int64_t> MeshGraph::EdgeLengths(Coordinates points) const
     // Each edge once, from its smaller end: the neighbours above p, a suffix of the sorted
     // list (no branch per neighbour).
     const VertexId* last = this->NeighborsEnd(p);
-    const std::array<double, 3> a = points.Get(p);
+    const Real* a = points + 3 * sample;
+    const double ax = a[0], ay = a[1], az = a[2];
     for (const VertexId* q = std::upper_bound(this->NeighborsBegin(p), last, p); q != last; ++q)
     {
-      const std::array<double, 3> b = points.Get(*q);
-      const double d[3] = { b[0] - a[0], b[1] - a[1], b[2] - a[2] };
-      const double length = Length(d);
-      if (std::isfinite(length))
+      const Real* b = points + 3 * static_cast<std::int64_t>(*q);
+      const double d[3] = { b[0] - ax, b[1] - ay, b[2] - az };
+      // Finite exactly when the length is (the root of a finite square is finite).
+      const double squared = Dot(d, d);
+      if (IsFiniteCompare(squared))
       {
-        sum += length;
+        sum += std::sqrt(squared);
         ++count;
       }
     }

@@ -221,6 +221,9 @@ private:
   void TriangleNormalSums(const Real* points, const std::int64_t* connectivity,
     const std::uint8_t* skip, std::int64_t first, std::int64_t end, int part, NormalSumPlan& plan,
     double* sums) const;
+  /// EdgeLengths on the coordinate type at hand.
+  template <typename Real>
+  std::pair<double, std::int64_t> EdgeLengthsOf(const Real* points) const;
   /// WeldCount, WeldOffsets and WeldMembers from WeldGroupOf's `groups` groups.
   void IndexWelds(VertexId groups);
   VertexId PointCount = 0;
