@@ -818,6 +818,7 @@ struct MeshState
       toon::HeldBytes(this->Visited, this->LinkedPolygons.Offsets,
         this->LinkedPolygons.Connectivity, this->Covered, this->Corners, this->Outside) +
       (this->Projections ? static_cast<std::int64_t>(sizeof(SupportProjections)) : 0) +
+      this->SurroundingsBytes() +
       (this->ProjectorIds
           ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024
           : 0);
@@ -1024,18 +1025,24 @@ struct MeshState
    * connects to its cluster (for a pattern drawn whole, beyond its highlight): a flood fill
    * from the cluster's points across the polygons, staying in the frustum, so that another
    * part of the mesh in the frustum (the next tube of a knot, a leg behind) receives none.
-   * Time proportional to the patterns' footprints.
+   * Time proportional to the patterns' footprints. `rings` (when given) receives, for each
+   * projector, the points the fill met outside the frustum: with the cluster and its reach,
+   * their one ring.
    */
   MemberLists FrustumPoints(vtkPolyData* mesh, const std::vector<toon::Projector>& projectors,
-    const std::vector<double>& opacity, const MemberLists& members)
+    const std::vector<double>& opacity, const MemberLists& members, MemberLists* rings = nullptr)
   {
     this->PrepareFloods(mesh);
     MemberLists reach(projectors.size());
+    if (rings)
+    {
+      rings->assign(projectors.size(), {});
+    }
     for (std::size_t c = 0; c < projectors.size() && c < members.size(); ++c)
     {
       if (opacity[c] > 0.0) // not a hidden pattern
       {
-        reach[c] = this->FrustumPointsOf(projectors[c], members[c]);
+        reach[c] = this->FrustumPointsOf(projectors[c], members[c], rings ? &(*rings)[c] : nullptr);
       }
     }
     return reach;
@@ -1049,14 +1056,19 @@ struct MeshState
     this->Visited.resize(static_cast<std::size_t>(mesh->GetNumberOfPoints()), 0);
   }
 
-  /// FrustumPoints for one projector, after PrepareFloods (or PrepareSupport).
-  std::vector<std::int64_t> FrustumPointsOf(
-    const toon::Projector& projector, const std::vector<std::int64_t>& members)
+  /// FrustumPoints for one projector, after PrepareFloods (or PrepareSupport); `ring`, when
+  /// given, receives the points found outside.
+  std::vector<std::int64_t> FrustumPointsOf(const toon::Projector& projector,
+    const std::vector<std::int64_t>& members, std::vector<std::int64_t>* ring = nullptr)
   {
     std::vector<std::int64_t> reach;
     std::vector<std::int64_t> front = members;
     this->Mark(members, 1);
     this->Flood(toon::FrustumTest(projector), front, reach);
+    if (ring)
+    {
+      *ring = this->Outside;
+    }
     this->Mark(members, 0);
     this->Mark(reach, 0);
     std::sort(reach.begin(), reach.end());
@@ -1075,7 +1087,8 @@ struct MeshState
   /// FrustumPoints' flood fill from `front` (marked visited): every unvisited point the
   /// polygons reach inside the frustum is marked and appended to `found`. A point found
   /// outside is tested once (marked 2 until the fill ends: the polygons meet it again from
-  /// each of its neighbours inside).
+  /// each of its neighbours inside) and left in Outside: the points around the front and
+  /// `found` that are neither.
   void Flood(const toon::FrustumTest& inside, std::vector<std::int64_t>& front,
     std::vector<std::int64_t>& found)
   {
@@ -1490,9 +1503,11 @@ struct MeshState
 
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
   /// the lists after the first `live` (fading projectors) take only what those leave;
-  /// `reach` (when not empty) adds each projector's frustum points after the rings.
+  /// `reach` (when not empty) adds each projector's frustum points after the rings, and
+  /// `rings` (when not empty) what their floods met outside (toon::ProjectorLabels::Assign).
   vtkFloatArray* DilatedProjectorIds(vtkPolyData* mesh, const MemberLists& members,
-    std::size_t live, const MemberLists& reach, const vtkToonPieces& pieces)
+    std::size_t live, const MemberLists& reach, const MemberLists& rings,
+    const vtkToonPieces& pieces)
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
@@ -1514,7 +1529,7 @@ struct MeshState
     {
       ids[p] = -1.0F;
     }
-    this->Labels.Assign(this->Links, members, reach, ids, live);
+    this->Labels.Assign(this->Links, members, reach, rings, ids, live);
     if (pieces.Distributed())
     {
       this->FillAcrossPieces(pieces, ids);
@@ -1733,13 +1748,52 @@ struct MeshState
   }
 
   /// The spacing at `peak` (the mean distance to its six nearest distinct points) and, for
-  /// Curvature mode (`neighbors` > 0), the mesh points around it.
+  /// Curvature mode (`neighbors` > 0), the mesh points around it. Both depend on the peak
+  /// and the points alone, and a camera move keeps most peaks: they are answered from
+  /// PeakSurroundings while the point values stay (Nearby's version).
   void AroundPeak(vtkPoints* points, vtkIdType peak, int neighbors,
-    std::vector<std::int64_t>& nearest, toon::ClusterGeometry& cluster) const
+    std::vector<std::int64_t>& nearest, toon::ClusterGeometry& cluster)
   {
+    if (this->SurroundingsVersion != this->Nearby.Version() ||
+      this->Surroundings.size() >= MaximumSurroundings)
+    {
+      this->Surroundings.clear();
+      this->SurroundingsVersion = this->Nearby.Version();
+    }
+    const auto known = this->Surroundings.find({ peak, neighbors });
+    if (known != this->Surroundings.end())
+    {
+      cluster.Spacing = known->second.Spacing;
+      cluster.Neighborhood = known->second.Neighborhood;
+      return;
+    }
     FromNearest(NearestDistinctPoints(
                   this->Nearby, points, PointOf(points, peak), std::max(neighbors, 7), nearest),
       neighbors, cluster);
+    this->Surroundings[{ peak, neighbors }] = { cluster.Spacing, cluster.Neighborhood };
+  }
+
+  /// What AroundPeak found around a peak.
+  struct PeakSurroundings
+  {
+    double Spacing;
+    std::vector<toon::Vector3> Neighborhood;
+  };
+  /// AroundPeak's answers by peak and Curvature's neighbour count, for the point values of
+  /// Nearby's version SurroundingsVersion; forgotten past MaximumSurroundings entries.
+  std::map<std::pair<vtkIdType, int>, PeakSurroundings> Surroundings;
+  std::uint64_t SurroundingsVersion = 0;
+  static constexpr std::size_t MaximumSurroundings = 1 << 16;
+
+  std::int64_t SurroundingsBytes() const
+  {
+    std::int64_t bytes = 0;
+    for (const auto& entry : this->Surroundings)
+    {
+      bytes +=
+        static_cast<std::int64_t>(sizeof(entry) + 32) + toon::HeldBytes(entry.second.Neighborhood);
+    }
+    return bytes;
   }
 };
 }
@@ -1857,12 +1911,16 @@ namespace
 /// the pieces when distributed.
 MemberLists ReachOf(const vtkToonPieces& pieces, MeshState& cache, vtkPolyData* mesh,
   const std::vector<toon::Projector>& projectors, const std::vector<double>& opacity,
-  const MemberLists& members)
+  const MemberLists& members, MemberLists* rings = nullptr)
 {
-  MemberLists reach = cache.FrustumPoints(mesh, projectors, opacity, members);
+  MemberLists reach = cache.FrustumPoints(mesh, projectors, opacity, members, rings);
   if (pieces.Distributed())
   {
     cache.ReachAcrossPieces(pieces, projectors, opacity, members, reach);
+    if (rings)
+    {
+      rings->clear(); // the reach grew past what the floods here met
+    }
   }
   return reach;
 }
@@ -2389,10 +2447,12 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   }
 
   output->ShallowCopy(input);
+  MemberLists rings;
   const MemberLists reach = this->ClipPatternToHighlight
     ? MemberLists{}
-    : ReachOf(pieces, cache, input, placed.Projectors, placed.Opacity, members);
-  output->GetPointData()->AddArray(cache.DilatedProjectorIds(input, members, live, reach, pieces));
+    : ReachOf(pieces, cache, input, placed.Projectors, placed.Opacity, members, &rings);
+  output->GetPointData()->AddArray(
+    cache.DilatedProjectorIds(input, members, live, reach, rings, pieces));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   this->SentBytes = pieces.GetSentBytes();
   return true;

@@ -62,6 +62,14 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   const std::vector<std::vector<std::int64_t>>& members,
   const std::vector<std::vector<std::int64_t>>& reach, float* labels, std::size_t live)
 {
+  this->Assign(links, members, reach, {}, labels, live);
+}
+
+void ProjectorLabels::Assign(const PointPolygons& links,
+  const std::vector<std::vector<std::int64_t>>& members,
+  const std::vector<std::vector<std::int64_t>>& reach,
+  const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live)
+{
   for (std::int64_t p : this->Assigned)
   {
     labels[p] = -1.0F;
@@ -104,6 +112,19 @@ void ProjectorLabels::Assign(const PointPolygons& links,
     stage = static_cast<std::uint8_t>(first + 2);
     for (std::size_t c = group.first; c < std::min(group.second, reach.size()); ++c)
     {
+      if (c < rings.size())
+      {
+        // The ring of reach[c] lies in members[c] (taken above), the ring of members[c]
+        // (taken above), reach[c] and rings[c]: claiming the last two claims what is left.
+        for (const std::vector<std::int64_t>* list : { &reach[c], &rings[c] })
+        {
+          for (std::int64_t p : *list)
+          {
+            claim(p, c);
+          }
+        }
+        continue;
+      }
       for (std::int64_t p : reach[c])
       {
         claim(p, c);

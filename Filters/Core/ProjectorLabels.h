@@ -118,6 +118,16 @@ public:
   void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
     const std::vector<std::vector<std::int64_t>>& reach, float* labels,
     std::size_t live = static_cast<std::size_t>(-1));
+  /**
+   * The same, with the rings of the reach given: `rings[c]` lists the points around
+   * members[c] and reach[c] that are in neither (a flood that found reach[c] from members[c]
+   * meets exactly those outside its frustum). The same labels and stages, for a pass over
+   * those lists instead of the polygons around every reach point. `rings` empty: as above.
+   */
+  void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
+    const std::vector<std::vector<std::int64_t>>& reach,
+    const std::vector<std::vector<std::int64_t>>& rings, float* labels,
+    std::size_t live = static_cast<std::size_t>(-1));
 
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
   void Forget()

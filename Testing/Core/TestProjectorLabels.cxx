@@ -124,3 +124,139 @@ TEST(ProjectorLabels, LinksReadTheListTheyWereRebound)
     { 10, 99, 9 } };
   EXPECT_EQ(around, expected) << "as listed, 99 included: the caller skips it";
 }
+
+// Given the rings of the reach (what a flood from the cluster meets outside its frustum),
+// Assign claims the same points in the same stages as when it walks the polygons around
+// every reach point: on a grid of quads and triangles, over random clusters (live and
+// fading), random reaches grown from them, and frames that follow each other.
+TEST(ProjectorLabels, RingsGivenAreRingsWalked)
+{
+  constexpr int Side = 40; // points per row
+  std::vector<std::int64_t> offsets = { 0 };
+  std::vector<std::int64_t> connectivity;
+  for (int y = 0; y + 1 < Side; ++y)
+  {
+    for (int x = 0; x + 1 < Side; ++x)
+    {
+      const std::int64_t a = y * Side + x;
+      if ((x + y) % 3 == 0) // two triangles
+      {
+        connectivity.insert(
+          connectivity.end(), { a, a + 1, a + Side + 1, a, a + Side + 1, a + Side });
+        offsets.push_back(offsets.back() + 3);
+        offsets.push_back(offsets.back() + 3);
+      }
+      else
+      {
+        connectivity.insert(connectivity.end(), { a, a + 1, a + Side + 1, a + Side });
+        offsets.push_back(offsets.back() + 4);
+      }
+    }
+  }
+  const std::int64_t n = std::int64_t{ Side } * Side;
+  toon::PointPolygons links;
+  links.Build(
+    { offsets.data(), connectivity.data(), static_cast<std::int64_t>(offsets.size() - 1) }, n);
+  std::uint64_t state = 12345;
+  const auto next = [&state](std::uint64_t bound)
+  {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return (state >> 33U) % bound;
+  };
+  toon::ProjectorLabels walked;
+  toon::ProjectorLabels given;
+  std::vector<float> walkedLabels(static_cast<std::size_t>(n), -1.0F);
+  std::vector<float> givenLabels(static_cast<std::size_t>(n), -1.0F);
+  for (int frame = 0; frame < 60; ++frame)
+  {
+    const std::size_t count = 1 + next(6);
+    const std::size_t live = next(count + 1);
+    std::vector<std::vector<std::int64_t>> members(count);
+    std::vector<std::vector<std::int64_t>> reach(count);
+    std::vector<std::vector<std::int64_t>> rings(count);
+    for (std::size_t c = 0; c < count; ++c)
+    {
+      // A cluster: a random point and some of its neighbours.
+      std::vector<char> mark(static_cast<std::size_t>(n), 0);
+      const auto seed = static_cast<std::int64_t>(next(static_cast<std::uint64_t>(n)));
+      members[c].push_back(seed);
+      mark[static_cast<std::size_t>(seed)] = 1;
+      links.ForEachPointAround(seed,
+        [&](std::int64_t q)
+        {
+          if (mark[static_cast<std::size_t>(q)] == 0 && next(2) == 0)
+          {
+            mark[static_cast<std::size_t>(q)] = 1;
+            members[c].push_back(q);
+          }
+        });
+      // Its reach: a flood from it through a random "frustum" (a random half of the points
+      // within a box), or none (a hidden pattern); the ring: what the flood met outside.
+      if (next(4) != 0)
+      {
+        const std::int64_t x0 = seed % Side - static_cast<std::int64_t>(next(8));
+        const std::int64_t y0 = seed / Side - static_cast<std::int64_t>(next(8));
+        const auto inside = [&](std::int64_t q)
+        {
+          const std::int64_t x = q % Side - x0;
+          const std::int64_t y = q / Side - y0;
+          return x >= 0 && y >= 0 && x < 14 && y < 14 && (q * 7 + frame) % 5 != 0;
+        };
+        std::vector<std::int64_t> front = members[c];
+        while (!front.empty())
+        {
+          const std::int64_t p = front.back();
+          front.pop_back();
+          links.ForEachPointAround(p,
+            [&](std::int64_t q)
+            {
+              char& m = mark[static_cast<std::size_t>(q)];
+              if (m == 0)
+              {
+                m = inside(q) ? 1 : 2;
+                (m == 1 ? reach[c] : rings[c]).push_back(q);
+                if (m == 1)
+                {
+                  front.push_back(q);
+                }
+              }
+            });
+        }
+      }
+      else
+      {
+        // No reach: the ring of the cluster alone.
+        for (std::int64_t p : members[c])
+        {
+          links.ForEachPointAround(p,
+            [&](std::int64_t q)
+            {
+              if (mark[static_cast<std::size_t>(q)] == 0)
+              {
+                mark[static_cast<std::size_t>(q)] = 2;
+                rings[c].push_back(q);
+              }
+            });
+        }
+      }
+    }
+    walked.Assign(links, members, reach, walkedLabels.data(), live);
+    given.Assign(links, members, reach, rings, givenLabels.data(), live);
+    ASSERT_EQ(walkedLabels, givenLabels) << "frame " << frame;
+    // The same entries, claimed in the same stages.
+    std::vector<std::pair<std::int64_t, std::uint8_t>> a;
+    std::vector<std::pair<std::int64_t, std::uint8_t>> b;
+    for (std::size_t k = 0; k < walked.Written().size(); ++k)
+    {
+      a.emplace_back(walked.Written()[k], walked.WrittenStages()[k]);
+    }
+    for (std::size_t k = 0; k < given.Written().size(); ++k)
+    {
+      b.emplace_back(given.Written()[k], given.WrittenStages()[k]);
+    }
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    ASSERT_EQ(a, b) << "frame " << frame;
+    EXPECT_FALSE(a.empty());
+  }
+}
