@@ -1325,10 +1325,14 @@ struct MeshState
         for (std::int64_t p : *list)
         {
           const std::array<double, 2> at = project(p);
-          const double x = std::floor(at[0] * Grid);
-          const double y = std::floor(at[1] * Grid);
-          if (x >= 0.0 && x < Grid && y >= 0.0 && y < Grid) // NaN fails too
+          const double u = at[0] * Grid;
+          const double v = at[1] * Grid;
+          if (u >= 0.0 && u < Grid && v >= 0.0 && v < Grid) // NaN fails too
           {
+            // The cell: the floors, by truncation of these non-negative values (std::floor
+            // is a libm call on the baseline x86-64 target).
+            const auto x = static_cast<double>(static_cast<int>(u));
+            const auto y = static_cast<double>(static_cast<int>(v));
             const std::size_t k = static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x);
             const double dx = at[0] - (x + 0.5) / Grid;
             const double dy = at[1] - (y + 0.5) / Grid;
@@ -1469,9 +1473,15 @@ struct MeshState
     }
     int added = 0;
     // Clamped in double before the cast: a corner far outside the texture (a cluster
-    // spanning 1e154) would overflow an int.
+    // spanning 1e154) would overflow an int. The floor of the clamped value (the clamp of
+    // the floor: the bounds are integers) by truncation and a correction below zero,
+    // inline: std::floor is a libm call on the baseline x86-64 target, four per triangle.
     const auto cell = [grid](double v)
-    { return static_cast<int>(std::clamp(std::floor(v * grid), -1.0, static_cast<double>(grid))); };
+    {
+      const double t = std::clamp(v * grid, -1.0, static_cast<double>(grid));
+      const int truncated = static_cast<int>(t);
+      return static_cast<double>(truncated) > t ? truncated - 1 : truncated;
+    };
     const int x0 = std::max(cell(std::min({ a[0], b[0], c[0] })), disc.Low);
     const int x1 = std::min(cell(std::max({ a[0], b[0], c[0] })), disc.High);
     const int y0 = std::max(cell(std::min({ a[1], b[1], c[1] })), disc.Low);

@@ -21,6 +21,11 @@ void PointPolygons::Build(const PolygonList& polygons, std::int64_t numberOfPoin
   const std::int64_t cells = polygons.NumberOfCells;
   const std::int64_t first = cells > 0 ? polygons.Offsets[0] : 0; // the cells' ranges in a row
   const std::int64_t last = cells > 0 ? polygons.Offsets[cells] : 0;
+  this->Triangles = cells > 0;
+  for (std::int64_t c = 0; c <= cells && this->Triangles; ++c)
+  {
+    this->Triangles = polygons.Offsets[c] == 3 * c;
+  }
   for (std::int64_t k = first; k < last; ++k)
   {
     const std::int64_t p = polygons.Connectivity[k];

@@ -59,6 +59,24 @@ public:
   void ForEachPointAround(std::int64_t p, Visitor&& visit) const
   {
     const std::int64_t n = this->NumberOfPoints();
+    if (this->Triangles)
+    {
+      // Polygon c is at 3c: one read of the list per polygon instead of two.
+      for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
+      {
+        const std::int64_t* corners = this->Polygons.Connectivity +
+          3 * std::int64_t{ this->Cells[static_cast<std::size_t>(j)] };
+        for (int k = 0; k < 3; ++k)
+        {
+          const std::int64_t q = corners[k];
+          if (q >= 0 && q < n)
+          {
+            visit(q);
+          }
+        }
+      }
+      return;
+    }
     for (std::int64_t j = this->PointOffsets[p]; j < this->PointOffsets[p + 1]; ++j)
     {
       const std::int64_t cell = this->Cells[static_cast<std::size_t>(j)];
@@ -88,6 +106,7 @@ public:
 
 private:
   PolygonList Polygons;                   ///< viewed, not owned
+  bool Triangles = false;                 ///< every polygon a triangle, listed from 0
   std::vector<std::int64_t> PointOffsets; ///< point p: Cells[PointOffsets[p]..[p+1])
   std::vector<std::int32_t> Cells;
 };
