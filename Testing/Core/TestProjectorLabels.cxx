@@ -260,3 +260,49 @@ TEST(ProjectorLabels, RingsGivenAreRingsWalked)
     EXPECT_FALSE(a.empty());
   }
 }
+
+// A list of triangles only is walked without its offsets: the same points around every
+// point as the same triangles listed after a gap (offsets not at 3c: the general walk),
+// out-of-range corners skipped by both.
+TEST(ProjectorLabels, TrianglesWalkAsPolygons)
+{
+  constexpr std::int64_t Side = 12;
+  std::vector<std::int64_t> connectivity;
+  for (std::int64_t y = 0; y + 1 < Side; ++y)
+  {
+    for (std::int64_t x = 0; x + 1 < Side; ++x)
+    {
+      const std::int64_t a = y * Side + x;
+      connectivity.insert(
+        connectivity.end(), { a, a + 1, a + Side + 1, a, a + Side + 1, a + Side });
+    }
+  }
+  connectivity.insert(connectivity.end(), { 65, -1, 1000 }); // corners not in the mesh
+  const auto cells = static_cast<std::int64_t>(connectivity.size() / 3);
+  std::vector<std::int64_t> offsets;
+  std::vector<std::int64_t> shiftedOffsets;
+  std::vector<std::int64_t> shifted = { 0, 0, 0 };
+  shifted.insert(shifted.end(), connectivity.begin(), connectivity.end());
+  for (std::int64_t c = 0; c <= cells; ++c)
+  {
+    offsets.push_back(3 * c);
+    shiftedOffsets.push_back(3 * c + 3);
+  }
+  const std::int64_t n = Side * Side;
+  toon::PointPolygons triangles;
+  triangles.Build({ offsets.data(), connectivity.data(), cells }, n);
+  toon::PointPolygons polygons;
+  polygons.Build({ shiftedOffsets.data(), shifted.data(), cells }, n);
+  for (std::int64_t p = 0; p < n; ++p)
+  {
+    std::vector<std::int64_t> a;
+    std::vector<std::int64_t> b;
+    triangles.ForEachPointAround(p, [&](std::int64_t q) { a.push_back(q); });
+    polygons.ForEachPointAround(p, [&](std::int64_t q) { b.push_back(q); });
+    ASSERT_EQ(a, b) << "point " << p;
+    ASSERT_FALSE(a.empty());
+  }
+  std::vector<std::int64_t> around;
+  triangles.ForEachPointAround(65, [&](std::int64_t q) { around.push_back(q); });
+  EXPECT_EQ(std::count(around.begin(), around.end(), 65), 7); // six triangles and the stray one
+}
