@@ -1249,9 +1249,11 @@ struct MeshState
 
   /// AddSupportCells for one projector: adds to `raster` (SupportGrid^2 cells) what the
   /// polygons around `members` and `reach` cover, until its share reaches `required`.
-  /// PrepareSupport comes first.
+  /// `membersDone`: `raster` holds what every polygon around `members` covers already (an
+  /// earlier call on `members` alone that stayed short of `required`), so only the polygons
+  /// around `reach` without a member are added: the same raster. PrepareSupport comes first.
   void AddSupportCellsOf(const toon::Projector& projector, const std::vector<std::int64_t>& members,
-    const std::vector<std::int64_t>& reach, double required, char* raster)
+    const std::vector<std::int64_t>& reach, double required, char* raster, bool membersDone = false)
   {
     constexpr int Grid = SupportGrid;
     constexpr std::size_t Cells = static_cast<std::size_t>(Grid) * Grid;
@@ -1283,12 +1285,14 @@ struct MeshState
     };
     std::vector<char>& marked = this->Visited; // all 0 between calls
     const auto count = static_cast<std::int64_t>(marked.size());
-    for (const std::vector<std::int64_t>* list : { &members, &reach })
+    // 1 a point of the footprint; 2 a member whose polygons are in the raster already.
+    for (std::int64_t p : members)
     {
-      for (std::int64_t p : *list)
-      {
-        marked[static_cast<std::size_t>(p)] = 1;
-      }
+      marked[static_cast<std::size_t>(p)] = membersDone ? 2 : 1;
+    }
+    for (std::int64_t p : reach)
+    {
+      marked[static_cast<std::size_t>(p)] = 1;
     }
     std::vector<std::array<double, 2>>& corners = this->Corners;
     const auto rasterize = [&](const std::int64_t* begin, const std::int64_t* end)
@@ -1359,9 +1363,18 @@ struct MeshState
         }
       }
     }
-    // Each polygon once: from the first of its points in the footprint.
+    // Each polygon once: from the first of its points in the footprint (a polygon with a
+    // member whose polygons are done: not at all).
+    const auto inFootprint = [&](std::int64_t q)
+    { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; };
+    const auto done = [&](std::int64_t q)
+    { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] == 2; };
     for (const std::vector<std::int64_t>* list : { &members, &reach })
     {
+      if (membersDone && list == &members)
+      {
+        continue;
+      }
       for (std::int64_t p : *list)
       {
         if (supported)
@@ -1375,10 +1388,8 @@ struct MeshState
             {
               return;
             }
-            const std::int64_t* first = std::find_if(begin, end,
-              [&](std::int64_t q)
-              { return q >= 0 && q < count && marked[static_cast<std::size_t>(q)] != 0; });
-            if (first == end || *first != p)
+            const std::int64_t* first = std::find_if(begin, end, inFootprint);
+            if (first == end || *first != p || (membersDone && std::any_of(begin, end, done)))
             {
               return;
             }
@@ -2385,7 +2396,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
           return true;
         }
         const std::vector<std::int64_t> around = cache.FrustumPointsOf(projector, members[c]);
-        cache.AddSupportCellsOf(projector, members[c], around, required[c], raster.data());
+        cache.AddSupportCellsOf(projector, members[c], around, required[c], raster.data(), true);
         return MeshState::SupportShare(raster.data()) >= required[c];
       };
     }
