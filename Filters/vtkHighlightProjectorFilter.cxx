@@ -818,7 +818,7 @@ struct MeshState
       toon::HeldBytes(this->Visited, this->LinkedPolygons.Offsets,
         this->LinkedPolygons.Connectivity, this->Covered, this->Corners, this->Outside) +
       (this->Projections ? static_cast<std::int64_t>(sizeof(SupportProjections)) : 0) +
-      this->SurroundingsBytes() +
+      this->Peaks.Bytes() +
       (this->ProjectorIds
           ? static_cast<std::int64_t>(this->ProjectorIds->GetActualMemorySize()) * 1024
           : 0);
@@ -1770,52 +1770,76 @@ struct MeshState
 
   /// The spacing at `peak` (the mean distance to its six nearest distinct points) and, for
   /// Curvature mode (`neighbors` > 0), the mesh points around it. Both depend on the peak
-  /// and the points alone, and a camera move keeps most peaks: they are answered from
-  /// PeakSurroundings while the point values stay (Nearby's version).
+  /// and the points alone, and a camera move keeps most peaks: they are answered from the
+  /// last execution's (Surroundings) while the point values stay (Nearby's version).
   void AroundPeak(vtkPoints* points, vtkIdType peak, int neighbors,
     std::vector<std::int64_t>& nearest, toon::ClusterGeometry& cluster)
   {
-    if (this->SurroundingsVersion != this->Nearby.Version() ||
-      this->Surroundings.size() >= MaximumSurroundings)
+    Surroundings& known = this->Peaks;
+    if (known.Version != this->Nearby.Version())
     {
-      this->Surroundings.clear();
-      this->SurroundingsVersion = this->Nearby.Version();
+      known = Surroundings();
+      known.Version = this->Nearby.Version();
     }
-    const auto known = this->Surroundings.find({ peak, neighbors });
-    if (known != this->Surroundings.end())
+    const std::pair<vtkIdType, int> key{ peak, neighbors };
+    auto found = known.Now.find(key);
+    if (found == known.Now.end())
     {
-      cluster.Spacing = known->second.Spacing;
-      cluster.Neighborhood = known->second.Neighborhood;
+      const auto before = known.Before.find(key);
+      if (before != known.Before.end())
+      {
+        found = known.Now.insert(known.Before.extract(before)).position;
+      }
+    }
+    if (found != known.Now.end())
+    {
+      cluster.Spacing = found->second.Spacing;
+      cluster.Neighborhood = found->second.Neighborhood;
       return;
     }
     FromNearest(NearestDistinctPoints(
                   this->Nearby, points, PointOf(points, peak), std::max(neighbors, 7), nearest),
       neighbors, cluster);
-    this->Surroundings[{ peak, neighbors }] = { cluster.Spacing, cluster.Neighborhood };
+    known.Now[key] = { cluster.Spacing, cluster.Neighborhood };
   }
 
-  /// What AroundPeak found around a peak.
-  struct PeakSurroundings
-  {
-    double Spacing;
-    std::vector<toon::Vector3> Neighborhood;
-  };
   /// AroundPeak's answers by peak and Curvature's neighbour count, for the point values of
-  /// Nearby's version SurroundingsVersion; forgotten past MaximumSurroundings entries.
-  std::map<std::pair<vtkIdType, int>, PeakSurroundings> Surroundings;
-  std::uint64_t SurroundingsVersion = 0;
-  static constexpr std::size_t MaximumSurroundings = 1 << 16;
-
-  std::int64_t SurroundingsBytes() const
+  /// Nearby's version `Version`: this execution's, and the last one's not asked again yet.
+  /// Held: two executions' peaks at most.
+  struct Surroundings
   {
-    std::int64_t bytes = 0;
-    for (const auto& entry : this->Surroundings)
+    struct Entry
     {
-      bytes +=
-        static_cast<std::int64_t>(sizeof(entry) + 32) + toon::HeldBytes(entry.second.Neighborhood);
+      double Spacing;
+      std::vector<toon::Vector3> Neighborhood;
+    };
+    using Map = std::map<std::pair<vtkIdType, int>, Entry>;
+    Map Now;
+    Map Before;
+    std::uint64_t Version = 0;
+
+    /// A new execution: what the last one asked becomes what this one may reuse.
+    void Next()
+    {
+      this->Before = std::move(this->Now);
+      this->Now.clear();
     }
-    return bytes;
-  }
+
+    std::int64_t Bytes() const
+    {
+      std::int64_t bytes = 0;
+      for (const Map* map : { &this->Now, &this->Before })
+      {
+        for (const auto& entry : *map)
+        {
+          bytes += static_cast<std::int64_t>(sizeof(entry) + 32) +
+            toon::HeldBytes(entry.second.Neighborhood);
+        }
+      }
+      return bytes;
+    }
+  };
+  Surroundings Peaks;
 };
 }
 namespace
@@ -2299,6 +2323,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   }
   const std::vector<std::size_t> groupSizes = sizes(); // after the merge
   std::vector<const std::vector<std::int64_t>*> clusterIds;
+  cache.Peaks.Next();
   std::vector<std::vector<std::int64_t>> keys; // distributed: the gathered points' order keys
   std::vector<int> tracks;
   keys.resize(pieces.Distributed() ? static_cast<std::size_t>(table.NumberOfClusters) : 0);
