@@ -431,11 +431,6 @@ bool NewellArea(const Real* points, const std::int64_t* ids, std::int64_t size, 
   return IsFinite3(area);
 }
 
-/**
- * Newell's result for a triangle in fewer operations: the cross product (b - a) x (c - a),
- * in double relative to a. False when it is not finite; as for NewellArea the result
- * alone tells: each edge vector's component is a factor of two of the three products.
- */
 /// Adds a polygon's area to weld group `group`'s normal sum.
 inline void AddArea(VertexId group, const double area[3], double* sums)
 {
@@ -462,6 +457,11 @@ inline void AddOrQueue(VertexId group, const double area[3], int part,
   }
 }
 
+/**
+ * Newell's result for a triangle in fewer operations: the cross product (b - a) x (c - a),
+ * in double relative to a. False when it is not finite; as for NewellArea the result
+ * alone tells: each edge vector's component is a factor of two of the three products.
+ */
 template <typename Real>
 inline bool TriangleArea(const Real* points, const std::int64_t* ids, double area[3])
 {
