@@ -24,7 +24,8 @@ add_executable(TestCore
   Core/TestFastShading.cxx
   Core/TestPieceMerge.cxx
   Core/TestHugePages.cxx)
-target_link_libraries(TestCore PRIVATE ToonHighlights::Core GTest::gtest_main)
+# Eigen: the oracle of the OBB optimizer's orthogonalization (TestProjector).
+target_link_libraries(TestCore PRIVATE ToonHighlights::Core Eigen3::Eigen GTest::gtest_main)
 gtest_discover_tests(TestCore DISCOVERY_TIMEOUT 60)
 
 # The VTK filters, against VTK's own filters as oracles and on the real meshes.

@@ -208,6 +208,14 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
   unsigned int seed, Vector3& axis, BoxAxes* box = nullptr);
 
 /**
+ * The orthogonal factor Q of the Householder QR decomposition of the 3 x 3 matrix `m` (both
+ * row-major), by the floating-point operations of Eigen's HouseholderQR in its order, so
+ * the same bits: what CGAL's OBB optimizer orthogonalizes every step with (its traits'
+ * get_Q), without Eigen's dynamic-size blocks. Exposed for the test against Eigen.
+ */
+std::array<double, 9> HouseholderQ(const std::array<double, 9>& m);
+
+/**
  * The box of `relativePoints` whose orientation is a local optimum near `start`: rotations
  * about the box's own axes and their diagonals by 4, 2, 1, ... 1/8 degrees, each kept
  * while it shrinks the box,

@@ -109,6 +109,39 @@ std::vector<Vector3> HullCandidates(const std::vector<Vector3>& points)
 }
 
 /**
+ * CGAL's OBB traits with the orthogonalization its optimizer calls after every step (some
+ * 25,000 times a box) done by HouseholderQ: the same bits as the base class's Eigen
+ * HouseholderQR, in straight-line code instead of Eigen's loops over dynamic-size blocks
+ * of the fixed 3 x 3 matrix (a third of the optimizer's time). `get_Q` is the traits
+ * concept's own customization point (OrientedBoundingBoxTraits_3).
+ */
+struct ObbTraits : CGAL::Oriented_bounding_box_traits_3<Epick>
+{
+  using Matrix = CGAL::Oriented_bounding_box_traits_3<Epick>::Matrix;
+
+  static Matrix get_Q(const Matrix& m)
+  {
+    std::array<double, 9> in{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        in[3 * r + c] = m(r, c);
+      }
+    }
+    const std::array<double, 9> q = HouseholderQ(in);
+    Matrix out;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.set(r, c, q[3 * r + c]);
+      }
+    }
+    return out;
+  }
+};
+/**
  * Whether the least-squares system of a degree-2 height function over the tangent plane
  * (axes[0], axes[1]) through the first point is well conditioned: the eigenvalues of its
  * 6 x 6 normal matrix, coordinates scaled to [-1, 1], within 1e12 of each other (a
@@ -151,6 +184,88 @@ bool IsWellConditionedQuadraticFit(
   const double largest = solver.eigenvalues()[5];
   return largest > 0.0 && std::isfinite(largest) && smallest > 1e-12 * largest;
 }
+}
+
+namespace
+{
+/**
+ * One Householder reflection of HouseholderQ, as Eigen's makeHouseholder makes it from the
+ * column (c0, tail): H = I - tau (1, essential)(1, essential)^T, no reflection (tau 0) when
+ * the tail's squared norm is at most the smallest normal double.
+ */
+template <int TailSize>
+double MakeReflection(
+  double c0, const std::array<double, TailSize>& tail, std::array<double, TailSize>& essential)
+{
+  double tailSquaredNorm = 0.0;
+  for (int i = 0; i < TailSize; ++i)
+  {
+    tailSquaredNorm = i == 0 ? tail[i] * tail[i] : tailSquaredNorm + tail[i] * tail[i];
+  }
+  essential.fill(0.0);
+  if (tailSquaredNorm <= std::numeric_limits<double>::min())
+  {
+    return 0.0;
+  }
+  double beta = std::sqrt(c0 * c0 + tailSquaredNorm);
+  if (c0 >= 0.0)
+  {
+    beta = -beta;
+  }
+  for (int i = 0; i < TailSize; ++i)
+  {
+    essential[i] = tail[i] / (c0 - beta);
+  }
+  return (beta - c0) / beta;
+}
+
+/**
+ * Rows `first`.. and columns `firstColumn`.. of the row-major 3 x 3 `a` times that
+ * reflection from the left, as Eigen's applyHouseholderOnTheLeft does it: per column
+ * t = essential . bottom + top, top -= tau t, bottom -= t (tau essential).
+ */
+template <int TailSize>
+void ReflectFromTheLeft(std::array<double, 9>& a, int first, int firstColumn, double tau,
+  const std::array<double, TailSize>& essential)
+{
+  if (tau == 0.0)
+  {
+    return;
+  }
+  for (int c = firstColumn; c < 3; ++c)
+  {
+    double t = 0.0;
+    for (int i = 0; i < TailSize; ++i)
+    {
+      t = i == 0 ? essential[i] * a[3 * (first + 1 + i) + c]
+                 : t + essential[i] * a[3 * (first + 1 + i) + c];
+    }
+    t += a[3 * first + c];
+    a[3 * first + c] -= tau * t;
+    for (int i = 0; i < TailSize; ++i)
+    {
+      a[3 * (first + 1 + i) + c] -= t * (tau * essential[i]);
+    }
+  }
+}
+}
+
+std::array<double, 9> HouseholderQ(const std::array<double, 9>& m)
+{
+  // Eigen's unblocked QR: the reflection of column 0, applied to columns 1 and 2, then the
+  // reflection of column 1's lower part (column 2's one-element part never reflects).
+  std::array<double, 9> a = m;
+  std::array<double, 2> essential0{};
+  const double tau0 = MakeReflection<2>(a[0], { a[3], a[6] }, essential0);
+  ReflectFromTheLeft<2>(a, 0, 1, tau0, essential0);
+  std::array<double, 1> essential1{};
+  const double tau1 = MakeReflection<1>(a[4], { a[7] }, essential1);
+  // Q = H0 H1, made as Eigen's HouseholderSequence makes it: the identity, H1 on its lower
+  // right corner, then H0 on the whole.
+  std::array<double, 9> q{ 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0, 1.0 };
+  ReflectFromTheLeft<1>(q, 1, 1, tau1, essential1);
+  ReflectFromTheLeft<2>(q, 0, 0, tau0, essential0);
+  return q;
 }
 
 bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t pointCap,
@@ -210,8 +325,8 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
       return false;
     }
     std::array<Epick::Point_3, 8> corners;
-    CGAL::oriented_bounding_box(
-      hull, corners, CGAL::parameters::use_convex_hull(false).random_seed(seed));
+    CGAL::oriented_bounding_box(hull, corners,
+      CGAL::parameters::use_convex_hull(false).random_seed(seed).geom_traits(ObbTraits()));
     // The box's longest axis is the principal axis of its eight corners, whatever order
     // CGAL lists them in.
     std::vector<Vector3> cornerPoints;

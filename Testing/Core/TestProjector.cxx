@@ -4,6 +4,8 @@
 // fallback where the construction degenerates.
 #include "HighlightProjector.h"
 
+#include <Eigen/Geometry>
+#include <Eigen/QR>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -434,6 +436,64 @@ TEST(Projector, ObbPointCapChangesLittle)
   std::printf("OBB axis with 64 hull points vs all: %.3f degrees apart\n", degrees);
   EXPECT_LT(degrees, 10.0);
   EXPECT_GT(Parallelism(full, { 1, 0, 0 }), 0.95);
+}
+
+TEST(Projector, HouseholderQIsEigensBitForBit)
+{
+  // CGAL's OBB traits orthogonalize with Eigen's HouseholderQR; ours must give the same
+  // bits, or the paper's boxes would change. The matrices the optimizer makes (rotations,
+  // their blends and reflections), Gaussian ones, and the cases where a reflection is
+  // skipped (a zero or subnormal column tail, signed zeros, rank-deficient matrices).
+  std::mt19937_64 random(11);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const auto rotation = [&]
+  {
+    const Eigen::Quaterniond q(gauss(random), gauss(random), gauss(random), gauss(random));
+    return Eigen::Matrix3d(q.normalized().toRotationMatrix());
+  };
+  const double specials[] = { 0.0, -0.0, 1e-160, -1e-170, 1e-300, 1.0, -1.0, 2.0 };
+  for (int i = 0; i < 300000; ++i)
+  {
+    Eigen::Matrix3d m;
+    switch (i % 4)
+    {
+      case 0:
+        m = Eigen::Matrix3d::NullaryExpr([&] { return gauss(random); });
+        break;
+      case 1:
+        m = rotation();
+        break;
+      case 2: // a blend or a reflection through a centroid, as the optimizer's steps
+        m = unit(random) * rotation() + 2.0 * unit(random) * rotation();
+        break;
+      default: // entries drawn from the special values
+        m = Eigen::Matrix3d::NullaryExpr(
+          [&] { return specials[static_cast<std::size_t>(random() % std::size(specials))]; });
+        break;
+    }
+    std::array<double, 9> in{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        in[3 * r + c] = m(r, c);
+      }
+    }
+    const Eigen::Matrix3d eigenQ(Eigen::HouseholderQR<Eigen::Matrix3d>(m).householderQ());
+    std::array<double, 9> expected{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        expected[3 * r + c] = eigenQ(r, c);
+      }
+    }
+    const std::array<double, 9> q = toon::HouseholderQ(in);
+    ASSERT_TRUE(BitsEqual(q, expected)) << "matrix " << i << ":\n"
+                                        << m << "\nEigen's Q:\n"
+                                        << eigenQ;
+  }
 }
 
 TEST(Projector, ReusedAxisGivesTheSameProjector)
