@@ -109,86 +109,6 @@ std::vector<Vector3> HullCandidates(const std::vector<Vector3>& points)
 }
 
 /**
- * CGAL's OBB traits with the orthogonalization its optimizer calls after every step (some
- * 25,000 times a box) done by HouseholderQ: the same bits as the base class's Eigen
- * HouseholderQR, in straight-line code instead of Eigen's loops over dynamic-size blocks
- * of the fixed 3 x 3 matrix (a third of the optimizer's time). `get_Q` is the traits
- * concept's own customization point (OrientedBoundingBoxTraits_3).
- */
-struct ObbTraits : CGAL::Oriented_bounding_box_traits_3<Epick>
-{
-  using Matrix = CGAL::Oriented_bounding_box_traits_3<Epick>::Matrix;
-
-  static Matrix get_Q(const Matrix& m)
-  {
-    std::array<double, 9> in{};
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        in[3 * r + c] = m(r, c);
-      }
-    }
-    const std::array<double, 9> q = HouseholderQ(in);
-    Matrix out;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        out.set(r, c, q[3 * r + c]);
-      }
-    }
-    return out;
-  }
-};
-/**
- * Whether the least-squares system of a degree-2 height function over the tangent plane
- * (axes[0], axes[1]) through the first point is well conditioned: the eigenvalues of its
- * 6 x 6 normal matrix, coordinates scaled to [-1, 1], within 1e12 of each other (a
- * condition number of the system below 1e6). Points that fall on a few lines or on a conic
- * of the plane leave it singular.
- */
-bool IsWellConditionedQuadraticFit(
-  const std::vector<Vector3>& points, const std::array<Vector3, 3>& axes)
-{
-  const Vector3& origin = points.front();
-  std::vector<std::array<double, 2>> plane;
-  plane.reserve(points.size());
-  double scale = 0.0;
-  for (const Vector3& q : points)
-  {
-    const double d[3] = { q[0] - origin[0], q[1] - origin[1], q[2] - origin[2] };
-    const double u = d[0] * axes[0][0] + d[1] * axes[0][1] + d[2] * axes[0][2];
-    const double v = d[0] * axes[1][0] + d[1] * axes[1][1] + d[2] * axes[1][2];
-    plane.push_back({ u, v });
-    scale = std::max({ scale, std::abs(u), std::abs(v) });
-  }
-  if (!(scale > 0.0) || !std::isfinite(scale))
-  {
-    return false;
-  }
-  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
-  for (const auto& uv : plane)
-  {
-    const double u = uv[0] / scale;
-    const double v = uv[1] / scale;
-    const Eigen::Matrix<double, 6, 1> row(1.0, u, v, u * u, u * v, v * v);
-    normal += row * row.transpose();
-  }
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(normal);
-  if (solver.info() != Eigen::Success)
-  {
-    return false;
-  }
-  const double smallest = solver.eigenvalues()[0];
-  const double largest = solver.eigenvalues()[5];
-  return largest > 0.0 && std::isfinite(largest) && smallest > 1e-12 * largest;
-}
-}
-
-namespace
-{
-/**
  * One Householder reflection of HouseholderQ, as Eigen's makeHouseholder makes it from the
  * column (c0, tail): H = I - tau (1, essential)(1, essential)^T, no reflection (tau 0) when
  * the tail's squared norm is at most the smallest normal double.
@@ -247,6 +167,84 @@ void ReflectFromTheLeft(std::array<double, 9>& a, int first, int firstColumn, do
       a[3 * (first + 1 + i) + c] -= t * (tau * essential[i]);
     }
   }
+}
+
+/**
+ * CGAL's OBB traits with the orthogonalization its optimizer calls after every step (some
+ * 25,000 times a box) done by HouseholderQ: the same bits as the base class's Eigen
+ * HouseholderQR, in straight-line code instead of Eigen's loops over dynamic-size blocks
+ * of the fixed 3 x 3 matrix (a third of the optimizer's time). `get_Q` is the traits
+ * concept's own customization point (OrientedBoundingBoxTraits_3).
+ */
+struct ObbTraits : CGAL::Oriented_bounding_box_traits_3<Epick>
+{
+  using Matrix = CGAL::Oriented_bounding_box_traits_3<Epick>::Matrix;
+
+  static Matrix get_Q(const Matrix& m)
+  {
+    std::array<double, 9> in{};
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        in[3 * r + c] = m(r, c);
+      }
+    }
+    const std::array<double, 9> q = HouseholderQ(in);
+    Matrix out;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.set(r, c, q[3 * r + c]);
+      }
+    }
+    return out;
+  }
+};
+
+/**
+ * Whether the least-squares system of a degree-2 height function over the tangent plane
+ * (axes[0], axes[1]) through the first point is well conditioned: the eigenvalues of its
+ * 6 x 6 normal matrix, coordinates scaled to [-1, 1], within 1e12 of each other (a
+ * condition number of the system below 1e6). Points that fall on a few lines or on a conic
+ * of the plane leave it singular.
+ */
+bool IsWellConditionedQuadraticFit(
+  const std::vector<Vector3>& points, const std::array<Vector3, 3>& axes)
+{
+  const Vector3& origin = points.front();
+  std::vector<std::array<double, 2>> plane;
+  plane.reserve(points.size());
+  double scale = 0.0;
+  for (const Vector3& q : points)
+  {
+    const double d[3] = { q[0] - origin[0], q[1] - origin[1], q[2] - origin[2] };
+    const double u = d[0] * axes[0][0] + d[1] * axes[0][1] + d[2] * axes[0][2];
+    const double v = d[0] * axes[1][0] + d[1] * axes[1][1] + d[2] * axes[1][2];
+    plane.push_back({ u, v });
+    scale = std::max({ scale, std::abs(u), std::abs(v) });
+  }
+  if (!(scale > 0.0) || !std::isfinite(scale))
+  {
+    return false;
+  }
+  Eigen::Matrix<double, 6, 6> normal = Eigen::Matrix<double, 6, 6>::Zero();
+  for (const auto& uv : plane)
+  {
+    const double u = uv[0] / scale;
+    const double v = uv[1] / scale;
+    const Eigen::Matrix<double, 6, 1> row(1.0, u, v, u * u, u * v, v * v);
+    normal += row * row.transpose();
+  }
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix<double, 6, 6>> solver(normal);
+  if (solver.info() != Eigen::Success)
+  {
+    return false;
+  }
+  const double smallest = solver.eigenvalues()[0];
+  const double largest = solver.eigenvalues()[5];
+  return largest > 0.0 && std::isfinite(largest) && smallest > 1e-12 * largest;
 }
 }
 
