@@ -388,36 +388,51 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   {
     return start;
   }
-  // Rotations about the box's axes and the six diagonals between two of them: the box's
-  // measure is a maximum of linear functions, with ridges that rotations about the axes
-  // alone cannot follow. The nine directions depend on the box alone: made once per box.
-  const auto directions = [](const BoxAxes& box)
+  // The turns tried: about the box's axes and the six diagonals between two of them (the
+  // box's measure is a maximum of linear functions, with ridges that rotations about the
+  // axes alone cannot follow), both ways, by 4, 2, 1, ... 1/8 degrees. In the box's own
+  // frame each is a fixed rotation (Rodrigues' matrix c I + s [k]x + (1 - c) k k^T about
+  // the direction k in box coordinates), made once for every box: turning a box is then
+  // nine vector sums, with no square root or division to wait for.
+  constexpr std::size_t Levels = 6;
+  constexpr std::size_t Turns = 18; // each direction, both signs: j = 2 * direction + sign
+  using Rotation = std::array<std::array<double, 3>, 3>; // [turned axis][box axis]
+  static const std::array<std::array<Rotation, Turns>, Levels> Rotations = []
   {
-    static const int pairs[9][3] = { { 0, 0, 0 }, { 1, 1, 0 }, { 2, 2, 0 }, { 0, 1, 1 },
-      { 0, 1, -1 }, { 1, 2, 1 }, { 1, 2, -1 }, { 0, 2, 1 }, { 0, 2, -1 } };
-    std::array<Vector3, 9> about{};
-    for (std::size_t d = 0; d < 9; ++d)
+    const double diagonal = 1.0 / std::sqrt(2.0);
+    const std::array<Vector3, 9> about{ { { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 },
+      { diagonal, diagonal, 0 }, { diagonal, -diagonal, 0 }, { 0, diagonal, diagonal },
+      { 0, diagonal, -diagonal }, { diagonal, 0, diagonal }, { diagonal, 0, -diagonal } } };
+    std::array<std::array<Rotation, Turns>, Levels> rotations{};
+    for (std::size_t level = 0; level < Levels; ++level)
     {
-      const int* pair = pairs[d];
-      about[d] = pair[2] == 0 ? box[static_cast<std::size_t>(pair[0])]
-                              : Normalized(Add(box[static_cast<std::size_t>(pair[0])],
-                                  Scaled(box[static_cast<std::size_t>(pair[1])], pair[2])));
+      const double step = 4.0 / static_cast<double>(1 << level);
+      for (std::size_t j = 0; j < Turns; ++j)
+      {
+        const double angle = (j % 2 == 0 ? 1.0 : -1.0) * step * 3.14159265358979323846 / 180.0;
+        const double c = std::cos(angle);
+        const double s = std::sin(angle);
+        const Vector3& k = about[j / 2];
+        const Rotation skew{ { { 0.0, -k[2], k[1] }, { k[2], 0.0, -k[0] }, { -k[1], k[0], 0.0 } } };
+        Rotation& r = rotations[level][j];
+        for (std::size_t a = 0; a < 3; ++a) // column a of the matrix: the turned axis a
+        {
+          for (std::size_t b = 0; b < 3; ++b)
+          {
+            r[a][b] = (a == b ? c : 0.0) + s * skew[b][a] + (1.0 - c) * k[b] * k[a];
+          }
+        }
+      }
     }
-    return about;
-  };
-  // The box turned about k (Rodrigues) and made orthonormal again; the third axis is the
-  // cross product of the first two, so only those two are turned.
-  const auto rotated = [](const BoxAxes& box, const Vector3& k, double c, double s)
+    return rotations;
+  }();
+  const auto turned = [](const BoxAxes& box, const Rotation& r)
   {
     BoxAxes out{};
-    for (std::size_t a = 0; a < 2; ++a)
+    for (std::size_t a = 0; a < 3; ++a)
     {
-      const Vector3& v = box[a];
-      out[a] = Add(Add(Scaled(v, c), Scaled(Cross(k, v), s)), Scaled(k, Dot(k, v) * (1.0 - c)));
+      out[a] = Add(Add(Scaled(box[0], r[a][0]), Scaled(box[1], r[a][1])), Scaled(box[2], r[a][2]));
     }
-    out[0] = Normalized(out[0]);
-    out[1] = Normalized(InPlane(out[1], out[0]));
-    out[2] = Cross(out[0], out[1]);
     return out;
   };
   // The points in an order that makes a worse box's measure pass the bound early: the
@@ -430,40 +445,14 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
   ExtremesToFront(points, extremes);
   constexpr std::size_t Stoppers = 10; // kept after the six extremes
   std::size_t nextStopper = 0;
-  std::array<Vector3, 9> around = directions(axes);
-  constexpr std::size_t Turns = 18; // each direction, both signs: j = 2 * direction + sign
-  constexpr std::size_t Ahead = 4;
-  std::array<BoxAxes, Turns> ahead{};
-  for (int level = 0; level < 6; ++level) // 4, 2, 1, ... 1/8 degrees
+  for (const std::array<Rotation, Turns>& level : Rotations)
   {
-    const double step = 4.0 / static_cast<double>(1 << level);
-    // The turns' cosines and sines, by sign (+, -), once per level.
-    std::array<std::array<double, 2>, 2> turns{};
-    for (std::size_t t = 0; t < 2; ++t)
-    {
-      const double angle = (t == 0 ? 1.0 : -1.0) * step * 3.14159265358979323846 / 180.0;
-      turns[t] = { std::cos(angle), std::sin(angle) };
-    }
     for (int round = 0; round < 16; ++round)
     {
       bool improved = false;
-      // The round's turned boxes a few at a time ahead of their measures, all from the
-      // current box: their dependent chains of square roots and divisions then overlap. A
-      // box taken makes those ahead of it stale; they are turned again from it (the same
-      // operations as one at a time, so the same boxes).
-      std::size_t aheadTo = 0; // ahead[j] for j below this is turned from `axes`
-      for (std::size_t j = 0; j < Turns; ++j)
+      for (const Rotation& rotation : level)
       {
-        if (j >= aheadTo)
-        {
-          aheadTo = std::min(j + Ahead, Turns);
-          for (std::size_t k = j; k < aheadTo; ++k)
-          {
-            const std::array<double, 2>& turn = turns[k % 2];
-            ahead[k] = rotated(axes, around[k / 2], turn[0], turn[1]);
-          }
-        }
-        const BoxAxes& candidate = ahead[j];
+        const BoxAxes candidate = turned(axes, rotation);
         const double bound = best * (1.0 - 1e-12);
         const double measure = MeasureBelow(points, candidate, bound, extremes, stop);
         if (!(measure < bound))
@@ -479,10 +468,8 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
         {
           ExtremesToFront(points, extremes);
           axes = candidate;
-          around = directions(axes);
           best = measure;
           improved = true;
-          aheadTo = j + 1;
         }
       }
       if (!improved)
@@ -491,6 +478,10 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
       }
     }
   }
+  // The turns taken drift from orthonormal by rounding alone: made orthonormal again once.
+  axes[0] = Normalized(axes[0]);
+  axes[1] = Normalized(InPlane(axes[1], axes[0]));
+  axes[2] = Cross(axes[0], axes[1]);
   // Longest extent first.
   std::array<std::pair<double, std::size_t>, 3> extents{};
   for (std::size_t a = 0; a < 3; ++a)

@@ -911,6 +911,61 @@ TEST(Projector, RefineBoxNeverGrowsTheBox)
   }
 }
 
+// Where RefineBox stops, no turn it tries shrinks the box any more: the refined box of
+// random clouds, turned by 1/8 degree about each of its axes and their six diagonals both
+// ways (Rodrigues' formula on the world vectors, independent of RefineBox's own turns), is
+// never smaller by the measure itself. Turns that were not rotations (a box measured on
+// shrunken axes looks smaller) stop elsewhere and fail this.
+TEST(Projector, RefineBoxStopsAtALocalOptimumOfItsMeasure)
+{
+  std::mt19937 random(23);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  const auto turn = [](const Vector3& v, const Vector3& k, double degrees)
+  {
+    const double c = std::cos(degrees * M_PI / 180.0);
+    const double s = std::sin(degrees * M_PI / 180.0);
+    const Vector3 kv{ k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2],
+      k[0] * v[1] - k[1] * v[0] };
+    const double along = Dot(k, v) * (1.0 - c);
+    return Vector3{ c * v[0] + s * kv[0] + along * k[0], c * v[1] + s * kv[1] + along * k[1],
+      c * v[2] + s * kv[2] + along * k[2] };
+  };
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    std::vector<Vector3> points;
+    points.reserve(60);
+    for (int i = 0; i < 60; ++i)
+    {
+      points.push_back({ 2.0 * gauss(random), gauss(random), 0.3 * gauss(random) });
+    }
+    const toon::BoxAxes box = toon::RefineBox(points, Turned({ 0.0, 0.0, 1.0 }, 13.0 * trial));
+    const double measure = toon::BoxMeasure(points, box);
+    for (std::size_t a = 0; a < 3; ++a)
+    {
+      for (std::size_t b = a; b < 3; ++b)
+      {
+        for (const double sign : { 1.0, -1.0 })
+        {
+          Vector3 k = box[a];
+          if (b != a)
+          {
+            const double r = 1.0 / std::sqrt(2.0);
+            k = { r * (box[a][0] + sign * box[b][0]), r * (box[a][1] + sign * box[b][1]),
+              r * (box[a][2] + sign * box[b][2]) };
+          }
+          for (const double degrees : { 0.125, -0.125 })
+          {
+            const toon::BoxAxes turned{ turn(box[0], k, degrees), turn(box[1], k, degrees),
+              turn(box[2], k, degrees) };
+            EXPECT_GE(toon::BoxMeasure(points, turned), measure * (1.0 - 1e-9))
+              << "trial " << trial << ", about " << a << "/" << b << " by " << degrees;
+          }
+        }
+      }
+    }
+  }
+}
+
 // The box depends on the points, not on their order nor on those inside: RefineBox reorders
 // the points as it goes (the extremes first) and RefineBoxFromStarts refines on the points
 // themselves or on their hull. A curved cap of 300 noisy points (the shape of a highlight)
