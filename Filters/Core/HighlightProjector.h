@@ -211,7 +211,9 @@ bool ObbLongestAxis(const std::vector<Vector3>& relativePoints, std::size_t poin
  * The orthogonal factor Q of the Householder QR decomposition of the 3 x 3 matrix `m` (both
  * row-major), by the floating-point operations of Eigen's HouseholderQR in its order, so
  * the same bits: what CGAL's OBB optimizer orthogonalizes every step with (its traits'
- * get_Q), without Eigen's dynamic-size blocks. Exposed for the test against Eigen.
+ * get_Q), without Eigen's dynamic-size blocks. Exposed for the test against Eigen. (The
+ * same bits on the default x86-64 target; a build for fused multiply-add hardware lets
+ * Eigen and the compiler fuse differently, which the test would show.)
  */
 std::array<double, 9> HouseholderQ(const std::array<double, 9>& m);
 
