@@ -47,6 +47,7 @@
 #include <memory>
 #include <numeric>
 #include <string>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -845,6 +846,9 @@ struct MeshState
   toon::ProjectorLabels Labels;
   vtkSmartPointer<vtkFloatArray> ProjectorIds;
   std::vector<char> Visited; ///< FrustumPoints' marks, all 0 between calls
+  /// How far outside a cluster's frustum (a factor on its normalized device coordinates) a
+  /// point must lie for a fading projector to take it from the cluster.
+  static constexpr double UnreachedMargin = 1.25;
   /// AddSupportCellsOf's recent projections: point ids, the round each entry was made in
   /// (0: never; a round per projector), and the texture coordinates.
   struct SupportProjections
@@ -1523,12 +1527,13 @@ struct MeshState
   }
 
   /// HighlightProjectorId (see toon::ProjectorLabels), in time proportional to the clusters;
-  /// the lists after the first `live` (fading projectors) take only what those leave;
-  /// `reach` (when not empty) adds each projector's frustum points after the rings, and
-  /// `rings` (when not empty) what their floods met outside (toon::ProjectorLabels::Assign).
+  /// the lists after the first `live` (fading projectors) take what those leave and the
+  /// points where the clusters' patterns cannot draw (Unreached); `reach` (when not empty)
+  /// adds each projector's frustum points after the rings, and `rings` (when not empty)
+  /// what their floods met outside (toon::ProjectorLabels::Assign).
   vtkFloatArray* DilatedProjectorIds(vtkPolyData* mesh, const MemberLists& members,
     std::size_t live, const MemberLists& reach, const MemberLists& rings,
-    const vtkToonPieces& pieces)
+    const std::vector<toon::Projector>& projectors, const vtkToonPieces& pieces)
   {
     this->UpdateLinks(mesh);
     const vtkIdType n = mesh->GetNumberOfPoints();
@@ -1550,10 +1555,24 @@ struct MeshState
     {
       ids[p] = -1.0F;
     }
-    this->Labels.Assign(this->Links, members, reach, rings, ids, live);
+    // A fading pattern takes the points of a live cluster that lie well outside that
+    // cluster's frustum (a quarter of its size beyond: the cluster's triangles there cannot
+    // reach into it, on meshes finer than its pattern), where the live pattern draws nothing.
+    std::vector<toon::FrustumTest> frusta;
+    toon::ProjectorLabels::Unreached unreached;
+    if (members.size() > live)
+    {
+      for (std::size_t c = 0; c < live; ++c)
+      {
+        frusta.emplace_back(projectors[c], UnreachedMargin);
+      }
+      unreached = [this, &frusta](std::size_t c, std::int64_t p)
+      { return !frusta[c](this->Nearby.Point(p)); };
+    }
+    this->Labels.Assign(this->Links, members, reach, rings, ids, live, unreached);
     if (pieces.Distributed())
     {
-      this->FillAcrossPieces(pieces, ids);
+      this->FillAcrossPieces(pieces, ids, unreached);
       this->ProjectorIds->Modified();
     }
     if (fresh)
@@ -1572,11 +1591,13 @@ struct MeshState
   /**
    * Distributed: every point at a seam takes the claim that wins over all the pieces
    * (toon::ProjectorLabels' order: a cluster's points, then rings, then reach, the clusters
-   * before the fading projectors, then the lower id), as on the whole mesh: a ring's polygon
-   * or a reach may lie on the other side (collective). What travels: the labelled points,
-   * O(the patterns' footprints).
+   * before the fading projectors, then the lower id; a fading projector's best claim before
+   * the clusters' where `unreached` says their pattern cannot draw), as on the whole mesh:
+   * a ring's polygon or a reach may lie on the other side (collective). What travels: the
+   * labelled points with the best claim of each kind, O(the patterns' footprints).
    */
-  void FillAcrossPieces(const vtkToonPieces& pieces, float* ids)
+  void FillAcrossPieces(
+    const vtkToonPieces& pieces, float* ids, const toon::ProjectorLabels::Unreached& unreached)
   {
     struct Labelled
     {
@@ -1597,6 +1618,34 @@ struct MeshState
       mine.push_back({ ids[p], stages[k], { x[0], x[1], x[2] } });
       claim[static_cast<std::size_t>(p)] = static_cast<char>(stages[k] + 1);
     }
+    // The claims of the other kind where both kinds claimed a point here.
+    std::unordered_map<std::int64_t, toon::ProjectorLabels::Claim> others;
+    for (const toon::ProjectorLabels::Claim& other : this->Labels.OtherClaims())
+    {
+      const toon::Vector3 x = this->Nearby.Point(written[other.Entry]);
+      mine.push_back({ other.Projector, other.Stage, { x[0], x[1], x[2] } });
+      others.emplace(written[other.Entry], other);
+    }
+    // The best cluster claim and the best fading claim of each point another piece claims.
+    struct Best
+    {
+      float Cluster = -1.0F;
+      std::uint8_t ClusterStage = 0;
+      float Fading = -1.0F;
+      std::uint8_t FadingStage = 0;
+      void Offer(float projector, std::uint8_t stage)
+      {
+        const bool cluster = stage < toon::ProjectorLabels::FirstFadingStage;
+        float& id = cluster ? this->Cluster : this->Fading;
+        std::uint8_t& best = cluster ? this->ClusterStage : this->FadingStage;
+        if (id < 0.0F || stage < best || (stage == best && projector < id))
+        {
+          id = projector;
+          best = stage;
+        }
+      }
+    };
+    std::map<std::int64_t, Best> met; // in point order: Filled is deterministic
     std::vector<std::int64_t> nearest;
     const std::vector<std::vector<Labelled>> all = pieces.Gather(mine);
     for (int r = 0; r < pieces.NumberOfRanks(); ++r)
@@ -1610,23 +1659,34 @@ struct MeshState
         this->Nearby.At({ entry.X[0], entry.X[1], entry.X[2] }, nearest);
         for (const std::int64_t q : nearest)
         {
-          char& here = claim[static_cast<std::size_t>(q)];
-          const int stage = here - 1; // -1: unclaimed here
-          if (stage < 0 || entry.Stage < stage ||
-            (entry.Stage == stage && entry.Projector < ids[q]))
+          const auto inserted = met.try_emplace(q);
+          Best& best = inserted.first->second;
+          if (inserted.second && claim[static_cast<std::size_t>(q)] != 0)
           {
-            if (stage < 0)
+            best.Offer(ids[q], static_cast<std::uint8_t>(claim[static_cast<std::size_t>(q)] - 1));
+            const auto other = others.find(q);
+            if (other != others.end())
             {
-              this->Filled.push_back(q); // not written here: reset by the next call
+              best.Offer(other->second.Projector, other->second.Stage);
             }
-            ids[q] = entry.Projector;
-            here = static_cast<char>(entry.Stage + 1);
           }
+          best.Offer(entry.Projector, entry.Stage);
         }
       }
     }
+    for (const auto& point : met)
+    {
+      const std::int64_t q = point.first;
+      const Best& best = point.second;
+      const bool cluster = best.Cluster >= 0.0F &&
+        (best.Fading < 0.0F || !unreached || !unreached(static_cast<std::size_t>(best.Cluster), q));
+      if (claim[static_cast<std::size_t>(q)] == 0)
+      {
+        this->Filled.push_back(q); // not written here: reset by the next call
+      }
+      ids[q] = cluster ? best.Cluster : best.Fading;
+    }
     this->Mark(written, 0);
-    this->Mark(this->Filled, 0);
   }
 
   /// One cluster's construction: what its box history gives it (found in cluster order),
@@ -2498,7 +2558,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
     ? MemberLists{}
     : ReachOf(pieces, cache, input, placed.Projectors, placed.Opacity, members, &rings);
   output->GetPointData()->AddArray(
-    cache.DilatedProjectorIds(input, members, live, reach, rings, pieces));
+    cache.DilatedProjectorIds(input, members, live, reach, rings, placed.Projectors, pieces));
   placed.AddTo(output->GetFieldData(), this->ClipPatternToHighlight);
   this->SentBytes = pieces.GetSentBytes();
   return true;

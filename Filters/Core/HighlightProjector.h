@@ -439,13 +439,16 @@ std::array<double, 2> ProjectTextureCoordinates(const Projector& projector, cons
 /// normalized device coordinate in [-1, 1]): where the shader may draw the pattern.
 bool InsideFrustum(const Projector& projector, const Vector3& point);
 
-/// InsideFrustum for many points of one projector (the matrix read once).
+/// InsideFrustum for many points of one projector (the matrix read once); with `margin`
+/// > 1, inside the frustum and depth range widened by that factor about their centre
+/// (every normalized device coordinate in [-margin, margin]).
 class FrustumTest
 {
 public:
-  explicit FrustumTest(const Projector& projector)
+  explicit FrustumTest(const Projector& projector, double margin = 1.0)
     : Matrix(projector.RelativeMatrix)
     , Center(projector.Center)
+    , Margin(margin)
   {
   }
 
@@ -459,7 +462,7 @@ public:
     const auto within = [&](std::size_t row)
     {
       const double v = m[4 * row] * x + m[4 * row + 1] * y + m[4 * row + 2] * z + m[4 * row + 3];
-      return std::abs(v) <= w;
+      return std::abs(v) <= this->Margin * w;
     };
     return w > 0.0 && within(0) && within(1) && within(2);
   }
@@ -467,6 +470,7 @@ public:
 private:
   std::array<double, 16> Matrix;
   Vector3 Center;
+  double Margin;
 };
 
 }

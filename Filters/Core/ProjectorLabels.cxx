@@ -4,6 +4,7 @@
 #include "HugePages.h"
 
 #include <algorithm>
+#include <unordered_map>
 #include <utility>
 
 namespace toon
@@ -75,6 +76,15 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   const std::vector<std::vector<std::int64_t>>& reach,
   const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live)
 {
+  this->Assign(links, members, reach, rings, labels, live, Unreached{});
+}
+
+void ProjectorLabels::Assign(const PointPolygons& links,
+  const std::vector<std::vector<std::int64_t>>& members,
+  const std::vector<std::vector<std::int64_t>>& reach,
+  const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live,
+  const Unreached& unreached)
+{
   for (std::int64_t p : this->Assigned)
   {
     labels[p] = -1.0F;
@@ -82,6 +92,11 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   std::swap(this->Assigned, this->Reset);
   this->Assigned.clear();
   this->Stages.clear();
+  this->Others.clear();
+  const std::size_t split = std::min(live, members.size());
+  // With `unreached`: the first fading claim met at each point a cluster holds (claims go
+  // in the order they rank, so the first is the best).
+  std::unordered_map<std::int64_t, std::pair<float, std::uint8_t>> beneath;
   std::uint8_t stage = 0;
   const auto claim = [&](std::int64_t p, std::size_t c)
   {
@@ -91,14 +106,19 @@ void ProjectorLabels::Assign(const PointPolygons& links,
       this->Assigned.push_back(p);
       this->Stages.push_back(stage);
     }
+    else if (unreached && c >= split && labels[p] < static_cast<float>(split))
+    {
+      beneath.emplace(p, std::make_pair(static_cast<float>(c), stage));
+    }
   };
+  std::size_t clustersWrote = 0; // the entries the clusters wrote (they come first)
   // Points, then rings, in increasing order: a ring point between two clusters takes the
   // lower id; the clusters first, then the fading projectors.
-  const std::size_t split = std::min(live, members.size());
   for (const auto& group :
     { std::make_pair(std::size_t{ 0 }, split), std::make_pair(split, members.size()) })
   {
     const std::uint8_t first = stage; // 0 for the clusters, 3 for the fading projectors
+    clustersWrote = first == 0 ? 0 : this->Assigned.size();
     for (std::size_t c = group.first; c < group.second; ++c)
     {
       for (std::int64_t p : members[c])
@@ -137,6 +157,30 @@ void ProjectorLabels::Assign(const PointPolygons& links,
       }
     }
     stage = static_cast<std::uint8_t>(first + 3);
+  }
+  if (beneath.empty())
+  {
+    return;
+  }
+  for (std::size_t k = 0; k < clustersWrote; ++k)
+  {
+    const std::int64_t p = this->Assigned[k];
+    const auto found = beneath.find(p);
+    if (found == beneath.end())
+    {
+      continue;
+    }
+    const float cluster = labels[p];
+    if (unreached(static_cast<std::size_t>(cluster), p))
+    {
+      this->Others.push_back({ k, cluster, this->Stages[k] });
+      labels[p] = found->second.first;
+      this->Stages[k] = found->second.second;
+    }
+    else
+    {
+      this->Others.push_back({ k, found->second.first, found->second.second });
+    }
   }
 }
 

@@ -16,6 +16,7 @@
 #include "MeshGraph.h"
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <vector>
 
@@ -148,6 +149,22 @@ public:
     const std::vector<std::vector<std::int64_t>>& rings, float* labels,
     std::size_t live = static_cast<std::size_t>(-1));
 
+  /// Whether the pattern of cluster `c` cannot reach point `p` (it lies outside that
+  /// projector's frustum): a function of the point's position, the same on every piece.
+  using Unreached = std::function<bool(std::size_t c, std::int64_t p)>;
+  /**
+   * The same, except where a cluster's claim wins over a fading projector's at a point the
+   * cluster's pattern cannot reach (`unreached`): there the fading projector's best claim
+   * takes the point, so a fading pattern shows wherever a live one does not draw (a
+   * highlight that merged into another fades out whole, instead of losing its points to
+   * the merged cluster). OtherClaims() then lists, for every point with claims of both
+   * kinds, the best claim of the kind that did not win. `unreached` empty: as above.
+   */
+  void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
+    const std::vector<std::vector<std::int64_t>>& reach,
+    const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live,
+    const Unreached& unreached);
+
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
   void Forget()
   {
@@ -167,14 +184,32 @@ public:
    * projectors. Pieces of a distributed mesh compare claims at their seams with it.
    */
   const std::vector<std::uint8_t>& WrittenStages() const { return this->Stages; }
+  /// The first of the fading projectors' stages.
+  static constexpr std::uint8_t FirstFadingStage = 3;
+
+  /// A claim on a Written() entry: that entry's index in Written(), the projector, the stage.
+  struct Claim
+  {
+    std::size_t Entry;
+    float Projector;
+    std::uint8_t Stage;
+  };
+  /// Assign() with `unreached`: for the entries a cluster and a fading projector both
+  /// claimed, the best claim of the kind that did not win (in entry order). Pieces of a
+  /// distributed mesh need both kinds at their seams to choose as the whole mesh would.
+  const std::vector<Claim>& OtherClaims() const { return this->Others; }
 
   /// Bytes held.
-  std::int64_t Bytes() const { return HeldBytes(this->Assigned, this->Reset, this->Stages); }
+  std::int64_t Bytes() const
+  {
+    return HeldBytes(this->Assigned, this->Reset, this->Stages, this->Others);
+  }
 
 private:
   std::vector<std::int64_t> Assigned; ///< entries written by the last call
   std::vector<std::uint8_t> Stages;   ///< what claimed each of them
   std::vector<std::int64_t> Reset;    ///< entries the last call reset (the call before's)
+  std::vector<Claim> Others;          ///< OtherClaims()
 };
 
 }

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -305,4 +306,55 @@ TEST(ProjectorLabels, TrianglesWalkAsPolygons)
   std::vector<std::int64_t> around;
   triangles.ForEachPointAround(65, [&](std::int64_t q) { around.push_back(q); });
   EXPECT_EQ(std::count(around.begin(), around.end(), 65), 7); // six triangles and the stray one
+}
+
+// With `unreached`, a fading projector takes the points of a cluster whose pattern cannot
+// draw there; elsewhere the cluster keeps them. By hand on the strip: cluster 0 = {1, 2}
+// (its ring 0, 5, 6, 7, 8, 3), fading projector 1 = {2, 3} (its ring 1, 6, 7, 8, 4, 9), and
+// cluster 0's pattern reaching only points 0 and 1.
+TEST(ProjectorLabels, FadingTakesWhatTheClusterCannotDraw)
+{
+  const Strip strip;
+  toon::PointPolygons links;
+  links.Build(strip.List(), 11);
+  toon::ProjectorLabels writer;
+  std::vector<float> labels(11, -1.0F);
+  const std::vector<std::vector<std::int64_t>> members = { { 1, 2 }, { 2, 3 } };
+
+  // Without it: the fading projector gets only what the cluster left (4 and 9).
+  writer.Assign(links, members, {}, {}, labels.data(), 1);
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 2, 3, 5, 6, 7, 8 }, 0.0F }, { { 4, 9 }, 1.0F } }, 11));
+  EXPECT_TRUE(writer.OtherClaims().empty());
+
+  int asked = 0;
+  const toon::ProjectorLabels::Unreached unreached = [&asked](std::size_t c, std::int64_t p)
+  {
+    ++asked;
+    EXPECT_EQ(c, 0U); // only the cluster is asked about
+    return p >= 2;
+  };
+  writer.Assign(links, members, {}, {}, labels.data(), 1, unreached);
+  EXPECT_EQ(labels, Labels({ { { 0, 1, 5 }, 0.0F }, { { 2, 3, 4, 6, 7, 8, 9 }, 1.0F } }, 11));
+  // Asked once for each point both claimed: 1, 2, 3, 6, 7, 8 (not 0 or 5, which the fading
+  // projector's ring does not reach).
+  EXPECT_EQ(asked, 6);
+  // Written in claim order: the cluster's points 1, 2, its ring 0, 5, 6, 7, 8, 3, then the
+  // fading ring's 9, 4 (quad 3 lists 3, 8, 9, 4); the stages those that won.
+  EXPECT_EQ(writer.Written(), (std::vector<std::int64_t>{ 1, 2, 0, 5, 6, 7, 8, 3, 9, 4 }));
+  EXPECT_EQ(writer.WrittenStages(), (std::vector<std::uint8_t>{ 0, 3, 1, 1, 4, 4, 4, 3, 4, 4 }));
+  // The other kind's best claim where both claimed: the fading ring's at 1 (the cluster
+  // won), the cluster's where the fading projector won (its point at 2, its ring elsewhere).
+  std::vector<std::array<double, 3>> others;
+  for (const toon::ProjectorLabels::Claim& claim : writer.OtherClaims())
+  {
+    others.push_back(
+      { static_cast<double>(claim.Entry), claim.Projector, static_cast<double>(claim.Stage) });
+  }
+  EXPECT_EQ(others,
+    (std::vector<std::array<double, 3>>{
+      { 0, 1, 4 }, { 1, 0, 0 }, { 4, 0, 1 }, { 5, 0, 1 }, { 6, 0, 1 }, { 7, 0, 1 } }));
+
+  // The next call resets what this one wrote, the fading projector's points included.
+  writer.Assign(links, {}, labels.data());
+  EXPECT_EQ(labels, std::vector<float>(11, -1.0F));
 }

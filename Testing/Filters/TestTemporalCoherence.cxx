@@ -621,3 +621,102 @@ TEST(TemporalCoherence, SplitPiecesFollowTheirCluster)
   EXPECT_LE(changed, held / 10) << "piece counts changed " << changed << " times, held " << held;
   EXPECT_EQ(pipeline.Errors->Count + whole.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }
+
+// A fading pattern shows wherever a live one cannot draw: when a highlight merges into
+// another (or the light leaves a sliver of it in another cluster), its projector fades in
+// place, and the points of its last cluster that a live cluster now holds go to the fading
+// projector unless they lie within the live projector's frustum widened by a quarter
+// (normalized device coordinates within +-1.25, tested here from HighlightProjectorMatrix).
+// Before, every such point stayed the live cluster's and the fading pattern vanished.
+TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  const auto within = [](const double* m, const double* x)
+  {
+    double clip[4];
+    for (std::size_t r = 0; r < 4; ++r)
+    {
+      clip[r] = m[4 * r] * x[0] + m[4 * r + 1] * x[1] + m[4 * r + 2] * x[2] + m[4 * r + 3];
+    }
+    return clip[3] > 0.0 && std::abs(clip[0]) <= 1.25 * clip[3] &&
+      std::abs(clip[1]) <= 1.25 * clip[3] && std::abs(clip[2]) <= 1.25 * clip[3];
+  };
+  int checked = 0; // points of a vanished cluster that a live cluster holds
+  int taken = 0;   // of those, the ones the fading projector draws
+  int kept = 0;    // of those, the ones the live projector keeps (its frustum reaches them)
+  for (const bool orbit : { true, false })
+  {
+    Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+    vtkLightCollection* lights = pipeline.View.Renderer->GetLights();
+    lights->InitTraversal();
+    vtkLight* light = lights->GetNextItem();
+    ASSERT_NE(light, nullptr);
+    std::map<int, std::vector<vtkIdType>> membersBefore; // by track
+    for (int f = 0; f < 60; ++f)
+    {
+      if (!orbit)
+      {
+        const double turn = 7.5 * f * M_PI / 180.0;
+        light->SetPosition(std::cos(turn), std::sin(turn), 1.0);
+      }
+      vtkPolyData* out = pipeline.Step(f == 0 || !orbit ? 0.0 : 2.0);
+      vtkFieldData* fd = out->GetFieldData();
+      const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
+      const std::vector<int> clusterTracks = Ints(out, "HighlightTrackId");
+      const std::vector<int> offsets = Ints(out, "HighlightMemberOffset");
+      const std::vector<int> ids = Ints(out, "HighlightMemberIds");
+      vtkDataArray* matrices = fd->GetArray("HighlightProjectorMatrix");
+      vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
+      vtkDataArray* labels = out->GetPointData()->GetArray("HighlightProjectorId");
+      ASSERT_TRUE(matrices && opacity && labels);
+      const std::size_t live = clusterTracks.size();
+      ASSERT_EQ(offsets.size(), live); // where each cluster's members start
+      for (std::size_t j = live; j < tracks.size(); ++j)
+      {
+        const auto last = membersBefore.find(tracks[j]);
+        if (!(opacity->GetTuple1(static_cast<vtkIdType>(j)) > 0.0) || last == membersBefore.end())
+        {
+          continue;
+        }
+        for (const vtkIdType p : last->second)
+        {
+          const auto label = static_cast<int>(labels->GetTuple1(p));
+          double x[3];
+          out->GetPoint(p, x);
+          if (label >= 0 && static_cast<std::size_t>(label) < live)
+          {
+            ++checked;
+            ++kept;
+            double m[16];
+            matrices->GetTuple(label, m);
+            EXPECT_TRUE(within(m, x))
+              << "frame " << f << ": point " << p << " of fading track " << tracks[j]
+              << " drawn by live projector " << label << ", whose frustum it lies outside";
+          }
+          else if (static_cast<std::size_t>(label) == j)
+          {
+            // Taken from a live cluster, or simply left by them.
+            const auto inside = std::find(ids.begin(), ids.end(), static_cast<int>(p));
+            if (inside != ids.end())
+            {
+              ++checked;
+              ++taken;
+            }
+          }
+        }
+      }
+      membersBefore.clear();
+      for (std::size_t c = 0; c < live; ++c)
+      {
+        const int end = c + 1 < live ? offsets[c + 1] : static_cast<int>(ids.size());
+        membersBefore[clusterTracks[c]].assign(ids.begin() + offsets[c], ids.begin() + end);
+      }
+    }
+    EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+  }
+  std::printf("points of vanished clusters a live cluster holds: %d, the fading pattern's %d, "
+              "the live pattern's %d\n",
+    checked, taken, kept);
+  EXPECT_GT(taken, 20) << "no fading pattern met a live cluster: the test saw nothing";
+}
