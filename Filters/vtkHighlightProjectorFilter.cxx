@@ -488,15 +488,22 @@ struct ProjectorTable
   std::vector<toon::Projector> Projectors;
   std::vector<double> Opacity;
   std::vector<int> Tracks;
+  std::vector<int> Patterns; ///< toon::ProjectorCoherence::PatternOf (the track without it)
   std::vector<int> Lights;
   std::vector<int> Parents; ///< the projector each was split from (itself when not split)
 
   void Add(const toon::Projector& projector, double opacity, int track, int light)
   {
+    this->Add(projector, opacity, track, light, track);
+  }
+
+  void Add(const toon::Projector& projector, double opacity, int track, int light, int pattern)
+  {
     this->Parents.push_back(static_cast<int>(this->Projectors.size()));
     this->Projectors.push_back(projector);
     this->Opacity.push_back(opacity);
     this->Tracks.push_back(track);
+    this->Patterns.push_back(pattern);
     this->Lights.push_back(light);
   }
 
@@ -599,7 +606,8 @@ struct ProjectorTable
       members[p] = std::move(lists[0]);
       for (std::size_t k = 1; k < count; ++k)
       {
-        this->Add(pieces.Projectors[k], this->Opacity[p], track, this->Lights[p]);
+        this->Add(
+          pieces.Projectors[k], this->Opacity[p], track, this->Lights[p], this->Patterns[p]);
         this->Parents.back() = static_cast<int>(p);
         members.push_back(std::move(lists[k]));
       }
@@ -637,7 +645,8 @@ struct ProjectorTable
   }
 
   /**
-   * The clusters' projectors followed from the last frame (with `coherence`) and their
+   * The clusters' projectors followed from the last frame (with `coherence`; a merged
+   * cluster from the pattern nearest its centre, toon::ProjectorCoherence::Inherit) and their
    * fades: a cluster the selection does not show fades out where it is (still followed),
    * and fades in again when shown. A pattern at opacity 0 names no points. Without
    * coherence a hidden cluster's pattern is simply absent.
@@ -647,6 +656,15 @@ struct ProjectorTable
     toon::ProjectorCoherence* coherence, const toon::ProjectorParameters& parameters,
     const toon::CoherenceParameters& smoothing)
   {
+    if (coherence)
+    {
+      std::vector<std::int32_t> ages;
+      for (std::size_t c = 0; c < this->Projectors.size(); ++c)
+      {
+        ages.push_back(table.AgeOf(static_cast<vtkIdType>(c)));
+      }
+      coherence->Inherit(this->Tracks, ages, this->Projectors, clusters, shown);
+    }
     for (std::size_t c = 0; c < this->Projectors.size(); ++c)
     {
       if (coherence)
@@ -654,6 +672,7 @@ struct ProjectorTable
         this->Projectors[c] = coherence->Follow(this->Tracks[c],
           table.AgeOf(static_cast<vtkIdType>(c)), this->Projectors[c], clusters[c], members[c],
           parameters, smoothing, this->Opacity[c], shown[c]);
+        this->Patterns[c] = coherence->PatternOf(this->Tracks[c]);
       }
       else if (!shown[c])
       {
@@ -676,7 +695,8 @@ struct ProjectorTable
     for (toon::FadingProjector& faded : fading)
     {
       const auto light = lights.find(faded.Track);
-      this->Add(faded.Last, faded.Opacity, faded.Track, light != lights.end() ? light->second : 0);
+      this->Add(faded.Last, faded.Opacity, faded.Track, light != lights.end() ? light->second : 0,
+        faded.Pattern);
       members.push_back(std::move(faded.Members));
     }
   }
@@ -691,8 +711,8 @@ struct ProjectorTable
   void AddTo(vtkFieldData* fieldData, bool clip) const
   {
     const auto k = static_cast<vtkIdType>(this->Projectors.size());
-    // Room for the table's 14 arrays at once (as the cluster filter's AddClusterTable).
-    fieldData->AllocateArrays(fieldData->GetNumberOfArrays() + 14);
+    // Room for the table's 15 arrays at once (as the cluster filter's AddClusterTable).
+    fieldData->AllocateArrays(fieldData->GetNumberOfArrays() + 15);
     auto position = NewClusterArray("HighlightProjectorPosition", 3, k);
     auto center = NewClusterArray("HighlightProjectorCenter", 3, k);
     auto look = NewClusterArray("HighlightProjectorLook", 3, k);
@@ -709,6 +729,9 @@ struct ProjectorTable
     vtkNew<vtkIntArray> track;
     track->SetName("HighlightProjectorTrackId");
     track->SetNumberOfTuples(k);
+    vtkNew<vtkIntArray> pattern;
+    pattern->SetName("HighlightPatternId");
+    pattern->SetNumberOfTuples(k);
     vtkNew<vtkIntArray> parent;
     parent->SetName("HighlightProjectorParent");
     parent->SetNumberOfTuples(k);
@@ -727,15 +750,17 @@ struct ProjectorTable
       opacity->SetValue(c, this->Opacity[static_cast<std::size_t>(c)]);
       source->SetValue(c, static_cast<unsigned char>(projector.Source));
       track->SetValue(c, this->Tracks[static_cast<std::size_t>(c)]);
+      pattern->SetValue(c, this->Patterns[static_cast<std::size_t>(c)]);
       parent->SetValue(c, this->Parents[static_cast<std::size_t>(c)]);
     }
-    for (vtkDataArray* array : { static_cast<vtkDataArray*>(position),
-           static_cast<vtkDataArray*>(center), static_cast<vtkDataArray*>(look),
-           static_cast<vtkDataArray*>(up), static_cast<vtkDataArray*>(constructed),
-           static_cast<vtkDataArray*>(right), static_cast<vtkDataArray*>(matrix),
-           static_cast<vtkDataArray*>(depth), static_cast<vtkDataArray*>(extent),
-           static_cast<vtkDataArray*>(source), static_cast<vtkDataArray*>(opacity),
-           static_cast<vtkDataArray*>(track), static_cast<vtkDataArray*>(parent) })
+    for (vtkDataArray* array :
+      { static_cast<vtkDataArray*>(position), static_cast<vtkDataArray*>(center),
+        static_cast<vtkDataArray*>(look), static_cast<vtkDataArray*>(up),
+        static_cast<vtkDataArray*>(constructed), static_cast<vtkDataArray*>(right),
+        static_cast<vtkDataArray*>(matrix), static_cast<vtkDataArray*>(depth),
+        static_cast<vtkDataArray*>(extent), static_cast<vtkDataArray*>(source),
+        static_cast<vtkDataArray*>(opacity), static_cast<vtkDataArray*>(track),
+        static_cast<vtkDataArray*>(pattern), static_cast<vtkDataArray*>(parent) })
     {
       fieldData->AddArray(array);
     }

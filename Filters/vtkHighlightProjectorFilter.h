@@ -26,7 +26,10 @@
  * construction, 1 the PCA fallback, 2 the reference axis fallback, 3 an OBB reused from the
  * previous execution, 4 an OBB refined from the track's previous box or the cluster's principal
  * axes), `HighlightPatternOpacity` (the pattern's opacity, 0..1: below 1 while it fades),
- * `HighlightProjectorTrackId` (its cluster's track, -1 untracked) and `HighlightProjectorParent`
+ * `HighlightProjectorTrackId` (its cluster's track, -1 untracked), `HighlightPatternId` (the
+ * pattern's identity: the track it first appeared with, which it keeps when a merged cluster
+ * continues it, so the motion of what is drawn can be followed; the track id without temporal
+ * coherence) and `HighlightProjectorParent`
  * (SplitElongated: the projector it was split from, itself when not split), and the point array
  * `HighlightProjectorId` (float): each point's cluster, or for a point outside every
  * cluster the cluster of a polygon it shares with one (-1 elsewhere), so that the renderer
@@ -53,14 +56,18 @@
  * smoothed the same way (N_m by at most MaximumTurn too, with a bounded lag). A new
  * cluster's pattern fades in over FadeFrames executions, and a vanished cluster's projector
  * stays where it was while its pattern fades out: those projectors follow the clusters' in
- * the projector arrays. In OBB mode a tracked cluster reuses its box while its vertex set
- * overlaps the one the box was computed for by at least ObbReuseOverlap (intersection over
- * union, default 0.99); past that, instead of running CGAL's optimizer, the smallest of the
- * boxes refined locally (toon::RefineBoxFromStarts) from its previous box, its principal
- * axes and its minimum rectangle about N_m (a cluster born after the first execution: the
- * last two) is its box (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer
- * for every changed vertex set. The first execution, and TemporalCoherence off, give the projectors
- * of the construction alone, bit for bit. docs/temporal.md has the rules and the figures.
+ * the projector arrays, and take the points of their vanished cluster that no live pattern
+ * can draw (beyond the live projector's frustum widened by a quarter). Where highlights
+ * merged, the merged cluster continues the whole pattern nearest its new centre, which
+ * glides there, and the others fade out in place (toon::ProjectorCoherence::Inherit). In
+ * OBB mode a tracked cluster reuses its box while its vertex set overlaps the one the box
+ * was computed for by at least ObbReuseOverlap (intersection over union, default 0.99);
+ * past that, instead of running CGAL's optimizer, the smallest of the boxes refined locally
+ * (toon::RefineBoxFromStarts) from its previous box, its principal axes and its minimum
+ * rectangle about N_m (a cluster born after the first execution: the last two) is its box
+ * (HighlightUpVectorSource 4); ObbReuseOverlap 1 runs the optimizer for every changed
+ * vertex set. The first execution, and TemporalCoherence off, give the projectors of the
+ * construction alone, bit for bit. docs/temporal.md has the rules and the figures.
  *
  * The distance d is Distance times the cluster's size (the larger of its radius and its
  * frustum extent) by default, or Distance itself with SetDistanceModeToAbsolute.

@@ -70,7 +70,7 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     opacity = this->History && (age == 0 || found == this->States.end()) ? fadeStep : 1.0;
     opacity = shown ? opacity : 0.0;
     State& state = this->States[track];
-    state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up, shown };
+    state = State{ fresh, FrameOf(fresh), opacity, true, members, fresh.Up, shown, 0.0, track };
     return fresh;
   }
   State& state = found->second;
@@ -97,10 +97,12 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
       frame.Normal = Normalized(Rotated(before.Normal, axis, allowed));
     }
   }
-  // P_m likewise, never more than a quarter of the half-size behind.
+  // P_m likewise, never more than a quarter of the half-size behind (or, gliding after a
+  // merge, what is left of the distance it had).
   frame.Center = Add(before.Center, Scaled(Sub(target.Center, before.Center), alpha));
   const Vector3 gap = Sub(target.Center, frame.Center);
-  const double slack = 0.25 * before.HalfSize;
+  const double glide = state.Glide > 0.25 * before.HalfSize ? (1.0 - alpha) * state.Glide : 0.0;
+  const double slack = std::max(0.25 * before.HalfSize, glide);
   if (Length(gap) > slack)
   {
     frame.Center = Sub(target.Center, Scaled(gap, slack / Length(gap)));
@@ -168,8 +170,67 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
     Dot(frame.Normal, before.Normal) < still ||
     Length(Sub(frame.Center, before.Center)) > 1e-3 * before.HalfSize ||
     std::abs(frame.HalfSize - before.HalfSize) > 1e-3 * before.HalfSize;
-  state = State{ projector, frame, opacity, true, members, target.Up, shown };
+  state = State{ projector, frame, opacity, true, members, target.Up, shown, glide, state.Pattern };
   return projector;
+}
+
+int ProjectorCoherence::Inherit(const std::vector<std::int32_t>& tracks,
+  const std::vector<std::int32_t>& ages, const std::vector<Projector>& fresh,
+  const std::vector<ClusterGeometry>& clusters, const std::vector<bool>& shown)
+{
+  const auto whole = [](const State& state) { return state.Shown && state.Opacity >= 1.0; };
+  // The tracks that ended: no cluster of this execution has them.
+  std::map<std::int32_t, bool> ended; // track -> still free to take
+  for (const auto& entry : this->States)
+  {
+    if (whole(entry.second))
+    {
+      ended.emplace(entry.first, true);
+    }
+  }
+  for (const std::int32_t track : tracks)
+  {
+    ended.erase(track);
+  }
+  int traded = 0;
+  for (std::size_t c = 0; c < tracks.size() && !ended.empty(); ++c)
+  {
+    const auto own = this->States.find(tracks[c]);
+    if (ages[c] == 0 || !shown[c] || own == this->States.end() || !whole(own->second))
+    {
+      continue;
+    }
+    const Vector3& center = fresh[c].Center;
+    double nearest = Length(Sub(own->second.Last.Center, center));
+    std::int32_t heir = -1;
+    bool merged = false; // an ended track's pattern lay on this cluster
+    for (const auto& candidate : ended)
+    {
+      const Projector& last = this->States[candidate.first].Last;
+      const double reach = last.HalfSize * last.HalfSize;
+      const bool on = candidate.second &&
+        std::any_of(clusters[c].Points.begin(), clusters[c].Points.end(),
+          [&](const Vector3& p) { return Dot(Sub(p, last.Center), Sub(p, last.Center)) <= reach; });
+      merged = merged || on;
+      const double distance = Length(Sub(last.Center, center));
+      if (on && distance < nearest)
+      {
+        nearest = distance;
+        heir = candidate.first;
+      }
+    }
+    if (heir >= 0)
+    {
+      std::swap(own->second, this->States[heir]);
+      ended[heir] = false;
+      ++traded;
+    }
+    if (merged)
+    {
+      own->second.Glide = Length(Sub(center, own->second.Frame.Center));
+    }
+  }
+  return traded;
 }
 
 void ProjectorCoherence::End(
@@ -188,7 +249,8 @@ void ProjectorCoherence::End(
         it = this->States.erase(it);
         continue;
       }
-      fading.push_back(FadingProjector{ it->first, state.Last, state.Opacity, state.Members });
+      fading.push_back(
+        FadingProjector{ it->first, state.Pattern, state.Last, state.Opacity, state.Members });
     }
     state.Seen = false;
     ++it;

@@ -59,6 +59,7 @@ struct CoherenceParameters
 struct FadingProjector
 {
   std::int32_t Track = 0;
+  std::int32_t Pattern = 0; ///< its pattern's identity (PatternOf)
   Projector Last;
   double Opacity = 0.0;
   std::vector<std::int64_t> Members; ///< the cluster's points when it was last seen
@@ -87,6 +88,25 @@ public:
     const ProjectorParameters& parameters, const CoherenceParameters& coherence, double& opacity,
     bool shown = true);
 
+  /**
+   * Before an execution's Follow() calls, given its clusters' tracks, ages (0: new),
+   * constructions and whether each is shown (the pattern selection): where highlights
+   * merged, the merged cluster continues the pattern nearest its new centre. A shown
+   * cluster of a known track takes the state of a track that ended in this execution (no
+   * cluster has it) when that track's pattern was whole, lay on the cluster (a point of it
+   * within the pattern's half-size of its centre), and sat nearer the cluster's new centre
+   * than the cluster's own pattern did; its own state goes to the ended track, which fades
+   * out where the cluster's pattern was. Whichever pattern the cluster keeps glides to the
+   * new centre (its P_m may lag by the distance it had, shrinking by the smoothing's step
+   * each execution), and the others fade in place, instead of the oldest track's pattern
+   * leaping to the merged centre. Clusters in order, the nearest ended track first, each
+   * taken once; all patterns whole (opacity 1), so each track's opacity still moves by at
+   * most one fade step. Returns how many states were traded.
+   */
+  int Inherit(const std::vector<std::int32_t>& tracks, const std::vector<std::int32_t>& ages,
+    const std::vector<Projector>& fresh, const std::vector<ClusterGeometry>& clusters,
+    const std::vector<bool>& shown);
+
   /// Ends an execution: the tracks not followed in it fade out, and those still visible
   /// are appended to `fading` in increasing track order.
   void End(const CoherenceParameters& coherence, std::vector<FadingProjector>& fading);
@@ -100,6 +120,17 @@ public:
   /// Whether a followed projector's frame moved in this execution by more than 0.05 degrees
   /// (up vector, N_m) or a thousandth of its size (P_m, the size): smoothing still under way.
   bool Moving() const { return this->Moved; }
+
+  /**
+   * The identity of the pattern track `track` draws: the track it first appeared with, or
+   * after a merge (Inherit) the one it continues; `track` itself when unknown. Follows what
+   * is drawn, so a pattern's motion is measured by it rather than by the track.
+   */
+  std::int32_t PatternOf(std::int32_t track) const
+  {
+    const auto found = this->States.find(track);
+    return found != this->States.end() ? found->second.Pattern : track;
+  }
 
   /// Whether track `track`'s pattern was followed and shown in the last execution.
   bool WasShown(std::int32_t track) const
@@ -118,6 +149,10 @@ private:
     std::vector<std::int64_t> Members;
     Vector3 Goal{ 0, 1, 0 }; ///< the construction's up vector in the last execution
     bool Shown = true;       ///< followed in the last execution (not fading out)
+    /// How far P_m may lag beyond the usual bound: set by Inherit() to the distance to the
+    /// merged cluster's centre, shrinking as the smoothing closes it (a glide, not a leap).
+    double Glide = 0.0;
+    std::int32_t Pattern = 0; ///< PatternOf
   };
   std::map<std::int32_t, State> States;
   bool History = false;

@@ -243,13 +243,14 @@ struct Masks
   }
 };
 
-/// Each live projector's up vector (or `array`) by track.
-std::map<int, std::array<double, 3>> UpsByTrack(
-  vtkPolyData* out, vtkIdType clusters, const char* array = "HighlightProjectorUp")
+/// Each live projector's up vector (or `array`) by track (or by `key`: HighlightPatternId
+/// follows a pattern that a merged cluster continues under another track).
+std::map<int, std::array<double, 3>> UpsByTrack(vtkPolyData* out, vtkIdType clusters,
+  const char* array = "HighlightProjectorUp", const char* key = "HighlightProjectorTrackId")
 {
   std::map<int, std::array<double, 3>> ups;
   vtkFieldData* field = out->GetFieldData();
-  vtkDataArray* tracks = field->GetArray("HighlightProjectorTrackId");
+  vtkDataArray* tracks = field->GetArray(key);
   vtkDataArray* up = field->GetArray(array);
   for (vtkIdType c = 0; tracks && c < clusters; ++c)
   {
@@ -277,7 +278,7 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
     scene.Clusters->SetTrackClusters(variant.Tracking);
     scene.Projectors->SetTemporalCoherence(variant.Coherence);
     std::unique_ptr<Masks> masks = flicker ? std::make_unique<Masks>(scene) : nullptr;
-    std::map<int, std::array<double, 3>> before;
+    std::map<int, std::array<double, 3>> before, beforePatterns;
     for (int f = 0; f < path.Frames; ++f)
     {
       Move(scene, path, f);
@@ -295,15 +296,22 @@ void Temporal(benchmark::State& state, const MeshCase& mesh, const PathCase& pat
       const vtkIdType k = scene.Clusters->GetNumberOfClusters();
       clusters += k;
       reused += scene.Projectors->GetNumberOfReusedBoxes();
-      const auto now = UpsByTrack(scene.Projectors->GetOutput(), k);
-      for (const auto& entry : now)
+      // The turns of what is drawn: by pattern.
+      const auto patterns =
+        UpsByTrack(scene.Projectors->GetOutput(), k, "HighlightProjectorUp", "HighlightPatternId");
+      for (const auto& entry : patterns)
       {
-        const auto previous = before.find(entry.first);
-        if (previous != before.end())
+        const auto previous = beforePatterns.find(entry.first);
+        if (previous != beforePatterns.end())
         {
           turns.push_back(bench::LineAngleDegrees(entry.second.data(), previous->second.data()));
         }
-        else if (f > 0)
+      }
+      beforePatterns = patterns;
+      const auto now = UpsByTrack(scene.Projectors->GetOutput(), k);
+      for (const auto& entry : now)
+      {
+        if (f > 0 && before.count(entry.first) == 0)
         {
           ++births;
         }

@@ -289,3 +289,100 @@ TEST(ProjectorCoherence, TheNormalTurnsAtMostMaximumTiltWithABoundedLag)
   }
   EXPECT_NEAR(lag, coherence.MaximumLag, 1e-6);
 }
+
+// A merge, by hand: a small cap (track 0) and one beside it with twice its points (track 1) become
+// one cluster that keeps the older track 0. Inherit gives track 0 the larger pattern, nearer the
+// merged centre, which then glides there by the smoothing's step (alpha of the distance each
+// execution, no lag bound), while track 1 fades out with the small pattern where it was. Without
+// Inherit, track 0's small pattern leaps to within a quarter of its half-size of the merged centre.
+TEST(ProjectorCoherence, AMergedClusterContinuesTheNearestPattern)
+{
+  std::mt19937 random(5);
+  const ClusterGeometry small = EllipticalCap(0.5, 0.5, 0.0, 0.0, random);
+  ClusterGeometry large = EllipticalCap(1.2, 1.0, 0.0, 0.0, random);
+  const ClusterGeometry inner = EllipticalCap(0.9, 0.8, 0.0, 0.0, random);
+  large.Points.insert(
+    large.Points.end(), inner.Points.begin(), inner.Points.end()); // twice the points
+  for (Vector3& p : large.Points)
+  {
+    p[0] += 0.3;
+  }
+  large.Center[0] += 0.3;
+  ClusterGeometry merged = large;
+  merged.Points.insert(merged.Points.end(), small.Points.begin(), small.Points.end());
+  merged.Center = { 0, 0, 0 };
+  for (const Vector3& p : merged.Points)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      merged.Center[k] += p[k] / static_cast<double>(merged.Points.size());
+    }
+  }
+  toon::ProjectorParameters parameters;
+  parameters.UpMode = toon::UpVectorMode::PCA;
+  const toon::CoherenceParameters coherence;
+  const double alpha = 1.0 - std::exp(-1.0 / coherence.TimeConstant);
+  const Projector freshSmall = toon::ComputeProjector(small, parameters);
+  const Projector freshLarge = toon::ComputeProjector(large, parameters);
+  const Projector freshMerged = toon::ComputeProjector(merged, parameters);
+  const auto distance = [](const Vector3& a, const Vector3& b)
+  {
+    return std::sqrt(
+      Dot({ a[0] - b[0], a[1] - b[1], a[2] - b[2] }, { a[0] - b[0], a[1] - b[1], a[2] - b[2] }));
+  };
+
+  for (const bool inherit : { true, false })
+  {
+    toon::ProjectorCoherence follower;
+    double opacity = 0.0;
+    std::vector<toon::FadingProjector> fading;
+    Projector lastSmall;
+    Projector lastLarge;
+    for (int frame = 0; frame < 2; ++frame)
+    {
+      follower.Begin(false);
+      lastSmall =
+        follower.Follow(0, frame, freshSmall, small, { 1 }, parameters, coherence, opacity);
+      lastLarge =
+        follower.Follow(1, frame, freshLarge, large, { 2 }, parameters, coherence, opacity);
+      follower.End(coherence, fading);
+    }
+    ASSERT_TRUE(fading.empty());
+    follower.Begin(false);
+    if (inherit)
+    {
+      EXPECT_EQ(follower.Inherit({ 0 }, { 2 }, { freshMerged }, { merged }, { true }), 1);
+    }
+    const Projector drawn =
+      follower.Follow(0, 2, freshMerged, merged, { 1, 2 }, parameters, coherence, opacity);
+    EXPECT_EQ(opacity, 1.0);
+    follower.End(coherence, fading);
+    ASSERT_EQ(fading.size(), 1U);
+    EXPECT_EQ(fading[0].Track, 1);
+    if (!inherit)
+    {
+      EXPECT_TRUE(SameBits(fading[0].Last, lastLarge));
+      EXPECT_LE(distance(drawn.Center, freshMerged.Center), 0.25 * lastSmall.HalfSize + 1e-12);
+      EXPECT_GT(distance(drawn.Center, lastSmall.Center),
+        0.5 * distance(freshMerged.Center, lastSmall.Center));
+      continue;
+    }
+    EXPECT_TRUE(SameBits(fading[0].Last, lastSmall));
+    EXPECT_EQ(fading[0].Members, (std::vector<std::int64_t>{ 1 }));
+    const double start = distance(lastLarge.Center, freshMerged.Center);
+    // The lag bound alone would have moved it farther.
+    ASSERT_GT((1.0 - alpha) * start, 0.25 * lastLarge.HalfSize);
+    EXPECT_NEAR(distance(drawn.Center, freshMerged.Center), (1.0 - alpha) * start, 1e-9);
+    // And on: alpha of what is left each execution.
+    fading.clear();
+    follower.Begin(false);
+    EXPECT_EQ(follower.Inherit({ 0 }, { 3 }, { freshMerged }, { merged }, { true }), 0);
+    const Projector next =
+      follower.Follow(0, 3, freshMerged, merged, { 1, 2 }, parameters, coherence, opacity);
+    EXPECT_NEAR(
+      distance(next.Center, freshMerged.Center), (1.0 - alpha) * (1.0 - alpha) * start, 1e-9);
+    follower.End(coherence, fading);
+    ASSERT_EQ(fading.size(), 1U);
+    EXPECT_DOUBLE_EQ(fading[0].Opacity, 0.5);
+  }
+}

@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <string>
 #include <vector>
 
 namespace
@@ -62,12 +63,27 @@ std::vector<int> Ints(vtkPolyData* output, const char* name)
   return values;
 }
 
-/// Each live projector's up vector by track id (the first NumberOfClusters projectors),
-/// those whose pattern is shown (opacity > 0: the pattern selection hides the others).
-std::map<int, std::array<double, 3>> UpByTrack(vtkPolyData* output, vtkIdType clusters)
+/// Each cluster's points (HighlightMemberOffset / HighlightMemberIds), in cluster order.
+std::vector<std::vector<int>> Members(vtkPolyData* output)
+{
+  const std::vector<int> offsets = Ints(output, "HighlightMemberOffset");
+  const std::vector<int> ids = Ints(output, "HighlightMemberIds");
+  std::vector<std::vector<int>> members;
+  for (std::size_t c = 0; c < offsets.size(); ++c)
+  {
+    const int end = c + 1 < offsets.size() ? offsets[c + 1] : static_cast<int>(ids.size());
+    members.emplace_back(ids.begin() + offsets[c], ids.begin() + end);
+  }
+  return members;
+}
+
+/// Each live projector's up vector by pattern id (the first NumberOfClusters projectors;
+/// a merged cluster continues another track's pattern), those whose pattern is shown
+/// (opacity > 0: the pattern selection hides the others).
+std::map<int, std::array<double, 3>> UpByPattern(vtkPolyData* output, vtkIdType clusters)
 {
   std::map<int, std::array<double, 3>> ups;
-  vtkDataArray* tracks = output->GetFieldData()->GetArray("HighlightProjectorTrackId");
+  vtkDataArray* tracks = output->GetFieldData()->GetArray("HighlightPatternId");
   vtkDataArray* up = output->GetFieldData()->GetArray("HighlightProjectorUp");
   vtkDataArray* opacity = output->GetFieldData()->GetArray("HighlightPatternOpacity");
   for (vtkIdType c = 0; c < clusters; ++c)
@@ -99,7 +115,7 @@ std::vector<double> OrbitTurns(vtkPolyData* mesh, int mode, bool coherence, int 
   for (int f = 0; f < frames; ++f)
   {
     vtkPolyData* out = pipeline.Step(f == 0 ? 0.0 : step);
-    const auto now = UpByTrack(out, pipeline.Clusters->GetNumberOfClusters());
+    const auto now = UpByPattern(out, pipeline.Clusters->GetNumberOfClusters());
     for (const auto& entry : now)
     {
       const auto previous = before.find(entry.first);
@@ -624,9 +640,11 @@ TEST(TemporalCoherence, SplitPiecesFollowTheirCluster)
 
 // A fading pattern shows wherever a live one cannot draw: when a highlight merges into
 // another (or the light leaves a sliver of it in another cluster), its projector fades in
-// place, and the points of its last cluster that a live cluster now holds go to the fading
-// projector unless they lie within the live projector's frustum widened by a quarter
-// (normalized device coordinates within +-1.25, tested here from HighlightProjectorMatrix).
+// place, and the points of its last cluster (followed by HighlightPatternId: on a merge the
+// fading pattern may be the one the merged cluster's track drew) that a live cluster now
+// holds go to the fading projector unless they lie within the live projector's frustum
+// widened by a quarter (normalized device coordinates within +-1.25, tested here from
+// HighlightProjectorMatrix).
 // Before, every such point stayed the live cluster's and the fading pattern vanished.
 TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
 {
@@ -652,7 +670,7 @@ TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
     lights->InitTraversal();
     vtkLight* light = lights->GetNextItem();
     ASSERT_NE(light, nullptr);
-    std::map<int, std::vector<vtkIdType>> membersBefore; // by track
+    std::map<int, std::vector<vtkIdType>> membersBefore; // by pattern
     for (int f = 0; f < 60; ++f)
     {
       if (!orbit)
@@ -662,19 +680,16 @@ TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
       }
       vtkPolyData* out = pipeline.Step(f == 0 || !orbit ? 0.0 : 2.0);
       vtkFieldData* fd = out->GetFieldData();
-      const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
-      const std::vector<int> clusterTracks = Ints(out, "HighlightTrackId");
-      const std::vector<int> offsets = Ints(out, "HighlightMemberOffset");
-      const std::vector<int> ids = Ints(out, "HighlightMemberIds");
+      const std::vector<int> patterns = Ints(out, "HighlightPatternId");
+      const std::vector<std::vector<int>> members = Members(out);
       vtkDataArray* matrices = fd->GetArray("HighlightProjectorMatrix");
       vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
       vtkDataArray* labels = out->GetPointData()->GetArray("HighlightProjectorId");
       ASSERT_TRUE(matrices && opacity && labels);
-      const std::size_t live = clusterTracks.size();
-      ASSERT_EQ(offsets.size(), live); // where each cluster's members start
-      for (std::size_t j = live; j < tracks.size(); ++j)
+      const std::size_t live = members.size();
+      for (std::size_t j = live; j < patterns.size(); ++j)
       {
-        const auto last = membersBefore.find(tracks[j]);
+        const auto last = membersBefore.find(patterns[j]);
         if (!(opacity->GetTuple1(static_cast<vtkIdType>(j)) > 0.0) || last == membersBefore.end())
         {
           continue;
@@ -691,14 +706,16 @@ TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
             double m[16];
             matrices->GetTuple(label, m);
             EXPECT_TRUE(within(m, x))
-              << "frame " << f << ": point " << p << " of fading track " << tracks[j]
+              << "frame " << f << ": point " << p << " of fading pattern " << patterns[j]
               << " drawn by live projector " << label << ", whose frustum it lies outside";
           }
           else if (static_cast<std::size_t>(label) == j)
           {
             // Taken from a live cluster, or simply left by them.
-            const auto inside = std::find(ids.begin(), ids.end(), static_cast<int>(p));
-            if (inside != ids.end())
+            const bool held = std::any_of(members.begin(), members.end(),
+              [p](const std::vector<int>& list)
+              { return std::find(list.begin(), list.end(), static_cast<int>(p)) != list.end(); });
+            if (held)
             {
               ++checked;
               ++taken;
@@ -709,8 +726,7 @@ TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
       membersBefore.clear();
       for (std::size_t c = 0; c < live; ++c)
       {
-        const int end = c + 1 < live ? offsets[c + 1] : static_cast<int>(ids.size());
-        membersBefore[clusterTracks[c]].assign(ids.begin() + offsets[c], ids.begin() + end);
+        membersBefore[patterns[c]].assign(members[c].begin(), members[c].end());
       }
     }
     EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
@@ -719,4 +735,149 @@ TEST(TemporalCoherence, AFadingPatternShowsWhereLiveOnesCannotDraw)
               "the live pattern's %d\n",
     checked, taken, kept);
   EXPECT_GT(taken, 20) << "no fading pattern met a live cluster: the test saw nothing";
+}
+
+// Where highlights merge, the merged cluster continues the pattern nearest its new centre,
+// which glides there, and the others fade out in place (toon::ProjectorCoherence::Inherit).
+// Along the cow's camera and light orbits, at every merge (tracks end with most of their
+// points in a cluster of an older track, the patterns whole the frame before): the merged
+// cluster's pattern starts from one of the merging patterns and moves at most half the way
+// to the merged cluster's centre, and the others fade out exactly where they were.
+// Before, the oldest track's pattern leapt to within a quarter of its size of that centre,
+// and the other's faded out under the merged cluster's points, unseen.
+TEST(TemporalCoherence, AMergedPatternGlidesInsteadOfLeaping)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  using Point = std::array<double, 3>;
+  const auto distance = [](const Point& a, const Point& b)
+  {
+    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
+      (a[2] - b[2]) * (a[2] - b[2]));
+  };
+  struct Frame
+  {
+    std::map<int, Point> Patterns;           // whole patterns of live clusters, by track
+    std::map<int, std::vector<int>> Members; // live clusters' points, by track
+    std::map<int, Point> Centers;            // live clusters' centres, by track
+    std::map<int, Point> Fading;             // fading patterns, by track
+  };
+  const auto read = [](vtkPolyData* out, vtkIdType live)
+  {
+    Frame frame;
+    vtkFieldData* fd = out->GetFieldData();
+    const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
+    const std::vector<int> clusterTracks = Ints(out, "HighlightTrackId");
+    const std::vector<std::vector<int>> members = Members(out);
+    vtkDataArray* centers = fd->GetArray("HighlightProjectorCenter");
+    vtkDataArray* clusterCenters = fd->GetArray("HighlightCenter");
+    vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
+    for (std::size_t j = 0; j < tracks.size(); ++j)
+    {
+      const auto id = static_cast<vtkIdType>(j);
+      Point center;
+      centers->GetTuple(id, center.data());
+      if (id >= live)
+      {
+        frame.Fading[tracks[j]] = center;
+      }
+      else if (opacity->GetTuple1(id) >= 1.0)
+      {
+        frame.Patterns[tracks[j]] = center;
+      }
+    }
+    for (std::size_t c = 0; c < clusterTracks.size(); ++c)
+    {
+      frame.Members[clusterTracks[c]] = members[c];
+      clusterCenters->GetTuple(static_cast<vtkIdType>(c), frame.Centers[clusterTracks[c]].data());
+    }
+    return frame;
+  };
+  int merges = 0;
+  for (const bool orbit : { true, false })
+  {
+    for (const int mode :
+      { vtkHighlightProjectorFilter::OBB, vtkHighlightProjectorFilter::MinRectangle })
+    {
+      Pipeline pipeline(mesh, mode);
+      vtkLightCollection* lights = pipeline.View.Renderer->GetLights();
+      lights->InitTraversal();
+      vtkLight* light = lights->GetNextItem();
+      ASSERT_NE(light, nullptr);
+      Frame before;
+      for (int f = 0; f < 60; ++f)
+      {
+        if (!orbit)
+        {
+          const double turn = 7.5 * f * M_PI / 180.0;
+          light->SetPosition(std::cos(turn), std::sin(turn), 1.0);
+        }
+        vtkPolyData* out = pipeline.Step(f == 0 || !orbit ? 0.0 : 2.0);
+        Frame now = read(out, pipeline.Clusters->GetNumberOfClusters());
+        for (const auto& cluster : now.Members)
+        {
+          const int t = cluster.first;
+          std::vector<int> sources = { t }; // its pattern, and those of the tracks it took in
+          for (const auto& ended : before.Patterns)
+          {
+            const int u = ended.first;
+            const std::vector<int>& was = before.Members[u];
+            const auto inside = std::count_if(was.begin(), was.end(),
+              [&](int p) {
+                return std::find(cluster.second.begin(), cluster.second.end(), p) !=
+                  cluster.second.end();
+              });
+            if (u > t && now.Members.count(u) == 0 && 2 * inside > static_cast<long>(was.size()))
+            {
+              sources.push_back(u);
+            }
+          }
+          if (sources.size() == 1 || before.Patterns.count(t) == 0 || now.Patterns.count(t) == 0)
+          {
+            continue; // no merge into an older track, or a pattern not whole
+          }
+          ++merges;
+          const std::string where = std::string(orbit ? "orbit" : "light orbit") + ", mode " +
+            std::to_string(mode) + ", frame " + std::to_string(f) + ": into track " +
+            std::to_string(t) + " merged " + std::to_string(sources.size() - 1);
+          const Point& drawn = now.Patterns[t];
+          const Point& centre = now.Centers[t];
+          std::vector<Point> fading; // where the merged tracks' patterns fade
+          for (std::size_t k = 1; k < sources.size(); ++k)
+          {
+            ASSERT_EQ(now.Fading.count(sources[k]), 1U) << where;
+            fading.push_back(now.Fading[sources[k]]);
+          }
+          std::sort(fading.begin(), fading.end());
+          bool glides = false;
+          for (const int from : sources)
+          {
+            const Point& start = before.Patterns[from];
+            if (distance(drawn, start) <= 0.5 * distance(centre, start) + 1e-12)
+            {
+              glides = true;
+              // The others fade out where they were (under the ended tracks' ids).
+              std::vector<Point> others;
+              for (const int other : sources)
+              {
+                if (other != from)
+                {
+                  others.push_back(before.Patterns[other]);
+                }
+              }
+              std::sort(others.begin(), others.end());
+              EXPECT_EQ(fading, others) << where;
+            }
+          }
+          EXPECT_TRUE(glides) << where << ": the merged pattern leapt "
+                              << distance(drawn, before.Patterns[t]) << " from its own, "
+                              << distance(drawn, centre) << " from the merged centre";
+        }
+        before = std::move(now);
+      }
+      EXPECT_EQ(pipeline.Errors->Count, 0) << pipeline.Errors->LastMessage;
+    }
+  }
+  std::printf("%d merges of whole patterns\n", merges);
+  EXPECT_GT(merges, 3) << "the orbits saw too few merges";
 }
