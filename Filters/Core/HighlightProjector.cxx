@@ -15,6 +15,7 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <utility>
 
 namespace toon
 {
@@ -450,9 +451,17 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
     for (int round = 0; round < 16; ++round)
     {
       bool improved = false;
-      for (const Rotation& rotation : level)
+      bool inverse = false; // the next turn undoes the one just taken
+      for (std::size_t j = 0; j < Turns; ++j)
       {
-        const BoxAxes candidate = turned(axes, rotation);
+        if (std::exchange(inverse, false))
+        {
+          // It would give back the box just left (to rounding), whose measure is above the
+          // new one by more than the 1e-12 margin: rejected either way, and rejecting moves
+          // no measure (only the order of the points), so skipping it gives the same boxes.
+          continue;
+        }
+        const BoxAxes candidate = turned(axes, level[j]);
         const double bound = best * (1.0 - 1e-12);
         const double measure = MeasureBelow(points, candidate, bound, extremes, stop);
         if (!(measure < bound))
@@ -470,6 +479,7 @@ BoxAxes RefineBox(const std::vector<Vector3>& relativePoints, const BoxAxes& sta
           axes = candidate;
           best = measure;
           improved = true;
+          inverse = j % 2 == 0; // j + 1 is the same turn the other way
         }
       }
       if (!improved)
