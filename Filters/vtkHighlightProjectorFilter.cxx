@@ -651,11 +651,12 @@ struct ProjectorTable
    * and fades in again when shown. A pattern at opacity 0 names no points. Without
    * coherence a hidden cluster's pattern is simply absent.
    */
-  void Show(const std::vector<bool>& shown, const ClusterTable& table,
-    const std::vector<toon::ClusterGeometry>& clusters, MemberLists& members,
-    toon::ProjectorCoherence* coherence, const toon::ProjectorParameters& parameters,
-    const toon::CoherenceParameters& smoothing)
+  std::vector<std::pair<std::int32_t, std::int32_t>> Show(const std::vector<bool>& shown,
+    const ClusterTable& table, const std::vector<toon::ClusterGeometry>& clusters,
+    MemberLists& members, toon::ProjectorCoherence* coherence,
+    const toon::ProjectorParameters& parameters, const toon::CoherenceParameters& smoothing)
   {
+    std::vector<std::pair<std::int32_t, std::int32_t>> traded;
     if (coherence)
     {
       std::vector<std::int32_t> ages;
@@ -663,7 +664,7 @@ struct ProjectorTable
       {
         ages.push_back(table.AgeOf(static_cast<vtkIdType>(c)));
       }
-      coherence->Inherit(this->Tracks, ages, this->Projectors, clusters, shown);
+      traded = coherence->Inherit(this->Tracks, ages, this->Projectors, clusters, shown);
     }
     for (std::size_t c = 0; c < this->Projectors.size(); ++c)
     {
@@ -683,6 +684,7 @@ struct ProjectorTable
         members[c].clear();
       }
     }
+    return traded;
   }
 
   /// The projectors of vanished clusters still fading out, after the clusters' (their
@@ -2516,7 +2518,13 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   {
     shown[c] = shown[c] && merged[c] == static_cast<vtkIdType>(c);
   }
-  placed.Show(shown, table, clusters, members, history, parameters, coherence);
+  // A merged cluster that continues another track's pattern continues its split pieces too
+  // (an absent entry and an empty one are the same: no pieces remembered).
+  for (const auto& trade :
+    placed.Show(shown, table, clusters, members, history, parameters, coherence))
+  {
+    std::swap(cache.Splits[trade.first], cache.Splits[trade.second]);
+  }
   cache.Boxes.End();
   const std::size_t live = members.size();
   if (coherent)

@@ -174,9 +174,10 @@ Projector ProjectorCoherence::Follow(std::int32_t track, std::int32_t age, const
   return projector;
 }
 
-int ProjectorCoherence::Inherit(const std::vector<std::int32_t>& tracks,
-  const std::vector<std::int32_t>& ages, const std::vector<Projector>& fresh,
-  const std::vector<ClusterGeometry>& clusters, const std::vector<bool>& shown)
+std::vector<std::pair<std::int32_t, std::int32_t>> ProjectorCoherence::Inherit(
+  const std::vector<std::int32_t>& tracks, const std::vector<std::int32_t>& ages,
+  const std::vector<Projector>& fresh, const std::vector<ClusterGeometry>& clusters,
+  const std::vector<bool>& shown)
 {
   const auto whole = [](const State& state) { return state.Shown && state.Opacity >= 1.0; };
   // The tracks that ended: no cluster of this execution has them.
@@ -192,7 +193,7 @@ int ProjectorCoherence::Inherit(const std::vector<std::int32_t>& tracks,
   {
     ended.erase(track);
   }
-  int traded = 0;
+  std::vector<std::pair<std::int32_t, std::int32_t>> traded;
   for (std::size_t c = 0; c < tracks.size() && !ended.empty(); ++c)
   {
     const auto own = this->States.find(tracks[c]);
@@ -223,7 +224,7 @@ int ProjectorCoherence::Inherit(const std::vector<std::int32_t>& tracks,
     {
       std::swap(own->second, this->States[heir]);
       ended[heir] = false;
-      ++traded;
+      traded.emplace_back(tracks[c], heir);
     }
     if (merged)
     {

@@ -37,6 +37,7 @@
 
 #include <cstdint>
 #include <map>
+#include <utility>
 #include <vector>
 
 namespace toon
@@ -101,9 +102,11 @@ public:
    * each execution), and the others fade in place, instead of the oldest track's pattern
    * leaping to the merged centre. Clusters in order, the nearest ended track first, each
    * taken once; all patterns whole (opacity 1), so each track's opacity still moves by at
-   * most one fade step. Returns how many states were traded.
+   * most one fade step. Returns the trades: (the cluster's track, the ended track whose
+   * state it took), so that what the caller keeps per track can be traded alike.
    */
-  int Inherit(const std::vector<std::int32_t>& tracks, const std::vector<std::int32_t>& ages,
+  std::vector<std::pair<std::int32_t, std::int32_t>> Inherit(
+    const std::vector<std::int32_t>& tracks, const std::vector<std::int32_t>& ages,
     const std::vector<Projector>& fresh, const std::vector<ClusterGeometry>& clusters,
     const std::vector<bool>& shown);
 

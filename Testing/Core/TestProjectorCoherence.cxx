@@ -351,7 +351,8 @@ TEST(ProjectorCoherence, AMergedClusterContinuesTheNearestPattern)
     follower.Begin(false);
     if (inherit)
     {
-      EXPECT_EQ(follower.Inherit({ 0 }, { 2 }, { freshMerged }, { merged }, { true }), 1);
+      const auto traded = follower.Inherit({ 0 }, { 2 }, { freshMerged }, { merged }, { true });
+      EXPECT_EQ(traded, (std::vector<std::pair<std::int32_t, std::int32_t>>{ { 0, 1 } }));
     }
     const Projector drawn =
       follower.Follow(0, 2, freshMerged, merged, { 1, 2 }, parameters, coherence, opacity);
@@ -376,7 +377,7 @@ TEST(ProjectorCoherence, AMergedClusterContinuesTheNearestPattern)
     // And on: alpha of what is left each execution.
     fading.clear();
     follower.Begin(false);
-    EXPECT_EQ(follower.Inherit({ 0 }, { 3 }, { freshMerged }, { merged }, { true }), 0);
+    EXPECT_TRUE(follower.Inherit({ 0 }, { 3 }, { freshMerged }, { merged }, { true }).empty());
     const Projector next =
       follower.Follow(0, 3, freshMerged, merged, { 1, 2 }, parameters, coherence, opacity);
     EXPECT_NEAR(

@@ -77,6 +77,46 @@ std::vector<std::vector<int>> Members(vtkPolyData* output)
   return members;
 }
 
+/// A whole pattern (opacity 1): the track drawing it and its pieces (one unless
+/// SplitElongated split it), each its centre and extent.
+struct WholePattern
+{
+  int Track = -1;
+  std::vector<std::array<double, 4>> Pieces;
+};
+
+/// The whole patterns of an output by HighlightPatternId (tracked ones only).
+std::map<int, WholePattern> WholePatterns(vtkPolyData* output)
+{
+  std::map<int, WholePattern> found;
+  vtkFieldData* fd = output->GetFieldData();
+  const std::vector<int> ids = Ints(output, "HighlightPatternId");
+  const std::vector<int> tracks = Ints(output, "HighlightProjectorTrackId");
+  vtkDataArray* centers = fd->GetArray("HighlightProjectorCenter");
+  vtkDataArray* extents = fd->GetArray("HighlightProjectorExtent");
+  vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
+  for (std::size_t p = 0; p < ids.size(); ++p)
+  {
+    const auto id = static_cast<vtkIdType>(p);
+    if (ids[p] >= 0 && opacity->GetTuple1(id) >= 1.0)
+    {
+      std::array<double, 4> piece{};
+      centers->GetTuple(id, piece.data());
+      piece[3] = extents->GetTuple1(id);
+      found[ids[p]].Track = tracks[p];
+      found[ids[p]].Pieces.push_back(piece);
+    }
+  }
+  return found;
+}
+
+/// The distance between two pieces' centres.
+double CenterDistance(const std::array<double, 4>& a, const std::array<double, 4>& b)
+{
+  return std::sqrt(
+    (a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
 /// Each live projector's up vector by pattern id (the first NumberOfClusters projectors;
 /// a merged cluster continues another track's pattern), those whose pattern is shown
 /// (opacity > 0: the pattern selection hides the others).
@@ -567,43 +607,18 @@ TEST(TemporalCoherence, SplitPiecesFollowTheirCluster)
     p->Projectors->SetPatternSpacing(0.0);
     p->Projectors->SetMinimumPatternSupport(0.0);
   }
-  using Pieces = std::map<int, std::vector<std::array<double, 4>>>; // track -> centre, extent
-  const auto pieces = [](vtkPolyData* out)
-  {
-    Pieces found;
-    vtkFieldData* fd = out->GetFieldData();
-    const std::vector<int> tracks = Ints(out, "HighlightProjectorTrackId");
-    vtkDataArray* centers = fd->GetArray("HighlightProjectorCenter");
-    vtkDataArray* extents = fd->GetArray("HighlightProjectorExtent");
-    vtkDataArray* opacity = fd->GetArray("HighlightPatternOpacity");
-    for (std::size_t p = 0; p < tracks.size(); ++p)
-    {
-      const auto id = static_cast<vtkIdType>(p);
-      if (tracks[p] >= 0 && opacity->GetTuple1(id) >= 1.0)
-      {
-        std::array<double, 4> piece{};
-        centers->GetTuple(id, piece.data());
-        piece[3] = extents->GetTuple1(id);
-        found[tracks[p]].push_back(piece);
-      }
-    }
-    return found;
-  };
-  const auto distance = [](const std::array<double, 4>& a, const std::array<double, 4>& b)
-  {
-    return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) +
-      (a[2] - b[2]) * (a[2] - b[2]));
-  };
-  Pieces before = pieces(pipeline.Run());
-  Pieces wholeBefore = pieces(whole.Run());
+  // By pattern: a merged cluster continues another's pieces.
+  using Pieces = std::map<int, WholePattern>;
+  Pieces before = WholePatterns(pipeline.Run());
+  Pieces wholeBefore = WholePatterns(whole.Run());
   int compared = 0;
   int split = 0;
   int held = 0;
   int changed = 0;
   for (int f = 0; f < 40; ++f)
   {
-    Pieces now = pieces(pipeline.Step(1.0));
-    Pieces wholeNow = pieces(whole.Step(1.0));
+    Pieces now = WholePatterns(pipeline.Step(1.0));
+    Pieces wholeNow = WholePatterns(whole.Step(1.0));
     for (const auto& entry : now)
     {
       const auto last = before.find(entry.first);
@@ -613,19 +628,20 @@ TEST(TemporalCoherence, SplitPiecesFollowTheirCluster)
       {
         continue;
       }
-      if (last->second.size() != entry.second.size())
+      const std::vector<std::array<double, 4>>& pieces = entry.second.Pieces;
+      if (last->second.Pieces.size() != pieces.size())
       {
         ++changed;
         continue;
       }
       ++held;
-      split += entry.second.size() > 1 ? 1 : 0;
-      const double own = distance(cluster->second[0], clusterBefore->second[0]);
-      for (std::size_t k = 0; k < entry.second.size(); ++k)
+      split += pieces.size() > 1 ? 1 : 0;
+      const double own = CenterDistance(cluster->second.Pieces[0], clusterBefore->second.Pieces[0]);
+      for (std::size_t k = 0; k < pieces.size(); ++k)
       {
-        const double moved = distance(last->second[k], entry.second[k]);
-        EXPECT_LE(moved, own + 0.2 * entry.second[k][3])
-          << "track " << entry.first << " piece " << k << " frame " << f;
+        const double moved = CenterDistance(last->second.Pieces[k], pieces[k]);
+        EXPECT_LE(moved, own + 0.2 * pieces[k][3])
+          << "pattern " << entry.first << " piece " << k << " frame " << f;
         ++compared;
       }
     }
@@ -880,4 +896,57 @@ TEST(TemporalCoherence, AMergedPatternGlidesInsteadOfLeaping)
   }
   std::printf("%d merges of whole patterns\n", merges);
   EXPECT_GT(merges, 3) << "the orbits saw too few merges";
+}
+
+// SplitElongated across merges: a merged cluster that continues another track's pattern
+// continues that pattern's pieces (their count and places, kept per track, trade with the
+// states). Along the cow's 2-degree orbit a split pattern passes to another track once;
+// it keeps its piece count there (without the trade it took the other track's memory and
+// changed it), and each piece moves no more than the unsplit pattern does (the same orbit,
+// SplitElongated off) plus half its half-width.
+TEST(TemporalCoherence, SplitPiecesFollowTheirPatternAcrossMerges)
+{
+  vtkSmartPointer<vtkPolyData> mesh = toontest::LoadRealMesh("cow");
+  ASSERT_TRUE(mesh);
+  Pipeline pipeline(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  Pipeline whole(mesh, vtkHighlightProjectorFilter::MinRectangle);
+  for (Pipeline* p : { &pipeline, &whole })
+  {
+    p->Projectors->SetSplitElongated(p == &pipeline);
+    p->Projectors->SetSplitAspect(1.5);
+  }
+  std::map<int, WholePattern> before = WholePatterns(pipeline.Run());
+  std::map<int, WholePattern> wholeBefore = WholePatterns(whole.Run());
+  int handed = 0;
+  for (int f = 0; f < 60; ++f)
+  {
+    std::map<int, WholePattern> now = WholePatterns(pipeline.Step(2.0));
+    std::map<int, WholePattern> wholeNow = WholePatterns(whole.Step(2.0));
+    for (const auto& entry : now)
+    {
+      const auto last = before.find(entry.first);
+      const auto own = wholeNow.find(entry.first);
+      const auto ownBefore = wholeBefore.find(entry.first);
+      if (last == before.end() || own == wholeNow.end() || ownBefore == wholeBefore.end() ||
+        last->second.Track == entry.second.Track || last->second.Pieces.size() < 2)
+      {
+        continue; // not a split pattern handed to another track
+      }
+      ++handed;
+      const std::vector<std::array<double, 4>>& pieces = entry.second.Pieces;
+      ASSERT_EQ(pieces.size(), last->second.Pieces.size())
+        << "pattern " << entry.first << " frame " << f << ": the piece count changed";
+      const double moved = CenterDistance(own->second.Pieces[0], ownBefore->second.Pieces[0]);
+      for (std::size_t k = 0; k < pieces.size(); ++k)
+      {
+        EXPECT_LE(CenterDistance(last->second.Pieces[k], pieces[k]), moved + 0.5 * pieces[k][3])
+          << "pattern " << entry.first << " piece " << k << " frame " << f << ", track "
+          << last->second.Track << " -> " << entry.second.Track;
+      }
+    }
+    before = std::move(now);
+    wholeBefore = std::move(wholeNow);
+  }
+  EXPECT_GT(handed, 0) << "no merge of a split pattern: the test saw nothing";
+  EXPECT_EQ(pipeline.Errors->Count + whole.Errors->Count, 0) << pipeline.Errors->LastMessage;
 }
