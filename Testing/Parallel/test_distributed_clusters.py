@@ -300,7 +300,7 @@ def whole_clusters(name, exhaustive, piece, extent):
 
 PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "HighlightProjectorUp",
                     "HighlightProjectorMatrix", "HighlightDepthRange", "HighlightPatternOpacity",
-                    "HighlightProjectorTrackId", "HighlightProjectorParent")
+                    "HighlightProjectorTrackId", "HighlightPatternId", "HighlightProjectorParent")
 
 
 def project(clusters, mode, controller, split=False):
