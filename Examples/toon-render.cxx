@@ -85,6 +85,9 @@ method:
                               (default: {minpattern})
   --min-support S             a pattern drawn whole only where the surface covers S of its
                               central disc, in [0, 1]; 0: everywhere (default: {support})
+  --support-shift F           a pattern short of that support may move by up to F of its
+                              width to where the surface holds it, in [0, 0.125]; 0: it
+                              stays at the highlight's centre (default: {shift})
   --view-facing F             turn the projectors from the highlights' normals (0, the
                               paper) toward the view (1), in [0, 1] (default: {facing})
   --min-cluster N             no pattern on highlights of fewer than N vertices, >= 1
@@ -192,6 +195,7 @@ struct Options
   double MinimumPatternSize = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumPatternSize();
   double ViewFacing = vtkNew<vtkHighlightProjectorFilter>()->GetViewFacing();
   double MinimumPatternSupport = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumPatternSupport();
+  double SupportShift = vtkNew<vtkHighlightProjectorFilter>()->GetSupportShift();
   int MinimumCluster = vtkNew<vtkHighlightProjectorFilter>()->GetMinimumClusterSize();
   int MaximumPatterns = vtkNew<vtkHighlightProjectorFilter>()->GetMaximumPatterns();
   double PatternSpacing = vtkNew<vtkHighlightProjectorFilter>()->GetPatternSpacing();
@@ -243,10 +247,10 @@ std::string UsageText()
     { "{fit}", FitNames[o.Fit] }, { "{patternsize}", Number(o.PatternSize) },
     { "{softness}", Number(o.Softness) }, { "{minpattern}", Number(o.MinimumPatternSize) },
     { "{facing}", Number(o.ViewFacing) }, { "{support}", Number(o.MinimumPatternSupport) },
-    { "{mincluster}", Number(o.MinimumCluster) }, { "{spacing}", Number(o.PatternSpacing) },
-    { "{minarea}", Number(o.MinimumClusterArea) }, { "{merge}", Number(o.MergeDistance) },
-    { "{smooth}", Number(o.NormalSmoothing) }, { "{split}", Number(o.Split) },
-    { "{aspect}", Number(o.SplitAspect) } };
+    { "{shift}", Number(o.SupportShift) }, { "{mincluster}", Number(o.MinimumCluster) },
+    { "{spacing}", Number(o.PatternSpacing) }, { "{minarea}", Number(o.MinimumClusterArea) },
+    { "{merge}", Number(o.MergeDistance) }, { "{smooth}", Number(o.NormalSmoothing) },
+    { "{split}", Number(o.Split) }, { "{aspect}", Number(o.SplitAspect) } };
   for (const auto& value : values)
   {
     const std::size_t at = text.find(value.first);
@@ -279,8 +283,8 @@ std::string Parse(int argc, char* argv[], Options& o)
       "--material", "--mask", "--search", "--sample-fraction", "--up", "--orbit", "--light-orbit",
       "--out-dir", "--video", "--step", "--fit", "--pattern-size", "--min-pattern-size",
       "--view-facing", "--min-cluster", "--max-patterns", "--pattern-spacing", "--softness",
-      "--min-cluster-area", "--min-support", "--merge", "--smooth-normals", "--split",
-      "--pattern-offset", "--pattern-rotate", "--pattern-scale", "--pattern-squash" },
+      "--min-cluster-area", "--min-support", "--support-shift", "--merge", "--smooth-normals",
+      "--split", "--pattern-offset", "--pattern-rotate", "--pattern-scale", "--pattern-squash" },
     { "--help", "-h", "--stats", "--outline", "--no-tracking", "--compare", "--clip-pattern" },
     line);
   if (line.Flags.count("--help") || line.Flags.count("-h"))
@@ -439,6 +443,12 @@ std::string Parse(int argc, char* argv[], Options& o)
     if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0 && numbers[0] <= 1.0))
       return "--min-support must be a number in [0, 1]";
     o.MinimumPatternSupport = numbers[0];
+  }
+  if (const std::string* text = line.Last("--support-shift"))
+  {
+    if (!ParseNumbers(*text, 1, numbers) || !(numbers[0] >= 0.0 && numbers[0] <= 0.125))
+      return "--support-shift must be a number in [0, 0.125]";
+    o.SupportShift = numbers[0];
   }
   if (const std::string* text = line.Last("--min-cluster-area"))
   {
@@ -707,6 +717,7 @@ int main(int argc, char* argv[])
   projectors->SetPatternSpacing(o.PatternSpacing);
   projectors->SetMinimumClusterArea(o.MinimumClusterArea);
   projectors->SetMinimumPatternSupport(o.MinimumPatternSupport);
+  projectors->SetSupportShift(o.SupportShift);
   projectors->SetMergeDistance(o.MergeDistance);
   clusters->SetNormalSmoothing(o.NormalSmoothing);
   projectors->SetSplitElongated(o.Split > 1);

@@ -1240,14 +1240,14 @@ struct MeshState
    * cells counted. A pattern drawn whole there then does not hang off a thin leg, a horn,
    * an edge, or lie at a grazing angle across the far side of a tube. O(footprint) per
    * cluster. AddSupportCells makes the rasters (SupportGrid^2 cells per projector, 1 where
-   * covered; distributed, the pieces' rasters are OR-ed) and SupportShares counts them.
+   * covered; distributed, the pieces' rasters are OR-ed) and PlaceOnSupport weighs them.
    */
   static constexpr int SupportGrid = 16;
 
   /**
    * Adds to `all` (MinimumPatternSupport's rasters, one per projector, sized here) what
    * the polygons around each cluster's points and `reach` cover, for the projectors with
-   * `selected` > 0. A raster whose share (SupportShares) reaches `required` stops growing
+   * `selected` > 0. A raster whose share (SupportShare) reaches `required` stops growing
    * there: a raster only grows, so the pattern is eligible whatever the polygons left would
    * add (the same decisions, for less work).
    */
@@ -1438,7 +1438,7 @@ struct MeshState
     std::copy(covered.begin(), covered.end(), raster);
   }
 
-  /// The share of a raster's central disc (SupportShares' for one raster).
+  /// The share of a raster's central disc.
   static double SupportShare(const char* raster)
   {
     static const SupportDisc disc;
@@ -1461,10 +1461,31 @@ struct MeshState
           const bool in = dx * dx + dy * dy <= Radius * Radius;
           this->Inside[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)] = in;
           this->Count += in ? 1 : 0;
-          if (in)
+        }
+      }
+      // The cells a disc shifted by up to MaximumShift cells holds (SupportShift).
+      for (int y = 0; y < Grid; ++y)
+      {
+        for (int x = 0; x < Grid; ++x)
+        {
+          if (!this->Inside[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)])
           {
-            this->Low = std::min({ this->Low, x, y });
-            this->High = std::max({ this->High, x, y });
+            continue;
+          }
+          for (int t = -MaximumShift; t <= MaximumShift; ++t)
+          {
+            for (int s = -MaximumShift; s <= MaximumShift; ++s)
+            {
+              const int u = x + s;
+              const int v = y + t;
+              if (u >= 0 && u < Grid && v >= 0 && v < Grid)
+              {
+                this->Around[static_cast<std::size_t>(v) * Grid + static_cast<std::size_t>(u)] =
+                  true;
+                this->Low = std::min({ this->Low, u, v });
+                this->High = std::max({ this->High, u, v });
+              }
+            }
           }
         }
       }
@@ -1482,28 +1503,122 @@ struct MeshState
     /// The share of the disc that `hit` covered cells make.
     double Share(int hit) const { return static_cast<double>(hit) / this->Count; }
 
+    /// The share of the disc shifted by (s, t) cells that `raster` covers.
+    double ShiftedShare(const char* raster, int s, int t) const
+    {
+      constexpr int Grid = SupportGrid;
+      int hit = 0;
+      for (int y = 0; y < Grid; ++y)
+      {
+        for (int x = 0; x < Grid; ++x)
+        {
+          const int u = x + s;
+          const int v = y + t;
+          hit += this->Inside[static_cast<std::size_t>(y) * Grid + static_cast<std::size_t>(x)] &&
+              u >= 0 && u < Grid && v >= 0 && v < Grid &&
+              raster[static_cast<std::size_t>(v) * Grid + static_cast<std::size_t>(u)] != 0
+            ? 1
+            : 0;
+        }
+      }
+      return this->Share(hit);
+    }
+
+    /// The most cells a pattern moves (SupportShift's bound, 0.125 of the texture).
+    static constexpr int MaximumShift = 2;
     std::array<bool, static_cast<std::size_t>(SupportGrid) * SupportGrid> Inside{};
+    /// The cells of the disc shifted by up to MaximumShift cells each way: what a raster
+    /// holds, so that the shifts can be weighed from it.
+    std::array<bool, static_cast<std::size_t>(SupportGrid) * SupportGrid> Around{};
     int Count = 0;
-    int Low = SupportGrid; ///< the lowest row and column holding a cell of the disc
+    int Low = SupportGrid; ///< the lowest row and column holding a cell of Around
     int High = -1;         ///< the highest
   };
 
-  /// The share of each raster's central disc (radius 0.35 of the texture) that is covered.
-  static std::vector<double> SupportShares(const std::vector<char>& cells, std::size_t count)
+  /// Where a pattern is held (SupportShift): a shift of (S, T) raster cells along the
+  /// texture's u and v, and the share of its disc covered there.
+  struct SupportPlace
   {
-    std::vector<double> support(count, 0.0);
-    for (std::size_t c = 0; c < count; ++c)
+    int S = 0;
+    int T = 0;
+    double Share = 0.0;
+  };
+
+  /**
+   * SupportShift for a complete raster (every polygon of the footprint in it): no shift
+   * where the disc's share reaches `threshold` (or `cells` is 0); else the smallest shift
+   * of at most `cells` each way (by s^2 + t^2, then t, then s) where the surface holds
+   * MovedSupport of the disc; else none. A pattern that moves needs more than the
+   * threshold: just above it, the cells missing are those of an arm by a silhouette or an
+   * edge, or hidden behind a nearer part the raster does not see (24 frames of an orbit of
+   * the elephant, legibility.py: moves to 0.9 cut about five times as many stars as no move;
+   * at 0.95 twice as many, with a fifth more whole ones; 1.0 would leave the cow's back
+   * bare in stock ParaView).
+   */
+  static constexpr double MovedSupport = 0.95;
+  static SupportPlace PlaceOnSupport(const char* raster, int cells, double threshold)
+  {
+    static const SupportDisc disc;
+    const SupportPlace still{ 0, 0, disc.ShiftedShare(raster, 0, 0) };
+    if (still.Share >= threshold || cells <= 0)
     {
-      support[c] =
-        SupportShare(cells.data() + c * static_cast<std::size_t>(SupportGrid) * SupportGrid);
+      return still;
     }
-    return support;
+    const int limit = std::min(cells, SupportDisc::MaximumShift);
+    for (int length = 1; length <= 2 * limit * limit; ++length)
+    {
+      for (int t = -limit; t <= limit; ++t)
+      {
+        for (int s = -limit; s <= limit; ++s)
+        {
+          if (s * s + t * t != length)
+          {
+            continue;
+          }
+          const double share = disc.ShiftedShare(raster, s, t);
+          if (share >= MovedSupport)
+          {
+            return { s, t, share };
+          }
+        }
+      }
+    }
+    return still;
   }
 
-  /// Marks the cells of `disc` in a `grid` x `grid` raster over [0, 1]^2 whose centres lie
-  /// in the triangle (a, b, c) (either orientation; a degenerate one marks nothing); returns
-  /// how many it marked that were not marked before. Only the disc's cells are tested (the
-  /// shares count nothing else), and only those not yet marked.
+  /// The move (input coordinates, in the plane through P_m normal to Look) that brings the
+  /// texture's centre of `projector` by (du, dv) in texture coordinates; zero where its
+  /// frame is degenerate.
+  static toon::Vector3 TextureShift(const toon::Projector& projector, double du, double dv)
+  {
+    const std::array<double, 16>& m = projector.RelativeMatrix;
+    // The right and up axes are normal to Look: w is the same over that plane.
+    const double w = m[15];
+    const double a =
+      m[0] * projector.Right[0] + m[1] * projector.Right[1] + m[2] * projector.Right[2];
+    const double b = m[0] * projector.Up[0] + m[1] * projector.Up[1] + m[2] * projector.Up[2];
+    const double c =
+      m[4] * projector.Right[0] + m[5] * projector.Right[1] + m[6] * projector.Right[2];
+    const double d = m[4] * projector.Up[0] + m[5] * projector.Up[1] + m[6] * projector.Up[2];
+    const double det = a * d - b * c;
+    if (!(std::abs(det) > 0.0) || !std::isfinite(det) || !std::isfinite(w))
+    {
+      return { 0.0, 0.0, 0.0 };
+    }
+    // Texture (u, v) = (ndc + 1) / 2: a texture step is two steps of ndc.
+    const double x = 2.0 * du * w;
+    const double y = 2.0 * dv * w;
+    const double alpha = (d * x - b * y) / det;
+    const double beta = (a * y - c * x) / det;
+    const toon::Vector3 shift =
+      toon::Add(toon::Scaled(projector.Right, alpha), toon::Scaled(projector.Up, beta));
+    return std::isfinite(shift[0] + shift[1] + shift[2]) ? shift : toon::Vector3{ 0.0, 0.0, 0.0 };
+  }
+
+  /// Marks the cells of `disc` (Around: the disc and its shifts) in a `grid` x `grid` raster
+  /// over [0, 1]^2 whose centres lie in the triangle (a, b, c) (either orientation; a
+  /// degenerate one marks nothing); returns how many of the disc's own cells it marked that
+  /// were not marked before. Only those cells are tested, and only those not yet marked.
   static int Rasterize(const std::array<double, 2>& a, const std::array<double, 2>& b,
     const std::array<double, 2>& c, int grid, std::vector<char>& cells, const SupportDisc& disc)
   {
@@ -1534,7 +1649,7 @@ struct MeshState
       {
         const std::size_t k = static_cast<std::size_t>(y) * static_cast<std::size_t>(grid) +
           static_cast<std::size_t>(x);
-        if (!disc.Inside[k] || cells[k] != 0)
+        if (!disc.Around[k] || cells[k] != 0)
         {
           continue;
         }
@@ -1545,7 +1660,7 @@ struct MeshState
         const double w2 = 1.0 - w0 - w1;
         if (w0 >= 0.0 && w1 >= 0.0 && w2 >= 0.0)
         {
-          ++added;
+          added += disc.Inside[k] ? 1 : 0;
           cells[k] = 1;
         }
       }
@@ -2206,6 +2321,11 @@ bool vtkHighlightProjectorFilter::CheckParameters()
     vtkErrorMacro("MinimumPatternSupport must be in [0, 1], got " << this->MinimumPatternSupport);
     return false;
   }
+  if (!(this->SupportShift >= 0.0 && this->SupportShift <= 0.125))
+  {
+    vtkErrorMacro("SupportShift must be in [0, 0.125], got " << this->SupportShift);
+    return false;
+  }
   if (!(this->MergeDistance >= 0.0) || !std::isfinite(this->MergeDistance))
   {
     vtkErrorMacro("MergeDistance must be a finite distance >= 0, got " << this->MergeDistance);
@@ -2310,6 +2430,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
 {
   output->Initialize();
   this->NumberOfReusedBoxes = 0;
+  this->NumberOfShiftedPatterns = 0;
   this->NumberOfParallelConstructions = 0;
   if (!this->CheckParameters())
   {
@@ -2454,10 +2575,37 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   std::vector<toon::PatternCandidate> candidates =
     placed.Candidates(table, groupSizes, clusters, history);
   // MinimumPatternSupport, asked lazily (what it reads lives until the selection is made).
-  std::function<bool(std::size_t)> supported;
+  std::function<bool(std::size_t, std::array<double, 3>&)> supported;
   const std::size_t count = placed.Projectors.size();
   std::vector<double> required(count, this->MinimumPatternSupport);
   std::vector<char> raster;
+  // SupportShift in raster cells, and each pattern's place (a shift of 0 where it stays).
+  const auto shiftCells =
+    static_cast<int>(std::floor(this->SupportShift * MeshState::SupportGrid + 1e-9));
+  std::vector<MeshState::SupportPlace> places(count);
+  // Whether the complete raster of `c` supports its pattern, somewhere within SupportShift.
+  const auto placeOnSupport = [&](std::size_t c, const char* cells)
+  {
+    places[c] = MeshState::PlaceOnSupport(cells, shiftCells, this->MinimumPatternSupport);
+    if (places[c].Share < required[c])
+    {
+      places[c] = MeshState::SupportPlace{};
+      return false;
+    }
+    return true;
+  };
+  // A raster grows until its share reaches this (then the pattern need not move).
+  const auto stopAt = [&](std::size_t c)
+  { return shiftCells > 0 ? this->MinimumPatternSupport : required[c]; };
+  // The move of pattern `c` to its place (zero where it stays).
+  const auto shiftOf = [&](std::size_t c)
+  {
+    return places[c].S == 0 && places[c].T == 0
+      ? toon::Vector3{ 0.0, 0.0, 0.0 }
+      : MeshState::TextureShift(placed.Projectors[c],
+          static_cast<double>(places[c].S) / MeshState::SupportGrid,
+          static_cast<double>(places[c].T) / MeshState::SupportGrid);
+  };
   if (!this->ClipPatternToHighlight && this->MinimumPatternSupport > 0.0)
   {
     // A pattern shown in the last frame keeps its place down to 0.8 of the threshold, so
@@ -2473,7 +2621,12 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       const std::vector<double> open(count, 1.0);
       std::vector<char> cells;
       const MemberLists around = ReachOf(pieces, cache, input, placed.Projectors, open, members);
-      cache.AddSupportCells(input, placed.Projectors, members, around, open, required, cells);
+      std::vector<double> stops(count);
+      for (std::size_t c = 0; c < count; ++c)
+      {
+        stops[c] = stopAt(c);
+      }
+      cache.AddSupportCells(input, placed.Projectors, members, around, open, stops, cells);
       for (const std::vector<char>& other : pieces.Gather(cells))
       {
         for (std::size_t k = 0; k < cells.size() && k < other.size(); ++k)
@@ -2481,11 +2634,20 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
           cells[k] = static_cast<char>(cells[k] | other[k]);
         }
       }
-      const std::vector<double> support = MeshState::SupportShares(cells, count);
+      // A raster short of its stop is complete on every piece: the union is the whole
+      // mesh's raster, and the places are the same.
+      constexpr std::size_t Cells =
+        static_cast<std::size_t>(MeshState::SupportGrid) * MeshState::SupportGrid;
       for (std::size_t c = 0; c < candidates.size() && c < count; ++c)
       {
-        candidates[c].Eligible = support[c] >= required[c];
+        candidates[c].Eligible = placeOnSupport(c, cells.data() + c * Cells);
       }
+      // The selection weighs the spacing where the patterns move.
+      supported = [&](std::size_t c, std::array<double, 3>& at)
+      {
+        at = c < count ? toon::Add(at, shiftOf(c)) : at;
+        return true;
+      };
     }
     else
     {
@@ -2494,7 +2656,7 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
       // with more polygons, so a pattern they already support is eligible from the whole
       // footprint too; only the others need their reach flooded and rasterized.
       cache.PrepareSupport(input);
-      supported = [&](std::size_t c)
+      supported = [&](std::size_t c, std::array<double, 3>& at)
       {
         if (c >= count)
         {
@@ -2502,14 +2664,20 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
         }
         raster.assign(static_cast<std::size_t>(MeshState::SupportGrid) * MeshState::SupportGrid, 0);
         const toon::Projector& projector = placed.Projectors[c];
-        cache.AddSupportCellsOf(projector, members[c], {}, required[c], raster.data());
-        if (MeshState::SupportShare(raster.data()) >= required[c])
+        const double stop = stopAt(c);
+        cache.AddSupportCellsOf(projector, members[c], {}, stop, raster.data());
+        if (MeshState::SupportShare(raster.data()) >= stop)
         {
           return true;
         }
         const std::vector<std::int64_t> around = cache.FrustumPointsOf(projector, members[c]);
-        cache.AddSupportCellsOf(projector, members[c], around, required[c], raster.data(), true);
-        return MeshState::SupportShare(raster.data()) >= required[c];
+        cache.AddSupportCellsOf(projector, members[c], around, stop, raster.data(), true);
+        if (!placeOnSupport(c, raster.data()))
+        {
+          return false;
+        }
+        at = toon::Add(at, shiftOf(c));
+        return true;
       };
     }
   }
@@ -2517,6 +2685,16 @@ bool vtkHighlightProjectorFilter::ExecuteMesh(vtkPolyData* input, vtkPolyData* o
   for (std::size_t c = 0; c < merged.size(); ++c)
   {
     shown[c] = shown[c] && merged[c] == static_cast<vtkIdType>(c);
+  }
+  // The patterns that move to be held whole (SupportShift), before coherence follows them.
+  this->NumberOfShiftedPatterns = 0;
+  for (std::size_t c = 0; c < count && c < shown.size(); ++c)
+  {
+    if (shown[c] && (places[c].S != 0 || places[c].T != 0))
+    {
+      placed.Projectors[c] = toon::MovedProjector(placed.Projectors[c], shiftOf(c));
+      ++this->NumberOfShiftedPatterns;
+    }
   }
   // A merged cluster that continues another track's pattern continues its split pieces too
   // (an absent entry and an empty one are the same: no pieces remembered).
@@ -2712,6 +2890,7 @@ void vtkHighlightProjectorFilter::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinimumPatternSize: " << this->MinimumPatternSize << "\n";
   os << indent << "ViewFacing: " << this->ViewFacing << "\n";
   os << indent << "MinimumPatternSupport: " << this->MinimumPatternSupport << "\n";
+  os << indent << "SupportShift: " << this->SupportShift << "\n";
   os << indent << "MergeDistance: " << this->MergeDistance << "\n";
   os << indent << "MinimumClusterArea: " << this->MinimumClusterArea << "\n";
   os << indent << "SplitElongated: " << this->SplitElongated << "\n";

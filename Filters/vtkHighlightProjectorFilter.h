@@ -338,6 +338,17 @@ public:
    */
   vtkSetMacro(MinimumPatternSupport, double);
   vtkGetMacro(MinimumPatternSupport, double);
+  /**
+   * A pattern short of MinimumPatternSupport at P_m (a highlight by a silhouette, an edge or
+   * the end of the surface) may move by up to this share of its width along its right and
+   * up axes, in steps of 1/16 (the support raster's cells), to the nearest place where the
+   * surface holds 95% of its disc (a moved pattern needs more than the threshold: just
+   * above it an arm is cut). In [0, 0.125], default 0.125 (two cells; 0: patterns stay at
+   * P_m). Spacing is weighed where patterns move; with coherence the move is followed like
+   * any move of P_m.
+   */
+  vtkSetMacro(SupportShift, double);
+  vtkGetMacro(SupportShift, double);
   vtkSetMacro(ClipPatternToHighlight, bool);
   vtkGetMacro(ClipPatternToHighlight, bool);
   vtkBooleanMacro(ClipPatternToHighlight, bool);
@@ -398,6 +409,9 @@ public:
 
   /// Forgets the previous executions: the next one places every projector afresh.
   void ResetCoherence();
+
+  /// Patterns of the last execution moved off P_m to be held whole (SupportShift).
+  vtkIdType GetNumberOfShiftedPatterns() const { return this->NumberOfShiftedPatterns; }
 
   /// Clusters of the last execution whose OBB was reused from the one before.
   vtkIdType GetNumberOfReusedBoxes() const { return this->NumberOfReusedBoxes; }
@@ -470,6 +484,7 @@ protected:
   vtkMultiProcessController* Controller = nullptr;
   vtkTypeInt64 SentBytes = 0;
   double MinimumPatternSupport = 0.9;
+  double SupportShift = 0.125;
   double IsotropyTolerance = 0.1;
   int ObbPointCap = 64;
   int ObbSeed = 0;
@@ -480,6 +495,7 @@ protected:
   int FadeFrames = 4;
   double ObbReuseOverlap = 0.99;
   vtkIdType NumberOfReusedBoxes = 0;
+  vtkIdType NumberOfShiftedPatterns = 0;
   vtkIdType NumberOfParallelConstructions = 0;
   bool Settling = false;
 

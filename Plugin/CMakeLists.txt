@@ -20,7 +20,7 @@ set(toon_exposed_properties
   ToonAutomaticHighlightColor ToonHighlightColor ToonMaskMode ToonPatternScale ToonPatternFit
   ToonPatternSize ToonClipPattern ToonMinimumPatternSize ToonViewFacing
   ToonMinimumClusterSize ToonMaximumPatterns ToonPatternSpacing ToonMinimumClusterArea
-  ToonMinimumPatternSupport
+  ToonMinimumPatternSupport ToonSupportShift
   ToonMergeDistance ToonNormalSmoothing ToonSplitElongated ToonSplitAspect ToonMaximumSplit
   ToonPatternOffset ToonPatternRotation ToonPatternAxisScale ToonPatternSquash
   ToonLightPatternTransforms ToonTrackPatternTransforms ToonSoftness ToonOutline

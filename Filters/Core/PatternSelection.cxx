@@ -9,7 +9,8 @@ namespace toon
 {
 
 std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates,
-  const SelectionParameters& parameters, const std::function<bool(std::size_t)>& eligible)
+  const SelectionParameters& parameters,
+  const std::function<bool(std::size_t, std::array<double, 3>&)>& eligible)
 {
   std::vector<std::size_t> order(candidates.size());
   std::iota(order.begin(), order.end(), std::size_t{ 0 });
@@ -26,6 +27,27 @@ std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates
     });
   std::vector<bool> kept(candidates.size(), false);
   std::vector<std::size_t> chosen;
+  std::vector<std::array<double, 3>> centers; // of the chosen, where they are shown
+  const auto crowded = [&](const PatternCandidate& candidate, const std::array<double, 3>& at)
+  {
+    if (!(parameters.Spacing > 0.0))
+    {
+      return false;
+    }
+    for (std::size_t i = 0; i < chosen.size(); ++i)
+    {
+      const double reach =
+        parameters.Spacing * (candidate.HalfSize + candidates[chosen[i]].HalfSize);
+      const double dx = at[0] - centers[i][0];
+      const double dy = at[1] - centers[i][1];
+      const double dz = at[2] - centers[i][2];
+      if (dx * dx + dy * dy + dz * dz < reach * reach)
+      {
+        return true;
+      }
+    }
+    return false;
+  };
   for (std::size_t c : order)
   {
     const PatternCandidate& candidate = candidates[c];
@@ -36,22 +58,15 @@ std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates
     {
       continue;
     }
-    const bool crowded = parameters.Spacing > 0.0 &&
-      std::any_of(chosen.begin(), chosen.end(),
-        [&](std::size_t k)
-        {
-          const PatternCandidate& other = candidates[k];
-          const double reach = parameters.Spacing * (candidate.HalfSize + other.HalfSize);
-          const double dx = candidate.Center[0] - other.Center[0];
-          const double dy = candidate.Center[1] - other.Center[1];
-          const double dz = candidate.Center[2] - other.Center[2];
-          return dx * dx + dy * dy + dz * dz < reach * reach;
-        });
-    if (!crowded && (!eligible || eligible(c)))
+    std::array<double, 3> at = candidate.Center;
+    if (crowded(candidate, at) || (eligible && !eligible(c, at)) ||
+      (at != candidate.Center && crowded(candidate, at)))
     {
-      kept[c] = true;
-      chosen.push_back(c);
+      continue;
     }
+    kept[c] = true;
+    chosen.push_back(c);
+    centers.push_back(at);
   }
   return kept;
 }

@@ -50,10 +50,12 @@ struct SelectionParameters
 };
 
 /// Whether each candidate keeps its pattern (in the candidates' order). `eligible` (when
-/// set) is asked, by candidate index, of each candidate that would otherwise be kept.
+/// set) is asked, by candidate index, of each candidate that would otherwise be kept, with
+/// its centre: it may move it (where the pattern would be shown instead), and the spacing is
+/// then weighed again there; the later candidates keep their distance from where it moved.
 std::vector<bool> SelectPatterns(const std::vector<PatternCandidate>& candidates,
   const SelectionParameters& parameters,
-  const std::function<bool(std::size_t)>& eligible = nullptr);
+  const std::function<bool(std::size_t, std::array<double, 3>&)>& eligible = nullptr);
 
 }
 

@@ -343,6 +343,11 @@ void vtkToonHighlightsRepresentation::SetMinimumPatternSupport(double share)
   this->ForEachPath([&](Path& path) { path.Projectors->SetMinimumPatternSupport(share); });
 }
 
+void vtkToonHighlightsRepresentation::SetSupportShift(double share)
+{
+  this->ForEachPath([&](Path& path) { path.Projectors->SetSupportShift(share); });
+}
+
 void vtkToonHighlightsRepresentation::SetMergeDistance(double distance)
 {
   this->ForEachPath([&](Path& path) { path.Projectors->SetMergeDistance(distance); });

@@ -74,6 +74,7 @@ public:
   void SetPatternSpacing(double spacing);
   void SetMinimumClusterArea(double pixels);
   void SetMinimumPatternSupport(double share);
+  void SetSupportShift(double share);
   void SetMergeDistance(double distance);
   void SetNormalSmoothing(int rings);
   void SetSplitElongated(bool split);

@@ -344,6 +344,7 @@ def main():
     parser.add_argument("--spacing", type=float, help="PatternSpacing (default: the filter's)")
     parser.add_argument("--support", type=float,
                         help="MinimumPatternSupport (default: the filter's)")
+    parser.add_argument("--shift", type=float, help="SupportShift (default: the filter's)")
     parser.add_argument("--check", action="store_true",
                         help="fail unless the default keeps more whole patterns than the "
                              "paper's fit on every mesh's still (the smoke test)")
@@ -364,8 +365,11 @@ def main():
             if args.save:
                 os.makedirs(args.save, exist_ok=True)
                 save = os.path.join(args.save, f"{name}-{mode.split()[0]}")
+            options = dict(MODE_OPTIONS.get(mode, {}))
+            if args.shift is not None:
+                options["SupportShift"] = args.shift
             r = measure(path, fit, clip, args.frames, args.size, own, args.pattern, save, args.floor,
-                        args.facing, args.spacing, MODE_OPTIONS.get(mode), args.support)
+                        args.facing, args.spacing, options, args.support)
             results["meshes"][name][mode] = r
 
             def share(v):

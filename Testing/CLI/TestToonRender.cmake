@@ -80,8 +80,9 @@ run_tool(controls-plain-cow 0 "wrote" "${MESH_DIR}/cow.off" --out controls-plain
 run_tool(controls-plain-knot1 0 "wrote" "${MESH_DIR}/knot1.off" --out controls-plain-knot1.png
   --size 240x240)
 foreach (control IN ITEMS "knot1;split;4,1.5" "cow;smooth-normals;3" "cow;merge;0.3"
-    "cow;min-cluster-area;800" "cow;min-support;0" "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36"
-    "cow;pattern-scale;1.5,0.7" "cow;pattern-squash;0.4")
+    "cow;min-cluster-area;800" "cow;min-support;0" "cow;support-shift;0"
+    "cow;pattern-offset;0.5,0" "cow;pattern-rotate;36" "cow;pattern-scale;1.5,0.7"
+    "cow;pattern-squash;0.4")
   list(GET control 0 mesh)
   list(GET control 1 name)
   list(GET control 2 value)
@@ -166,6 +167,7 @@ run_tool(bad-max-patterns 2 "--max-patterns must be" --max-patterns 1.5)
 run_tool(bad-spacing 2 "--pattern-spacing must be" --pattern-spacing -1)
 run_tool(bad-softness 2 "--softness must be" --softness 1.5)
 run_tool(bad-min-support 2 "--min-support must be" --min-support 1.5)
+run_tool(bad-support-shift 2 "--support-shift must be" --support-shift 0.5)
 run_tool(bad-min-area 2 "--min-cluster-area must be" --min-cluster-area -2)
 run_tool(bad-merge 2 "--merge must be" --merge x)
 run_tool(bad-smooth 2 "--smooth-normals must be" --smooth-normals 33)

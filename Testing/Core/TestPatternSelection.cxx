@@ -131,7 +131,7 @@ TEST(PatternSelection, EligibilityAskedLazilyChoosesTheSameAndOnlyWhereItDecides
     // selection with it alone made eligible keeps it.
     std::vector<int> asked(count, 0);
     const std::vector<bool> lazy = toon::SelectPatterns(candidates, parameters,
-      [&](std::size_t c)
+      [&](std::size_t c, std::array<double, 3>&)
       {
         ++asked[c];
         std::vector<toon::PatternCandidate> probe = eager;
@@ -149,4 +149,27 @@ TEST(PatternSelection, EligibilityAskedLazilyChoosesTheSameAndOnlyWhereItDecides
     }
     EXPECT_LE(questions, static_cast<int>(count));
   }
+}
+
+// A candidate the eligibility moves (SupportShift) keeps its distance where it moved, by hand:
+// half-sizes 1, spacing 1 (centres at least 2 apart). A at 0 (the strongest), B at 2.5 moved
+// to 1.5 (crowded there: dropped), C at 5 moved to 4 (kept) and D at 6.5 (2.5 from C's
+// place, 1.5 from where C was: kept, because it is C's new place that counts).
+TEST(PatternSelection, AMovedCandidateIsSpacedWhereItMoved)
+{
+  const std::vector<toon::PatternCandidate> candidates = { At(0.0, 1.0, 1.0, 40),
+    At(2.5, 1.0, 1.0, 30), At(5.0, 1.0, 1.0, 20), At(6.5, 1.0, 1.0, 10) };
+  toon::SelectionParameters parameters;
+  parameters.Spacing = 1.0;
+  EXPECT_EQ(
+    toon::SelectPatterns(candidates, parameters), std::vector<bool>({ true, true, true, false }))
+    << "unmoved: D is 1.5 from C";
+  const std::vector<double> moves = { 0.0, -1.0, -1.0, 0.0 };
+  EXPECT_EQ(toon::SelectPatterns(candidates, parameters,
+              [&](std::size_t c, std::array<double, 3>& at)
+              {
+                at[0] += moves[c];
+                return true;
+              }),
+    std::vector<bool>({ true, false, true, true }));
 }

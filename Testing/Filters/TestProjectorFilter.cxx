@@ -109,7 +109,8 @@ TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
     {
       double position[3], center[3], up[3], matrix[16], depth[2];
       fd->GetArray("HighlightProjectorPosition")->GetTuple(c, position);
-      fd->GetArray("HighlightCenter")->GetTuple(c, center);
+      // The point it looks at: P_m, or where SupportShift moved the pattern.
+      fd->GetArray("HighlightProjectorCenter")->GetTuple(c, center);
       fd->GetArray("HighlightProjectorUp")->GetTuple(c, up);
       fd->GetArray("HighlightProjectorMatrix")->GetTuple(c, matrix);
       fd->GetArray("HighlightDepthRange")->GetTuple(c, depth);

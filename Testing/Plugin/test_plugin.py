@@ -345,8 +345,9 @@ def main():
     check(pattern_pixels(turned) > 40, "the turned picture shows the pattern highlights")
 
     # Along an orbit VTK's buffers are rebuilt at most once (ParaView sets the mapper up
-    # after its first frame), and a frame sends less than one toon attribute whole (the
-    # filters' new blocks made every buffer be rebuilt on every frame). The shader programs
+    # after its first frame), and a frame sends less than the two toon attributes whole (4
+    # bytes a point each; the filters' new blocks made every buffer be rebuilt on every
+    # frame): only the ranges around the patterns (here about half of the two whole). The shader programs
     # are not rebuilt at all (vtkPVLODActor gave the drawing actor a new shader property on
     # every render, which made VTK rebuild both toon programs every frame).
     import toonhighlights.ToonHighlightsRendering  # noqa: F401  (the mapper's class)
@@ -365,7 +366,7 @@ def main():
     check(mapper.GetShading().GetShaderBuildCount() == shaders,
           f"no shader program rebuilt along the orbit "
           f"({mapper.GetShading().GetShaderBuildCount() - shaders} builds in 8 frames)")
-    check(0 < sorted(sent)[len(sent) // 2] < 4 * points,
+    check(0 < sorted(sent)[len(sent) // 2] < 8 * points,
           f"a frame sends the changed toon attributes only ({sorted(sent)} bytes, "
           f"{points} points)")
     camera.Azimuth(-40.0)  # back to the turned view
@@ -419,6 +420,7 @@ def main():
     display.ToonMergeDistance = 0.25
     display.ToonMinimumClusterArea = 12.0
     display.ToonMinimumPatternSupport = 0.5
+    display.ToonSupportShift = 0.0625
     display.ToonSplitElongated = 1
     display.ToonSplitAspect = 2.5
     display.ToonMaximumSplit = 5
@@ -431,7 +433,7 @@ def main():
     for which, (c, p) in (("full", (clusters, projectors)), ("level of detail", (lod, lod_projectors))):
         check(c.GetNormalSmoothing() == 3 and p.GetMergeDistance() == 0.25 and
               p.GetMinimumClusterArea() == 12.0 and p.GetMinimumPatternSupport() == 0.5 and
-              p.GetSplitElongated() and
+              p.GetSupportShift() == 0.0625 and p.GetSplitElongated() and
               p.GetSplitAspect() == 2.5 and p.GetMaximumSplit() == 5 and
               tuple(p.GetPatternOffset()) == (0.5, -0.25) and p.GetPatternRotation() == 30.0 and
               tuple(p.GetPatternAxisScale()) == (1.5, 0.75) and p.GetPatternSquash() == 0.2,
@@ -455,6 +457,7 @@ def main():
     display.ToonMergeDistance = 0.0
     display.ToonMinimumClusterArea = 0.0
     display.ToonMinimumPatternSupport = 0.9
+    display.ToonSupportShift = 0.125
     display.ToonSplitElongated = 0
     display.ToonPatternOffset = [0.0, 0.0]
     display.ToonPatternRotation = 0.0

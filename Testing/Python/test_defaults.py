@@ -67,6 +67,7 @@ expected = {
     "--pattern-spacing": f"{projectors.GetPatternSpacing():g}",
     "--min-cluster-area": f"{projectors.GetMinimumClusterArea():g}",
     "--min-support": f"{projectors.GetMinimumPatternSupport():g}",
+    "--support-shift": f"{projectors.GetSupportShift():g}",
     "--merge": f"{projectors.GetMergeDistance():g}",
     "--smooth-normals": f"{clusters.GetNormalSmoothing():g}",
 }
@@ -106,7 +107,7 @@ targets = {
                      "FadeFrames", "ObbReuseOverlap", "PatternFit", "PatternSize",
                      "ClipPatternToHighlight", "MinimumPatternSize", "ViewFacing",
                      "MinimumClusterSize", "MaximumPatterns", "PatternSpacing",
-                     "MinimumClusterArea", "MinimumPatternSupport", "MergeDistance", "SplitElongated", "SplitAspect",
+                     "MinimumClusterArea", "MinimumPatternSupport", "SupportShift", "MergeDistance", "SplitElongated", "SplitAspect",
                      "MaximumSplit", "PatternOffset", "PatternRotation", "PatternAxisScale",
                      "PatternSquash")
     },
@@ -131,6 +132,7 @@ targets = {
         "SetPatternSpacing": projectors.GetPatternSpacing(),
         "SetMinimumClusterArea": projectors.GetMinimumClusterArea(),
         "SetMinimumPatternSupport": projectors.GetMinimumPatternSupport(),
+        "SetSupportShift": projectors.GetSupportShift(),
         "SetMergeDistance": projectors.GetMergeDistance(),
         "SetNormalSmoothing": clusters.GetNormalSmoothing(),
         "SetSplitElongated": int(projectors.GetSplitElongated()),

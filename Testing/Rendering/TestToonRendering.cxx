@@ -13,6 +13,7 @@
 #include "vtkAppendPolyData.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
+#include "vtkCellLocator.h"
 #include "vtkCommand.h"
 #include "vtkCoordinate.h"
 #include "vtkDataArray.h"
@@ -1857,6 +1858,141 @@ TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
     vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
     EXPECT_EQ(fd->GetArray("HighlightPatternOpacity")->GetTuple1(0) > 0.0, c.Shown)
       << "size " << c.Size << ", support " << c.Support;
+    int lit = 0;
+    for (int y = 0; y < Height; ++y)
+    {
+      for (int x = 0; x < Width; ++x)
+      {
+        lit += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
+      }
+    }
+    EXPECT_EQ(lit > 0, c.Shown) << lit << " highlight pixels, size " << c.Size;
+  }
+}
+
+namespace
+{
+/// The share of the central disc (radius 0.35 of the texture) of projector `c` in `fd` that
+/// lies over `mesh`: points of the plane through its centre normal to its look, kept where
+/// HighlightProjectorMatrix puts them in the disc, each cast along the look onto the mesh.
+double RayCastSupport(vtkFieldData* fd, vtkIdType c, vtkPolyData* mesh)
+{
+  vtkNew<vtkCellLocator> locator;
+  locator->SetDataSet(mesh);
+  locator->BuildLocator();
+  double center[3];
+  double look[3];
+  double up[3];
+  double right[3];
+  double m[16];
+  fd->GetArray("HighlightProjectorCenter")->GetTuple(c, center);
+  fd->GetArray("HighlightProjectorLook")->GetTuple(c, look);
+  fd->GetArray("HighlightProjectorUp")->GetTuple(c, up);
+  fd->GetArray("HighlightProjectorRight")->GetTuple(c, right);
+  fd->GetArray("HighlightProjectorMatrix")->GetTuple(c, m);
+  const double extent = fd->GetArray("HighlightProjectorExtent")->GetTuple1(c);
+  int inDisc = 0;
+  int held = 0;
+  constexpr int Steps = 60;
+  for (int j = 0; j < Steps; ++j)
+  {
+    for (int i = 0; i < Steps; ++i)
+    {
+      const double a = extent * (2.0 * (i + 0.5) / Steps - 1.0);
+      const double b = extent * (2.0 * (j + 0.5) / Steps - 1.0);
+      double q[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        q[k] = center[k] + a * right[k] + b * up[k];
+      }
+      const double w = m[12] * q[0] + m[13] * q[1] + m[14] * q[2] + m[15];
+      const double u = 0.5 * ((m[0] * q[0] + m[1] * q[1] + m[2] * q[2] + m[3]) / w + 1.0);
+      const double v = 0.5 * ((m[4] * q[0] + m[5] * q[1] + m[6] * q[2] + m[7]) / w + 1.0);
+      if ((u - 0.5) * (u - 0.5) + (v - 0.5) * (v - 0.5) > 0.35 * 0.35)
+      {
+        continue;
+      }
+      ++inDisc;
+      double from[3];
+      double to[3];
+      for (int k = 0; k < 3; ++k)
+      {
+        from[k] = q[k] - 10.0 * look[k];
+        to[k] = q[k] + 10.0 * look[k];
+      }
+      double t = 0.0;
+      double x[3];
+      double pcoords[3];
+      int sub = 0;
+      held += locator->IntersectWithLine(from, to, 1e-9, t, x, pcoords, sub) != 0 ? 1 : 0;
+    }
+  }
+  return inDisc > 0 ? static_cast<double>(held) / inDisc : 0.0;
+}
+}
+
+// SupportShift against a ray-cast oracle: the highlight's band lies 0.54 from the patch's
+// side (the light puts it at 12 degrees round the cylinder), a pattern 2.4 across has a disc
+// of radius 0.84 there, 0.30 of it past the side: about 88% of the disc on the surface, short
+// of 0.9. Kept at P_m (SupportShift 0) it is hidden; by default it moves inward by at most
+// 0.125 of its width (0.3) to where the oracle finds at least 90% of its disc over the
+// mesh, and shows. A pattern that fits already (2.0 across) does not move.
+TEST(ToonRendering, APatternShortOfSupportMovesToWhereTheSurfaceHoldsIt)
+{
+  SceneOptions options;
+  options.SpecularThreshold = 1.1;
+  options.SpecularPower = 200.0;
+  struct Case
+  {
+    double Size;
+    double Shift;
+    bool Shown;
+    bool Moved;
+  };
+  std::array<double, 3> still{ 0.0, 0.0, 0.0 };
+  for (const Case& c : { Case{ 2.4, 0.0, false, false }, Case{ 2.4, 0.125, true, true },
+         Case{ 2.0, 0.125, true, false } })
+  {
+    vtkSmartPointer<vtkPolyData> patch = CylinderPatch();
+    Scene scene(options, patch);
+    scene.Renderer->GetActiveCamera()->ParallelProjectionOn();
+    scene.Renderer->GetActiveCamera()->SetParallelScale(2.0);
+    const double angle = vtkMath::RadiansFromDegrees(24.0);
+    scene.Light->SetPosition(2.0 * std::sin(angle), 0.0, 2.0 * std::cos(angle));
+    scene.Projectors->SetTemporalCoherence(false);
+    scene.Projectors->SetPatternFitToWorldSize();
+    scene.Projectors->SetPatternSize(c.Size);
+    scene.Projectors->SetSupportShift(c.Shift);
+    vtkSmartPointer<vtkImageData> image = scene.Render();
+    ASSERT_EQ(scene.Clusters->GetNumberOfClusters(), 1);
+    vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
+    const bool shown = fd->GetArray("HighlightPatternOpacity")->GetTuple1(0) > 0.0;
+    EXPECT_EQ(shown, c.Shown) << "size " << c.Size << ", shift " << c.Shift;
+    EXPECT_EQ(scene.Projectors->GetNumberOfShiftedPatterns(), c.Moved ? 1 : 0) << c.Size;
+    std::array<double, 3> at{};
+    fd->GetArray("HighlightProjectorCenter")->GetTuple(0, at.data());
+    const double support = RayCastSupport(fd, 0, patch);
+    if (c.Shift == 0.0)
+    {
+      // The oracle agrees that the pattern is short at P_m, near the band's 12 degrees.
+      EXPECT_LT(support, 0.9);
+      EXPECT_GT(support, 0.8);
+      EXPECT_NEAR(at[0], 4.0 * std::sin(vtkMath::RadiansFromDegrees(12.0)), 0.1);
+      still = at;
+    }
+    else if (c.Moved)
+    {
+      EXPECT_GE(support, 0.9) << "the oracle's share where the pattern moved";
+      const double moved = std::hypot(at[0] - still[0], at[1] - still[1]);
+      EXPECT_LT(at[0], still[0]) << "inward, away from the side at x = 1.37";
+      EXPECT_GT(moved, 0.0);
+      EXPECT_LE(moved, 0.125 * c.Size * std::sqrt(2.0) + 1e-9);
+    }
+    else
+    {
+      EXPECT_GE(support, 0.9);
+      EXPECT_NEAR(at[0], still[0], 1e-9) << "a pattern the surface holds stays at P_m";
+    }
     int lit = 0;
     for (int y = 0; y < Height; ++y)
     {
