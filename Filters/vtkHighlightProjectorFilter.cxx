@@ -1711,7 +1711,8 @@ struct MeshState
       unreached = [this, &frusta](std::size_t c, std::int64_t p)
       { return !frusta[c](this->Nearby.Point(p)); };
     }
-    this->Labels.Assign(this->Links, members, reach, rings, ids, live, unreached);
+    this->Labels.Assign(
+      this->Links, members, reach, rings, ids, live, unreached, pieces.Distributed());
     if (pieces.Distributed())
     {
       this->FillAcrossPieces(pieces, ids, unreached);

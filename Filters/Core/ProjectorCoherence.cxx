@@ -205,11 +205,21 @@ std::vector<std::pair<std::int32_t, std::int32_t>> ProjectorCoherence::Inherit(
     double nearest = Length(Sub(own->second.Last.Center, center));
     std::int32_t heir = -1;
     bool merged = false; // an ended track's pattern lay on this cluster
+    // The cluster's points lie within `radius` of its P_m: a pattern farther than that plus
+    // its half-size holds none of them (the slack keeps the test exact under rounding).
+    const Vector3& middle = clusters[c].Center;
+    double radius = 0.0;
+    for (const Vector3& p : clusters[c].Points)
+    {
+      radius = std::max(radius, Dot(Sub(p, middle), Sub(p, middle)));
+    }
+    radius = std::sqrt(radius);
     for (const auto& candidate : ended)
     {
       const Projector& last = this->States[candidate.first].Last;
       const double reach = last.HalfSize * last.HalfSize;
-      const bool on = candidate.second &&
+      const double apart = Length(Sub(last.Center, middle));
+      const bool on = candidate.second && !(apart > (radius + last.HalfSize) * (1.0 + 1e-9)) &&
         std::any_of(clusters[c].Points.begin(), clusters[c].Points.end(),
           [&](const Vector3& p) { return Dot(Sub(p, last.Center), Sub(p, last.Center)) <= reach; });
       merged = merged || on;

@@ -83,7 +83,7 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   const std::vector<std::vector<std::int64_t>>& members,
   const std::vector<std::vector<std::int64_t>>& reach,
   const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live,
-  const Unreached& unreached)
+  const Unreached& unreached, bool seams)
 {
   for (std::int64_t p : this->Assigned)
   {
@@ -104,7 +104,10 @@ void ProjectorLabels::Assign(const PointPolygons& links,
     {
       labels[p] = static_cast<float>(c);
       this->Assigned.push_back(p);
-      this->Stages.push_back(stage);
+      if (seams)
+      {
+        this->Stages.push_back(stage);
+      }
     }
     else if (unreached && c >= split && labels[p] < static_cast<float>(split))
     {
@@ -160,6 +163,18 @@ void ProjectorLabels::Assign(const PointPolygons& links,
   }
   if (beneath.empty())
   {
+    return;
+  }
+  if (!seams)
+  {
+    // Each point on its own: the order does not matter.
+    for (const auto& [p, fading] : beneath)
+    {
+      if (unreached(static_cast<std::size_t>(labels[p]), p))
+      {
+        labels[p] = fading.first;
+      }
+    }
     return;
   }
   for (std::size_t k = 0; k < clustersWrote; ++k)

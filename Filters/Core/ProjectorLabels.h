@@ -159,11 +159,14 @@ public:
    * highlight that merged into another fades out whole, instead of losing its points to
    * the merged cluster). OtherClaims() then lists, for every point with claims of both
    * kinds, the best claim of the kind that did not win. `unreached` empty: as above.
+   * `seams` false (a mesh in one piece: no seam compares claims): the same labels, without
+   * WrittenStages() and OtherClaims() (both left empty), for a pass over the points both
+   * kinds claimed instead of a lookup per entry the clusters wrote.
    */
   void Assign(const PointPolygons& links, const std::vector<std::vector<std::int64_t>>& members,
     const std::vector<std::vector<std::int64_t>>& reach,
     const std::vector<std::vector<std::int64_t>>& rings, float* labels, std::size_t live,
-    const Unreached& unreached);
+    const Unreached& unreached, bool seams = true);
 
   /// The array was replaced by one filled with -1: nothing to reset on the next call.
   void Forget()

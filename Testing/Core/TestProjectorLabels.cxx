@@ -354,6 +354,16 @@ TEST(ProjectorLabels, FadingTakesWhatTheClusterCannotDraw)
     (std::vector<std::array<double, 3>>{
       { 0, 1, 4 }, { 1, 0, 0 }, { 4, 0, 1 }, { 5, 0, 1 }, { 6, 0, 1 }, { 7, 0, 1 } }));
 
+  // On one piece (no seams): the same labels and entries, no stages or other claims.
+  const std::vector<float> withSeams = labels;
+  asked = 0;
+  writer.Assign(links, members, {}, {}, labels.data(), 1, unreached, false);
+  EXPECT_EQ(labels, withSeams);
+  EXPECT_EQ(asked, 6);
+  EXPECT_EQ(writer.Written(), (std::vector<std::int64_t>{ 1, 2, 0, 5, 6, 7, 8, 3, 9, 4 }));
+  EXPECT_TRUE(writer.WrittenStages().empty());
+  EXPECT_TRUE(writer.OtherClaims().empty());
+
   // The next call resets what this one wrote, the fading projector's points included.
   writer.Assign(links, {}, labels.data());
   EXPECT_EQ(labels, std::vector<float>(11, -1.0F));
