@@ -1544,6 +1544,9 @@ struct MeshState
     double Share = 0.0;
   };
 
+  /// The share of its disc a pattern needs where SupportShift moves it (PlaceOnSupport).
+  static constexpr double MovedSupport = 0.95;
+
   /**
    * SupportShift for a complete raster (every polygon of the footprint in it): no shift
    * where the disc's share reaches `threshold` (or `cells` is 0); else the smallest shift
@@ -1552,10 +1555,9 @@ struct MeshState
    * threshold: just above it, the cells missing are those of an arm by a silhouette or an
    * edge, or hidden behind a nearer part the raster does not see (24 frames of an orbit of
    * the elephant, legibility.py: moves to 0.9 cut about five times as many stars as no move;
-   * at 0.95 twice as many, with a fifth more whole ones; 1.0 would leave the cow's back
+   * at 0.95 twice as many, with a sixth more whole ones; 1.0 would leave the cow's back
    * bare in stock ParaView).
    */
-  static constexpr double MovedSupport = 0.95;
   static SupportPlace PlaceOnSupport(const char* raster, int cells, double threshold)
   {
     static const SupportDisc disc;
