@@ -303,6 +303,9 @@ PROJECTOR_ARRAYS = ("HighlightProjectorPosition", "HighlightProjectorLook", "Hig
                     "HighlightProjectorTrackId", "HighlightPatternId", "HighlightProjectorParent")
 
 
+SHIFTED = []  # the patterns each projector filter moved to be held whole (SupportShift)
+
+
 def project(clusters, mode, controller, split=False):
     filt = toon.vtkHighlightProjectorFilter()
     filt.SetController(controller)
@@ -312,6 +315,7 @@ def project(clusters, mode, controller, split=False):
         filt.SetSplitAspect(1.5)
     filt.SetInputData(clusters)
     filt.Update()
+    SHIFTED.append(filt.GetNumberOfShiftedPatterns())
     return filt.GetOutput()
 
 
@@ -539,6 +543,8 @@ def main():
     composite_leaves(meshes, views)
     # The hard cases came up (their tables were checked above with the rest).
     check(splits > 0, "SplitElongated split a highlight")
+    check(sum(SHIFTED) > 0, f"SupportShift moved a pattern ({sum(SHIFTED)} moves in "
+          f"{len(SHIFTED)} executions)")
     check(all_ranks_sum(lonely) > 0, "a rank with points and no highlight of its own")
     check(all_ranks_sum(ghost_only) > 0, "a highlight that a rank holds only in ghost cells")
     failed = all_ranks_sum(len(FAILURES))
