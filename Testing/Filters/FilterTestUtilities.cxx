@@ -67,6 +67,16 @@ vtkSmartPointer<vtkImageData> WindowPixels(vtkRenderWindow* window, bool rerende
   return image;
 }
 
+std::array<double, 2> TextureCoordinates(const double m[16], const double p[3])
+{
+  double clip[4];
+  for (std::size_t r = 0; r < 4; ++r)
+  {
+    clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
+  }
+  return { 0.5 * (clip[0] / clip[3] + 1.0), 0.5 * (clip[1] / clip[3] + 1.0) };
+}
+
 int DifferingPixels(vtkImageData* a, vtkImageData* b, int tolerance)
 {
   int da[3];

@@ -12,6 +12,7 @@
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 
+#include <array>
 #include <initializer_list>
 #include <set>
 #include <string>
@@ -62,6 +63,9 @@ bool SameBytes(vtkDataArray* a, vtkDataArray* b);
  * sparse searches compute in double.
  */
 bool SameIntensities(vtkDataArray* a, vtkDataArray* b, vtkDataArray* labels);
+
+/// (s, t) of `p` through a row-major world -> clip matrix (HighlightProjectorMatrix).
+std::array<double, 2> TextureCoordinates(const double m[16], const double p[3]);
 
 /// Pixels of two RGB(A) images of the same size that differ by more than `tolerance` in a
 /// channel (-1 when the sizes differ).

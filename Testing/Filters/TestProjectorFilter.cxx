@@ -78,17 +78,6 @@ void ExpectValidProjectors(vtkPolyData* output, const std::string& label)
     EXPECT_LT(std::abs(vtkMath::Dot(u, r)), 1e-9) << label;
   }
 }
-
-/// (s, t) of `p` through the row-major world -> clip matrix in the field data.
-std::array<double, 2> TextureCoordinates(const double m[16], const double p[3])
-{
-  double clip[4];
-  for (std::size_t r = 0; r < 4; ++r)
-  {
-    clip[r] = m[4 * r] * p[0] + m[4 * r + 1] * p[1] + m[4 * r + 2] * p[2] + m[4 * r + 3];
-  }
-  return { 0.5 * (clip[0] / clip[3] + 1.0), 0.5 * (clip[1] / clip[3] + 1.0) };
-}
 }
 
 TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
@@ -134,7 +123,7 @@ TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
         double diff[3];
         vtkMath::Subtract(x, position, diff);
         const double along = vtkMath::Dot(diff, look);
-        const auto st = TextureCoordinates(matrix, x);
+        const auto st = toontest::TextureCoordinates(matrix, x);
         // Where the pattern can land: inside the depth range and near the frustum.
         if (along < depth[0] || along > depth[1] || std::abs(st[0] - 0.5) > 1.0 ||
           std::abs(st[1] - 0.5) > 1.0)
@@ -151,7 +140,7 @@ TEST(ProjectorFilter, TextureCoordinatesMatchVtkProjectedTexture)
       {
         if (ids->GetTuple1(p) == static_cast<double>(c))
         {
-          const auto st = TextureCoordinates(matrix, out->GetPoint(p));
+          const auto st = toontest::TextureCoordinates(matrix, out->GetPoint(p));
           EXPECT_TRUE(st[0] > 0.0 && st[0] < 1.0 && st[1] > 0.0 && st[1] < 1.0) << name;
         }
       }

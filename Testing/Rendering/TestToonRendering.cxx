@@ -1858,14 +1858,7 @@ TEST(ToonRendering, APatternIsShownOnlyWhereTheSurfaceHoldsItWhole)
     vtkFieldData* fd = scene.Projectors->GetOutput()->GetFieldData();
     EXPECT_EQ(fd->GetArray("HighlightPatternOpacity")->GetTuple1(0) > 0.0, c.Shown)
       << "size " << c.Size << ", support " << c.Support;
-    int lit = 0;
-    for (int y = 0; y < Height; ++y)
-    {
-      for (int x = 0; x < Width; ++x)
-      {
-        lit += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
-      }
-    }
+    const int lit = HighlightPixels(image);
     EXPECT_EQ(lit > 0, c.Shown) << lit << " highlight pixels, size " << c.Size;
   }
 }
@@ -1905,10 +1898,8 @@ double RayCastSupport(vtkFieldData* fd, vtkIdType c, vtkPolyData* mesh)
       {
         q[k] = center[k] + a * right[k] + b * up[k];
       }
-      const double w = m[12] * q[0] + m[13] * q[1] + m[14] * q[2] + m[15];
-      const double u = 0.5 * ((m[0] * q[0] + m[1] * q[1] + m[2] * q[2] + m[3]) / w + 1.0);
-      const double v = 0.5 * ((m[4] * q[0] + m[5] * q[1] + m[6] * q[2] + m[7]) / w + 1.0);
-      if ((u - 0.5) * (u - 0.5) + (v - 0.5) * (v - 0.5) > 0.35 * 0.35)
+      const std::array<double, 2> st = toontest::TextureCoordinates(m, q);
+      if ((st[0] - 0.5) * (st[0] - 0.5) + (st[1] - 0.5) * (st[1] - 0.5) > 0.35 * 0.35)
       {
         continue;
       }
@@ -1993,14 +1984,7 @@ TEST(ToonRendering, APatternShortOfSupportMovesToWhereTheSurfaceHoldsIt)
       EXPECT_GE(support, 0.9);
       EXPECT_NEAR(at[0], still[0], 1e-9) << "a pattern the surface holds stays at P_m";
     }
-    int lit = 0;
-    for (int y = 0; y < Height; ++y)
-    {
-      for (int x = 0; x < Width; ++x)
-      {
-        lit += IsHighlight(Pixel(image, x, y)) ? 1 : 0;
-      }
-    }
+    const int lit = HighlightPixels(image);
     EXPECT_EQ(lit > 0, c.Shown) << lit << " highlight pixels, size " << c.Size;
   }
 }
