@@ -1955,10 +1955,11 @@ struct MeshState
     std::vector<std::int64_t>& nearest)
   {
     toon::ClusterGeometry cluster = TableGeometry(table, c);
-    cluster.Points.reserve(ids.size());
-    for (std::int64_t p : ids)
+    // In place through Nearby (updated on `points` first), not a virtual call a point.
+    cluster.Points.resize(ids.size());
+    for (std::size_t k = 0; k < ids.size(); ++k)
     {
-      cluster.Points.push_back(PointOf(points, p));
+      cluster.Points[k] = this->Nearby.Point(ids[k]);
     }
     if (cluster.Points.empty())
     {

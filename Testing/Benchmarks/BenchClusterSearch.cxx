@@ -122,7 +122,7 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads, bool 
   floats.Assign(points.data(), normals.data(), static_cast<toon::VertexId>(n));
   const toon::FastShadingPass pass(floats, shading, material, view, bright, specular);
   bench::SetThreads(threads);
-  for (auto _ : state)
+  const auto shadeAll = [&]
   {
     // Split as the filter splits it (vtkToonThreads.h).
     vtkSMPTools::For(0, n, vtkToonGrainOf(n, vtkToonParallelPointsFrom),
@@ -138,6 +138,14 @@ void Intensity(benchmark::State& state, const MeshCase& mesh, int threads, bool 
             static_cast<toon::VertexId>(end), fields);
         }
       });
+  };
+  // Once untimed: the filter runs the pass on every frame after a mesh's first, and the
+  // first pass after the setting of the threads ran up to 1.5x slower on two threads
+  // (sphere.10000000: 36 ms, then 23-29), a fifth of the 10M rows' five iterations.
+  shadeAll();
+  for (auto _ : state)
+  {
+    shadeAll();
     benchmark::DoNotOptimize(intensity.data());
   }
   bench::SetThreads(1);
