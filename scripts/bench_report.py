@@ -1040,7 +1040,13 @@ def timesteps_section(steps, intensity):
         md.append("`BenchClusterSearch` `Intensity/all` (the double reference) and "
                   "`Intensity/float` (the Exhaustive pass: float, structure of arrays, "
                   "vectorized; the points it cannot decide in float shaded again in double), "
-                  "STDThread backend for 2 threads.\n")
+                  "STDThread backend for 2 threads; each row runs the pass once untimed "
+                  "first, as every frame after a mesh's first. On the 10M sphere the two "
+                  "threads are not short of memory bandwidth: each of the 16 chunks runs at "
+                  "the one-thread speed (2.4-2.7 ms per 625k points; 2.5-4.8 with the "
+                  "highlight's points, which the double reference shades again), and the "
+                  "chunks' own time adds up to 22-23 ms; the whole pass takes 23-31 ms from "
+                  "one iteration to the next on this VM (a finer grain changed nothing).\n")
         rows = []
         for mesh in meshes_of(intensity, "Intensity"):
             row = [mesh]
