@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "PointGrid.h"
 
+#include "Geometry.h"
 #include "HugePages.h"
 
 #include <algorithm>
@@ -36,26 +37,36 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   this->Dimensions = { 0, 0, 0 };
   this->Offsets.clear();
   this->Ids.clear();
-  std::array<double, 3> low{ 0, 0, 0 };
-  std::array<double, 3> high{ 0, 0, 0 };
+  // The bounds of the finite points, branch-free (a point that is not finite counts as
+  // +inf for the minima and -inf for the maxima; the minima and maxima are exact, so they
+  // are those of the finite points in any order).
+  constexpr Real Infinity = std::numeric_limits<Real>::infinity();
+  Real lowest[3] = { Infinity, Infinity, Infinity };
+  Real highest[3] = { -Infinity, -Infinity, -Infinity };
   std::int64_t finite = 0;
   for (std::int64_t p = 0; p < count; ++p)
   {
     const Real* x = xyz + 3 * p;
-    if (!FinitePoint(x))
-    {
-      continue;
-    }
+    const bool usable = IsFiniteCompare(x[0]) & IsFiniteCompare(x[1]) & IsFiniteCompare(x[2]);
     for (int k = 0; k < 3; ++k)
     {
-      low[k] = finite ? std::min(low[k], static_cast<double>(x[k])) : static_cast<double>(x[k]);
-      high[k] = finite ? std::max(high[k], static_cast<double>(x[k])) : static_cast<double>(x[k]);
+      const Real below = usable ? x[k] : Infinity;
+      const Real above = usable ? x[k] : -Infinity;
+      lowest[k] = below < lowest[k] ? below : lowest[k];
+      highest[k] = above > highest[k] ? above : highest[k];
     }
-    ++finite;
+    finite += usable ? 1 : 0;
   }
   if (finite == 0 || count > std::numeric_limits<std::int32_t>::max())
   {
     return; // nothing to find (the mesh graph refuses such meshes before)
+  }
+  std::array<double, 3> low{ 0, 0, 0 };
+  std::array<double, 3> high{ 0, 0, 0 };
+  for (int k = 0; k < 3; ++k)
+  {
+    low[k] = static_cast<double>(lowest[k]);
+    high[k] = static_cast<double>(highest[k]);
   }
   // A bucket edge giving about `pointsPerBucket` points a bucket over the axes the points
   // span (a flat or straight mesh spans fewer than three).
@@ -107,14 +118,17 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   this->Offsets.assign(static_cast<std::size_t>(buckets) + 1, 0);
   std::vector<std::int32_t> bucket;
   ReserveHuge(bucket, static_cast<std::size_t>(count));
-  bucket.assign(static_cast<std::size_t>(count), -1); // -1: not finite
+  bucket.resize(static_cast<std::size_t>(count));
+  // The buckets in one pass (no stores but its own: it vectorizes), the counts in another.
   for (std::int64_t p = 0; p < count; ++p)
   {
-    if (FinitePoint(xyz + 3 * p))
-    {
-      bucket[p] = static_cast<std::int32_t>(bucketOf(xyz + 3 * p));
-      ++this->Offsets[static_cast<std::size_t>(bucket[p]) + 1];
-    }
+    const Real* x = xyz + 3 * p;
+    const bool usable = IsFiniteCompare(x[0]) & IsFiniteCompare(x[1]) & IsFiniteCompare(x[2]);
+    bucket[p] = usable ? static_cast<std::int32_t>(bucketOf(x)) : -1; // -1: not finite
+  }
+  for (std::int64_t p = 0; p < count; ++p)
+  {
+    this->Offsets[static_cast<std::size_t>(bucket[p]) + 1] += bucket[p] >= 0 ? 1 : 0;
   }
   for (std::int64_t b = 0; b < buckets; ++b)
   {
