@@ -142,18 +142,8 @@ void FloatShadingPoints::Prepare(
              chunk < static_cast<std::size_t>(endChunk); ++chunk)
         {
           std::array<double, 6>& b = bounds[chunk];
-          for (std::size_t p = chunk * Chunk; p < std::min(n, (chunk + 1) * Chunk); ++p)
-          {
-            const auto* x = values + 3 * p;
-            if (IsFinite3(x))
-            {
-              for (int k = 0; k < 3; ++k)
-              {
-                b[k] = std::min(b[k], static_cast<double>(x[k]));
-                b[3 + k] = std::max(b[3 + k], static_cast<double>(x[k]));
-              }
-            }
-          }
+          FiniteBounds(values, static_cast<std::int64_t>(chunk * Chunk),
+            static_cast<std::int64_t>(std::min(n, (chunk + 1) * Chunk)), b.data(), b.data() + 3);
         }
       });
   };

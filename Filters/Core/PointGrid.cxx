@@ -37,36 +37,12 @@ void PointGrid::Build(const Real* xyz, std::int64_t count, double pointsPerBucke
   this->Dimensions = { 0, 0, 0 };
   this->Offsets.clear();
   this->Ids.clear();
-  // The bounds of the finite points, branch-free (a point that is not finite counts as
-  // +inf for the minima and -inf for the maxima; the minima and maxima are exact, so they
-  // are those of the finite points in any order).
-  constexpr Real Infinity = std::numeric_limits<Real>::infinity();
-  Real lowest[3] = { Infinity, Infinity, Infinity };
-  Real highest[3] = { -Infinity, -Infinity, -Infinity };
-  std::int64_t finite = 0;
-  for (std::int64_t p = 0; p < count; ++p)
-  {
-    const Real* x = xyz + 3 * p;
-    const bool usable = IsFiniteCompare(x[0]) & IsFiniteCompare(x[1]) & IsFiniteCompare(x[2]);
-    for (int k = 0; k < 3; ++k)
-    {
-      const Real below = usable ? x[k] : Infinity;
-      const Real above = usable ? x[k] : -Infinity;
-      lowest[k] = below < lowest[k] ? below : lowest[k];
-      highest[k] = above > highest[k] ? above : highest[k];
-    }
-    finite += usable ? 1 : 0;
-  }
+  std::array<double, 3> low{ 0, 0, 0 };
+  std::array<double, 3> high{ 0, 0, 0 };
+  const std::int64_t finite = FiniteBounds(xyz, 0, count, low.data(), high.data());
   if (finite == 0 || count > std::numeric_limits<std::int32_t>::max())
   {
     return; // nothing to find (the mesh graph refuses such meshes before)
-  }
-  std::array<double, 3> low{ 0, 0, 0 };
-  std::array<double, 3> high{ 0, 0, 0 };
-  for (int k = 0; k < 3; ++k)
-  {
-    low[k] = static_cast<double>(lowest[k]);
-    high[k] = static_cast<double>(highest[k]);
   }
   // A bucket edge giving about `pointsPerBucket` points a bucket over the axes the points
   // span (a flat or straight mesh spans fewer than three).

@@ -3,6 +3,7 @@
 // (distance, then id) for queries inside and outside the points' box, on clouds that are
 // solid, flat, straight, a single point, full of duplicates, with non-finite points, and in
 // float and double.
+#include "Geometry.h"
 #include "PointGrid.h"
 
 #include <gtest/gtest.h>
@@ -149,4 +150,73 @@ TEST(PointGrid, AtFindsExactlyThePointsAtAPosition)
   const double outside[3] = { 5.0, -7.0, 0.0 };
   grid.At(xyz.data(), outside, found);
   EXPECT_TRUE(found.empty());
+}
+
+namespace
+{
+/// toon::FiniteBounds (the grid's and the float copy's bounds) against a loop over the
+/// points: every count from 0 to 40 (the vector blocks and the tails), ranges that do not
+/// start at 0, and points with a NaN or an infinite coordinate (whose other coordinates
+/// must not count), in float and double.
+template <typename Real>
+void ExpectBoundsOfFinitePoints()
+{
+  std::mt19937 random(11);
+  std::uniform_real_distribution<double> value(-50.0, 50.0);
+  for (int trial = 0; trial < 4; ++trial)
+  {
+    for (std::int64_t count = 0; count <= 40; ++count)
+    {
+      const std::int64_t first = trial % 2 == 0 ? 0 : 3;
+      std::vector<Real> xyz(static_cast<std::size_t>(3 * (first + count)));
+      for (Real& x : xyz)
+      {
+        x = static_cast<Real>(value(random));
+      }
+      if (trial >= 2 && count > 0)
+      {
+        // One point with a NaN, one with an infinity: their other coordinates are the
+        // extremes, which only a wrong rule would count.
+        const auto bad = static_cast<std::size_t>(3 * (first + count / 2));
+        xyz[bad] = std::numeric_limits<Real>::quiet_NaN();
+        xyz[bad + 1] = static_cast<Real>(1e6);
+        xyz[bad + 2] = static_cast<Real>(-1e6);
+        const auto inf = static_cast<std::size_t>(3 * (first + count - 1));
+        xyz[inf + 1] = std::numeric_limits<Real>::infinity();
+        xyz[inf] = static_cast<Real>(2e6);
+      }
+      double low[3] = { 0, 0, 0 };
+      double high[3] = { 0, 0, 0 };
+      const std::int64_t finite = toon::FiniteBounds(xyz.data(), first, first + count, low, high);
+      std::int64_t expected = 0;
+      double expectedLow[3] = { INFINITY, INFINITY, INFINITY };
+      double expectedHigh[3] = { -INFINITY, -INFINITY, -INFINITY };
+      for (std::int64_t p = first; p < first + count; ++p)
+      {
+        const Real* x = xyz.data() + 3 * p;
+        if (std::isfinite(x[0]) && std::isfinite(x[1]) && std::isfinite(x[2]))
+        {
+          ++expected;
+          for (int k = 0; k < 3; ++k)
+          {
+            expectedLow[k] = std::min(expectedLow[k], static_cast<double>(x[k]));
+            expectedHigh[k] = std::max(expectedHigh[k], static_cast<double>(x[k]));
+          }
+        }
+      }
+      ASSERT_EQ(finite, expected) << "count " << count << ", trial " << trial;
+      for (int k = 0; k < 3; ++k)
+      {
+        ASSERT_EQ(low[k], expectedLow[k]) << "count " << count << ", trial " << trial;
+        ASSERT_EQ(high[k], expectedHigh[k]) << "count " << count << ", trial " << trial;
+      }
+    }
+  }
+}
+}
+
+TEST(PointGrid, BoundsAreThoseOfTheFinitePoints)
+{
+  ExpectBoundsOfFinitePoints<float>();
+  ExpectBoundsOfFinitePoints<double>();
 }
