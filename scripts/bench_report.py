@@ -1033,6 +1033,26 @@ def timesteps_section(steps, intensity):
                          "remesh ms (ratio)", "fixed mesh ms (ratio)"], rows,
                         ["---", "---", "---:", "---:", "---:", "---:", "---:", "---:", "---:",
                          "---:"]))
+        floors = []
+        for mesh in meshes:
+            floor = find(steps, "Floor", "Read", mesh, threads=1)
+            exact = find(steps, "CameraMove", "Exact", mesh, threads=1)
+            step = find(steps, "TimeStep", "points", "Exact", mesh, threads=1)
+            if floor:
+                floors.append([mesh, fmt_int(floor["points"]),
+                               "%.1f" % (floor["bytes"] / 1e6) if floor["bytes"] else "—",
+                               fmt_ms(ms(floor)),
+                               fmt_ms(2 * ms(exact)) if exact else "—",
+                               fmt_ms(ms(step)) if step else "—"])
+        if floors:
+            md.append("*The memory floor* (`Floor/Read`): one pass that only reads a step's new "
+                      "coordinates and every id of the cells, what the normals of a moving step "
+                      "need at least, one core, each iteration another step's points; against "
+                      "twice the Exact camera move (the goal's budget for that step) and the "
+                      "Exact step itself.\n")
+            md.append(table(["mesh", "points", "MB read", "floor ms", "2× Exact camera move ms",
+                             "Exact step (points) ms"], floors,
+                            ["---", "---:", "---:", "---:", "---:", "---:"]))
     md.append("### Eq. (1) on every point: double against the float pass\n")
     if not intensity:
         md.append("No `%s` in this run.\n" % INTENSITY_FILE)

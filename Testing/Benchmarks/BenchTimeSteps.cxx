@@ -20,10 +20,14 @@
 //                                   over it (the common simulation output): each step new
 //                                   points with the same values, new cell arrays of the same
 //                                   connectivity and a new point scalar array
+//   Floor/Read/<mesh>               the memory floor under a moving step: one pass that only
+//                                   reads a step's new coordinates and every id of the cells
+//                                   (what the normals of such a step need at least), one core
 #include "BenchCommon.h"
 #include "ToonScene.h"
 
 #include "vtkCellArray.h"
+#include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkLightKit.h"
 #include "vtkNew.h"
@@ -34,6 +38,8 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <memory>
 #include <string>
 #include <vector>
@@ -247,6 +253,58 @@ void TimeStep(benchmark::State& state, const bench::MeshCase& mesh, const std::s
   Counters(state, scene);
   bench::SetThreads(1);
 }
+
+/// The sum of the 64-bit words of `bytes` bytes at `data` (a tail of fewer than 8 bytes left
+/// out): a read of the memory that vectorizes, so that nothing but the reading is timed.
+std::uint64_t SumWords(const void* data, std::size_t bytes)
+{
+  const auto* at = static_cast<const unsigned char*>(data);
+  std::uint64_t sums[4] = { 0, 0, 0, 0 };
+  std::size_t k = 0;
+  for (; k + 32 <= bytes; k += 32)
+  {
+    std::uint64_t words[4];
+    std::memcpy(words, at + k, sizeof(words));
+    for (int i = 0; i < 4; ++i)
+    {
+      sums[i] += words[i];
+    }
+  }
+  for (; k + 8 <= bytes; k += 8)
+  {
+    std::uint64_t word;
+    std::memcpy(&word, at + k, sizeof(word));
+    sums[0] += word;
+  }
+  return sums[0] + sums[1] + sums[2] + sums[3];
+}
+
+std::size_t BytesOf(vtkDataArray* array)
+{
+  return static_cast<std::size_t>(array->GetDataSize()) *
+    static_cast<std::size_t>(array->GetDataTypeSize());
+}
+
+/// Floor/Read: each iteration reads another step's coordinates (none of them in the cache on
+/// the large meshes: the steps and the cells are far more than it holds) and the cells' ids.
+void ReadFloor(benchmark::State& state, const bench::MeshCase& mesh)
+{
+  bench::SetThreads(1);
+  Series& series = SeriesFor(mesh);
+  vtkDataArray* ids = series.Base->GetPolys()->GetConnectivityArray();
+  int step = 0;
+  std::size_t bytes = 0;
+  for (auto _ : state)
+  {
+    step = (step + 1) % Steps;
+    vtkDataArray* xyz = series.Points[static_cast<std::size_t>(step)]->GetData();
+    bytes = BytesOf(xyz) + BytesOf(ids);
+    benchmark::DoNotOptimize(SumWords(xyz->GetVoidPointer(0), BytesOf(xyz)) +
+      SumWords(ids->GetVoidPointer(0), BytesOf(ids)));
+  }
+  state.counters["points"] = static_cast<double>(series.Base->GetNumberOfPoints());
+  state.counters["bytes"] = static_cast<double>(bytes);
+}
 }
 
 int main(int argc, char** argv)
@@ -267,6 +325,9 @@ int main(int argc, char** argv)
   {
     const std::string label = bench::MeshLabel(mesh);
     const bool large = !options.Smoke && (mesh.Points >= 100000 || mesh.Level >= 3);
+    benchmark::RegisterBenchmark(("Floor/Read/" + label + "/threads:1").c_str(), ReadFloor, mesh)
+      ->Unit(benchmark::kMillisecond)
+      ->UseRealTime();
     for (const int threads : large ? std::vector<int>{ 1, 2 } : std::vector<int>{ 1 })
     {
       const std::string suffix = "/threads:" + std::to_string(threads);

@@ -58,6 +58,11 @@ grep -qE '^\| sphere\.1000 \| 901 \| [0-9.]+ \|' "$md" || fail "no stage row for
 grep -qE '^\| Exact \| [0-9.]+ \| 1\.0000 \| 1\.0000 \| 1\.0000 \| 1\.0000 \|' "$md" ||
   fail "no Exact accuracy row with recall and precision 1"
 grep -qF "in 0.2 minutes" "$md" || fail "the elapsed time is not reported"
+# The time steps' memory floor: a row per smoke mesh, under its own header.
+awk '/^\| mesh \| points \| MB read \| floor ms \|/ { table = 1; next }
+  table && /^\| elephant\.L0 \| 2,775 \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \|$/ { found = 1 }
+  table && /^$/ { table = 0 }
+  END { exit found ? 0 : 1 }' "$md" || fail "no memory-floor row for elephant.L0"
 grep -qE '^\| bunny00\.L0 \| OBB \| [0-9.]+ / [0-9.]+ \|' "$md" || fail "no motion row for bunny00"
 grep -qE '^\| elephant\.L0 \| Exact \| 1 \| [0-9,]+ \| [0-9.]+ \| [0-9.]+ \| [0-9.]+ \(' "$md" ||
   fail "no time-step row for elephant"
