@@ -285,25 +285,27 @@ std::size_t BytesOf(vtkDataArray* array)
     static_cast<std::size_t>(array->GetDataTypeSize());
 }
 
-/// Floor/Read: each iteration reads another step's coordinates (none of them in the cache on
-/// the large meshes: the steps and the cells are far more than it holds) and the cells' ids.
+/// Floor/Read: each iteration reads another step's coordinates and the cells' ids (on the 1M
+/// sphere the eight steps and the cells are 144 MB, more than a last-level cache holds, so a
+/// step's points come mostly from memory, as a new step's do).
 void ReadFloor(benchmark::State& state, const bench::MeshCase& mesh)
 {
   bench::SetThreads(1);
   Series& series = SeriesFor(mesh);
   vtkDataArray* ids = series.Base->GetPolys()->GetConnectivityArray();
+  const std::size_t idBytes = BytesOf(ids);
+  std::size_t pointBytes = 0;
   int step = 0;
-  std::size_t bytes = 0;
   for (auto _ : state)
   {
     step = (step + 1) % Steps;
     vtkDataArray* xyz = series.Points[static_cast<std::size_t>(step)]->GetData();
-    bytes = BytesOf(xyz) + BytesOf(ids);
-    benchmark::DoNotOptimize(SumWords(xyz->GetVoidPointer(0), BytesOf(xyz)) +
-      SumWords(ids->GetVoidPointer(0), BytesOf(ids)));
+    pointBytes = BytesOf(xyz);
+    benchmark::DoNotOptimize(
+      SumWords(xyz->GetVoidPointer(0), pointBytes) + SumWords(ids->GetVoidPointer(0), idBytes));
   }
   state.counters["points"] = static_cast<double>(series.Base->GetNumberOfPoints());
-  state.counters["bytes"] = static_cast<double>(bytes);
+  state.counters["bytes"] = static_cast<double>(pointBytes + idBytes);
 }
 }
 
